@@ -1,0 +1,29 @@
+# The core library: model → control → design → sim (no JSON, no I/O).
+add_library(tsm_core
+  tsm/common/error.cc
+  tsm/common/random.cc
+  tsm/model/manipulator.cc
+  tsm/model/hong2002_two_link.cc
+  tsm/model/planar_2r.cc
+  tsm/model/torque_limit.cc
+  tsm/reference/sinusoid_reference.cc
+  tsm/reference/quintic_reference.cc
+  tsm/control/sliding_surface.cc
+  tsm/control/reaching_laws/discontinuous.cc
+  tsm/control/reaching_laws/boundary_layer.cc
+  tsm/control/reaching_laws/continuous.cc
+  tsm/control/tsm_controller.cc
+  tsm/design/robustness_bounds.cc
+  tsm/design/inverse_design.cc
+  tsm/design/settling_time.cc
+  tsm/design/disturbance_bound.cc
+  tsm/sim/disturbance.cc
+  tsm/sim/closed_loop.cc
+  tsm/sim/simulation_options.cc
+  tsm/sim/simulator.cc
+  tsm/sim/metrics.cc
+  tsm/sim/trajectory.cc
+)
+target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers)
+add_library(tsm::core ALIAS tsm_core)

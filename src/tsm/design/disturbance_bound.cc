@@ -1,0 +1,18 @@
+#include "tsm/design/disturbance_bound.h"
+
+namespace tsm {
+
+Vec AccelerationBoundFromTorque(const Manipulator& nominal, const Reference& reference,
+                                double horizon, const Vec& D, const Vec& omega, int samples) {
+  const int n = nominal.dof();
+  Vec bound = Vec::Zero(n);
+  const Vec torque_bound = D + omega;
+  for (int k = 0; k <= samples; ++k) {
+    const double t = horizon * k / samples;
+    const Mat M0inv = nominal.M(reference.Evaluate(t).q).inverse();
+    bound = bound.cwiseMax(M0inv.cwiseAbs() * torque_bound);  // eq. (28), row i of M0⁻¹
+  }
+  return bound;
+}
+
+}  // namespace tsm

@@ -1,0 +1,43 @@
+#include "tsm/model/hong2002_two_link.h"
+
+#include "tsm/common/error.h"
+
+namespace tsm {
+
+Hong2002TwoLink::Hong2002TwoLink(const Hong2002Parameters& p) : p_(p) {
+  RequireGreater("m1", p.m1, 0.0);
+  RequireGreater("m2", p.m2, 0.0);
+  RequireAtLeast("g", p.g, 0.0);
+}
+
+Mat Hong2002TwoLink::M(const Vec& /*q*/) const {
+  Mat m = Mat::Zero(2, 2);
+  m(0, 0) = p_.m1 + p_.m2;
+  m(1, 1) = p_.m2;
+  return m;
+}
+
+Mat Hong2002TwoLink::C(const Vec& /*q*/, const Vec& /*qdot*/) const { return Mat::Zero(2, 2); }
+
+Vec Hong2002TwoLink::G(const Vec& q) const {
+  Vec g(2);
+  g << 0.0, p_.g * p_.m2 * q(1);
+  return g;
+}
+
+double Hong2002TwoLink::PotentialEnergy(const Vec& q) const {
+  return 0.5 * p_.g * p_.m2 * q(1) * q(1);
+}
+
+Vec Hong2002TwoLink::CoriolisTorque(const Vec& /*q*/, const Vec& /*qdot*/) const {
+  return Vec::Zero(2);
+}
+
+std::unique_ptr<Manipulator> Hong2002TwoLink::WithScaledLinks(const Vec& factors) const {
+  Hong2002Parameters p = p_;
+  p.m1 *= factors(0);
+  p.m2 *= factors(1);
+  return std::make_unique<Hong2002TwoLink>(p);
+}
+
+}  // namespace tsm

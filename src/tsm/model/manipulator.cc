@@ -1,0 +1,14 @@
+#include "tsm/model/manipulator.h"
+
+namespace tsm {
+
+Vec Manipulator::ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau) const {
+  const Vec rhs = tau - CoriolisTorque(q, qdot) - G(q);
+  return M(q).llt().solve(rhs);
+}
+
+double Manipulator::KineticEnergy(const Vec& q, const Vec& qdot) const {
+  return 0.5 * qdot.dot(M(q) * qdot);
+}
+
+}  // namespace tsm

@@ -1,0 +1,32 @@
+#include "tsm/model/torque_limit.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "tsm/common/error.h"
+
+namespace tsm {
+
+TorqueLimit TorqueLimit::None(int n) {
+  return TorqueLimit(Vec::Constant(n, std::numeric_limits<double>::infinity()));
+}
+
+TorqueLimit::TorqueLimit(const Vec& limit) : limit_(limit) {
+  for (int i = 0; i < limit.size(); ++i) {
+    if (!(limit(i) > 0.0)) {
+      throw InvalidArgument("torque_limit[" + std::to_string(i) + "]",
+                            FormatValue(limit(i)) + " must be > 0 N·m");
+    }
+    if (std::isfinite(limit(i))) active_ = true;
+  }
+}
+
+Vec TorqueLimit::Apply(const Vec& tau) const {
+  if (!active_) return tau;
+  return tau.cwiseMax(-limit_).cwiseMin(limit_);
+}
+
+bool TorqueLimit::Saturates(int i, double tau_i) const { return std::fabs(tau_i) > limit_(i); }
+
+}  // namespace tsm

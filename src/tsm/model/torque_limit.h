@@ -1,0 +1,27 @@
+#pragma once
+// Actuator saturation: the applied torque is the commanded one clipped to
+// ±limit per joint. A limit of +inf means no saturation on that joint.
+#include "tsm/common/types.h"
+
+namespace tsm {
+
+class TorqueLimit {
+ public:
+  /// No limit on any of n joints.
+  static TorqueLimit None(int n);
+  /// Throws InvalidArgument unless every limit is > 0 (inf allowed).
+  explicit TorqueLimit(const Vec& limit);
+
+  /// τ clipped to [−limit, limit] element-wise.
+  Vec Apply(const Vec& tau) const;
+  /// True when joint i would be clipped.
+  bool Saturates(int i, double tau_i) const;
+  bool active() const { return active_; }
+  const Vec& limit() const { return limit_; }
+
+ private:
+  Vec limit_;
+  bool active_ = false;
+};
+
+}  // namespace tsm

@@ -1,0 +1,33 @@
+#pragma once
+// Everything one closed-loop simulation needs: the plant, its actuator
+// limit, the reference, the controller (with its own nominal model), the
+// disturbance and the initial state. All parts are immutable and may be
+// shared between concurrent simulations.
+#include <memory>
+
+#include "tsm/control/tsm_controller.h"
+#include "tsm/model/manipulator.h"
+#include "tsm/model/torque_limit.h"
+#include "tsm/reference/reference.h"
+#include "tsm/sim/disturbance.h"
+
+namespace tsm {
+
+struct ClosedLoop {
+  std::shared_ptr<const Manipulator> plant;
+  TorqueLimit torque_limit = TorqueLimit::None(0);
+  std::shared_ptr<const Reference> reference;
+  std::shared_ptr<const TsmController> controller;
+  Disturbance disturbance;
+  Vec q0;     ///< initial joint positions [rad]
+  Vec qdot0;  ///< initial joint velocities [rad/s]
+
+  int dof() const { return plant->dof(); }
+  /// Throws InvalidArgument when a part is missing or the joint counts differ.
+  void Validate() const;
+  /// Plant acceleration q̈ [rad/s²] at time t under the applied torque τ
+  /// (after saturation), including the disturbance at its level.
+  Vec PlantAcceleration(double t, const Vec& q, const Vec& qdot, const Vec& tau) const;
+};
+
+}  // namespace tsm

@@ -1,0 +1,69 @@
+#include "tsm/sim/disturbance.h"
+
+#include <cmath>
+
+#include "tsm/common/error.h"
+#include "tsm/common/random.h"
+
+namespace tsm {
+
+SinusoidDisturbance::SinusoidDisturbance(Vec amplitude, Vec omega, Vec phase)
+    : amplitude_(std::move(amplitude)), omega_(std::move(omega)), phase_(std::move(phase)) {}
+
+Vec SinusoidDisturbance::Evaluate(double t) const {
+  Vec out(dof());
+  for (int i = 0; i < dof(); ++i) out(i) = amplitude_(i) * std::sin(omega_(i) * t + phase_(i));
+  return out;
+}
+
+StepDisturbance::StepDisturbance(Vec value, double time) : value_(std::move(value)), time_(time) {
+  RequireAtLeast("time", time, 0.0);
+}
+
+Vec StepDisturbance::Evaluate(double t) const {
+  return t >= time_ ? value_ : Vec(Vec::Zero(dof()));
+}
+
+BandLimitedNoise::BandLimitedNoise(Vec amplitude, double f_low_hz, double f_high_hz,
+                                   int components, std::uint64_t seed)
+    : amplitude_(std::move(amplitude)), components_(components) {
+  RequireAtLeast("band_hz[0]", f_low_hz, 0.0);
+  RequireGreater("band_hz[1]", f_high_hz, f_low_hz);
+  if (components < 1) throw InvalidArgument("components", std::to_string(components) + " must be >= 1");
+  Rng rng(seed, /*stream=*/0x6e6f697365ULL);
+  for (int i = 0; i < dof() * components_; ++i) {
+    omega_.push_back(2.0 * M_PI * rng.Uniform(f_low_hz, f_high_hz));
+    phase_.push_back(2.0 * M_PI * rng.Uniform());
+  }
+}
+
+Vec BandLimitedNoise::Evaluate(double t) const {
+  Vec out = Vec::Zero(dof());
+  for (int i = 0; i < dof(); ++i) {
+    double sum = 0.0;
+    for (int k = 0; k < components_; ++k) {
+      const int idx = i * components_ + k;
+      sum += std::sin(omega_[idx] * t + phase_[idx]);
+    }
+    out(i) = amplitude_(i) * sum / components_;
+  }
+  return out;
+}
+
+Vec Disturbance::Evaluate(double t, int n) const {
+  Vec out = Vec::Zero(n);
+  for (const auto& signal : signals) out += signal->Evaluate(t);
+  return out;
+}
+
+Vec Disturbance::SignalBound(int n) const {
+  Vec out = Vec::Zero(n);
+  for (const auto& signal : signals) out += signal->Bound();
+  return out;
+}
+
+std::string ToString(DisturbanceLevel level) {
+  return level == DisturbanceLevel::kTorque ? "torque" : "acceleration";
+}
+
+}  // namespace tsm

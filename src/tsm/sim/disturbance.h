@@ -1,0 +1,100 @@
+#pragma once
+// Disturbance signals. Each is a pure function of time (so it can be
+// evaluated anywhere the integrator needs it, from any thread) and declares
+// a bound on its magnitude per joint.
+//
+// Level "torque": the plant sees M q̈ + C q̇ + G = τ + τ_d(t).
+// Level "acceleration": the plant sees q̈ = M⁻¹(τ − C q̇ − G) + d(t), i.e.
+// τ_d = M(q) d(t). With plant = nominal this is exactly the paper's lumped
+// disturbance M0⁻¹(τ_d − F) = d (eq. 25); with a different plant the model
+// error F adds to it.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tsm/common/types.h"
+
+namespace tsm {
+
+enum class DisturbanceLevel { kTorque, kAcceleration };
+
+class DisturbanceSignal {
+ public:
+  virtual ~DisturbanceSignal() = default;
+  virtual int dof() const = 0;
+  /// Value at time t [N·m or rad/s², by level].
+  virtual Vec Evaluate(double t) const = 0;
+  /// sup_t |value|, per joint.
+  virtual Vec Bound() const = 0;
+};
+
+/// a sin(ω t + φ) per joint.
+class SinusoidDisturbance final : public DisturbanceSignal {
+ public:
+  SinusoidDisturbance(Vec amplitude, Vec omega, Vec phase);
+  int dof() const override { return static_cast<int>(amplitude_.size()); }
+  Vec Evaluate(double t) const override;
+  Vec Bound() const override { return amplitude_.cwiseAbs(); }
+
+ private:
+  Vec amplitude_, omega_, phase_;
+};
+
+/// A constant c per joint.
+class ConstantDisturbance final : public DisturbanceSignal {
+ public:
+  explicit ConstantDisturbance(Vec value) : value_(std::move(value)) {}
+  int dof() const override { return static_cast<int>(value_.size()); }
+  Vec Evaluate(double /*t*/) const override { return value_; }
+  Vec Bound() const override { return value_.cwiseAbs(); }
+
+ private:
+  Vec value_;
+};
+
+/// 0 before t_step, c from t_step on.
+class StepDisturbance final : public DisturbanceSignal {
+ public:
+  StepDisturbance(Vec value, double time);
+  int dof() const override { return static_cast<int>(value_.size()); }
+  Vec Evaluate(double t) const override;
+  Vec Bound() const override { return value_.cwiseAbs(); }
+
+ private:
+  Vec value_;
+  double time_;
+};
+
+/// Seeded band-limited noise: per joint, a sum of `components` sinusoids of
+/// amplitude A/components with frequencies drawn uniformly in
+/// [f_low, f_high] Hz and uniform phases. Smooth, bounded by A, and a pure
+/// function of (seed, t).
+class BandLimitedNoise final : public DisturbanceSignal {
+ public:
+  BandLimitedNoise(Vec amplitude, double f_low_hz, double f_high_hz, int components,
+                   std::uint64_t seed);
+  int dof() const override { return static_cast<int>(amplitude_.size()); }
+  Vec Evaluate(double t) const override;
+  Vec Bound() const override { return amplitude_.cwiseAbs(); }
+
+ private:
+  Vec amplitude_;
+  int components_;
+  std::vector<double> omega_, phase_;  // [joint * components + k]
+};
+
+/// The disturbance of one simulation: a level and a sum of signals.
+struct Disturbance {
+  DisturbanceLevel level = DisturbanceLevel::kAcceleration;
+  std::vector<std::shared_ptr<const DisturbanceSignal>> signals;
+
+  /// Σ signals(t); zero vector of size n when there are none.
+  Vec Evaluate(double t, int n) const;
+  /// Σ of the signals' declared bounds.
+  Vec SignalBound(int n) const;
+};
+
+std::string ToString(DisturbanceLevel level);
+
+}  // namespace tsm

@@ -1,0 +1,44 @@
+#pragma once
+// Closed-loop simulation with Boost.Odeint, continuous or sampled.
+//
+// Sound on the non-Lipschitz (sig(s)^ρ, sig(q̃̇)^(2−γ)) and discontinuous
+// (sign, sat) right-hand sides of the TSM laws: the fixed-step RK4 path
+// always terminates; the adaptive path has a step floor below which it
+// steps anyway (counted in forced_steps). A non-finite state or one beyond
+// divergence_limit ends the run with a status that says so; nothing past
+// that instant is observed.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "tsm/sim/closed_loop.h"
+#include "tsm/sim/observer.h"
+#include "tsm/sim/simulation_options.h"
+
+namespace tsm {
+
+enum class SimulationStatus {
+  kOk,         ///< reached the horizon
+  kDiverged,   ///< |q| or |q̇| exceeded divergence_limit
+  kNonFinite,  ///< a NaN or inf appeared in the state or the torque
+  kStepLimit,  ///< max_steps integration steps were taken before the horizon
+};
+
+struct SimulationResult {
+  SimulationStatus status = SimulationStatus::kOk;
+  std::string message;      ///< empty when ok
+  double t_end = 0.0;       ///< last observed instant [s]
+  std::int64_t steps = 0;   ///< accepted integration steps
+  std::int64_t forced_steps = 0;  ///< dopri5 steps taken at the floor min_step
+  bool ok() const { return status == SimulationStatus::kOk; }
+};
+
+std::string ToString(SimulationStatus status);
+
+/// Runs one simulation; every observer sees every observation. Throws
+/// InvalidArgument for an invalid loop or options, never for a numerical
+/// failure (that is a status).
+SimulationResult Simulate(const ClosedLoop& loop, const SimulationOptions& options,
+                          const std::vector<Observer*>& observers);
+
+}  // namespace tsm
