@@ -27,3 +27,20 @@ add_library(tsm_core
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers)
 add_library(tsm::core ALIAS tsm_core)
+
+# The application layer: JSON specs → library objects, I/O, reports.
+add_library(tsm_app
+  tsm/spec/json_node.cc
+  tsm/spec/manipulator_spec.cc
+  tsm/spec/reference_spec.cc
+  tsm/spec/disturbance_spec.cc
+  tsm/spec/controller_spec.cc
+  tsm/spec/simulation_spec.cc
+  tsm/spec/problem_spec.cc
+  tsm/io/atomic_file.cc
+  tsm/io/trajectory_csv.cc
+  tsm/report/analysis.cc
+  tsm/report/spec_simulation.cc
+)
+target_link_libraries(tsm_app PUBLIC tsm::core nlohmann_json::nlohmann_json)
+add_library(tsm::app ALIAS tsm_app)

@@ -1,5 +1,7 @@
 #include "tsm/design/disturbance_bound.h"
 
+#include <Eigen/LU>
+
 namespace tsm {
 
 Vec AccelerationBoundFromTorque(const Manipulator& nominal, const Reference& reference,

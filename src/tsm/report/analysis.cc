@@ -1,0 +1,130 @@
+#include "tsm/report/analysis.h"
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+
+#include "tsm/common/error.h"
+#include "tsm/design/disturbance_bound.h"
+#include "tsm/design/settling_time.h"
+#include "tsm/report/text_table.h"
+#include "tsm/spec/json_vec.h"
+#include "tsm/spec/json_node.h"
+
+namespace tsm {
+
+Vec LumpedDisturbanceBound(const ProblemSpec& spec) {
+  const DisturbanceSpec& d = spec.disturbance;
+  if (d.disturbance.level == DisturbanceLevel::kAcceleration) return d.bound;
+  return AccelerationBoundFromTorque(*spec.nominal, *spec.reference, spec.simulation.horizon,
+                                     d.bound, d.model_error_bound);
+}
+
+Analysis Analyze(const ProblemSpec& spec) {
+  const ControllerSpec& c = spec.controller;
+  const JsonNode controller(spec.resolved["controller"], spec.file, "/controller");
+  if (!c.k1 || !c.k2 || !c.rho) {
+    controller.Fail("the analytic bounds (eqs. 33-42) are for the continuous law (45): "
+                    "k1, k2 and rho are required");
+  }
+  const Vec d_bar = LumpedDisturbanceBound(spec);
+  const Vec signal_bound = spec.disturbance.disturbance.SignalBound(spec.dof);
+  const ReferenceSample ref0 = spec.reference->Evaluate(0.0);
+  const Vec e0 = spec.q0 - ref0.q, edot0 = spec.qdot0 - ref0.qdot;
+  const Vec s0 = SlidingSurface(c.beta, c.gamma).s(e0, edot0);
+  Analysis a;
+  for (int i = 0; i < spec.dof; ++i) {
+    JointAnalysis j{};
+    j.design = {d_bar(i), (*c.k1)(i), (*c.k2)(i), (*c.rho)(i), c.beta(i), c.gamma(i),
+                spec.eta1(i), spec.eta2(i), spec.eta3(i)};
+    j.signal_bound = signal_bound(i);
+    AtNode(JsonNode(spec.resolved, spec.file, "/margins"), [&] { ValidateJointDesign(j.design, i); });
+    j.bounds = ComputeRobustnessBounds(j.design);
+    j.inverse = ComputeInverseDesign(j.design, {spec.q_error(i), spec.qdot_error(i)}, i);
+    j.reach_time_bound = ReachingTime(s0(i), j.design.k1, j.design.k2, j.design.rho);
+    j.sliding_time_bound = SlidingTime(e0(i), j.design.beta, j.design.gamma);
+    j.meets_q_error = j.bounds.q_error_bound <= spec.q_error(i);
+    j.meets_qdot_error = j.bounds.qdot_error_bound <= spec.qdot_error(i);
+    if (spec.disturbance.disturbance.level == DisturbanceLevel::kAcceleration &&
+        signal_bound(i) > spec.disturbance.bound(i) * (1.0 + 1e-12)) {
+      a.warnings.push_back("joint " + std::to_string(i + 1) + ": the disturbance signals may reach " +
+                           FormatValue(signal_bound(i)) + " > declared bound " +
+                           FormatValue(spec.disturbance.bound(i)) +
+                           "; the analytic guarantee assumes the declared bound");
+    }
+    a.joints.push_back(j);
+  }
+  if (spec.nominal != spec.plant && spec.disturbance.disturbance.level == DisturbanceLevel::kAcceleration) {
+    a.warnings.push_back("nominal model differs from the plant: the model error F adds to the "
+                         "acceleration-level disturbance; the declared bound must include it");
+  }
+  return a;
+}
+
+nlohmann::json ToJson(const Analysis& analysis) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (const JointAnalysis& j : analysis.joints) {
+    const RobustnessBounds& b = j.bounds;
+    const InverseDesign& inv = j.inverse;
+    joints.push_back({
+        {"d_bar", j.design.d_bar},
+        {"signal_bound", j.signal_bound},
+        {"delta1", b.delta1},
+        {"delta2", b.delta2},
+        {"delta", b.delta},
+        {"delta_tight", b.delta_tight},
+        {"q_error_bound", b.q_error_bound},
+        {"qdot_error_bound", b.qdot_error_bound},
+        {"q_error_bound_tight", b.q_error_bound_tight},
+        {"qdot_error_bound_tight", b.qdot_error_bound_tight},
+        {"delta_required", inv.delta_required},
+        {"delta_required_qdot", inv.delta_required_qdot},
+        {"gamma_max", ToJson(inv.gamma_max)},
+        {"k1_min", inv.k1_min},
+        {"k2_min", inv.k2_min},
+        {"rho_max", ToJson(inv.rho_max)},
+        {"reach_time_bound", j.reach_time_bound},
+        {"sliding_time_bound", j.sliding_time_bound},
+        {"meets_q_error", j.meets_q_error},
+        {"meets_qdot_error", j.meets_qdot_error},
+    });
+  }
+  return {{"joints", joints}, {"warnings", analysis.warnings}};
+}
+
+namespace {
+
+std::string Num(double v) { return FormatNumber(v); }
+std::string Num(const std::optional<double>& v) { return FormatNumber(v, "none"); }
+
+}  // namespace
+
+std::string FormatAnalysisTable(const ProblemSpec& spec, const Analysis& analysis) {
+  const std::vector<TableRow<JointAnalysis>> rows = {
+      {"d_bar  |M0^-1(tau_d - F)| bound [rad/s^2]", [](auto& j) { return Num(j.design.d_bar); }},
+      {"Delta1 (eq. 34)", [](auto& j) { return Num(j.bounds.delta1); }},
+      {"Delta2 (eq. 35)", [](auto& j) { return Num(j.bounds.delta2); }},
+      {"Delta = min (eq. 33)", [](auto& j) { return Num(j.bounds.delta); }},
+      {"|qdot err| bound (eq. 41) [rad/s]", [](auto& j) { return Num(j.bounds.qdot_error_bound); }},
+      {"|q err| bound (eq. 42) [rad]", [](auto& j) { return Num(j.bounds.q_error_bound); }},
+      {"Delta_tight (ours)", [](auto& j) { return Num(j.bounds.delta_tight); }},
+      {"|qdot err| bound, tight [rad/s]", [](auto& j) { return Num(j.bounds.qdot_error_bound_tight); }},
+      {"|q err| bound, tight [rad]", [](auto& j) { return Num(j.bounds.q_error_bound_tight); }},
+      {"Delta required by q spec (eq. 42)", [](auto& j) { return Num(j.inverse.delta_required); }},
+      {"Delta required by qdot spec (eq. 41)", [](auto& j) { return Num(j.inverse.delta_required_qdot); }},
+      {"gamma_max (eq. 41)", [](auto& j) { return Num(j.inverse.gamma_max); }},
+      {"k1_min (eq. 34)", [](auto& j) { return Num(j.inverse.k1_min); }},
+      {"k2_min at rho (eq. 35)", [](auto& j) { return Num(j.inverse.k2_min); }},
+      {"rho_max at k2 (eq. 35)", [](auto& j) { return Num(j.inverse.rho_max); }},
+      {"reach time, eq. (10) [s]", [](auto& j) { return Num(j.reach_time_bound); }},
+      {"sliding time, eq. (8) [s]", [](auto& j) { return Num(j.sliding_time_bound); }},
+      {"q spec met by eq. (42)", [](auto& j) { return std::string(j.meets_q_error ? "yes" : "NO"); }},
+      {"qdot spec met by eq. (41)", [](auto& j) { return std::string(j.meets_qdot_error ? "yes" : "NO"); }},
+  };
+  std::string out = "analysis of " + spec.name + " (" + spec.file + ")\n";
+  out += FormatJointTable(rows, analysis.joints);
+  for (const std::string& w : analysis.warnings) out += "warning: " + w + "\n";
+  return out;
+}
+
+}  // namespace tsm

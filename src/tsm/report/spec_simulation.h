@@ -1,0 +1,38 @@
+#pragma once
+// One closed-loop run of a problem spec, with its metrics, as the
+// `simulate` command reports it.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tsm/sim/metrics.h"
+#include "tsm/sim/simulator.h"
+#include "tsm/spec/problem_spec.h"
+
+namespace tsm {
+
+struct SpecSimulation {
+  std::string law;
+  SimulationResult result;
+  MetricThresholds thresholds;
+  double time_resolution = 0.0;  ///< observation interval [s]
+  std::vector<JointMetrics> joints;
+  std::vector<StepRecord> trajectory;  ///< empty unless recorded
+};
+
+/// The |s| band for reach times: specs.s_band if given, else Δ of eq. (33)
+/// when the spec has the continuous law's gains and Δ > 0, else 1e-6.
+Vec SBand(const ProblemSpec& spec);
+
+/// Simulates the spec with `law` (its own when empty). `record` keeps the
+/// trajectory at spec.record_interval.
+SpecSimulation SimulateSpec(const ProblemSpec& spec, const std::string& law, bool record,
+                            const SimulationOptions* override_options = nullptr);
+
+/// `simulate --json` (the contract of README).
+nlohmann::json ToJson(const ProblemSpec& spec, const SpecSimulation& sim);
+/// Human-readable table.
+std::string FormatSimulationTable(const ProblemSpec& spec, const SpecSimulation& sim);
+
+}  // namespace tsm

@@ -1,0 +1,169 @@
+#include "tsm/spec/problem_spec.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "tsm/common/error.h"
+#include "tsm/control/reaching_laws/boundary_layer.h"
+#include "tsm/control/reaching_laws/continuous.h"
+#include "tsm/control/reaching_laws/discontinuous.h"
+#include "tsm/spec/json_vec.h"
+#include "tsm/spec/sections.h"
+
+namespace tsm {
+namespace {
+
+// Every value > 0 (or >= 0 when `allow_zero`).
+Vec PositivePerJoint(const JsonNode& node, int n, bool allow_zero = false) {
+  const Vec v = node.PerJoint(n);
+  for (int i = 0; i < n; ++i) {
+    if (allow_zero ? v(i) < 0.0 : v(i) <= 0.0) {
+      node.Expected(allow_zero ? "values >= 0" : "values > 0");
+    }
+  }
+  return v;
+}
+
+void ParseMargins(const std::optional<JsonNode>& node, ProblemSpec& spec, nlohmann::json& echo) {
+  const int n = spec.dof;
+  spec.eta1 = Vec::Constant(n, 1.0);  // defaults: the paper's Fig. 4 margins
+  spec.eta2 = Vec::Constant(n, 1.0);
+  spec.eta3 = Vec::Constant(n, 0.1);
+  if (node) {
+    node->RequireKeys({"eta1", "eta2", "eta3"});
+    if (node->Has("eta1")) spec.eta1 = PositivePerJoint(node->At("eta1"), n);
+    if (node->Has("eta2")) spec.eta2 = PositivePerJoint(node->At("eta2"), n);
+    if (node->Has("eta3")) spec.eta3 = PositivePerJoint(node->At("eta3"), n);
+  }
+  for (int i = 0; i < n; ++i) {
+    if (spec.eta3(i) >= spec.controller.beta(i)) {
+      throw SpecError(spec.file, "/margins/eta3",
+                      "expected 0 < eta3 < beta (eq. 40), found eta3[" + std::to_string(i) +
+                          "] = " + FormatValue(spec.eta3(i)) +
+                          " >= beta = " + FormatValue(spec.controller.beta(i)));
+    }
+  }
+  echo = {{"eta1", ToJson(spec.eta1)}, {"eta2", ToJson(spec.eta2)}, {"eta3", ToJson(spec.eta3)}};
+}
+
+void ParseSpecs(const JsonNode& node, ProblemSpec& spec, nlohmann::json& echo) {
+  node.RequireKeys({"q_error", "qdot_error", "s_band"});
+  spec.q_error = PositivePerJoint(node.At("q_error"), spec.dof);
+  spec.qdot_error = PositivePerJoint(node.At("qdot_error"), spec.dof);
+  echo = {{"q_error", ToJson(spec.q_error)}, {"qdot_error", ToJson(spec.qdot_error)}};
+  if (const auto band = node.Find("s_band")) {
+    spec.s_band = PositivePerJoint(*band, spec.dof);
+    echo["s_band"] = ToJson(*spec.s_band);
+  }
+}
+
+void ParseInitialState(const JsonNode& node, ProblemSpec& spec, nlohmann::json& echo) {
+  node.RequireKeys({"q", "qdot"});
+  spec.q0 = node.At("q").PerJoint(spec.dof);
+  spec.qdot0 = node.PerJointOr("qdot", spec.dof, 0.0);
+  echo = {{"q", ToJson(spec.q0)}, {"qdot", ToJson(spec.qdot0)}};
+}
+
+void ParseTorqueLimit(const JsonNode& plant, ProblemSpec& spec, nlohmann::json& echo) {
+  if (const auto limit = plant.Find("torque_limit")) {
+    spec.torque_limit = TorqueLimit(PositivePerJoint(*limit, spec.dof));
+    echo["torque_limit"] = ToJson(spec.torque_limit.limit());
+  } else {
+    spec.torque_limit = TorqueLimit::None(spec.dof);
+  }
+}
+
+}  // namespace
+
+nlohmann::json ReadJsonFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SpecError(path, "", "cannot open the file (does it exist and is it readable?)");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw SpecError(path, "", "expected a JSON object, found an empty file");
+  }
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw SpecError(path, "", std::string("malformed JSON: ") + e.what());
+  }
+}
+
+ProblemSpec LoadProblemSpec(const std::string& path) { return ParseProblemSpec(ReadJsonFile(path), path); }
+
+ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file) {
+  const JsonNode root(json, file);
+  root.RequireKeys({"name", "description", "plant", "nominal", "reference", "initial_state",
+                    "disturbance", "controller", "margins", "specs", "simulation"});
+  ProblemSpec spec;
+  spec.file = file;
+  nlohmann::json& echo = spec.resolved;
+  spec.name = root.At("name").String();
+  echo["name"] = spec.name;
+  if (const auto d = root.Find("description")) echo["description"] = d->String();
+
+  const JsonNode plant = root.At("plant");
+  spec.plant = ParseManipulator(plant, /*allow_torque_limit=*/true, echo["plant"]);
+  spec.dof = spec.plant->dof();
+  ParseTorqueLimit(plant, spec, echo["plant"]);
+  if (const auto nominal = root.Find("nominal")) {
+    spec.nominal = ParseManipulator(*nominal, /*allow_torque_limit=*/false, echo["nominal"]);
+    if (spec.nominal->dof() != spec.dof) nominal->Fail("nominal model has a different joint count");
+  } else {
+    spec.nominal = spec.plant;
+    echo["nominal"] = echo["plant"];
+    echo["nominal"].erase("torque_limit");
+  }
+  spec.reference = ParseReference(root.At("reference"), spec.dof, echo["reference"]);
+  ParseInitialState(root.At("initial_state"), spec, echo["initial_state"]);
+  spec.disturbance = ParseDisturbance(root.Find("disturbance"), spec.dof, echo["disturbance"]);
+  spec.controller = ParseController(root.At("controller"), spec.dof, echo["controller"]);
+  ParseMargins(root.Find("margins"), spec, echo["margins"]);
+  ParseSpecs(root.At("specs"), spec, echo["specs"]);
+  ParseSimulation(root.Find("simulation"), spec.dof, spec, echo["simulation"]);
+  // Build the spec's own law now so that its gains are checked at load time.
+  MakeReachingLaw(spec, spec.controller.law);
+  AtNode(root.At("controller"),
+         [&] { return SlidingSurface(spec.controller.beta, spec.controller.gamma); });
+  return spec;
+}
+
+std::shared_ptr<const ReachingLaw> MakeReachingLaw(const ProblemSpec& spec, const std::string& law) {
+  const ControllerSpec& c = spec.controller;
+  const nlohmann::json& raw = spec.resolved["controller"];
+  const JsonNode node(raw, spec.file, "/controller");
+  auto need = [&](const std::optional<Vec>& v, const char* key) -> const Vec& {
+    if (!v) node.Fail("law \"" + law + "\" needs \"" + key + "\" (missing)");
+    return *v;
+  };
+  return AtNode(node, [&]() -> std::shared_ptr<const ReachingLaw> {
+    if (law == "continuous_tsm") {
+      return std::make_shared<const ContinuousReaching>(
+          ContinuousGains{need(c.k1, "k1"), need(c.k2, "k2"), need(c.rho, "rho")});
+    }
+    if (law == "boundary_layer_tsm") {
+      return std::make_shared<const BoundaryLayerReaching>(need(c.k, "k"), need(c.epsilon, "epsilon"));
+    }
+    if (law == "discontinuous_tsm") return std::make_shared<const DiscontinuousReaching>(need(c.k, "k"));
+    node.Fail("unknown law \"" + law +
+              "\" (expected discontinuous_tsm | boundary_layer_tsm | continuous_tsm)");
+  });
+}
+
+ClosedLoop MakeClosedLoop(const ProblemSpec& spec, const std::string& law) {
+  ClosedLoop loop;
+  loop.plant = spec.plant;
+  loop.torque_limit = spec.torque_limit;
+  loop.reference = spec.reference;
+  loop.controller = std::make_shared<const TsmController>(
+      spec.nominal, SlidingSurface(spec.controller.beta, spec.controller.gamma),
+      MakeReachingLaw(spec, law));
+  loop.disturbance = spec.disturbance.disturbance;
+  loop.q0 = spec.q0;
+  loop.qdot0 = spec.qdot0;
+  return loop;
+}
+
+}  // namespace tsm

@@ -1,0 +1,73 @@
+#pragma once
+// A problem spec (problems/*.json) parsed, validated and resolved into
+// library objects. Every field and default is documented in README.md.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tsm/control/reaching_law.h"
+#include "tsm/model/manipulator.h"
+#include "tsm/model/torque_limit.h"
+#include "tsm/reference/reference.h"
+#include "tsm/sim/closed_loop.h"
+#include "tsm/sim/disturbance.h"
+#include "tsm/sim/simulation_options.h"
+
+namespace tsm {
+
+/// The controller section: the law and every gain the spec gives. Laws other
+/// than the spec's own may be selected (e.g. `simulate --law`) when their
+/// gains are present.
+struct ControllerSpec {
+  std::string law;               ///< "discontinuous_tsm" | "boundary_layer_tsm" | "continuous_tsm"
+  Vec beta, gamma;               ///< sliding surface, eq. (13)
+  std::optional<Vec> k1, k2, rho;  ///< continuous law (45)
+  std::optional<Vec> k;          ///< laws (43), (44)
+  std::optional<Vec> epsilon;    ///< boundary layer (44)
+};
+
+struct DisturbanceSpec {
+  Disturbance disturbance;  ///< the signals the plant sees
+  Vec bound;                ///< declared bound at `level` (D or d̄) per joint
+  Vec model_error_bound;    ///< ω, bound on |F| [N·m] (torque level only; zero otherwise)
+};
+
+struct ProblemSpec {
+  std::string file;  ///< path it was read from (for messages)
+  std::string name;
+  int dof = 0;
+  std::shared_ptr<const Manipulator> plant;
+  std::shared_ptr<const Manipulator> nominal;  ///< M0, C0, G0 (eq. 21); defaults to the plant
+  TorqueLimit torque_limit = TorqueLimit::None(0);
+  std::shared_ptr<const Reference> reference;
+  Vec q0, qdot0;
+  DisturbanceSpec disturbance;
+  ControllerSpec controller;
+  Vec eta1, eta2, eta3;       ///< margins, eqs. (29), (30), (40)
+  Vec q_error, qdot_error;    ///< accuracy specs [rad], [rad/s]
+  /// Band on |s| for the reach time; default Δ of eq. (33) (see SBand()).
+  std::optional<Vec> s_band;
+  SimulationOptions simulation;
+  double final_window = 0.0;  ///< [s]
+  double hf_cutoff_hz = 50.0;
+  double record_interval = 0.001;  ///< CSV row spacing [s]
+  nlohmann::json resolved;    ///< the spec with every default filled in
+};
+
+/// Reads and validates a spec file. Throws SpecError (bad input) naming the
+/// file, the JSON path, what was expected and what was found.
+ProblemSpec LoadProblemSpec(const std::string& path);
+/// Same, from parsed JSON; `file` is used in messages.
+ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file);
+/// Reads a JSON file; throws SpecError for a missing, empty or malformed file.
+nlohmann::json ReadJsonFile(const std::string& path);
+
+/// The reaching law `law` built from the spec's gains; throws SpecError when
+/// the gains for that law are missing or invalid.
+std::shared_ptr<const ReachingLaw> MakeReachingLaw(const ProblemSpec& spec, const std::string& law);
+/// The closed loop of the spec with the given law.
+ClosedLoop MakeClosedLoop(const ProblemSpec& spec, const std::string& law);
+
+}  // namespace tsm

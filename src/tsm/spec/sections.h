@@ -1,0 +1,27 @@
+#pragma once
+// Parsers of the individual sections of a problem spec. Each reads one JSON
+// object, rejects unknown keys, and writes the resolved section (defaults
+// filled in) to `echo`.
+#include <memory>
+
+#include "tsm/model/manipulator.h"
+#include "tsm/reference/reference.h"
+#include "tsm/spec/json_node.h"
+#include "tsm/spec/problem_spec.h"
+
+namespace tsm {
+
+/// "plant" / "nominal": a manipulator model and its parameters.
+std::shared_ptr<const Manipulator> ParseManipulator(const JsonNode& node, bool allow_torque_limit,
+                                                    nlohmann::json& echo);
+/// "reference".
+std::shared_ptr<const Reference> ParseReference(const JsonNode& node, int n, nlohmann::json& echo);
+/// "disturbance" (absent: none).
+DisturbanceSpec ParseDisturbance(const std::optional<JsonNode>& node, int n, nlohmann::json& echo);
+/// "controller".
+ControllerSpec ParseController(const JsonNode& node, int n, nlohmann::json& echo);
+/// "simulation"; fills spec.simulation, final_window, hf_cutoff_hz, record_interval.
+void ParseSimulation(const std::optional<JsonNode>& node, int n, ProblemSpec& spec,
+                     nlohmann::json& echo);
+
+}  // namespace tsm

@@ -1,0 +1,37 @@
+// tsm-tune analyze SPEC.json [--json]
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "tsm/report/analysis.h"
+#include "tsm/spec/problem_spec.h"
+
+namespace tsm::cli {
+
+Runner AddAnalyzeCommand(CLI::App& app) {
+  struct Options {
+    std::string spec;
+    bool json = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("analyze", "Analytic robustness bounds per joint (eqs. 29-42)");
+  cmd->add_option("spec", opt->spec, "Problem spec (JSON)")->required();
+  cmd->add_flag("--json", opt->json, "Print JSON instead of a table");
+  return [cmd, opt]() {
+    if (!*cmd) return -1;
+    const ProblemSpec spec = LoadProblemSpec(opt->spec);
+    const Analysis analysis = Analyze(spec);
+    if (opt->json) {
+      nlohmann::json out = ToJson(analysis);
+      out["spec"] = spec.name;
+      out["resolved_spec"] = spec.resolved;
+      std::cout << out.dump(2) << "\n";
+    } else {
+      std::cout << FormatAnalysisTable(spec, analysis);
+    }
+    return kExitOk;
+  };
+}
+
+}  // namespace tsm::cli

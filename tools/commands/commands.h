@@ -1,0 +1,15 @@
+#pragma once
+// The tsm-tune subcommands. Each registers its options on the CLI11 app and
+// returns a runner; runners throw SpecError / OutputError for bad input.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace tsm::cli {
+
+using Runner = std::function<int()>;
+
+Runner AddAnalyzeCommand(CLI::App& app);
+Runner AddSimulateCommand(CLI::App& app);
+
+}  // namespace tsm::cli

@@ -1,0 +1,62 @@
+// tsm-tune: design, tune and verify finite-time TSM controllers.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "commands/commands.h"
+#include "commands/exit_codes.h"
+#include "tsm/common/error.h"
+#include "tsm/io/atomic_file.h"
+#include "tsm/spec/spec_error.h"
+
+namespace {
+
+int Run(int argc, char** argv) {
+  using namespace tsm::cli;
+  CLI::App app{"tsm-tune: design, tune and verify finite-time terminal-sliding-mode controllers"};
+  app.set_version_flag("--version", std::string("tsm-tune ") + TSM_VERSION);
+  app.require_subcommand(0, 1);
+  std::string tune_spec;
+  app.add_option("spec", tune_spec, "Problem spec to tune (JSON)");
+  const std::vector<Runner> runners = {AddAnalyzeCommand(app), AddSimulateCommand(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return kExitBadInput;
+  }
+  for (const Runner& run : runners) {
+    const int code = run();
+    if (code >= 0) return code;
+  }
+  if (!tune_spec.empty()) {
+    std::cerr << "tsm-tune: tuning is not built yet (issue 3); use 'analyze' or 'simulate'\n";
+    return kExitInternal;
+  }
+  std::cerr << app.help();
+  return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const tsm::SpecError& e) {
+    std::cerr << "tsm-tune: error: " << e.what() << "\n";
+    return tsm::cli::kExitBadInput;
+  } catch (const tsm::OutputError& e) {
+    std::cerr << "tsm-tune: error: " << e.what() << "\n";
+    return tsm::cli::kExitBadInput;
+  } catch (const tsm::InvalidArgument& e) {
+    std::cerr << "tsm-tune: error: " << e.what() << "\n";
+    return tsm::cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "tsm-tune: internal error: " << e.what() << "\n";
+    return tsm::cli::kExitInternal;
+  }
+}
