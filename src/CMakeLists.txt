@@ -41,6 +41,8 @@ add_library(tsm_app
   tsm/io/trajectory_csv.cc
   tsm/report/analysis.cc
   tsm/report/spec_simulation.cc
+  tsm/report/gnuplot.cc
+  tsm/report/paper_report.cc
 )
 target_link_libraries(tsm_app PUBLIC tsm::core nlohmann_json::nlohmann_json)
 add_library(tsm::app ALIAS tsm_app)

@@ -4,3 +4,7 @@ add_executable(tsm-tune
   commands/simulate.cc
 )
 target_link_libraries(tsm-tune PRIVATE tsm::app CLI11::CLI11)
+
+add_executable(tsm-paper-report paper_report.cc)
+target_link_libraries(tsm-paper-report PRIVATE tsm::app CLI11::CLI11)
+target_include_directories(tsm-paper-report PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

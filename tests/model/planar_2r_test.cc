@@ -72,7 +72,8 @@ TEST(Planar2RTest, InertiaMatchesJacobianConstruction) {
     const Mat expected = InertiaFromJacobians(p, q);
     const Mat m = arm.M(q);
     for (int i = 0; i < 2; ++i) {
-      for (int j = 0; j < 2; ++j) EXPECT_NEAR(m(i, j), expected(i, j), 1e-12) << "q=" << q.transpose();
+      for (int j = 0; j < 2; ++j)
+        EXPECT_NEAR(m(i, j), expected(i, j), 1e-12) << "q=" << q.transpose();
     }
   }
 }
@@ -116,7 +117,8 @@ TEST(Planar2RTest, MdotMinusTwoCIsSkewSymmetric) {
     const Mat mdot = (arm.M(q + h * qdot) - arm.M(q - h * qdot)) / (2.0 * h);
     const Mat n = mdot - 2.0 * arm.C(q, qdot);
     const Mat sym = n + n.transpose();
-    EXPECT_LT(sym.cwiseAbs().maxCoeff(), 1e-7) << "q=" << q.transpose() << " qdot=" << qdot.transpose();
+    EXPECT_LT(sym.cwiseAbs().maxCoeff(), 1e-7)
+        << "q=" << q.transpose() << " qdot=" << qdot.transpose();
     // Skew-symmetry implies xᵀ (Ṁ − 2C) x = 0 for every x.
     EXPECT_NEAR(qdot.dot(n * qdot), 0.0, 1e-7);
   }
@@ -300,15 +302,15 @@ TEST(Planar2RTest, InvalidParametersThrowNamingFieldAndValue) {
   ExpectInvalid([](Planar2RParameters& p) { p.lc2 = 0.9; }, "lc2", "0.9");
   ExpectInvalid([](Planar2RParameters& p) { p.m1 = std::numeric_limits<double>::quiet_NaN(); },
                 "m1", "NaN");
-  ExpectInvalid([](Planar2RParameters& p) { p.g = std::numeric_limits<double>::infinity(); },
-                "g", "inf");
+  ExpectInvalid([](Planar2RParameters& p) { p.g = std::numeric_limits<double>::infinity(); }, "g",
+                "inf");
 }
 
 TEST(Planar2RTest, BoundaryParametersAccepted) {
   Planar2RParameters p;
-  p.g = 0.0;      // no gravity (horizontal plane)
-  p.lc1 = p.l1;   // centre of mass at the tip
-  p.lc2 = 0.0;    // centre of mass on the joint axis
+  p.g = 0.0;     // no gravity (horizontal plane)
+  p.lc1 = p.l1;  // centre of mass at the tip
+  p.lc2 = 0.0;   // centre of mass on the joint axis
   const Planar2R arm(p);
   EXPECT_EQ(arm.G(Vec2(0.3, 0.4)), Vec::Zero(2));
   EXPECT_EQ(arm.parameters().lc1, p.l1);

@@ -27,7 +27,7 @@ TEST(TorqueLimitTest, ClipsEachJointToItsLimit) {
   EXPECT_TRUE(limit.active());
   EXPECT_EQ(limit.Apply(Vec2(12.0, -7.0)), Vec2(10.0, -5.0));
   EXPECT_EQ(limit.Apply(Vec2(-2000.0, 2000.0)), Vec2(-10.0, 5.0));
-  EXPECT_EQ(limit.Apply(Vec2(3.5, -4.0)), Vec2(3.5, -4.0));  // inside: unchanged
+  EXPECT_EQ(limit.Apply(Vec2(3.5, -4.0)), Vec2(3.5, -4.0));    // inside: unchanged
   EXPECT_EQ(limit.Apply(Vec2(10.0, -5.0)), Vec2(10.0, -5.0));  // on the limit: unchanged
   EXPECT_EQ(limit.limit(), Vec2(10.0, 5.0));
 }

@@ -59,9 +59,17 @@ inline std::shared_ptr<const ReachingLaw> Fig2Law() {
   return std::make_shared<BoundaryLayerReaching>(V2(10.0, 10.0), V2(1.0, 1.0));
 }
 
-/// The Section 5 loop with any law; plant = nominal; Fig. 4 disturbance.
+/// Fig. 3 reaching law: k1 = 10, k2 = 30, ρ = 0.2.
+inline std::shared_ptr<const ReachingLaw> Fig3Law() {
+  return std::make_shared<ContinuousReaching>(
+      ContinuousGains{V2(10.0, 10.0), V2(30.0, 30.0), V2(0.2, 0.2)});
+}
+
+/// The Section 5 loop with any law and β = 0.5; plant = nominal. Figs. 1–3
+/// have no disturbance (`disturbed` = false); Fig. 4 has d = 3 sin t.
 inline ClosedLoop PaperLoop(std::shared_ptr<const ReachingLaw> law, double gamma = 1.48,
-                            double beta = 0.5) {
+                            bool disturbed = true) {
+  const double beta = 0.5;
   ClosedLoop loop;
   loop.plant = PaperPlant();
   loop.torque_limit = TorqueLimit::None(2);
@@ -69,8 +77,10 @@ inline ClosedLoop PaperLoop(std::shared_ptr<const ReachingLaw> law, double gamma
   loop.controller = std::make_shared<TsmController>(
       PaperPlant(), SlidingSurface(V2(beta, beta), V2(gamma, gamma)), std::move(law));
   loop.disturbance.level = DisturbanceLevel::kAcceleration;
-  loop.disturbance.signals.push_back(
-      std::make_shared<SinusoidDisturbance>(V2(3.0, 3.0), V2(1.0, 1.0), V2(0.0, 0.0)));
+  if (disturbed) {
+    loop.disturbance.signals.push_back(
+        std::make_shared<SinusoidDisturbance>(V2(3.0, 3.0), V2(1.0, 1.0), V2(0.0, 0.0)));
+  }
   loop.q0 = V2(3.0, 3.0);
   loop.qdot0 = V2(0.0, 0.0);
   return loop;

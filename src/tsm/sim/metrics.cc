@@ -6,7 +6,7 @@
 namespace tsm {
 
 void BandHold::Observe(double t, double value) {
-  if (std::fabs(value) > band_) {
+  if (!(std::fabs(value) <= band_)) {  // NaN is never inside the band
     held_from_.reset();
   } else if (!held_from_) {
     held_from_ = t;

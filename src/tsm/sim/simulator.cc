@@ -133,6 +133,9 @@ class Run {
         floor_stepper.do_step(System(), x, t, h);
         t += h;
         ++result_.forced_steps;
+        // dopri5 is FSAL: it caches dx/dt at the last point it accepted. The
+        // floor step moved the state, so that cache is stale; drop it.
+        controlled.reset();
       }
       if (opt_.horizon - t < 1e-12) t = opt_.horizon;
       if (!Healthy(x, t) || !Observe(t, x, CommandAt(t, x))) return;

@@ -86,7 +86,8 @@ DisturbanceSpec ParseDisturbance(const std::optional<JsonNode>& node, int n, nlo
     if (d.bound(i) < 0.0) node->At("bound").Expected("bounds >= 0");
   }
   echo["bound"] = ToJson(d.bound);
-  echo["model_error_bound"] = ToJson(d.model_error_bound);
+  // Only where it is allowed, so that the resolved spec is itself a valid spec.
+  if (level == "torque") echo["model_error_bound"] = ToJson(d.model_error_bound);
   return d;
 }
 

@@ -1,5 +1,6 @@
 #include "tsm/spec/json_node.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tsm {
@@ -14,6 +15,23 @@ std::string JsonNode::Describe() const {
   if (v.is_boolean()) return "the boolean " + dump;
   if (v.is_null()) return "null";
   return dump;
+}
+
+JsonNode JsonNode::FieldNode(const std::string& field) const {
+  std::string rest = field.substr(0, field.find('['));
+  std::string prefix = path_.empty() ? "" : path_.substr(1) + ".";
+  std::replace(prefix.begin(), prefix.end(), '/', '.');
+  if (!prefix.empty() && rest.rfind(prefix, 0) == 0) rest = rest.substr(prefix.size());
+  JsonNode at = *this;
+  for (size_t start = 0; start < rest.size();) {
+    const size_t dot = rest.find('.', start);
+    const std::string key = rest.substr(start, dot == std::string::npos ? dot : dot - start);
+    if (key.empty() || !at.Has(key)) break;
+    at = at.At(key);
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  return at;
 }
 
 void JsonNode::Fail(const std::string& message) const { throw SpecError(file_, path_, message); }

@@ -3,11 +3,10 @@
 // every complaint names both. Objects are checked for unknown keys: a typo
 // must not be ignored silently.
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "tsm/common/error.h"
 #include "tsm/common/types.h"
@@ -51,6 +50,11 @@ class JsonNode {
   double NumberOr(const std::string& key, double fallback) const;
   Vec PerJointOr(const std::string& key, int n, double fallback) const;
 
+  /// The member that a library field name refers to, as deep as it exists:
+  /// "gamma[1]" at /controller is /controller/gamma, "simulation.integrator.dt"
+  /// at /simulation is /simulation/integrator/dt; this node when none matches.
+  JsonNode FieldNode(const std::string& field) const;
+
   [[noreturn]] void Fail(const std::string& message) const;
   /// "expected X, found <the value or its type>".
   [[noreturn]] void Expected(const std::string& what) const;
@@ -62,13 +66,13 @@ class JsonNode {
 };
 
 /// Runs `build`, turning an InvalidArgument from a library constructor into
-/// a SpecError at `node`'s path.
+/// a SpecError at the path of the member it names (else `node`'s path).
 template <typename F>
 auto AtNode(const JsonNode& node, F&& build) -> decltype(build()) {
   try {
     return build();
   } catch (const InvalidArgument& e) {
-    node.Fail(e.what());
+    node.FieldNode(e.field()).Fail(e.what());
   }
 }
 

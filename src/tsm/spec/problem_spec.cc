@@ -1,5 +1,6 @@
 #include "tsm/spec/problem_spec.h"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -35,14 +36,23 @@ void ParseMargins(const std::optional<JsonNode>& node, ProblemSpec& spec, nlohma
     if (node->Has("eta2")) spec.eta2 = PositivePerJoint(node->At("eta2"), n);
     if (node->Has("eta3")) spec.eta3 = PositivePerJoint(node->At("eta3"), n);
   }
-  for (int i = 0; i < n; ++i) {
-    if (spec.eta3(i) >= spec.controller.beta(i)) {
-      throw SpecError(spec.file, "/margins/eta3",
-                      "expected 0 < eta3 < beta (eq. 40), found eta3[" + std::to_string(i) +
-                          "] = " + FormatValue(spec.eta3(i)) +
-                          " >= beta = " + FormatValue(spec.controller.beta(i)));
+  // eta < gain, eqs. (29), (30), (40); checked here so that every command rejects them.
+  auto below = [&](const char* eta_name, const Vec& eta, const char* gain_name,
+                   const std::optional<Vec>& gain, const char* eq) {
+    if (!gain) return;
+    const bool given = node && node->Has(eta_name);
+    for (int i = 0; i < n; ++i) {
+      if (eta(i) < (*gain)(i)) continue;
+      throw SpecError(spec.file, std::string("/margins/") + eta_name,
+                      std::string("expected ") + eta_name + " < " + gain_name + " (" + eq +
+                          "), found " + eta_name + "[" + std::to_string(i) +
+                          "] = " + FormatValue(eta(i)) + (given ? "" : " (the default)") + " >= " +
+                          gain_name + "[" + std::to_string(i) + "] = " + FormatValue((*gain)(i)));
     }
-  }
+  };
+  below("eta1", spec.eta1, "k1", spec.controller.k1, "eq. 29");
+  below("eta2", spec.eta2, "k2", spec.controller.k2, "eq. 30");
+  below("eta3", spec.eta3, "beta", spec.controller.beta, "0 < eta3 < beta, eq. 40");
   echo = {{"eta1", ToJson(spec.eta1)}, {"eta2", ToJson(spec.eta2)}, {"eta3", ToJson(spec.eta3)}};
 }
 
@@ -76,6 +86,10 @@ void ParseTorqueLimit(const JsonNode& plant, ProblemSpec& spec, nlohmann::json& 
 }  // namespace
 
 nlohmann::json ReadJsonFile(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw SpecError(path, "", "is a folder, expected a JSON file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SpecError(path, "", "cannot open the file (does it exist and is it readable?)");
   std::stringstream buffer;
@@ -91,7 +105,9 @@ nlohmann::json ReadJsonFile(const std::string& path) {
   }
 }
 
-ProblemSpec LoadProblemSpec(const std::string& path) { return ParseProblemSpec(ReadJsonFile(path), path); }
+ProblemSpec LoadProblemSpec(const std::string& path) {
+  return ParseProblemSpec(ReadJsonFile(path), path);
+}
 
 ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file) {
   const JsonNode root(json, file);
@@ -111,6 +127,9 @@ ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file
   if (const auto nominal = root.Find("nominal")) {
     spec.nominal = ParseManipulator(*nominal, /*allow_torque_limit=*/false, echo["nominal"]);
     if (spec.nominal->dof() != spec.dof) nominal->Fail("nominal model has a different joint count");
+    nlohmann::json plant_model = echo["plant"];
+    plant_model.erase("torque_limit");
+    if (echo["nominal"] == plant_model) spec.nominal = spec.plant;  // the same model: no error F
   } else {
     spec.nominal = spec.plant;
     echo["nominal"] = echo["plant"];
@@ -120,17 +139,19 @@ ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file
   ParseInitialState(root.At("initial_state"), spec, echo["initial_state"]);
   spec.disturbance = ParseDisturbance(root.Find("disturbance"), spec.dof, echo["disturbance"]);
   spec.controller = ParseController(root.At("controller"), spec.dof, echo["controller"]);
+  // Check the surface and the spec's own law now (at load time, and before the
+  // margins that are compared with their gains).
+  AtNode(root.At("controller"),
+         [&] { return SlidingSurface(spec.controller.beta, spec.controller.gamma); });
+  MakeReachingLaw(spec, spec.controller.law);
   ParseMargins(root.Find("margins"), spec, echo["margins"]);
   ParseSpecs(root.At("specs"), spec, echo["specs"]);
   ParseSimulation(root.Find("simulation"), spec.dof, spec, echo["simulation"]);
-  // Build the spec's own law now so that its gains are checked at load time.
-  MakeReachingLaw(spec, spec.controller.law);
-  AtNode(root.At("controller"),
-         [&] { return SlidingSurface(spec.controller.beta, spec.controller.gamma); });
   return spec;
 }
 
-std::shared_ptr<const ReachingLaw> MakeReachingLaw(const ProblemSpec& spec, const std::string& law) {
+std::shared_ptr<const ReachingLaw> MakeReachingLaw(const ProblemSpec& spec,
+                                                   const std::string& law) {
   const ControllerSpec& c = spec.controller;
   const nlohmann::json& raw = spec.resolved["controller"];
   const JsonNode node(raw, spec.file, "/controller");
@@ -144,9 +165,11 @@ std::shared_ptr<const ReachingLaw> MakeReachingLaw(const ProblemSpec& spec, cons
           ContinuousGains{need(c.k1, "k1"), need(c.k2, "k2"), need(c.rho, "rho")});
     }
     if (law == "boundary_layer_tsm") {
-      return std::make_shared<const BoundaryLayerReaching>(need(c.k, "k"), need(c.epsilon, "epsilon"));
+      return std::make_shared<const BoundaryLayerReaching>(need(c.k, "k"),
+                                                           need(c.epsilon, "epsilon"));
     }
-    if (law == "discontinuous_tsm") return std::make_shared<const DiscontinuousReaching>(need(c.k, "k"));
+    if (law == "discontinuous_tsm")
+      return std::make_shared<const DiscontinuousReaching>(need(c.k, "k"));
     node.Fail("unknown law \"" + law +
               "\" (expected discontinuous_tsm | boundary_layer_tsm | continuous_tsm)");
   });

@@ -35,6 +35,7 @@ std::shared_ptr<const Reference> ParseReference(const JsonNode& node, int n,
     const Vec offset = node.PerJointOr("offset", n, 0.0);
     echo["offset"] = ToJson(offset);
     const JsonNode list = node.At("terms");
+    echo["terms"] = nlohmann::json::array();
     std::vector<SinusoidTerm> terms;
     for (size_t k = 0; k < list.ArraySize(); ++k) {
       const JsonNode t = list.Element(k);

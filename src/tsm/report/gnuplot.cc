@@ -1,0 +1,97 @@
+#include "tsm/report/gnuplot.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "tsm/io/atomic_file.h"
+
+namespace tsm {
+namespace {
+
+std::string G(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+std::string Quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+void WriteData(const DataTable& data, const std::string& path) {
+  std::ofstream out(path);
+  char buf[32];
+  for (const auto& row : data) {
+    for (size_t i = 0; i < row.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%s%.9g", i ? " " : "", row[i]);
+      out << buf;
+    }
+    out << "\n";
+  }
+  if (!out) throw std::runtime_error("cannot write gnuplot data file " + path);
+}
+
+std::string PanelScript(const PlotPanel& p, const std::string& data_path) {
+  std::string s = "set title " + Quote(p.title) + "\nset xlabel " + Quote(p.xlabel) +
+                  "\nset ylabel " + Quote(p.ylabel) + "\n";
+  s += p.log_y ? "set logscale y\nset format y '1e%L'\n" : "unset logscale y\nset format y '% g'\n";
+  s += p.y_min < p.y_max ? "set yrange [" + G(p.y_min) + ":" + G(p.y_max) + "]\n"
+                         : "set autoscale y\n";
+  std::string plot = "plot ";
+  for (size_t i = 0; i < p.series.size(); ++i) {
+    const std::string col = std::to_string(p.series[i].column + 1);
+    const std::string y = p.log_y ? "(abs($" + col + ") > 0 ? abs($" + col + ") : NaN)" : "($" + col + ")";
+    plot += (i ? ", " : "") + Quote(data_path) + " using 1:" + y + " with lines lw 1.2 title " +
+            Quote(p.series[i].label);
+  }
+  for (double h : p.hlines) {
+    plot += ", " + G(h) + " with lines dt 2 lc rgb '#888888' notitle";
+  }
+  return s + plot + "\n";
+}
+
+}  // namespace
+
+bool GnuplotAvailable() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
+
+void RenderSvg(const Figure& figure, const DataTable& data, const std::string& svg_path) {
+  CheckWritable(svg_path);
+  const std::string stem = svg_path + ".tmp." + std::to_string(getpid());
+  const std::string data_path = stem + ".dat", script_path = stem + ".gp", out_path = stem + ".svg";
+  WriteData(data, data_path);
+  std::string script = "set terminal svg size " + std::to_string(figure.width_px) + "," +
+                       std::to_string(figure.height_px) +
+                       " dynamic noenhanced font 'Helvetica,11' background rgb 'white'\n";
+  script += "set output " + Quote(out_path) + "\nset grid\nset key top right\n";
+  script += "set multiplot layout " + std::to_string(figure.rows) + "," +
+            std::to_string(figure.cols) + " title " + Quote(figure.title) + "\n";
+  for (const PlotPanel& p : figure.panels) script += PanelScript(p, data_path);
+  script += "unset multiplot\nset output\n";
+  {
+    std::ofstream out(script_path);
+    out << script;
+  }
+  const int rc = std::system(("gnuplot " + Quote(script_path) + " 2> " + Quote(stem + ".log")).c_str());
+  std::string log;
+  {
+    std::ifstream in(stem + ".log");
+    std::getline(in, log, '\0');
+  }
+  std::filesystem::remove(data_path);
+  std::filesystem::remove(script_path);
+  std::filesystem::remove(stem + ".log");
+  if (rc != 0) {
+    std::filesystem::remove(out_path);
+    throw std::runtime_error("gnuplot failed for " + svg_path + ": " + log);
+  }
+  std::filesystem::rename(out_path, svg_path);
+}
+
+}  // namespace tsm

@@ -1,0 +1,39 @@
+#pragma once
+// Figures drawn by gnuplot (SVG). A figure is a grid of panels; each panel
+// plots columns of one data table against its first column.
+#include <string>
+#include <vector>
+
+namespace tsm {
+
+struct PlotSeries {
+  int column = 1;     ///< 0-based column of the data table (column 0 is x)
+  std::string label;  ///< legend entry
+};
+
+struct PlotPanel {
+  std::string title, xlabel, ylabel;
+  std::vector<PlotSeries> series;
+  std::vector<double> hlines;  ///< horizontal reference lines (e.g. ±spec band)
+  bool log_y = false;          ///< plot |y| on a log scale
+  double y_min = 0.0, y_max = 0.0;  ///< fixed y range when y_min < y_max
+};
+
+struct Figure {
+  std::string title;
+  int rows = 1, cols = 1;
+  int width_px = 1000, height_px = 800;
+  std::vector<PlotPanel> panels;  ///< row-major, rows × cols
+};
+
+/// A table of numbers: rows of equal length, column 0 is x.
+using DataTable = std::vector<std::vector<double>>;
+
+/// Renders `figure` from `data` to `svg_path` (written atomically). Throws
+/// std::runtime_error when gnuplot is missing or fails.
+void RenderSvg(const Figure& figure, const DataTable& data, const std::string& svg_path);
+
+/// True when a gnuplot executable is on PATH.
+bool GnuplotAvailable();
+
+}  // namespace tsm
