@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages tsm-tune needs (idempotent; root or sudo).
+# Installs the Debian 12 packages tsm-tune needs (idempotent; as root, or with sudo).
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config libeigen3-dev libboost-dev nlohmann-json3-dev
       libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev libceres-dev
