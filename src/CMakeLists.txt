@@ -41,6 +41,7 @@ add_library(tsm_app
   tsm/io/trajectory_csv.cc
   tsm/report/analysis.cc
   tsm/report/spec_simulation.cc
+  tsm/report/convergence_check.cc
   tsm/report/gnuplot.cc
   tsm/report/paper_report.cc
 )

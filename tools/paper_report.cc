@@ -1,17 +1,18 @@
 // tsm-paper-report: regenerates reports/yu2005/ (the paper's Section 5).
-#include <iostream>
+#include "tsm/report/paper_report.h"
 
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "commands/exit_codes.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/report/paper_report.h"
 #include "tsm/spec/spec_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Regenerates the reproduction report of Yu et al. (2005), Section 5"};
   std::string problems = "problems", out = "reports/yu2005";
-  app.add_option("--problems", problems, "Folder with yu2005_fig{1,2,3,4}.json")->capture_default_str();
+  app.add_option("--problems", problems, "Folder with yu2005_fig{1,2,3,4}.json")
+      ->capture_default_str();
   app.add_option("-o,--output", out, "Output folder")->capture_default_str();
   try {
     app.parse(argc, argv);

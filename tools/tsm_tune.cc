@@ -1,7 +1,6 @@
 // tsm-tune: design, tune and verify finite-time TSM controllers.
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "commands/commands.h"
 #include "commands/exit_codes.h"

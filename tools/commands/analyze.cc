@@ -15,7 +15,8 @@ Runner AddAnalyzeCommand(CLI::App& app) {
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("analyze", "Analytic robustness bounds per joint (eqs. 29-42)");
+  CLI::App* cmd =
+      app.add_subcommand("analyze", "Analytic robustness bounds per joint (eqs. 29-42)");
   cmd->add_option("spec", opt->spec, "Problem spec (JSON)")->required();
   cmd->add_flag("--json", opt->json, "Print JSON instead of a table");
   return [cmd, opt]() {

@@ -1,9 +1,8 @@
 #pragma once
 // The tsm-tune subcommands. Each registers its options on the CLI11 app and
 // returns a runner; runners throw SpecError / OutputError for bad input.
-#include <functional>
-
 #include <CLI/CLI.hpp>
+#include <functional>
 
 namespace tsm::cli {
 

@@ -1,4 +1,4 @@
-// tsm-tune simulate SPEC.json [--law LAW] [--csv FILE] [--json]
+// tsm-tune simulate SPEC.json [--law LAW] [--csv FILE] [--json] [--check-convergence]
 #include <iostream>
 #include <memory>
 
@@ -6,6 +6,7 @@
 #include "exit_codes.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/trajectory_csv.h"
+#include "tsm/report/convergence_check.h"
 #include "tsm/report/spec_simulation.h"
 #include "tsm/spec/problem_spec.h"
 
@@ -14,7 +15,7 @@ namespace tsm::cli {
 Runner AddSimulateCommand(CLI::App& app) {
   struct Options {
     std::string spec, law, csv;
-    bool json = false;
+    bool json = false, check_convergence = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("simulate", "One closed-loop run of the spec's controller");
@@ -23,16 +24,23 @@ Runner AddSimulateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"discontinuous_tsm", "boundary_layer_tsm", "continuous_tsm"}));
   cmd->add_option("--csv", opt->csv, "Write the trajectory to this CSV file");
   cmd->add_flag("--json", opt->json, "Print JSON instead of a table");
+  cmd->add_flag("--check-convergence", opt->check_convergence,
+                "Rerun at half the integration step and report which metrics changed");
   return [cmd, opt]() {
     if (!*cmd) return -1;
     const ProblemSpec spec = LoadProblemSpec(opt->spec);
     if (!opt->csv.empty()) CheckWritable(opt->csv);  // fail before the run, create nothing
     const SpecSimulation sim = SimulateSpec(spec, opt->law, /*record=*/!opt->csv.empty());
     if (!opt->csv.empty()) WriteFileAtomically(opt->csv, TrajectoryCsv(sim.trajectory));
+    std::optional<ConvergenceCheck> check;
+    if (opt->check_convergence) check = CheckConvergence(spec, sim);
     if (opt->json) {
-      std::cout << ToJson(spec, sim).dump(2) << "\n";
+      nlohmann::json out = ToJson(spec, sim);
+      if (check) out["convergence"] = ToJson(*check);
+      std::cout << out.dump(2) << "\n";
     } else {
       std::cout << FormatSimulationTable(spec, sim);
+      if (check) std::cout << FormatConvergence(*check);
     }
     return kExitOk;
   };

@@ -7,7 +7,8 @@
 
 namespace tsm {
 
-SlidingSurface::SlidingSurface(Vec beta, Vec gamma) : beta_(std::move(beta)), gamma_(std::move(gamma)) {
+SlidingSurface::SlidingSurface(Vec beta, Vec gamma)
+    : beta_(std::move(beta)), gamma_(std::move(gamma)) {
   if (beta_.size() != gamma_.size()) {
     throw InvalidArgument("gamma", "expected " + std::to_string(beta_.size()) +
                                        " values (one per joint), got " +

@@ -11,7 +11,6 @@ namespace tsm {
 /// d̄ per joint [rad/s²] from D (|τ_d| bound) and ω (|F| bound) [N·m],
 /// evaluated at `samples` + 1 evenly spaced instants of [0, horizon].
 Vec AccelerationBoundFromTorque(const Manipulator& nominal, const Reference& reference,
-                                double horizon, const Vec& D, const Vec& omega,
-                                int samples = 2000);
+                                double horizon, const Vec& D, const Vec& omega, int samples = 2000);
 
 }  // namespace tsm

@@ -36,7 +36,7 @@ InverseDesign ComputeInverseDesign(const JointDesign& j, const AccuracySpec& spe
   d.delta_required_qdot = (j.beta - j.eta3) * std::pow(spec.qdot_error, j.gamma);  // eq. (41)
   d.gamma_max = LargestExponent(d.delta_required / (j.beta - j.eta3), spec.qdot_error, 1.0, 2.0);
   const double delta = std::min(d.delta_required, d.delta_required_qdot);
-  d.k1_min = j.eta1 + j.d_bar / delta;                    // eq. (34) inverted
+  d.k1_min = j.eta1 + j.d_bar / delta;                   // eq. (34) inverted
   d.k2_min = j.eta2 + j.d_bar / std::pow(delta, j.rho);  // eq. (35) inverted
   if (j.d_bar == 0.0) {
     d.rho_max = 1.0;

@@ -17,8 +17,8 @@ void ValidateJointDesign(const JointDesign& j, int joint) {
   RequireOpenInterval("rho" + idx, j.rho, 0.0, 1.0);
   RequireGreater("beta" + idx, j.beta, 0.0);
   RequireOpenInterval("gamma" + idx, j.gamma, 1.0, 2.0);
-  RequireOpenInterval("margins.eta1" + idx, j.eta1, 0.0, j.k1);  // η1 < k1, eq. (29)
-  RequireOpenInterval("margins.eta2" + idx, j.eta2, 0.0, j.k2);  // η2 < k2, eq. (30)
+  RequireOpenInterval("margins.eta1" + idx, j.eta1, 0.0, j.k1);    // η1 < k1, eq. (29)
+  RequireOpenInterval("margins.eta2" + idx, j.eta2, 0.0, j.k2);    // η2 < k2, eq. (30)
   RequireOpenInterval("margins.eta3" + idx, j.eta3, 0.0, j.beta);  // 0 < η3 < β, eq. (40)
 }
 
@@ -44,11 +44,11 @@ double SolveTightBound(double a, double b, double rho, double d_bar) {
 
 RobustnessBounds ComputeRobustnessBounds(const JointDesign& j) {
   RobustnessBounds b{};
-  b.delta1 = j.d_bar / (j.k1 - j.eta1);                          // eq. (34)
-  b.delta2 = std::pow(j.d_bar / (j.k2 - j.eta2), 1.0 / j.rho);   // eq. (35)
-  b.delta = std::min(b.delta1, b.delta2);                        // eq. (33)
+  b.delta1 = j.d_bar / (j.k1 - j.eta1);                                   // eq. (34)
+  b.delta2 = std::pow(j.d_bar / (j.k2 - j.eta2), 1.0 / j.rho);            // eq. (35)
+  b.delta = std::min(b.delta1, b.delta2);                                 // eq. (33)
   b.qdot_error_bound = QdotErrorBound(b.delta, j.beta, j.gamma, j.eta3);  // eq. (41)
-  b.q_error_bound = QErrorBound(b.delta, j.beta, j.eta3);                  // eq. (42)
+  b.q_error_bound = QErrorBound(b.delta, j.beta, j.eta3);                 // eq. (42)
   b.delta_tight = SolveTightBound(j.k1 - j.eta1, j.k2 - j.eta2, j.rho, j.d_bar);
   b.qdot_error_bound_tight = QdotErrorBound(b.delta_tight, j.beta, j.gamma, j.eta3);
   b.q_error_bound_tight = QErrorBound(b.delta_tight, j.beta, j.eta3);

@@ -29,7 +29,8 @@ void CheckWritable(const std::string& path) {
     throw OutputError(path + ": folder " + folder + " does not exist");
   }
   if (access(folder.c_str(), W_OK) != 0) {
-    throw OutputError(path + ": folder " + folder + " is not writable (" + std::strerror(errno) + ")");
+    throw OutputError(path + ": folder " + folder + " is not writable (" + std::strerror(errno) +
+                      ")");
   }
 }
 
@@ -38,7 +39,8 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp." + std::to_string(getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw OutputError(path + ": cannot create " + tmp + " (" + std::strerror(errno) + ")");
+    if (!out)
+      throw OutputError(path + ": cannot create " + tmp + " (" + std::strerror(errno) + ")");
     out << content;
     out.flush();
     if (!out) {

@@ -7,8 +7,8 @@ namespace tsm {
 std::string TrajectoryCsv(const std::vector<StepRecord>& records) {
   std::string out = "t";
   const int n = records.empty() ? 0 : static_cast<int>(records.front().q.size());
-  static const char* const kColumns[] = {"q", "qdot", "qd", "qdotd", "e",
-                                          "edot", "s", "tau_cmd", "tau", "d"};
+  static const char* const kColumns[] = {"q",    "qdot", "qd",      "qdotd", "e",
+                                         "edot", "s",    "tau_cmd", "tau",   "d"};
   for (int i = 1; i <= n; ++i) {
     for (const char* c : kColumns) out += std::string(",") + c + "_" + std::to_string(i);
   }

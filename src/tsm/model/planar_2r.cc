@@ -16,8 +16,10 @@ Planar2R::Planar2R(const Planar2RParameters& p) : p_(p) {
   RequireAtLeast("g", p.g, 0.0);
   RequireAtLeast("lc1", p.lc1, 0.0);
   RequireAtLeast("lc2", p.lc2, 0.0);
-  if (p.lc1 > p.l1) throw InvalidArgument("lc1", FormatValue(p.lc1) + " exceeds l1 = " + FormatValue(p.l1));
-  if (p.lc2 > p.l2) throw InvalidArgument("lc2", FormatValue(p.lc2) + " exceeds l2 = " + FormatValue(p.l2));
+  if (p.lc1 > p.l1)
+    throw InvalidArgument("lc1", FormatValue(p.lc1) + " exceeds l1 = " + FormatValue(p.l1));
+  if (p.lc2 > p.l2)
+    throw InvalidArgument("lc2", FormatValue(p.lc2) + " exceeds l2 = " + FormatValue(p.l2));
 }
 
 Mat Planar2R::M(const Vec& q) const {

@@ -7,15 +7,15 @@
 namespace tsm {
 
 struct Planar2RParameters {
-  double l1 = 1.0;    ///< length of link 1 [m]
-  double l2 = 0.8;    ///< length of link 2 [m] (kinematics only)
-  double m1 = 10.0;   ///< mass of link 1 [kg]
-  double m2 = 6.0;    ///< mass of link 2 [kg]
-  double lc1 = 0.5;   ///< joint 1 to centre of mass of link 1 [m]
-  double lc2 = 0.4;   ///< joint 2 to centre of mass of link 2 [m]
-  double I1 = 0.83;   ///< inertia of link 1 about its centre of mass [kg·m²]
-  double I2 = 0.32;   ///< inertia of link 2 about its centre of mass [kg·m²]
-  double g = 9.81;    ///< [m/s²]
+  double l1 = 1.0;   ///< length of link 1 [m]
+  double l2 = 0.8;   ///< length of link 2 [m] (kinematics only)
+  double m1 = 10.0;  ///< mass of link 1 [kg]
+  double m2 = 6.0;   ///< mass of link 2 [kg]
+  double lc1 = 0.5;  ///< joint 1 to centre of mass of link 1 [m]
+  double lc2 = 0.4;  ///< joint 2 to centre of mass of link 2 [m]
+  double I1 = 0.83;  ///< inertia of link 1 about its centre of mass [kg·m²]
+  double I2 = 0.32;  ///< inertia of link 2 about its centre of mass [kg·m²]
+  double g = 9.81;   ///< [m/s²]
 };
 
 class Planar2R final : public Manipulator {

@@ -7,7 +7,9 @@
 namespace tsm {
 
 QuinticReference::QuinticReference(Vec q_start, Vec q_end, double t_start, double duration)
-    : q_start_(std::move(q_start)), q_end_(std::move(q_end)), t_start_(t_start),
+    : q_start_(std::move(q_start)),
+      q_end_(std::move(q_end)),
+      t_start_(t_start),
       duration_(duration) {
   if (q_start_.size() != q_end_.size()) {
     throw InvalidArgument("reference.q_end", "expected " + std::to_string(q_start_.size()) +
@@ -23,7 +25,8 @@ ReferenceSample QuinticReference::Evaluate(double t) const {
   const double u2 = u * u, u3 = u2 * u;
   const double p = u3 * (10.0 - 15.0 * u + 6.0 * u2);
   const double dp = moving ? 30.0 * u2 * (1.0 - u) * (1.0 - u) / duration_ : 0.0;
-  const double ddp = moving ? 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (duration_ * duration_) : 0.0;
+  const double ddp =
+      moving ? 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (duration_ * duration_) : 0.0;
   const Vec delta = q_end_ - q_start_;
   return {q_start_ + p * delta, dp * delta, ddp * delta};
 }

@@ -8,8 +8,8 @@
 #include "tsm/design/disturbance_bound.h"
 #include "tsm/design/settling_time.h"
 #include "tsm/report/text_table.h"
-#include "tsm/spec/json_vec.h"
 #include "tsm/spec/json_node.h"
+#include "tsm/spec/json_vec.h"
 
 namespace tsm {
 
@@ -24,8 +24,9 @@ Analysis Analyze(const ProblemSpec& spec) {
   const ControllerSpec& c = spec.controller;
   const JsonNode controller(spec.resolved["controller"], spec.file, "/controller");
   if (!c.k1 || !c.k2 || !c.rho) {
-    controller.Fail("the analytic bounds (eqs. 33-42) are for the continuous law (45): "
-                    "k1, k2 and rho are required");
+    controller.Fail(
+        "the analytic bounds (eqs. 33-42) are for the continuous law (45): "
+        "k1, k2 and rho are required");
   }
   const Vec d_bar = LumpedDisturbanceBound(spec);
   const Vec signal_bound = spec.disturbance.disturbance.SignalBound(spec.dof);
@@ -35,10 +36,11 @@ Analysis Analyze(const ProblemSpec& spec) {
   Analysis a;
   for (int i = 0; i < spec.dof; ++i) {
     JointAnalysis j{};
-    j.design = {d_bar(i), (*c.k1)(i), (*c.k2)(i), (*c.rho)(i), c.beta(i), c.gamma(i),
-                spec.eta1(i), spec.eta2(i), spec.eta3(i)};
+    j.design = {d_bar(i),   (*c.k1)(i),   (*c.k2)(i),   (*c.rho)(i), c.beta(i),
+                c.gamma(i), spec.eta1(i), spec.eta2(i), spec.eta3(i)};
     j.signal_bound = signal_bound(i);
-    AtNode(JsonNode(spec.resolved, spec.file, "/margins"), [&] { ValidateJointDesign(j.design, i); });
+    AtNode(JsonNode(spec.resolved, spec.file, "/margins"),
+           [&] { ValidateJointDesign(j.design, i); });
     j.bounds = ComputeRobustnessBounds(j.design);
     j.inverse = ComputeInverseDesign(j.design, {spec.q_error(i), spec.qdot_error(i)}, i);
     j.reach_time_bound = ReachingTime(s0(i), j.design.k1, j.design.k2, j.design.rho);
@@ -47,16 +49,18 @@ Analysis Analyze(const ProblemSpec& spec) {
     j.meets_qdot_error = j.bounds.qdot_error_bound <= spec.qdot_error(i);
     if (spec.disturbance.disturbance.level == DisturbanceLevel::kAcceleration &&
         signal_bound(i) > spec.disturbance.bound(i) * (1.0 + 1e-12)) {
-      a.warnings.push_back("joint " + std::to_string(i + 1) + ": the disturbance signals may reach " +
-                           FormatValue(signal_bound(i)) + " > declared bound " +
-                           FormatValue(spec.disturbance.bound(i)) +
+      a.warnings.push_back("joint " + std::to_string(i + 1) +
+                           ": the disturbance signals may reach " + FormatValue(signal_bound(i)) +
+                           " > declared bound " + FormatValue(spec.disturbance.bound(i)) +
                            "; the analytic guarantee assumes the declared bound");
     }
     a.joints.push_back(j);
   }
-  if (spec.nominal != spec.plant && spec.disturbance.disturbance.level == DisturbanceLevel::kAcceleration) {
-    a.warnings.push_back("nominal model differs from the plant: the model error F adds to the "
-                         "acceleration-level disturbance; the declared bound must include it");
+  if (spec.nominal != spec.plant &&
+      spec.disturbance.disturbance.level == DisturbanceLevel::kAcceleration) {
+    a.warnings.push_back(
+        "nominal model differs from the plant: the model error F adds to the "
+        "acceleration-level disturbance; the declared bound must include it");
   }
   return a;
 }
@@ -108,18 +112,22 @@ std::string FormatAnalysisTable(const ProblemSpec& spec, const Analysis& analysi
       {"|qdot err| bound (eq. 41) [rad/s]", [](auto& j) { return Num(j.bounds.qdot_error_bound); }},
       {"|q err| bound (eq. 42) [rad]", [](auto& j) { return Num(j.bounds.q_error_bound); }},
       {"Delta_tight (ours)", [](auto& j) { return Num(j.bounds.delta_tight); }},
-      {"|qdot err| bound, tight [rad/s]", [](auto& j) { return Num(j.bounds.qdot_error_bound_tight); }},
+      {"|qdot err| bound, tight [rad/s]",
+       [](auto& j) { return Num(j.bounds.qdot_error_bound_tight); }},
       {"|q err| bound, tight [rad]", [](auto& j) { return Num(j.bounds.q_error_bound_tight); }},
       {"Delta required by q spec (eq. 42)", [](auto& j) { return Num(j.inverse.delta_required); }},
-      {"Delta required by qdot spec (eq. 41)", [](auto& j) { return Num(j.inverse.delta_required_qdot); }},
+      {"Delta required by qdot spec (eq. 41)",
+       [](auto& j) { return Num(j.inverse.delta_required_qdot); }},
       {"gamma_max (eq. 41)", [](auto& j) { return Num(j.inverse.gamma_max); }},
       {"k1_min (eq. 34)", [](auto& j) { return Num(j.inverse.k1_min); }},
       {"k2_min at rho (eq. 35)", [](auto& j) { return Num(j.inverse.k2_min); }},
       {"rho_max at k2 (eq. 35)", [](auto& j) { return Num(j.inverse.rho_max); }},
       {"reach time, eq. (10) [s]", [](auto& j) { return Num(j.reach_time_bound); }},
       {"sliding time, eq. (8) [s]", [](auto& j) { return Num(j.sliding_time_bound); }},
-      {"q spec met by eq. (42)", [](auto& j) { return std::string(j.meets_q_error ? "yes" : "NO"); }},
-      {"qdot spec met by eq. (41)", [](auto& j) { return std::string(j.meets_qdot_error ? "yes" : "NO"); }},
+      {"q spec met by eq. (42)",
+       [](auto& j) { return std::string(j.meets_q_error ? "yes" : "NO"); }},
+      {"qdot spec met by eq. (41)",
+       [](auto& j) { return std::string(j.meets_qdot_error ? "yes" : "NO"); }},
   };
   std::string out = "analysis of " + spec.name + " (" + spec.file + ")\n";
   out += FormatJointTable(rows, analysis.joints);

@@ -2,10 +2,9 @@
 // The analytic design of a problem spec, per joint: the paper's bounds
 // (eqs. 33–35, 41, 42), the inverse design, settling-time figures
 // (eqs. 8, 10) and our tighter bound.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "tsm/design/inverse_design.h"
 #include "tsm/design/robustness_bounds.h"
@@ -14,12 +13,12 @@
 namespace tsm {
 
 struct JointAnalysis {
-  JointDesign design;      ///< gains, margins and the lumped bound d̄ used
-  double signal_bound;     ///< Σ of the declared signal bounds at the spec's level
+  JointDesign design;   ///< gains, margins and the lumped bound d̄ used
+  double signal_bound;  ///< Σ of the declared signal bounds at the spec's level
   RobustnessBounds bounds;
   InverseDesign inverse;
-  double reach_time_bound;    ///< eq. (10) for the reaching law (17) from s(0)
-  double sliding_time_bound;  ///< eq. (8) along s = 0 from |q̃(0)|
+  double reach_time_bound;               ///< eq. (10) for the reaching law (17) from s(0)
+  double sliding_time_bound;             ///< eq. (8) along s = 0 from |q̃(0)|
   bool meets_q_error, meets_qdot_error;  ///< the paper's bounds meet the specs
 };
 

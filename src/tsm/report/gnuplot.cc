@@ -47,7 +47,8 @@ std::string PanelScript(const PlotPanel& p, const std::string& data_path) {
   std::string plot = "plot ";
   for (size_t i = 0; i < p.series.size(); ++i) {
     const std::string col = std::to_string(p.series[i].column + 1);
-    const std::string y = p.log_y ? "(abs($" + col + ") > 0 ? abs($" + col + ") : NaN)" : "($" + col + ")";
+    const std::string y =
+        p.log_y ? "(abs($" + col + ") > 0 ? abs($" + col + ") : NaN)" : "($" + col + ")";
     plot += (i ? ", " : "") + Quote(data_path) + " using 1:" + y + " with lines lw 1.2 title " +
             Quote(p.series[i].label);
   }
@@ -78,7 +79,8 @@ void RenderSvg(const Figure& figure, const DataTable& data, const std::string& s
     std::ofstream out(script_path);
     out << script;
   }
-  const int rc = std::system(("gnuplot " + Quote(script_path) + " 2> " + Quote(stem + ".log")).c_str());
+  const int rc =
+      std::system(("gnuplot " + Quote(script_path) + " 2> " + Quote(stem + ".log")).c_str());
   std::string log;
   {
     std::ifstream in(stem + ".log");

@@ -14,8 +14,8 @@ struct PlotSeries {
 struct PlotPanel {
   std::string title, xlabel, ylabel;
   std::vector<PlotSeries> series;
-  std::vector<double> hlines;  ///< horizontal reference lines (e.g. ±spec band)
-  bool log_y = false;          ///< plot |y| on a log scale
+  std::vector<double> hlines;       ///< horizontal reference lines (e.g. ±spec band)
+  bool log_y = false;               ///< plot |y| on a log scale
   double y_min = 0.0, y_max = 0.0;  ///< fixed y range when y_min < y_max
 };
 

@@ -1,10 +1,9 @@
 #pragma once
 // One closed-loop run of a problem spec, with its metrics, as the
 // `simulate` command reports it.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "tsm/sim/metrics.h"
 #include "tsm/sim/simulator.h"

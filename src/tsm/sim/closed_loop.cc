@@ -26,7 +26,8 @@ void ClosedLoop::Validate() const {
   RequireSize("torque_limit", torque_limit.limit().size(), n);
   RequireSize("initial_state.q", q0.size(), n);
   RequireSize("initial_state.qdot", qdot0.size(), n);
-  for (const auto& signal : disturbance.signals) RequireSize("disturbance.signals", signal->dof(), n);
+  for (const auto& signal : disturbance.signals)
+    RequireSize("disturbance.signals", signal->dof(), n);
 }
 
 Vec ClosedLoop::PlantAcceleration(double t, const Vec& q, const Vec& qdot, const Vec& tau) const {

@@ -24,12 +24,13 @@ Vec StepDisturbance::Evaluate(double t) const {
   return t >= time_ ? value_ : Vec(Vec::Zero(dof()));
 }
 
-BandLimitedNoise::BandLimitedNoise(Vec amplitude, double f_low_hz, double f_high_hz,
-                                   int components, std::uint64_t seed)
+BandLimitedNoise::BandLimitedNoise(Vec amplitude, double f_low_hz, double f_high_hz, int components,
+                                   std::uint64_t seed)
     : amplitude_(std::move(amplitude)), components_(components) {
   RequireAtLeast("band_hz[0]", f_low_hz, 0.0);
   RequireGreater("band_hz[1]", f_high_hz, f_low_hz);
-  if (components < 1) throw InvalidArgument("components", std::to_string(components) + " must be >= 1");
+  if (components < 1)
+    throw InvalidArgument("components", std::to_string(components) + " must be >= 1");
   Rng rng(seed, /*stream=*/0x6e6f697365ULL);
   for (int i = 0; i < dof() * components_; ++i) {
     omega_.push_back(2.0 * M_PI * rng.Uniform(f_low_hz, f_high_hz));

@@ -15,7 +15,9 @@ void BandHold::Observe(double t, double value) {
 
 MetricsAccumulator::MetricsAccumulator(const MetricThresholds& thresholds, const TorqueLimit& limit,
                                        double horizon)
-    : th_(thresholds), limit_(limit), horizon_(horizon),
+    : th_(thresholds),
+      limit_(limit),
+      horizon_(horizon),
       window_start_(std::max(0.0, horizon - thresholds.final_window)) {
   const int n = static_cast<int>(th_.q_band.size());
   for (int i = 0; i < n; ++i) {

@@ -24,9 +24,9 @@
 namespace tsm {
 
 struct MetricThresholds {
-  Vec q_band;     ///< |q̃| band per joint [rad]
-  Vec qdot_band;  ///< |q̃̇| band per joint [rad/s]
-  Vec s_band;     ///< |s| band per joint (Δ of eq. 33)
+  Vec q_band;                 ///< |q̃| band per joint [rad]
+  Vec qdot_band;              ///< |q̃̇| band per joint [rad/s]
+  Vec s_band;                 ///< |s| band per joint (Δ of eq. 33)
   double final_window = 1.5;  ///< length w of the final window [s]
   double hf_cutoff_hz = 50.0;
 };

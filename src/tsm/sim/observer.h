@@ -9,11 +9,11 @@ struct StepRecord {
   double t = 0.0;  ///< [s]
   Vec q, qdot;     ///< true plant state
   ReferenceSample ref;
-  Vec e, edot;     ///< true tracking error q̃ = q − q_d, q̃̇
-  Vec s;           ///< eq. (13) on the true error
-  Vec tau_cmd;     ///< commanded torque [N·m]
-  Vec tau;         ///< applied torque after saturation [N·m]
-  Vec disturbance; ///< disturbance value at t (level as configured)
+  Vec e, edot;      ///< true tracking error q̃ = q − q_d, q̃̇
+  Vec s;            ///< eq. (13) on the true error
+  Vec tau_cmd;      ///< commanded torque [N·m]
+  Vec tau;          ///< applied torque after saturation [N·m]
+  Vec disturbance;  ///< disturbance value at t (level as configured)
 };
 
 /// Receives every observation of a run, in time order. An observer belongs

@@ -24,9 +24,9 @@ struct SimulationOptions {
   /// Continuous: the RK4 step, or dopri5's largest step. Sampled: the largest
   /// integration sub-step between samples. [s]
   double dt = 1e-4;
-  double abs_tol = 1e-10;   ///< dopri5 absolute tolerance
-  double rel_tol = 1e-10;   ///< dopri5 relative tolerance
-  double min_step = 1e-8;   ///< dopri5 step floor [s]: below it a step is taken anyway
+  double abs_tol = 1e-10;          ///< dopri5 absolute tolerance
+  double rel_tol = 1e-10;          ///< dopri5 relative tolerance
+  double min_step = 1e-8;          ///< dopri5 step floor [s]: below it a step is taken anyway
   double sample_rate_hz = 1000.0;  ///< sampled implementation [Hz]
   /// Standard deviation of white Gaussian measurement noise on q [rad] and
   /// q̇ [rad/s] per joint (sampled implementation); empty = none.

@@ -1,8 +1,8 @@
 #include "tsm/sim/simulator.h"
 
 #include <algorithm>
-#include <cmath>
 #include <boost/numeric/odeint.hpp>
+#include <cmath>
 
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
@@ -21,7 +21,10 @@ class Run {
  public:
   Run(const ClosedLoop& loop, const SimulationOptions& options,
       const std::vector<Observer*>& observers)
-      : loop_(loop), opt_(options), observers_(observers), n_(loop.dof()),
+      : loop_(loop),
+        opt_(options),
+        observers_(observers),
+        n_(loop.dof()),
         rng_(options.noise_seed, /*stream=*/0x6d656173ULL) {}
 
   SimulationResult Execute() {
@@ -120,8 +123,8 @@ class Run {
   }
 
   void RunAdaptive(State& x) {
-    auto controlled = odeint::make_controlled(opt_.abs_tol, opt_.rel_tol,
-                                              odeint::runge_kutta_dopri5<State>());
+    auto controlled =
+        odeint::make_controlled(opt_.abs_tol, opt_.rel_tol, odeint::runge_kutta_dopri5<State>());
     odeint::runge_kutta4<State> floor_stepper;
     double t = 0.0, h = std::min(opt_.dt, 1e-4);
     if (!Observe(0.0, x, CommandAt(0.0, x))) return;
@@ -146,7 +149,8 @@ class Run {
   void Measure(const State& x, Vec& q, Vec& qdot) {
     q = Head(x, n_);
     qdot = Tail(x, n_);
-    for (int i = 0; i < opt_.noise_sigma_q.size(); ++i) q(i) += opt_.noise_sigma_q(i) * rng_.Normal();
+    for (int i = 0; i < opt_.noise_sigma_q.size(); ++i)
+      q(i) += opt_.noise_sigma_q(i) * rng_.Normal();
     for (int i = 0; i < opt_.noise_sigma_qdot.size(); ++i) {
       qdot(i) += opt_.noise_sigma_qdot(i) * rng_.Normal();
     }
@@ -194,10 +198,14 @@ class Run {
 
 std::string ToString(SimulationStatus status) {
   switch (status) {
-    case SimulationStatus::kOk: return "ok";
-    case SimulationStatus::kDiverged: return "diverged";
-    case SimulationStatus::kNonFinite: return "non_finite";
-    case SimulationStatus::kStepLimit: return "step_limit";
+    case SimulationStatus::kOk:
+      return "ok";
+    case SimulationStatus::kDiverged:
+      return "diverged";
+    case SimulationStatus::kNonFinite:
+      return "non_finite";
+    case SimulationStatus::kStepLimit:
+      return "step_limit";
   }
   return "unknown";
 }

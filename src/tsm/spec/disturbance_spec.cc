@@ -37,7 +37,8 @@ std::shared_ptr<const DisturbanceSignal> ParseSignal(const JsonNode& node, int n
   const JsonNode band = node.At("band_hz");
   const std::vector<double> f = band.Numbers();
   if (f.size() != 2) band.Expected("[f_low, f_high] in Hz");
-  const int components = static_cast<int>(node.Has("components") ? node.At("components").Integer(1, 4096) : 16);
+  const int components =
+      static_cast<int>(node.Has("components") ? node.At("components").Integer(1, 4096) : 16);
   const auto seed = node.Has("seed") ? node.At("seed").Integer(0, (1LL << 53)) : 0;
   echo["amplitude"] = ToJson(a);
   echo["band_hz"] = f;
@@ -57,13 +58,16 @@ DisturbanceSpec ParseDisturbance(const std::optional<JsonNode>& node, int n, nlo
   echo = nlohmann::json::object();
   if (!node) {
     d.bound = Vec::Zero(n);
-    echo = {{"level", "acceleration"}, {"bound", ToJson(d.bound)}, {"signals", nlohmann::json::array()}};
+    echo = {{"level", "acceleration"},
+            {"bound", ToJson(d.bound)},
+            {"signals", nlohmann::json::array()}};
     return d;
   }
   node->RequireKeys({"level", "bound", "model_error_bound", "signals"});
   const std::string level =
       node->Has("level") ? node->At("level").Choice({"acceleration", "torque"}) : "acceleration";
-  d.disturbance.level = level == "torque" ? DisturbanceLevel::kTorque : DisturbanceLevel::kAcceleration;
+  d.disturbance.level =
+      level == "torque" ? DisturbanceLevel::kTorque : DisturbanceLevel::kAcceleration;
   echo["level"] = level;
   echo["signals"] = nlohmann::json::array();
   if (const auto signals = node->Find("signals")) {
@@ -74,8 +78,10 @@ DisturbanceSpec ParseDisturbance(const std::optional<JsonNode>& node, int n, nlo
     }
   }
   if (const auto w = node->Find("model_error_bound")) {
-    if (level != "torque") w->Fail("model_error_bound (ω, N·m) applies to level \"torque\" only; "
-                                   "at level \"acceleration\" include F in \"bound\"");
+    if (level != "torque")
+      w->Fail(
+          "model_error_bound (ω, N·m) applies to level \"torque\" only; "
+          "at level \"acceleration\" include F in \"bound\"");
     d.model_error_bound = w->PerJoint(n);
     for (int i = 0; i < n; ++i) {
       if (d.model_error_bound(i) < 0.0) w->Expected("values >= 0");

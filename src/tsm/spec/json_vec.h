@@ -1,9 +1,8 @@
 #pragma once
 // Joint vectors as JSON arrays.
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "tsm/common/types.h"
 

@@ -2,10 +2,9 @@
 // A problem spec (problems/*.json) parsed, validated and resolved into
 // library objects. Every field and default is documented in README.md.
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "tsm/control/reaching_law.h"
 #include "tsm/model/manipulator.h"
@@ -21,11 +20,11 @@ namespace tsm {
 /// than the spec's own may be selected (e.g. `simulate --law`) when their
 /// gains are present.
 struct ControllerSpec {
-  std::string law;               ///< "discontinuous_tsm" | "boundary_layer_tsm" | "continuous_tsm"
-  Vec beta, gamma;               ///< sliding surface, eq. (13)
+  std::string law;  ///< "discontinuous_tsm" | "boundary_layer_tsm" | "continuous_tsm"
+  Vec beta, gamma;  ///< sliding surface, eq. (13)
   std::optional<Vec> k1, k2, rho;  ///< continuous law (45)
-  std::optional<Vec> k;          ///< laws (43), (44)
-  std::optional<Vec> epsilon;    ///< boundary layer (44)
+  std::optional<Vec> k;            ///< laws (43), (44)
+  std::optional<Vec> epsilon;      ///< boundary layer (44)
 };
 
 struct DisturbanceSpec {
@@ -45,15 +44,15 @@ struct ProblemSpec {
   Vec q0, qdot0;
   DisturbanceSpec disturbance;
   ControllerSpec controller;
-  Vec eta1, eta2, eta3;       ///< margins, eqs. (29), (30), (40)
-  Vec q_error, qdot_error;    ///< accuracy specs [rad], [rad/s]
+  Vec eta1, eta2, eta3;     ///< margins, eqs. (29), (30), (40)
+  Vec q_error, qdot_error;  ///< accuracy specs [rad], [rad/s]
   /// Band on |s| for the reach time; default Δ of eq. (33) (see SBand()).
   std::optional<Vec> s_band;
   SimulationOptions simulation;
   double final_window = 0.0;  ///< [s]
   double hf_cutoff_hz = 50.0;
   double record_interval = 0.001;  ///< CSV row spacing [s]
-  nlohmann::json resolved;    ///< the spec with every default filled in
+  nlohmann::json resolved;         ///< the spec with every default filled in
 };
 
 /// Reads and validates a spec file. Throws SpecError (bad input) naming the

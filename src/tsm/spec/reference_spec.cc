@@ -19,8 +19,7 @@ SinusoidTerm ParseTerm(const JsonNode& node, int n, nlohmann::json& echo) {
 
 }  // namespace
 
-std::shared_ptr<const Reference> ParseReference(const JsonNode& node, int n,
-                                                nlohmann::json& echo) {
+std::shared_ptr<const Reference> ParseReference(const JsonNode& node, int n, nlohmann::json& echo) {
   const std::string type = node.At("type").Choice({"sinusoid", "sinusoids", "setpoint", "quintic"});
   echo = nlohmann::json{{"type", type}};
   if (type == "sinusoid") {

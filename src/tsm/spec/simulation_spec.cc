@@ -39,17 +39,17 @@ void ParseNoise(const std::optional<JsonNode>& node, int n, SimulationOptions& o
                 nlohmann::json& echo) {
   if (!node) return;
   if (o.implementation != Implementation::kSampled) {
-    node->Fail("measurement_noise needs \"implementation\": \"sampled\" (the continuous "
-               "implementation has no measurements)");
+    node->Fail(
+        "measurement_noise needs \"implementation\": \"sampled\" (the continuous "
+        "implementation has no measurements)");
   }
   node->RequireKeys({"q", "qdot", "seed"});
   o.noise_sigma_q = node->PerJointOr("q", n, 0.0);
   o.noise_sigma_qdot = node->PerJointOr("qdot", n, 0.0);
-  o.noise_seed = static_cast<std::uint64_t>(
-      node->Has("seed") ? node->At("seed").Integer(0, 1LL << 53) : 0);
-  echo = {{"q", ToJson(o.noise_sigma_q)},
-          {"qdot", ToJson(o.noise_sigma_qdot)},
-          {"seed", o.noise_seed}};
+  o.noise_seed =
+      static_cast<std::uint64_t>(node->Has("seed") ? node->At("seed").Integer(0, 1LL << 53) : 0);
+  echo = {
+      {"q", ToJson(o.noise_sigma_q)}, {"qdot", ToJson(o.noise_sigma_qdot)}, {"seed", o.noise_seed}};
 }
 
 }  // namespace

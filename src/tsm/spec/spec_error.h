@@ -10,7 +10,8 @@ class SpecError : public std::runtime_error {
  public:
   SpecError(const std::string& file, const std::string& json_path, const std::string& message)
       : std::runtime_error(file + ": " + (json_path.empty() ? "/" : json_path) + ": " + message),
-        file_(file), json_path_(json_path) {}
+        file_(file),
+        json_path_(json_path) {}
   const std::string& file() const { return file_; }
   const std::string& json_path() const { return json_path_; }
 
