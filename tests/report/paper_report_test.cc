@@ -1,0 +1,38 @@
+#include "tsm/report/paper_report.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace tsm {
+namespace {
+
+// Regenerates the paper report into a temporary folder (as README's command
+// does into reports/yu2005) and checks its headline rows and figures.
+TEST(PaperReportTest, RegeneratesReportWithPaperNumbersAndFigures) {
+  std::string dir = (std::filesystem::temp_directory_path() / "tsm_report_XXXXXX").string();
+  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  WritePaperReport("problems", dir);
+  std::ifstream in(dir + "/README.md");
+  std::stringstream md;
+  md << in.rdbuf();
+  const std::string text = md.str();
+  EXPECT_NE(text.find("| Δ2 | (35) | 0.00032 | 0.00032 | yes |"), std::string::npos);
+  EXPECT_NE(text.find("| Δ1 | (34) | 0.2 | 0.2 | yes |"), std::string::npos);
+  EXPECT_NE(text.find("1.47712 | yes"), std::string::npos);  // γ_max, eq. (41)
+  EXPECT_NE(text.find("Best agreement among the γ the paper allows (γ ≤ 1.48): **γ = 1.48**"),
+            std::string::npos);
+  EXPECT_NE(text.find("not reproduced"), std::string::npos);
+  for (const char* svg : {"fig1.svg", "fig2.svg", "fig3.svg", "fig4.svg", "fig4_log.svg",
+                          "s_decay.svg", "fig1_1khz.svg", "fig3_1khz.svg"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/" + svg)) << svg;
+    EXPECT_NE(text.find(std::string("(") + svg + ")"), std::string::npos) << svg;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tsm

@@ -1,0 +1,62 @@
+#include "tsm/report/spec_simulation.h"
+
+#include <gtest/gtest.h>
+
+namespace tsm {
+namespace {
+
+TEST(SpecSimulationTest, SBandDefaultsToDeltaOfEq33) {
+  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4.json");
+  const Vec band = SBand(spec);
+  EXPECT_NEAR(band(0), 0.00032, 1e-15);  // Δ2 of eq. (35) = 0.2^5
+  EXPECT_NEAR(band(1), 0.00032, 1e-15);
+}
+
+TEST(SpecSimulationTest, SBandFallsBackWithoutDisturbance) {
+  // Fig. 1 has no continuous-law gains and no disturbance: the numerical floor.
+  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig1.json");
+  EXPECT_DOUBLE_EQ(SBand(spec)(0), 1e-6);
+}
+
+TEST(SpecSimulationTest, JsonHasContractKeysAndNoNaN) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4.json");
+  SimulationOptions short_run = spec.simulation;
+  short_run.horizon = 0.5;
+  const SpecSimulation sim = SimulateSpec(spec, "", false, &short_run);
+  const nlohmann::json j = ToJson(spec, sim);
+  EXPECT_EQ(j["status"], "ok");
+  for (const char* key :
+       {"q_error", "qdot_error", "s_band", "final_window_start", "time_resolution"}) {
+    EXPECT_TRUE(j["thresholds"].contains(key)) << key;
+  }
+  ASSERT_EQ(j["joints"].size(), 2u);
+  for (const char* key :
+       {"settle_time_q", "settle_time_qdot", "reach_time_s", "final_abs_q_error",
+        "final_abs_qdot_error", "final_abs_s", "peak_torque", "rms_torque", "chattering_index"}) {
+    EXPECT_TRUE(j["joints"][0].contains(key)) << key;
+  }
+  // 0.5 s is too short to settle |q̃| <= 0.001 from q̃(0) = 3: null, not a number.
+  EXPECT_TRUE(j["joints"][0]["settle_time_q"].is_null());
+  EXPECT_EQ(j.dump().find("NaN"), std::string::npos);
+}
+
+TEST(SpecSimulationTest, RecordsTrajectoryAtRecordInterval) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4.json");
+  SimulationOptions short_run = spec.simulation;
+  short_run.horizon = 0.1;
+  const SpecSimulation sim = SimulateSpec(spec, "", true, &short_run);
+  // record_interval defaults to 1 ms: rows at 0, 1, ..., 100 ms.
+  EXPECT_EQ(sim.trajectory.size(), 101u);
+}
+
+TEST(SpecSimulationTest, LawOverrideRunsOtherLaw) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig2.json");
+  SimulationOptions short_run = spec.simulation;
+  short_run.horizon = 0.2;
+  const SpecSimulation sim = SimulateSpec(spec, "discontinuous_tsm", false, &short_run);
+  EXPECT_EQ(sim.law, "discontinuous_tsm");
+  EXPECT_TRUE(sim.result.ok());
+}
+
+}  // namespace
+}  // namespace tsm
