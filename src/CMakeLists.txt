@@ -28,6 +28,19 @@ target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers)
 add_library(tsm::core ALIAS tsm_core)
 
+# The tuner: NLopt and Ceres stages on top of the simulator.
+add_library(tsm_tune
+  tsm/tune/parameterization.cc
+  tsm/tune/tuning_problem.cc
+  tsm/tune/feasibility.cc
+  tsm/tune/evaluator.cc
+  tsm/tune/nlopt_stages.cc
+  tsm/tune/ceres_stage.cc
+  tsm/tune/tuner.cc
+)
+target_link_libraries(tsm_tune PUBLIC tsm::core PRIVATE NLopt::nlopt Ceres::ceres Threads::Threads)
+add_library(tsm::tune ALIAS tsm_tune)
+
 # The application layer: JSON specs → library objects, I/O, reports.
 add_library(tsm_app
   tsm/spec/json_node.cc
@@ -37,13 +50,15 @@ add_library(tsm_app
   tsm/spec/controller_spec.cc
   tsm/spec/simulation_spec.cc
   tsm/spec/problem_spec.cc
+  tsm/spec/tuning_spec.cc
   tsm/io/atomic_file.cc
   tsm/io/trajectory_csv.cc
   tsm/report/analysis.cc
   tsm/report/spec_simulation.cc
   tsm/report/convergence_check.cc
+  tsm/report/gains_file.cc
   tsm/report/gnuplot.cc
   tsm/report/paper_report.cc
 )
-target_link_libraries(tsm_app PUBLIC tsm::core nlohmann_json::nlohmann_json)
+target_link_libraries(tsm_app PUBLIC tsm::core tsm::tune nlohmann_json::nlohmann_json)
 add_library(tsm::app ALIAS tsm_app)

@@ -15,9 +15,8 @@ int Run(int argc, char** argv) {
   CLI::App app{"tsm-tune: design, tune and verify finite-time terminal-sliding-mode controllers"};
   app.set_version_flag("--version", std::string("tsm-tune ") + TSM_VERSION);
   app.require_subcommand(0, 1);
-  std::string tune_spec;
-  app.add_option("spec", tune_spec, "Problem spec to tune (JSON)");
-  const std::vector<Runner> runners = {AddAnalyzeCommand(app), AddSimulateCommand(app)};
+  const std::vector<Runner> runners = {AddAnalyzeCommand(app), AddSimulateCommand(app),
+                                       AddTuneCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -31,10 +30,6 @@ int Run(int argc, char** argv) {
   for (const Runner& run : runners) {
     const int code = run();
     if (code >= 0) return code;
-  }
-  if (!tune_spec.empty()) {
-    std::cerr << "tsm-tune: tuning is not built yet (issue 3); use 'analyze' or 'simulate'\n";
-    return kExitInternal;
   }
   std::cerr << app.help();
   return kExitBadInput;

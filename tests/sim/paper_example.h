@@ -8,7 +8,6 @@
 // continuous law k1 = k2 = 16, ρ = 0.2; surface β = 0.5, γ = 1.48;
 // horizon 6 s; bands |q̃| ≤ 0.001, |q̃̇| ≤ 0.01 (misprint 3), |s| ≤ Δ = 0.00032
 // (eq. 47).
-#include <cstdio>
 #include <memory>
 #include <utility>
 #include <vector>

@@ -182,6 +182,17 @@ TEST(ProblemSpec, NominalModelMayDifferFromThePlant) {
   EXPECT_EQ(loop.plant, spec.plant);
 }
 
+TEST(ProblemSpec, NominalIdenticalToThePlantIsThePlant) {
+  // Spelled out (as in a resolved spec fed back) it is still no model error.
+  nlohmann::json j = Fig4();
+  j["plant"]["torque_limit"] = 1000;
+  j["nominal"] = {{"model", "hong2002_two_link"}, {"m1", 18.8}, {"m2", 13.2}};
+  const ProblemSpec spec = ParseProblemSpec(j, "x.json");
+  EXPECT_EQ(spec.nominal, spec.plant);
+  j["nominal"]["g"] = 9.81;
+  EXPECT_NE(ParseProblemSpec(j, "x.json").nominal, ParseProblemSpec(j, "x.json").plant);
+}
+
 TEST(ProblemSpec, NominalModelOfAnotherKind) {
   nlohmann::json j = Fig4();
   j["plant"] = {{"model", "planar_2r"}, {"torque_limit", {400, 100}}};
@@ -215,7 +226,9 @@ TEST(ProblemSpec, EachLawNeedsItsOwnGains) {
     ADD_FAILURE() << "accepted a law without its gains";
   } catch (const SpecError& e) {
     EXPECT_EQ(e.json_path(), "/controller");
-    EXPECT_NE(std::string(e.what()).find("needs \"k\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("law \"boundary_layer_tsm\" needs \"k\" (missing)"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(MakeReachingLaw(fig4, "pid"), SpecError);
 

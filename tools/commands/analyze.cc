@@ -5,13 +5,14 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "tsm/report/analysis.h"
+#include "tsm/report/gains_file.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm::cli {
 
 Runner AddAnalyzeCommand(CLI::App& app) {
   struct Options {
-    std::string spec;
+    std::string spec, gains;
     bool json = false;
   };
   auto opt = std::make_shared<Options>();
@@ -19,9 +20,12 @@ Runner AddAnalyzeCommand(CLI::App& app) {
       app.add_subcommand("analyze", "Analytic robustness bounds per joint (eqs. 29-42)");
   cmd->add_option("spec", opt->spec, "Problem spec (JSON)")->required();
   cmd->add_flag("--json", opt->json, "Print JSON instead of a table");
+  cmd->add_option("--gains", opt->gains,
+                  "Use the gains of this gains file (from tsm-tune SPEC.json)");
   return [cmd, opt]() {
     if (!*cmd) return -1;
-    const ProblemSpec spec = LoadProblemSpec(opt->spec);
+    ProblemSpec spec = LoadProblemSpec(opt->spec);
+    if (!opt->gains.empty()) ApplyGainsFile(opt->gains, spec);
     const Analysis analysis = Analyze(spec);
     if (opt->json) {
       nlohmann::json out = ToJson(analysis);

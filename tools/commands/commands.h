@@ -10,5 +10,7 @@ using Runner = std::function<int()>;
 
 Runner AddAnalyzeCommand(CLI::App& app);
 Runner AddSimulateCommand(CLI::App& app);
+/// The main job, `tsm-tune SPEC.json`: registers its options on the app itself.
+Runner AddTuneCommand(CLI::App& app);
 
 }  // namespace tsm::cli

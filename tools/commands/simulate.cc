@@ -7,6 +7,7 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/trajectory_csv.h"
 #include "tsm/report/convergence_check.h"
+#include "tsm/report/gains_file.h"
 #include "tsm/report/spec_simulation.h"
 #include "tsm/spec/problem_spec.h"
 
@@ -14,7 +15,7 @@ namespace tsm::cli {
 
 Runner AddSimulateCommand(CLI::App& app) {
   struct Options {
-    std::string spec, law, csv;
+    std::string spec, law, csv, gains;
     bool json = false, check_convergence = false;
   };
   auto opt = std::make_shared<Options>();
@@ -24,11 +25,14 @@ Runner AddSimulateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"discontinuous_tsm", "boundary_layer_tsm", "continuous_tsm"}));
   cmd->add_option("--csv", opt->csv, "Write the trajectory to this CSV file");
   cmd->add_flag("--json", opt->json, "Print JSON instead of a table");
+  cmd->add_option("--gains", opt->gains,
+                  "Use the gains of this gains file (from tsm-tune SPEC.json)");
   cmd->add_flag("--check-convergence", opt->check_convergence,
                 "Rerun at half the integration step and report which metrics changed");
   return [cmd, opt]() {
     if (!*cmd) return -1;
-    const ProblemSpec spec = LoadProblemSpec(opt->spec);
+    ProblemSpec spec = LoadProblemSpec(opt->spec);
+    if (!opt->gains.empty()) ApplyGainsFile(opt->gains, spec);
     if (!opt->csv.empty()) CheckWritable(opt->csv);  // fail before the run, create nothing
     const SpecSimulation sim = SimulateSpec(spec, opt->law, /*record=*/!opt->csv.empty());
     if (!opt->csv.empty()) WriteFileAtomically(opt->csv, TrajectoryCsv(sim.trajectory));

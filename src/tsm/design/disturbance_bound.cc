@@ -1,12 +1,21 @@
 #include "tsm/design/disturbance_bound.h"
 
 #include <Eigen/LU>
+#include <string>
+
+#include "tsm/common/error.h"
 
 namespace tsm {
 
 Vec AccelerationBoundFromTorque(const Manipulator& nominal, const Reference& reference,
                                 double horizon, const Vec& D, const Vec& omega, int samples) {
   const int n = nominal.dof();
+  if (samples < 1) throw InvalidArgument("samples", std::to_string(samples) + " must be >= 1");
+  RequireAtLeast("horizon", horizon, 0.0);
+  if (D.size() != n || omega.size() != n) {
+    throw InvalidArgument("disturbance.bound",
+                          "expected " + std::to_string(n) + " values per bound");
+  }
   Vec bound = Vec::Zero(n);
   const Vec torque_bound = D + omega;
   for (int k = 0; k <= samples; ++k) {

@@ -38,6 +38,7 @@ struct RobustnessBounds {
 void ValidateJointDesign(const JointDesign& j, int joint);
 
 /// Δ1, Δ2, Δ and the q̃, q̃̇ bounds of eqs. (33)–(35), (41), (42).
+/// Precondition: ValidateJointDesign(j, ...) passed (η < k, 0 < η3 < β).
 RobustnessBounds ComputeRobustnessBounds(const JointDesign& j);
 
 /// q̃̇ bound of eq. (41) for a given ultimate bound Δ on |s|.

@@ -26,7 +26,9 @@ void CheckWritable(const std::string& path) {
   }
   const std::string folder = Folder(path);
   if (!std::filesystem::is_directory(folder, ec)) {
-    throw OutputError(path + ": folder " + folder + " does not exist");
+    throw OutputError(
+        path + ": folder " + folder +
+        (std::filesystem::exists(folder, ec) ? " is not a folder" : " does not exist"));
   }
   if (access(folder.c_str(), W_OK) != 0) {
     throw OutputError(path + ": folder " + folder + " is not writable (" + std::strerror(errno) +

@@ -1,5 +1,7 @@
 #include "tsm/model/hong2002_two_link.h"
 
+#include <string>
+
 #include "tsm/common/error.h"
 
 namespace tsm {
@@ -34,6 +36,10 @@ Vec Hong2002TwoLink::CoriolisTorque(const Vec& /*q*/, const Vec& /*qdot*/) const
 }
 
 std::unique_ptr<Manipulator> Hong2002TwoLink::WithScaledLinks(const Vec& factors) const {
+  if (factors.size() != 2) {
+    throw InvalidArgument(
+        "factors", "expected 2 values (one per link), got " + std::to_string(factors.size()));
+  }
   Hong2002Parameters p = p_;
   p.m1 *= factors(0);
   p.m2 *= factors(1);

@@ -1,6 +1,7 @@
 #include "tsm/model/planar_2r.h"
 
 #include <cmath>
+#include <string>
 
 #include "tsm/common/error.h"
 
@@ -55,6 +56,10 @@ double Planar2R::PotentialEnergy(const Vec& q) const {
 }
 
 std::unique_ptr<Manipulator> Planar2R::WithScaledLinks(const Vec& factors) const {
+  if (factors.size() != 2) {
+    throw InvalidArgument(
+        "factors", "expected 2 values (one per link), got " + std::to_string(factors.size()));
+  }
   Planar2RParameters p = p_;
   p.m1 *= factors(0);
   p.I1 *= factors(0);

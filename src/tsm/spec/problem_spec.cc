@@ -57,10 +57,25 @@ void ParseMargins(const std::optional<JsonNode>& node, ProblemSpec& spec, nlohma
 }
 
 void ParseSpecs(const JsonNode& node, ProblemSpec& spec, nlohmann::json& echo) {
-  node.RequireKeys({"q_error", "qdot_error", "s_band"});
+  node.RequireKeys({"q_error", "qdot_error", "s_band", "settle_deadline", "peak_torque_limit",
+                    "chattering_budget"});
   spec.q_error = PositivePerJoint(node.At("q_error"), spec.dof);
   spec.qdot_error = PositivePerJoint(node.At("qdot_error"), spec.dof);
   echo = {{"q_error", ToJson(spec.q_error)}, {"qdot_error", ToJson(spec.qdot_error)}};
+  if (const auto deadline = node.Find("settle_deadline")) {
+    spec.settle_deadline = deadline->Number();
+    if (!(*spec.settle_deadline > 0.0)) deadline->Expected("a deadline > 0 s");
+    echo["settle_deadline"] = *spec.settle_deadline;
+  }
+  if (const auto limit = node.Find("peak_torque_limit")) {
+    spec.peak_torque_limit = PositivePerJoint(*limit, spec.dof);
+    echo["peak_torque_limit"] = ToJson(*spec.peak_torque_limit);
+  }
+  if (const auto budget = node.Find("chattering_budget")) {
+    spec.chattering_budget = budget->Number();
+    if (!(*spec.chattering_budget > 0.0)) budget->Expected("a budget > 0 N·m/s");
+    echo["chattering_budget"] = *spec.chattering_budget;
+  }
   if (const auto band = node.Find("s_band")) {
     spec.s_band = PositivePerJoint(*band, spec.dof);
     echo["s_band"] = ToJson(*spec.s_band);
@@ -112,7 +127,7 @@ ProblemSpec LoadProblemSpec(const std::string& path) {
 ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file) {
   const JsonNode root(json, file);
   root.RequireKeys({"name", "description", "plant", "nominal", "reference", "initial_state",
-                    "disturbance", "controller", "margins", "specs", "simulation"});
+                    "tuning", "disturbance", "controller", "margins", "specs", "simulation"});
   ProblemSpec spec;
   spec.file = file;
   nlohmann::json& echo = spec.resolved;
@@ -146,6 +161,12 @@ ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file
   MakeReachingLaw(spec, spec.controller.law);
   ParseMargins(root.Find("margins"), spec, echo["margins"]);
   ParseSpecs(root.At("specs"), spec, echo["specs"]);
+  if (const auto tuning = root.Find("tuning")) {
+    tuning->RequireKeys({"box", "objective", "scenarios", "shared_gains", "seed",
+                         "global_evaluations", "local_evaluations", "ceres_iterations",
+                         "time_budget_s", "search_dt"});
+    spec.tuning = tuning->value();  // resolved by MakeTuningSetup (spec/tuning_spec.h)
+  }
   ParseSimulation(root.Find("simulation"), spec.dof, spec, echo["simulation"]);
   return spec;
 }
@@ -165,8 +186,8 @@ std::shared_ptr<const ReachingLaw> MakeReachingLaw(const ProblemSpec& spec,
           ContinuousGains{need(c.k1, "k1"), need(c.k2, "k2"), need(c.rho, "rho")});
     }
     if (law == "boundary_layer_tsm") {
-      return std::make_shared<const BoundaryLayerReaching>(need(c.k, "k"),
-                                                           need(c.epsilon, "epsilon"));
+      const Vec& k = need(c.k, "k");  // in order: argument evaluation order is unspecified
+      return std::make_shared<const BoundaryLayerReaching>(k, need(c.epsilon, "epsilon"));
     }
     if (law == "discontinuous_tsm")
       return std::make_shared<const DiscontinuousReaching>(need(c.k, "k"));

@@ -48,6 +48,10 @@ struct ProblemSpec {
   Vec q_error, qdot_error;  ///< accuracy specs [rad], [rad/s]
   /// Band on |s| for the reach time; default Δ of eq. (33) (see SBand()).
   std::optional<Vec> s_band;
+  std::optional<double> settle_deadline;    ///< tuner: both bands held from this time on [s]
+  std::optional<Vec> peak_torque_limit;     ///< tuner: per joint [N·m]
+  std::optional<double> chattering_budget;  ///< tuner: [N·m/s]
+  std::optional<nlohmann::json> tuning;     ///< the raw "tuning" section (spec/tuning_spec.h)
   SimulationOptions simulation;
   double final_window = 0.0;  ///< [s]
   double hf_cutoff_hz = 50.0;

@@ -1,0 +1,214 @@
+#include "tsm/report/gains_file.h"
+
+#include <cstdio>
+
+#include "tsm/report/analysis.h"
+#include "tsm/report/text_table.h"
+#include "tsm/spec/json_node.h"
+#include "tsm/spec/json_vec.h"
+
+namespace tsm {
+namespace {
+
+nlohmann::json GainsJson(const Gains& g) {
+  return {{"k1", ToJson(g.k1)},
+          {"k2", ToJson(g.k2)},
+          {"rho", ToJson(g.rho)},
+          {"beta", ToJson(g.beta)},
+          {"gamma", ToJson(g.gamma)}};
+}
+
+nlohmann::json PerJoint(const std::vector<JointMetrics>& joints,
+                        const std::function<nlohmann::json(const JointMetrics&)>& f) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const JointMetrics& m : joints) out.push_back(f(m));
+  return out;
+}
+
+nlohmann::json ScenarioJson(const ScenarioOutcome& s, double step) {
+  return {
+      {"scenario", s.scenario},
+      {"step", step},
+      {"status", s.status},
+      {"settle_time_q", PerJoint(s.joints, [](auto& m) { return ToJson(m.settle_time_q); })},
+      {"settle_time_qdot", PerJoint(s.joints, [](auto& m) { return ToJson(m.settle_time_qdot); })},
+      {"final_abs_q_error",
+       PerJoint(s.joints, [](auto& m) { return nlohmann::json(m.final_abs_q_error); })},
+      {"final_abs_qdot_error",
+       PerJoint(s.joints, [](auto& m) { return nlohmann::json(m.final_abs_qdot_error); })},
+      {"peak_torque", PerJoint(s.joints, [](auto& m) { return nlohmann::json(m.peak_torque); })},
+      {"rms_torque", PerJoint(s.joints, [](auto& m) { return nlohmann::json(m.rms_torque); })},
+      {"chattering_index",
+       PerJoint(s.joints, [](auto& m) { return nlohmann::json(m.chattering_index); })},
+      {"meets_specs", s.meets_specs}};
+}
+
+nlohmann::json BoxJson(const SearchBox& b) {
+  return {{"k1", {b.k1.lo, b.k1.hi}},
+          {"k2", {b.k2.lo, b.k2.hi}},
+          {"rho", {b.rho.lo, b.rho.hi}},
+          {"beta", {b.beta.lo, b.beta.hi}},
+          {"gamma", {b.gamma.lo, b.gamma.hi}}};
+}
+
+ProblemSpec WithGains(const ProblemSpec& spec, const Gains& g) {
+  ProblemSpec s = spec;
+  s.controller.law = "continuous_tsm";
+  s.controller.k1 = g.k1;
+  s.controller.k2 = g.k2;
+  s.controller.rho = g.rho;
+  s.controller.beta = g.beta;
+  s.controller.gamma = g.gamma;
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
+                             const TuningResult& r, const std::optional<Evaluation>& baseline) {
+  const Gains& g = *r.gains;
+  nlohmann::json verification = nlohmann::json::array();
+  for (const Verification& v : r.verification) {
+    for (const ScenarioOutcome& s : v.evaluation.scenarios)
+      verification.push_back(ScenarioJson(s, v.options.dt));
+  }
+  nlohmann::json margins_left = nlohmann::json::object();
+  const Evaluation& final_eval = r.verification.front().evaluation;
+  for (size_t i = 0; i < final_eval.constraints.size(); ++i) {
+    margins_left[final_eval.constraint_names[i]] = -final_eval.constraints[i];
+  }
+  nlohmann::json stages = nlohmann::json::array();
+  for (const StageReport& st : r.stages) {
+    stages.push_back(
+        {{"name", st.name},
+         {"algorithm", st.algorithm},
+         {"evaluations", st.evaluations},
+         {"objective", st.found_feasible ? nlohmann::json(st.objective) : nlohmann::json(nullptr)},
+         {"improved", st.improved},
+         {"termination", st.termination}});
+  }
+  nlohmann::json out = {
+      {"spec", spec.name},
+      {"law", "continuous_tsm"},
+      {"gains", GainsJson(g)},
+      {"margins",
+       {{"eta1", ToJson(spec.eta1)}, {"eta2", ToJson(spec.eta2)}, {"eta3", ToJson(spec.eta3)}}},
+      {"bounds", {{"joints", ToJson(Analyze(WithGains(spec, g)))["joints"]}}},
+      {"verification", verification},
+      {"margins_left", margins_left},
+      {"objective", {{"name", setup.problem.weights.Name()}, {"value", final_eval.objective}}},
+      {"optimiser",
+       {{"stages", stages},
+        {"evaluations", r.evaluations},
+        {"ceres_changes", r.ceres_changes},
+        {"search_box", BoxJson(r.feasibility.box)},
+        {"box_shrunk", r.feasibility.shrunk}}},
+      {"seed", setup.options.seed},
+      {"tuning", setup.resolved},
+      {"version", TSM_VERSION},
+  };
+  if (baseline) {
+    out["baseline"] = {
+        {"gains", GainsJson(baseline->gains)},
+        {"objective", baseline->objective},
+        {"feasible", baseline->feasible},
+        {"note",
+         "the spec's own controller, simulated on the same scenarios at the verification step"}};
+  }
+  return out;
+}
+
+std::string TuningSummary(const ProblemSpec& spec, const TuningSetup& setup, const TuningResult& r,
+                          const std::optional<Evaluation>& baseline) {
+  std::string out = "tuning of " + spec.name + ": " + ToString(r.status) + "\n";
+  if (!r.message.empty()) out += "  " + r.message + "\n";
+  for (const std::string& f : r.feasibility.failures) out += "  infeasible: " + f + "\n";
+  for (const std::string& s : r.feasibility.shrunk) out += "  box shrunk: " + s + "\n";
+  char buf[256];
+  for (const StageReport& st : r.stages) {
+    std::snprintf(buf, sizeof buf,
+                  "  stage %-13s %-10.10s %5d evaluations  %8.2f s  objective %s%s  (%s)\n",
+                  st.name.c_str(), st.algorithm.c_str(), st.evaluations, st.seconds,
+                  st.found_feasible ? FormatNumber(st.objective).c_str() : "none",
+                  st.improved ? " (improved)" : "", st.termination.c_str());
+    out += buf;
+  }
+  for (const std::string& c : r.ceres_changes) out += "  ceres changed " + c + "\n";
+  if (!r.gains) return out;
+  const Gains& g = *r.gains;
+  out += "\n" + std::string(26, ' ') + "  tuned" +
+         (baseline ? std::string(22, ' ') + "spec's own" : "") + "\n";
+  auto row = [&](const char* name, const Vec& tuned, const Vec* base) {
+    std::string line = std::string("  ") + name;
+    line.resize(26, ' ');
+    for (int j = 0; j < tuned.size(); ++j) line += " " + FormatNumber(tuned(j));
+    if (base) {
+      line.resize(54, ' ');
+      for (int j = 0; j < base->size(); ++j) line += " " + FormatNumber((*base)(j));
+    }
+    out += line + "\n";
+  };
+  const Gains* b = baseline ? &baseline->gains : nullptr;
+  row("k1", g.k1, b ? &b->k1 : nullptr);
+  row("k2", g.k2, b ? &b->k2 : nullptr);
+  row("rho", g.rho, b ? &b->rho : nullptr);
+  row("beta", g.beta, b ? &b->beta : nullptr);
+  row("gamma", g.gamma, b ? &b->gamma : nullptr);
+  const Evaluation& v = r.verification.front().evaluation;
+  out += "  objective " + setup.problem.weights.Name() + ": " + FormatNumber(v.objective);
+  if (baseline) {
+    out += "   (spec's own: " + FormatNumber(baseline->objective) +
+           (baseline->feasible ? "" : ", does not meet every constraint") + ")";
+  }
+  out += "\n  verification (step " + FormatNumber(r.verification.front().options.dt) + " s and " +
+         FormatNumber(r.verification.back().options.dt) + " s):\n";
+  for (const Verification& ver : r.verification) {
+    for (const ScenarioOutcome& s : ver.evaluation.scenarios) {
+      std::string line = "    " + s.scenario + " @" + FormatNumber(ver.options.dt) + ": ";
+      for (size_t j = 0; j < s.joints.size(); ++j) {
+        const JointMetrics& m = s.joints[j];
+        line += "j" + std::to_string(j + 1) + " settle " + FormatNumber(m.settle_time_q, "-") +
+                "/" + FormatNumber(m.settle_time_qdot, "-") + " s, peak " +
+                FormatNumber(m.peak_torque) + " N m; ";
+      }
+      out += line + (s.meets_specs ? "meets specs" : "FAILS") + "\n";
+    }
+  }
+  out += "  margins left (fraction of each limit):";
+  for (size_t i = 0; i < v.constraints.size(); ++i) {
+    out += (i % 4 == 0 ? "\n    " : "  ") + v.constraint_names[i] + " " +
+           FormatNumber(-v.constraints[i]);
+  }
+  return out + "\n";
+}
+
+void ApplyGainsFile(const std::string& path, ProblemSpec& spec) {
+  const nlohmann::json json = ReadJsonFile(path);
+  const JsonNode root(json, path);
+  if (const auto law = root.Find("law")) {
+    if (law->String() != "continuous_tsm") law->Expected("\"continuous_tsm\"");
+  }
+  const JsonNode gains = root.At("gains");
+  gains.RequireKeys({"k1", "k2", "rho", "beta", "gamma"});
+  auto get = [&](const char* key) {
+    const JsonNode node = gains.At(key);
+    if (!node.value().is_array() || static_cast<int>(node.ArraySize()) != spec.dof) {
+      node.Expected(std::to_string(spec.dof) + " values (the spec " + spec.file + " has " +
+                    std::to_string(spec.dof) + " joints)");
+    }
+    return node.PerJoint(spec.dof);
+  };
+  const Gains g{get("k1"), get("k2"), get("rho"), get("beta"), get("gamma")};
+  ProblemSpec s = WithGains(spec, g);
+  AtNode(gains, [&] {
+    MakeReachingLaw(s, "continuous_tsm");
+    SlidingSurface(g.beta, g.gamma);
+  });
+  spec = s;
+  spec.resolved["controller"] = {{"law", "continuous_tsm"}, {"k1", ToJson(g.k1)},
+                                 {"k2", ToJson(g.k2)},      {"rho", ToJson(g.rho)},
+                                 {"beta", ToJson(g.beta)},  {"gamma", ToJson(g.gamma)},
+                                 {"gains_file", path}};
+}
+
+}  // namespace tsm

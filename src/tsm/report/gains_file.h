@@ -1,0 +1,29 @@
+#pragma once
+// The gains file `tsm-tune SPEC.json` writes, and reading one back
+// (`simulate/analyze --gains`). The file is a pure function of the spec and
+// the seed: it holds no timings, so the same inputs give a byte-identical
+// file whatever the thread count.
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tsm/spec/problem_spec.h"
+#include "tsm/spec/tuning_spec.h"
+
+namespace tsm {
+
+/// The gains file of a successful tuning (status kOk). `baseline` is the
+/// spec's own controller evaluated the same way, when it has one.
+nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
+                             const TuningResult& result, const std::optional<Evaluation>& baseline);
+
+/// Human summary: stages (with timings), the tuned gains next to the spec's
+/// own, objective and per-scenario verification, margins left.
+std::string TuningSummary(const ProblemSpec& spec, const TuningSetup& setup,
+                          const TuningResult& result, const std::optional<Evaluation>& baseline);
+
+/// Replaces the spec's controller by the gains of a gains file (law
+/// continuous_tsm). Throws SpecError naming the gains file and the JSON path
+/// when it is malformed or for another joint count.
+void ApplyGainsFile(const std::string& path, ProblemSpec& spec);
+
+}  // namespace tsm

@@ -1,0 +1,241 @@
+#include "tsm/spec/tuning_spec.h"
+
+#include <algorithm>
+#include <thread>
+
+#include "tsm/report/analysis.h"
+#include "tsm/spec/json_node.h"
+#include "tsm/spec/json_vec.h"
+
+namespace tsm {
+namespace {
+
+Interval ParseInterval(const std::optional<JsonNode>& node, Interval fallback) {
+  if (!node) return fallback;
+  const std::vector<double> v = node->Numbers();
+  if (v.size() != 2 || !(v[0] <= v[1])) node->Expected("[lo, hi] with lo <= hi");
+  return {v[0], v[1]};
+}
+
+SearchBox ParseBox(const std::optional<JsonNode>& node, const ProblemSpec& spec,
+                   nlohmann::json& echo) {
+  // Defaults: a sensible box inside 1 < γ < 2, 0 < ρ < 1, β > η3, k1 > η1, k2 > η2.
+  SearchBox box{{1.05 * spec.eta1.maxCoeff(), 60.0},
+                {1.05 * spec.eta2.maxCoeff(), 200.0},
+                {0.02, 0.9},
+                {1.2 * spec.eta3.maxCoeff(), std::max(2.0, 2.0 * spec.eta3.maxCoeff())},
+                {1.05, 1.95}};
+  if (node) {
+    node->RequireKeys({"k1", "k2", "rho", "beta", "gamma"});
+    box.k1 = ParseInterval(node->Find("k1"), box.k1);
+    box.k2 = ParseInterval(node->Find("k2"), box.k2);
+    box.rho = ParseInterval(node->Find("rho"), box.rho);
+    box.beta = ParseInterval(node->Find("beta"), box.beta);
+    box.gamma = ParseInterval(node->Find("gamma"), box.gamma);
+  }
+  const JsonNode where = node ? *node : JsonNode(echo, spec.file, "/tuning/box");
+  auto require = [&](const char* key, const Interval& in, double lo, double hi, const char* why) {
+    if (!(in.lo > lo && in.hi < hi)) {
+      throw SpecError(spec.file, where.path() + "/" + key,
+                      "expected an interval inside (" + FormatValue(lo) + ", " + FormatValue(hi) +
+                          ") (" + why + "), found [" + FormatValue(in.lo) + ", " +
+                          FormatValue(in.hi) + "]");
+    }
+  };
+  require("k1", box.k1, spec.eta1.maxCoeff(), 1e9, "k1 > eta1");
+  require("k2", box.k2, spec.eta2.maxCoeff(), 1e9, "k2 > eta2");
+  require("rho", box.rho, 0.0, 1.0, "0 < rho < 1");
+  require("beta", box.beta, spec.eta3.maxCoeff(), 1e6, "beta > eta3");
+  require("gamma", box.gamma, 1.0, 2.0, "1 < gamma < 2");
+  echo = {{"k1", {box.k1.lo, box.k1.hi}},
+          {"k2", {box.k2.lo, box.k2.hi}},
+          {"rho", {box.rho.lo, box.rho.hi}},
+          {"beta", {box.beta.lo, box.beta.hi}},
+          {"gamma", {box.gamma.lo, box.gamma.hi}}};
+  return box;
+}
+
+ObjectiveWeights ParseObjective(const std::optional<JsonNode>& node, nlohmann::json& echo) {
+  ObjectiveWeights w;
+  if (!node) {
+    w.peak_torque = 1.0;
+  } else if (node->value().is_string()) {
+    const std::string name =
+        node->Choice({"peak_torque", "rms_torque", "settle_time", "chattering"});
+    (name == "peak_torque"   ? w.peak_torque
+     : name == "rms_torque"  ? w.rms_torque
+     : name == "settle_time" ? w.settle_time
+                             : w.chattering) = 1.0;
+  } else {
+    node->RequireKeys({"peak_torque", "rms_torque", "settle_time", "chattering"});
+    w.peak_torque = node->NumberOr("peak_torque", 0.0);
+    w.rms_torque = node->NumberOr("rms_torque", 0.0);
+    w.settle_time = node->NumberOr("settle_time", 0.0);
+    w.chattering = node->NumberOr("chattering", 0.0);
+    const double sum = w.peak_torque + w.rms_torque + w.settle_time + w.chattering;
+    if (std::min({w.peak_torque, w.rms_torque, w.settle_time, w.chattering}) < 0.0 ||
+        !(sum > 0.0)) {
+      node->Expected("non-negative weights, at least one > 0");
+    }
+  }
+  echo = {{"peak_torque", w.peak_torque},
+          {"rms_torque", w.rms_torque},
+          {"settle_time", w.settle_time},
+          {"chattering", w.chattering}};
+  return w;
+}
+
+Disturbance ScenarioDisturbance(const std::string& kind, double omega, const ProblemSpec& spec) {
+  Disturbance d;
+  d.level = spec.disturbance.disturbance.level;
+  const Vec& bound = spec.disturbance.bound;
+  const int n = spec.dof;
+  if (kind == "spec") {
+    d = spec.disturbance.disturbance;
+  } else if (kind == "constant_plus") {
+    d.signals = {std::make_shared<const ConstantDisturbance>(bound)};
+  } else if (kind == "constant_minus") {
+    d.signals = {std::make_shared<const ConstantDisturbance>(Vec(-bound))};
+  } else if (kind == "sinusoid") {
+    d.signals = {
+        std::make_shared<const SinusoidDisturbance>(bound, Vec::Constant(n, omega), Vec::Zero(n))};
+  }
+  return d;
+}
+
+Scenario ParseScenario(const JsonNode& node, const ProblemSpec& spec, nlohmann::json& echo) {
+  node.RequireKeys({"name", "disturbance", "omega", "initial_state", "link_scale"});
+  Scenario s;
+  const std::string kind =
+      node.Has("disturbance")
+          ? node.At("disturbance")
+                .Choice({"spec", "constant_plus", "constant_minus", "sinusoid", "none"})
+          : "spec";
+  const double omega = node.NumberOr("omega", 1.0);
+  s.name = node.Has("name") ? node.At("name").String() : kind;
+  s.disturbance = ScenarioDisturbance(kind, omega, spec);
+  s.q0 = spec.q0;
+  s.qdot0 = spec.qdot0;
+  if (const auto init = node.Find("initial_state")) {
+    init->RequireKeys({"q", "qdot"});
+    s.q0 = init->PerJointOr("q", spec.dof, 0.0);
+    if (!init->Has("q")) s.q0 = spec.q0;
+    s.qdot0 = init->PerJointOr("qdot", spec.dof, 0.0);
+  }
+  s.plant = spec.plant;
+  Vec scale = Vec::Ones(spec.dof);
+  if (const auto ls = node.Find("link_scale")) {
+    scale = ls->PerJoint(spec.dof);
+    for (int i = 0; i < spec.dof; ++i) {
+      if (!(scale(i) > 0.0)) ls->Expected("factors > 0");
+    }
+    s.plant = std::shared_ptr<const Manipulator>(spec.plant->WithScaledLinks(scale));
+  }
+  echo = {{"name", s.name},
+          {"disturbance", kind},
+          {"omega", omega},
+          {"initial_state", {{"q", ToJson(s.q0)}, {"qdot", ToJson(s.qdot0)}}},
+          {"link_scale", ToJson(scale)}};
+  return s;
+}
+
+std::vector<Scenario> ParseScenarios(const std::optional<JsonNode>& node, const ProblemSpec& spec,
+                                     nlohmann::json& echo) {
+  echo = nlohmann::json::array();
+  std::vector<Scenario> out;
+  if (!node) {  // the four required scenarios
+    const nlohmann::json defaults = nlohmann::json::parse(R"([
+      {"name": "spec_disturbance", "disturbance": "spec"},
+      {"name": "constant_plus_bound", "disturbance": "constant_plus"},
+      {"name": "constant_minus_bound", "disturbance": "constant_minus"},
+      {"name": "sinusoid_at_bound", "disturbance": "sinusoid", "omega": 1.0}])");
+    for (size_t i = 0; i < defaults.size(); ++i) {
+      nlohmann::json e;
+      out.push_back(ParseScenario(
+          JsonNode(defaults[i], spec.file, "/tuning/scenarios/" + std::to_string(i)), spec, e));
+      echo.push_back(e);
+    }
+    return out;
+  }
+  if (node->ArraySize() == 0) node->Expected("at least one scenario");
+  for (size_t i = 0; i < node->ArraySize(); ++i) {
+    nlohmann::json e;
+    out.push_back(ParseScenario(node->Element(i), spec, e));
+    echo.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::optional<Gains> SpecGains(const ProblemSpec& spec) {
+  const ControllerSpec& c = spec.controller;
+  if (!c.k1 || !c.k2 || !c.rho) return std::nullopt;
+  return Gains{*c.k1, *c.k2, *c.rho, c.beta, c.gamma};
+}
+
+TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
+  TuningSetup t;
+  static const nlohmann::json kEmpty = nlohmann::json::object();
+  const nlohmann::json& raw = spec.tuning ? *spec.tuning : kEmpty;
+  const JsonNode node(raw, spec.file, "/tuning");
+  node.RequireKeys({"box", "objective", "scenarios", "shared_gains", "seed", "global_evaluations",
+                    "local_evaluations", "ceres_iterations", "time_budget_s", "search_dt"});
+  nlohmann::json& echo = t.resolved;
+  TuningProblem& p = t.problem;
+  TuningOptions& o = t.options;
+  p.nominal = spec.nominal;
+  p.reference = spec.reference;
+  p.torque_limit = spec.torque_limit;
+  p.d_bar = LumpedDisturbanceBound(spec);
+  p.eta1 = spec.eta1;
+  p.eta2 = spec.eta2;
+  p.eta3 = spec.eta3;
+  p.specs = {spec.q_error, spec.qdot_error, spec.settle_deadline, spec.peak_torque_limit,
+             spec.chattering_budget};
+  p.weights = ParseObjective(node.Find("objective"), echo["objective"]);
+  p.scenarios = ParseScenarios(node.Find("scenarios"), spec, echo["scenarios"]);
+  p.final_window = spec.final_window;
+  p.hf_cutoff_hz = spec.hf_cutoff_hz;
+  p.threads = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  o.box = ParseBox(node.Find("box"), spec, echo["box"]);
+  o.shared_gains = node.Has("shared_gains") ? node.At("shared_gains").Bool() : true;
+  o.seed = static_cast<std::uint64_t>(node.Has("seed") ? node.At("seed").Integer(0, 1LL << 53) : 0);
+  o.global_evaluations = static_cast<int>(node.Has("global_evaluations")
+                                              ? node.At("global_evaluations").Integer(1, 1000000)
+                                              : o.global_evaluations);
+  o.local_evaluations = static_cast<int>(node.Has("local_evaluations")
+                                             ? node.At("local_evaluations").Integer(0, 1000000)
+                                             : o.local_evaluations);
+  o.ceres_iterations =
+      static_cast<int>(node.Has("ceres_iterations") ? node.At("ceres_iterations").Integer(0, 1000)
+                                                    : o.ceres_iterations);
+  o.time_budget_s = node.NumberOr("time_budget_s", o.time_budget_s);
+  if (!(o.time_budget_s > 0.0)) node.At("time_budget_s").Expected("a time budget > 0 s");
+  o.start = SpecGains(spec);
+
+  // Search at a coarser step in the continuous implementation; verify at the
+  // spec's own step and at half of it.
+  const bool sampled = spec.simulation.implementation == Implementation::kSampled;
+  p.simulation = spec.simulation;
+  const double search_dt =
+      node.NumberOr("search_dt", sampled ? spec.simulation.dt : std::max(spec.simulation.dt, 5e-4));
+  if (!(search_dt > 0.0 && search_dt <= spec.simulation.horizon))
+    node.At("search_dt").Expected("a step in (0, horizon] s");
+  p.simulation.dt = search_dt;
+  p.simulation.min_step = std::min(p.simulation.min_step, search_dt / 2.0);
+  o.verify = spec.simulation;
+  o.verify_fine = spec.simulation;
+  o.verify_fine.dt = spec.simulation.dt / 2.0;
+  o.verify_fine.min_step = std::min(o.verify_fine.min_step, o.verify_fine.dt / 2.0);
+  echo["shared_gains"] = o.shared_gains;
+  echo["seed"] = o.seed;
+  echo["global_evaluations"] = o.global_evaluations;
+  echo["local_evaluations"] = o.local_evaluations;
+  echo["ceres_iterations"] = o.ceres_iterations;
+  echo["time_budget_s"] = o.time_budget_s;
+  echo["search_dt"] = search_dt;
+  return t;
+}
+
+}  // namespace tsm

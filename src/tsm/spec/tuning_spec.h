@@ -1,0 +1,26 @@
+#pragma once
+// The "tuning" section of a problem spec (and the tuning-related "specs"
+// fields) resolved into a TuningProblem and TuningOptions.
+#include <nlohmann/json.hpp>
+
+#include "tsm/spec/problem_spec.h"
+#include "tsm/tune/tuner.h"
+
+namespace tsm {
+
+struct TuningSetup {
+  TuningProblem problem;
+  TuningOptions options;
+  nlohmann::json resolved;  ///< the tuning section with every default filled in
+};
+
+/// Builds the tuning problem of `spec` (its "tuning" section, or all
+/// defaults when absent). `threads` <= 0 means all cores. Throws SpecError
+/// naming the JSON path on bad input.
+TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads);
+
+/// The spec's own controller gains as a Gains (for comparison and as the
+/// global search's start point); empty when the spec lacks k1, k2 or rho.
+std::optional<Gains> SpecGains(const ProblemSpec& spec);
+
+}  // namespace tsm

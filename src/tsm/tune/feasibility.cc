@@ -1,0 +1,86 @@
+#include "tsm/tune/feasibility.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "tsm/design/inverse_design.h"
+#include "tsm/design/robustness_bounds.h"
+
+namespace tsm {
+namespace {
+
+std::string Fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// ρ in the box that gives the smallest Δ2 = (d̄/(k2 − η2))^(1/ρ).
+double BestRho(double ratio, const Interval& rho) { return ratio < 1.0 ? rho.lo : rho.hi; }
+
+}  // namespace
+
+FeasibilityReport CheckAnalyticFeasibility(const TuningProblem& p, const SearchBox& in) {
+  FeasibilityReport r;
+  r.box = in;
+  SearchBox& box = r.box;
+  for (int j = 0; j < p.dof(); ++j) {
+    const std::string joint = "joint " + std::to_string(j + 1);
+    const double ratio = p.d_bar(j) / (box.k2.hi - p.eta2(j));
+    JointDesign best{p.d_bar(j),  box.k1.hi,    box.k2.hi, BestRho(ratio, box.rho),
+                     box.beta.hi, box.gamma.lo, p.eta1(j), p.eta2(j),
+                     p.eta3(j)};
+    const RobustnessBounds b = ComputeRobustnessBounds(best);
+    const std::string corner = " at the most favourable corner of the box (k1 = " + Fmt(best.k1) +
+                               ", k2 = " + Fmt(best.k2) + ", rho = " + Fmt(best.rho) +
+                               ", beta = " + Fmt(best.beta) + ", gamma = " + Fmt(best.gamma) + ")";
+    if (b.q_error_bound > p.specs.q_error(j)) {
+      r.failures.push_back(joint + ": the |q~| bound of eq. (42) is " + Fmt(b.q_error_bound) +
+                           " rad > the spec " + Fmt(p.specs.q_error(j)) + " rad (" +
+                           Fmt(100.0 * (b.q_error_bound / p.specs.q_error(j) - 1.0)) + " % over)" +
+                           corner);
+    }
+    if (b.qdot_error_bound > p.specs.qdot_error(j)) {
+      r.failures.push_back(joint + ": the |q~dot| bound of eq. (41) is " + Fmt(b.qdot_error_bound) +
+                           " rad/s > the spec " + Fmt(p.specs.qdot_error(j)) + " rad/s (" +
+                           Fmt(100.0 * (b.qdot_error_bound / p.specs.qdot_error(j) - 1.0)) +
+                           " % over)" + corner);
+    }
+    if (!r.failures.empty()) continue;
+
+    // γ above the eq. (41) limit at the smallest Δ of the box fails everywhere.
+    const double a = b.delta / (box.beta.hi - p.eta3(j));
+    if (a < 1.0 && p.specs.qdot_error(j) < 1.0) {
+      const double gamma_max = std::log(a) / std::log(p.specs.qdot_error(j));
+      if (gamma_max < box.gamma.hi) {
+        r.shrunk.push_back("gamma <= " + Fmt(gamma_max) +
+                           " (eq. 41 at the smallest Delta of the box, " + joint + ")");
+        box.gamma.hi = std::max(box.gamma.lo, gamma_max);
+      }
+    }
+    // If Δ1 cannot reach the required Δ anywhere, Δ2 must (eq. 35): k2 bounded below.
+    const InverseDesign inv =
+        ComputeInverseDesign(best, {p.specs.q_error(j), p.specs.qdot_error(j)}, j);
+    if (b.delta1 > std::min(inv.delta_required, inv.delta_required_qdot)) {
+      JointDesign at_lo = best;
+      at_lo.rho = box.rho.lo;
+      const double k2_min =
+          ComputeInverseDesign(at_lo, {p.specs.q_error(j), p.specs.qdot_error(j)}, j).k2_min;
+      if (k2_min > box.k2.lo && k2_min <= box.k2.hi) {
+        r.shrunk.push_back("k2 >= " + Fmt(k2_min) + " (eq. 35 with Delta1 out of reach, " + joint +
+                           ")");
+        box.k2.lo = k2_min;
+      }
+      if (inv.rho_max && *inv.rho_max < box.rho.hi && *inv.rho_max >= box.rho.lo) {
+        r.shrunk.push_back("rho <= " + Fmt(*inv.rho_max) + " (eq. 35 at the largest k2, " + joint +
+                           ")");
+        box.rho.hi = *inv.rho_max;
+      }
+    }
+  }
+  r.feasible = r.failures.empty();
+  return r;
+}
+
+}  // namespace tsm

@@ -1,0 +1,24 @@
+#pragma once
+// Analytic feasibility first (issue 3, method step 1): shrink the search box
+// to where the bounds of eqs. (33)–(42) can meet the accuracy specs, or say
+// which bound fails everywhere in the box and by how much.
+#include <string>
+#include <vector>
+
+#include "tsm/tune/tuning_problem.h"
+
+namespace tsm {
+
+struct FeasibilityReport {
+  bool feasible = false;
+  SearchBox box;                      ///< the shrunk box (== input when nothing shrank)
+  std::vector<std::string> shrunk;    ///< one line per shrunk interval, with the reason
+  std::vector<std::string> failures;  ///< one line per failing bound (when infeasible)
+};
+
+/// Uses the most favourable corner of the box for each bound: largest k1,
+/// k2 and β, smallest γ, and the ρ that minimises Δ2. A bound that fails
+/// there fails everywhere in the box.
+FeasibilityReport CheckAnalyticFeasibility(const TuningProblem& problem, const SearchBox& box);
+
+}  // namespace tsm

@@ -1,0 +1,113 @@
+#include "tsm/tune/nlopt_stages.h"
+
+#include <algorithm>
+#include <chrono>
+#include <nlopt.hpp>
+
+namespace tsm {
+namespace {
+
+struct Context {
+  Evaluator* evaluator;
+  int stage_evaluations = 0;
+  int max_evaluations = 0;
+  int start_count = 0;
+};
+
+void CheckBudget(Context& c) {
+  if (c.evaluator->Exhausted() || c.evaluator->evaluations() - c.start_count >= c.max_evaluations) {
+    throw nlopt::forced_stop();
+  }
+}
+
+double Objective(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
+  auto& c = *static_cast<Context*>(data);
+  CheckBudget(c);
+  return c.evaluator->Evaluate(x).objective;
+}
+
+void Constraints(unsigned m, double* result, unsigned n, const double* x, double* /*grad*/,
+                 void* data) {
+  auto& c = *static_cast<Context*>(data);
+  const Evaluation& e = c.evaluator->Evaluate(std::vector<double>(x, x + n));
+  for (unsigned i = 0; i < m; ++i) result[i] = e.constraints[i];
+}
+
+std::string ResultName(nlopt::result r) {
+  switch (r) {
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stopval reached";
+    case nlopt::FTOL_REACHED:
+      return "ftol reached";
+    case nlopt::XTOL_REACHED:
+      return "xtol reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "evaluation budget reached";
+    case nlopt::MAXTIME_REACHED:
+      return "time budget reached";
+    default:
+      return "nlopt result " + std::to_string(static_cast<int>(r));
+  }
+}
+
+StageReport Run(Evaluator& ev, std::vector<double>& x, int max_evaluations, nlopt::algorithm alg,
+                const char* name, const char* alg_name, std::uint64_t seed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double best_before = ev.best().empty() ? 0.0 : ev.best().front().second.objective;
+  const bool had_best = !ev.best().empty();
+  StageReport r;
+  r.name = name;
+  r.algorithm = alg_name;
+  Context c{&ev, 0, max_evaluations, ev.evaluations()};
+  const unsigned m = static_cast<unsigned>(x.size());
+  try {
+    nlopt::opt opt(alg, m);
+    opt.set_lower_bounds(std::vector<double>(m, 0.0));
+    opt.set_upper_bounds(std::vector<double>(m, 1.0));
+    opt.set_min_objective(Objective, &c);
+    opt.add_inequality_mconstraint(Constraints, &c,
+                                   std::vector<double>(ev.problem().NumConstraints(), 1e-9));
+    opt.set_maxeval(4 * max_evaluations + 50);  // skipped (analytic) points are cheap
+    if (alg == nlopt::GN_ISRES) {
+      nlopt::srand(seed);
+      opt.set_population(std::max(16u, 4 * m + 8));
+    } else {
+      opt.set_initial_step(std::vector<double>(m, 0.05));
+      opt.set_xtol_rel(1e-4);
+    }
+    double f = 0.0;
+    r.termination = ResultName(opt.optimize(x, f));
+  } catch (const nlopt::forced_stop&) {
+    r.termination = "stopped: evaluation or time budget exhausted";
+  } catch (const nlopt::roundoff_limited&) {
+    r.termination = "roundoff-limited (the optimiser could not make further progress)";
+  } catch (const std::invalid_argument& e) {
+    r.termination = std::string("invalid arguments: ") + e.what();
+  } catch (const std::exception& e) {
+    r.termination = std::string("failure: ") + e.what();
+  }
+  r.evaluations = ev.evaluations() - c.start_count;
+  r.found_feasible = !ev.best().empty();
+  if (r.found_feasible) {
+    r.objective = ev.best().front().second.objective;
+    r.improved = !had_best || r.objective < best_before;
+    x = ev.best().front().first;
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace
+
+StageReport RunNloptGlobal(Evaluator& evaluator, std::vector<double>& x, int max_evaluations,
+                           std::uint64_t seed) {
+  return Run(evaluator, x, max_evaluations, nlopt::GN_ISRES, "nlopt-global", "GN_ISRES", seed);
+}
+
+StageReport RunNloptLocal(Evaluator& evaluator, std::vector<double>& x, int max_evaluations) {
+  return Run(evaluator, x, max_evaluations, nlopt::LN_COBYLA, "nlopt-local", "LN_COBYLA", 0);
+}
+
+}  // namespace tsm

@@ -1,0 +1,89 @@
+#include "tsm/tune/tuner.h"
+
+#include "tsm/tune/ceres_stage.h"
+#include "tsm/tune/evaluator.h"
+#include "tsm/tune/nlopt_stages.h"
+
+namespace tsm {
+namespace {
+
+// Verifies the candidates in `ev.best()` in order; the first that meets every
+// constraint at both verification steps wins.
+bool Verify(const TuningProblem& problem, const TuningOptions& o, const Evaluator& ev,
+            TuningResult& r) {
+  for (const auto& [x, e] : ev.best()) {
+    std::vector<Verification> v;
+    bool ok = true;
+    for (const SimulationOptions* opt : {&o.verify, &o.verify_fine}) {
+      v.push_back({*opt, problem.Evaluate(e.gains, opt)});
+      ok = ok && v.back().evaluation.feasible;
+    }
+    r.verification = v;
+    r.best = e;
+    if (ok) {
+      r.gains = e.gains;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::string ToString(TuningStatus status) {
+  switch (status) {
+    case TuningStatus::kOk:
+      return "ok";
+    case TuningStatus::kAnalyticallyInfeasible:
+      return "analytically_infeasible";
+    case TuningStatus::kNoFeasibleCandidate:
+      return "no_feasible_candidate";
+    case TuningStatus::kVerificationFailed:
+      return "verification_failed";
+  }
+  return "unknown";
+}
+
+TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
+  TuningResult r;
+  r.feasibility = CheckAnalyticFeasibility(problem, o.box);
+  if (!r.feasibility.feasible) {
+    r.status = TuningStatus::kAnalyticallyInfeasible;
+    r.message = "no point of the search box can meet the accuracy specs analytically";
+    return r;
+  }
+  const Parameterization param(r.feasibility.box, problem.dof(), o.shared_gains);
+  Evaluator ev(problem, param,
+               o.global_evaluations + o.local_evaluations + 40 * o.ceres_iterations + 50,
+               o.time_budget_s);
+  std::vector<double> x =
+      o.start ? param.FromGains(*o.start) : std::vector<double>(param.size(), 0.5);
+
+  r.stages.push_back(RunNloptGlobal(ev, x, o.global_evaluations, o.seed));
+  if (!ev.best().empty()) {
+    r.stages.push_back(RunNloptLocal(ev, x, o.local_evaluations));
+    CeresStageResult c = RunCeresStage(ev, x, o.ceres_iterations);
+    r.stages.push_back(c.report);
+    r.ceres_changes = c.changes;
+  }
+  r.evaluations = ev.evaluations();
+  if (ev.best().empty()) {
+    r.status = TuningStatus::kNoFeasibleCandidate;
+    r.message = "the search found no gains meeting every constraint on every scenario (" +
+                std::to_string(ev.evaluations()) +
+                " simulated candidates); widen the box, relax "
+                "the specs or raise the evaluation budget";
+    return r;
+  }
+  if (!Verify(problem, o, ev, r)) {
+    r.status = TuningStatus::kVerificationFailed;
+    r.message =
+        "the best candidates meet the constraints at the search step but not at the "
+        "verification steps";
+    return r;
+  }
+  r.status = TuningStatus::kOk;
+  return r;
+}
+
+}  // namespace tsm

@@ -1,0 +1,59 @@
+#pragma once
+// The whole tuning method (issue 3): analytic feasibility, NLopt global
+// search, NLopt local polish, Ceres refinement, final verification at the
+// search step and at a finer step.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tsm/tune/feasibility.h"
+#include "tsm/tune/parameterization.h"
+#include "tsm/tune/stage_report.h"
+#include "tsm/tune/tuning_problem.h"
+
+namespace tsm {
+
+struct TuningOptions {
+  SearchBox box;
+  bool shared_gains = true;
+  std::uint64_t seed = 0;
+  int global_evaluations = 200;  ///< simulated evaluations for GN_ISRES
+  int local_evaluations = 60;    ///< for LN_COBYLA
+  int ceres_iterations = 3;
+  double time_budget_s =
+      300.0;  ///< wall-clock cap for all stages (binding makes results timing-dependent)
+  std::optional<Gains> start;  ///< start point of the global search (default: box centre)
+  /// Verification steps: the implementation's own step and a finer one.
+  SimulationOptions verify, verify_fine;
+};
+
+enum class TuningStatus {
+  kOk,                      ///< gains found and verified
+  kAnalyticallyInfeasible,  ///< no point of the box meets eqs. (41)/(42)
+  kNoFeasibleCandidate,     ///< the search found no candidate meeting every constraint
+  kVerificationFailed,      ///< feasible at the search step, not at the verification steps
+};
+
+struct Verification {
+  SimulationOptions options;
+  Evaluation evaluation;
+};
+
+struct TuningResult {
+  TuningStatus status = TuningStatus::kNoFeasibleCandidate;
+  std::string message;
+  FeasibilityReport feasibility;
+  std::vector<StageReport> stages;
+  std::vector<std::string> ceres_changes;
+  std::optional<Gains> gains;              ///< the verified gains (status kOk)
+  std::optional<Evaluation> best;          ///< at the search step
+  std::vector<Verification> verification;  ///< at verify and verify_fine
+  int evaluations = 0;
+};
+
+TuningResult Tune(const TuningProblem& problem, const TuningOptions& options);
+
+std::string ToString(TuningStatus status);
+
+}  // namespace tsm

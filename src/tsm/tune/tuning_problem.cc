@@ -1,0 +1,167 @@
+#include "tsm/tune/tuning_problem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "tsm/control/reaching_laws/continuous.h"
+#include "tsm/control/tsm_controller.h"
+#include "tsm/design/robustness_bounds.h"
+#include "tsm/sim/closed_loop.h"
+#include "tsm/sim/simulator.h"
+
+namespace tsm {
+namespace {
+
+// Constraint value of a settle time against the deadline: unheld counts as
+// twice the horizon.
+double SettleConstraint(const std::optional<double>& t, double deadline, double horizon) {
+  return t.value_or(2.0 * horizon) / deadline - 1.0;
+}
+
+double SettleTime(const JointMetrics& m, double horizon) {
+  return std::max(m.settle_time_q.value_or(horizon), m.settle_time_qdot.value_or(horizon));
+}
+
+}  // namespace
+
+std::string ObjectiveWeights::Name() const {
+  std::string name;
+  auto add = [&](double w, const char* what) {
+    if (w == 0.0) return;
+    if (!name.empty()) name += " + ";
+    name += (w == 1.0 ? std::string() : std::to_string(w) + "*") + what;
+  };
+  add(peak_torque, "peak_torque");
+  add(rms_torque, "rms_torque");
+  add(settle_time, "settle_time");
+  add(chattering, "chattering");
+  return name;
+}
+
+int TuningProblem::NumConstraints() const {
+  int per_joint = 4;  // eq. (42), eq. (41), settle q, settle qdot
+  if (specs.peak_torque_limit) ++per_joint;
+  if (specs.chattering_budget) ++per_joint;
+  return per_joint * dof();
+}
+
+std::vector<double> TuningProblem::AnalyticConstraints(const Gains& g) const {
+  std::vector<double> c;
+  for (int j = 0; j < dof(); ++j) {
+    const JointDesign d{d_bar(j),   g.k1(j), g.k2(j), g.rho(j), g.beta(j),
+                        g.gamma(j), eta1(j), eta2(j), eta3(j)};
+    const RobustnessBounds b = ComputeRobustnessBounds(d);
+    c.push_back(b.q_error_bound / specs.q_error(j) - 1.0);        // eq. (42)
+    c.push_back(b.qdot_error_bound / specs.qdot_error(j) - 1.0);  // eq. (41)
+  }
+  return c;
+}
+
+Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* options) const {
+  const SimulationOptions& opt = options ? *options : simulation;
+  Evaluation e;
+  e.gains = gains;
+  const std::vector<double> analytic = AnalyticConstraints(gains);
+  e.analytic_ok = std::all_of(analytic.begin(), analytic.end(), [](double v) { return v <= 0.0; });
+
+  auto controller = std::make_shared<const TsmController>(
+      nominal, SlidingSurface(gains.beta, gains.gamma),
+      std::make_shared<const ContinuousReaching>(ContinuousGains{gains.k1, gains.k2, gains.rho}));
+  const MetricThresholds thresholds{specs.q_error, specs.qdot_error, Vec::Constant(dof(), 1e-6),
+                                    final_window, hf_cutoff_hz};
+  e.scenarios.resize(scenarios.size());
+  auto run = [&](size_t i) {
+    const Scenario& sc = scenarios[i];
+    ClosedLoop loop{sc.plant, torque_limit, reference, controller, sc.disturbance, sc.q0, sc.qdot0};
+    MetricsAccumulator metrics(thresholds, torque_limit, opt.horizon);
+    const SimulationResult r = Simulate(loop, opt, {&metrics});
+    e.scenarios[i] = {sc.name, r.ok(), ToString(r.status), metrics.Finish(r.ok()), false};
+  };
+  const size_t workers = std::min<size_t>(std::max(1, threads), scenarios.size());
+  if (workers <= 1) {
+    for (size_t i = 0; i < scenarios.size(); ++i) run(i);
+  } else {
+    std::vector<std::thread> pool;
+    for (size_t w = 0; w < workers; ++w) {
+      pool.emplace_back([&, w] {
+        for (size_t i = w; i < scenarios.size(); i += workers) run(i);
+      });
+    }
+    for (std::thread& t : pool) t.join();
+  }
+  e.simulated = true;
+
+  // Constraints, joint by joint, worst scenario.
+  const int n = dof();
+  const double deadline = specs.settle_deadline.value_or(0.0);
+  double peak = 0.0, rms = 0.0, settle = 0.0, chatter = 0.0;
+  for (int j = 0; j < n; ++j) {
+    double c_q = -1.0, c_qd = -1.0, c_peak = -1.0, c_chat = -1.0;
+    for (ScenarioOutcome& s : e.scenarios) {
+      const JointMetrics& m = s.joints[j];
+      const double fail = s.ok ? 0.0 : 1.0;  // a failed run violates everything
+      if (specs.settle_deadline) {
+        c_q = std::max(c_q, SettleConstraint(m.settle_time_q, deadline, opt.horizon) + fail);
+        c_qd = std::max(c_qd, SettleConstraint(m.settle_time_qdot, deadline, opt.horizon) + fail);
+      } else {
+        c_q = std::max(c_q, m.final_abs_q_error / specs.q_error(j) - 1.0 + fail);
+        c_qd = std::max(c_qd, m.final_abs_qdot_error / specs.qdot_error(j) - 1.0 + fail);
+      }
+      if (specs.peak_torque_limit) {
+        c_peak = std::max(c_peak, m.peak_torque / (*specs.peak_torque_limit)(j)-1.0 + fail);
+      }
+      if (specs.chattering_budget) {
+        c_chat = std::max(c_chat, m.chattering_index / *specs.chattering_budget - 1.0 + fail);
+      }
+      peak = std::max(peak, m.peak_torque);
+      rms = std::max(rms, m.rms_torque);
+      settle = std::max(settle, SettleTime(m, opt.horizon));
+      chatter = std::max(chatter, m.chattering_index);
+    }
+    const std::string idx = "[" + std::to_string(j) + "]";
+    e.constraints.push_back(analytic[2 * j]);
+    e.constraint_names.push_back("q_error_bound" + idx);
+    e.constraints.push_back(analytic[2 * j + 1]);
+    e.constraint_names.push_back("qdot_error_bound" + idx);
+    e.constraints.push_back(c_q);
+    e.constraint_names.push_back((specs.settle_deadline ? "settle_time_q" : "final_abs_q_error") +
+                                 idx);
+    e.constraints.push_back(c_qd);
+    e.constraint_names.push_back(
+        (specs.settle_deadline ? "settle_time_qdot" : "final_abs_qdot_error") + idx);
+    if (specs.peak_torque_limit) {
+      e.constraints.push_back(c_peak);
+      e.constraint_names.push_back("peak_torque" + idx);
+    }
+    if (specs.chattering_budget) {
+      e.constraints.push_back(c_chat);
+      e.constraint_names.push_back("chattering_index" + idx);
+    }
+  }
+  e.objective = weights.peak_torque * peak + weights.rms_torque * rms +
+                weights.settle_time * settle + weights.chattering * chatter;
+  e.feasible = std::all_of(e.constraints.begin(), e.constraints.end(),
+                           [](double v) { return v <= 0.0 && std::isfinite(v); }) &&
+               std::isfinite(e.objective);
+  for (ScenarioOutcome& s : e.scenarios) {
+    s.meets_specs = s.ok;
+    for (int j = 0; j < n && s.meets_specs; ++j) {
+      const JointMetrics& m = s.joints[j];
+      if (specs.settle_deadline) {
+        s.meets_specs = m.settle_time_q && *m.settle_time_q <= deadline && m.settle_time_qdot &&
+                        *m.settle_time_qdot <= deadline;
+      } else {
+        s.meets_specs = m.final_abs_q_error <= specs.q_error(j) &&
+                        m.final_abs_qdot_error <= specs.qdot_error(j);
+      }
+      if (specs.peak_torque_limit)
+        s.meets_specs = s.meets_specs && m.peak_torque <= (*specs.peak_torque_limit)(j);
+      if (specs.chattering_budget)
+        s.meets_specs = s.meets_specs && m.chattering_index <= *specs.chattering_budget;
+    }
+  }
+  return e;
+}
+
+}  // namespace tsm

@@ -1,0 +1,94 @@
+#pragma once
+// The tuning problem of the continuous TSM law (eqs. 24/45): choose per-joint
+// k1, k2, ρ, β, γ so that the accuracy specs are met provably (eqs. 33–42)
+// and demonstrably (simulation on every verification scenario), optimising
+// an objective measured in simulation. Immutable and thread-safe: Evaluate()
+// may be called concurrently.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tsm/model/manipulator.h"
+#include "tsm/model/torque_limit.h"
+#include "tsm/reference/reference.h"
+#include "tsm/sim/disturbance.h"
+#include "tsm/sim/metrics.h"
+#include "tsm/sim/simulation_options.h"
+#include "tsm/tune/parameterization.h"
+
+namespace tsm {
+
+/// Objective weights on raw metric values, maximised over scenarios and joints:
+/// peak |τ| [N·m], RMS τ [N·m], settle time max(settle_q, settle_qdot) [s],
+/// chattering index [N·m/s].
+struct ObjectiveWeights {
+  double peak_torque = 0.0, rms_torque = 0.0, settle_time = 0.0, chattering = 0.0;
+  std::string Name() const;
+};
+
+/// What must hold for a candidate to be accepted.
+struct TuningSpecs {
+  Vec q_error, qdot_error;                  ///< |q̃|, |q̃̇| accuracy [rad], [rad/s]
+  std::optional<double> settle_deadline;    ///< both bands held from this time on [s]
+  std::optional<Vec> peak_torque_limit;     ///< per joint [N·m]
+  std::optional<double> chattering_budget;  ///< [N·m/s]
+};
+
+/// One verification scenario: the plant, disturbance and initial state a
+/// candidate is simulated against.
+struct Scenario {
+  std::string name;
+  std::shared_ptr<const Manipulator> plant;
+  Disturbance disturbance;
+  Vec q0, qdot0;
+};
+
+/// Metrics of one candidate on one scenario.
+struct ScenarioOutcome {
+  std::string scenario;
+  bool ok = false;     ///< simulation reached the horizon
+  std::string status;  ///< simulation status
+  std::vector<JointMetrics> joints;
+  bool meets_specs = false;
+};
+
+/// A candidate's evaluation. Constraint values are <= 0 when satisfied and
+/// scaled so that 1 means "100 % over the limit".
+struct Evaluation {
+  Gains gains;
+  bool analytic_ok = false;  ///< eqs. (41), (42) meet the specs
+  bool simulated = false;    ///< false when skipped because analytic_ok is false
+  bool feasible = false;
+  double objective = 0.0;
+  std::vector<double> constraints;
+  std::vector<std::string> constraint_names;
+  std::vector<ScenarioOutcome> scenarios;
+};
+
+struct TuningProblem {
+  std::shared_ptr<const Manipulator> nominal;
+  std::shared_ptr<const Reference> reference;
+  TorqueLimit torque_limit = TorqueLimit::None(0);
+  Vec d_bar;             ///< lumped acceleration-level bound per joint
+  Vec eta1, eta2, eta3;  ///< margins
+  TuningSpecs specs;
+  ObjectiveWeights weights;
+  std::vector<Scenario> scenarios;
+  SimulationOptions simulation;  ///< the implementation under test (search step)
+  double final_window = 1.5;
+  double hf_cutoff_hz = 50.0;
+  int threads = 1;  ///< scenarios of one candidate run in parallel
+
+  int dof() const { return nominal->dof(); }
+  /// Number of constraints Evaluate() returns.
+  int NumConstraints() const;
+  /// Analytic and simulated constraints and the objective. Never throws for
+  /// a numerical failure: a diverging simulation makes the candidate infeasible.
+  Evaluation Evaluate(const Gains& gains, const SimulationOptions* options = nullptr) const;
+  /// Analytic part only (eqs. 33–42): constraint values per joint for the
+  /// q̃ and q̃̇ bounds.
+  std::vector<double> AnalyticConstraints(const Gains& gains) const;
+};
+
+}  // namespace tsm

@@ -1,0 +1,140 @@
+#pragma once
+// Helpers of the tsm-tune CLI tests: run the executable (path TSM_TUNE_EXE,
+// set by CMake) capturing stdout, stderr and the exit code; temporary
+// folders; temp specs from JSON. Tests run from the project root.
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef TSM_TUNE_EXE
+#error "TSM_TUNE_EXE (the path of tsm-tune) must be defined by the build"
+#endif
+
+namespace tsm::cli_test {
+
+namespace fs = std::filesystem;
+
+inline constexpr const char* kFig4Path = "problems/yu2005_fig4.json";
+
+inline std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline void WriteFile(const fs::path& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << content;
+  ASSERT_TRUE(out.good()) << "cannot write " << path;
+}
+
+/// A fresh folder under the system temp folder, removed with its content.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "tsm_cli_test_XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const fs::path& path() const { return path_; }
+  /// The path of `name` in this folder (not created).
+  std::string File(const std::string& name) const { return (path_ / name).string(); }
+  /// Writes `content` to `name` here; returns its path.
+  std::string Write(const std::string& name, const std::string& content) const {
+    WriteFile(path_ / name, content);
+    return File(name);
+  }
+  /// Sorted names of the entries of this folder.
+  std::vector<std::string> Entries() const {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(path_))
+      names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+ private:
+  fs::path path_;
+};
+
+/// `s` quoted for /bin/sh.
+inline std::string ShellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+struct RunResult {
+  int exit_code = -1;  ///< WEXITSTATUS, or -1 when the process did not exit normally
+  std::string out, err;
+};
+
+inline std::ostream& operator<<(std::ostream& os, const RunResult& r) {
+  return os << "exit code " << r.exit_code << "\n--- stdout ---\n"
+            << r.out.substr(0, 2000) << "\n--- stderr ---\n"
+            << r.err.substr(0, 2000);
+}
+
+/// Runs tsm-tune with `args`.
+inline RunResult RunTsmTune(const std::vector<std::string>& args) {
+  const TempDir capture;
+  const std::string out = capture.File("stdout"), err = capture.File("stderr");
+  std::string command = ShellQuote(TSM_TUNE_EXE);
+  for (const std::string& a : args) command += " " + ShellQuote(a);
+  command += " >" + ShellQuote(out) + " 2>" + ShellQuote(err) + " </dev/null";
+  const int status = std::system(command.c_str());
+  RunResult r;
+  r.exit_code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = ReadFile(out);
+  r.err = ReadFile(err);
+  return r;
+}
+
+/// problems/yu2005_fig4.json, with the horizon shortened (0 keeps the spec's
+/// 6 s) for tests whose result does not matter.
+inline nlohmann::json Fig4Spec(double horizon = 0.5) {
+  std::ifstream in(kFig4Path);
+  if (!in) throw std::runtime_error(std::string("cannot open ") + kFig4Path);
+  nlohmann::json j = nlohmann::json::parse(in);
+  if (horizon > 0.0) j["simulation"]["horizon"] = horizon;
+  return j;
+}
+
+/// Writes `spec` as `name` in `dir`; returns its path.
+inline std::string WriteSpec(const TempDir& dir, const nlohmann::json& spec,
+                             const std::string& name = "spec.json") {
+  return dir.Write(name, spec.dump(2));
+}
+
+inline ::testing::AssertionResult Contains(const std::string& haystack, const std::string& needle) {
+  if (haystack.find(needle) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "\"" << needle << "\" not found in:\n" << haystack;
+}
+
+inline ::testing::AssertionResult LacksTemporaryFiles(const TempDir& dir) {
+  for (const std::string& name : dir.Entries()) {
+    if (name.find(".tmp.") != std::string::npos) {
+      return ::testing::AssertionFailure() << "temporary file left behind: " << name;
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+}  // namespace tsm::cli_test

@@ -1,0 +1,55 @@
+// `tsm-tune` without a subcommand: --help, --version, the not-yet-built
+// tuner, and no arguments at all.
+#include <gtest/gtest.h>
+
+#include "cli_test_util.h"
+
+namespace tsm::cli_test {
+namespace {
+
+TEST(Main, HelpExitsZero) {
+  const RunResult r = RunTsmTune({"--help"});
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(Contains(r.out, "analyze"));
+  EXPECT_TRUE(Contains(r.out, "simulate"));
+  EXPECT_TRUE(Contains(r.out, "--version"));
+}
+
+TEST(Main, SubcommandHelpExitsZero) {
+  const RunResult a = RunTsmTune({"analyze", "--help"});
+  EXPECT_EQ(a.exit_code, 0) << a;
+  EXPECT_TRUE(Contains(a.out, "--json"));
+  const RunResult s = RunTsmTune({"simulate", "-h"});
+  EXPECT_EQ(s.exit_code, 0) << s;
+  EXPECT_TRUE(Contains(s.out, "--law"));
+  EXPECT_TRUE(Contains(s.out, "--csv"));
+}
+
+TEST(Main, VersionExitsZero) {
+  const RunResult r = RunTsmTune({"--version"});
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(Contains(r.out, std::string("tsm-tune ") + TSM_VERSION));
+}
+
+TEST(Main, TuningIsNotBuiltYet) {
+  const RunResult r = RunTsmTune({kFig4Path});
+  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_TRUE(Contains(r.err, "tuning is not built yet"));
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(Main, NoArgumentsPrintsUsageAndIsBadInput) {
+  const RunResult r = RunTsmTune({});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_TRUE(Contains(r.err, "Usage:"));
+  EXPECT_TRUE(Contains(r.err, "analyze"));
+}
+
+TEST(Main, UnknownTopLevelOption) {
+  const RunResult r = RunTsmTune({"--frobnicate"});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_TRUE(Contains(r.err, "--frobnicate"));
+}
+
+}  // namespace
+}  // namespace tsm::cli_test
