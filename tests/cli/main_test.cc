@@ -31,11 +31,11 @@ TEST(Main, VersionExitsZero) {
   EXPECT_TRUE(Contains(r.out, std::string("tsm-tune ") + TSM_VERSION));
 }
 
-TEST(Main, TuningIsNotBuiltYet) {
-  const RunResult r = RunTsmTune({kFig4Path});
-  EXPECT_EQ(r.exit_code, 1) << r;
-  EXPECT_TRUE(Contains(r.err, "tuning is not built yet"));
-  EXPECT_EQ(r.out, "");
+TEST(Main, TuningANonexistentSpecIsBadInput) {
+  const RunResult r = RunTsmTune({"no/such/spec.json"});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_TRUE(Contains(r.err, "no/such/spec.json"));
+  EXPECT_TRUE(Contains(r.err, "cannot open"));
 }
 
 TEST(Main, NoArgumentsPrintsUsageAndIsBadInput) {

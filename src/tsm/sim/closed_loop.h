@@ -28,6 +28,9 @@ struct ClosedLoop {
   /// Plant acceleration q̈ [rad/s²] at time t under the applied torque τ
   /// (after saturation), including the disturbance at its level.
   Vec PlantAcceleration(double t, const Vec& q, const Vec& qdot, const Vec& tau) const;
+  /// The same with the disturbance value d = disturbance.Evaluate(t, dof())
+  /// supplied by the caller (a simulation evaluates it once per instant).
+  Vec PlantAcceleration(const Vec& q, const Vec& qdot, const Vec& tau, const Vec& d) const;
 };
 
 }  // namespace tsm

@@ -12,7 +12,15 @@ SinusoidDisturbance::SinusoidDisturbance(Vec amplitude, Vec omega, Vec phase)
 
 Vec SinusoidDisturbance::Evaluate(double t) const {
   Vec out(dof());
-  for (int i = 0; i < dof(); ++i) out(i) = amplitude_(i) * std::sin(omega_(i) * t + phase_(i));
+  double arg = 0.0, sn = 0.0;
+  for (int i = 0; i < dof(); ++i) {
+    const double arg_i = omega_(i) * t + phase_(i);
+    if (i == 0 || arg_i != arg) {  // joints in phase share one sine
+      arg = arg_i;
+      sn = std::sin(arg);
+    }
+    out(i) = amplitude_(i) * sn;
+  }
   return out;
 }
 

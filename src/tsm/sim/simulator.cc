@@ -1,20 +1,52 @@
 #include "tsm/sim/simulator.h"
 
 #include <algorithm>
+#include <array>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
+#include "tsm/sim/ode_state.h"
 
 namespace tsm {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
-using State = std::vector<double>;  // [q; q̇]
+using State = OdeState;  // [q; q̇]
 
 Vec Head(const State& x, int n) { return Eigen::Map<const Eigen::VectorXd>(x.data(), n); }
 Vec Tail(const State& x, int n) { return Eigen::Map<const Eigen::VectorXd>(x.data() + n, n); }
+
+// The values of a pure function of time at the last two distinct instants
+// asked for. One RK4 step evaluates the right-hand side at t, twice at
+// t + h/2 and at t + h, which is usually the next step's t; a sampled run
+// also observes at the sample instants. Per run, so never shared.
+template <typename T>
+class InstantCache {
+ public:
+  template <typename Evaluate>
+  const T& At(double t, Evaluate&& evaluate) {
+    for (const Entry& e : entries_) {
+      if (e.filled && e.t == t) return e.value;
+    }
+    Entry& e = entries_[next_];
+    next_ = 1 - next_;
+    e.t = t;
+    e.value = evaluate(t);
+    e.filled = true;
+    return e.value;
+  }
+
+ private:
+  struct Entry {
+    double t = 0.0;
+    bool filled = false;
+    T value;
+  };
+  std::array<Entry, 2> entries_;
+  int next_ = 0;
+};
 
 // One run: owns the scratch state; the loop and options are read-only.
 class Run {
@@ -25,6 +57,7 @@ class Run {
         opt_(options),
         observers_(observers),
         n_(loop.dof()),
+        noiseless_(options.noise_sigma_q.size() == 0 && options.noise_sigma_qdot.size() == 0),
         rng_(options.noise_seed, /*stream=*/0x6d656173ULL) {}
 
   SimulationResult Execute() {
@@ -42,20 +75,35 @@ class Run {
   }
 
  private:
-  // τ of the law at the true state (continuous implementation).
-  Vec AppliedTorque(double t, const Vec& q, const Vec& qdot) const {
-    return loop_.torque_limit.Apply(
-        loop_.controller->Compute(q, qdot, loop_.reference->Evaluate(t)).tau);
+  const ReferenceSample& ReferenceAt(double t) {
+    return reference_.At(t, [this](double s) { return loop_.reference->Evaluate(s); });
   }
 
-  // The plant right-hand side with τ either evaluated (continuous) or held.
-  void Rhs(const State& x, State& dxdt, double t) const {
-    const Vec q = Head(x, n_), qdot = Tail(x, n_);
-    const Vec tau = held_ ? held_tau_ : AppliedTorque(t, q, qdot);
-    const Vec qddot = loop_.PlantAcceleration(t, q, qdot, tau);
+  const Vec& DisturbanceAt(double t) {
+    return disturbance_.At(t, [this](double s) { return loop_.disturbance.Evaluate(s, n_); });
+  }
+
+  // The law at (t, q, q̇): the commanded τ and s of eq. (24), (13).
+  ControlOutput Control(double t, const Vec& q, const Vec& qdot) {
+    return loop_.controller->Compute(q, qdot, ReferenceAt(t));
+  }
+
+  // dx/dt = [q̇; q̈] under the applied torque τ.
+  void Derivative(double t, const Vec& q, const Vec& qdot, const Vec& tau, State& dxdt) {
+    const Vec qddot = loop_.PlantAcceleration(q, qdot, tau, DisturbanceAt(t));
     for (int i = 0; i < n_; ++i) {
       dxdt[i] = qdot(i);
       dxdt[n_ + i] = qddot(i);
+    }
+  }
+
+  // The plant right-hand side with τ either evaluated (continuous) or held.
+  void Rhs(const State& x, State& dxdt, double t) {
+    const Vec q = Head(x, n_), qdot = Tail(x, n_);
+    if (held_) {
+      Derivative(t, q, qdot, held_tau_, dxdt);
+    } else {
+      Derivative(t, q, qdot, loop_.torque_limit.Apply(Control(t, q, qdot).tau), dxdt);
     }
   }
 
@@ -87,38 +135,55 @@ class Run {
     return false;
   }
 
-  // Emits one observation; tau_cmd is the commanded torque in force at t.
-  bool Observe(double t, const State& x, const Vec& tau_cmd) {
-    StepRecord r;
+  // Emits one observation: tau_cmd is the commanded torque in force at t, tau
+  // the applied one. `s`, when given, is eq. (13) already evaluated on the
+  // true state at t (the law's own s when it saw the true state).
+  bool Observe(double t, const State& x, const Vec& tau_cmd, const Vec& tau,
+               const Vec* s = nullptr) {
+    StepRecord& r = record_;
     r.t = t;
-    r.q = Head(x, n_);
-    r.qdot = Tail(x, n_);
-    r.ref = loop_.reference->Evaluate(t);
+    r.q = Eigen::Map<const Eigen::VectorXd>(x.data(), n_);
+    r.qdot = Eigen::Map<const Eigen::VectorXd>(x.data() + n_, n_);
+    r.ref = ReferenceAt(t);
     r.e = r.q - r.ref.q;
     r.edot = r.qdot - r.ref.qdot;
-    r.s = loop_.controller->surface().s(r.e, r.edot);
+    r.s = s ? *s : loop_.controller->surface().s(r.e, r.edot);
     r.tau_cmd = tau_cmd;
-    r.tau = loop_.torque_limit.Apply(tau_cmd);
-    r.disturbance = loop_.disturbance.Evaluate(t, n_);
+    r.tau = tau;
+    r.disturbance = DisturbanceAt(t);
     if (!r.tau_cmd.allFinite()) return Fail(SimulationStatus::kNonFinite, t, "non-finite torque");
     for (Observer* o : observers_) o->Observe(r);
     result_.t_end = t;
     return true;
   }
 
-  Vec CommandAt(double t, const State& x) const {
-    return loop_.controller->Compute(Head(x, n_), Tail(x, n_), loop_.reference->Evaluate(t)).tau;
+  // Observes the continuous loop at (t, x), where the law sees the true state.
+  bool ObserveContinuous(double t, const State& x) {
+    const ControlOutput u = Control(t, Head(x, n_), Tail(x, n_));
+    return Observe(t, x, u.tau, loop_.torque_limit.Apply(u.tau), &u.s);
   }
 
+  // The classical RK4 step needs dx/dt at the start of the step, where the
+  // run also observes: both come from one evaluation of the law, handed to
+  // do_step instead of letting the stepper evaluate it again.
   void RunFixed(State& x) {
     const std::int64_t steps = std::max<std::int64_t>(1, std::ceil(opt_.horizon / opt_.dt - 1e-9));
     const double h = opt_.horizon / steps;
     odeint::runge_kutta4<State> stepper;
-    if (!Observe(0.0, x, CommandAt(0.0, x))) return;
+    State dxdt(2 * n_);
+    const auto observe_and_differentiate = [&](double t) {
+      const Vec q = Head(x, n_), qdot = Tail(x, n_);
+      const ControlOutput u = Control(t, q, qdot);
+      const Vec tau = loop_.torque_limit.Apply(u.tau);
+      if (!Observe(t, x, u.tau, tau, &u.s)) return false;
+      Derivative(t, q, qdot, tau, dxdt);
+      return true;
+    };
+    if (!observe_and_differentiate(0.0)) return;
     for (std::int64_t k = 0; k < steps; ++k) {
-      stepper.do_step(System(), x, k * h, h);
+      stepper.do_step(System(), x, dxdt, k * h, h);
       const double t = (k + 1) * h;
-      if (!Healthy(x, t) || !Observe(t, x, CommandAt(t, x))) return;
+      if (!Healthy(x, t) || !observe_and_differentiate(t)) return;
     }
   }
 
@@ -127,7 +192,7 @@ class Run {
         odeint::make_controlled(opt_.abs_tol, opt_.rel_tol, odeint::runge_kutta_dopri5<State>());
     odeint::runge_kutta4<State> floor_stepper;
     double t = 0.0, h = std::min(opt_.dt, 1e-4);
-    if (!Observe(0.0, x, CommandAt(0.0, x))) return;
+    if (!ObserveContinuous(0.0, x)) return;
     while (t < opt_.horizon) {
       h = std::min({h, opt_.dt, opt_.horizon - t});
       if (controlled.try_step(System(), x, t, h) == odeint::fail) {
@@ -141,7 +206,7 @@ class Run {
         controlled.reset();
       }
       if (opt_.horizon - t < 1e-12) t = opt_.horizon;
-      if (!Healthy(x, t) || !Observe(t, x, CommandAt(t, x))) return;
+      if (!Healthy(x, t) || !ObserveContinuous(t, x)) return;
     }
   }
 
@@ -156,6 +221,17 @@ class Run {
     }
   }
 
+  // The law on the measurement at sample instant t; without noise its s is
+  // the observed one.
+  bool SampleAndObserve(double t, const State& x) {
+    Vec qm, qdotm;
+    Measure(x, qm, qdotm);
+    const ControlOutput u = Control(t, qm, qdotm);
+    held_cmd_ = u.tau;
+    held_tau_ = loop_.torque_limit.Apply(u.tau);
+    return Observe(t, x, held_cmd_, held_tau_, noiseless_ ? &u.s : nullptr);
+  }
+
   void RunSampled(State& x) {
     const double period = 1.0 / opt_.sample_rate_hz;
     const std::int64_t samples =
@@ -163,34 +239,32 @@ class Run {
     const int substeps = std::max(1, static_cast<int>(std::ceil(period / opt_.dt - 1e-9)));
     odeint::runge_kutta4<State> stepper;
     held_ = true;
-    Vec qm, qdotm;
     for (std::int64_t k = 0; k < samples; ++k) {
       const double t0 = k * period;
       const double t1 = std::min(opt_.horizon, (k + 1) * period);
-      Measure(x, qm, qdotm);
-      const Vec tau_cmd = loop_.controller->Compute(qm, qdotm, loop_.reference->Evaluate(t0)).tau;
-      held_tau_ = loop_.torque_limit.Apply(tau_cmd);
-      if (!Observe(t0, x, tau_cmd)) return;
+      if (!SampleAndObserve(t0, x)) return;
       const double h = (t1 - t0) / substeps;
       for (int j = 0; j < substeps; ++j) {
         stepper.do_step(System(), x, t0 + j * h, h);
         const double t = j + 1 == substeps ? t1 : t0 + (j + 1) * h;
         if (!Healthy(x, t)) return;
-        if (j + 1 < substeps && !Observe(t, x, tau_cmd)) return;
+        if (j + 1 < substeps && !Observe(t, x, held_cmd_, held_tau_)) return;
       }
     }
-    Measure(x, qm, qdotm);
-    Observe(opt_.horizon, x,
-            loop_.controller->Compute(qm, qdotm, loop_.reference->Evaluate(opt_.horizon)).tau);
+    SampleAndObserve(opt_.horizon, x);
   }
 
   const ClosedLoop& loop_;
   const SimulationOptions& opt_;
   const std::vector<Observer*>& observers_;
   const int n_;
+  const bool noiseless_;  ///< the measurement is the true state
   Rng rng_;
   bool held_ = false;
-  Vec held_tau_;
+  Vec held_cmd_, held_tau_;  ///< commanded and applied τ of the current sample
+  InstantCache<ReferenceSample> reference_;
+  InstantCache<Vec> disturbance_;
+  StepRecord record_;
   SimulationResult result_;
 };
 

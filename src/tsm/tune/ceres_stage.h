@@ -1,11 +1,10 @@
 #pragma once
 // Ceres stage: a bounded nonlinear least-squares refinement of the best
-// feasible point. Residuals come from the simulated runs (objective terms
-// scaled by their value at the start point, plus a heavy penalty on every
-// violated constraint), with central numeric derivatives through the
-// fixed-step simulation. The result is kept only if it is feasible and
-// improves the objective (the Evaluator records it only then).
-#include <string>
+// feasible point. Residuals: the Evaluation's least-squares terms (from the
+// simulated runs) scaled by their value at the start point, plus a heavy
+// penalty on every violated constraint; central numeric derivatives through
+// the fixed-step simulation. The Evaluator records the result only when it
+// is feasible, so it is kept only if it improves the objective.
 #include <vector>
 
 #include "tsm/tune/evaluator.h"
@@ -13,11 +12,7 @@
 
 namespace tsm {
 
-struct CeresStageResult {
-  StageReport report;
-  std::vector<std::string> changes;  ///< "k2: 5.1 -> 4.8" per changed parameter, when kept
-};
-
-CeresStageResult RunCeresStage(Evaluator& evaluator, std::vector<double>& x, int max_iterations);
+/// `x` is the start point; on return, the best feasible point so far.
+StageReport RunCeresStage(Evaluator& evaluator, std::vector<double>& x, int max_iterations);
 
 }  // namespace tsm

@@ -1,13 +1,13 @@
 #include "tsm/tune/evaluator.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tsm {
 
-Evaluator::Evaluator(const TuningProblem& problem, const Parameterization& param,
-                     int max_evaluations, double time_budget_s)
-    : problem_(problem),
-      param_(param),
+Evaluator::Evaluator(int dimension, int num_constraints, int max_evaluations, double time_budget_s)
+    : dimension_(dimension),
+      num_constraints_(num_constraints),
       max_evaluations_(max_evaluations),
       time_budget_s_(time_budget_s),
       start_(std::chrono::steady_clock::now()) {}
@@ -18,27 +18,14 @@ bool Evaluator::Exhausted() const {
   return evaluations_ >= max_evaluations_ || elapsed >= time_budget_s_;
 }
 
-const Evaluation& Evaluator::Evaluate(const std::vector<double>& x, bool skip_infeasible_analytic) {
+const Evaluation& Evaluator::Evaluate(const std::vector<double>& x, bool cheap_ok) {
   for (const auto& [cx, ce] : cache_) {
-    if (cx == x && (ce.simulated || skip_infeasible_analytic)) return ce;
+    if (cx == x && (ce.simulated || cheap_ok)) return ce;
   }
-  const Gains gains = param_.ToGains(x);
-  Evaluation e;
-  const std::vector<double> analytic = problem_.AnalyticConstraints(gains);
-  const bool analytic_ok =
-      std::all_of(analytic.begin(), analytic.end(), [](double v) { return v <= 0.0; });
-  if (skip_infeasible_analytic && !analytic_ok) {
-    e.gains = gains;
-    e.objective = kSkippedObjective;
-    e.constraints.assign(problem_.NumConstraints(), 1.0);
-    // Keep the analytic values where they belong (the first two of each joint's group).
-    const int per_joint = problem_.NumConstraints() / problem_.dof();
-    for (int j = 0; j < problem_.dof(); ++j) {
-      e.constraints[per_joint * j] = analytic[2 * j];
-      e.constraints[per_joint * j + 1] = analytic[2 * j + 1];
-    }
-  } else {
-    e = problem_.Evaluate(gains);
+  bool counted = true;
+  Evaluation e = Compute(x, cheap_ok, counted);
+  e.simulated = counted;
+  if (counted) {
     ++evaluations_;
     Record(x, e);
   }
@@ -54,6 +41,72 @@ void Evaluator::Record(const std::vector<double>& x, const Evaluation& e) {
     return a.second.objective < b.second.objective;
   });
   if (best_.size() > kKeep) best_.resize(kKeep);
+}
+
+TuningEvaluator::TuningEvaluator(const TuningProblem& problem, const Parameterization& param,
+                                 int max_evaluations, double time_budget_s)
+    : Evaluator(param.size(), problem.NumConstraints(), max_evaluations, time_budget_s),
+      problem_(problem),
+      param_(param) {}
+
+namespace {
+
+double Metric(const JointMetrics& m, int which, double horizon) {
+  switch (which) {
+    case 0:
+      return m.peak_torque;
+    case 1:
+      return m.rms_torque;
+    case 2:
+      return std::max(m.settle_time_q.value_or(horizon), m.settle_time_qdot.value_or(horizon));
+    default:
+      return m.chattering_index;
+  }
+}
+
+// A smooth stand-in for the max over scenarios and joints: the root mean
+// square, which keeps every scenario in the gradient.
+double RmsOver(const Evaluation& e, int which, double horizon) {
+  double sum = 0.0;
+  int count = 0;
+  for (const ScenarioOutcome& s : e.scenarios) {
+    for (const JointMetrics& m : s.joints) {
+      const double v = Metric(m, which, horizon);
+      sum += v * v;
+      ++count;
+    }
+  }
+  return count ? std::sqrt(sum / count) : 0.0;
+}
+
+}  // namespace
+
+Evaluation TuningEvaluator::Compute(const std::vector<double>& x, bool cheap_ok, bool& counted) {
+  const Gains gains = param_.ToGains(x);
+  const std::vector<double> analytic = problem_.AnalyticConstraints(gains);
+  const bool analytic_ok =
+      std::all_of(analytic.begin(), analytic.end(), [](double v) { return v <= 0.0; });
+  if (cheap_ok && !analytic_ok) {
+    counted = false;
+    Evaluation e;
+    e.gains = gains;
+    e.objective = kSkippedObjective;
+    e.constraints.assign(problem_.NumConstraints(), 1.0);
+    const int per_joint = problem_.NumConstraints() / problem_.dof();
+    for (int j = 0; j < problem_.dof(); ++j) {  // the analytic values where they belong
+      e.constraints[per_joint * j] = analytic[2 * j];
+      e.constraints[per_joint * j + 1] = analytic[2 * j + 1];
+    }
+    return e;
+  }
+  Evaluation e = problem_.Evaluate(gains);
+  const ObjectiveWeights& w = problem_.weights;
+  const double weights[] = {w.peak_torque, w.rms_torque, w.settle_time, w.chattering};
+  for (int k = 0; k < 4; ++k) {
+    if (weights[k] > 0.0)
+      e.terms.push_back(std::sqrt(weights[k]) * RmsOver(e, k, problem_.simulation.horizon));
+  }
+  return e;
 }
 
 }  // namespace tsm

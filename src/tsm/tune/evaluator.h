@@ -1,8 +1,10 @@
 #pragma once
-// The optimisers' view of a tuning problem: x in [0, 1]^m → Evaluation,
-// with a small cache (NLopt asks for the objective and the constraints of
-// the same x separately), an evaluation and time budget, and a record of the
-// best feasible candidates seen, in evaluation order (deterministic).
+// The optimisers' view of a problem: x in [0, 1]^m → Evaluation (objective,
+// constraints <= 0, least-squares terms), with a small cache (NLopt asks for
+// the objective and the constraints of the same x separately), an
+// evaluation and time budget, and the best feasible candidates seen, in
+// evaluation order (deterministic). The optimiser stages see only this
+// interface, so they can be tested on problems with a known optimum.
 #include <chrono>
 #include <deque>
 #include <vector>
@@ -14,36 +16,55 @@ namespace tsm {
 
 class Evaluator {
  public:
-  /// `max_evaluations` simulated evaluations and `time_budget_s` seconds in all.
-  Evaluator(const TuningProblem& problem, const Parameterization& param, int max_evaluations,
-            double time_budget_s);
+  /// `max_evaluations` full evaluations and `time_budget_s` seconds in all.
+  Evaluator(int dimension, int num_constraints, int max_evaluations, double time_budget_s);
+  virtual ~Evaluator() = default;
 
-  /// Evaluates x. When `skip_infeasible_analytic` and the analytic bounds
-  /// fail, no simulation is run: the simulated constraints are reported as
-  /// violated (1.0) and the objective as kSkippedObjective.
-  const Evaluation& Evaluate(const std::vector<double>& x, bool skip_infeasible_analytic = true);
+  /// Evaluates x (cached). `cheap_ok`: the implementation may skip the
+  /// expensive part when a cheap test already shows x infeasible; it then
+  /// returns objective kSkippedObjective and does not count an evaluation.
+  const Evaluation& Evaluate(const std::vector<double>& x, bool cheap_ok = true);
 
+  int dimension() const { return dimension_; }
+  int num_constraints() const { return num_constraints_; }
   bool Exhausted() const;
   int evaluations() const { return evaluations_; }
   /// Best feasible candidates so far, best first (at most kKeep).
   const std::vector<std::pair<std::vector<double>, Evaluation>>& best() const { return best_; }
-  const Parameterization& param() const { return param_; }
-  const TuningProblem& problem() const { return problem_; }
 
   static constexpr double kSkippedObjective = 1e12;
   static constexpr size_t kKeep = 5;
 
+ protected:
+  /// The evaluation proper; set `counted` false when it was skipped cheaply.
+  virtual Evaluation Compute(const std::vector<double>& x, bool cheap_ok, bool& counted) = 0;
+
  private:
   void Record(const std::vector<double>& x, const Evaluation& e);
 
-  const TuningProblem& problem_;
-  const Parameterization& param_;
+  int dimension_, num_constraints_;
   int max_evaluations_;
   double time_budget_s_;
   std::chrono::steady_clock::time_point start_;
   int evaluations_ = 0;
   std::deque<std::pair<std::vector<double>, Evaluation>> cache_;
   std::vector<std::pair<std::vector<double>, Evaluation>> best_;
+};
+
+/// The tuning problem seen through a parameterisation. Least-squares terms:
+/// sqrt(w)·RMS over scenarios and joints of each weighted objective metric.
+class TuningEvaluator final : public Evaluator {
+ public:
+  TuningEvaluator(const TuningProblem& problem, const Parameterization& param, int max_evaluations,
+                  double time_budget_s);
+  const Parameterization& param() const { return param_; }
+
+ protected:
+  Evaluation Compute(const std::vector<double>& x, bool cheap_ok, bool& counted) override;
+
+ private:
+  const TuningProblem& problem_;
+  const Parameterization& param_;
 };
 
 }  // namespace tsm

@@ -68,7 +68,7 @@ StageReport Run(Evaluator& ev, std::vector<double>& x, int max_evaluations, nlop
     opt.set_upper_bounds(std::vector<double>(m, 1.0));
     opt.set_min_objective(Objective, &c);
     opt.add_inequality_mconstraint(Constraints, &c,
-                                   std::vector<double>(ev.problem().NumConstraints(), 1e-9));
+                                   std::vector<double>(ev.num_constraints(), 1e-9));
     opt.set_maxeval(4 * max_evaluations + 50);  // skipped (analytic) points are cheap
     if (alg == nlopt::GN_ISRES) {
       nlopt::srand(seed);

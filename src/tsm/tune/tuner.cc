@@ -1,5 +1,7 @@
 #include "tsm/tune/tuner.h"
 
+#include <cstdio>
+
 #include "tsm/tune/ceres_stage.h"
 #include "tsm/tune/evaluator.h"
 #include "tsm/tune/nlopt_stages.h"
@@ -28,6 +30,29 @@ bool Verify(const TuningProblem& problem, const TuningOptions& o, const Evaluato
   return false;
 }
 
+std::string Fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// "k2: 5.1 -> 4.8" for every parameter of x that changed (at 6 digits).
+std::vector<std::string> DescribeChanges(const Parameterization& param,
+                                         const std::vector<double>& from,
+                                         const std::vector<double>& to) {
+  std::vector<std::string> out;
+  const Gains a = param.ToGains(from), b = param.ToGains(to);
+  for (int i = 0; i < param.size(); ++i) {
+    const int p = i % 5, j = param.shared() ? 0 : i / 5;
+    const Vec* va[] = {&a.k1, &a.k2, &a.rho, &a.beta, &a.gamma};
+    const Vec* vb[] = {&b.k1, &b.k2, &b.rho, &b.beta, &b.gamma};
+    if (Fmt((*va[p])(j)) != Fmt((*vb[p])(j))) {
+      out.push_back(param.Name(i) + ": " + Fmt((*va[p])(j)) + " -> " + Fmt((*vb[p])(j)));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string ToString(TuningStatus status) {
@@ -53,18 +78,18 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
     return r;
   }
   const Parameterization param(r.feasibility.box, problem.dof(), o.shared_gains);
-  Evaluator ev(problem, param,
-               o.global_evaluations + o.local_evaluations + 40 * o.ceres_iterations + 50,
-               o.time_budget_s);
+  TuningEvaluator ev(problem, param,
+                     o.global_evaluations + o.local_evaluations + 40 * o.ceres_iterations + 50,
+                     o.time_budget_s);
   std::vector<double> x =
       o.start ? param.FromGains(*o.start) : std::vector<double>(param.size(), 0.5);
 
   r.stages.push_back(RunNloptGlobal(ev, x, o.global_evaluations, o.seed));
   if (!ev.best().empty()) {
     r.stages.push_back(RunNloptLocal(ev, x, o.local_evaluations));
-    CeresStageResult c = RunCeresStage(ev, x, o.ceres_iterations);
-    r.stages.push_back(c.report);
-    r.ceres_changes = c.changes;
+    const std::vector<double> before = x;
+    r.stages.push_back(RunCeresStage(ev, x, o.ceres_iterations));
+    if (r.stages.back().improved) r.ceres_changes = DescribeChanges(param, before, x);
   }
   r.evaluations = ev.evaluations();
   if (ev.best().empty()) {

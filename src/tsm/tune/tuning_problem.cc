@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "tsm/control/reaching_laws/continuous.h"
@@ -30,7 +31,9 @@ std::string ObjectiveWeights::Name() const {
   auto add = [&](double w, const char* what) {
     if (w == 0.0) return;
     if (!name.empty()) name += " + ";
-    name += (w == 1.0 ? std::string() : std::to_string(w) + "*") + what;
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g*", w);
+    name += (w == 1.0 ? std::string() : std::string(buf)) + what;
   };
   add(peak_torque, "peak_torque");
   add(rms_torque, "rms_torque");

@@ -64,6 +64,9 @@ struct Evaluation {
   std::vector<double> constraints;
   std::vector<std::string> constraint_names;
   std::vector<ScenarioOutcome> scenarios;
+  /// Least-squares terms for the Ceres stage (their squares sum to a smooth
+  /// stand-in for the objective).
+  std::vector<double> terms;
 };
 
 struct TuningProblem {

@@ -1,0 +1,120 @@
+// Tests for the SPD solve (tsm/common/spd_solve.h): the closed forms for
+// n = 1, 2 must equal Eigen's LLT bit for bit, including zero right-hand
+// sides, signed zeros, non-positive-definite and non-finite matrices.
+#include "tsm/common/spd_solve.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "tsm/common/random.h"
+
+namespace {
+
+using tsm::Mat;
+using tsm::Rng;
+using tsm::SolveSpd;
+using tsm::Vec;
+
+/// True when a and b hold the same doubles, bit for bit (NaN == NaN, 0 != −0).
+bool SameBits(const Vec& a, const Vec& b) {
+  if (a.size() != b.size()) return false;
+  return std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+Vec Reference(const Mat& a, const Vec& b) { return a.llt().solve(b); }
+
+/// A random SPD matrix B Bᵀ + εI, with entries spread over several decades.
+Mat RandomSpd(Rng& rng, int n) {
+  Mat b(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) b(i, j) = rng.Uniform(-1.0, 1.0) * std::pow(10.0, rng.Uniform(-3, 3));
+  Mat a = b * b.transpose();
+  a.diagonal().array() += 1e-6;
+  return a;
+}
+
+Vec RandomVec(Rng& rng, int n) {
+  Vec v(n);
+  for (int i = 0; i < n; ++i) v(i) = rng.Uniform(-1.0, 1.0) * std::pow(10.0, rng.Uniform(-4, 4));
+  return v;
+}
+
+TEST(SpdSolveTest, MatchesEigenLltBitForBitOnRandomSystems) {
+  Rng rng(2024);
+  for (int n = 1; n <= tsm::kMaxDof; ++n) {
+    for (int trial = 0; trial < 20000; ++trial) {
+      const Mat a = RandomSpd(rng, n);
+      const Vec b = RandomVec(rng, n);
+      ASSERT_TRUE(SameBits(SolveSpd(a, b), Reference(a, b))) << "n = " << n << "\n" << a;
+    }
+  }
+}
+
+TEST(SpdSolveTest, MatchesEigenLltOnDiagonalMatrices) {
+  // The paper's plant (NOTES.md, Section 5): M = diag(m1 + m2, m2).
+  Mat a = Mat::Zero(2, 2);
+  a(0, 0) = 18.8 + 13.2;
+  a(1, 1) = 13.2;
+  Rng rng(7);
+  for (int trial = 0; trial < 10000; ++trial) {
+    const Vec b = RandomVec(rng, 2);
+    ASSERT_TRUE(SameBits(SolveSpd(a, b), Reference(a, b)));
+  }
+}
+
+TEST(SpdSolveTest, ZeroAndSignedZeroRightHandSides) {
+  Rng rng(11);
+  const double z = 0.0, mz = -0.0;
+  for (int n = 1; n <= 2; ++n) {
+    for (int trial = 0; trial < 200; ++trial) {
+      const Mat a = RandomSpd(rng, n);
+      for (double b0 : {z, mz, 1.5, -2.25}) {
+        for (double b1 : {z, mz, 0.75}) {
+          Vec b(n);
+          b(0) = b0;
+          if (n == 2) b(1) = b1;
+          ASSERT_TRUE(SameBits(SolveSpd(a, b), Reference(a, b))) << a << "\n" << b;
+        }
+      }
+    }
+  }
+}
+
+TEST(SpdSolveTest, NonPositiveDefiniteAndNonFiniteFallBackToLlt) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  Vec b(2);
+  b << 1.0, -2.0;
+  const std::vector<std::vector<double>> cases = {
+      {0.0, 0.0, 0.0, 1.0},   {-1.0, 0.0, 0.0, 1.0}, {1.0, 2.0, 2.0, 1.0},
+      {1.0, 1.0, 1.0, 1.0},   {nan, 0.0, 0.0, 1.0},  {1.0, nan, nan, 1.0},
+      {1.0, 0.0, 0.0, nan},   {inf, 0.0, 0.0, 1.0},  {1.0, 0.0, 0.0, inf},
+      {1.0, inf, inf, 1.0},   {1e-300, 0.0, 0.0, 1e-300}};
+  for (const auto& c : cases) {
+    Mat a(2, 2);
+    a << c[0], c[1], c[2], c[3];
+    EXPECT_TRUE(SameBits(SolveSpd(a, b), Reference(a, b))) << a;
+    Mat a1(1, 1);
+    a1 << c[0];
+    Vec b1(1);
+    b1 << b(0);
+    EXPECT_TRUE(SameBits(SolveSpd(a1, b1), Reference(a1, b1))) << a1;
+  }
+}
+
+TEST(SpdSolveTest, ReadsOnlyTheLowerTriangle) {
+  Mat a(2, 2);
+  a << 4.0, 123.0, 1.0, 3.0;  // the upper entry is ignored, as by Eigen's LLT
+  Vec b(2);
+  b << 1.0, 2.0;
+  EXPECT_TRUE(SameBits(SolveSpd(a, b), Reference(a, b)));
+  const Vec x = SolveSpd(a, b);  // solves the symmetric system [4 1; 1 3] x = b
+  EXPECT_NEAR(4.0 * x(0) + x(1), b(0), 1e-15);
+  EXPECT_NEAR(x(0) + 3.0 * x(1), b(1), 1e-15);
+}
+
+}  // namespace

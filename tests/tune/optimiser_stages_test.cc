@@ -1,0 +1,93 @@
+// Each optimiser stage on a problem whose optimum is known in closed form:
+// minimise f(x) = (x0 − 0.3)² + (x1 − 0.7)² on [0, 1]², optionally subject
+// to x0 + x1 <= 0.8, whose optimum is the projection (0.2, 0.6), f* = 0.02.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tsm/tune/ceres_stage.h"
+#include "tsm/tune/nlopt_stages.h"
+
+namespace tsm {
+namespace {
+
+class Quadratic final : public Evaluator {
+ public:
+  Quadratic(double constraint_rhs, int budget)
+      : Evaluator(2, 1, budget, 60.0), rhs_(constraint_rhs) {}
+
+ protected:
+  Evaluation Compute(const std::vector<double>& x, bool, bool& counted) override {
+    counted = true;
+    Evaluation e;
+    e.terms = {x[0] - 0.3, x[1] - 0.7};
+    e.objective = e.terms[0] * e.terms[0] + e.terms[1] * e.terms[1];
+    e.constraints = {x[0] + x[1] - rhs_};
+    e.feasible = e.constraints[0] <= 0.0;
+    return e;
+  }
+
+ private:
+  double rhs_;
+};
+
+TEST(OptimiserStagesTest, IsresFindsTheConstrainedOptimum) {
+  Quadratic q(0.8, 4000);
+  std::vector<double> x = {0.5, 0.1};
+  const StageReport r = RunNloptGlobal(q, x, 3000, /*seed=*/7);
+  ASSERT_TRUE(r.found_feasible) << r.termination;
+  EXPECT_NEAR(r.objective, 0.02, 2e-3);
+  EXPECT_EQ(r.algorithm, "GN_ISRES");
+}
+
+TEST(OptimiserStagesTest, CobylaPolishesToTheProjection) {
+  Quadratic q(0.8, 1000);
+  std::vector<double> x = {0.1, 0.1};
+  q.Evaluate(x);  // a feasible start point
+  const StageReport r = RunNloptLocal(q, x, 500);
+  ASSERT_TRUE(r.found_feasible);
+  EXPECT_NEAR(x[0], 0.2, 1e-3);
+  EXPECT_NEAR(x[1], 0.6, 1e-3);
+  EXPECT_NEAR(r.objective, 0.02, 1e-4);
+  EXPECT_TRUE(r.improved);
+}
+
+TEST(OptimiserStagesTest, CeresFindsTheUnconstrainedMinimum) {
+  Quadratic q(1.5, 1000);  // constraint inactive at (0.3, 0.7)
+  std::vector<double> x = {0.9, 0.1};
+  q.Evaluate(x);
+  const StageReport r = RunCeresStage(q, x, 20);
+  ASSERT_TRUE(r.found_feasible) << r.termination;
+  EXPECT_NEAR(x[0], 0.3, 1e-4);
+  EXPECT_NEAR(x[1], 0.7, 1e-4);
+  EXPECT_LT(r.objective, 1e-7);
+}
+
+TEST(OptimiserStagesTest, BudgetExhaustionIsAForcedStopMessageNotAnException) {
+  Quadratic q(0.8, 5);
+  std::vector<double> x = {0.1, 0.1};
+  const StageReport r = RunNloptGlobal(q, x, 1000, 1);
+  EXPECT_NE(r.termination.find("budget"), std::string::npos) << r.termination;
+  EXPECT_LE(r.evaluations, 6);
+}
+
+TEST(OptimiserStagesTest, NoFeasiblePointIsReported) {
+  Quadratic q(-1.0, 400);  // x0 + x1 <= -1 is impossible on [0, 1]²
+  std::vector<double> x = {0.5, 0.5};
+  const StageReport global = RunNloptGlobal(q, x, 300, 3);
+  EXPECT_FALSE(global.found_feasible);
+  EXPECT_TRUE(q.best().empty());
+  const StageReport local = RunNloptLocal(q, x, 50);
+  EXPECT_FALSE(local.found_feasible);
+}
+
+TEST(OptimiserStagesTest, SameSeedSameResult) {
+  Quadratic a(0.8, 600), b(0.8, 600);
+  std::vector<double> xa = {0.5, 0.1}, xb = {0.5, 0.1};
+  RunNloptGlobal(a, xa, 500, 42);
+  RunNloptGlobal(b, xb, 500, 42);
+  EXPECT_EQ(xa, xb);
+}
+
+}  // namespace
+}  // namespace tsm

@@ -1,0 +1,80 @@
+#include "tsm/tune/tuner.h"
+
+#include <gtest/gtest.h>
+
+#include "tsm/report/gains_file.h"
+#include "tsm/spec/tuning_spec.h"
+
+namespace tsm {
+namespace {
+
+// A small budget keeps this fast (and affordable under the sanitizers).
+TuningSetup SmallSetup(int threads) {
+  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune.json");
+  TuningSetup s = MakeTuningSetup(spec, threads);
+  s.options.global_evaluations = 20;
+  s.options.local_evaluations = 8;
+  s.options.ceres_iterations = 1;
+  return s;
+}
+
+TEST(TunerTest, PaperGainsEvaluateAsThePaperReports) {
+  const TuningSetup s = SmallSetup(1);
+  const Evaluation e = s.problem.Evaluate(*s.options.start, &s.options.verify);
+  // The paper's gains meet eqs. (41)/(42) (Δ2 = 0.00032 <= 0.000444) and settle
+  // by 2.61 s < 3 s; their peak torque is τ(0) on joint 1, about 1.9 kN·m.
+  EXPECT_TRUE(e.analytic_ok);
+  EXPECT_TRUE(e.feasible);
+  EXPECT_NEAR(e.objective, 1894.5, 0.5);
+}
+
+TEST(TunerTest, SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads) {
+  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune.json");
+  std::string files[2];
+  for (int threads : {1, 2}) {
+    const TuningSetup s = SmallSetup(threads);
+    const TuningResult r = Tune(s.problem, s.options);
+    ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
+    files[threads - 1] = GainsFileJson(spec, s, r, std::nullopt).dump(2);
+  }
+  EXPECT_EQ(files[0], files[1]);
+}
+
+TEST(TunerTest, TunedGainsMeetEverySpecAtAFinerStep) {
+  const TuningSetup s = SmallSetup(2);
+  const TuningResult r = Tune(s.problem, s.options);
+  ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
+  SimulationOptions finer = s.options.verify;
+  finer.dt /= 4.0;
+  const Evaluation e = s.problem.Evaluate(*r.gains, &finer);
+  EXPECT_TRUE(e.feasible);
+  for (const ScenarioOutcome& sc : e.scenarios) EXPECT_TRUE(sc.meets_specs) << sc.scenario;
+  const Evaluation paper = s.problem.Evaluate(*s.options.start, &finer);
+  EXPECT_LT(e.objective, paper.objective);  // the full budget's margin: gains_file_test.cc
+  ASSERT_EQ(r.stages.size(), 3u);
+  EXPECT_EQ(r.stages[0].name, "nlopt-global");
+  EXPECT_EQ(r.stages[1].name, "nlopt-local");
+  EXPECT_EQ(r.stages[2].name, "ceres");
+}
+
+TEST(TunerTest, InfeasibleTaskStopsBeforeAnySimulation) {
+  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_infeasible.json");
+  const TuningSetup s = MakeTuningSetup(spec, 1);
+  const TuningResult r = Tune(s.problem, s.options);
+  EXPECT_EQ(r.status, TuningStatus::kAnalyticallyInfeasible);
+  EXPECT_TRUE(r.stages.empty());
+  EXPECT_EQ(r.evaluations, 0);
+}
+
+TEST(TunerTest, UnreachableDeadlineEndsWithNoFeasibleCandidate) {
+  TuningSetup s = SmallSetup(2);
+  s.problem.specs.settle_deadline = 0.05;  // q̃(0) = 3 rad cannot settle in 50 ms in this box
+  s.options.global_evaluations = 15;
+  const TuningResult r = Tune(s.problem, s.options);
+  EXPECT_EQ(r.status, TuningStatus::kNoFeasibleCandidate);
+  EXPECT_NE(r.message.find("no gains"), std::string::npos);
+  EXPECT_FALSE(r.gains);
+}
+
+}  // namespace
+}  // namespace tsm
