@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The two Quick-start commands of README.md:
 #   bash tools/quickstart.sh        install what is missing, build (Release), run the main job
+#                                   (tuning of the paper's design task) and analyze/simulate
 #   bash tools/quickstart.sh test   install what is missing, build, run the whole test suite
 #                                   (Release, then AddressSanitizer + UndefinedBehaviorSanitizer)
 # Environment: JOBS (parallel build jobs, default: nproc), TSM_SKIP_SANITIZERS=1 to skip the
@@ -24,6 +25,8 @@ case "$mode" in
   run)
     mkdir -p build
     build build -DBUILD_TESTING=OFF -DTSM_BENCHMARKS=OFF
+    echo "== tsm-tune problems/yu2005_fig4_tune.json -o build/yu2005_fig4_tune.gains.json"
+    build/tools/tsm-tune problems/yu2005_fig4_tune.json -o build/yu2005_fig4_tune.gains.json
     echo "== tsm-tune analyze problems/yu2005_fig4.json"
     build/tools/tsm-tune analyze problems/yu2005_fig4.json
     echo "== tsm-tune simulate problems/yu2005_fig4.json --csv build/yu2005_fig4.csv"

@@ -3,7 +3,6 @@
 #include <string>
 
 #include "tsm/common/error.h"
-#include "tsm/common/signed_power.h"
 
 namespace tsm {
 
@@ -23,15 +22,13 @@ SlidingSurface::SlidingSurface(Vec beta, Vec gamma)
 
 Vec SlidingSurface::s(const Vec& e, const Vec& edot) const {
   Vec out(dof());
-  for (int i = 0; i < dof(); ++i) out(i) = e(i) + beta_(i) * sig(edot(i), gamma_(i));  // eq. (13)
+  for (int i = 0; i < dof(); ++i) out(i) = s(i, e(i), edot(i));
   return out;
 }
 
 Vec SlidingSurface::EquivalentTerm(const Vec& edot) const {
   Vec out(dof());
-  for (int i = 0; i < dof(); ++i) {
-    out(i) = sig(edot(i), 2.0 - gamma_(i)) / (beta_(i) * gamma_(i));  // eq. (24), misprint 1
-  }
+  for (int i = 0; i < dof(); ++i) out(i) = EquivalentTerm(i, edot(i));
   return out;
 }
 

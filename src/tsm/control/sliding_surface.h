@@ -1,6 +1,7 @@
 #pragma once
 // Non-singular terminal sliding surface, eq. (13):
 //   s = q̃ + β sig(q̃̇)^γ,   β > 0, 1 < γ < 2 (per joint).
+#include "tsm/common/signed_power.h"
 #include "tsm/common/types.h"
 
 namespace tsm {
@@ -14,9 +15,17 @@ class SlidingSurface {
   int dof() const { return static_cast<int>(beta_.size()); }
   /// s, eq. (13).
   Vec s(const Vec& e, const Vec& edot) const;
+  /// s_i of joint i from its errors e_i, ė_i.
+  double s(int i, double e, double edot) const {
+    return e + beta_(i) * sig(edot, gamma_(i));  // eq. (13)
+  }
   /// The velocity-error feedback of eq. (24), (1/(βγ)) sig(q̃̇)^(2−γ), with the
   /// signed power of NOTES.md misprint 1.
   Vec EquivalentTerm(const Vec& edot) const;
+  /// Its entry for joint i.
+  double EquivalentTerm(int i, double edot) const {
+    return sig(edot, 2.0 - gamma_(i)) / (beta_(i) * gamma_(i));  // eq. (24), misprint 1
+  }
 
   const Vec& beta() const { return beta_; }
   const Vec& gamma() const { return gamma_; }

@@ -19,11 +19,15 @@ TsmController::TsmController(std::shared_ptr<const Manipulator> nominal, Sliding
 
 ControlOutput TsmController::Compute(const Vec& q, const Vec& qdot,
                                      const ReferenceSample& ref) const {
-  const Vec e = q - ref.q;
-  const Vec edot = qdot - ref.qdot;
+  const int n = dof();
   ControlOutput out;
-  out.s = surface_.s(e, edot);
-  const Vec v = ref.qddot - law_->Evaluate(out.s) - surface_.EquivalentTerm(edot);  // eq. (24)
+  out.s.resize(n);
+  Vec v(n);  // commanded acceleration, eq. (24)
+  for (int i = 0; i < n; ++i) {
+    const double e = q(i) - ref.q(i), edot = qdot(i) - ref.qdot(i);
+    out.s(i) = surface_.s(i, e, edot);
+    v(i) = ref.qddot(i) - law_->r(i, out.s(i)) - surface_.EquivalentTerm(i, edot);
+  }
   out.tau = nominal_->M(q) * v + nominal_->CoriolisTorque(q, qdot) + nominal_->G(q);
   return out;
 }

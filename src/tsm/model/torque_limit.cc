@@ -27,6 +27,4 @@ Vec TorqueLimit::Apply(const Vec& tau) const {
   return tau.cwiseMax(-limit_).cwiseMin(limit_);
 }
 
-bool TorqueLimit::Saturates(int i, double tau_i) const { return std::fabs(tau_i) > limit_(i); }
-
 }  // namespace tsm

@@ -1,6 +1,8 @@
 #pragma once
 // Actuator saturation: the applied torque is the commanded one clipped to
 // ±limit per joint. A limit of +inf means no saturation on that joint.
+#include <cmath>
+
 #include "tsm/common/types.h"
 
 namespace tsm {
@@ -15,7 +17,7 @@ class TorqueLimit {
   /// τ clipped to [−limit, limit] element-wise.
   Vec Apply(const Vec& tau) const;
   /// True when joint i would be clipped.
-  bool Saturates(int i, double tau_i) const;
+  bool Saturates(int i, double tau_i) const { return std::fabs(tau_i) > limit_(i); }
   bool active() const { return active_; }
   const Vec& limit() const { return limit_; }
 

@@ -8,16 +8,13 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
 
 namespace tsm {
 namespace {
 
-std::string G(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string G(double v) { return FormatValue(v); }
 
 std::string Quote(const std::string& s) {
   std::string out = "'";

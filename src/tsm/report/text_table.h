@@ -6,14 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "tsm/common/format.h"
+
 namespace tsm {
 
 /// A number with 6 significant digits.
-inline std::string FormatNumber(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+inline std::string FormatNumber(double v) { return FormatShort(v); }
 
 /// A number, or `missing` when empty.
 inline std::string FormatNumber(const std::optional<double>& v, const char* missing) {

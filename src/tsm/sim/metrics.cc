@@ -18,7 +18,8 @@ MetricsAccumulator::MetricsAccumulator(const MetricThresholds& thresholds, const
     : th_(thresholds),
       limit_(limit),
       horizon_(horizon),
-      window_start_(std::max(0.0, horizon - thresholds.final_window)) {
+      window_start_(std::max(0.0, horizon - thresholds.final_window)),
+      rc_(1.0 / (2.0 * M_PI * thresholds.hf_cutoff_hz)) {
   const int n = static_cast<int>(th_.q_band.size());
   for (int i = 0; i < n; ++i) {
     JointState j;
@@ -36,7 +37,7 @@ void MetricsAccumulator::Observe(const StepRecord& r) {
   // in force at t_(k-1), exact for the zero-order hold.
   const double window_dt = (!first_ && last_t_ >= window_start_ - 1e-12) ? dt : 0.0;
   window_time_ += window_dt;
-  const double rc = 1.0 / (2.0 * M_PI * th_.hf_cutoff_hz);
+  const double hp_gain = rc_ / (rc_ + dt);  // first-order high-pass, RC = 1/(2π f_c)
   for (size_t i = 0; i < joints_.size(); ++i) {
     JointState& j = joints_[i];
     JointMetrics& m = j.m;
@@ -59,7 +60,7 @@ void MetricsAccumulator::Observe(const StepRecord& r) {
     const double jump = std::fabs(tau - prev);
     j.tv_total += jump;
     if (window_dt > 0.0) j.tv_window += jump;
-    j.hp = rc / (rc + dt) * (j.hp + tau - prev);  // first-order high-pass
+    j.hp = hp_gain * (j.hp + tau - prev);
     j.sum_hp2 += j.hp * j.hp * window_dt;
   }
   first_ = false;

@@ -73,6 +73,7 @@ class MetricsAccumulator final : public Observer {
   MetricThresholds th_;
   TorqueLimit limit_;
   double horizon_, window_start_;
+  double rc_;  ///< time constant of the high-pass filter [s]
   double window_time_ = 0.0;
   std::vector<JointState> joints_;
   bool first_ = true;

@@ -13,10 +13,8 @@ namespace tsm {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
-using State = OdeState;  // [q; q̇]
-
-Vec Head(const State& x, int n) { return Eigen::Map<const Eigen::VectorXd>(x.data(), n); }
-Vec Tail(const State& x, int n) { return Eigen::Map<const Eigen::VectorXd>(x.data() + n, n); }
+Vec Head(const OdeState& x, int n) { return Eigen::Map<const Eigen::VectorXd>(x.data(), n); }
+Vec Tail(const OdeState& x, int n) { return Eigen::Map<const Eigen::VectorXd>(x.data() + n, n); }
 
 // The values of a pure function of time at the last two distinct instants
 // asked for. One RK4 step evaluates the right-hand side at t, twice at
@@ -61,7 +59,7 @@ class Run {
         rng_(options.noise_seed, /*stream=*/0x6d656173ULL) {}
 
   SimulationResult Execute() {
-    State x(2 * n_);
+    OdeState x(2 * n_);
     Eigen::Map<Eigen::VectorXd>(x.data(), n_) = loop_.q0;
     Eigen::Map<Eigen::VectorXd>(x.data() + n_, n_) = loop_.qdot0;
     if (opt_.implementation == Implementation::kSampled) {
@@ -89,7 +87,7 @@ class Run {
   }
 
   // dx/dt = [q̇; q̈] under the applied torque τ.
-  void Derivative(double t, const Vec& q, const Vec& qdot, const Vec& tau, State& dxdt) {
+  void Derivative(double t, const Vec& q, const Vec& qdot, const Vec& tau, OdeState& dxdt) {
     const Vec qddot = loop_.PlantAcceleration(q, qdot, tau, DisturbanceAt(t));
     for (int i = 0; i < n_; ++i) {
       dxdt[i] = qdot(i);
@@ -98,7 +96,7 @@ class Run {
   }
 
   // The plant right-hand side with τ either evaluated (continuous) or held.
-  void Rhs(const State& x, State& dxdt, double t) {
+  void Rhs(const OdeState& x, OdeState& dxdt, double t) {
     const Vec q = Head(x, n_), qdot = Tail(x, n_);
     if (held_) {
       Derivative(t, q, qdot, held_tau_, dxdt);
@@ -108,11 +106,11 @@ class Run {
   }
 
   auto System() {
-    return [this](const State& x, State& dxdt, double t) { Rhs(x, dxdt, t); };
+    return [this](const OdeState& x, OdeState& dxdt, double t) { Rhs(x, dxdt, t); };
   }
 
   // Checks the state after a step; false (and a status) when the run must end.
-  bool Healthy(const State& x, double t) {
+  bool Healthy(const OdeState& x, double t) {
     double largest = 0.0;
     for (double v : x) {
       if (!std::isfinite(v)) return Fail(SimulationStatus::kNonFinite, t, "non-finite state");
@@ -138,7 +136,7 @@ class Run {
   // Emits one observation: tau_cmd is the commanded torque in force at t, tau
   // the applied one. `s`, when given, is eq. (13) already evaluated on the
   // true state at t (the law's own s when it saw the true state).
-  bool Observe(double t, const State& x, const Vec& tau_cmd, const Vec& tau,
+  bool Observe(double t, const OdeState& x, const Vec& tau_cmd, const Vec& tau,
                const Vec* s = nullptr) {
     StepRecord& r = record_;
     r.t = t;
@@ -158,7 +156,7 @@ class Run {
   }
 
   // Observes the continuous loop at (t, x), where the law sees the true state.
-  bool ObserveContinuous(double t, const State& x) {
+  bool ObserveContinuous(double t, const OdeState& x) {
     const ControlOutput u = Control(t, Head(x, n_), Tail(x, n_));
     return Observe(t, x, u.tau, loop_.torque_limit.Apply(u.tau), &u.s);
   }
@@ -166,11 +164,11 @@ class Run {
   // The classical RK4 step needs dx/dt at the start of the step, where the
   // run also observes: both come from one evaluation of the law, handed to
   // do_step instead of letting the stepper evaluate it again.
-  void RunFixed(State& x) {
+  void RunFixed(OdeState& x) {
     const std::int64_t steps = std::max<std::int64_t>(1, std::ceil(opt_.horizon / opt_.dt - 1e-9));
     const double h = opt_.horizon / steps;
-    odeint::runge_kutta4<State> stepper;
-    State dxdt(2 * n_);
+    odeint::runge_kutta4<OdeState> stepper;
+    OdeState dxdt(2 * n_);
     const auto observe_and_differentiate = [&](double t) {
       const Vec q = Head(x, n_), qdot = Tail(x, n_);
       const ControlOutput u = Control(t, q, qdot);
@@ -187,10 +185,10 @@ class Run {
     }
   }
 
-  void RunAdaptive(State& x) {
+  void RunAdaptive(OdeState& x) {
     auto controlled =
-        odeint::make_controlled(opt_.abs_tol, opt_.rel_tol, odeint::runge_kutta_dopri5<State>());
-    odeint::runge_kutta4<State> floor_stepper;
+        odeint::make_controlled(opt_.abs_tol, opt_.rel_tol, odeint::runge_kutta_dopri5<OdeState>());
+    odeint::runge_kutta4<OdeState> floor_stepper;
     double t = 0.0, h = std::min(opt_.dt, 1e-4);
     if (!ObserveContinuous(0.0, x)) return;
     while (t < opt_.horizon) {
@@ -211,7 +209,7 @@ class Run {
   }
 
   // Measured state: true state plus seeded white noise.
-  void Measure(const State& x, Vec& q, Vec& qdot) {
+  void Measure(const OdeState& x, Vec& q, Vec& qdot) {
     q = Head(x, n_);
     qdot = Tail(x, n_);
     for (int i = 0; i < opt_.noise_sigma_q.size(); ++i)
@@ -223,7 +221,7 @@ class Run {
 
   // The law on the measurement at sample instant t; without noise its s is
   // the observed one.
-  bool SampleAndObserve(double t, const State& x) {
+  bool SampleAndObserve(double t, const OdeState& x) {
     Vec qm, qdotm;
     Measure(x, qm, qdotm);
     const ControlOutput u = Control(t, qm, qdotm);
@@ -232,12 +230,12 @@ class Run {
     return Observe(t, x, held_cmd_, held_tau_, noiseless_ ? &u.s : nullptr);
   }
 
-  void RunSampled(State& x) {
+  void RunSampled(OdeState& x) {
     const double period = 1.0 / opt_.sample_rate_hz;
     const std::int64_t samples =
         std::max<std::int64_t>(1, std::ceil(opt_.horizon * opt_.sample_rate_hz - 1e-9));
     const int substeps = std::max(1, static_cast<int>(std::ceil(period / opt_.dt - 1e-9)));
-    odeint::runge_kutta4<State> stepper;
+    odeint::runge_kutta4<OdeState> stepper;
     held_ = true;
     for (std::int64_t k = 0; k < samples; ++k) {
       const double t0 = k * period;

@@ -37,13 +37,10 @@ class Residuals {
 }  // namespace
 
 StageReport RunCeresStage(Evaluator& ev, std::vector<double>& x, int max_iterations) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const StageScope scope(ev);
   StageReport r;
   r.name = "ceres";
   r.algorithm = "Levenberg-Marquardt (DENSE_QR, central numeric derivatives, bounds [0, 1])";
-  const int start_count = ev.evaluations();
-  const bool had_best = !ev.best().empty();
-  const double best_before = had_best ? ev.best().front().second.objective : 0.0;
 
   std::vector<double> params = x;
   const Evaluation start = ev.Evaluate(x, false);
@@ -72,14 +69,7 @@ StageReport RunCeresStage(Evaluator& ev, std::vector<double>& x, int max_iterati
                   (summary.message.empty() ? "" : ": " + summary.message);
   if (summary.termination_type != ceres::FAILURE && !ev.Exhausted()) ev.Evaluate(params, false);
 
-  r.evaluations = ev.evaluations() - start_count;
-  r.found_feasible = !ev.best().empty();
-  if (r.found_feasible) {
-    r.objective = ev.best().front().second.objective;
-    r.improved = !had_best || r.objective < best_before;
-    x = ev.best().front().first;
-  }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  scope.Finish(r, x);
   return r;
 }
 

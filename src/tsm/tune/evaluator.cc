@@ -43,6 +43,24 @@ void Evaluator::Record(const std::vector<double>& x, const Evaluation& e) {
   if (best_.size() > kKeep) best_.resize(kKeep);
 }
 
+StageScope::StageScope(const Evaluator& ev)
+    : ev_(ev),
+      t0_(std::chrono::steady_clock::now()),
+      start_count_(ev.evaluations()),
+      had_best_(!ev.best().empty()),
+      best_before_(had_best_ ? ev.best().front().second.objective : 0.0) {}
+
+void StageScope::Finish(StageReport& r, std::vector<double>& x) const {
+  r.evaluations = ev_.evaluations() - start_count_;
+  r.found_feasible = !ev_.best().empty();
+  if (r.found_feasible) {
+    r.objective = ev_.best().front().second.objective;
+    r.improved = !had_best_ || r.objective < best_before_;
+    x = ev_.best().front().first;
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+}
+
 TuningEvaluator::TuningEvaluator(const TuningProblem& problem, const Parameterization& param,
                                  int max_evaluations, double time_budget_s)
     : Evaluator(param.size(), problem.NumConstraints(), max_evaluations, time_budget_s),

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tsm/tune/parameterization.h"
+#include "tsm/tune/stage_report.h"
 #include "tsm/tune/tuning_problem.h"
 
 namespace tsm {
@@ -49,6 +50,23 @@ class Evaluator {
   int evaluations_ = 0;
   std::deque<std::pair<std::vector<double>, Evaluation>> cache_;
   std::vector<std::pair<std::vector<double>, Evaluation>> best_;
+};
+
+/// Bookkeeping of one optimiser stage: what the evaluator looked like at its
+/// start, and the stage's report at its end.
+class StageScope {
+ public:
+  explicit StageScope(const Evaluator& ev);
+  /// Fills evaluations, found_feasible, objective, improved and seconds of
+  /// `r`, and moves `x` to the best feasible point when there is one.
+  void Finish(StageReport& r, std::vector<double>& x) const;
+
+ private:
+  const Evaluator& ev_;
+  std::chrono::steady_clock::time_point t0_;
+  int start_count_;
+  bool had_best_;
+  double best_before_;
 };
 
 /// The tuning problem seen through a parameterisation. Least-squares terms:

@@ -4,17 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tsm/common/format.h"
 #include "tsm/design/inverse_design.h"
 #include "tsm/design/robustness_bounds.h"
 
 namespace tsm {
 namespace {
 
-std::string Fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string Fmt(double v) { return FormatShort(v); }
 
 // ρ in the box that gives the smallest Δ2 = (d̄/(k2 − η2))^(1/ρ).
 double BestRho(double ratio, const Interval& rho) { return ratio < 1.0 ? rho.lo : rho.hi; }

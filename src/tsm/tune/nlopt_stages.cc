@@ -54,9 +54,7 @@ std::string ResultName(nlopt::result r) {
 
 StageReport Run(Evaluator& ev, std::vector<double>& x, int max_evaluations, nlopt::algorithm alg,
                 const char* name, const char* alg_name, std::uint64_t seed) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const double best_before = ev.best().empty() ? 0.0 : ev.best().front().second.objective;
-  const bool had_best = !ev.best().empty();
+  const StageScope scope(ev);
   StageReport r;
   r.name = name;
   r.algorithm = alg_name;
@@ -88,14 +86,7 @@ StageReport Run(Evaluator& ev, std::vector<double>& x, int max_evaluations, nlop
   } catch (const std::exception& e) {
     r.termination = std::string("failure: ") + e.what();
   }
-  r.evaluations = ev.evaluations() - c.start_count;
-  r.found_feasible = !ev.best().empty();
-  if (r.found_feasible) {
-    r.objective = ev.best().front().second.objective;
-    r.improved = !had_best || r.objective < best_before;
-    x = ev.best().front().first;
-  }
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  scope.Finish(r, x);
   return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "tsm/common/format.h"
 #include "tsm/tune/ceres_stage.h"
 #include "tsm/tune/evaluator.h"
 #include "tsm/tune/nlopt_stages.h"
@@ -30,11 +31,7 @@ bool Verify(const TuningProblem& problem, const TuningOptions& o, const Evaluato
   return false;
 }
 
-std::string Fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string Fmt(double v) { return FormatShort(v); }
 
 // "k2: 5.1 -> 4.8" for every parameter of x that changed (at 6 digits).
 std::vector<std::string> DescribeChanges(const Parameterization& param,
