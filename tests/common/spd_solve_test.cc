@@ -31,7 +31,8 @@ Vec Reference(const Mat& a, const Vec& b) { return a.llt().solve(b); }
 Mat RandomSpd(Rng& rng, int n) {
   Mat b(n, n);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) b(i, j) = rng.Uniform(-1.0, 1.0) * std::pow(10.0, rng.Uniform(-3, 3));
+    for (int j = 0; j < n; ++j)
+      b(i, j) = rng.Uniform(-1.0, 1.0) * std::pow(10.0, rng.Uniform(-3, 3));
   Mat a = b * b.transpose();
   a.diagonal().array() += 1e-6;
   return a;
@@ -90,10 +91,9 @@ TEST(SpdSolveTest, NonPositiveDefiniteAndNonFiniteFallBackToLlt) {
   Vec b(2);
   b << 1.0, -2.0;
   const std::vector<std::vector<double>> cases = {
-      {0.0, 0.0, 0.0, 1.0},   {-1.0, 0.0, 0.0, 1.0}, {1.0, 2.0, 2.0, 1.0},
-      {1.0, 1.0, 1.0, 1.0},   {nan, 0.0, 0.0, 1.0},  {1.0, nan, nan, 1.0},
-      {1.0, 0.0, 0.0, nan},   {inf, 0.0, 0.0, 1.0},  {1.0, 0.0, 0.0, inf},
-      {1.0, inf, inf, 1.0},   {1e-300, 0.0, 0.0, 1e-300}};
+      {0.0, 0.0, 0.0, 1.0}, {-1.0, 0.0, 0.0, 1.0}, {1.0, 2.0, 2.0, 1.0},      {1.0, 1.0, 1.0, 1.0},
+      {nan, 0.0, 0.0, 1.0}, {1.0, nan, nan, 1.0},  {1.0, 0.0, 0.0, nan},      {inf, 0.0, 0.0, 1.0},
+      {1.0, 0.0, 0.0, inf}, {1.0, inf, inf, 1.0},  {1e-300, 0.0, 0.0, 1e-300}};
   for (const auto& c : cases) {
     Mat a(2, 2);
     a << c[0], c[1], c[2], c[3];

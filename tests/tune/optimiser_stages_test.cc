@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <nlopt.hpp>
 
 #include "tsm/tune/ceres_stage.h"
 #include "tsm/tune/nlopt_stages.h"
@@ -79,6 +80,36 @@ TEST(OptimiserStagesTest, NoFeasiblePointIsReported) {
   EXPECT_TRUE(q.best().empty());
   const StageReport local = RunNloptLocal(q, x, 50);
   EXPECT_FALSE(local.found_feasible);
+}
+
+// An evaluation that NLopt reports as roundoff-limited ends the stage with
+// that message (NLopt's C++ wrapper turns the exception into a stop and
+// rethrows it from optimize()).
+class RoundoffLimited final : public Evaluator {
+ public:
+  RoundoffLimited() : Evaluator(2, 1, 100, 60.0) {}
+
+ protected:
+  Evaluation Compute(const std::vector<double>&, bool, bool&) override {
+    throw nlopt::roundoff_limited();
+  }
+};
+
+TEST(OptimiserStagesTest, RoundoffLimitedBecomesAMessage) {
+  RoundoffLimited ev;
+  std::vector<double> x = {0.5, 0.5};
+  const StageReport r = RunNloptLocal(ev, x, 10);
+  EXPECT_NE(r.termination.find("roundoff-limited"), std::string::npos) << r.termination;
+  EXPECT_FALSE(r.found_feasible);
+}
+
+TEST(OptimiserStagesTest, CeresFailureBecomesAMessage) {
+  Quadratic q(1.5, 1);  // one evaluation in all: Ceres cannot evaluate its first step
+  std::vector<double> x = {0.9, 0.1};
+  q.Evaluate(x);
+  const StageReport r = RunCeresStage(q, x, 5);
+  EXPECT_NE(r.termination.find("FAILURE"), std::string::npos) << r.termination;
+  EXPECT_FALSE(r.improved);
 }
 
 TEST(OptimiserStagesTest, SameSeedSameResult) {

@@ -24,27 +24,25 @@ inline void DivideUnlessZero(double& x, double d) {
 }
 
 /// n = 1: l = √a, x = (b / l) / l. False when a is not positive.
-inline bool Solve1(const Mat& a, const Vec& b, Vec& x) {
+inline bool Solve1(const Mat& a, double b, Vec& x) {
   if (!(a(0, 0) > 0.0)) return false;
   const double l = std::sqrt(a(0, 0));
-  double y = b(0);
-  DivideUnlessZero(y, l);  // L y = b
-  DivideUnlessZero(y, l);  // Lᵀ x = y
+  DivideUnlessZero(b, l);  // L y = b
+  DivideUnlessZero(b, l);  // Lᵀ x = y
   x.resize(1);
-  x(0) = y;
+  x(0) = b;
   return true;
 }
 
 /// n = 2: L = [l00 0; l10 l11]. False when A is not positive definite.
-inline bool Solve2(const Mat& a, const Vec& b, Vec& x) {
+inline bool Solve2(const Mat& a, double y0, double y1, Vec& x) {
   if (!(a(0, 0) > 0.0)) return false;
   const double l00 = std::sqrt(a(0, 0));
   const double l10 = a(1, 0) / l00;
   const double d = a(1, 1) - l10 * l10;  // Schur complement
   if (!(d > 0.0)) return false;
   const double l11 = std::sqrt(d);
-  double y0 = b(0), y1 = b(1);
-  // L y = b, column by column.
+  // L y = b, column by column (y starts as b).
   if (y0 != 0.0) {
     y0 /= l00;
     y1 -= y0 * l10;
@@ -55,17 +53,22 @@ inline bool Solve2(const Mat& a, const Vec& b, Vec& x) {
   y0 -= l10 * y1;
   DivideUnlessZero(y0, l00);
   x.resize(2);
-  x << y0, y1;
+  x(0) = y0;
+  x(1) = y1;
   return true;
 }
 
 }  // namespace spd_detail
 
-/// x = A⁻¹ b for a symmetric positive definite A, equal bit for bit to A.llt().solve(b).
-inline Vec SolveSpd(const Mat& a, const Vec& b) {
+/// x = A⁻¹ b for a symmetric positive definite A, equal bit for bit to
+/// A.llt().solve(b). b may be an expression (e.g. τ − C q̇ − G): the closed
+/// forms read its entries one at a time instead of materialising it, which
+/// also spares a vector load of entries just stored one by one.
+template <typename Rhs>
+Vec SolveSpd(const Mat& a, const Eigen::MatrixBase<Rhs>& b) {
   Vec x;
-  const bool solved = (a.rows() == 1 && spd_detail::Solve1(a, b, x)) ||
-                      (a.rows() == 2 && spd_detail::Solve2(a, b, x));
+  const bool solved = (a.rows() == 1 && spd_detail::Solve1(a, b(0), x)) ||
+                      (a.rows() == 2 && spd_detail::Solve2(a, b(0), b(1), x));
   if (!solved) x = a.llt().solve(b);
   return x;
 }

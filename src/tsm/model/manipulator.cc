@@ -5,8 +5,8 @@
 namespace tsm {
 
 Vec Manipulator::ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau) const {
-  const Vec rhs = tau - CoriolisTorque(q, qdot) - G(q);
-  return SolveSpd(M(q), rhs);  // M is SPD; bit-identical to M(q).llt().solve(rhs)
+  // M is SPD; bit-identical to M(q).llt().solve(τ − C q̇ − G).
+  return SolveSpd(M(q), tau - CoriolisTorque(q, qdot) - G(q));
 }
 
 double Manipulator::KineticEnergy(const Vec& q, const Vec& qdot) const {

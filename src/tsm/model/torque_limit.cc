@@ -22,9 +22,4 @@ TorqueLimit::TorqueLimit(const Vec& limit) : limit_(limit) {
   }
 }
 
-Vec TorqueLimit::Apply(const Vec& tau) const {
-  if (!active_) return tau;
-  return tau.cwiseMax(-limit_).cwiseMin(limit_);
-}
-
 }  // namespace tsm

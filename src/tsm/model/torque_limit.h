@@ -15,7 +15,10 @@ class TorqueLimit {
   explicit TorqueLimit(const Vec& limit);
 
   /// τ clipped to [−limit, limit] element-wise.
-  Vec Apply(const Vec& tau) const;
+  Vec Apply(const Vec& tau) const {
+    if (!active_) return tau;
+    return tau.cwiseMax(-limit_).cwiseMin(limit_);
+  }
   /// True when joint i would be clipped.
   bool Saturates(int i, double tau_i) const { return std::fabs(tau_i) > limit_(i); }
   bool active() const { return active_; }

@@ -34,12 +34,4 @@ Vec ClosedLoop::PlantAcceleration(double t, const Vec& q, const Vec& qdot, const
   return PlantAcceleration(q, qdot, tau, disturbance.Evaluate(t, dof()));
 }
 
-Vec ClosedLoop::PlantAcceleration(const Vec& q, const Vec& qdot, const Vec& tau,
-                                  const Vec& d) const {
-  if (disturbance.level == DisturbanceLevel::kTorque) {
-    return plant->ForwardDynamics(q, qdot, tau + d);  // M q̈ + C q̇ + G = τ + τ_d
-  }
-  return plant->ForwardDynamics(q, qdot, tau) + d;  // q̈ = M⁻¹(τ − C q̇ − G) + d
-}
-
 }  // namespace tsm

@@ -30,7 +30,12 @@ struct ClosedLoop {
   Vec PlantAcceleration(double t, const Vec& q, const Vec& qdot, const Vec& tau) const;
   /// The same with the disturbance value d = disturbance.Evaluate(t, dof())
   /// supplied by the caller (a simulation evaluates it once per instant).
-  Vec PlantAcceleration(const Vec& q, const Vec& qdot, const Vec& tau, const Vec& d) const;
+  Vec PlantAcceleration(const Vec& q, const Vec& qdot, const Vec& tau, const Vec& d) const {
+    if (disturbance.level == DisturbanceLevel::kTorque) {
+      return plant->ForwardDynamics(q, qdot, tau + d);  // M q̈ + C q̇ + G = τ + τ_d
+    }
+    return plant->ForwardDynamics(q, qdot, tau) + d;  // q̈ = M⁻¹(τ − C q̇ − G) + d
+  }
 };
 
 }  // namespace tsm

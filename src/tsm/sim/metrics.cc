@@ -53,20 +53,21 @@ void MetricsAccumulator::Observe(const StepRecord& r) {
       m.final_abs_qdot_error = std::max(m.final_abs_qdot_error, std::fabs(r.edot(i)));
       m.final_abs_s = std::max(m.final_abs_s, std::fabs(r.s(i)));
     }
-    if (first_) continue;
-    const double prev = last_tau_(i);
-    j.sum_tau2 += prev * prev * dt;
-    if (limit_.Saturates(static_cast<int>(i), last_tau_cmd_(i))) j.sat_time += dt;
-    const double jump = std::fabs(tau - prev);
-    j.tv_total += jump;
-    if (window_dt > 0.0) j.tv_window += jump;
-    j.hp = hp_gain * (j.hp + tau - prev);
-    j.sum_hp2 += j.hp * j.hp * window_dt;
+    if (!first_) {
+      const double prev = j.last_tau;
+      j.sum_tau2 += prev * prev * dt;
+      if (limit_.Saturates(static_cast<int>(i), j.last_tau_cmd)) j.sat_time += dt;
+      const double jump = std::fabs(tau - prev);
+      j.tv_total += jump;
+      if (window_dt > 0.0) j.tv_window += jump;
+      j.hp = hp_gain * (j.hp + tau - prev);
+      j.sum_hp2 += j.hp * j.hp * window_dt;
+    }
+    j.last_tau = tau;
+    j.last_tau_cmd = r.tau_cmd(i);
   }
   first_ = false;
   last_t_ = r.t;
-  last_tau_ = r.tau;
-  last_tau_cmd_ = r.tau_cmd;
 }
 
 std::vector<JointMetrics> MetricsAccumulator::Finish(bool completed) const {

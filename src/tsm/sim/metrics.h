@@ -68,6 +68,7 @@ class MetricsAccumulator final : public Observer {
     BandHold q, qdot, s;
     double sum_tau2 = 0.0, sat_time = 0.0, tv_total = 0.0, tv_window = 0.0;
     double hp = 0.0, sum_hp2 = 0.0;
+    double last_tau = 0.0, last_tau_cmd = 0.0;  ///< at the previous observation
     JointMetrics m;
   };
   MetricThresholds th_;
@@ -78,7 +79,6 @@ class MetricsAccumulator final : public Observer {
   std::vector<JointState> joints_;
   bool first_ = true;
   double last_t_ = 0.0;
-  Vec last_tau_, last_tau_cmd_;
 };
 
 }  // namespace tsm

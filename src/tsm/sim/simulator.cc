@@ -4,49 +4,85 @@
 #include <array>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
-#include "tsm/sim/ode_state.h"
 
 namespace tsm {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
-Vec Head(const OdeState& x, int n) { return Eigen::Map<const Eigen::VectorXd>(x.data(), n); }
-Vec Tail(const OdeState& x, int n) { return Eigen::Map<const Eigen::VectorXd>(x.data() + n, n); }
 
-// The values of a pure function of time at the last two distinct instants
-// asked for. One RK4 step evaluates the right-hand side at t, twice at
-// t + h/2 and at t + h, which is usually the next step's t; a sampled run
-// also observes at the sample instants. Per run, so never shared.
-template <typename T>
+// The integrator state [q; q̇] of an N-joint loop. A compile-time size lets
+// odeint use array_algebra (loops of known length, no resizing) and makes
+// the copies between the state and the joint vectors straight-line code; it
+// lives on the stack, so a step allocates nothing.
+template <int N>
+using State = std::array<double, 2 * N>;
+
+// q or q̇ of a state.
+template <int N>
+Vec Joints(const State<N>& x, int offset) {
+  Vec v(N);
+  for (int i = 0; i < N; ++i) v(i) = x[offset + i];
+  return v;
+}
+template <int N>
+Vec Head(const State<N>& x) {
+  return Joints<N>(x, 0);
+}
+template <int N>
+Vec Tail(const State<N>& x) {
+  return Joints<N>(x, N);
+}
+
+// to = from for N-joint vectors, entry by entry (Eigen's assignment of such
+// short vectors is mostly the overhead of a call to memcpy).
+template <int N>
+void Assign(Vec& to, const Vec& from) {
+  to.resize(N);
+  for (int i = 0; i < N; ++i) to(i) = from(i);
+}
+template <int N>
+void Assign(ReferenceSample& to, const ReferenceSample& from) {
+  Assign<N>(to.q, from.q);
+  Assign<N>(to.qdot, from.qdot);
+  Assign<N>(to.qddot, from.qddot);
+}
+
+// The values (for N joints) of a pure function of time at the last two
+// distinct instants asked for. One RK4 step evaluates the right-hand side at
+// t, twice at t + h/2 and at t + h, which is usually the next step's t; a
+// sampled run also observes at the sample instants. Per run, so never shared.
+template <int N, typename T>
 class InstantCache {
  public:
   template <typename Evaluate>
   const T& At(double t, Evaluate&& evaluate) {
     for (const Entry& e : entries_) {
-      if (e.filled && e.t == t) return e.value;
+      if (e.t == t) return e.value;
     }
     Entry& e = entries_[next_];
     next_ = 1 - next_;
     e.t = t;
-    e.value = evaluate(t);
-    e.filled = true;
+    Assign<N>(e.value, evaluate(t));
     return e.value;
   }
 
  private:
   struct Entry {
-    double t = 0.0;
-    bool filled = false;
+    double t = std::numeric_limits<double>::quiet_NaN();  // equal to no instant
     T value;
   };
   std::array<Entry, 2> entries_;
   int next_ = 0;
 };
 
-// One run: owns the scratch state; the loop and options are read-only.
+// One run of an N-joint loop: owns the scratch state; the loop and options
+// are read-only.
+template <int N>
 class Run {
  public:
   Run(const ClosedLoop& loop, const SimulationOptions& options,
@@ -54,14 +90,19 @@ class Run {
       : loop_(loop),
         opt_(options),
         observers_(observers),
-        n_(loop.dof()),
         noiseless_(options.noise_sigma_q.size() == 0 && options.noise_sigma_qdot.size() == 0),
-        rng_(options.noise_seed, /*stream=*/0x6d656173ULL) {}
+        rng_(options.noise_seed, /*stream=*/0x6d656173ULL) {
+    for (Vec* v : {&record_.q, &record_.qdot, &record_.ref.q, &record_.ref.qdot, &record_.ref.qddot,
+                   &record_.e, &record_.edot, &record_.s, &record_.tau_cmd, &record_.tau,
+                   &record_.disturbance}) {
+      v->resize(N);
+    }
+  }
 
   SimulationResult Execute() {
-    OdeState x(2 * n_);
-    Eigen::Map<Eigen::VectorXd>(x.data(), n_) = loop_.q0;
-    Eigen::Map<Eigen::VectorXd>(x.data() + n_, n_) = loop_.qdot0;
+    State<N> x;
+    Eigen::Map<Eigen::VectorXd>(x.data(), N) = loop_.q0;
+    Eigen::Map<Eigen::VectorXd>(x.data() + N, N) = loop_.qdot0;
     if (opt_.implementation == Implementation::kSampled) {
       RunSampled(x);
     } else if (opt_.method == IntegratorMethod::kDopri5) {
@@ -78,7 +119,7 @@ class Run {
   }
 
   const Vec& DisturbanceAt(double t) {
-    return disturbance_.At(t, [this](double s) { return loop_.disturbance.Evaluate(s, n_); });
+    return disturbance_.At(t, [this](double s) { return loop_.disturbance.Evaluate(s, N); });
   }
 
   // The law at (t, q, q̇): the commanded τ and s of eq. (24), (13).
@@ -87,17 +128,17 @@ class Run {
   }
 
   // dx/dt = [q̇; q̈] under the applied torque τ.
-  void Derivative(double t, const Vec& q, const Vec& qdot, const Vec& tau, OdeState& dxdt) {
+  void Derivative(double t, const Vec& q, const Vec& qdot, const Vec& tau, State<N>& dxdt) {
     const Vec qddot = loop_.PlantAcceleration(q, qdot, tau, DisturbanceAt(t));
-    for (int i = 0; i < n_; ++i) {
+    for (int i = 0; i < N; ++i) {
       dxdt[i] = qdot(i);
-      dxdt[n_ + i] = qddot(i);
+      dxdt[N + i] = qddot(i);
     }
   }
 
   // The plant right-hand side with τ either evaluated (continuous) or held.
-  void Rhs(const OdeState& x, OdeState& dxdt, double t) {
-    const Vec q = Head(x, n_), qdot = Tail(x, n_);
+  void Rhs(const State<N>& x, State<N>& dxdt, double t) {
+    const Vec q = Head<N>(x), qdot = Tail<N>(x);
     if (held_) {
       Derivative(t, q, qdot, held_tau_, dxdt);
     } else {
@@ -106,11 +147,11 @@ class Run {
   }
 
   auto System() {
-    return [this](const OdeState& x, OdeState& dxdt, double t) { Rhs(x, dxdt, t); };
+    return [this](const State<N>& x, State<N>& dxdt, double t) { Rhs(x, dxdt, t); };
   }
 
   // Checks the state after a step; false (and a status) when the run must end.
-  bool Healthy(const OdeState& x, double t) {
+  bool Healthy(const State<N>& x, double t) {
     double largest = 0.0;
     for (double v : x) {
       if (!std::isfinite(v)) return Fail(SimulationStatus::kNonFinite, t, "non-finite state");
@@ -136,41 +177,50 @@ class Run {
   // Emits one observation: tau_cmd is the commanded torque in force at t, tau
   // the applied one. `s`, when given, is eq. (13) already evaluated on the
   // true state at t (the law's own s when it saw the true state).
-  bool Observe(double t, const OdeState& x, const Vec& tau_cmd, const Vec& tau,
+  bool Observe(double t, const State<N>& x, const Vec& tau_cmd, const Vec& tau,
                const Vec* s = nullptr) {
-    StepRecord& r = record_;
+    StepRecord& r = record_;  // sized once; filled joint by joint
+    const ReferenceSample& ref = ReferenceAt(t);
+    const Vec& d = DisturbanceAt(t);
+    const SlidingSurface& surface = loop_.controller->surface();
     r.t = t;
-    r.q = Eigen::Map<const Eigen::VectorXd>(x.data(), n_);
-    r.qdot = Eigen::Map<const Eigen::VectorXd>(x.data() + n_, n_);
-    r.ref = ReferenceAt(t);
-    r.e = r.q - r.ref.q;
-    r.edot = r.qdot - r.ref.qdot;
-    r.s = s ? *s : loop_.controller->surface().s(r.e, r.edot);
-    r.tau_cmd = tau_cmd;
-    r.tau = tau;
-    r.disturbance = DisturbanceAt(t);
-    if (!r.tau_cmd.allFinite()) return Fail(SimulationStatus::kNonFinite, t, "non-finite torque");
+    bool finite = true;
+    for (int i = 0; i < N; ++i) {
+      r.q(i) = x[i];
+      r.qdot(i) = x[N + i];
+      r.ref.q(i) = ref.q(i);
+      r.ref.qdot(i) = ref.qdot(i);
+      r.ref.qddot(i) = ref.qddot(i);
+      r.e(i) = r.q(i) - ref.q(i);
+      r.edot(i) = r.qdot(i) - ref.qdot(i);
+      r.s(i) = s ? (*s)(i) : surface.s(i, r.e(i), r.edot(i));
+      r.tau_cmd(i) = tau_cmd(i);
+      r.tau(i) = tau(i);
+      r.disturbance(i) = d(i);
+      finite = finite && std::isfinite(tau_cmd(i));
+    }
+    if (!finite) return Fail(SimulationStatus::kNonFinite, t, "non-finite torque");
     for (Observer* o : observers_) o->Observe(r);
     result_.t_end = t;
     return true;
   }
 
   // Observes the continuous loop at (t, x), where the law sees the true state.
-  bool ObserveContinuous(double t, const OdeState& x) {
-    const ControlOutput u = Control(t, Head(x, n_), Tail(x, n_));
+  bool ObserveContinuous(double t, const State<N>& x) {
+    const ControlOutput u = Control(t, Head<N>(x), Tail<N>(x));
     return Observe(t, x, u.tau, loop_.torque_limit.Apply(u.tau), &u.s);
   }
 
   // The classical RK4 step needs dx/dt at the start of the step, where the
   // run also observes: both come from one evaluation of the law, handed to
   // do_step instead of letting the stepper evaluate it again.
-  void RunFixed(OdeState& x) {
+  void RunFixed(State<N>& x) {
     const std::int64_t steps = std::max<std::int64_t>(1, std::ceil(opt_.horizon / opt_.dt - 1e-9));
     const double h = opt_.horizon / steps;
-    odeint::runge_kutta4<OdeState> stepper;
-    OdeState dxdt(2 * n_);
+    odeint::runge_kutta4<State<N>> stepper;
+    State<N> dxdt;
     const auto observe_and_differentiate = [&](double t) {
-      const Vec q = Head(x, n_), qdot = Tail(x, n_);
+      const Vec q = Head<N>(x), qdot = Tail<N>(x);
       const ControlOutput u = Control(t, q, qdot);
       const Vec tau = loop_.torque_limit.Apply(u.tau);
       if (!Observe(t, x, u.tau, tau, &u.s)) return false;
@@ -185,10 +235,10 @@ class Run {
     }
   }
 
-  void RunAdaptive(OdeState& x) {
+  void RunAdaptive(State<N>& x) {
     auto controlled =
-        odeint::make_controlled(opt_.abs_tol, opt_.rel_tol, odeint::runge_kutta_dopri5<OdeState>());
-    odeint::runge_kutta4<OdeState> floor_stepper;
+        odeint::make_controlled(opt_.abs_tol, opt_.rel_tol, odeint::runge_kutta_dopri5<State<N>>());
+    odeint::runge_kutta4<State<N>> floor_stepper;
     double t = 0.0, h = std::min(opt_.dt, 1e-4);
     if (!ObserveContinuous(0.0, x)) return;
     while (t < opt_.horizon) {
@@ -208,10 +258,8 @@ class Run {
     }
   }
 
-  // Measured state: true state plus seeded white noise.
-  void Measure(const OdeState& x, Vec& q, Vec& qdot) {
-    q = Head(x, n_);
-    qdot = Tail(x, n_);
+  // Measurement (q, q̇) = true state plus seeded white noise.
+  void AddNoise(Vec& q, Vec& qdot) {
     for (int i = 0; i < opt_.noise_sigma_q.size(); ++i)
       q(i) += opt_.noise_sigma_q(i) * rng_.Normal();
     for (int i = 0; i < opt_.noise_sigma_qdot.size(); ++i) {
@@ -221,21 +269,21 @@ class Run {
 
   // The law on the measurement at sample instant t; without noise its s is
   // the observed one.
-  bool SampleAndObserve(double t, const OdeState& x) {
-    Vec qm, qdotm;
-    Measure(x, qm, qdotm);
+  bool SampleAndObserve(double t, const State<N>& x) {
+    Vec qm = Head<N>(x), qdotm = Tail<N>(x);
+    AddNoise(qm, qdotm);
     const ControlOutput u = Control(t, qm, qdotm);
-    held_cmd_ = u.tau;
-    held_tau_ = loop_.torque_limit.Apply(u.tau);
+    Assign<N>(held_cmd_, u.tau);
+    Assign<N>(held_tau_, loop_.torque_limit.Apply(u.tau));
     return Observe(t, x, held_cmd_, held_tau_, noiseless_ ? &u.s : nullptr);
   }
 
-  void RunSampled(OdeState& x) {
+  void RunSampled(State<N>& x) {
     const double period = 1.0 / opt_.sample_rate_hz;
     const std::int64_t samples =
         std::max<std::int64_t>(1, std::ceil(opt_.horizon * opt_.sample_rate_hz - 1e-9));
     const int substeps = std::max(1, static_cast<int>(std::ceil(period / opt_.dt - 1e-9)));
-    odeint::runge_kutta4<OdeState> stepper;
+    odeint::runge_kutta4<State<N>> stepper;
     held_ = true;
     for (std::int64_t k = 0; k < samples; ++k) {
       const double t0 = k * period;
@@ -255,13 +303,12 @@ class Run {
   const ClosedLoop& loop_;
   const SimulationOptions& opt_;
   const std::vector<Observer*>& observers_;
-  const int n_;
   const bool noiseless_;  ///< the measurement is the true state
   Rng rng_;
   bool held_ = false;
   Vec held_cmd_, held_tau_;  ///< commanded and applied τ of the current sample
-  InstantCache<ReferenceSample> reference_;
-  InstantCache<Vec> disturbance_;
+  InstantCache<N, ReferenceSample> reference_;
+  InstantCache<N, Vec> disturbance_;
   StepRecord record_;
   SimulationResult result_;
 };
@@ -282,11 +329,28 @@ std::string ToString(SimulationStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// Run<N> for N = loop.dof(), tried from N upwards.
+template <int N>
+SimulationResult RunWithDof(const ClosedLoop& loop, const SimulationOptions& options,
+                            const std::vector<Observer*>& observers) {
+  if (loop.dof() == N) return Run<N>(loop, options, observers).Execute();
+  if constexpr (N < kMaxDof) {
+    return RunWithDof<N + 1>(loop, options, observers);
+  } else {
+    throw InvalidArgument("plant", std::to_string(loop.dof()) + " joints; 1 to " +
+                                       std::to_string(kMaxDof) + " are supported");
+  }
+}
+
+}  // namespace
+
 SimulationResult Simulate(const ClosedLoop& loop, const SimulationOptions& options,
                           const std::vector<Observer*>& observers) {
   loop.Validate();
   options.Validate();
-  return Run(loop, options, observers).Execute();
+  return RunWithDof<1>(loop, options, observers);
 }
 
 }  // namespace tsm

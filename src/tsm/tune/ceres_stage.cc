@@ -1,6 +1,7 @@
 #include "tsm/tune/ceres_stage.h"
 
 #include <ceres/ceres.h>
+#include <glog/logging.h>
 
 #include <algorithm>
 #include <chrono>
@@ -37,6 +38,9 @@ class Residuals {
 }  // namespace
 
 StageReport RunCeresStage(Evaluator& ev, std::vector<double>& x, int max_iterations) {
+  // Ceres reports through glog; its failures are in the stage's termination
+  // message, so keep glog quiet below FATAL.
+  FLAGS_minloglevel = google::GLOG_FATAL;
   const StageScope scope(ev);
   StageReport r;
   r.name = "ceres";
