@@ -23,11 +23,15 @@ ControlOutput TsmController::Compute(const Vec& q, const Vec& qdot,
   ControlOutput out;
   out.s.resize(n);
   Vec v(n);  // commanded acceleration, eq. (24)
+  // Two passes: the signed powers of the first (s and the velocity-error
+  // term, on every joint) are independent of each other, so the CPU can
+  // overlap them; only r(s) of the second pass waits for s.
   for (int i = 0; i < n; ++i) {
     const double e = q(i) - ref.q(i), edot = qdot(i) - ref.qdot(i);
     out.s(i) = surface_.s(i, e, edot);
-    v(i) = ref.qddot(i) - law_->r(i, out.s(i)) - surface_.EquivalentTerm(i, edot);
+    v(i) = surface_.EquivalentTerm(i, edot);
   }
+  for (int i = 0; i < n; ++i) v(i) = ref.qddot(i) - law_->r(i, out.s(i)) - v(i);
   out.tau = nominal_->M(q) * v + nominal_->CoriolisTorque(q, qdot) + nominal_->G(q);
   return out;
 }

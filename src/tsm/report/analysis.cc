@@ -39,7 +39,7 @@ Analysis Analyze(const ProblemSpec& spec) {
     j.design = {d_bar(i),   (*c.k1)(i),   (*c.k2)(i),   (*c.rho)(i), c.beta(i),
                 c.gamma(i), spec.eta1(i), spec.eta2(i), spec.eta3(i)};
     j.signal_bound = signal_bound(i);
-    AtNode(JsonNode(spec.resolved, spec.file, "/margins"),
+    AtNode(JsonNode(spec.resolved.at("margins"), spec.file, "/margins"),
            [&] { ValidateJointDesign(j.design, i); });
     j.bounds = ComputeRobustnessBounds(j.design);
     j.inverse = ComputeInverseDesign(j.design, {spec.q_error(i), spec.qdot_error(i)}, i);
