@@ -22,6 +22,7 @@ add_library(tsm_core
   tsm/sim/simulation_options.cc
   tsm/sim/simulator.cc
   tsm/sim/metrics.cc
+  tsm/sim/accuracy_specs.cc
   tsm/sim/trajectory.cc
 )
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -41,6 +42,15 @@ add_library(tsm_tune
 target_link_libraries(tsm_tune PUBLIC tsm::core PRIVATE NLopt::nlopt Ceres::ceres Threads::Threads)
 add_library(tsm::tune ALIAS tsm_tune)
 
+# Monte-Carlo robustness studies on top of the simulator.
+add_library(tsm_robust
+  tsm/robust/sampling.cc
+  tsm/robust/sample_run.cc
+  tsm/robust/statistics.cc
+)
+target_link_libraries(tsm_robust PUBLIC tsm::core Threads::Threads)
+add_library(tsm::robust ALIAS tsm_robust)
+
 # The application layer: JSON specs → library objects, I/O, reports.
 add_library(tsm_app
   tsm/spec/json_node.cc
@@ -51,14 +61,24 @@ add_library(tsm_app
   tsm/spec/simulation_spec.cc
   tsm/spec/problem_spec.cc
   tsm/spec/tuning_spec.cc
+  tsm/spec/robustness_spec.cc
   tsm/io/atomic_file.cc
   tsm/io/trajectory_csv.cc
   tsm/report/analysis.cc
   tsm/report/spec_simulation.cc
   tsm/report/convergence_check.cc
   tsm/report/gains_file.cc
+  tsm/report/joint_metrics_json.cc
+  tsm/report/robust_study.cc
+  tsm/report/robust_checkpoint.cc
+  tsm/report/robust_summary.cc
+  tsm/report/robust_figures.cc
+  tsm/report/robust_report.cc
+  tsm/report/robust_run.cc
+  tsm/report/robust_replay.cc
+  tsm/report/robust_merge.cc
   tsm/report/gnuplot.cc
   tsm/report/paper_report.cc
 )
-target_link_libraries(tsm_app PUBLIC tsm::core tsm::tune nlohmann_json::nlohmann_json)
+target_link_libraries(tsm_app PUBLIC tsm::core tsm::tune tsm::robust nlohmann_json::nlohmann_json)
 add_library(tsm::app ALIAS tsm_app)

@@ -3,6 +3,8 @@ add_executable(tsm-tune
   commands/analyze.cc
   commands/simulate.cc
   commands/tune.cc
+  commands/robust.cc
+  commands/merge.cc
 )
 target_link_libraries(tsm-tune PRIVATE tsm::app CLI11::CLI11)
 

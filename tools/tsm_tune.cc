@@ -16,6 +16,7 @@ int Run(int argc, char** argv) {
   app.set_version_flag("--version", std::string("tsm-tune ") + TSM_VERSION);
   app.require_subcommand(0, 1);
   const std::vector<Runner> runners = {AddAnalyzeCommand(app), AddSimulateCommand(app),
+                                       AddRobustCommand(app), AddMergeCommand(app),
                                        AddTuneCommand(app)};
   try {
     app.parse(argc, argv);

@@ -10,6 +10,8 @@ using Runner = std::function<int()>;
 
 Runner AddAnalyzeCommand(CLI::App& app);
 Runner AddSimulateCommand(CLI::App& app);
+Runner AddRobustCommand(CLI::App& app);
+Runner AddMergeCommand(CLI::App& app);
 /// The main job, `tsm-tune SPEC.json`: registers its options on the app itself.
 Runner AddTuneCommand(CLI::App& app);
 

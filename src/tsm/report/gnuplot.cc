@@ -39,6 +39,7 @@ std::string PanelScript(const PlotPanel& p, const std::string& data_path) {
   std::string s = "set title " + Quote(p.title) + "\nset xlabel " + Quote(p.xlabel) +
                   "\nset ylabel " + Quote(p.ylabel) + "\n";
   s += p.log_y ? "set logscale y\nset format y '1e%L'\n" : "unset logscale y\nset format y '% g'\n";
+  s += p.log_x ? "set logscale x\nset format x '1e%L'\n" : "unset logscale x\nset format x '% g'\n";
   s += p.y_min < p.y_max ? "set yrange [" + G(p.y_min) + ":" + G(p.y_max) + "]\n"
                          : "set autoscale y\n";
   std::string plot = "plot ";
@@ -60,17 +61,34 @@ std::string PanelScript(const PlotPanel& p, const std::string& data_path) {
 bool GnuplotAvailable() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
 
 void RenderSvg(const Figure& figure, const DataTable& data, const std::string& svg_path) {
+  RenderSvg(figure, std::vector<DataTable>{data}, svg_path);
+}
+
+void RenderSvg(const Figure& figure, const std::vector<DataTable>& tables,
+               const std::string& svg_path) {
+  for (const PlotPanel& p : figure.panels) {
+    if (p.table < 0 || static_cast<size_t>(p.table) >= tables.size()) {
+      throw std::invalid_argument("figure panel reads data table " + std::to_string(p.table) +
+                                  " of " + std::to_string(tables.size()));
+    }
+  }
   CheckWritable(svg_path);
   const std::string stem = svg_path + ".tmp." + std::to_string(getpid());
-  const std::string data_path = stem + ".dat", script_path = stem + ".gp", out_path = stem + ".svg";
-  WriteData(data, data_path);
+  const std::string script_path = stem + ".gp", out_path = stem + ".svg";
+  std::vector<std::string> data_paths;
+  for (size_t t = 0; t < tables.size(); ++t) {
+    data_paths.push_back(stem + "." + std::to_string(t) + ".dat");
+    WriteData(tables[t], data_paths.back());
+  }
   std::string script = "set terminal svg size " + std::to_string(figure.width_px) + "," +
                        std::to_string(figure.height_px) +
                        " dynamic noenhanced font 'Helvetica,11' background rgb 'white'\n";
   script += "set output " + Quote(out_path) + "\nset grid\nset key top right\n";
   script += "set multiplot layout " + std::to_string(figure.rows) + "," +
             std::to_string(figure.cols) + " title " + Quote(figure.title) + "\n";
-  for (const PlotPanel& p : figure.panels) script += PanelScript(p, data_path);
+  for (const PlotPanel& p : figure.panels) {
+    script += PanelScript(p, data_paths[static_cast<size_t>(p.table)]);
+  }
   script += "unset multiplot\nset output\n";
   {
     std::ofstream out(script_path);
@@ -83,7 +101,7 @@ void RenderSvg(const Figure& figure, const DataTable& data, const std::string& s
     std::ifstream in(stem + ".log");
     std::getline(in, log, '\0');
   }
-  std::filesystem::remove(data_path);
+  for (const std::string& data_path : data_paths) std::filesystem::remove(data_path);
   std::filesystem::remove(script_path);
   std::filesystem::remove(stem + ".log");
   if (rc != 0) {

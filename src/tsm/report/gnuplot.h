@@ -16,7 +16,9 @@ struct PlotPanel {
   std::vector<PlotSeries> series;
   std::vector<double> hlines;       ///< horizontal reference lines (e.g. ±spec band)
   bool log_y = false;               ///< plot |y| on a log scale
+  bool log_x = false;               ///< x on a log scale (x <= 0 not drawn)
   double y_min = 0.0, y_max = 0.0;  ///< fixed y range when y_min < y_max
+  int table = 0;                    ///< which data table the series read (multi-table figures)
 };
 
 struct Figure {
@@ -32,6 +34,11 @@ using DataTable = std::vector<std::vector<double>>;
 /// Renders `figure` from `data` to `svg_path` (written atomically). Throws
 /// std::runtime_error when gnuplot is missing or fails.
 void RenderSvg(const Figure& figure, const DataTable& data, const std::string& svg_path);
+
+/// The same with one data table per panel group: panel p reads
+/// tables[panels[p].table].
+void RenderSvg(const Figure& figure, const std::vector<DataTable>& tables,
+               const std::string& svg_path);
 
 /// True when a gnuplot executable is on PATH.
 bool GnuplotAvailable();

@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "tsm/report/analysis.h"
+#include "tsm/report/joint_metrics_json.h"
 #include "tsm/report/text_table.h"
 #include "tsm/sim/trajectory.h"
 #include "tsm/spec/json_vec.h"
@@ -48,24 +49,7 @@ SpecSimulation SimulateSpec(const ProblemSpec& spec, const std::string& law, boo
 
 nlohmann::json ToJson(const ProblemSpec& spec, const SpecSimulation& sim) {
   nlohmann::json joints = nlohmann::json::array();
-  for (const JointMetrics& m : sim.joints) {
-    joints.push_back({
-        {"settle_time_q", ToJson(m.settle_time_q)},
-        {"settle_time_qdot", ToJson(m.settle_time_qdot)},
-        {"reach_time_s", ToJson(m.reach_time_s)},
-        {"final_abs_q_error", m.final_abs_q_error},
-        {"final_abs_qdot_error", m.final_abs_qdot_error},
-        {"final_abs_s", m.final_abs_s},
-        {"max_abs_q_error", m.max_abs_q_error},
-        {"max_abs_qdot_error", m.max_abs_qdot_error},
-        {"peak_torque", m.peak_torque},
-        {"rms_torque", m.rms_torque},
-        {"chattering_index", m.chattering_index},
-        {"torque_total_variation", m.torque_total_variation},
-        {"tau_hf_rms", m.tau_hf_rms},
-        {"saturation_fraction", m.saturation_fraction},
-    });
-  }
+  for (const JointMetrics& m : sim.joints) joints.push_back(ToJson(m));
   const SimulationOptions& o = spec.simulation;
   return {
       {"spec", spec.name},

@@ -127,7 +127,8 @@ ProblemSpec LoadProblemSpec(const std::string& path) {
 ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file) {
   const JsonNode root(json, file);
   root.RequireKeys({"name", "description", "plant", "nominal", "reference", "initial_state",
-                    "tuning", "disturbance", "controller", "margins", "specs", "simulation"});
+                    "tuning", "robustness", "disturbance", "controller", "margins", "specs",
+                    "simulation"});
   ProblemSpec spec;
   spec.file = file;
   nlohmann::json& echo = spec.resolved;
@@ -166,6 +167,13 @@ ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file
                          "global_evaluations", "local_evaluations", "ceres_iterations",
                          "time_budget_s", "search_dt"});
     spec.tuning = tuning->value();  // resolved by MakeTuningSetup (spec/tuning_spec.h)
+  }
+  if (const auto robustness = root.Find("robustness")) {
+    robustness->RequireKeys({"samples", "seed", "link_scale_percent", "disturbance",
+                             "initial_state", "measurement_noise", "implementations", "laws",
+                             "trace_bins", "worst"});
+    spec.robustness =
+        robustness->value();  // resolved by MakeRobustnessSetup (spec/robustness_spec.h)
   }
   ParseSimulation(root.Find("simulation"), spec.dof, spec, echo["simulation"]);
   return spec;

@@ -52,6 +52,8 @@ struct ProblemSpec {
   std::optional<Vec> peak_torque_limit;     ///< tuner: per joint [N·m]
   std::optional<double> chattering_budget;  ///< tuner: [N·m/s]
   std::optional<nlohmann::json> tuning;     ///< the raw "tuning" section (spec/tuning_spec.h)
+  std::optional<nlohmann::json>
+      robustness;  ///< the raw "robustness" section (spec/robustness_spec.h)
   SimulationOptions simulation;
   double final_window = 0.0;  ///< [s]
   double hf_cutoff_hz = 50.0;

@@ -149,20 +149,7 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
                std::isfinite(e.objective);
   for (ScenarioOutcome& s : e.scenarios) {
     s.meets_specs = s.ok;
-    for (int j = 0; j < n && s.meets_specs; ++j) {
-      const JointMetrics& m = s.joints[j];
-      if (specs.settle_deadline) {
-        s.meets_specs = m.settle_time_q && *m.settle_time_q <= deadline && m.settle_time_qdot &&
-                        *m.settle_time_qdot <= deadline;
-      } else {
-        s.meets_specs = m.final_abs_q_error <= specs.q_error(j) &&
-                        m.final_abs_qdot_error <= specs.qdot_error(j);
-      }
-      if (specs.peak_torque_limit)
-        s.meets_specs = s.meets_specs && m.peak_torque <= (*specs.peak_torque_limit)(j);
-      if (specs.chattering_budget)
-        s.meets_specs = s.meets_specs && m.chattering_index <= *specs.chattering_budget;
-    }
+    for (int j = 0; j < n && s.meets_specs; ++j) s.meets_specs = specs.JointMeets(s.joints[j], j);
   }
   return e;
 }

@@ -12,6 +12,7 @@
 #include "tsm/model/manipulator.h"
 #include "tsm/model/torque_limit.h"
 #include "tsm/reference/reference.h"
+#include "tsm/sim/accuracy_specs.h"
 #include "tsm/sim/disturbance.h"
 #include "tsm/sim/metrics.h"
 #include "tsm/sim/simulation_options.h"
@@ -28,12 +29,7 @@ struct ObjectiveWeights {
 };
 
 /// What must hold for a candidate to be accepted.
-struct TuningSpecs {
-  Vec q_error, qdot_error;                  ///< |q̃|, |q̃̇| accuracy [rad], [rad/s]
-  std::optional<double> settle_deadline;    ///< both bands held from this time on [s]
-  std::optional<Vec> peak_torque_limit;     ///< per joint [N·m]
-  std::optional<double> chattering_budget;  ///< [N·m/s]
-};
+using TuningSpecs = AccuracySpecs;
 
 /// One verification scenario: the plant, disturbance and initial state a
 /// candidate is simulated against.

@@ -1,0 +1,14 @@
+#pragma once
+// JointMetrics as JSON (the per-joint objects of `simulate --json` and of
+// robustness checkpoints), and back. Settle times that were not held are null.
+#include <nlohmann/json.hpp>
+
+#include "tsm/sim/metrics.h"
+
+namespace tsm {
+
+nlohmann::json ToJson(const JointMetrics& m);
+/// Throws nlohmann::json::exception when a field is missing or mistyped.
+JointMetrics JointMetricsFromJson(const nlohmann::json& j);
+
+}  // namespace tsm

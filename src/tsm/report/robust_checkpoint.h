@@ -1,0 +1,89 @@
+#pragma once
+// The checkpoint of a robustness study: DIR/samples.jsonl, JSON lines. The
+// first line is the header {"checkpoint": "tsm-robust/1", "config": ...,
+// "shard": "K/N"}; each further line is one finished sample, appended with a
+// single write as soon as it completes (so kill -9 loses at most the samples
+// in flight; a torn last line is dropped on resume). Reports are always
+// built from the records as read back, so an interrupted and resumed study,
+// a merged set of shards and one uninterrupted run give the same report.
+//
+// Envelope values are stored as round(100·log10(max(x, 1e-30))): 0.01-decade
+// (2.3 %) resolution, integers, so the file stays small and exact.
+#include <array>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "tsm/robust/sample_run.h"
+
+namespace tsm {
+
+/// `--shard K/N`: the samples i with i mod N = K − 1 (K in 1..N).
+struct Shard {
+  std::uint64_t k = 1, n = 1;
+  bool Owns(std::uint64_t index) const { return index % n == k - 1; }
+  std::string ToString() const { return std::to_string(k) + "/" + std::to_string(n); }
+};
+/// Parses "K/N" (1 <= K <= N); throws InvalidArgument("--shard", ...).
+Shard ParseShard(const std::string& text);
+
+struct VariantRecord {
+  std::string status;
+  std::vector<JointMetrics> joints;
+  Vec max_lumped_disturbance;
+  /// envelope[joint][signal][bin], quantized (see above).
+  std::vector<std::array<std::vector<int>, kEnvelopeSignals>> envelope;
+};
+
+struct SampleRecord {
+  std::uint64_t index = 0;
+  nlohmann::json sample;  ///< the drawn parameters (for the report)
+  std::vector<VariantRecord> variants;
+  std::string line;  ///< the checkpoint line it was read from
+};
+
+/// The quantized envelope value of x >= 0, and back.
+int QuantizeEnvelope(double x);
+double EnvelopeValue(int quantized);
+
+/// One checkpoint line (no newline) for a finished sample.
+std::string SampleRecordLine(const SampleOutcome& outcome);
+/// The record of a line; throws std::runtime_error when malformed.
+SampleRecord ParseSampleRecord(const std::string& line);
+
+struct CheckpointContent {
+  nlohmann::json header;
+  std::vector<SampleRecord> records;  ///< sorted by index, one per index
+};
+
+/// Reads a checkpoint; throws SpecError naming the file and line when it is
+/// not one. A torn (unterminated) last line is ignored.
+CheckpointContent ReadCheckpoint(const std::string& path);
+
+/// An open checkpoint to append to.
+class CheckpointWriter {
+ public:
+  /// Creates `path` with `header`, or resumes it: the header must be equal
+  /// (else SpecError saying what differs), a torn last line is cut off.
+  CheckpointWriter(const std::string& path, const nlohmann::json& header);
+  ~CheckpointWriter();
+  CheckpointWriter(const CheckpointWriter&) = delete;
+  CheckpointWriter& operator=(const CheckpointWriter&) = delete;
+
+  /// Indices already in the file.
+  const std::set<std::uint64_t>& done() const { return done_; }
+  /// Appends one record line (one write(2)).
+  void Append(const std::string& line);
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  std::set<std::uint64_t> done_;
+};
+
+/// The header line of a study.
+nlohmann::json CheckpointHeader(const nlohmann::json& config, const Shard& shard);
+
+}  // namespace tsm

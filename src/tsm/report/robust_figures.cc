@@ -1,0 +1,177 @@
+#include "tsm/report/robust_figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "tsm/report/gnuplot.h"
+#include "tsm/robust/statistics.h"
+
+namespace tsm {
+namespace {
+
+const char* const kSignalNames[kEnvelopeSignals] = {"|q err| [rad]", "|qdot err| [rad/s]", "|s|"};
+
+/// Horizontal lines of a signal's panel: the spec band and the analytic bound.
+std::vector<double> Bands(const nlohmann::json& config, const nlohmann::json& variant, int signal,
+                          int j) {
+  std::vector<double> lines;
+  const nlohmann::json& specs = config.at("specs");
+  const nlohmann::json& analytic = variant.at("analytic");
+  if (signal == kEnvelopeQError) {
+    lines.push_back(specs.at("q_error")[j].get<double>());
+    if (!analytic.is_null()) lines.push_back(analytic.at("q_error_bound")[j].get<double>());
+  } else if (signal == kEnvelopeQdotError) {
+    lines.push_back(specs.at("qdot_error")[j].get<double>());
+    if (!analytic.is_null()) lines.push_back(analytic.at("qdot_error_bound")[j].get<double>());
+  } else {
+    lines.push_back(variant.at("s_band")[j].get<double>());
+  }
+  return lines;
+}
+
+/// Rows: bin centre, then per joint and signal p5, p50, p95, max.
+DataTable EnvelopeTable(const nlohmann::json& config, const std::vector<SampleRecord>& records,
+                        size_t v) {
+  const int dof = config.at("dof").get<int>();
+  const int bins = config.at("robustness").at("trace_bins").get<int>();
+  const double horizon = config.at("horizon").get<double>();
+  DataTable table(bins);
+  std::vector<double> values(records.size());
+  for (int b = 0; b < bins; ++b) {
+    table[b].push_back((b + 0.5) * horizon / bins);
+    for (int j = 0; j < dof; ++j) {
+      for (int k = 0; k < kEnvelopeSignals; ++k) {
+        for (size_t r = 0; r < records.size(); ++r) {
+          values[r] = records[r].variants[v].envelope[j][k][b];
+        }
+        std::sort(values.begin(), values.end());
+        for (double p : {0.05, 0.5, 0.95, 1.0}) {
+          table[b].push_back(std::pow(10.0, Quantile(values, p) / 100.0));
+        }
+      }
+    }
+  }
+  return table;
+}
+
+Figure EnvelopeFigure(const nlohmann::json& config, const nlohmann::json& variant, size_t n) {
+  const int dof = config.at("dof").get<int>();
+  Figure f;
+  f.title = "envelopes over " + std::to_string(n) +
+            " samples: " + variant.at("label").get<std::string>() +
+            " (dashed: spec band, analytic bound)";
+  f.rows = kEnvelopeSignals;
+  f.cols = dof;
+  f.width_px = 520 * dof;
+  f.height_px = 900;
+  for (int k = 0; k < kEnvelopeSignals; ++k) {
+    for (int j = 0; j < dof; ++j) {
+      PlotPanel p;
+      p.title = "joint " + std::to_string(j + 1) + ": " + kSignalNames[k];
+      p.xlabel = "t [s]";
+      p.ylabel = kSignalNames[k];
+      p.log_y = true;
+      const int base = 1 + 4 * (j * kEnvelopeSignals + k);
+      p.series = {{base, "5 %"}, {base + 1, "median"}, {base + 2, "95 %"}, {base + 3, "max"}};
+      p.hlines = Bands(config, variant, k, j);
+      f.panels.push_back(p);
+    }
+  }
+  return f;
+}
+
+struct EcdfMetric {
+  const char* title;
+  const char* unit;
+  bool log_x;
+  double (*value)(const JointMetrics&);
+};
+
+const EcdfMetric kEcdfMetrics[] = {
+    {"settle time |q err|", "s", false,
+     [](const JointMetrics& m) { return m.settle_time_q.value_or(NAN); }},
+    {"peak |tau|", "N m", false, [](const JointMetrics& m) { return m.peak_torque; }},
+    {"chattering index", "N m/s", true, [](const JointMetrics& m) { return m.chattering_index; }},
+};
+
+/// x = every finite value of any variant (thinned to at most 400 points),
+/// then per variant the fraction of samples <= x (runs that did not
+/// complete or never settle never count).
+DataTable EcdfTable(const std::vector<SampleRecord>& records, size_t variants, int j,
+                    const EcdfMetric& metric) {
+  std::vector<std::vector<double>> sorted(variants);
+  std::vector<double> grid;
+  for (size_t v = 0; v < variants; ++v) {
+    for (const SampleRecord& r : records) {
+      const VariantRecord& vr = r.variants[v];
+      const double x = vr.status == "ok" ? metric.value(vr.joints[j]) : NAN;
+      if (std::isfinite(x) && (!metric.log_x || x > 0.0)) sorted[v].push_back(x);
+    }
+    std::sort(sorted[v].begin(), sorted[v].end());
+    grid.insert(grid.end(), sorted[v].begin(), sorted[v].end());
+  }
+  std::sort(grid.begin(), grid.end());
+  if (grid.size() > 400) {
+    std::vector<double> thin;
+    for (size_t i = 0; i < 400; ++i) thin.push_back(grid[i * (grid.size() - 1) / 399]);
+    grid = thin;
+  }
+  DataTable table;
+  const double n = static_cast<double>(records.size());
+  for (double x : grid) {
+    std::vector<double> row = {x};
+    for (size_t v = 0; v < variants; ++v) {
+      const auto k = std::upper_bound(sorted[v].begin(), sorted[v].end(), x) - sorted[v].begin();
+      row.push_back(static_cast<double>(k) / n);
+    }
+    table.push_back(row);
+  }
+  if (table.empty()) table.push_back(std::vector<double>(variants + 1, 0.0));
+  return table;
+}
+
+}  // namespace
+
+std::vector<std::string> RenderRobustFigures(const std::string& dir, const nlohmann::json& config,
+                                             const std::vector<SampleRecord>& records) {
+  if (records.empty()) return {};
+  const nlohmann::json& variants = config.at("variants");
+  std::vector<std::string> names;
+  for (size_t v = 0; v < variants.size(); ++v) {
+    const std::string name = "envelopes_" + std::to_string(v + 1) + ".svg";
+    RenderSvg(EnvelopeFigure(config, variants[v], records.size()),
+              EnvelopeTable(config, records, v), (std::filesystem::path(dir) / name).string());
+    names.push_back(name);
+  }
+  const int dof = config.at("dof").get<int>();
+  Figure f;
+  f.title = "empirical CDFs across samples (same samples for every variant)";
+  f.rows = static_cast<int>(std::size(kEcdfMetrics));
+  f.cols = dof;
+  f.width_px = 560 * dof;
+  f.height_px = 900;
+  std::vector<DataTable> tables;
+  for (const EcdfMetric& m : kEcdfMetrics) {
+    for (int j = 0; j < dof; ++j) {
+      PlotPanel p;
+      p.title = "joint " + std::to_string(j + 1) + ": " + m.title;
+      p.xlabel = std::string(m.title) + " [" + m.unit + "]";
+      p.ylabel = "fraction of samples <= x";
+      p.log_x = m.log_x;
+      p.y_min = 0.0;
+      p.y_max = 1.02;
+      p.table = static_cast<int>(tables.size());
+      for (size_t v = 0; v < variants.size(); ++v) {
+        p.series.push_back({static_cast<int>(v) + 1, variants[v].at("label").get<std::string>()});
+      }
+      tables.push_back(EcdfTable(records, variants.size(), j, m));
+      f.panels.push_back(p);
+    }
+  }
+  RenderSvg(f, tables, (std::filesystem::path(dir) / "ecdf.svg").string());
+  names.push_back("ecdf.svg");
+  return names;
+}
+
+}  // namespace tsm

@@ -1,0 +1,47 @@
+#include "tsm/report/robust_run.h"
+
+#include <filesystem>
+
+#include "tsm/report/robust_report.h"
+#include "tsm/robust/parallel_samples.h"
+
+namespace tsm {
+
+std::string CheckpointPath(const std::string& dir) {
+  return (std::filesystem::path(dir) / "samples.jsonl").string();
+}
+
+StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
+                              const StudyRunOptions& options) {
+  CheckpointWriter writer(CheckpointPath(dir), CheckpointHeader(study.config, options.shard));
+  std::vector<std::uint64_t> todo;
+  StudyRunResult result;
+  for (std::uint64_t i = 0; i < study.setup.samples; ++i) {
+    if (!options.shard.Owns(i)) continue;
+    if (writer.done().count(i)) {
+      ++result.resumed;
+    } else {
+      todo.push_back(i);
+    }
+  }
+  const bool limited = options.max_new_samples > 0 && options.max_new_samples < todo.size();
+  if (limited) todo.resize(options.max_new_samples);
+  const std::function<std::string(std::uint64_t)> work = [&](std::uint64_t index) {
+    return SampleRecordLine(RunSample(study.variants, study.setup.sampling, study.declared_bound,
+                                      study.setup.seed, index, study.setup.trace_bins));
+  };
+  const std::function<void(std::uint64_t, std::string &&)> sink = [&](std::uint64_t,
+                                                                      std::string&& line) {
+    writer.Append(line);
+    ++result.ran;
+    if (options.progress) options.progress(result.ran, todo.size());
+  };
+  RunSamplesInParallel(todo, options.threads, work, sink, options.stop);
+  result.complete = !limited && result.ran == todo.size();
+  if (result.complete) {
+    result.summary = WriteRobustReport(dir, ReadCheckpoint(CheckpointPath(dir)), options.shard);
+  }
+  return result;
+}
+
+}  // namespace tsm

@@ -1,0 +1,43 @@
+#pragma once
+// Running a robustness study into its output folder: resume from the
+// checkpoint, run the shard's remaining samples on all threads, append each
+// as it finishes, then rebuild the report from the checkpoint.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tsm/report/robust_checkpoint.h"
+#include "tsm/report/robust_study.h"
+
+namespace tsm {
+
+struct StudyRunOptions {
+  int threads = 1;
+  Shard shard;
+  /// When it becomes true the run stops after the samples in flight (no
+  /// report is written; running again resumes).
+  const std::atomic<bool>* stop = nullptr;
+  /// Stop after this many new samples (0: no limit); for tests of resume.
+  std::uint64_t max_new_samples = 0;
+  /// Called under a lock after each finished sample: (finished, to run).
+  std::function<void(std::uint64_t, std::uint64_t)> progress;
+};
+
+struct StudyRunResult {
+  std::uint64_t resumed = 0;  ///< samples already in the checkpoint
+  std::uint64_t ran = 0;      ///< samples run now
+  bool complete = false;      ///< every sample of the shard is in the checkpoint
+  nlohmann::json summary;     ///< when complete
+};
+
+/// The checkpoint file of an output folder.
+std::string CheckpointPath(const std::string& dir);
+
+/// Runs (or resumes) `study` in `dir` (which must exist). Throws SpecError
+/// when the folder holds another study, OutputError when it cannot write.
+StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
+                              const StudyRunOptions& options);
+
+}  // namespace tsm

@@ -1,0 +1,181 @@
+// tsm-tune robust SPEC.json [--gains G] [--compare G]... [--samples N] [--threads T]
+//                 [--seed S] [-o DIR] [--shard K/N] [--replay INDEX]
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <thread>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "tsm/common/error.h"
+#include "tsm/io/atomic_file.h"
+#include "tsm/report/gains_file.h"
+#include "tsm/report/robust_replay.h"
+#include "tsm/report/robust_run.h"
+#include "tsm/report/robust_summary.h"
+#include "tsm/spec/spec_error.h"
+
+namespace tsm::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void OnInterrupt(int) { g_stop.store(true); }
+
+struct Options {
+  std::string spec, gains, output, shard = "1/1";
+  std::vector<std::string> compare;
+  std::optional<std::uint64_t> samples, seed, replay;
+  int threads = 0;
+};
+
+std::string Stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+
+/// The spec's controller (or --gains), then every --compare gains file.
+std::vector<ControllerChoice> Controllers(const ProblemSpec& spec, const Options& o) {
+  std::vector<ControllerChoice> out;
+  out.push_back({o.gains.empty() ? "spec" : Stem(o.gains), spec});
+  if (!o.gains.empty()) ApplyGainsFile(o.gains, out.back().spec);
+  for (const std::string& path : o.compare) {
+    out.push_back({Stem(path), spec});
+    ApplyGainsFile(path, out.back().spec);
+    for (size_t i = 0; i + 1 < out.size(); ++i) {
+      if (out[i].label == out.back().label)
+        out.back().label += " (" + std::to_string(out.size()) + ")";
+    }
+  }
+  return out;
+}
+
+void MakeFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw OutputError("cannot create the output folder " + dir + ": " +
+                      (ec ? ec.message() : "exists and is not a folder"));
+  }
+  CheckWritable((std::filesystem::path(dir) / "summary.json").string());
+}
+
+/// A progress bar with rate and ETA on stderr, when stderr is a terminal.
+class Progress {
+ public:
+  Progress() : tty_(isatty(STDERR_FILENO) != 0), start_(Clock::now()) {}
+  void operator()(std::uint64_t done, std::uint64_t total) {
+    if (!tty_) return;
+    const auto now = Clock::now();
+    if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    const double s = std::chrono::duration<double>(now - start_).count();
+    const double rate = s > 0.0 ? static_cast<double>(done) / s : 0.0;
+    const int width = 30, filled = total ? static_cast<int>(width * done / total) : width;
+    std::fprintf(stderr, "\r[%s%s] %llu/%llu  %.1f samples/s  ETA %.0f s ",
+                 std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
+                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
+                 rate, rate > 0.0 ? static_cast<double>(total - done) / rate : 0.0);
+    if (done == total) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool tty_;
+  Clock::time_point start_, last_;
+};
+
+int Replay(const RobustStudy& study, const ProblemSpec& spec, std::uint64_t index,
+           const std::string& dir) {
+  if (index >= study.setup.samples) {
+    throw InvalidArgument("--replay", "expected a sample index in [0, " +
+                                          std::to_string(study.setup.samples - 1) + "], found " +
+                                          std::to_string(index));
+  }
+  const ReplayOutput out = ReplaySample(study, index, dir, spec.record_interval);
+  const nlohmann::json record = nlohmann::json::parse(out.record);
+  std::cout << "sample " << index << " (seed " << study.setup.seed
+            << "): " << record.at("sample").dump() << "\n";
+  for (size_t v = 0; v < study.variants.size(); ++v) {
+    std::cout << "  " << study.variants[v].label() << ": status "
+              << record["variants"][v]["status"].get<std::string>() << "\n";
+    for (const nlohmann::json& j : record["variants"][v]["joints"])
+      std::cout << "    " << j.dump() << "\n";
+  }
+  std::cout << "trajectories and figures written to " << out.folder << "\n";
+  return kExitOk;
+}
+
+int Run(const Options& o) {
+  const ProblemSpec spec = LoadProblemSpec(o.spec);
+  RobustnessSetup setup = MakeRobustnessSetup(spec);
+  if (o.samples) {
+    setup.samples = *o.samples;
+    setup.resolved["samples"] = *o.samples;
+  }
+  if (o.seed) {
+    setup.seed = *o.seed;
+    setup.resolved["seed"] = *o.seed;
+  }
+  const Shard shard = ParseShard(o.shard);
+  const RobustStudy study = MakeRobustStudy(Controllers(spec, o), setup);
+  const std::string dir = o.output.empty() ? spec.name + ".robust" : o.output;
+  MakeFolder(dir);
+  if (o.replay) return Replay(study, spec, *o.replay, dir);
+
+  StudyRunOptions run;
+  run.threads = o.threads > 0 ? o.threads
+                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run.shard = shard;
+  run.stop = &g_stop;
+  Progress progress;
+  run.progress = [&progress](std::uint64_t done, std::uint64_t total) { progress(done, total); };
+  std::signal(SIGINT, OnInterrupt);
+  std::signal(SIGTERM, OnInterrupt);
+  const auto start = std::chrono::steady_clock::now();
+  const StudyRunResult r = RunRobustStudy(study, dir, run);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  std::cout << "ran " << r.ran << " samples in " << seconds << " s on " << run.threads
+            << " thread(s)" << (r.resumed ? ", resumed after " + std::to_string(r.resumed) : "")
+            << (shard.n > 1 ? ", shard " + shard.ToString() : "") << "\n";
+  if (!r.complete) {
+    std::cerr << "tsm-tune: interrupted; the finished samples are in " << CheckpointPath(dir)
+              << "; run the same command again to resume\n";
+    return kExitInterrupted;
+  }
+  std::cout << FormatRobustSummary(r.summary) << "report written to "
+            << (std::filesystem::path(dir) / "report.html").string() << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner AddRobustCommand(CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("robust", "Monte-Carlo robustness report of a controller");
+  cmd->add_option("spec", opt->spec, "Problem spec (JSON) with an optional robustness section")
+      ->required();
+  cmd->add_option("--gains", opt->gains, "Gains file to study (default: the spec's controller)");
+  cmd->add_option("--compare", opt->compare,
+                  "Further gains files run on the same samples (repeatable)");
+  cmd->add_option("--samples", opt->samples, "Number of samples (overrides robustness.samples)")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}));
+  cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores)")
+      ->check(CLI::Range(0, 256));
+  cmd->add_option("--seed", opt->seed, "Override robustness.seed");
+  cmd->add_option("-o,--output", opt->output, "Output folder (default: ./NAME.robust)");
+  cmd->add_option("--shard", opt->shard, "Run only shard K of N (samples i with i mod N = K-1)");
+  cmd->add_option("--replay", opt->replay, "Run sample INDEX alone and write its trajectories");
+  return [cmd, opt]() {
+    if (!*cmd) return -1;
+    return Run(*opt);
+  };
+}
+
+}  // namespace tsm::cli
