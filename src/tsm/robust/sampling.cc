@@ -1,5 +1,6 @@
 #include "tsm/robust/sampling.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tsm/common/error.h"
@@ -174,7 +175,10 @@ ClosedLoop ApplySample(const ClosedLoop& base, const Sample& sample,
 
 SimulationOptions ApplySample(const SimulationOptions& base, const Sample& sample) {
   SimulationOptions options = base;
-  if (options.implementation == Implementation::kSampled) {
+  const bool noisy =
+      (sample.noise_sigma_q.array() > 0.0).any() || (sample.noise_sigma_qdot.array() > 0.0).any();
+  options.noise_sigma_q = options.noise_sigma_qdot = Vec();  // σ = 0 draws no noise
+  if (options.implementation == Implementation::kSampled && noisy) {
     options.noise_sigma_q = sample.noise_sigma_q;
     options.noise_sigma_qdot = sample.noise_sigma_qdot;
     options.noise_seed = sample.noise_seed;
