@@ -35,7 +35,16 @@ struct Options {
   int threads = 0;
 };
 
-std::string Stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
+/// "dir/NAME.gains.json" → "NAME".
+std::string Stem(const std::string& path) {
+  std::string stem = std::filesystem::path(path).stem().string();
+  const std::string suffix = ".gains";
+  if (stem.size() > suffix.size() &&
+      stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    stem.resize(stem.size() - suffix.size());
+  }
+  return stem;
+}
 
 /// The spec's controller (or --gains), then every --compare gains file.
 std::vector<ControllerChoice> Controllers(const ProblemSpec& spec, const Options& o) {

@@ -47,8 +47,8 @@ std::string PanelScript(const PlotPanel& p, const std::string& data_path) {
     const std::string col = std::to_string(p.series[i].column + 1);
     const std::string y =
         p.log_y ? "(abs($" + col + ") > 0 ? abs($" + col + ") : NaN)" : "($" + col + ")";
-    plot += (i ? ", " : "") + Quote(data_path) + " using 1:" + y + " with lines lw 1.2 title " +
-            Quote(p.series[i].label);
+    plot += (i ? ", " : "") + Quote(data_path) + " using 1:" + y +
+            (p.steps ? " with steps" : " with lines") + " lw 1.2 title " + Quote(p.series[i].label);
   }
   for (double h : p.hlines) {
     plot += ", " + G(h) + " with lines dt 2 lc rgb '#888888' notitle";

@@ -17,6 +17,7 @@ struct PlotPanel {
   std::vector<double> hlines;       ///< horizontal reference lines (e.g. ±spec band)
   bool log_y = false;               ///< plot |y| on a log scale
   bool log_x = false;               ///< x on a log scale (x <= 0 not drawn)
+  bool steps = false;               ///< draw as a staircase (e.g. an empirical CDF)
   double y_min = 0.0, y_max = 0.0;  ///< fixed y range when y_min < y_max
   int table = 0;                    ///< which data table the series read (multi-table figures)
 };

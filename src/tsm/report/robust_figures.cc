@@ -159,6 +159,7 @@ std::vector<std::string> RenderRobustFigures(const std::string& dir, const nlohm
       p.xlabel = std::string(m.title) + " [" + m.unit + "]";
       p.ylabel = "fraction of samples <= x";
       p.log_x = m.log_x;
+      p.steps = true;
       p.y_min = 0.0;
       p.y_max = 1.02;
       p.table = static_cast<int>(tables.size());

@@ -119,7 +119,8 @@ std::string AnalyticSection(const nlohmann::json& a) {
       Escape(a.at("d_bar").dump()) + " on every joint: <b>" +
       std::to_string(a.at("within_bound").get<std::int64_t>()) + "</b> samples, <b>" +
       std::to_string(a.at("violation_count").get<std::int64_t>()) +
-      "</b> violation(s). The |q&#771;| bound is ultimate; it is checked on joints whose settling "
+      "</b> of them violate it. The |q&#771;| bound is ultimate; it is checked on joints whose "
+      "settling "
       "estimate "
       "(eqs. 10 + 8, worst corner of the initial-state box: " +
       Escape(a.at("settling_estimate").dump()) + " s) ends before the final window starts (" +

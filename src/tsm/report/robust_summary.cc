@@ -139,7 +139,7 @@ nlohmann::json AnalyticCheck(const nlohmann::json& config, const std::vector<Sam
       config.at("horizon").get<double>() - config.at("final_window").get<double>();
   std::vector<bool> check_q(dof);
   for (int j = 0; j < dof; ++j) check_q[j] = window_start >= settling[j];
-  std::int64_t within = 0;
+  std::int64_t within = 0, violating = 0;
   nlohmann::json violations = nlohmann::json::array();
   std::vector<std::vector<double>> s_ratio(dof), q_ratio(dof);
   for (const SampleRecord& r : records) {
@@ -150,6 +150,7 @@ nlohmann::json AnalyticCheck(const nlohmann::json& config, const std::vector<Sam
     }
     if (!inside) continue;
     ++within;
+    const size_t before = violations.size();
     for (int j = 0; j < dof; ++j) {
       const JointMetrics& m = vr.joints[j];
       s_ratio[j].push_back(m.final_abs_s / delta[j]);
@@ -165,6 +166,7 @@ nlohmann::json AnalyticCheck(const nlohmann::json& config, const std::vector<Sam
                               {"max_lumped_disturbance", vr.max_lumped_disturbance(j)}});
       }
     }
+    violating += violations.size() > before;
   }
   nlohmann::json tightness = nlohmann::json::array();
   for (int j = 0; j < dof; ++j) {
@@ -186,7 +188,7 @@ nlohmann::json AnalyticCheck(const nlohmann::json& config, const std::vector<Sam
           {"final_window_start", window_start},
           {"q_bound_checked", q_checked},
           {"within_bound", within},
-          {"violation_count", violations.size()},
+          {"violation_count", violating},
           {"violations", violations},
           {"tightness", tightness}};
 }
@@ -260,7 +262,8 @@ std::string FormatRobustSummary(const nlohmann::json& summary) {
     if (!a.is_null()) {
       out += "    analytic bound checked on " +
              std::to_string(a.at("within_bound").get<std::int64_t>()) + " samples within d_bar: " +
-             std::to_string(a.at("violation_count").get<std::int64_t>()) + " violation(s)\n";
+             std::to_string(a.at("violation_count").get<std::int64_t>()) +
+             " sample(s) violate it\n";
     }
   }
   return out;
