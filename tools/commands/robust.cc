@@ -99,11 +99,6 @@ class Progress {
 
 int Replay(const RobustStudy& study, const ProblemSpec& spec, std::uint64_t index,
            const std::string& dir) {
-  if (index >= study.setup.samples) {
-    throw InvalidArgument("--replay", "expected a sample index in [0, " +
-                                          std::to_string(study.setup.samples - 1) + "], found " +
-                                          std::to_string(index));
-  }
   const ReplayOutput out = ReplaySample(study, index, dir, spec.record_interval);
   const nlohmann::json record = nlohmann::json::parse(out.record);
   std::cout << "sample " << index << " (seed " << study.setup.seed
@@ -131,6 +126,11 @@ int Run(const Options& o) {
   }
   const Shard shard = ParseShard(o.shard);
   const RobustStudy study = MakeRobustStudy(Controllers(spec, o), setup);
+  if (o.replay && *o.replay >= setup.samples) {
+    throw InvalidArgument("--replay", "expected a sample index in [0, " +
+                                          std::to_string(setup.samples - 1) + "], found " +
+                                          std::to_string(*o.replay));
+  }
   const std::string dir = o.output.empty() ? spec.name + ".robust" : o.output;
   MakeFolder(dir);
   if (o.replay) return Replay(study, spec, *o.replay, dir);

@@ -161,7 +161,11 @@ SampleRecord ParseSampleRecord(const std::string& line) {
 
 CheckpointContent ReadCheckpoint(const std::string& path) {
   const std::string text = ReadAll(path);
-  if (text.empty()) throw SpecError(path, "", "cannot read a checkpoint (missing or empty file)");
+  if (text.empty()) {
+    throw SpecError(path, "line 1",
+                    "no robustness checkpoint here (missing or empty file): expected a folder "
+                    "written by tsm-tune robust");
+  }
   const std::vector<std::string> lines = CompleteLines(text);
   CheckpointContent c;
   c.header = ParseHeader(path, lines);
