@@ -26,12 +26,7 @@ Runner AddMergeCommand(CLI::App& app) {
   return [cmd, opt]() {
     if (!*cmd) return -1;
     const CheckpointContent merged = MergeCheckpoints(opt->dirs);
-    std::error_code ec;
-    std::filesystem::create_directories(opt->output, ec);
-    if (ec || !std::filesystem::is_directory(opt->output)) {
-      throw OutputError("cannot create the output folder " + opt->output + ": " +
-                        (ec ? ec.message() : "exists and is not a folder"));
-    }
+    MakeOutputFolder(opt->output);
     WriteFileAtomically(CheckpointPath(opt->output), CheckpointText(merged));
     const nlohmann::json summary = WriteRobustReport(opt->output, merged, Shard{});
     std::cout << "merged " << merged.records.size() << " samples from " << opt->dirs.size()

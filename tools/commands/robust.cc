@@ -62,16 +62,6 @@ std::vector<ControllerChoice> Controllers(const ProblemSpec& spec, const Options
   return out;
 }
 
-void MakeFolder(const std::string& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec || !std::filesystem::is_directory(dir)) {
-    throw OutputError("cannot create the output folder " + dir + ": " +
-                      (ec ? ec.message() : "exists and is not a folder"));
-  }
-  CheckWritable((std::filesystem::path(dir) / "summary.json").string());
-}
-
 /// A progress bar with rate and ETA on stderr, when stderr is a terminal.
 class Progress {
  public:
@@ -132,7 +122,7 @@ int Run(const Options& o) {
                                           std::to_string(*o.replay));
   }
   const std::string dir = o.output.empty() ? spec.name + ".robust" : o.output;
-  MakeFolder(dir);
+  MakeOutputFolder(dir);
   if (o.replay) return Replay(study, spec, *o.replay, dir);
 
   StudyRunOptions run;

@@ -58,4 +58,14 @@ void WriteFileAtomically(const std::string& path, const std::string& content) {
   }
 }
 
+void MakeOutputFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    throw OutputError("cannot create the output folder " + dir + ": " +
+                      (ec ? ec.message() : "it exists and is not a folder"));
+  }
+  CheckWritable((std::filesystem::path(dir) / "probe").string());
+}
+
 }  // namespace tsm

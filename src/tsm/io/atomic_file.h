@@ -19,5 +19,9 @@ void WriteFileAtomically(const std::string& path, const std::string& content);
 /// Throws OutputError unless a file could be created at `path` (the folder
 /// exists and is writable); creates nothing. Used to fail before long work.
 void CheckWritable(const std::string& path);
+/// Creates the folder `dir` (and its parents) unless it exists, and checks a
+/// file can be written in it; throws OutputError naming the folder and the
+/// reason otherwise.
+void MakeOutputFolder(const std::string& dir);
 
 }  // namespace tsm

@@ -378,9 +378,7 @@ void WritePaperReport(const std::string& problems_dir, const std::string& out_di
   for (int n = 1; n <= 4; ++n) {
     figs.emplace(n, LoadProblemSpec(problems_dir + "/yu2005_fig" + std::to_string(n) + ".json"));
   }
-  std::error_code ec;
-  std::filesystem::create_directories(out_dir, ec);
-  CheckWritable(out_dir + "/README.md");
+  MakeOutputFolder(out_dir);
   Report r;
   r.Line("# Reproduction of Yu, Yu, Shirinzadeh & Man (2005), Section 5");
   r.Line();

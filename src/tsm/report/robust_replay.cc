@@ -60,10 +60,7 @@ ReplayOutput ReplaySample(const RobustStudy& study, std::uint64_t index, const s
                           double record_interval) {
   ReplayOutput out;
   out.folder = (std::filesystem::path(dir) / ("replay_" + std::to_string(index))).string();
-  std::error_code ec;
-  std::filesystem::create_directories(out.folder, ec);
-  if (ec) throw OutputError("cannot create " + out.folder + ": " + ec.message());
-  CheckWritable((std::filesystem::path(out.folder) / "sample.json").string());
+  MakeOutputFolder(out.folder);
   std::vector<std::unique_ptr<TrajectoryRecorder>> recorders;
   std::vector<Observer*> observers;
   for (size_t v = 0; v < study.variants.size(); ++v) {
