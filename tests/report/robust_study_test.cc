@@ -1,0 +1,458 @@
+// A Monte-Carlo robustness study run into folders (tsm/report/robust_run.h
+// and the checkpoint, summary, merge and replay around it): the report does
+// not depend on the thread count, on interruptions and resumes, or on
+// sharding and merging; a replayed sample equals its checkpoint record; a
+// folder of another study is refused; and on the paper's Fig. 4 gains the
+// analytic guarantee |s| <= Δ of eq. (33) holds on every sample.
+#include "tsm/report/robust_study.h"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tsm/report/gnuplot.h"
+#include "tsm/report/robust_checkpoint.h"
+#include "tsm/report/robust_merge.h"
+#include "tsm/report/robust_replay.h"
+#include "tsm/report/robust_report.h"
+#include "tsm/report/robust_run.h"
+#include "tsm/robust/statistics.h"
+#include "tsm/spec/problem_spec.h"
+#include "tsm/spec/robustness_spec.h"
+#include "tsm/spec/spec_error.h"
+
+namespace tsm {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void WriteFile(const fs::path& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << content;
+  ASSERT_TRUE(out.good()) << "cannot write " << path;
+}
+
+/// The newline-terminated lines of a file.
+std::vector<std::string> Lines(const fs::path& path) {
+  std::vector<std::string> lines;
+  std::istringstream in(ReadFile(path));
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+/// A fresh folder under the system temp folder, removed with its content.
+class TempDir {
+ public:
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "tsm_robust_study_test_XXXXXX").string();
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  /// A sub-folder (created).
+  std::string Sub(const std::string& name) const {
+    fs::create_directories(path_ / name);
+    return (path_ / name).string();
+  }
+
+ private:
+  fs::path path_;
+};
+
+/// problems/yu2005_fig4.json with the horizon `horizon` and `robustness`.
+nlohmann::json Fig4(double horizon, const nlohmann::json& robustness) {
+  std::ifstream in("problems/yu2005_fig4.json");
+  EXPECT_TRUE(in.good()) << "cannot open problems/yu2005_fig4.json (run from the project root)";
+  nlohmann::json j = nlohmann::json::parse(in);
+  j["simulation"]["horizon"] = horizon;
+  j["robustness"] = robustness;
+  return j;
+}
+
+/// A small, fast study: 0.5 s, sampled at 1 kHz, every family, a box of
+/// initial states and measurement noise, so that every part of a sample varies.
+nlohmann::json SmallRobustness(int samples = 24, int seed = 11) {
+  return {{"samples", samples},
+          {"seed", seed},
+          {"link_scale_percent", 15},
+          {"implementations", {1000}},
+          {"initial_state", {{"q", {0.05, 0.05}}, {"qdot", {0.1, 0.1}}}},
+          {"measurement_noise", {{"q", {0.0, 1e-5}}}},
+          {"trace_bins", 16},
+          {"worst", 3}};
+}
+
+RobustStudy MakeStudy(const nlohmann::json& spec_json) {
+  const ProblemSpec spec = ParseProblemSpec(spec_json, "robust_study_test.json");
+  const RobustnessSetup setup = MakeRobustnessSetup(spec);
+  return MakeRobustStudy({ControllerChoice{"spec", spec}}, setup);
+}
+
+StudyRunResult RunStudy(const RobustStudy& study, const std::string& dir, int threads = 1,
+                        std::uint64_t max_new = 0, Shard shard = {}) {
+  StudyRunOptions o;
+  o.threads = threads;
+  o.max_new_samples = max_new;
+  o.shard = shard;
+  return RunRobustStudy(study, dir, o);
+}
+
+std::string SummaryOf(const std::string& dir) { return ReadFile(fs::path(dir) / "summary.json"); }
+
+class RobustStudyTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    study_ = new RobustStudy(MakeStudy(Fig4(0.5, SmallRobustness())));
+    reference_ = new TempDir;
+    reference_dir_ = new std::string(reference_->Sub("one_run"));
+    const StudyRunResult r = RunStudy(*study_, *reference_dir_, 1);
+    ASSERT_TRUE(r.complete);
+    ASSERT_EQ(r.ran, 24u);
+  }
+  static void TearDownTestSuite() {
+    delete reference_dir_;
+    delete reference_;
+    delete study_;
+  }
+  static const RobustStudy& study() { return *study_; }
+  /// The folder of one uninterrupted single-thread run of study().
+  static const std::string& reference_dir() { return *reference_dir_; }
+
+ private:
+  static RobustStudy* study_;
+  static TempDir* reference_;
+  static std::string* reference_dir_;
+};
+
+RobustStudy* RobustStudyTest::study_ = nullptr;
+TempDir* RobustStudyTest::reference_ = nullptr;
+std::string* RobustStudyTest::reference_dir_ = nullptr;
+
+TEST_F(RobustStudyTest, OneRunWritesCheckpointSummaryAndReport) {
+  const fs::path dir = reference_dir();
+  const std::vector<std::string> lines = Lines(dir / "samples.jsonl");
+  ASSERT_EQ(lines.size(), 25u);  // header + one line per sample
+  const nlohmann::json header = nlohmann::json::parse(lines[0]);
+  EXPECT_EQ(header["checkpoint"], "tsm-robust/1");
+  EXPECT_EQ(header["shard"], "1/1");
+  EXPECT_EQ(header["config"], study().config);
+  const nlohmann::json summary = nlohmann::json::parse(SummaryOf(dir.string()));
+  EXPECT_EQ(summary["samples"], 24);
+  EXPECT_EQ(summary["seed"], 11);
+  EXPECT_EQ(summary["spec"], "yu2005_fig4");
+  EXPECT_FALSE(summary.contains("shard"));
+  ASSERT_EQ(summary["variants"].size(), 1u);
+  EXPECT_EQ(summary["variants"][0]["label"], "spec / 1000 Hz");
+  EXPECT_EQ(summary["variants"][0]["worst"].size(), 3u);
+  EXPECT_TRUE(fs::exists(dir / "report.html"));
+  if (GnuplotAvailable()) {
+    EXPECT_TRUE(fs::exists(dir / "envelopes_1.svg"));
+    EXPECT_TRUE(fs::exists(dir / "ecdf.svg"));
+  }
+}
+
+TEST_F(RobustStudyTest, ThreadCountDoesNotChangeTheReport) {
+  const TempDir tmp;
+  const std::string summary = SummaryOf(reference_dir());
+  const std::string html = ReadFile(fs::path(reference_dir()) / "report.html");
+  for (int threads : {2, 4}) {
+    const std::string dir = tmp.Sub("threads_" + std::to_string(threads));
+    const StudyRunResult r = RunStudy(study(), dir, threads);
+    ASSERT_TRUE(r.complete);
+    EXPECT_EQ(SummaryOf(dir), summary) << threads << " threads";
+    EXPECT_EQ(ReadFile(fs::path(dir) / "report.html"), html) << threads << " threads";
+    // The same lines, perhaps in another (completion) order.
+    std::vector<std::string> a = Lines(fs::path(dir) / "samples.jsonl"),
+                             b = Lines(fs::path(reference_dir()) / "samples.jsonl");
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    EXPECT_EQ(a, b) << threads << " threads";
+  }
+}
+
+TEST_F(RobustStudyTest, ResumedRunGivesTheUninterruptedSummary) {
+  const TempDir tmp;
+  const std::string dir = tmp.Sub("resumed");
+  const StudyRunResult first = RunStudy(study(), dir, 2, 7);
+  EXPECT_FALSE(first.complete);
+  EXPECT_EQ(first.ran, 7u);
+  EXPECT_EQ(first.resumed, 0u);
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "summary.json")) << "an incomplete run writes no report";
+  EXPECT_EQ(Lines(CheckpointPath(dir)).size(), 8u);
+  const StudyRunResult second = RunStudy(study(), dir, 2, 5);
+  EXPECT_FALSE(second.complete);
+  EXPECT_EQ(second.resumed, 7u);
+  const StudyRunResult last = RunStudy(study(), dir, 3);
+  EXPECT_TRUE(last.complete);
+  EXPECT_EQ(last.resumed, 12u);
+  EXPECT_EQ(last.ran, 12u);
+  EXPECT_EQ(SummaryOf(dir), SummaryOf(reference_dir()));
+  EXPECT_EQ(last.summary, nlohmann::json::parse(SummaryOf(reference_dir())));
+  // Nothing left to run: a rerun rebuilds the same report.
+  const StudyRunResult again = RunStudy(study(), dir, 1);
+  EXPECT_TRUE(again.complete);
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(again.resumed, 24u);
+  EXPECT_EQ(SummaryOf(dir), SummaryOf(reference_dir()));
+}
+
+TEST_F(RobustStudyTest, TornLastLineIsDroppedOnResume) {
+  const TempDir tmp;
+  const std::string dir = tmp.Sub("torn");
+  ASSERT_FALSE(RunStudy(study(), dir, 1, 5).complete);
+  // A kill -9 in the middle of an append: half of the next record, no newline.
+  const std::vector<std::string> reference = Lines(CheckpointPath(reference_dir()));
+  const std::string torn = reference[6].substr(0, reference[6].size() / 2);
+  {
+    std::ofstream out(CheckpointPath(dir), std::ios::binary | std::ios::app);
+    out << torn;
+  }
+  const CheckpointContent read = ReadCheckpoint(CheckpointPath(dir));
+  EXPECT_EQ(read.records.size(), 5u) << "the torn line is not a record";
+  const StudyRunResult r = RunStudy(study(), dir, 2);
+  EXPECT_TRUE(r.complete);
+  EXPECT_EQ(r.resumed, 5u);
+  EXPECT_EQ(r.ran, 19u);
+  EXPECT_EQ(SummaryOf(dir), SummaryOf(reference_dir()));
+  const std::string text = ReadFile(CheckpointPath(dir));
+  EXPECT_EQ(text.find(torn + "{"), std::string::npos) << "torn line left in the checkpoint";
+  EXPECT_EQ(Lines(CheckpointPath(dir)).size(), 25u);
+}
+
+TEST_F(RobustStudyTest, ShardsMergeToTheOneRunReport) {
+  const TempDir tmp;
+  std::vector<std::string> dirs;
+  for (std::uint64_t k = 1; k <= 3; ++k) {
+    dirs.push_back(tmp.Sub("shard_" + std::to_string(k)));
+    const StudyRunResult r = RunStudy(study(), dirs.back(), 2, 0, Shard{k, 3});
+    ASSERT_TRUE(r.complete);
+    EXPECT_EQ(r.ran, 8u);
+    const nlohmann::json s = nlohmann::json::parse(SummaryOf(dirs.back()));
+    EXPECT_EQ(s["shard"], std::to_string(k) + "/3");
+    EXPECT_EQ(s["samples"], 8);
+  }
+  const CheckpointContent merged = MergeCheckpoints(dirs);
+  ASSERT_EQ(merged.records.size(), 24u);
+  for (size_t i = 0; i < merged.records.size(); ++i) EXPECT_EQ(merged.records[i].index, i);
+  const std::string out = tmp.Sub("merged");
+  WriteFile(CheckpointPath(out), CheckpointText(merged));
+  WriteRobustReport(out, merged, Shard{});
+  EXPECT_EQ(SummaryOf(out), SummaryOf(reference_dir()));
+  EXPECT_EQ(ReadFile(fs::path(out) / "report.html"),
+            ReadFile(fs::path(reference_dir()) / "report.html"));
+  // A single-thread run appends in index order: the merged checkpoint is the one it wrote.
+  EXPECT_EQ(CheckpointText(merged), ReadFile(CheckpointPath(reference_dir())));
+  // Merging the merged folder with a shard is still the same study.
+  EXPECT_EQ(MergeCheckpoints({out, dirs[1]}).records.size(), 24u);
+}
+
+TEST_F(RobustStudyTest, MergeWithAMissingShardNamesTheMissingSamples) {
+  const TempDir tmp;
+  const std::string a = tmp.Sub("a"), c = tmp.Sub("c");
+  ASSERT_TRUE(RunStudy(study(), a, 1, 0, Shard{1, 3}).complete);
+  ASSERT_TRUE(RunStudy(study(), c, 1, 0, Shard{3, 3}).complete);
+  try {
+    MergeCheckpoints({a, c});
+    FAIL() << "merged without shard 2/3";
+  } catch (const SpecError& e) {
+    const std::string what = e.what();
+    // Shard 2/3 holds the samples i with i mod 3 = 1: 1, 4, 7, ...
+    EXPECT_NE(what.find("8 of 24 samples"), std::string::npos) << what;
+    EXPECT_NE(what.find("1, 4, 7"), std::string::npos) << what;
+    EXPECT_NE(what.find("1/3, 3/3"), std::string::npos) << what;
+  }
+  // A folder without a checkpoint.
+  EXPECT_THROW(MergeCheckpoints({a, tmp.Sub("empty")}), SpecError);
+  EXPECT_THROW(MergeCheckpoints({}), SpecError);
+}
+
+TEST_F(RobustStudyTest, MergeRefusesShardsOfAnotherStudy) {
+  const TempDir tmp;
+  const std::string a = tmp.Sub("a"), b = tmp.Sub("b");
+  ASSERT_TRUE(RunStudy(study(), a, 1, 0, Shard{1, 2}).complete);
+  const RobustStudy other = MakeStudy(Fig4(0.5, SmallRobustness(24, 12)));
+  ASSERT_TRUE(RunStudy(other, b, 1, 0, Shard{2, 2}).complete);
+  try {
+    MergeCheckpoints({a, b});
+    FAIL() << "merged shards of two studies";
+  } catch (const SpecError& e) {
+    EXPECT_NE(std::string(e.what()).find("another study"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(RobustStudyTest, ReplayedSampleEqualsItsCheckpointRecord) {
+  const TempDir tmp;
+  const std::string dir = tmp.Sub("replay");
+  std::map<std::uint64_t, std::string> by_index;
+  const std::vector<std::string> lines = Lines(CheckpointPath(reference_dir()));
+  for (size_t i = 1; i < lines.size(); ++i) {
+    by_index[nlohmann::json::parse(lines[i]).at("index").get<std::uint64_t>()] = lines[i];
+  }
+  for (std::uint64_t index : {0u, 17u}) {
+    const ReplayOutput out = ReplaySample(study(), index, dir, 0.01);
+    ASSERT_EQ(by_index.count(index), 1u);
+    EXPECT_EQ(out.record, by_index[index]) << "sample " << index;
+    EXPECT_EQ(fs::path(out.folder), fs::path(dir) / ("replay_" + std::to_string(index)));
+    const nlohmann::json sample =
+        nlohmann::json::parse(ReadFile(fs::path(out.folder) / "sample.json"));
+    EXPECT_EQ(sample["index"], index);
+    EXPECT_EQ(sample["variants"][0]["label"], "spec / 1000 Hz");
+    EXPECT_FALSE(sample["variants"][0].contains("envelope"));
+    EXPECT_EQ(sample["variants"][0]["joints"],
+              nlohmann::json::parse(out.record)["variants"][0]["joints"]);
+    // The trajectory at 10 ms over 0.5 s: a header and ~51 rows.
+    const std::vector<std::string> csv = Lines(fs::path(out.folder) / "variant_1.csv");
+    EXPECT_GE(csv.size(), 50u);
+    EXPECT_LE(csv.size(), 53u);
+    if (GnuplotAvailable()) {
+      const std::string svg = ReadFile(fs::path(out.folder) / "variant_1.svg");
+      EXPECT_NE(svg.find("<svg"), std::string::npos);
+    }
+  }
+}
+
+TEST_F(RobustStudyTest, FolderOfAnotherStudyIsRefusedNamingTheDifference) {
+  const TempDir tmp;
+  const std::string dir = tmp.Sub("other");
+  ASSERT_FALSE(RunStudy(study(), dir, 1, 3).complete);
+  const std::string before = ReadFile(CheckpointPath(dir));
+  const RobustStudy other = MakeStudy(Fig4(0.5, SmallRobustness(24, 12)));
+  try {
+    RunStudy(other, dir, 1);
+    FAIL() << "resumed another study's folder";
+  } catch (const SpecError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("another study"), std::string::npos) << what;
+    EXPECT_NE(what.find("/robustness/seed"), std::string::npos) << what;
+    EXPECT_NE(what.find("11"), std::string::npos) << what;
+    EXPECT_NE(what.find("12"), std::string::npos) << what;
+  }
+  // Another shard of the same study is another run too.
+  try {
+    RunStudy(study(), dir, 1, 0, Shard{2, 3});
+    FAIL() << "resumed a 1/1 folder as shard 2/3";
+  } catch (const SpecError& e) {
+    EXPECT_NE(std::string(e.what()).find("/shard"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(ReadFile(CheckpointPath(dir)), before) << "the refused run changed the checkpoint";
+  EXPECT_FALSE(fs::exists(fs::path(dir) / "summary.json"));
+}
+
+TEST(RobustStudyCountsTest, SuccessRatesMatchACountOfTheRecords) {
+  // 1 s from the reference's own initial state (q_d(0) = 0, q̇_d(0) = A ω =
+  // [0.9, 2.0]) with a box around it, and specs between the typical final
+  // errors, so that some samples meet them and some do not.
+  nlohmann::json robustness = SmallRobustness(30, 3);
+  robustness["initial_state"] = {{"q", {0.02, 0.02}}, {"qdot", {0.2, 0.2}}};
+  nlohmann::json j = Fig4(1.0, robustness);
+  j["initial_state"] = {{"q", {0.0, 0.0}}, {"qdot", {0.9, 2.0}}};
+  j["specs"] = {{"q_error", {2e-4, 2e-4}}, {"qdot_error", {0.02, 0.02}}};
+  const RobustStudy study = MakeStudy(j);
+  const TempDir tmp;
+  const std::string dir = tmp.Sub("counts");
+  const StudyRunResult r = RunStudy(study, dir, 2);
+  ASSERT_TRUE(r.complete);
+  const nlohmann::json summary = nlohmann::json::parse(SummaryOf(dir));
+  EXPECT_EQ(r.summary, summary);
+  // Count from the checkpoint lines: a sample meets the specs when its run is
+  // "ok" and, without settle_deadline, torque limit or chattering budget, each
+  // joint's final-window |q̃| <= q_error and |q̃̇| <= qdot_error.
+  std::int64_t n = 0, all = 0;
+  std::vector<std::int64_t> joint(2, 0);
+  const std::vector<std::string> lines = Lines(CheckpointPath(dir));
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const nlohmann::json v = nlohmann::json::parse(lines[i])["variants"][0];
+    ++n;
+    bool every = v["status"] == "ok";
+    for (int k = 0; k < 2; ++k) {
+      const nlohmann::json& m = v["joints"][k];
+      const bool ok = v["status"] == "ok" && m["final_abs_q_error"].get<double>() <= 2e-4 &&
+                      m["final_abs_qdot_error"].get<double>() <= 0.02;
+      joint[k] += ok;
+      every = every && ok;
+    }
+    all += every;
+  }
+  ASSERT_EQ(n, 30);
+  const nlohmann::json& success = summary["variants"][0]["success"];
+  EXPECT_EQ(success["overall"]["successes"], all);
+  EXPECT_EQ(success["overall"]["samples"], n);
+  EXPECT_DOUBLE_EQ(success["overall"]["rate"].get<double>(),
+                   static_cast<double>(all) / static_cast<double>(n));
+  const ProportionInterval wilson = WilsonInterval(all, n);
+  EXPECT_DOUBLE_EQ(success["overall"]["wilson95"][0].get<double>(), wilson.low);
+  EXPECT_DOUBLE_EQ(success["overall"]["wilson95"][1].get<double>(), wilson.high);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(success["joints"][k]["successes"], joint[k]) << "joint " << k;
+    EXPECT_EQ(success["joints"][k]["samples"], n);
+  }
+  // The counts are informative: neither all nor none.
+  EXPECT_GT(all, 0) << summary["variants"][0]["percentiles"].dump();
+  EXPECT_LT(all, n) << summary["variants"][0]["percentiles"].dump();
+  // The status counts add up to the samples.
+  std::int64_t statuses = 0;
+  for (const auto& [status, count] : summary["variants"][0]["statuses"].items())
+    statuses += count.get<std::int64_t>();
+  EXPECT_EQ(statuses, n);
+}
+
+TEST(RobustStudyAnalyticTest, PaperGainsKeepEverySampleWithinDelta) {
+  // Yu et al. (2005), Section 5, Fig. 4: with the plant equal to the nominal
+  // model (link_scale 0) the lumped disturbance is the drawn d(t), at most the
+  // declared 3 rad/s² = d̄, and the continuous law guarantees |s| <= Δ =
+  // 0.2^5 = 0.00032 (eqs. 33, 35) once sliding: no sample may violate it.
+  const nlohmann::json robustness = {
+      {"samples", 6},
+      {"seed", 2005},
+      {"link_scale_percent", 0},
+      {"disturbance",
+       {{"families", {"constant", "sinusoids"}}, {"amplitude_fraction", {0.5, 1.0}}}},
+      {"implementations", {"continuous"}}};
+  const RobustStudy study = MakeStudy(Fig4(6.0, robustness));
+  ASSERT_EQ(study.variants.size(), 1u);
+  const nlohmann::json& analytic = study.config["variants"][0]["analytic"];
+  ASSERT_FALSE(analytic.is_null());
+  EXPECT_NEAR(analytic["delta"][0].get<double>(), 0.00032, 1e-12);
+  EXPECT_NEAR(analytic["delta"][1].get<double>(), 0.00032, 1e-12);
+  const TempDir tmp;
+  const std::string dir = tmp.Sub("analytic");
+  const StudyRunResult r = RunStudy(study, dir, 2);
+  ASSERT_TRUE(r.complete);
+  const nlohmann::json& v = r.summary["variants"][0];
+  EXPECT_EQ(v["statuses"], (nlohmann::json{{"ok", 6}}));
+  const nlohmann::json& check = v["analytic_check"];
+  ASSERT_FALSE(check.is_null());
+  EXPECT_EQ(check["within_bound"], 6) << check.dump(2);
+  EXPECT_EQ(check["violation_count"], 0) << check["violations"].dump(2);
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_LE(check["tightness"][j]["final_abs_s_over_delta"]["max"].get<double>(), 1.0)
+        << check.dump(2);
+    // The realized lumped disturbance is the drawn one: within [0.5, 1] × 3.
+    EXPECT_LE(v["percentiles"]["max_lumped_disturbance"][j]["max"].get<double>(),
+              3.0 * (1.0 + 1e-6));
+  }
+}
+
+}  // namespace
+}  // namespace tsm
