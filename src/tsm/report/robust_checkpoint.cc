@@ -14,6 +14,7 @@
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/joint_metrics_json.h"
+#include "tsm/robust/parallel_samples.h"
 #include "tsm/spec/json_vec.h"
 #include "tsm/spec/spec_error.h"
 
@@ -159,7 +160,7 @@ SampleRecord ParseSampleRecord(const std::string& line) {
   }
 }
 
-CheckpointContent ReadCheckpoint(const std::string& path) {
+CheckpointContent ReadCheckpoint(const std::string& path, int threads) {
   const std::string text = ReadAll(path);
   if (text.empty()) {
     throw SpecError(path, "line 1",
@@ -169,17 +170,25 @@ CheckpointContent ReadCheckpoint(const std::string& path) {
   const std::vector<std::string> lines = CompleteLines(text);
   CheckpointContent c;
   c.header = ParseHeader(path, lines);
-  std::map<std::uint64_t, SampleRecord> by_index;
   const size_t expected_variants = c.header.at("config").at("variants").size();
-  for (size_t i = 1; i < lines.size(); ++i) {
+  std::vector<std::uint64_t> line_numbers;
+  for (std::uint64_t i = 1; i < lines.size(); ++i) line_numbers.push_back(i);
+  std::vector<SampleRecord> parsed(lines.size());
+  const std::function<SampleRecord(std::uint64_t)> parse = [&](std::uint64_t i) {
     try {
       SampleRecord r = ParseSampleRecord(lines[i]);
       if (r.variants.size() != expected_variants) throw std::runtime_error("wrong variant count");
-      by_index.emplace(r.index, std::move(r));
+      return r;
     } catch (const std::runtime_error& e) {
       throw SpecError(path, "line " + std::to_string(i + 1), e.what());
     }
-  }
+  };
+  const std::function<void(std::uint64_t, SampleRecord &&)> keep =
+      [&](std::uint64_t i, SampleRecord&& r) { parsed[i] = std::move(r); };
+  RunSamplesInParallel(line_numbers, threads, parse, keep);
+  std::map<std::uint64_t, SampleRecord> by_index;
+  for (size_t i = 1; i < parsed.size(); ++i)
+    by_index.emplace(parsed[i].index, std::move(parsed[i]));
   for (auto& [index, r] : by_index) c.records.push_back(std::move(r));
   return c;
 }

@@ -58,9 +58,10 @@ struct CheckpointContent {
   std::vector<SampleRecord> records;  ///< sorted by index, one per index
 };
 
-/// Reads a checkpoint; throws SpecError naming the file and line when it is
-/// not one. A torn (unterminated) last line is ignored.
-CheckpointContent ReadCheckpoint(const std::string& path);
+/// Reads a checkpoint, parsing its lines on `threads` threads; throws
+/// SpecError naming the file and line when it is not one. A torn
+/// (unterminated) last line is ignored.
+CheckpointContent ReadCheckpoint(const std::string& path, int threads = 1);
 
 /// An open checkpoint to append to.
 class CheckpointWriter {

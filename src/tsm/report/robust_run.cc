@@ -39,7 +39,8 @@ StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
   RunSamplesInParallel(todo, options.threads, work, sink, options.stop);
   result.complete = !limited && result.ran == todo.size();
   if (result.complete) {
-    result.summary = WriteRobustReport(dir, ReadCheckpoint(CheckpointPath(dir)), options.shard);
+    result.summary =
+        WriteRobustReport(dir, ReadCheckpoint(CheckpointPath(dir), options.threads), options.shard);
   }
   return result;
 }
