@@ -213,28 +213,61 @@ bool ProcessGone(int pid) {
   return close != std::string::npos && close + 2 < stat.size() && stat[close + 2] == 'Z';
 }
 
+/// tsm-tune started in the background by a subshell that records its pid
+/// and, once it ends, its exit code.
+class BackgroundRun {
+ public:
+  BackgroundRun(const TempDir& dir, const std::vector<std::string>& args)
+      : pidfile_(dir.File("pid")), rcfile_(dir.File("rc")) {
+    std::string run = ShellQuote(TSM_TUNE_EXE);
+    for (const std::string& a : args) run += " " + ShellQuote(a);
+    const std::string command = "( " + run + " >" + ShellQuote(dir.File("bg_stdout")) + " 2>" +
+                                ShellQuote(dir.File("bg_stderr")) + " </dev/null & echo $! > " +
+                                ShellQuote(pidfile_) + "; wait $!; echo $? > " +
+                                ShellQuote(rcfile_) + " ) >/dev/null 2>&1 &";
+    if (std::system(command.c_str()) != 0) ADD_FAILURE() << "cannot start " << command;
+    err_ = dir.File("bg_stderr");
+  }
+  /// Waits (up to 60 s) until `path` has `lines` lines; returns the pid (0 on time-out).
+  int WaitForLines(const fs::path& path, int lines) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+      if (pid_ == 0) pid_ = std::atoi(ReadFile(pidfile_).c_str());
+      if (pid_ > 0 && CountLines(path) >= lines) return pid_;
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return 0;
+  }
+  /// Waits until the process is gone; its exit code when the subshell saw it
+  /// end (-1 if it does not within 60 s).
+  int WaitForExit() {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+      const std::string rc = ReadFile(rcfile_);
+      if (!rc.empty() && rc.back() == '\n' && ProcessGone(pid_)) return std::atoi(rc.c_str());
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return -1;
+  }
+  std::string err() const { return ReadFile(err_); }
+
+ private:
+  std::string pidfile_, rcfile_, err_;
+  int pid_ = 0;
+};
+
 TEST(Robust, KillNineThenRerunResumesToTheSameSummary) {
   const TempDir dir;
   // ~1.5 ms a sample (1 s sampled at 1 kHz), one thread: a few seconds in all.
   const int samples = 1500;
   const std::string spec = WriteSpec(dir, RobustSpec(samples, 1.0));
   const std::string killed = dir.File("killed"), reference = dir.File("reference");
-  const std::string pidfile = dir.File("pid");
-  const std::string command =
-      ShellQuote(TSM_TUNE_EXE) + " robust " + ShellQuote(spec) + " -o " + ShellQuote(killed) +
-      " --threads 1 >/dev/null 2>&1 </dev/null & echo $! > " + ShellQuote(pidfile);
-  ASSERT_EQ(std::system(command.c_str()), 0);
-  int pid = 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   const fs::path checkpoint = fs::path(killed) / "samples.jsonl";
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (pid == 0) pid = std::atoi(ReadFile(pidfile).c_str());
-    if (pid > 0 && CountLines(checkpoint) >= 6) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ASSERT_GT(pid, 0) << "no pid in " << pidfile;
+  BackgroundRun run(dir, {"robust", spec, "-o", killed, "--threads", "1"});
+  const int pid = run.WaitForLines(checkpoint, 6);
+  ASSERT_GT(pid, 0) << "the run did not start or write its checkpoint";
   ASSERT_EQ(kill(pid, SIGKILL), 0) << "tsm-tune " << pid << " already gone";
-  while (!ProcessGone(pid)) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_EQ(run.WaitForExit(), 128 + SIGKILL);
   const int done = CountLines(checkpoint) - 1;
   ASSERT_GE(done, 5);
   ASSERT_LT(done, samples) << "the run finished before it was killed: use more samples";
@@ -248,6 +281,33 @@ TEST(Robust, KillNineThenRerunResumesToTheSameSummary) {
   EXPECT_EQ(ReadFile(fs::path(killed) / "summary.json"),
             ReadFile(fs::path(reference) / "summary.json"));
   EXPECT_EQ(CountLines(checkpoint), samples + 1);
+}
+
+TEST(Robust, InterruptExits130AndRerunResumes) {
+  for (int sig : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(sig == SIGINT ? "SIGINT" : "SIGTERM");
+    const TempDir dir;
+    const int samples = 600;
+    const std::string spec = WriteSpec(dir, RobustSpec(samples, 1.0));
+    const std::string out = dir.File("out");
+    const fs::path checkpoint = fs::path(out) / "samples.jsonl";
+    BackgroundRun run(dir, {"robust", spec, "-o", out, "--threads", "2"});
+    const int pid = run.WaitForLines(checkpoint, 4);
+    ASSERT_GT(pid, 0) << "the run did not start or write its checkpoint";
+    ASSERT_EQ(kill(pid, sig), 0);
+    EXPECT_EQ(run.WaitForExit(), 130) << run.err();
+    EXPECT_TRUE(Contains(run.err(), "interrupted"));
+    EXPECT_TRUE(Contains(run.err(), "run the same command again to resume"));
+    const std::string text = ReadFile(checkpoint);
+    EXPECT_EQ(text.back(), '\n') << "an interrupted run leaves complete lines";
+    const int done = CountLines(checkpoint) - 1;
+    ASSERT_LT(done, samples) << "the run finished before it was interrupted";
+    EXPECT_FALSE(fs::exists(fs::path(out) / "summary.json"));
+    const RunResult resumed = RunTsmTune({"robust", spec, "-o", out, "--threads", "2"});
+    ASSERT_EQ(resumed.exit_code, 0) << resumed;
+    EXPECT_TRUE(Contains(resumed.out, "resumed after " + std::to_string(done)));
+    EXPECT_TRUE(fs::exists(fs::path(out) / "summary.json"));
+  }
 }
 
 TEST(Robust, RerunOfAnotherStudyInTheSameFolderIsBadInput) {

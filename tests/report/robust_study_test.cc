@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "tsm/common/error.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/robust_checkpoint.h"
 #include "tsm/report/robust_merge.h"
@@ -357,6 +359,130 @@ TEST_F(RobustStudyTest, FolderOfAnotherStudyIsRefusedNamingTheDifference) {
   }
   EXPECT_EQ(ReadFile(CheckpointPath(dir)), before) << "the refused run changed the checkpoint";
   EXPECT_FALSE(fs::exists(fs::path(dir) / "summary.json"));
+}
+
+TEST(RobustStudyVariantsTest, LawsTimesImplementationsOnCommonSamples) {
+  nlohmann::json robustness = SmallRobustness(2);
+  robustness["implementations"] = {
+      "continuous", {{"implementation", "sampled"}, {"sample_rate_hz", 500}}, 1000};
+  robustness["laws"] = {"continuous_tsm", "boundary_layer_tsm"};  // the spec's own is not repeated
+  nlohmann::json j = Fig4(0.2, robustness);
+  j["controller"]["k"] = {20, 20};  // gains of law (44)
+  j["controller"]["epsilon"] = {0.05, 0.05};
+  const RobustStudy study = MakeStudy(j);
+  std::vector<std::string> labels;
+  for (const Variant& v : study.variants) labels.push_back(v.label());
+  EXPECT_EQ(labels, (std::vector<std::string>{
+                        "spec / continuous", "spec / 500 Hz", "spec / 1000 Hz",
+                        "spec boundary_layer_tsm / continuous", "spec boundary_layer_tsm / 500 Hz",
+                        "spec boundary_layer_tsm / 1000 Hz"}));
+  ASSERT_EQ(study.config["variants"].size(), 6u);
+  EXPECT_FALSE(study.config["variants"][0]["analytic"].is_null());  // continuous law: eqs. 33-42
+  EXPECT_TRUE(study.config["variants"][3]["analytic"].is_null());   // boundary layer: none
+  EXPECT_EQ(study.config["variants"][4]["law"], "boundary_layer_tsm");
+  EXPECT_EQ(study.config["robustness"]["implementations"][1]["sample_rate_hz"], 500.0);
+  // One sample runs on every variant: one record with one entry per variant.
+  const TempDir tmp;
+  const std::string dir = tmp.Sub("variants");
+  const StudyRunResult r = RunStudy(study, dir, 2);
+  ASSERT_TRUE(r.complete);
+  for (const SampleRecord& rec : ReadCheckpoint(CheckpointPath(dir)).records) {
+    ASSERT_EQ(rec.variants.size(), 6u);
+    for (const VariantRecord& v : rec.variants) EXPECT_EQ(v.status, "ok");
+  }
+  EXPECT_EQ(r.summary["variants"].size(), 6u);
+  EXPECT_TRUE(r.summary["variants"][3]["analytic_check"].is_null());
+}
+
+TEST(RobustStudySetupTest, BadSectionIsASpecErrorAtItsPath) {
+  struct Case {
+    const char* key;
+    nlohmann::json value;
+    const char* path;
+  };
+  const Case cases[] = {
+      {"link_scale_percent", 100, "/robustness/link_scale_percent"},
+      {"laws", {"discontinuous_tsm"}, "/robustness/laws/0"},  // Fig. 4 has no gain k
+      {"implementations", nlohmann::json::array(), "/robustness/implementations"},
+      {"implementations", {0}, "/robustness/implementations/0"},
+      {"measurement_noise", {{"q", {2e-3, 1e-3}}}, "/robustness/measurement_noise/q"},
+      {"initial_state", {{"q", {0.1, -0.1}}}, "/robustness/initial_state"},
+      {"disturbance", {{"families", {"gaussian"}}}, "/robustness/disturbance/families/0"},
+      {"disturbance", {{"max_sinusoids", 0}}, "/robustness/disturbance/max_sinusoids"},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json robustness = SmallRobustness();
+    robustness[c.key] = c.value;
+    try {
+      MakeStudy(Fig4(0.5, robustness));
+      ADD_FAILURE() << c.key << " = " << c.value.dump() << " accepted";
+    } catch (const SpecError& e) {
+      EXPECT_EQ(e.json_path().rfind(c.path, 0), 0u)
+          << c.key << " = " << c.value.dump() << ": " << e.what();
+    }
+  }
+}
+
+TEST(RobustStudySetupTest, DisturbanceRangeErrorsNameTheirPath) {
+  // Ranges that parse as [min, max] but that SamplingConfig::Validate rejects:
+  // the SpecError should point at the member, as it does for
+  // /robustness/measurement_noise/q and /robustness/initial_state/q.
+  struct Case {
+    const char* key;
+    nlohmann::json value;
+  };
+  const Case cases[] = {
+      {"band_hz", {0.0, 2.0}},
+      {"frequency_hz", {0.0, 2.0}},
+      {"amplitude_fraction", {0.0, 1.5}},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json robustness = SmallRobustness();
+    robustness["disturbance"] = {{c.key, c.value}};
+    const std::string path = std::string("/robustness/disturbance/") + c.key;
+    try {
+      MakeStudy(Fig4(0.5, robustness));
+      ADD_FAILURE() << c.key << " = " << c.value.dump() << " accepted";
+    } catch (const SpecError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.key), std::string::npos) << e.what();
+      EXPECT_EQ(e.json_path(), path)
+          << "BUG (src/tsm/robust/sampling.cc SamplingConfig::Validate names the field \"" << c.key
+          << "\" without its \"disturbance.\" prefix, so AtNode in "
+          << "src/tsm/spec/robustness_spec.cc reports it at /robustness): " << e.what();
+    }
+  }
+}
+
+TEST(RobustCheckpointTest, EnvelopeQuantizationIsAHundredthOfADecade) {
+  EXPECT_EQ(QuantizeEnvelope(1.0), 0);
+  EXPECT_EQ(QuantizeEnvelope(10.0), 100);
+  EXPECT_EQ(QuantizeEnvelope(3.2e-4), -349);  // 100 log10(3.2e-4) = -349.48
+  EXPECT_EQ(QuantizeEnvelope(0.0), -3000);    // floored at 1e-30
+  EXPECT_EQ(QuantizeEnvelope(1e-40), -3000);
+  EXPECT_DOUBLE_EQ(EnvelopeValue(0), 1.0);
+  EXPECT_NEAR(EnvelopeValue(-50), 1.0 / std::sqrt(10.0), 1e-15);
+  for (double x : {1e-9, 3e-5, 0.00032, 0.7, 42.0, 1.5e6}) {
+    EXPECT_NEAR(EnvelopeValue(QuantizeEnvelope(x)) / x, 1.0, 0.0116) << x;  // 10^0.005 − 1
+  }
+}
+
+TEST(RobustCheckpointTest, ParseShard) {
+  const Shard s = ParseShard("2/8");
+  EXPECT_EQ(s.k, 2u);
+  EXPECT_EQ(s.n, 8u);
+  EXPECT_EQ(s.ToString(), "2/8");
+  EXPECT_TRUE(s.Owns(1));
+  EXPECT_TRUE(s.Owns(9));
+  EXPECT_FALSE(s.Owns(2));
+  EXPECT_TRUE(Shard{}.Owns(12345));
+  for (const char* bad : {"", "3/2", "0/4", "x", "1/0", "1/", "/2", " 1/2", "1/2/3", "-1/2"}) {
+    try {
+      ParseShard(bad);
+      ADD_FAILURE() << "\"" << bad << "\" accepted";
+    } catch (const InvalidArgument& e) {
+      EXPECT_EQ(e.field(), "--shard") << bad;
+    }
+  }
 }
 
 TEST(RobustStudyCountsTest, SuccessRatesMatchACountOfTheRecords) {

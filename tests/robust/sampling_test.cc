@@ -214,7 +214,7 @@ TEST(DrawSampleTest, IsAPureFunctionOfSeedAndIndex) {
   EXPECT_EQ(noise_seeds.size(), 200u);
 }
 
-// Validate throws InvalidArgument whose field() is `field`.
+// Validate throws InvalidArgument whose field() is `field` (or ends in ".field").
 ::testing::AssertionResult RejectsWithField(const std::function<void(SamplingConfig&)>& edit,
                                             const std::string& field) {
   SamplingConfig c = TestConfig();
@@ -222,7 +222,14 @@ TEST(DrawSampleTest, IsAPureFunctionOfSeedAndIndex) {
   try {
     c.Validate(2);
   } catch (const InvalidArgument& e) {
-    if (e.field() == field) return ::testing::AssertionSuccess();
+    // The field relative to the config, perhaps with a section prefix
+    // (e.g. "disturbance.band_hz" for "band_hz").
+    const std::string& f = e.field();
+    if (f == field ||
+        (f.size() > field.size() && f.compare(f.size() - field.size(), field.size(), field) == 0 &&
+         f[f.size() - field.size() - 1] == '.')) {
+      return ::testing::AssertionSuccess();
+    }
     return ::testing::AssertionFailure()
            << "field " << e.field() << ", expected " << field << ": " << e.what();
   }
