@@ -485,6 +485,38 @@ TEST(RobustCheckpointTest, ParseShard) {
   }
 }
 
+TEST(RobustStudyEditTest, FolderOfAnEditedProblemIsRefused) {
+  // README, "Running": "A folder that holds another study (different spec,
+  // gains, seed, samples, shard or version) is refused". Editing the problem
+  // itself (plant, reference) changes every sample, so resuming must not mix
+  // old and new samples in one report.
+  struct Case {
+    const char* what;
+    const char* pointer;
+    nlohmann::json value;
+  };
+  const Case cases[] = {
+      {"plant mass m1", "/plant/m1", 20.0},
+      {"reference amplitude", "/reference/amplitude", {0.7, 1.0}},
+      {"plant torque limit", "/plant/torque_limit", {500.0, 500.0}},
+      {"divergence limit", "/simulation/divergence_limit", 50.0},
+      {"high-frequency cutoff of the chattering metrics", "/simulation/hf_cutoff_hz", 20.0},
+  };
+  for (const Case& c : cases) {
+    const TempDir tmp;
+    const std::string dir = tmp.Sub("edited");
+    ASSERT_FALSE(RunStudy(MakeStudy(Fig4(0.5, SmallRobustness(6))), dir, 1, 2).complete);
+    nlohmann::json edited = Fig4(0.5, SmallRobustness(6));
+    edited[nlohmann::json::json_pointer(c.pointer)] = c.value;
+    const RobustStudy other = MakeStudy(edited);
+    EXPECT_THROW(RunStudy(other, dir, 1), SpecError)
+        << "BUG (src/tsm/report/robust_study.cc MakeRobustStudy: the study configuration, "
+        << "which the checkpoint header compares, omits the " << c.what << " (" << c.pointer
+        << "), so a folder of the unedited problem is silently resumed and its report mixes "
+        << "samples of two problems)";
+  }
+}
+
 TEST(RobustStudyCountsTest, SuccessRatesMatchACountOfTheRecords) {
   // 1 s from the reference's own initial state (q_d(0) = 0, q̇_d(0) = A ω =
   // [0.9, 2.0]) with a box around it, and specs between the typical final
