@@ -106,6 +106,17 @@ TEST(Robust, CompareAddsAVariantOnTheSameSamples) {
   ASSERT_EQ(s["variants"].size(), 2u);
   EXPECT_EQ(s["variants"][0]["label"], "spec / 1000 Hz");
   EXPECT_EQ(s["variants"][1]["label"], "yu2005_fig4_tune_1khz / 1000 Hz");
+
+  // --gains replaces the spec's controller; its file name labels the variant.
+  const std::string tuned = dir.File("tuned");
+  const RunResult g = RunTsmTune(
+      {"robust", spec, "-o", tuned, "--gains", "reports/yu2005_tune/yu2005_fig4_tune.gains.json"});
+  ASSERT_EQ(g.exit_code, 0) << g;
+  const nlohmann::json t = nlohmann::json::parse(ReadFile(fs::path(tuned) / "summary.json"));
+  ASSERT_EQ(t["variants"].size(), 1u);
+  EXPECT_EQ(t["variants"][0]["label"], "yu2005_fig4_tune / 1000 Hz");
+  EXPECT_EQ(t["config"]["variants"][0]["gains"]["k1"],
+            (nlohmann::json{1.4546681029422264, 1.4546681029422264}));  // the gains file's k1
 }
 
 TEST(Robust, GainsFileForAnotherJointCountIsBadInput) {
