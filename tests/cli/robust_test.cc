@@ -1,6 +1,7 @@
-// tsm-tune robust and tsm-tune merge: the report folder of a normal run, bad
-// input (exit 2, a message naming the problem, no report), replay, kill -9
-// and resume, and merging shard folders.
+// tsm-tune robust and tsm-tune merge: the report folder of a normal run,
+// --gains and --compare variants, bad input (exit 2, a message naming the
+// problem, no report), replay, kill -9, SIGINT and SIGTERM then resume, a
+// folder of another study, and merging shard folders.
 #include <gtest/gtest.h>
 #include <signal.h>
 

@@ -2,7 +2,9 @@
 // and the checkpoint, summary, merge and replay around it): the report does
 // not depend on the thread count, on interruptions and resumes, or on
 // sharding and merging; a replayed sample equals its checkpoint record; a
-// folder of another study is refused; and on the paper's Fig. 4 gains the
+// folder of another study (or of an edited problem) is refused; variants are
+// laws × implementations; bad robustness sections fail at their JSON path;
+// success counts match the records; and on the paper's Fig. 4 gains the
 // analytic guarantee |s| <= Δ of eq. (33) holds on every sample.
 #include "tsm/report/robust_study.h"
 
