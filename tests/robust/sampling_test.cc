@@ -214,18 +214,19 @@ TEST(DrawSampleTest, IsAPureFunctionOfSeedAndIndex) {
   EXPECT_EQ(noise_seeds.size(), 200u);
 }
 
-// Validate throws InvalidArgument whose field() is `field` (or ends in ".field").
+// Validate throws InvalidArgument whose field() is `field`, ends in ".field"
+// (a section prefix, e.g. "disturbance.band_hz" for "band_hz"), or is
+// `spec_name` (the field as the spec's robustness section spells it).
 ::testing::AssertionResult RejectsWithField(const std::function<void(SamplingConfig&)>& edit,
-                                            const std::string& field) {
+                                            const std::string& field,
+                                            const std::string& spec_name = "") {
   SamplingConfig c = TestConfig();
   edit(c);
   try {
     c.Validate(2);
   } catch (const InvalidArgument& e) {
-    // The field relative to the config, perhaps with a section prefix
-    // (e.g. "disturbance.band_hz" for "band_hz").
     const std::string& f = e.field();
-    if (f == field ||
+    if (f == field || (!spec_name.empty() && f == spec_name) ||
         (f.size() > field.size() && f.compare(f.size() - field.size(), field.size(), field) == 0 &&
          f[f.size() - field.size() - 1] == '.')) {
       return ::testing::AssertionSuccess();
@@ -245,10 +246,12 @@ TEST(SamplingConfigTest, ValidateAcceptsTheTestConfigAndDefaultsWithZeroBoxes) {
 }
 
 TEST(SamplingConfigTest, ValidateNamesTheOffendingField) {
-  EXPECT_TRUE(RejectsWithField([](SamplingConfig& c) { c.link_scale = 1.0; }, "link_scale"));
-  EXPECT_TRUE(RejectsWithField([](SamplingConfig& c) { c.link_scale = -0.1; }, "link_scale"));
-  EXPECT_TRUE(
-      RejectsWithField([](SamplingConfig& c) { c.link_scale = std::nan(""); }, "link_scale"));
+  EXPECT_TRUE(RejectsWithField([](SamplingConfig& c) { c.link_scale = 1.0; }, "link_scale",
+                               "link_scale_percent"));
+  EXPECT_TRUE(RejectsWithField([](SamplingConfig& c) { c.link_scale = -0.1; }, "link_scale",
+                               "link_scale_percent"));
+  EXPECT_TRUE(RejectsWithField([](SamplingConfig& c) { c.link_scale = std::nan(""); }, "link_scale",
+                               "link_scale_percent"));
   EXPECT_TRUE(RejectsWithField([](SamplingConfig& c) { c.families.clear(); }, "families"));
   EXPECT_TRUE(RejectsWithField(
       [](SamplingConfig& c) {
