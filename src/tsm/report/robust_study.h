@@ -25,7 +25,8 @@ struct RobustStudy {
   RobustnessSetup setup;
   Vec declared_bound;  ///< per joint, at the spec's disturbance level
   std::vector<Variant> variants;
-  /// {"format", "version", "spec", "dof", "horizon", "robustness", "specs",
+  /// {"format", "version", "spec", "problem" (the resolved spec), "dof",
+  ///  "horizon", "final_window", "robustness", "specs",
   ///  "disturbance", "variants": [{"label", "controller", "law",
   ///  "implementation", "gains", "analytic"}]}
   nlohmann::json config;

@@ -112,28 +112,31 @@ std::string ToString(DisturbanceFamily family) {
 
 void SamplingConfig::Validate(int dof) const {
   if (!(link_scale >= 0.0 && link_scale < 1.0)) {
-    throw InvalidArgument("link_scale",
-                          "expected a fraction in [0, 1), found " + FormatValue(link_scale));
+    throw InvalidArgument("link_scale_percent", "expected a percentage in [0, 100), found " +
+                                                    FormatValue(100.0 * link_scale));
   }
-  if (families.empty()) throw InvalidArgument("families", "expected at least one family");
-  RequireRange(amplitude_min, amplitude_max, "amplitude_fraction");
+  if (families.empty())
+    throw InvalidArgument("disturbance.families", "expected at least one family");
+  RequireRange(amplitude_min, amplitude_max, "disturbance.amplitude_fraction");
   if (amplitude_min < 0.0 || amplitude_max > 1.0) {
-    throw InvalidArgument("amplitude_fraction",
+    throw InvalidArgument("disturbance.amplitude_fraction",
                           "expected fractions of the declared bound in [0, 1], found [" +
                               FormatValue(amplitude_min) + ", " + FormatValue(amplitude_max) + "]");
   }
-  RequireRange(frequency_min_hz, frequency_max_hz, "frequency_hz");
-  RequireRange(band_low_hz, band_high_hz, "band_hz");
+  RequireRange(frequency_min_hz, frequency_max_hz, "disturbance.frequency_hz");
+  RequireRange(band_low_hz, band_high_hz, "disturbance.band_hz");
   if (frequency_min_hz <= 0.0) {
-    throw InvalidArgument("frequency_hz",
+    throw InvalidArgument("disturbance.frequency_hz",
                           "expected frequencies > 0 Hz, found " + FormatValue(frequency_min_hz));
   }
   if (band_low_hz <= 0.0) {
-    throw InvalidArgument("band_hz",
+    throw InvalidArgument("disturbance.band_hz",
                           "expected frequencies > 0 Hz, found " + FormatValue(band_low_hz));
   }
-  if (max_sinusoids < 1) throw InvalidArgument("max_sinusoids", "expected an integer >= 1");
-  if (band_components < 1) throw InvalidArgument("band_components", "expected an integer >= 1");
+  if (max_sinusoids < 1)
+    throw InvalidArgument("disturbance.max_sinusoids", "expected an integer >= 1");
+  if (band_components < 1)
+    throw InvalidArgument("disturbance.band_components", "expected an integer >= 1");
   RequireNonNegative(q0_offset, dof, "initial_state.q");
   RequireNonNegative(qdot0_offset, dof, "initial_state.qdot");
   RequireOrdered(noise_q_min, noise_q_max, dof, "measurement_noise.q");

@@ -46,7 +46,8 @@ struct SamplingConfig {
   /// (sampled implementations only).
   Vec noise_q_min, noise_q_max, noise_qdot_min, noise_qdot_max;
 
-  /// Throws InvalidArgument naming the offending field.
+  /// Throws InvalidArgument naming the offending field as the spec's
+  /// robustness section spells it (e.g. "disturbance.band_hz").
   void Validate(int dof) const;
 };
 

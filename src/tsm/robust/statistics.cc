@@ -16,7 +16,11 @@ ProportionInterval WilsonInterval(std::int64_t k, std::int64_t n, double z) {
   const double denominator = 1.0 + z2 / nn;
   const double center = (p + z2 / (2.0 * nn)) / denominator;
   const double half = z * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn)) / denominator;
-  return {p, std::max(0.0, center - half), std::min(1.0, center + half)};
+  // At k = 0 and k = n the end is exactly 0 or 1 (center ∓ half cancel in
+  // exact arithmetic); set it so that roundoff cannot exclude the estimate.
+  const double low = k == 0 ? 0.0 : std::max(0.0, center - half);
+  const double high = k == n ? 1.0 : std::min(1.0, center + half);
+  return {p, low, high};
 }
 
 double Quantile(const std::vector<double>& sorted, double p) {
