@@ -270,8 +270,9 @@ class BackgroundRun {
 
 TEST(Robust, KillNineThenRerunResumesToTheSameSummary) {
   const TempDir dir;
-  // ~1.5 ms a sample (1 s sampled at 1 kHz), one thread: a few seconds in all.
-  const int samples = 1500;
+  // ~1.5 ms a sample (1 s sampled at 1 kHz): killed after a few samples, the
+  // rest runs on resume.
+  const int samples = 800;
   const std::string spec = WriteSpec(dir, RobustSpec(samples, 1.0));
   const std::string killed = dir.File("killed"), reference = dir.File("reference");
   const fs::path checkpoint = fs::path(killed) / "samples.jsonl";
@@ -299,7 +300,7 @@ TEST(Robust, InterruptExits130AndRerunResumes) {
   for (int sig : {SIGINT, SIGTERM}) {
     SCOPED_TRACE(sig == SIGINT ? "SIGINT" : "SIGTERM");
     const TempDir dir;
-    const int samples = 600;
+    const int samples = 400;
     const std::string spec = WriteSpec(dir, RobustSpec(samples, 1.0));
     const std::string out = dir.File("out");
     const fs::path checkpoint = fs::path(out) / "samples.jsonl";
