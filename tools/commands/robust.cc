@@ -167,7 +167,8 @@ Runner AddRobustCommand(CLI::App& app) {
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}));
   cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores)")
       ->check(CLI::Range(0, 256));
-  cmd->add_option("--seed", opt->seed, "Override robustness.seed");
+  cmd->add_option("--seed", opt->seed, "Override robustness.seed")
+      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 53));
   cmd->add_option("-o,--output", opt->output, "Output folder (default: ./NAME.robust)");
   cmd->add_option("--shard", opt->shard, "Run only shard K of N (samples i with i mod N = K-1)");
   cmd->add_option("--replay", opt->replay, "Run sample INDEX alone and write its trajectories");

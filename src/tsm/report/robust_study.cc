@@ -71,6 +71,17 @@ nlohmann::json SpecsJson(const ProblemSpec& spec) {
   return j;
 }
 
+/// The resolved spec without the path of a gains file it was given: the
+/// same gains from another path are the same study.
+nlohmann::json WithoutGainsPath(nlohmann::json resolved) {
+  if (resolved.contains("controller")) resolved["controller"].erase("gains_file");
+  return resolved;
+}
+
+nlohmann::json GainsJson(const ProblemSpec& spec) {
+  return WithoutGainsPath(spec.resolved).at("controller");
+}
+
 std::optional<double> OptionalNumber(const nlohmann::json& j) {
   if (j.is_null()) return std::nullopt;
   return j.get<double>();
@@ -98,7 +109,7 @@ RobustStudy MakeRobustStudy(const std::vector<ControllerChoice>& controllers,
                           {"controller", v.controller},
                           {"law", law},
                           {"implementation", v.implementation},
-                          {"gains", c.spec.resolved["controller"]},
+                          {"gains", GainsJson(c.spec)},
                           {"s_band", ToJson(v.thresholds.s_band)},
                           {"analytic", AnalyticBounds(c.spec, law, setup.sampling)}});
     }
@@ -110,7 +121,7 @@ RobustStudy MakeRobustStudy(const std::vector<ControllerChoice>& controllers,
   study.config = {{"format", "tsm-robust/1"},
                   {"version", TSM_VERSION},
                   {"spec", spec.name},
-                  {"problem", spec.resolved},
+                  {"problem", WithoutGainsPath(spec.resolved)},
                   {"dof", spec.dof},
                   {"horizon", spec.simulation.horizon},
                   {"final_window", spec.final_window},
