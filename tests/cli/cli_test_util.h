@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "support/temp_dir.h"
+
 #ifndef TSM_TUNE_EXE
 #error "TSM_TUNE_EXE (the path of tsm-tune) must be defined by the build"
 #endif
@@ -38,41 +40,7 @@ inline void WriteFile(const fs::path& path, const std::string& content) {
   ASSERT_TRUE(out.good()) << "cannot write " << path;
 }
 
-/// A fresh folder under the system temp folder, removed with its content.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "tsm_cli_test_XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const fs::path& path() const { return path_; }
-  /// The path of `name` in this folder (not created).
-  std::string File(const std::string& name) const { return (path_ / name).string(); }
-  /// Writes `content` to `name` here; returns its path.
-  std::string Write(const std::string& name, const std::string& content) const {
-    WriteFile(path_ / name, content);
-    return File(name);
-  }
-  /// Sorted names of the entries of this folder.
-  std::vector<std::string> Entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path_))
-      names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-
- private:
-  fs::path path_;
-};
+using tsm::test::TempDir;
 
 /// `s` quoted for /bin/sh.
 inline std::string ShellQuote(const std::string& s) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "support/test_vectors.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
 #include "tsm/control/reaching_laws/boundary_layer.h"
@@ -26,11 +27,7 @@ using tsm::Vec;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Vec Vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using tsm::test::Vec2;
 
 // Runs `make` and checks that it throws InvalidArgument with this field and message.
 template <typename F>

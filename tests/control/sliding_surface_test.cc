@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "support/test_vectors.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
 
@@ -17,11 +18,7 @@ namespace {
 using tsm::SlidingSurface;
 using tsm::Vec;
 
-Vec Vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using tsm::test::Vec2;
 
 // The paper's surface parameters (Section 5): β = 0.5, γ = 1.5.
 SlidingSurface PaperSurface() { return SlidingSurface(Vec2(0.5, 0.5), Vec2(1.5, 1.5)); }

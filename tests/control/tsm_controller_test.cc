@@ -11,6 +11,7 @@
 #include <string>
 #include <tuple>
 
+#include "support/test_vectors.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
 #include "tsm/control/reaching_laws/boundary_layer.h"
@@ -27,11 +28,7 @@ using tsm::SlidingSurface;
 using tsm::TsmController;
 using tsm::Vec;
 
-Vec Vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using tsm::test::Vec2;
 
 // |x|^a sign(x), written out here rather than taken from tsm/common.
 double SignedPow(double x, double a) {

@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "support/test_vectors.h"
 #include "tsm/model/hong2002_two_link.h"
 #include "tsm/model/planar_2r.h"
 #include "tsm/reference/quintic_reference.h"
@@ -20,11 +21,7 @@ using tsm::AccelerationBoundFromTorque;
 using tsm::Mat;
 using tsm::Vec;
 
-Vec Vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using tsm::test::Vec2;
 
 tsm::SinusoidReference PaperReference() {
   return tsm::SinusoidReference(Vec::Zero(2), {{Vec2(0.6, 1.0), Vec2(1.5, 2.0), Vec2(0.0, 0.0)}});

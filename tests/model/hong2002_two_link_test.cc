@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "support/test_vectors.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
 
@@ -18,11 +19,7 @@ using tsm::Hong2002TwoLink;
 using tsm::Mat;
 using tsm::Vec;
 
-Vec Vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using tsm::test::Vec2;
 
 TEST(Hong2002TwoLinkTest, DefaultsAreThePapersMasses) {
   // Section 5: m1 = 18.8, m2 = 13.2; g = 9.8 per NOTES.md ("a fair reading").

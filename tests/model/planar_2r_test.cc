@@ -13,6 +13,7 @@
 #include <limits>
 #include <string>
 
+#include "support/test_vectors.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
 
@@ -23,11 +24,7 @@ using tsm::Planar2R;
 using tsm::Planar2RParameters;
 using tsm::Vec;
 
-Vec Vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using tsm::test::Vec2;
 
 // A random configuration: angles anywhere on the circle, velocities of a few rad/s.
 void RandomState(tsm::Rng& rng, Vec& q, Vec& qdot) {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "support/test_vectors.h"
 #include "tsm/common/error.h"
 
 namespace {
@@ -16,11 +17,7 @@ using tsm::Vec;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Vec Vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using tsm::test::Vec2;
 
 TEST(TorqueLimitTest, ClipsEachJointToItsLimit) {
   const TorqueLimit limit(Vec2(10.0, 5.0));

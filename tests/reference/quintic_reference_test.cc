@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "support/test_vectors.h"
 #include "tsm/common/error.h"
 
 namespace {
@@ -14,11 +15,7 @@ using tsm::QuinticReference;
 using tsm::ReferenceSample;
 using tsm::Vec;
 
-Vec Vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using tsm::test::Vec2;
 
 const Vec kStart = Vec2(0.0, 1.0);
 const Vec kEnd = Vec2(1.0, -2.0);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "support/test_vectors.h"
 #include "tsm/common/error.h"
 
 namespace {
@@ -16,11 +17,7 @@ using tsm::SinusoidReference;
 using tsm::SinusoidTerm;
 using tsm::Vec;
 
-Vec Vec2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+using tsm::test::Vec2;
 
 // The paper's Section 5 trajectory q_d = [0.6 sin 1.5t, sin 2t].
 SinusoidReference PaperReference() {

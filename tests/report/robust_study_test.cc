@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "support/temp_dir.h"
 #include "tsm/common/error.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/robust_checkpoint.h"
@@ -60,29 +61,7 @@ std::vector<std::string> Lines(const fs::path& path) {
   return lines;
 }
 
-/// A fresh folder under the system temp folder, removed with its content.
-class TempDir {
- public:
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "tsm_robust_study_test_XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  /// A sub-folder (created).
-  std::string Sub(const std::string& name) const {
-    fs::create_directories(path_ / name);
-    return (path_ / name).string();
-  }
-
- private:
-  fs::path path_;
-};
+using tsm::test::TempDir;
 
 /// problems/yu2005_fig4.json with the horizon `horizon` and `robustness`.
 nlohmann::json Fig4(double horizon, const nlohmann::json& robustness) {
