@@ -23,39 +23,75 @@ inline void DivideUnlessZero(double& x, double d) {
   if (x != 0.0) x /= d;
 }
 
-/// n = 1: l = √a, x = (b / l) / l. False when a is not positive.
-inline bool Solve1(const Mat& a, double b, Vec& x) {
+// x −= l y, skipped when it cannot change x: l = 0 with y finite and x ≠ 0
+// (x − (±0) = x). The skip is a branch, not a data dependency, so with a
+// diagonal A (l10 = 0) the two joints' divisions run side by side.
+inline void SubtractProduct(double& x, double l, double y) {
+  if (l == 0.0 && x != 0.0 && std::isfinite(y)) return;
+  x -= l * y;
+}
+
+/// The Cholesky factor of a 1 x 1 or 2 x 2 matrix: L = [l00 0; l10 l11].
+struct SmallFactor {
+  double l00 = 0.0, l10 = 0.0, l11 = 0.0;
+};
+
+/// n = 1: l00 = √a. False when a is not positive.
+inline bool Factor1(const Mat& a, SmallFactor& f) {
   if (!(a(0, 0) > 0.0)) return false;
-  const double l = std::sqrt(a(0, 0));
-  DivideUnlessZero(b, l);  // L y = b
-  DivideUnlessZero(b, l);  // Lᵀ x = y
-  x.resize(1);
-  x(0) = b;
+  f.l00 = std::sqrt(a(0, 0));
   return true;
 }
 
-/// n = 2: L = [l00 0; l10 l11]. False when A is not positive definite.
-inline bool Solve2(const Mat& a, double y0, double y1, Vec& x) {
+/// n = 2. False when A is not positive definite.
+inline bool Factor2(const Mat& a, SmallFactor& f) {
   if (!(a(0, 0) > 0.0)) return false;
-  const double l00 = std::sqrt(a(0, 0));
-  const double l10 = a(1, 0) / l00;
-  const double d = a(1, 1) - l10 * l10;  // Schur complement
+  f.l00 = std::sqrt(a(0, 0));
+  f.l10 = a(1, 0) / f.l00;
+  const double d = a(1, 1) - f.l10 * f.l10;  // Schur complement
   if (!(d > 0.0)) return false;
-  const double l11 = std::sqrt(d);
+  f.l11 = std::sqrt(d);
+  return true;
+}
+
+/// n = 1: x = (b / l) / l.
+inline void Substitute1(const SmallFactor& f, double b, Vec& x) {
+  DivideUnlessZero(b, f.l00);  // L y = b
+  DivideUnlessZero(b, f.l00);  // Lᵀ x = y
+  x.resize(1);
+  x(0) = b;
+}
+
+/// n = 2: L y = b, then Lᵀ x = y.
+inline void Substitute2(const SmallFactor& f, double y0, double y1, Vec& x) {
   // L y = b, column by column (y starts as b).
   if (y0 != 0.0) {
-    y0 /= l00;
-    y1 -= y0 * l10;
+    y0 /= f.l00;
+    SubtractProduct(y1, f.l10, y0);
   }
-  DivideUnlessZero(y1, l11);
+  DivideUnlessZero(y1, f.l11);
   // Lᵀ x = y, row by row from the bottom.
-  DivideUnlessZero(y1, l11);
-  y0 -= l10 * y1;
-  DivideUnlessZero(y0, l00);
+  DivideUnlessZero(y1, f.l11);
+  SubtractProduct(y0, f.l10, y1);
+  DivideUnlessZero(y0, f.l00);
   x.resize(2);
   x(0) = y0;
   x(1) = y1;
-  return true;
+}
+
+/// n = 1 or 2 with a known factor.
+template <typename Rhs>
+void Substitute(int n, const SmallFactor& f, const Eigen::MatrixBase<Rhs>& b, Vec& x) {
+  if (n == 1) {
+    Substitute1(f, b(0), x);
+  } else {
+    Substitute2(f, b(0), b(1), x);
+  }
+}
+
+/// Factor1 or Factor2 for n = 1, 2; false for other n.
+inline bool FactorSmall(const Mat& a, SmallFactor& f) {
+  return (a.rows() == 1 && Factor1(a, f)) || (a.rows() == 2 && Factor2(a, f));
 }
 
 }  // namespace spd_detail
@@ -67,9 +103,12 @@ inline bool Solve2(const Mat& a, double y0, double y1, Vec& x) {
 template <typename Rhs>
 Vec SolveSpd(const Mat& a, const Eigen::MatrixBase<Rhs>& b) {
   Vec x;
-  const bool solved = (a.rows() == 1 && spd_detail::Solve1(a, b(0), x)) ||
-                      (a.rows() == 2 && spd_detail::Solve2(a, b(0), b(1), x));
-  if (!solved) x = a.llt().solve(b);
+  spd_detail::SmallFactor f;
+  if (spd_detail::FactorSmall(a, f)) {
+    spd_detail::Substitute(static_cast<int>(a.rows()), f, b, x);
+  } else {
+    x = a.llt().solve(b);
+  }
   return x;
 }
 

@@ -9,6 +9,11 @@ Vec Manipulator::ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau) 
   return SolveSpd(M(q), tau - CoriolisTorque(q, qdot) - G(q));
 }
 
+Vec Manipulator::ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
+                                 SpdSolver& solver) const {
+  return solver.Solve(M(q), tau - CoriolisTorque(q, qdot) - G(q));
+}
+
 double Manipulator::KineticEnergy(const Vec& q, const Vec& qdot) const {
   return 0.5 * qdot.dot(M(q) * qdot);
 }

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "tsm/common/spd_solver.h"
 #include "tsm/common/types.h"
 
 namespace tsm {
@@ -39,6 +40,9 @@ class Manipulator {
 
   /// Forward dynamics q̈ = M⁻¹ (τ − C q̇ − G).
   Vec ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau) const;
+  /// The same, bit for bit, solving with `solver` (which reuses the factor of
+  /// M when M(q) repeats, as for a plant whose inertia does not depend on q).
+  Vec ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau, SpdSolver& solver) const;
   /// Kinetic energy ½ q̇ᵀ M q̇ [J].
   double KineticEnergy(const Vec& q, const Vec& qdot) const;
 };

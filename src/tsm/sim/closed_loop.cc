@@ -31,7 +31,10 @@ void ClosedLoop::Validate() const {
 }
 
 Vec ClosedLoop::PlantAcceleration(double t, const Vec& q, const Vec& qdot, const Vec& tau) const {
-  return PlantAcceleration(q, qdot, tau, disturbance.Evaluate(t, dof()));
+  const Vec d = disturbance.Evaluate(t, dof());
+  if (disturbance.level == DisturbanceLevel::kTorque)
+    return plant->ForwardDynamics(q, qdot, tau + d);
+  return plant->ForwardDynamics(q, qdot, tau) + d;
 }
 
 }  // namespace tsm

@@ -129,7 +129,7 @@ class Run {
 
   // dx/dt = [q̇; q̈] under the applied torque τ.
   void Derivative(double t, const Vec& q, const Vec& qdot, const Vec& tau, State<N>& dxdt) {
-    const Vec qddot = loop_.PlantAcceleration(q, qdot, tau, DisturbanceAt(t));
+    const Vec qddot = loop_.PlantAcceleration(q, qdot, tau, DisturbanceAt(t), solver_);
     for (int i = 0; i < N; ++i) {
       dxdt[i] = qdot(i);
       dxdt[N + i] = qddot(i);
@@ -309,6 +309,7 @@ class Run {
   Vec held_cmd_, held_tau_;  ///< commanded and applied τ of the current sample
   InstantCache<N, ReferenceSample> reference_;
   InstantCache<N, Vec> disturbance_;
+  SpdSolver solver_;  ///< keeps the factor of the plant's M between evaluations
   StepRecord record_;
   SimulationResult result_;
 };
