@@ -6,8 +6,8 @@
 // last one reuses its factor, so the result is the very SolveSpd result:
 // the same operations on the same numbers. Mutable: one per run or thread.
 #include <cstdint>
-#include <cstring>
 
+#include "tsm/common/bit_equal.h"
 #include "tsm/common/spd_solve.h"
 
 namespace tsm {
@@ -27,12 +27,6 @@ class SpdSolver {
   }
 
  private:
-  static std::uint64_t Bits(double v) {
-    std::uint64_t u;
-    std::memcpy(&u, &v, sizeof u);
-    return u;
-  }
-
   // The lower triangle of a (all that the factorisation reads) is the last one's.
   bool SameAsLast(const Mat& a) const {
     if (a.rows() != n_ || Bits(a(0, 0)) != key_[0]) return false;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "tsm/common/bit_equal.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
 
@@ -24,12 +25,28 @@ Vec SinusoidDisturbance::Evaluate(double t) const {
   return out;
 }
 
+bool SinusoidDisturbance::SameAs(const DisturbanceSignal& other) const {
+  const auto* o = dynamic_cast<const SinusoidDisturbance*>(&other);
+  return o && BitEqual(amplitude_, o->amplitude_) && BitEqual(omega_, o->omega_) &&
+         BitEqual(phase_, o->phase_);
+}
+
+bool ConstantDisturbance::SameAs(const DisturbanceSignal& other) const {
+  const auto* o = dynamic_cast<const ConstantDisturbance*>(&other);
+  return o && BitEqual(value_, o->value_);
+}
+
 StepDisturbance::StepDisturbance(Vec value, double time) : value_(std::move(value)), time_(time) {
   RequireAtLeast("time", time, 0.0);
 }
 
 Vec StepDisturbance::Evaluate(double t) const {
   return t >= time_ ? value_ : Vec(Vec::Zero(dof()));
+}
+
+bool StepDisturbance::SameAs(const DisturbanceSignal& other) const {
+  const auto* o = dynamic_cast<const StepDisturbance*>(&other);
+  return o && BitEqual(value_, o->value_) && BitEqual(time_, o->time_);
 }
 
 BandLimitedNoise::BandLimitedNoise(Vec amplitude, double f_low_hz, double f_high_hz, int components,
@@ -69,6 +86,14 @@ Vec Disturbance::SignalBound(int n) const {
   Vec out = Vec::Zero(n);
   for (const auto& signal : signals) out += signal->Bound();
   return out;
+}
+
+bool Disturbance::SameAs(const Disturbance& other) const {
+  if (level != other.level || signals.size() != other.signals.size()) return false;
+  for (size_t i = 0; i < signals.size(); ++i) {
+    if (!signals[i]->SameAs(*other.signals[i])) return false;
+  }
+  return true;
 }
 
 std::string ToString(DisturbanceLevel level) {

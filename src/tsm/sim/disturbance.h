@@ -27,6 +27,10 @@ class DisturbanceSignal {
   virtual Vec Evaluate(double t) const = 0;
   /// sup_t |value|, per joint.
   virtual Vec Bound() const = 0;
+  /// True when `other` is known to give bit for bit the same values at every
+  /// t (then a simulation against it need not be repeated). By default only
+  /// the same object is.
+  virtual bool SameAs(const DisturbanceSignal& other) const { return this == &other; }
 };
 
 /// a sin(ω t + φ) per joint.
@@ -36,6 +40,7 @@ class SinusoidDisturbance final : public DisturbanceSignal {
   int dof() const override { return static_cast<int>(amplitude_.size()); }
   Vec Evaluate(double t) const override;
   Vec Bound() const override { return amplitude_.cwiseAbs(); }
+  bool SameAs(const DisturbanceSignal& other) const override;
 
  private:
   Vec amplitude_, omega_, phase_;
@@ -48,6 +53,7 @@ class ConstantDisturbance final : public DisturbanceSignal {
   int dof() const override { return static_cast<int>(value_.size()); }
   Vec Evaluate(double /*t*/) const override { return value_; }
   Vec Bound() const override { return value_.cwiseAbs(); }
+  bool SameAs(const DisturbanceSignal& other) const override;
 
  private:
   Vec value_;
@@ -60,6 +66,7 @@ class StepDisturbance final : public DisturbanceSignal {
   int dof() const override { return static_cast<int>(value_.size()); }
   Vec Evaluate(double t) const override;
   Vec Bound() const override { return value_.cwiseAbs(); }
+  bool SameAs(const DisturbanceSignal& other) const override;
 
  private:
   Vec value_;
@@ -93,6 +100,8 @@ struct Disturbance {
   Vec Evaluate(double t, int n) const;
   /// Σ of the signals' declared bounds.
   Vec SignalBound(int n) const;
+  /// Same level and, in the same order, signals that are SameAs each other.
+  bool SameAs(const Disturbance& other) const;
 };
 
 std::string ToString(DisturbanceLevel level);

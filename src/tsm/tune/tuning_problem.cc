@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <thread>
 
+#include "tsm/common/bit_equal.h"
 #include "tsm/control/reaching_laws/continuous.h"
 #include "tsm/control/tsm_controller.h"
 #include "tsm/design/robustness_bounds.h"
@@ -24,7 +25,42 @@ double SettleTime(const JointMetrics& m, double horizon) {
   return std::max(m.settle_time_q.value_or(horizon), m.settle_time_qdot.value_or(horizon));
 }
 
+// For each scenario, the index of the first scenario with the same run.
+std::vector<size_t> FirstSameRun(const std::vector<Scenario>& scenarios) {
+  std::vector<size_t> first(scenarios.size());
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    first[i] = i;
+    for (size_t k = 0; k < i; ++k) {
+      if (first[k] == k && scenarios[i].SameRunAs(scenarios[k])) {
+        first[i] = k;
+        break;
+      }
+    }
+  }
+  return first;
+}
+
+// Runs job(k) for every k in `jobs` on `threads` threads (the caller's
+// among them), job k on thread k mod threads: which thread runs a job
+// never changes its result.
+template <typename Job>
+void RunInParallel(const std::vector<size_t>& jobs, int threads, const Job& job) {
+  const size_t workers = std::min<size_t>(std::max(1, threads), jobs.size());
+  auto work = [&](size_t w) {
+    for (size_t k = w; k < jobs.size(); k += workers) job(jobs[k]);
+  };
+  std::vector<std::thread> helpers;
+  for (size_t w = 1; w < workers; ++w) helpers.emplace_back(work, w);
+  if (workers > 0) work(0);
+  for (std::thread& t : helpers) t.join();
+}
+
 }  // namespace
+
+bool Scenario::SameRunAs(const Scenario& other) const {
+  return plant == other.plant && BitEqual(q0, other.q0) && BitEqual(qdot0, other.qdot0) &&
+         disturbance.SameAs(other.disturbance);
+}
 
 std::string ObjectiveWeights::Name() const {
   std::string name;
@@ -81,17 +117,17 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
     const SimulationResult r = Simulate(loop, opt, {&metrics});
     e.scenarios[i] = {sc.name, r.ok(), ToString(r.status), metrics.Finish(r.ok()), false};
   };
-  const size_t workers = std::min<size_t>(std::max(1, threads), scenarios.size());
-  if (workers <= 1) {
-    for (size_t i = 0; i < scenarios.size(); ++i) run(i);
-  } else {
-    std::vector<std::thread> pool;
-    for (size_t w = 0; w < workers; ++w) {
-      pool.emplace_back([&, w] {
-        for (size_t i = w; i < scenarios.size(); i += workers) run(i);
-      });
-    }
-    for (std::thread& t : pool) t.join();
+  // A scenario whose run equals an earlier one's takes that one's outcome.
+  const std::vector<size_t> first = FirstSameRun(scenarios);
+  std::vector<size_t> distinct;
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    if (first[i] == i) distinct.push_back(i);
+  }
+  RunInParallel(distinct, threads, run);
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    if (first[i] == i) continue;
+    e.scenarios[i] = e.scenarios[first[i]];
+    e.scenarios[i].scenario = scenarios[i].name;
   }
   e.simulated = true;
 

@@ -42,6 +42,12 @@ struct Scenario {
   std::shared_ptr<const Manipulator> plant;
   Disturbance disturbance;
   Vec q0, qdot0;
+
+  /// True when a simulation against `other` gives bit for bit the same run:
+  /// the same plant object, disturbance and initial state (the default
+  /// scenarios "spec_disturbance" and "sinusoid_at_bound" coincide when the
+  /// spec's disturbance is a sinusoid at its bound).
+  bool SameRunAs(const Scenario& other) const;
 };
 
 /// Metrics of one candidate on one scenario.
@@ -81,7 +87,7 @@ struct TuningProblem {
   SimulationOptions simulation;  ///< the implementation under test (search step)
   double final_window = 1.5;
   double hf_cutoff_hz = 50.0;
-  int threads = 1;  ///< scenarios of one candidate run in parallel
+  int threads = 1;  ///< distinct scenarios of one candidate run in parallel
 
   int dof() const { return nominal->dof(); }
   /// Number of constraints Evaluate() returns.
