@@ -11,6 +11,7 @@ namespace tsm {
 namespace {
 
 constexpr double kPenalty = 100.0;
+constexpr int kLineSearchTrials = 2;
 
 class Residuals {
  public:
@@ -67,6 +68,11 @@ StageReport RunCeresStage(Evaluator& ev, std::vector<double>& x, int max_iterati
   options.logging_type = ceres::SILENT;
   options.minimizer_progress_to_stdout = false;
   options.num_threads = 1;
+  // With bounds, Ceres line-searches along the projected step, and each
+  // trial of that search costs a full Jacobian (2m + 1 simulated candidates);
+  // by default up to 20 trials. Two keep the search's gain (1 kHz paper task:
+  // the same objective, 900 against 1397 without it) at a fraction of the cost.
+  options.max_num_line_search_step_size_iterations = kLineSearchTrials;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   r.termination = std::string(ceres::TerminationTypeToString(summary.termination_type)) +
