@@ -1,6 +1,7 @@
 #include "tsm/tune/tuning_problem.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <thread>
@@ -40,18 +41,20 @@ std::vector<size_t> FirstSameRun(const std::vector<Scenario>& scenarios) {
   return first;
 }
 
-// Runs job(k) for every k in `jobs` on `threads` threads (the caller's
-// among them), job k on thread k mod threads: which thread runs a job
-// never changes its result.
+// Runs job(k) for every k in `jobs` on `threads` threads, the caller's among
+// them. Each free thread takes the next job, so a thread that the OS holds
+// back (a shared machine) does not hold up the others; which thread runs a
+// job never changes its result.
 template <typename Job>
 void RunInParallel(const std::vector<size_t>& jobs, int threads, const Job& job) {
   const size_t workers = std::min<size_t>(std::max(1, threads), jobs.size());
-  auto work = [&](size_t w) {
-    for (size_t k = w; k < jobs.size(); k += workers) job(jobs[k]);
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t k = next++; k < jobs.size(); k = next++) job(jobs[k]);
   };
   std::vector<std::thread> helpers;
-  for (size_t w = 1; w < workers; ++w) helpers.emplace_back(work, w);
-  if (workers > 0) work(0);
+  for (size_t w = 1; w < workers; ++w) helpers.emplace_back(work);
+  work();
   for (std::thread& t : helpers) t.join();
 }
 
