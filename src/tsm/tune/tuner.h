@@ -20,7 +20,7 @@ struct TuningOptions {
   std::uint64_t seed = 0;
   int global_evaluations = 200;  ///< simulated evaluations for GN_ISRES
   int local_evaluations = 60;    ///< for LN_COBYLA
-  int ceres_iterations = 3;
+  int ceres_iterations = 2;
   double time_budget_s =
       300.0;  ///< wall-clock cap for all stages (binding makes results timing-dependent)
   std::optional<Gains> start;  ///< start point of the global search (default: box centre)
