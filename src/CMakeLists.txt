@@ -8,6 +8,7 @@ add_library(tsm_core
   tsm/model/torque_limit.cc
   tsm/reference/sinusoid_reference.cc
   tsm/reference/quintic_reference.cc
+  tsm/reference/tabulated_reference.cc
   tsm/control/sliding_surface.cc
   tsm/control/reaching_laws/discontinuous.cc
   tsm/control/reaching_laws/boundary_layer.cc

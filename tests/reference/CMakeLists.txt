@@ -1,3 +1,4 @@
 tsm_add_test(reference_sinusoid_reference_test sinusoid_reference_test.cc tsm::core)
 tsm_add_test(reference_quintic_reference_test quintic_reference_test.cc tsm::core)
 tsm_add_test(reference_setpoint_reference_test setpoint_reference_test.cc tsm::core)
+tsm_add_test(reference_tabulated_reference_test tabulated_reference_test.cc tsm::core)

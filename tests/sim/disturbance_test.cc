@@ -151,6 +151,35 @@ TEST(DisturbanceTest, SumOfSignalsAndOfBounds) {
 
 // Hong et al. plant (NOTES.md): M = diag(m1 + m2, m2), C = 0, G = g [0, m2 q2].
 // Torque level: q̈ = M⁻¹(τ + τ_d − G); acceleration level: q̈ = M⁻¹(τ − G) + d.
+TEST(DisturbanceTest, SameAsComparesKindsAndValuesBitForBit) {
+  const SinusoidDisturbance a(V2(3.0, 3.0), V2(1.0, 1.0), V2(0.0, 0.0));
+  const SinusoidDisturbance b(V2(3.0, 3.0), V2(1.0, 1.0), V2(0.0, 0.0));
+  const SinusoidDisturbance other_phase(V2(3.0, 3.0), V2(1.0, 1.0), V2(0.0, -0.0));
+  const ConstantDisturbance c(V2(3.0, 3.0)), c2(V2(3.0, 3.0)), minus(V2(-3.0, -3.0));
+  const StepDisturbance step(V2(3.0, 3.0), 1.0), step2(V2(3.0, 3.0), 1.0), later(V2(3.0, 3.0), 2.0);
+  const BandLimitedNoise noise(V2(1.0, 1.0), 1.0, 5.0, 4, 7), noise2(V2(1.0, 1.0), 1.0, 5.0, 4, 7);
+  EXPECT_TRUE(a.SameAs(b));
+  EXPECT_FALSE(a.SameAs(other_phase));  // 0 and -0 differ bit for bit
+  EXPECT_FALSE(a.SameAs(c));
+  EXPECT_TRUE(c.SameAs(c2));
+  EXPECT_FALSE(c.SameAs(minus));
+  EXPECT_FALSE(c.SameAs(step));
+  EXPECT_TRUE(step.SameAs(step2));
+  EXPECT_FALSE(step.SameAs(later));
+  EXPECT_TRUE(noise.SameAs(noise));
+  EXPECT_FALSE(noise.SameAs(noise2));  // only the same object, by default
+
+  Disturbance d1, d2;
+  d1.signals = {std::make_shared<ConstantDisturbance>(V2(1.0, 2.0))};
+  d2.signals = {std::make_shared<ConstantDisturbance>(V2(1.0, 2.0))};
+  EXPECT_TRUE(d1.SameAs(d2));
+  d2.level = DisturbanceLevel::kTorque;
+  EXPECT_FALSE(d1.SameAs(d2));
+  d2.level = d1.level;
+  d2.signals.push_back(d2.signals.front());
+  EXPECT_FALSE(d1.SameAs(d2));
+}
+
 TEST(ClosedLoopTest, PlantAccelerationAtBothDisturbanceLevels) {
   ClosedLoop loop = test::Fig4Loop();
   loop.disturbance.signals = {std::make_shared<ConstantDisturbance>(V2(1.0, 2.0))};

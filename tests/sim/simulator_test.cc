@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,7 @@
 
 #include "paper_example.h"
 #include "tsm/common/error.h"
+#include "tsm/reference/tabulated_reference.h"
 #include "tsm/sim/trajectory.h"
 
 namespace tsm {
@@ -511,6 +513,68 @@ TEST(SimulatorThreadTest, ConcurrentRunsOnASharedLoopMatchSerial) {
         EXPECT_EQ(s->records[k].tau, serial.records[k].tau);
       }
     }
+  }
+}
+
+}  // namespace
+}  // namespace tsm
+
+// ------------------------------------------------------- tabulated reference
+
+namespace tsm {
+namespace {
+
+// Records the instants at which the reference is evaluated.
+class RecordingReference final : public Reference {
+ public:
+  explicit RecordingReference(std::shared_ptr<const Reference> inner) : inner_(std::move(inner)) {}
+  int dof() const override { return inner_->dof(); }
+  ReferenceSample Evaluate(double t) const override {
+    instants.push_back(t);
+    return inner_->Evaluate(t);
+  }
+  mutable std::vector<double> instants;
+
+ private:
+  std::shared_ptr<const Reference> inner_;
+};
+
+TEST(SimulatorRk4InstantsTest, ContinuousRk4AsksTheReferenceOnlyAtTheListedInstants) {
+  ClosedLoop loop = test::Fig4Loop();
+  auto recording = std::make_shared<RecordingReference>(loop.reference);
+  loop.reference = recording;
+  SimulationOptions o = test::ContinuousOptions(6.0 / 4999);  // an awkward step
+  o.horizon = 1.0;
+  Simulate(loop, o, {});
+  const TimeGrid grid = Rk4Instants(o);
+  EXPECT_GT(grid.spacing, 0.0);
+  ASSERT_FALSE(recording->instants.empty());
+  for (double t : recording->instants) {
+    EXPECT_NE(std::find(grid.instants.begin(), grid.instants.end(), t), grid.instants.end()) << t;
+  }
+  EXPECT_TRUE(Rk4Instants(test::SampledOptions()).instants.empty());
+  EXPECT_TRUE(
+      Rk4Instants(test::ContinuousOptions(1e-4, IntegratorMethod::kDopri5)).instants.empty());
+}
+
+TEST(SimulatorRk4InstantsTest, TabulatedReferenceGivesTheSameRun) {
+  const ClosedLoop loop = test::Fig4Loop();
+  ClosedLoop tabulated = loop;
+  const SimulationOptions o = test::ContinuousOptions(5e-4);
+  const TimeGrid grid = Rk4Instants(o);
+  tabulated.reference =
+      std::make_shared<TabulatedReference>(loop.reference, grid.instants, grid.spacing);
+  TrajectoryRecorder a, b;
+  Simulate(loop, o, {&a});
+  Simulate(tabulated, o, {&b});
+  ASSERT_EQ(a.records().size(), b.records().size());
+  for (size_t k = 0; k < a.records().size(); ++k) {
+    const StepRecord &x = a.records()[k], &y = b.records()[k];
+    ASSERT_EQ(x.t, y.t);
+    ASSERT_EQ(x.q, y.q);
+    ASSERT_EQ(x.qdot, y.qdot);
+    ASSERT_EQ(x.tau, y.tau);
+    ASSERT_EQ(x.s, y.s);
   }
 }
 

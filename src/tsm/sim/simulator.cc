@@ -15,6 +15,20 @@ namespace {
 
 namespace odeint = boost::numeric::odeint;
 
+// The fixed RK4 step: `steps` steps of h that end exactly at the horizon.
+struct FixedStep {
+  std::int64_t steps;
+  double h;
+};
+FixedStep FixedStepOf(const SimulationOptions& o) {
+  const std::int64_t steps = std::max<std::int64_t>(1, std::ceil(o.horizon / o.dt - 1e-9));
+  return {steps, o.horizon / steps};
+}
+
+// RK4 evaluates the right-hand side at t + c h, c = 0, 1/2, 1/2, 1 (odeint's
+// generic_rk_algorithm: t + stage.c * dt).
+constexpr double kMidStage = 0.5, kEndStage = 1.0;
+
 // The integrator state [q; q̇] of an N-joint loop. A compile-time size lets
 // odeint use array_algebra (loops of known length, no resizing) and makes
 // the copies between the state and the joint vectors straight-line code; it
@@ -215,8 +229,7 @@ class Run {
   // run also observes: both come from one evaluation of the law, handed to
   // do_step instead of letting the stepper evaluate it again.
   void RunFixed(State<N>& x) {
-    const std::int64_t steps = std::max<std::int64_t>(1, std::ceil(opt_.horizon / opt_.dt - 1e-9));
-    const double h = opt_.horizon / steps;
+    const auto [steps, h] = FixedStepOf(opt_);
     odeint::runge_kutta4<State<N>> stepper;
     State<N> dxdt;
     const auto observe_and_differentiate = [&](double t) {
@@ -315,6 +328,24 @@ class Run {
 };
 
 }  // namespace
+
+TimeGrid Rk4Instants(const SimulationOptions& options) {
+  TimeGrid grid;
+  if (options.implementation != Implementation::kContinuous ||
+      options.method != IntegratorMethod::kRk4) {
+    return grid;
+  }
+  const auto [steps, h] = FixedStepOf(options);
+  grid.spacing = h / 2.0;
+  grid.instants.push_back(0.0);
+  for (std::int64_t k = 0; k < steps; ++k) {  // as RunFixed and odeint compute them
+    const double t = k * h;
+    grid.instants.push_back(t + kMidStage * h);
+    grid.instants.push_back(t + kEndStage * h);
+    grid.instants.push_back((k + 1) * h);
+  }
+  return grid;
+}
 
 std::string ToString(SimulationStatus status) {
   switch (status) {

@@ -35,6 +35,16 @@ struct SimulationResult {
 
 std::string ToString(SimulationStatus status);
 
+/// The instants at which a continuous fixed-step RK4 run with `options`
+/// evaluates the reference (each step's start, midpoint and end), on a grid
+/// of half the step: for tabulating a reference shared by many such runs
+/// (TabulatedReference). No instants for other implementations or methods.
+struct TimeGrid {
+  double spacing = 0.0;  ///< [s]
+  std::vector<double> instants;
+};
+TimeGrid Rk4Instants(const SimulationOptions& options);
+
 /// Runs one simulation; every observer sees every observation. Throws
 /// InvalidArgument for an invalid loop or options, never for a numerical
 /// failure (that is a status).

@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "tsm/common/format.h"
+#include "tsm/reference/tabulated_reference.h"
+#include "tsm/sim/simulator.h"
 #include "tsm/tune/ceres_stage.h"
 #include "tsm/tune/evaluator.h"
 #include "tsm/tune/nlopt_stages.h"
@@ -50,6 +52,19 @@ std::vector<std::string> DescribeChanges(const Parameterization& param,
   return out;
 }
 
+// The problem the stages search: `problem` with its reference tabulated at
+// the instants of the search's simulations (the same for every candidate
+// and scenario), which changes no result.
+TuningProblem SearchProblem(const TuningProblem& problem) {
+  TuningProblem search = problem;
+  const TimeGrid grid = Rk4Instants(problem.simulation);
+  if (!grid.instants.empty()) {
+    search.reference =
+        std::make_shared<const TabulatedReference>(problem.reference, grid.instants, grid.spacing);
+  }
+  return search;
+}
+
 }  // namespace
 
 std::string ToString(TuningStatus status) {
@@ -75,7 +90,8 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
     return r;
   }
   const Parameterization param(r.feasibility.box, problem.dof(), o.shared_gains);
-  TuningEvaluator ev(problem, param,
+  const TuningProblem search = SearchProblem(problem);
+  TuningEvaluator ev(search, param,
                      o.global_evaluations + o.local_evaluations + 40 * o.ceres_iterations + 50,
                      o.time_budget_s);
   std::vector<double> x =
