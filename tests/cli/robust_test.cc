@@ -116,8 +116,9 @@ TEST(Robust, CompareAddsAVariantOnTheSameSamples) {
   const nlohmann::json t = nlohmann::json::parse(ReadFile(fs::path(tuned) / "summary.json"));
   ASSERT_EQ(t["variants"].size(), 1u);
   EXPECT_EQ(t["variants"][0]["label"], "yu2005_fig4_tune / 1000 Hz");
-  EXPECT_EQ(t["config"]["variants"][0]["gains"]["k1"],
-            (nlohmann::json{1.4546681029422264, 1.4546681029422264}));  // the gains file's k1
+  const nlohmann::json gains_file =
+      nlohmann::json::parse(ReadFile("reports/yu2005_tune/yu2005_fig4_tune.gains.json"));
+  EXPECT_EQ(t["config"]["variants"][0]["gains"]["k1"], gains_file["gains"]["k1"]);
 }
 
 TEST(Robust, GainsFileForAnotherJointCountIsBadInput) {
