@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tsm/common/spd_solver.h"
 #include "tsm/robust/sampling.h"
 #include "tsm/sim/metrics.h"
 #include "tsm/sim/simulator.h"
@@ -56,6 +57,7 @@ class LumpedDisturbanceMonitor final : public Observer {
 
  private:
   const ClosedLoop& loop_;
+  SpdSolver plant_solver_, nominal_solver_;  ///< keep the factors of M and M0 between calls
   Vec max_abs_;
 };
 
