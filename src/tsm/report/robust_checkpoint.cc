@@ -212,7 +212,8 @@ CheckpointWriter::CheckpointWriter(const std::string& path, const nlohmann::json
     const size_t complete = text.rfind('\n') + 1;
     for (size_t i = 1; i < lines.size(); ++i) {
       try {
-        done_.insert(ParseSampleRecord(lines[i]).index);
+        SampleRecord r = ParseSampleRecord(lines[i]);
+        if (done_.insert(r.index).second) resumed_.push_back(std::move(r));
       } catch (const std::runtime_error& e) {
         throw SpecError(path, "line " + std::to_string(i + 1), e.what());
       }

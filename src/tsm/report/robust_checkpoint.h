@@ -75,6 +75,8 @@ class CheckpointWriter {
 
   /// Indices already in the file.
   const std::set<std::uint64_t>& done() const { return done_; }
+  /// The records already in the file (in file order); moved out by the caller.
+  std::vector<SampleRecord>& resumed() { return resumed_; }
   /// Appends one record line (one write(2)).
   void Append(const std::string& line);
 
@@ -82,6 +84,7 @@ class CheckpointWriter {
   std::string path_;
   int fd_ = -1;
   std::set<std::uint64_t> done_;
+  std::vector<SampleRecord> resumed_;
 };
 
 /// The header line of a study.

@@ -1,5 +1,6 @@
 #include "tsm/report/robust_run.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "tsm/report/robust_report.h"
@@ -26,21 +27,29 @@ StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
   }
   const bool limited = options.max_new_samples > 0 && options.max_new_samples < todo.size();
   if (limited) todo.resize(options.max_new_samples);
-  const std::function<std::string(std::uint64_t)> work = [&](std::uint64_t index) {
-    return SampleRecordLine(RunSample(study.variants, study.setup.sampling, study.declared_bound,
-                                      study.setup.seed, index, study.setup.trace_bins));
+  // Each worker also parses its own line, so that the report is built from
+  // exactly what the checkpoint holds without reading it back.
+  const std::function<SampleRecord(std::uint64_t)> work = [&](std::uint64_t index) {
+    return ParseSampleRecord(
+        SampleRecordLine(RunSample(study.variants, study.setup.sampling, study.declared_bound,
+                                   study.setup.seed, index, study.setup.trace_bins)));
   };
-  const std::function<void(std::uint64_t, std::string &&)> sink = [&](std::uint64_t,
-                                                                      std::string&& line) {
-    writer.Append(line);
+  CheckpointContent content;
+  content.records = std::move(writer.resumed());
+  const std::function<void(std::uint64_t, SampleRecord &&)> sink = [&](std::uint64_t,
+                                                                       SampleRecord&& record) {
+    writer.Append(record.line);
+    content.records.push_back(std::move(record));
     ++result.ran;
     if (options.progress) options.progress(result.ran, todo.size());
   };
   RunSamplesInParallel(todo, options.threads, work, sink, options.stop);
   result.complete = !limited && result.ran == todo.size();
   if (result.complete) {
-    result.summary =
-        WriteRobustReport(dir, ReadCheckpoint(CheckpointPath(dir), options.threads), options.shard);
+    std::sort(content.records.begin(), content.records.end(),
+              [](const SampleRecord& a, const SampleRecord& b) { return a.index < b.index; });
+    content.header = nlohmann::json::parse(CheckpointHeader(study.config, options.shard).dump());
+    result.summary = WriteRobustReport(dir, content, options.shard);
   }
   return result;
 }

@@ -1,7 +1,9 @@
 #include "tsm/report/robust_study.h"
 
+#include "tsm/reference/tabulated_reference.h"
 #include "tsm/report/analysis.h"
 #include "tsm/report/spec_simulation.h"
+#include "tsm/sim/simulator.h"
 #include "tsm/spec/json_vec.h"
 #include "tsm/spec/spec_error.h"
 
@@ -59,6 +61,13 @@ Variant MakeVariant(const ProblemSpec& spec, const std::string& controller, cons
   v.implementation = impl.label;
   v.loop = MakeClosedLoop(spec, law);
   v.options = impl.options;
+  // Every sample of a fixed-step variant asks q_d at the same instants:
+  // compute them once (bit for bit the reference's own values).
+  const TimeGrid grid = Rk4Instants(v.options);
+  if (!grid.instants.empty()) {
+    v.loop.reference =
+        std::make_shared<const TabulatedReference>(v.loop.reference, grid.instants, grid.spacing);
+  }
   v.thresholds = {spec.q_error, spec.qdot_error, SBand(spec), spec.final_window, spec.hf_cutoff_hz};
   return v;
 }
