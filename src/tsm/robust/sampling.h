@@ -39,7 +39,7 @@ struct SamplingConfig {
   double frequency_min_hz = 0.05, frequency_max_hz = 2.0;  ///< sinusoids
   int max_sinusoids = 3;
   double band_low_hz = 0.5, band_high_hz = 10.0;  ///< band-limited noise
-  int band_components = 8;
+  int band_components = 4;
   /// Half-widths of the initial-state box around the spec's q0, q̇0.
   Vec q0_offset, qdot0_offset;
   /// Measurement-noise σ per joint, drawn uniformly in [min, max] per sample
