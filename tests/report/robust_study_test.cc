@@ -595,3 +595,28 @@ TEST(RobustStudyAnalyticTest, PaperGainsKeepEverySampleWithinDelta) {
 
 }  // namespace
 }  // namespace tsm
+
+namespace tsm {
+namespace {
+
+TEST(RobustStudyDivergenceTest, DivergedSamplesAreCountedNotFatal) {
+  // A divergence limit of 3.1 rad/s ends some 1 kHz runs of the Fig. 4 task
+  // early (|q̃̇| peaks near 3.2 rad/s from q0 = 3 ± 0.2): those samples count
+  // as failures and as +∞ in every percentile (summary.json null); the study
+  // and its report still complete.
+  nlohmann::json j = Fig4(1.0, SmallRobustness(6, 2));
+  j["simulation"]["divergence_limit"] = 3.1;
+  j["robustness"]["initial_state"] = {{"q", 0.2}};
+  const test::TempDir tmp;
+  const StudyRunResult r = RunStudy(MakeStudy(j), tmp.Sub("diverging"), 2);
+  ASSERT_TRUE(r.complete);
+  const nlohmann::json& v = r.summary["variants"][0];
+  ASSERT_TRUE(v["statuses"].contains("diverged")) << v["statuses"].dump();
+  const int diverged = v["statuses"]["diverged"].get<int>();
+  EXPECT_LE(v["success"]["overall"]["successes"].get<int>(), 6 - diverged);
+  EXPECT_TRUE(v["percentiles"]["peak_torque"][0]["max"].is_null());
+  EXPECT_TRUE(std::filesystem::exists(tmp.File("diverging/report.html")));
+}
+
+}  // namespace
+}  // namespace tsm

@@ -1,5 +1,7 @@
 #include "tsm/report/joint_metrics_json.h"
 
+#include <limits>
+
 #include "tsm/spec/json_vec.h"
 
 namespace tsm {
@@ -8,6 +10,11 @@ namespace {
 std::optional<double> OptionalTime(const nlohmann::json& j) {
   if (j.is_null()) return std::nullopt;
   return j.get<double>();
+}
+
+/// JSON has no inf or NaN (nlohmann writes null): null reads back as +inf.
+double Number(const nlohmann::json& j) {
+  return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
 }
 
 }  // namespace
@@ -36,17 +43,17 @@ JointMetrics JointMetricsFromJson(const nlohmann::json& j) {
   m.settle_time_q = OptionalTime(j.at("settle_time_q"));
   m.settle_time_qdot = OptionalTime(j.at("settle_time_qdot"));
   m.reach_time_s = OptionalTime(j.at("reach_time_s"));
-  m.final_abs_q_error = j.at("final_abs_q_error").get<double>();
-  m.final_abs_qdot_error = j.at("final_abs_qdot_error").get<double>();
-  m.final_abs_s = j.at("final_abs_s").get<double>();
-  m.max_abs_q_error = j.at("max_abs_q_error").get<double>();
-  m.max_abs_qdot_error = j.at("max_abs_qdot_error").get<double>();
-  m.peak_torque = j.at("peak_torque").get<double>();
-  m.rms_torque = j.at("rms_torque").get<double>();
-  m.chattering_index = j.at("chattering_index").get<double>();
-  m.torque_total_variation = j.at("torque_total_variation").get<double>();
-  m.tau_hf_rms = j.at("tau_hf_rms").get<double>();
-  m.saturation_fraction = j.at("saturation_fraction").get<double>();
+  m.final_abs_q_error = Number(j.at("final_abs_q_error"));
+  m.final_abs_qdot_error = Number(j.at("final_abs_qdot_error"));
+  m.final_abs_s = Number(j.at("final_abs_s"));
+  m.max_abs_q_error = Number(j.at("max_abs_q_error"));
+  m.max_abs_qdot_error = Number(j.at("max_abs_qdot_error"));
+  m.peak_torque = Number(j.at("peak_torque"));
+  m.rms_torque = Number(j.at("rms_torque"));
+  m.chattering_index = Number(j.at("chattering_index"));
+  m.torque_total_variation = Number(j.at("torque_total_variation"));
+  m.tau_hf_rms = Number(j.at("tau_hf_rms"));
+  m.saturation_fraction = Number(j.at("saturation_fraction"));
   return m;
 }
 

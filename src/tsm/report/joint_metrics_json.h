@@ -1,6 +1,8 @@
 #pragma once
 // JointMetrics as JSON (the per-joint objects of `simulate --json` and of
-// robustness checkpoints), and back. Settle times that were not held are null.
+// robustness checkpoints), and back. Settle times that were not held are
+// null; a non-finite metric is written as null (JSON has no inf or NaN) and
+// read back as +inf.
 #include <nlohmann/json.hpp>
 
 #include "tsm/sim/metrics.h"

@@ -3,10 +3,12 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -57,8 +59,9 @@ VariantRecord ParseVariant(const nlohmann::json& j) {
   v.max_lumped_disturbance = Vec::Zero(static_cast<Eigen::Index>(joints.size()));
   for (size_t i = 0; i < joints.size(); ++i) {
     v.joints.push_back(JointMetricsFromJson(joints[i]));
+    const nlohmann::json& d = joints[i].at("max_lumped_disturbance");
     v.max_lumped_disturbance(static_cast<Eigen::Index>(i)) =
-        joints[i].at("max_lumped_disturbance").get<double>();
+        d.is_null() ? std::numeric_limits<double>::infinity() : d.get<double>();
   }
   for (const nlohmann::json& signals : j.at("envelope")) {
     std::array<std::vector<int>, kEnvelopeSignals> e;
@@ -132,7 +135,8 @@ Shard ParseShard(const std::string& text) {
 }
 
 int QuantizeEnvelope(double x) {
-  return static_cast<int>(std::lround(100.0 * std::log10(std::max(x, 1e-30))));
+  const double clamped = std::isnan(x) ? 1e30 : std::clamp(x, 1e-30, 1e30);
+  return static_cast<int>(std::lround(100.0 * std::log10(clamped)));
 }
 
 double EnvelopeValue(int quantized) { return std::pow(10.0, quantized / 100.0); }

@@ -7,7 +7,8 @@
 // built from the records as read back, so an interrupted and resumed study,
 // a merged set of shards and one uninterrupted run give the same report.
 //
-// Envelope values are stored as round(100·log10(max(x, 1e-30))): 0.01-decade
+// Envelope values are stored as round(100·log10(x)), x clamped to
+// [1e-30, 1e30] (NaN as 1e30): 0.01-decade
 // (2.3 %) resolution, integers, so the file stays small and exact.
 #include <array>
 #include <cstdint>

@@ -218,7 +218,7 @@ nlohmann::json VariantSummary(const nlohmann::json& config,
 std::string Percent(double x) { return FormatShort(100.0 * x) + " %"; }
 
 std::string Show(const nlohmann::json& j) {
-  return j.is_null() ? "not held" : FormatShort(j.get<double>());
+  return j.is_null() ? "inf" : FormatShort(j.get<double>());
 }
 
 }  // namespace
