@@ -10,7 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
-#include <regex>
+#include <optional>
 #include <sstream>
 
 #include "tsm/common/error.h"
@@ -123,12 +123,26 @@ std::string FirstDifference(const nlohmann::json& a, const nlohmann::json& b) {
 
 }  // namespace
 
+namespace {
+
+/// A decimal integer of 1 to 9 digits, or nothing.
+std::optional<std::uint64_t> Digits(const std::string& text) {
+  if (text.empty() || text.size() > 9) return std::nullopt;
+  std::uint64_t value = 0;
+  for (char c : text) {
+    if (c < '0' || c > '9') return std::nullopt;
+    value = 10 * value + static_cast<std::uint64_t>(c - '0');
+  }
+  return value;
+}
+
+}  // namespace
+
 Shard ParseShard(const std::string& text) {
-  static const std::regex pattern("([0-9]{1,9})/([0-9]{1,9})");
-  std::smatch m;
-  if (std::regex_match(text, m, pattern)) {
-    const Shard s{std::stoull(m[1]), std::stoull(m[2])};
-    if (s.n >= 1 && s.k >= 1 && s.k <= s.n) return s;
+  const size_t slash = text.find('/');
+  if (slash != std::string::npos) {
+    const auto k = Digits(text.substr(0, slash)), n = Digits(text.substr(slash + 1));
+    if (k && n && *n >= 1 && *k >= 1 && *k <= *n) return Shard{*k, *n};
   }
   throw InvalidArgument("--shard",
                         "expected K/N with 1 <= K <= N (e.g. 2/8), found \"" + text + "\"");
