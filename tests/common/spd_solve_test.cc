@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "support/random_spd.h"
 #include "tsm/common/random.h"
 
 namespace {
@@ -19,30 +20,10 @@ using tsm::Rng;
 using tsm::SolveSpd;
 using tsm::Vec;
 
-/// True when a and b hold the same doubles, bit for bit (NaN == NaN, 0 != −0).
-bool SameBits(const Vec& a, const Vec& b) {
-  if (a.size() != b.size()) return false;
-  return std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
-}
-
-Vec Reference(const Mat& a, const Vec& b) { return a.llt().solve(b); }
-
-/// A random SPD matrix B Bᵀ + εI, with entries spread over several decades.
-Mat RandomSpd(Rng& rng, int n) {
-  Mat b(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      b(i, j) = rng.Uniform(-1.0, 1.0) * std::pow(10.0, rng.Uniform(-3, 3));
-  Mat a = b * b.transpose();
-  a.diagonal().array() += 1e-6;
-  return a;
-}
-
-Vec RandomVec(Rng& rng, int n) {
-  Vec v(n);
-  for (int i = 0; i < n; ++i) v(i) = rng.Uniform(-1.0, 1.0) * std::pow(10.0, rng.Uniform(-4, 4));
-  return v;
-}
+using tsm::test::LltSolve;
+using tsm::test::RandomSpd;
+using tsm::test::RandomVec;
+using tsm::test::SameBits;
 
 TEST(SpdSolveTest, MatchesEigenLltBitForBitOnRandomSystems) {
   Rng rng(2024);
@@ -50,7 +31,7 @@ TEST(SpdSolveTest, MatchesEigenLltBitForBitOnRandomSystems) {
     for (int trial = 0; trial < 20000; ++trial) {
       const Mat a = RandomSpd(rng, n);
       const Vec b = RandomVec(rng, n);
-      ASSERT_TRUE(SameBits(SolveSpd(a, b), Reference(a, b))) << "n = " << n << "\n" << a;
+      ASSERT_TRUE(SameBits(SolveSpd(a, b), LltSolve(a, b))) << "n = " << n << "\n" << a;
     }
   }
 }
@@ -63,7 +44,7 @@ TEST(SpdSolveTest, MatchesEigenLltOnDiagonalMatrices) {
   Rng rng(7);
   for (int trial = 0; trial < 10000; ++trial) {
     const Vec b = RandomVec(rng, 2);
-    ASSERT_TRUE(SameBits(SolveSpd(a, b), Reference(a, b)));
+    ASSERT_TRUE(SameBits(SolveSpd(a, b), LltSolve(a, b)));
   }
 }
 
@@ -78,7 +59,7 @@ TEST(SpdSolveTest, ZeroAndSignedZeroRightHandSides) {
           Vec b(n);
           b(0) = b0;
           if (n == 2) b(1) = b1;
-          ASSERT_TRUE(SameBits(SolveSpd(a, b), Reference(a, b))) << a << "\n" << b;
+          ASSERT_TRUE(SameBits(SolveSpd(a, b), LltSolve(a, b))) << a << "\n" << b;
         }
       }
     }
@@ -97,12 +78,12 @@ TEST(SpdSolveTest, NonPositiveDefiniteAndNonFiniteFallBackToLlt) {
   for (const auto& c : cases) {
     Mat a(2, 2);
     a << c[0], c[1], c[2], c[3];
-    EXPECT_TRUE(SameBits(SolveSpd(a, b), Reference(a, b))) << a;
+    EXPECT_TRUE(SameBits(SolveSpd(a, b), LltSolve(a, b))) << a;
     Mat a1(1, 1);
     a1 << c[0];
     Vec b1(1);
     b1 << b(0);
-    EXPECT_TRUE(SameBits(SolveSpd(a1, b1), Reference(a1, b1))) << a1;
+    EXPECT_TRUE(SameBits(SolveSpd(a1, b1), LltSolve(a1, b1))) << a1;
   }
 }
 
@@ -111,7 +92,7 @@ TEST(SpdSolveTest, ReadsOnlyTheLowerTriangle) {
   a << 4.0, 123.0, 1.0, 3.0;  // the upper entry is ignored, as by Eigen's LLT
   Vec b(2);
   b << 1.0, 2.0;
-  EXPECT_TRUE(SameBits(SolveSpd(a, b), Reference(a, b)));
+  EXPECT_TRUE(SameBits(SolveSpd(a, b), LltSolve(a, b)));
   const Vec x = SolveSpd(a, b);  // solves the symmetric system [4 1; 1 3] x = b
   EXPECT_NEAR(4.0 * x(0) + x(1), b(0), 1e-15);
   EXPECT_NEAR(x(0) + 3.0 * x(1), b(1), 1e-15);

@@ -10,6 +10,7 @@
 #include <limits>
 #include <vector>
 
+#include "support/random_spd.h"
 #include "tsm/common/random.h"
 
 namespace {
@@ -19,28 +20,10 @@ using tsm::Rng;
 using tsm::SpdSolver;
 using tsm::Vec;
 
-bool SameBits(const Vec& a, const Vec& b) {
-  if (a.size() != b.size()) return false;
-  return std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
-}
-
-Vec Reference(const Mat& a, const Vec& b) { return a.llt().solve(b); }
-
-Mat RandomSpd(Rng& rng, int n) {
-  Mat b(n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      b(i, j) = rng.Uniform(-1.0, 1.0) * std::pow(10.0, rng.Uniform(-3, 3));
-  Mat a = b * b.transpose();
-  a.diagonal().array() += 1e-6;
-  return a;
-}
-
-Vec RandomVec(Rng& rng, int n) {
-  Vec v(n);
-  for (int i = 0; i < n; ++i) v(i) = rng.Uniform(-1.0, 1.0) * std::pow(10.0, rng.Uniform(-4, 4));
-  return v;
-}
+using tsm::test::LltSolve;
+using tsm::test::RandomSpd;
+using tsm::test::RandomVec;
+using tsm::test::SameBits;
 
 TEST(SpdSolverTest, RepeatedAndChangingMatricesMatchEigenLlt) {
   Rng rng(99);
@@ -51,7 +34,7 @@ TEST(SpdSolverTest, RepeatedAndChangingMatricesMatchEigenLlt) {
   for (int trial = 0; trial < 20000; ++trial) {
     const Mat& a = pool[static_cast<size_t>(rng.Uniform(0.0, 1.0) * pool.size()) % pool.size()];
     const Vec b = RandomVec(rng, static_cast<int>(a.rows()));
-    ASSERT_TRUE(SameBits(solver.Solve(a, b), Reference(a, b))) << a;
+    ASSERT_TRUE(SameBits(solver.Solve(a, b), LltSolve(a, b))) << a;
   }
 }
 
@@ -68,7 +51,7 @@ TEST(SpdSolverTest, DiagonalMatrixWithSpecialRightHandSides) {
     for (double b1 : values) {
       Vec b(2);
       b << b0, b1;
-      EXPECT_TRUE(SameBits(solver.Solve(a, b), Reference(a, b))) << b.transpose();
+      EXPECT_TRUE(SameBits(solver.Solve(a, b), LltSolve(a, b))) << b.transpose();
     }
   }
 }
@@ -81,8 +64,8 @@ TEST(SpdSolverTest, SignedZeroOffDiagonalIsADifferentMatrix) {
   for (double b1 : {0.0, -0.0, 2.0}) {
     Vec b(2);
     b << -1.0, b1;
-    EXPECT_TRUE(SameBits(solver.Solve(plus, b), Reference(plus, b)));
-    EXPECT_TRUE(SameBits(solver.Solve(minus, b), Reference(minus, b)));
+    EXPECT_TRUE(SameBits(solver.Solve(plus, b), LltSolve(plus, b)));
+    EXPECT_TRUE(SameBits(solver.Solve(minus, b), LltSolve(minus, b)));
   }
 }
 
@@ -92,9 +75,9 @@ TEST(SpdSolverTest, NonPositiveDefiniteFallsBackToLltEveryTime) {
   SpdSolver solver;
   Vec b(2);
   b << 1.0, -2.0;
-  for (int k = 0; k < 3; ++k) EXPECT_TRUE(SameBits(solver.Solve(a, b), Reference(a, b)));
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(SameBits(solver.Solve(a, b), LltSolve(a, b)));
   a << 4.0, 1.0, 1.0, 3.0;  // then a positive definite one
-  EXPECT_TRUE(SameBits(solver.Solve(a, b), Reference(a, b)));
+  EXPECT_TRUE(SameBits(solver.Solve(a, b), LltSolve(a, b)));
 }
 
 }  // namespace
