@@ -19,8 +19,7 @@ void RunFig4(benchmark::State& state, bool sampled) {
     options.dt = 1e-3;
   }
   const tsm::ClosedLoop loop = tsm::MakeClosedLoop(spec, spec.controller.law);
-  const tsm::MetricThresholds thresholds{spec.q_error, spec.qdot_error, tsm::SBand(spec),
-                                         spec.final_window, spec.hf_cutoff_hz};
+  const tsm::MetricThresholds thresholds = tsm::SpecThresholds(spec);
   for (auto _ : state) {
     tsm::MetricsAccumulator metrics(thresholds, spec.torque_limit, options.horizon);
     const tsm::SimulationResult result = tsm::Simulate(loop, options, {&metrics});

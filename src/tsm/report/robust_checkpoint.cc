@@ -104,6 +104,19 @@ nlohmann::json ParseHeader(const std::string& path, const std::vector<std::strin
   return header;
 }
 
+/// The record on line i (0-based) of a checkpoint holding `variants` variants;
+/// SpecError naming the file and line when it is malformed.
+SampleRecord ParseLine(const std::string& path, const std::vector<std::string>& lines, size_t i,
+                       size_t variants) {
+  try {
+    SampleRecord r = ParseSampleRecord(lines[i]);
+    if (r.variants.size() != variants) throw std::runtime_error("wrong variant count");
+    return r;
+  } catch (const std::runtime_error& e) {
+    throw SpecError(path, "line " + std::to_string(i + 1), e.what());
+  }
+}
+
 /// Where two headers first differ, for the message.
 std::string FirstDifference(const nlohmann::json& a, const nlohmann::json& b) {
   const nlohmann::json patch = nlohmann::json::diff(a, b);
@@ -193,13 +206,7 @@ CheckpointContent ReadCheckpoint(const std::string& path, int threads) {
   for (std::uint64_t i = 1; i < lines.size(); ++i) line_numbers.push_back(i);
   std::vector<SampleRecord> parsed(lines.size());
   const std::function<SampleRecord(std::uint64_t)> parse = [&](std::uint64_t i) {
-    try {
-      SampleRecord r = ParseSampleRecord(lines[i]);
-      if (r.variants.size() != expected_variants) throw std::runtime_error("wrong variant count");
-      return r;
-    } catch (const std::runtime_error& e) {
-      throw SpecError(path, "line " + std::to_string(i + 1), e.what());
-    }
+    return ParseLine(path, lines, i, expected_variants);
   };
   const std::function<void(std::uint64_t, SampleRecord &&)> keep =
       [&](std::uint64_t i, SampleRecord&& r) { parsed[i] = std::move(r); };
@@ -228,13 +235,10 @@ CheckpointWriter::CheckpointWriter(const std::string& path, const nlohmann::json
           "this folder holds another study (" + diff + "); use another output folder or remove it");
     }
     const size_t complete = text.rfind('\n') + 1;
+    const size_t variants = found.at("config").at("variants").size();
     for (size_t i = 1; i < lines.size(); ++i) {
-      try {
-        SampleRecord r = ParseSampleRecord(lines[i]);
-        if (done_.insert(r.index).second) resumed_.push_back(std::move(r));
-      } catch (const std::runtime_error& e) {
-        throw SpecError(path, "line " + std::to_string(i + 1), e.what());
-      }
+      SampleRecord r = ParseLine(path, lines, i, variants);
+      if (done_.insert(r.index).second) resumed_.push_back(std::move(r));
     }
     if (complete < text.size() && truncate(path.c_str(), static_cast<off_t>(complete)) != 0) {
       throw OutputError("cannot cut the torn last line of " + path + ": " + std::strerror(errno));

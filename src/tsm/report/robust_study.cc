@@ -68,7 +68,7 @@ Variant MakeVariant(const ProblemSpec& spec, const std::string& controller, cons
     v.loop.reference =
         std::make_shared<const TabulatedReference>(v.loop.reference, grid.instants, grid.spacing);
   }
-  v.thresholds = {spec.q_error, spec.qdot_error, SBand(spec), spec.final_window, spec.hf_cutoff_hz};
+  v.thresholds = SpecThresholds(spec);
   return v;
 }
 

@@ -41,6 +41,17 @@ const std::vector<std::pair<std::string, JointValue>>& SummaryMetrics() {
 
 bool Completed(const VariantRecord& v) { return v.status == "ok"; }
 
+/// {"p5", ..., "max"} of `values` (sorted here); {} when empty.
+nlohmann::json PercentileJson(std::vector<double> values) {
+  nlohmann::json out = nlohmann::json::object();
+  if (values.empty()) return out;
+  std::sort(values.begin(), values.end());
+  for (size_t k = 0; k < std::size(kPercentiles); ++k) {
+    out[kPercentileNames[k]] = Number(Quantile(values, kPercentiles[k]));
+  }
+  return out;
+}
+
 /// Percentiles of f over `records` (variant v, joint j); a run that did not
 /// complete counts as +∞.
 nlohmann::json Percentiles(const std::vector<SampleRecord>& records, size_t v, int j,
@@ -51,12 +62,7 @@ nlohmann::json Percentiles(const std::vector<SampleRecord>& records, size_t v, i
     const VariantRecord& vr = r.variants[v];
     values.push_back(Completed(vr) ? f(vr, j) : kInf);
   }
-  std::sort(values.begin(), values.end());
-  nlohmann::json out = nlohmann::json::object();
-  for (size_t k = 0; k < std::size(kPercentiles); ++k) {
-    out[kPercentileNames[k]] = Number(Quantile(values, kPercentiles[k]));
-  }
-  return out;
+  return PercentileJson(std::move(values));
 }
 
 nlohmann::json Interval(std::int64_t k, std::int64_t n) {
@@ -99,19 +105,18 @@ double SpecRatio(const VariantRecord& v, const AccuracySpecs& specs) {
 
 nlohmann::json Worst(const std::vector<SampleRecord>& records, size_t v, const AccuracySpecs& specs,
                      int count) {
-  std::vector<std::pair<double, std::uint64_t>> scored;
-  for (const SampleRecord& r : records)
-    scored.emplace_back(SpecRatio(r.variants[v], specs), r.index);
+  std::vector<std::pair<double, const SampleRecord*>> scored;
+  for (const SampleRecord& r : records) scored.emplace_back(SpecRatio(r.variants[v], specs), &r);
   const auto n = std::min(scored.size(), static_cast<size_t>(count));
+  // Largest ratio first; ties by sample index.
   std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(n), scored.end(),
-                    [](auto& a, auto& b) {
-                      return a.first > b.first || (a.first == b.first && a.second < b.second);
+                    [](const auto& a, const auto& b) {
+                      return a.first > b.first ||
+                             (a.first == b.first && a.second->index < b.second->index);
                     });
   nlohmann::json out = nlohmann::json::array();
-  std::map<std::uint64_t, const SampleRecord*> by_index;
-  for (const SampleRecord& r : records) by_index[r.index] = &r;
   for (size_t k = 0; k < n; ++k) {
-    const SampleRecord& r = *by_index[scored[k].second];
+    const SampleRecord& r = *scored[k].second;
     out.push_back({{"index", r.index},
                    {"spec_ratio", Number(scored[k].first)},
                    {"status", r.variants[v].status},
@@ -170,16 +175,8 @@ nlohmann::json AnalyticCheck(const nlohmann::json& config, const std::vector<Sam
   }
   nlohmann::json tightness = nlohmann::json::array();
   for (int j = 0; j < dof; ++j) {
-    nlohmann::json t = nlohmann::json::object();
-    for (auto* pair : {&s_ratio[j], &q_ratio[j]}) {
-      std::sort(pair->begin(), pair->end());
-      nlohmann::json p = nlohmann::json::object();
-      for (size_t k = 0; k < std::size(kPercentiles) && !pair->empty(); ++k) {
-        p[kPercentileNames[k]] = Number(Quantile(*pair, kPercentiles[k]));
-      }
-      t[pair == &s_ratio[j] ? "final_abs_s_over_delta" : "final_abs_q_error_over_bound"] = p;
-    }
-    tightness.push_back(t);
+    tightness.push_back({{"final_abs_s_over_delta", PercentileJson(std::move(s_ratio[j]))},
+                         {"final_abs_q_error_over_bound", PercentileJson(std::move(q_ratio[j]))}});
   }
   nlohmann::json q_checked = nlohmann::json::array();
   for (int j = 0; j < dof; ++j) q_checked.push_back(static_cast<bool>(check_q[j]));

@@ -28,14 +28,17 @@ Vec SBand(const ProblemSpec& spec) {
   return band;
 }
 
+MetricThresholds SpecThresholds(const ProblemSpec& spec) {
+  return {spec.q_error, spec.qdot_error, SBand(spec), spec.final_window, spec.hf_cutoff_hz};
+}
+
 SpecSimulation SimulateSpec(const ProblemSpec& spec, const std::string& law, bool record,
                             const SimulationOptions* override_options) {
   SpecSimulation out;
   out.law = law.empty() ? spec.controller.law : law;
   const SimulationOptions& options = override_options ? *override_options : spec.simulation;
   const ClosedLoop loop = MakeClosedLoop(spec, out.law);
-  out.thresholds = {spec.q_error, spec.qdot_error, SBand(spec), spec.final_window,
-                    spec.hf_cutoff_hz};
+  out.thresholds = SpecThresholds(spec);
   MetricsAccumulator metrics(out.thresholds, spec.torque_limit, options.horizon);
   TrajectoryRecorder recorder(spec.record_interval);
   std::vector<Observer*> observers = {&metrics};

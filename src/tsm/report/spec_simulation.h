@@ -24,6 +24,10 @@ struct SpecSimulation {
 /// when the spec has the continuous law's gains and Δ > 0, else 1e-6.
 Vec SBand(const ProblemSpec& spec);
 
+/// The metric thresholds of the spec: its accuracy bands, SBand(spec), its
+/// final window and high-frequency cutoff.
+MetricThresholds SpecThresholds(const ProblemSpec& spec);
+
 /// Simulates the spec with `law` (its own when empty). `record` keeps the
 /// trajectory at spec.record_interval.
 SpecSimulation SimulateSpec(const ProblemSpec& spec, const std::string& law, bool record,

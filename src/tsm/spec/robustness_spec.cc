@@ -81,8 +81,16 @@ ImplementationChoice ContinuousChoice(const ProblemSpec& spec) {
   return c;
 }
 
+std::string RateLabel(double rate_hz) { return FormatValue(rate_hz) + " Hz"; }
+
+double ParseRate(const JsonNode& node) {
+  const double rate = node.Number();
+  if (!(rate > 0.0 && rate <= 1e6)) node.Expected("a sample rate in (0, 1e6] Hz");
+  return rate;
+}
+
 ImplementationChoice SampledChoice(const ProblemSpec& spec, double rate_hz, double dt) {
-  ImplementationChoice c{FormatValue(rate_hz) + " Hz", spec.simulation};
+  ImplementationChoice c{RateLabel(rate_hz), spec.simulation};
   c.options.implementation = Implementation::kSampled;
   c.options.method = IntegratorMethod::kRk4;
   c.options.sample_rate_hz = rate_hz;
@@ -97,8 +105,7 @@ ImplementationChoice ParseImplementation(const JsonNode& node, const ProblemSpec
     return ContinuousChoice(spec);
   }
   if (node.value().is_number()) {
-    const double rate = node.Number();
-    if (!(rate > 0.0 && rate <= 1e6)) node.Expected("a sample rate in (0, 1e6] Hz");
+    const double rate = ParseRate(node);
     return SampledChoice(spec, rate, 1.0 / rate);
   }
   node.RequireKeys({"implementation", "sample_rate_hz", "dt"});
@@ -107,9 +114,7 @@ ImplementationChoice ParseImplementation(const JsonNode& node, const ProblemSpec
   if (impl == "continuous") {
     c = ContinuousChoice(spec);
   } else {
-    const JsonNode rate_node = node.At("sample_rate_hz");
-    const double rate = rate_node.Number();
-    if (!(rate > 0.0 && rate <= 1e6)) rate_node.Expected("a sample rate in (0, 1e6] Hz");
+    const double rate = ParseRate(node.At("sample_rate_hz"));
     c = SampledChoice(spec, rate, 1.0 / rate);
   }
   if (const auto dt = node.Find("dt")) {
@@ -134,8 +139,7 @@ void ParseImplementations(const std::optional<JsonNode>& node, const ProblemSpec
   if (!node) {
     r.implementations.push_back(
         spec.simulation.implementation == Implementation::kSampled
-            ? ImplementationChoice{FormatValue(spec.simulation.sample_rate_hz) + " Hz",
-                                   spec.simulation}
+            ? ImplementationChoice{RateLabel(spec.simulation.sample_rate_hz), spec.simulation}
             : ImplementationChoice{"continuous", spec.simulation});
   } else {
     if (node->ArraySize() == 0) node->Expected("a non-empty list of implementations");
