@@ -539,29 +539,52 @@ class RecordingReference final : public Reference {
   std::shared_ptr<const Reference> inner_;
 };
 
-TEST(SimulatorRk4InstantsTest, ContinuousRk4AsksTheReferenceOnlyAtTheListedInstants) {
+// Every instant at which a run with `o` asks the reference is listed.
+void ExpectReferenceAskedOnlyAtListedInstants(const SimulationOptions& o) {
   ClosedLoop loop = test::Fig4Loop();
   auto recording = std::make_shared<RecordingReference>(loop.reference);
   loop.reference = recording;
-  SimulationOptions o = test::ContinuousOptions(6.0 / 4999);  // an awkward step
-  o.horizon = 1.0;
   Simulate(loop, o, {});
-  const TimeGrid grid = Rk4Instants(o);
+  const TimeGrid grid = ReferenceInstants(o);
   EXPECT_GT(grid.spacing, 0.0);
   ASSERT_FALSE(recording->instants.empty());
   for (double t : recording->instants) {
     EXPECT_NE(std::find(grid.instants.begin(), grid.instants.end(), t), grid.instants.end()) << t;
   }
-  EXPECT_TRUE(Rk4Instants(test::SampledOptions()).instants.empty());
-  EXPECT_TRUE(
-      Rk4Instants(test::ContinuousOptions(1e-4, IntegratorMethod::kDopri5)).instants.empty());
 }
 
-TEST(SimulatorRk4InstantsTest, TabulatedReferenceGivesTheSameRun) {
+// A sampled run with 3 substeps per sample and a horizon that is not a
+// whole number of periods (a shorter last sample).
+SimulationOptions AwkwardSampledOptions() {
+  SimulationOptions o = test::SampledOptions(250.0, 1.5e-3);
+  o.horizon = 1.0023;
+  return o;
+}
+
+TEST(SimulatorReferenceInstantsTest, ContinuousRk4AsksTheReferenceOnlyAtTheListedInstants) {
+  SimulationOptions o = test::ContinuousOptions(6.0 / 4999);  // an awkward step
+  o.horizon = 1.0;
+  ExpectReferenceAskedOnlyAtListedInstants(o);
+}
+
+TEST(SimulatorReferenceInstantsTest, SampledAsksTheReferenceOnlyAtTheListedInstants) {
+  SimulationOptions noisy = AwkwardSampledOptions();
+  noisy.noise_sigma_q = test::V2(1e-5, 1e-5);
+  ExpectReferenceAskedOnlyAtListedInstants(AwkwardSampledOptions());
+  ExpectReferenceAskedOnlyAtListedInstants(noisy);
+}
+
+TEST(SimulatorReferenceInstantsTest, AdaptiveHasNoListedInstants) {
+  EXPECT_TRUE(
+      ReferenceInstants(test::ContinuousOptions(1e-4, IntegratorMethod::kDopri5)).instants.empty());
+}
+
+// The run against the reference tabulated at ReferenceInstants(o) is bit for
+// bit the run against the reference itself.
+void ExpectTabulatedReferenceGivesTheSameRun(const SimulationOptions& o) {
   const ClosedLoop loop = test::Fig4Loop();
   ClosedLoop tabulated = loop;
-  const SimulationOptions o = test::ContinuousOptions(5e-4);
-  const TimeGrid grid = Rk4Instants(o);
+  const TimeGrid grid = ReferenceInstants(o);
   tabulated.reference =
       std::make_shared<TabulatedReference>(loop.reference, grid.instants, grid.spacing);
   TrajectoryRecorder a, b;
@@ -576,6 +599,55 @@ TEST(SimulatorRk4InstantsTest, TabulatedReferenceGivesTheSameRun) {
     ASSERT_EQ(x.tau, y.tau);
     ASSERT_EQ(x.s, y.s);
   }
+}
+
+TEST(SimulatorReferenceInstantsTest, TabulatedReferenceGivesTheSameContinuousRun) {
+  ExpectTabulatedReferenceGivesTheSameRun(test::ContinuousOptions(5e-4));
+}
+
+TEST(SimulatorReferenceInstantsTest, TabulatedReferenceGivesTheSameSampledRun) {
+  ExpectTabulatedReferenceGivesTheSameRun(test::SampledOptions());
+  ExpectTabulatedReferenceGivesTheSameRun(AwkwardSampledOptions());
+}
+
+}  // namespace
+}  // namespace tsm
+
+// ------------------------------------------------------------ observed q̈
+
+namespace tsm {
+namespace {
+
+// Each record's q̈ is the plant acceleration at its (t, q, q̇) under its
+// applied τ (ClosedLoop::PlantAcceleration, evaluated independently).
+void ExpectObservedAccelerationIsThePlants(const SimulationOptions& o) {
+  ClosedLoop loop = test::Fig4Loop();
+  loop.plant = loop.plant->WithScaledLinks(test::V2(1.1, 0.9));  // M ≠ M0
+  TrajectoryRecorder recorder;
+  ASSERT_TRUE(Simulate(loop, o, {&recorder}).ok());
+  ASSERT_GT(recorder.records().size(), 10u);
+  for (const StepRecord& r : recorder.records()) {
+    ASSERT_EQ(r.qddot, loop.PlantAcceleration(r.t, r.q, r.qdot, r.tau)) << "t = " << r.t;
+  }
+}
+
+TEST(SimulatorObservedAccelerationTest, ContinuousRk4) {
+  SimulationOptions o = test::ContinuousOptions(1e-3);
+  o.horizon = 0.5;
+  ExpectObservedAccelerationIsThePlants(o);
+}
+
+TEST(SimulatorObservedAccelerationTest, Adaptive) {
+  SimulationOptions o = test::ContinuousOptions(1e-3, IntegratorMethod::kDopri5);
+  o.horizon = 0.2;
+  ExpectObservedAccelerationIsThePlants(o);
+}
+
+TEST(SimulatorObservedAccelerationTest, SampledWithSubsteps) {
+  SimulationOptions o = test::SampledOptions(250.0, 1.5e-3);
+  o.horizon = 0.5023;
+  o.noise_sigma_q = test::V2(1e-5, 1e-5);
+  ExpectObservedAccelerationIsThePlants(o);
 }
 
 }  // namespace

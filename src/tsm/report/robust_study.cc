@@ -63,7 +63,7 @@ Variant MakeVariant(const ProblemSpec& spec, const std::string& controller, cons
   v.options = impl.options;
   // Every sample of a fixed-step variant asks q_d at the same instants:
   // compute them once (bit for bit the reference's own values).
-  const TimeGrid grid = Rk4Instants(v.options);
+  const TimeGrid grid = ReferenceInstants(v.options);
   if (!grid.instants.empty()) {
     v.loop.reference =
         std::make_shared<const TabulatedReference>(v.loop.reference, grid.instants, grid.spacing);

@@ -31,10 +31,11 @@ LumpedDisturbanceMonitor::LumpedDisturbanceMonitor(const ClosedLoop& loop)
     : loop_(loop), max_abs_(Vec::Zero(loop.dof())) {}
 
 void LumpedDisturbanceMonitor::Observe(const StepRecord& r) {
-  const Vec qddot = loop_.PlantAcceleration(r.q, r.qdot, r.tau, r.disturbance, plant_solver_);
   const Vec nominal =
       loop_.controller->nominal().ForwardDynamics(r.q, r.qdot, r.tau_cmd, nominal_solver_);
-  max_abs_ = max_abs_.cwiseMax((qddot - nominal).cwiseAbs());
+  for (int i = 0; i < max_abs_.size(); ++i) {
+    max_abs_(i) = std::max(max_abs_(i), std::abs(r.qddot(i) - nominal(i)));
+  }
 }
 
 SampleOutcome RunSample(const std::vector<Variant>& variants, const SamplingConfig& config,

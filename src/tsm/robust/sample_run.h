@@ -46,7 +46,7 @@ class EnvelopeTrace final : public Observer {
 };
 
 /// Max over the run of the lumped disturbance the controller sees,
-/// |q̈ − M0⁻¹(τ_cmd − C0 q̇ − G0)| per joint: the paper's M0⁻¹(τ_d − F) of
+/// |q̈ − M0⁻¹(τ_cmd − C0 q̇ − G0)| per joint (q̈ the simulation's own): the paper's M0⁻¹(τ_d − F) of
 /// eq. (25) including the model error F of the sample's plant (and any
 /// saturation deficit).
 class LumpedDisturbanceMonitor final : public Observer {
@@ -57,7 +57,7 @@ class LumpedDisturbanceMonitor final : public Observer {
 
  private:
   const ClosedLoop& loop_;
-  SpdSolver plant_solver_, nominal_solver_;  ///< keep the factors of M and M0 between calls
+  SpdSolver nominal_solver_;  ///< keeps the factor of M0 between calls
   Vec max_abs_;
 };
 

@@ -14,6 +14,7 @@ struct StepRecord {
   Vec tau_cmd;      ///< commanded torque [N·m]
   Vec tau;          ///< applied torque after saturation [N·m]
   Vec disturbance;  ///< disturbance value at t (level as configured)
+  Vec qddot;        ///< plant acceleration at t under τ and the disturbance [rad/s²]
 };
 
 /// Receives every observation of a run, in time order. An observer belongs

@@ -25,6 +25,35 @@ FixedStep FixedStepOf(const SimulationOptions& o) {
   return {steps, o.horizon / steps};
 }
 
+// The time grid of a sampled run: sample k holds its torque over
+// [t0, t1] = [k T, min(horizon, (k + 1) T)], integrated in `substeps` RK4
+// steps of h; the run observes at each sample instant, after each substep
+// but the last, and at the horizon.
+struct SampledSchedule {
+  double period;
+  std::int64_t samples;
+  int substeps;
+  double horizon;
+
+  struct Interval {
+    double t0, t1, h;
+  };
+  Interval Sample(std::int64_t k) const {
+    const double t0 = k * period;
+    const double t1 = std::min(horizon, (k + 1) * period);
+    return {t0, t1, (t1 - t0) / substeps};
+  }
+  // The end of substep j of interval i.
+  double SubstepEnd(const Interval& i, int j) const {
+    return j + 1 == substeps ? i.t1 : i.t0 + (j + 1) * i.h;
+  }
+};
+SampledSchedule SampledScheduleOf(const SimulationOptions& o) {
+  const double period = 1.0 / o.sample_rate_hz;
+  return {period, std::max<std::int64_t>(1, std::ceil(o.horizon * o.sample_rate_hz - 1e-9)),
+          std::max(1, static_cast<int>(std::ceil(period / o.dt - 1e-9))), o.horizon};
+}
+
 // RK4 evaluates the right-hand side at t + c h, c = 0, 1/2, 1/2, 1 (odeint's
 // generic_rk_algorithm: t + stage.c * dt).
 constexpr double kMidStage = 0.5, kEndStage = 1.0;
@@ -108,7 +137,7 @@ class Run {
         rng_(options.noise_seed, /*stream=*/0x6d656173ULL) {
     for (Vec* v : {&record_.q, &record_.qdot, &record_.ref.q, &record_.ref.qdot, &record_.ref.qddot,
                    &record_.e, &record_.edot, &record_.s, &record_.tau_cmd, &record_.tau,
-                   &record_.disturbance}) {
+                   &record_.disturbance, &record_.qddot}) {
       v->resize(N);
     }
   }
@@ -189,10 +218,11 @@ class Run {
   }
 
   // Emits one observation: tau_cmd is the commanded torque in force at t, tau
-  // the applied one. `s`, when given, is eq. (13) already evaluated on the
-  // true state at t (the law's own s when it saw the true state).
-  bool Observe(double t, const State<N>& x, const Vec& tau_cmd, const Vec& tau,
-               const Vec* s = nullptr) {
+  // the applied one, dxdt the derivative at (t, x) under tau. `s`, when
+  // given, is eq. (13) already evaluated on the true state at t (the law's
+  // own s when it saw the true state).
+  bool Observe(double t, const State<N>& x, const State<N>& dxdt, const Vec& tau_cmd,
+               const Vec& tau, const Vec* s = nullptr) {
     StepRecord& r = record_;  // sized once; filled joint by joint
     const ReferenceSample& ref = ReferenceAt(t);
     const Vec& d = DisturbanceAt(t);
@@ -211,6 +241,7 @@ class Run {
       r.tau_cmd(i) = tau_cmd(i);
       r.tau(i) = tau(i);
       r.disturbance(i) = d(i);
+      r.qddot(i) = dxdt[N + i];
       finite = finite && std::isfinite(tau_cmd(i));
     }
     if (!finite) return Fail(SimulationStatus::kNonFinite, t, "non-finite torque");
@@ -219,32 +250,28 @@ class Run {
     return true;
   }
 
-  // Observes the continuous loop at (t, x), where the law sees the true state.
-  bool ObserveContinuous(double t, const State<N>& x) {
-    const ControlOutput u = Control(t, Head<N>(x), Tail<N>(x));
-    return Observe(t, x, u.tau, loop_.torque_limit.Apply(u.tau), &u.s);
+  // Observes the continuous loop at (t, x), where the law sees the true
+  // state, and leaves dx/dt there in `dxdt`: the classical RK4 step needs it
+  // at the start of the step, where the run also observes, so both come from
+  // one evaluation of the law, handed to do_step instead of letting the
+  // stepper evaluate it again.
+  bool ObserveContinuous(double t, const State<N>& x, State<N>& dxdt) {
+    const Vec q = Head<N>(x), qdot = Tail<N>(x);
+    const ControlOutput u = Control(t, q, qdot);
+    const Vec tau = loop_.torque_limit.Apply(u.tau);
+    Derivative(t, q, qdot, tau, dxdt);
+    return Observe(t, x, dxdt, u.tau, tau, &u.s);
   }
 
-  // The classical RK4 step needs dx/dt at the start of the step, where the
-  // run also observes: both come from one evaluation of the law, handed to
-  // do_step instead of letting the stepper evaluate it again.
   void RunFixed(State<N>& x) {
     const auto [steps, h] = FixedStepOf(opt_);
     odeint::runge_kutta4<State<N>> stepper;
     State<N> dxdt;
-    const auto observe_and_differentiate = [&](double t) {
-      const Vec q = Head<N>(x), qdot = Tail<N>(x);
-      const ControlOutput u = Control(t, q, qdot);
-      const Vec tau = loop_.torque_limit.Apply(u.tau);
-      if (!Observe(t, x, u.tau, tau, &u.s)) return false;
-      Derivative(t, q, qdot, tau, dxdt);
-      return true;
-    };
-    if (!observe_and_differentiate(0.0)) return;
+    if (!ObserveContinuous(0.0, x, dxdt)) return;
     for (std::int64_t k = 0; k < steps; ++k) {
       stepper.do_step(System(), x, dxdt, k * h, h);
       const double t = (k + 1) * h;
-      if (!Healthy(x, t) || !observe_and_differentiate(t)) return;
+      if (!Healthy(x, t) || !ObserveContinuous(t, x, dxdt)) return;
     }
   }
 
@@ -253,7 +280,8 @@ class Run {
         odeint::make_controlled(opt_.abs_tol, opt_.rel_tol, odeint::runge_kutta_dopri5<State<N>>());
     odeint::runge_kutta4<State<N>> floor_stepper;
     double t = 0.0, h = std::min(opt_.dt, 1e-4);
-    if (!ObserveContinuous(0.0, x)) return;
+    State<N> dxdt;  // observed only: dopri5 keeps its own
+    if (!ObserveContinuous(0.0, x, dxdt)) return;
     while (t < opt_.horizon) {
       h = std::min({h, opt_.dt, opt_.horizon - t});
       if (controlled.try_step(System(), x, t, h) == odeint::fail) {
@@ -267,7 +295,7 @@ class Run {
         controlled.reset();
       }
       if (opt_.horizon - t < 1e-12) t = opt_.horizon;
-      if (!Healthy(x, t) || !ObserveContinuous(t, x)) return;
+      if (!Healthy(x, t) || !ObserveContinuous(t, x, dxdt)) return;
     }
   }
 
@@ -281,36 +309,40 @@ class Run {
   }
 
   // The law on the measurement at sample instant t; without noise its s is
-  // the observed one.
-  bool SampleAndObserve(double t, const State<N>& x) {
+  // the observed one. Leaves dx/dt at (t, x) under the new torque in `dxdt`
+  // (the first RK4 stage of the step that follows).
+  bool SampleAndObserve(double t, const State<N>& x, State<N>& dxdt) {
     Vec qm = Head<N>(x), qdotm = Tail<N>(x);
     AddNoise(qm, qdotm);
     const ControlOutput u = Control(t, qm, qdotm);
     Assign<N>(held_cmd_, u.tau);
     Assign<N>(held_tau_, loop_.torque_limit.Apply(u.tau));
-    return Observe(t, x, held_cmd_, held_tau_, noiseless_ ? &u.s : nullptr);
+    Rhs(x, dxdt, t);
+    return Observe(t, x, dxdt, held_cmd_, held_tau_, noiseless_ ? &u.s : nullptr);
+  }
+
+  // Observes between sample instants under the held torque; leaves dx/dt.
+  bool ObserveHeld(double t, const State<N>& x, State<N>& dxdt) {
+    Rhs(x, dxdt, t);
+    return Observe(t, x, dxdt, held_cmd_, held_tau_);
   }
 
   void RunSampled(State<N>& x) {
-    const double period = 1.0 / opt_.sample_rate_hz;
-    const std::int64_t samples =
-        std::max<std::int64_t>(1, std::ceil(opt_.horizon * opt_.sample_rate_hz - 1e-9));
-    const int substeps = std::max(1, static_cast<int>(std::ceil(period / opt_.dt - 1e-9)));
+    const SampledSchedule schedule = SampledScheduleOf(opt_);
     odeint::runge_kutta4<State<N>> stepper;
+    State<N> dxdt;
     held_ = true;
-    for (std::int64_t k = 0; k < samples; ++k) {
-      const double t0 = k * period;
-      const double t1 = std::min(opt_.horizon, (k + 1) * period);
-      if (!SampleAndObserve(t0, x)) return;
-      const double h = (t1 - t0) / substeps;
-      for (int j = 0; j < substeps; ++j) {
-        stepper.do_step(System(), x, t0 + j * h, h);
-        const double t = j + 1 == substeps ? t1 : t0 + (j + 1) * h;
+    for (std::int64_t k = 0; k < schedule.samples; ++k) {
+      const SampledSchedule::Interval interval = schedule.Sample(k);
+      if (!SampleAndObserve(interval.t0, x, dxdt)) return;
+      for (int j = 0; j < schedule.substeps; ++j) {
+        stepper.do_step(System(), x, dxdt, interval.t0 + j * interval.h, interval.h);
+        const double t = schedule.SubstepEnd(interval, j);
         if (!Healthy(x, t)) return;
-        if (j + 1 < substeps && !Observe(t, x, held_cmd_, held_tau_)) return;
+        if (j + 1 < schedule.substeps && !ObserveHeld(t, x, dxdt)) return;
       }
     }
-    SampleAndObserve(opt_.horizon, x);
+    SampleAndObserve(opt_.horizon, x, dxdt);
   }
 
   const ClosedLoop& loop_;
@@ -329,13 +361,29 @@ class Run {
 
 }  // namespace
 
-TimeGrid Rk4Instants(const SimulationOptions& options) {
+namespace {
+
+// Sampled: the law and the observations ask q_d at the observation instants
+// of the schedule.
+TimeGrid SampledInstants(const SimulationOptions& options) {
+  const SampledSchedule schedule = SampledScheduleOf(options);
   TimeGrid grid;
-  if (options.implementation != Implementation::kContinuous ||
-      options.method != IntegratorMethod::kRk4) {
-    return grid;
+  grid.spacing = schedule.period / schedule.substeps;
+  for (std::int64_t k = 0; k < schedule.samples; ++k) {  // as RunSampled computes them
+    const SampledSchedule::Interval interval = schedule.Sample(k);
+    grid.instants.push_back(interval.t0);
+    for (int j = 0; j + 1 < schedule.substeps; ++j) {
+      grid.instants.push_back(schedule.SubstepEnd(interval, j));
+    }
   }
+  grid.instants.push_back(options.horizon);
+  return grid;
+}
+
+// Continuous fixed-step RK4: each step's start, midpoint and end.
+TimeGrid Rk4Instants(const SimulationOptions& options) {
   const auto [steps, h] = FixedStepOf(options);
+  TimeGrid grid;
   grid.spacing = h / 2.0;
   grid.instants.push_back(0.0);
   for (std::int64_t k = 0; k < steps; ++k) {  // as RunFixed and odeint compute them
@@ -345,6 +393,14 @@ TimeGrid Rk4Instants(const SimulationOptions& options) {
     grid.instants.push_back((k + 1) * h);
   }
   return grid;
+}
+
+}  // namespace
+
+TimeGrid ReferenceInstants(const SimulationOptions& options) {
+  if (options.implementation == Implementation::kSampled) return SampledInstants(options);
+  if (options.method == IntegratorMethod::kRk4) return Rk4Instants(options);
+  return {};
 }
 
 std::string ToString(SimulationStatus status) {

@@ -35,15 +35,17 @@ struct SimulationResult {
 
 std::string ToString(SimulationStatus status);
 
-/// The instants at which a continuous fixed-step RK4 run with `options`
-/// evaluates the reference (each step's start, midpoint and end), on a grid
-/// of half the step: for tabulating a reference shared by many such runs
-/// (TabulatedReference). No instants for other implementations or methods.
+/// The instants at which a run with `options` evaluates the reference, on a
+/// grid of spacing `spacing`: for tabulating a reference shared by many such
+/// runs (TabulatedReference). Continuous fixed-step RK4: each step's start,
+/// midpoint and end (spacing h/2); sampled: the sample instants, the
+/// observed substep ends and the horizon (spacing T/substeps). No instants
+/// for the adaptive method, whose steps depend on the run.
 struct TimeGrid {
   double spacing = 0.0;  ///< [s]
   std::vector<double> instants;
 };
-TimeGrid Rk4Instants(const SimulationOptions& options);
+TimeGrid ReferenceInstants(const SimulationOptions& options);
 
 /// Runs one simulation; every observer sees every observation. Throws
 /// InvalidArgument for an invalid loop or options, never for a numerical

@@ -57,7 +57,7 @@ std::vector<std::string> DescribeChanges(const Parameterization& param,
 // and scenario), which changes no result.
 TuningProblem SearchProblem(const TuningProblem& problem) {
   TuningProblem search = problem;
-  const TimeGrid grid = Rk4Instants(problem.simulation);
+  const TimeGrid grid = ReferenceInstants(problem.simulation);
   if (!grid.instants.empty()) {
     search.reference =
         std::make_shared<const TabulatedReference>(problem.reference, grid.instants, grid.spacing);
