@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "support/random_spd.h"
 #include "support/test_vectors.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
@@ -17,6 +18,8 @@ namespace {
 using tsm::Hong2002Parameters;
 using tsm::Hong2002TwoLink;
 using tsm::Mat;
+using tsm::Rng;
+using tsm::SpdSolver;
 using tsm::Vec;
 
 using tsm::test::Vec2;
@@ -78,6 +81,28 @@ TEST(Hong2002TwoLinkTest, ForwardDynamicsClosedForm) {
   EXPECT_NEAR(qddot(0), -1900.0 / 32.0, 1e-12);
   EXPECT_NEAR(qddot(1), (250.0 - 9.8 * 13.2 * 3.0) / 13.2, 1e-12);
   EXPECT_NEAR(plant.KineticEnergy(q, qdot), 0.5 * (32.0 * 0.25 + 13.2 * 1.0), 1e-12);
+}
+
+TEST(Hong2002TwoLinkTest, ClosedFormForwardDynamicsIsTheGenericOneBitForBit) {
+  // The override must perform the generic M⁻¹(τ − C q̇ − G)'s operations, so
+  // that simulations do not change; inputs span decades, signs and ±0.
+  const Hong2002TwoLink plant(Hong2002Parameters{18.8 * 1.07, 13.2 * 0.93, 9.8});
+  Rng rng(5);
+  SpdSolver fast, generic;
+  const auto value = [&] {
+    const double u = rng.Uniform();
+    if (u < 0.05) return 0.0;
+    if (u < 0.1) return -0.0;
+    return rng.Uniform(-1.0, 1.0) * std::pow(10.0, rng.Uniform(-6, 4));
+  };
+  for (int k = 0; k < 10000; ++k) {
+    const Vec q = Vec2(value(), value()), qdot = Vec2(value(), value());
+    const Vec tau = Vec2(value(), value());
+    const Vec a = plant.ForwardDynamics(q, qdot, tau, fast);
+    const Vec b = plant.Manipulator::ForwardDynamics(q, qdot, tau, generic);
+    ASSERT_TRUE(tsm::test::SameBits(a, b)) << "q " << q.transpose() << " tau " << tau.transpose();
+    ASSERT_TRUE(tsm::test::SameBits(a, plant.ForwardDynamics(q, qdot, tau)));
+  }
 }
 
 TEST(Hong2002TwoLinkTest, WithScaledLinksScalesEachMass) {

@@ -35,19 +35,24 @@ std::uint64_t Rng::NextU64() {
 
 double Rng::Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
 
+// Marsaglia's polar method (Marsaglia & Bray 1964): a point uniform in the
+// unit disc gives two independent normals with one log and one square root,
+// and no trigonometric function (Box–Muller needs a sine and a cosine).
 double Rng::Normal() {
   if (has_spare_) {
     has_spare_ = false;
     return spare_;
   }
-  double u1 = Uniform();
-  while (u1 <= 0.0) u1 = Uniform();
-  const double u2 = Uniform();
-  const double radius = std::sqrt(-2.0 * std::log(u1));
-  const double angle = 2.0 * M_PI * u2;
-  spare_ = radius * std::sin(angle);
+  double u, v, s;
+  do {
+    u = 2.0 * Uniform() - 1.0;
+    v = 2.0 * Uniform() - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  const double factor = std::sqrt(-2.0 * std::log(s) / s);
+  spare_ = v * factor;
   has_spare_ = true;
-  return radius * std::cos(angle);
+  return u * factor;
 }
 
 }  // namespace tsm

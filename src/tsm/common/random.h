@@ -2,7 +2,7 @@
 // Portable seeded random numbers: the same seed gives the same stream on
 // every platform and standard library (std:: distributions do not).
 // SplitMix64 (Steele, Lea & Flood 2014) seeding a xoshiro256** engine
-// (Blackman & Vigna 2018); normals by the Box–Muller transform.
+// (Blackman & Vigna 2018); normals by Marsaglia's polar method.
 #include <cstdint>
 
 namespace tsm {

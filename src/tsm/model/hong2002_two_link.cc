@@ -10,14 +10,12 @@ Hong2002TwoLink::Hong2002TwoLink(const Hong2002Parameters& p) : p_(p) {
   RequireGreater("m1", p.m1, 0.0);
   RequireGreater("m2", p.m2, 0.0);
   RequireAtLeast("g", p.g, 0.0);
+  m_ = Mat::Zero(2, 2);
+  m_(0, 0) = p_.m1 + p_.m2;
+  m_(1, 1) = p_.m2;
 }
 
-Mat Hong2002TwoLink::M(const Vec& /*q*/) const {
-  Mat m = Mat::Zero(2, 2);
-  m(0, 0) = p_.m1 + p_.m2;
-  m(1, 1) = p_.m2;
-  return m;
-}
+Mat Hong2002TwoLink::M(const Vec& /*q*/) const { return m_; }
 
 Mat Hong2002TwoLink::C(const Vec& /*q*/, const Vec& /*qdot*/) const { return Mat::Zero(2, 2); }
 
@@ -25,6 +23,15 @@ Vec Hong2002TwoLink::G(const Vec& q) const {
   Vec g(2);
   g << 0.0, p_.g * p_.m2 * q(1);
   return g;
+}
+
+Vec Hong2002TwoLink::ForwardDynamics(const Vec& q, const Vec& /*qdot*/, const Vec& tau,
+                                     SpdSolver& solver) const {
+  // τ − C q̇ − G entry by entry: τ − 0 is τ exactly, and G(0) = 0.
+  Vec b(2);
+  b(0) = tau(0) - 0.0 - 0.0;
+  b(1) = tau(1) - 0.0 - p_.g * p_.m2 * q(1);
+  return solver.Solve(m_, b);
 }
 
 double Hong2002TwoLink::PotentialEnergy(const Vec& q) const {

@@ -24,11 +24,17 @@ class Hong2002TwoLink final : public Manipulator {
   double PotentialEnergy(const Vec& q) const override;
   Vec CoriolisTorque(const Vec& q, const Vec& qdot) const override;
   std::unique_ptr<Manipulator> WithScaledLinks(const Vec& factors) const override;
+  /// Bit for bit the generic M⁻¹(τ − C q̇ − G), without forming M (constant)
+  /// or C q̇ (zero) at every call.
+  Vec ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
+                      SpdSolver& solver) const override;
+  using Manipulator::ForwardDynamics;
 
   const Hong2002Parameters& parameters() const { return p_; }
 
  private:
   Hong2002Parameters p_;
+  Mat m_;  ///< M, formed once
 };
 
 }  // namespace tsm

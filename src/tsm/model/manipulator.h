@@ -42,7 +42,10 @@ class Manipulator {
   Vec ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau) const;
   /// The same, bit for bit, solving with `solver` (which reuses the factor of
   /// M when M(q) repeats, as for a plant whose inertia does not depend on q).
-  Vec ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau, SpdSolver& solver) const;
+  /// The simulation's hot path: override with a closed form that performs
+  /// the very same operations when forming M, C q̇ and G costs more.
+  virtual Vec ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
+                              SpdSolver& solver) const;
   /// Kinetic energy ½ q̇ᵀ M q̇ [J].
   double KineticEnergy(const Vec& q, const Vec& qdot) const;
 };
