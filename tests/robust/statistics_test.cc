@@ -5,11 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 #include "tsm/common/error.h"
+#include "tsm/common/random.h"
 
 namespace tsm {
 namespace {
@@ -146,6 +148,37 @@ TEST(QuantileTest, BadInputThrows) {
   EXPECT_THROW(Quantile({1.0, 2.0}, -0.01), InvalidArgument);
   EXPECT_THROW(Quantile({1.0, 2.0}, 1.01), InvalidArgument);
   EXPECT_THROW(Quantile({1.0, 2.0}, std::nan("")), InvalidArgument);
+}
+
+// Selection gives what a sort gives, bit for bit: random sizes, many ties
+// (the envelopes are quantized), +inf values, levels on and between order
+// statistics, repeated levels.
+TEST(QuantilesTest, SelectionEqualsQuantileOfTheSortedValues) {
+  Rng rng(11);
+  const std::vector<double> ps = {0.0, 0.05, 0.05, 0.5, 0.95, 0.99, 1.0};
+  for (int trial = 0; trial < 300; ++trial) {
+    const int n = 1 + static_cast<int>(rng.Uniform() * (trial < 50 ? 5 : 2000));
+    std::vector<double> values(n);
+    for (double& x : values) {
+      const double u = rng.Uniform();
+      x = u < 0.02 ? kInf : std::floor(rng.Uniform(-300.0, 100.0) * (u < 0.5 ? 1.0 : 37.3));
+    }
+    std::vector<double> sorted = values;
+    std::sort(sorted.begin(), sorted.end());
+    const std::vector<double> q = Quantiles(values, ps);
+    ASSERT_EQ(q.size(), ps.size());
+    for (size_t k = 0; k < ps.size(); ++k) {
+      const double expected = Quantile(sorted, ps[k]);
+      ASSERT_TRUE(q[k] == expected || (std::isnan(q[k]) && std::isnan(expected)))
+          << "n " << n << " p " << ps[k] << ": " << q[k] << " vs " << expected;
+    }
+  }
+}
+
+TEST(QuantilesTest, RejectsDescendingLevelsAndNoValues) {
+  std::vector<double> v = {3.0, 1.0, 2.0}, none;
+  EXPECT_THROW(Quantiles(v, {0.5, 0.25}), InvalidArgument);
+  EXPECT_THROW(Quantiles(none, {0.5}), InvalidArgument);
 }
 
 }  // namespace

@@ -45,9 +45,8 @@ DataTable EnvelopeTable(const nlohmann::json& config, const std::vector<SampleRe
         for (size_t r = 0; r < records.size(); ++r) {
           values[r] = records[r].variants[v].envelope[j][k][b];
         }
-        std::sort(values.begin(), values.end());
-        for (double p : {0.05, 0.5, 0.95, 1.0}) {
-          table[b].push_back(std::pow(10.0, Quantile(values, p) / 100.0));
+        for (double q : Quantiles(values, {0.05, 0.5, 0.95, 1.0})) {
+          table[b].push_back(std::pow(10.0, q / 100.0));
         }
       }
     }

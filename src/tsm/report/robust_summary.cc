@@ -41,14 +41,13 @@ const std::vector<std::pair<std::string, JointValue>>& SummaryMetrics() {
 
 bool Completed(const VariantRecord& v) { return v.status == "ok"; }
 
-/// {"p5", ..., "max"} of `values` (sorted here); {} when empty.
+/// {"p5", ..., "max"} of `values`; {} when empty.
 nlohmann::json PercentileJson(std::vector<double> values) {
   nlohmann::json out = nlohmann::json::object();
   if (values.empty()) return out;
-  std::sort(values.begin(), values.end());
-  for (size_t k = 0; k < std::size(kPercentiles); ++k) {
-    out[kPercentileNames[k]] = Number(Quantile(values, kPercentiles[k]));
-  }
+  const std::vector<double> q =
+      Quantiles(values, {std::begin(kPercentiles), std::end(kPercentiles)});
+  for (size_t k = 0; k < q.size(); ++k) out[kPercentileNames[k]] = Number(q[k]);
   return out;
 }
 

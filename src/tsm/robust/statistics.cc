@@ -1,5 +1,6 @@
 #include "tsm/robust/statistics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,16 +24,51 @@ ProportionInterval WilsonInterval(std::int64_t k, std::int64_t n, double z) {
   return {p, low, high};
 }
 
-double Quantile(const std::vector<double>& sorted, double p) {
-  if (sorted.empty()) throw InvalidArgument("values", "expected at least one value");
+namespace {
+
+// Type 7 at p of n values: the order statistics lo and hi = min(lo + 1, n − 1)
+// and the weight of hi.
+struct Type7Position {
+  size_t lo, hi;
+  double frac;
+};
+Type7Position Type7At(size_t n, double p) {
+  if (n == 0) throw InvalidArgument("values", "expected at least one value");
   if (!(p >= 0.0 && p <= 1.0)) throw InvalidArgument("p", "expected 0 <= p <= 1");
-  const double h = (static_cast<double>(sorted.size()) - 1.0) * p;
+  const double h = (static_cast<double>(n) - 1.0) * p;
   const auto lo = static_cast<size_t>(std::floor(h));
-  const size_t hi = std::min(lo + 1, sorted.size() - 1);
-  const double frac = h - static_cast<double>(lo);
-  if (std::isinf(sorted[hi]) && frac > 0.0) return std::numeric_limits<double>::infinity();
-  if (frac == 0.0) return sorted[lo];
-  return sorted[lo] + frac * (sorted[hi] - sorted[lo]);
+  return {lo, std::min(lo + 1, n - 1), h - static_cast<double>(lo)};
+}
+
+double Interpolate(double lo, double hi, double frac) {
+  if (std::isinf(hi) && frac > 0.0) return std::numeric_limits<double>::infinity();
+  if (frac == 0.0) return lo;
+  return lo + frac * (hi - lo);
+}
+
+}  // namespace
+
+double Quantile(const std::vector<double>& sorted, double p) {
+  const Type7Position at = Type7At(sorted.size(), p);
+  return Interpolate(sorted[at.lo], sorted[at.hi], at.frac);
+}
+
+std::vector<double> Quantiles(std::vector<double>& values, const std::vector<double>& ps) {
+  std::vector<double> out;
+  size_t first = 0;  // values[first] and up hold the order statistics first, first + 1, ...
+  for (size_t k = 0; k < ps.size(); ++k) {
+    if (k > 0 && !(ps[k] >= ps[k - 1])) throw InvalidArgument("p", "expected ascending levels");
+    const Type7Position at = Type7At(values.size(), ps[k]);
+    const auto begin = values.begin();
+    std::nth_element(begin + static_cast<std::ptrdiff_t>(first),
+                     begin + static_cast<std::ptrdiff_t>(at.lo), values.end());
+    first = at.lo;
+    const double hi = at.hi == at.lo ? values[at.lo]
+                                     : *std::min_element(begin + static_cast<std::ptrdiff_t>(at.hi),
+                                                         values.end());
+    out.push_back(Interpolate(values[at.lo], hi, at.frac));
+  }
+  return out;
 }
 
 }  // namespace tsm

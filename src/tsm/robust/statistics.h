@@ -22,4 +22,9 @@ ProportionInterval WilsonInterval(std::int64_t k, std::int64_t n, double z = 1.9
 /// one is +inf.
 double Quantile(const std::vector<double>& sorted, double p);
 
+/// Quantile(sorted values, p) for each of the ascending levels `ps`, by
+/// selection instead of a full sort (expected O(n) per level); `values`
+/// (non-empty) is reordered.
+std::vector<double> Quantiles(std::vector<double>& values, const std::vector<double>& ps);
+
 }  // namespace tsm
