@@ -5,6 +5,7 @@ add_executable(tsm-tune
   commands/tune.cc
   commands/robust.cc
   commands/merge.cc
+  commands/command_hint.cc
 )
 target_link_libraries(tsm-tune PRIVATE tsm::app CLI11::CLI11)
 

@@ -1,7 +1,10 @@
 // tsm-tune: design, tune and verify finite-time TSM controllers.
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <string>
+#include <vector>
 
+#include "commands/command_hint.h"
 #include "commands/commands.h"
 #include "commands/exit_codes.h"
 #include "tsm/common/error.h"
@@ -18,6 +21,15 @@ int Run(int argc, char** argv) {
   const std::vector<Runner> runners = {AddAnalyzeCommand(app), AddSimulateCommand(app),
                                        AddRobustCommand(app), AddMergeCommand(app),
                                        AddTuneCommand(app)};
+  if (argc >= 2) {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+    if (const auto hint = MisspeltCommand(argv[1], names)) {
+      std::cerr << "tsm-tune: error: unknown command '" << argv[1] << "'; did you mean '" << *hint
+                << "'? (tsm-tune --help lists the commands)\n";
+      return kExitBadInput;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

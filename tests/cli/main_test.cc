@@ -1,5 +1,5 @@
-// `tsm-tune` without a subcommand: --help, --version, the not-yet-built
-// tuner, and no arguments at all.
+// `tsm-tune` without a subcommand: --help, --version, the main job on a
+// missing spec, no arguments at all, and misspelt commands.
 #include <gtest/gtest.h>
 
 #include "cli_test_util.h"
@@ -49,6 +49,30 @@ TEST(Main, UnknownTopLevelOption) {
   const RunResult r = RunTsmTune({"--frobnicate"});
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_TRUE(Contains(r.err, "--frobnicate"));
+}
+
+TEST(Main, MisspeltCommandGetsASuggestion) {
+  for (const auto& [typed, meant] :
+       std::vector<std::pair<std::string, std::string>>{{"analyse", "analyze"},
+                                                        {"simulat", "simulate"},
+                                                        {"robustt", "robust"},
+                                                        {"Merge", "merge"}}) {
+    const RunResult r = RunTsmTune({typed, "problems/yu2005_fig4.json"});
+    EXPECT_EQ(r.exit_code, 2) << r;
+    EXPECT_EQ(r.out, "") << r;
+    EXPECT_TRUE(Contains(r.err, "unknown command '" + typed + "'; did you mean '" + meant + "'?"))
+        << r;
+  }
+}
+
+TEST(Main, FarWordsAndPathsGetNoSuggestion) {
+  // A word far from every command, or a path, is the main job's spec.
+  for (const std::string arg : {"frobnicate", "no/analyse"}) {
+    const RunResult r = RunTsmTune({arg});
+    EXPECT_EQ(r.exit_code, 2) << r;
+    EXPECT_FALSE(Contains(r.err, "did you mean")) << r;
+    EXPECT_TRUE(Contains(r.err, "cannot open")) << r;
+  }
 }
 
 }  // namespace
