@@ -137,6 +137,26 @@ TEST(InverseDesignTest, GammaMaxJustBelowTwo) {
   EXPECT_NEAR(*d.gamma_max, 1.9, 1e-12);
 }
 
+TEST(InverseDesignTest, GammaMinIsOneUnlessLooseSpecsMakeSmallGammaFail) {
+  // The paper's specs: every γ down to 1 meets eq. (41), so the range is (1, 1.477].
+  auto d = ComputeInverseDesign(Fig4Design(), kFig4Spec, 0);
+  ASSERT_TRUE(d.gamma_min.has_value());
+  EXPECT_EQ(*d.gamma_min, 1.0);
+  // a = (10/2.25)/0.4 = 11.1 > 1 and e_v = 5: a^(1/γ) <= 5 ⇔ γ >= ln a / ln 5
+  // = 1.4963…; every γ up to 2 works (11.1^(1/2) = 3.33 < 5).
+  d = ComputeInverseDesign(Fig4Design(), AccuracySpec{10.0, 5.0}, 0);
+  ASSERT_TRUE(d.gamma_min.has_value() && d.gamma_max.has_value());
+  const double a = (10.0 / 2.25) / 0.4;
+  ExpectRelNear(*d.gamma_min, std::log(a) / std::log(5.0), 1e-12);
+  EXPECT_EQ(*d.gamma_max, 2.0);
+  // At γ = gamma_min the velocity bound (41) is exactly the spec.
+  ExpectRelNear(tsm::QdotErrorBound(d.delta_required, 0.5, *d.gamma_min, 0.1), 5.0, 1e-9);
+  // No γ: both empty.
+  d = ComputeInverseDesign(Fig4Design(), AccuracySpec{10.0, 3.0}, 0);
+  EXPECT_FALSE(d.gamma_min.has_value());
+  EXPECT_FALSE(d.gamma_max.has_value());
+}
+
 TEST(InverseDesignTest, RhoMaxEdgeCases) {
   // No disturbance: every ρ works, reported as 1 (open bound); k limits reduce to η.
   JointDesign j = Fig4Design();

@@ -22,6 +22,11 @@ struct InverseDesign {
   /// Δ = delta_required): the paper's "γ <= 1.48". Empty when no γ in (1, 2) can.
   /// Equal to 2 (open bound) when every γ in (1, 2) meets it.
   std::optional<double> gamma_max;
+  /// Smallest γ in (1, 2) meeting the same condition: 1 (open bound) when it
+  /// holds down to γ → 1, as for the paper's specs; above 1 when the specs
+  /// are loose enough (Δ_required / (β − η3) > 1 with e_v > 1) that a small γ
+  /// is what fails. Empty exactly when gamma_max is.
+  std::optional<double> gamma_min;
   /// Smallest k1 with Δ1 <= min(delta_required, delta_required_qdot), eq. (34).
   double k1_min;
   /// Smallest k2 at the joint's ρ with Δ2 <= the same Δ, eq. (35).
