@@ -9,6 +9,7 @@
 
 #include <filesystem>
 
+#include "thread_sweep.h"
 #include "tsm/report/robust_run.h"
 #include "tsm/spec/robustness_spec.h"
 
@@ -36,13 +37,7 @@ void BM_Robust10kFig4Sampled1kHz(benchmark::State& state) {
   std::filesystem::remove_all(dir);
 }
 
-BENCHMARK(BM_Robust10kFig4Sampled1kHz)
-    ->Arg(1)
-    ->Arg(2)
-    ->ArgName("threads")
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime()
-    ->Iterations(1);
+BENCHMARK(BM_Robust10kFig4Sampled1kHz)->Apply(tsm::bench::OneAndTwoThreads);
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 //     --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include "thread_sweep.h"
 #include "tsm/spec/tuning_spec.h"
 
 namespace {
@@ -19,13 +20,7 @@ void BM_TuneFig4(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_TuneFig4)
-    ->Arg(1)
-    ->Arg(2)
-    ->ArgName("threads")
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime()
-    ->Iterations(1);
+BENCHMARK(BM_TuneFig4)->Apply(tsm::bench::OneAndTwoThreads);
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "support/expect_invalid.h"
 #include "support/test_vectors.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
@@ -29,17 +30,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using tsm::test::Vec2;
 
-// Runs `make` and checks that it throws InvalidArgument with this field and message.
-template <typename F>
-void ExpectInvalid(F make, const std::string& field, const std::string& expected_what) {
-  try {
-    make();
-    ADD_FAILURE() << "expected InvalidArgument for " << field;
-  } catch (const tsm::InvalidArgument& e) {
-    EXPECT_EQ(e.field(), field);
-    EXPECT_EQ(std::string(e.what()), expected_what);
-  }
-}
+using tsm::test::ExpectInvalid;
 
 // ---------------------------------------------------------------- discontinuous
 

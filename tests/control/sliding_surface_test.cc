@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "support/expect_invalid.h"
 #include "support/test_vectors.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
@@ -104,13 +105,7 @@ TEST(SlidingSurfaceTest, EquivalentTermKeepsSConstantWithoutReaching) {
 
 void ExpectInvalid(const Vec& beta, const Vec& gamma, const std::string& field,
                    const std::string& expected_what) {
-  try {
-    SlidingSurface surface(beta, gamma);
-    ADD_FAILURE() << "expected InvalidArgument for " << field;
-  } catch (const tsm::InvalidArgument& e) {
-    EXPECT_EQ(e.field(), field);
-    EXPECT_EQ(std::string(e.what()), expected_what);
-  }
+  tsm::test::ExpectInvalid([&] { SlidingSurface surface(beta, gamma); }, field, expected_what);
 }
 
 TEST(SlidingSurfaceTest, InvalidGammaThrowsWithRange) {

@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "support/expect_invalid.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
 
@@ -136,13 +137,7 @@ TEST(RobustnessBoundsTest, ValidDesignPasses) {
 
 void ExpectInvalid(const JointDesign& j, int joint, const std::string& field,
                    const std::string& expected_what) {
-  try {
-    tsm::ValidateJointDesign(j, joint);
-    ADD_FAILURE() << "expected InvalidArgument for " << field;
-  } catch (const tsm::InvalidArgument& e) {
-    EXPECT_EQ(e.field(), field);
-    EXPECT_EQ(std::string(e.what()), expected_what);
-  }
+  tsm::test::ExpectInvalid([&] { tsm::ValidateJointDesign(j, joint); }, field, expected_what);
 }
 
 TEST(RobustnessBoundsTest, ValidateRejectsMarginsOutOfRange) {

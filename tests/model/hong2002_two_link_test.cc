@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "support/expect_invalid.h"
 #include "support/random_spd.h"
 #include "support/test_vectors.h"
 #include "tsm/common/error.h"
@@ -141,15 +142,8 @@ TEST(Hong2002TwoLinkTest, WithScaledLinksRejectsNonPositiveFactor) {
 
 void ExpectInvalid(const Hong2002Parameters& p, const std::string& field,
                    const std::string& value_text) {
-  try {
-    Hong2002TwoLink plant(p);
-    ADD_FAILURE() << "expected InvalidArgument for " << field;
-  } catch (const tsm::InvalidArgument& e) {
-    EXPECT_EQ(e.field(), field);
-    const std::string what = e.what();
-    EXPECT_EQ(what.rfind(field + ": ", 0), 0u) << what;
-    EXPECT_NE(what.find(value_text), std::string::npos) << what;
-  }
+  tsm::test::ExpectInvalid([&] { Hong2002TwoLink plant(p); }, field, value_text,
+                           tsm::test::Message::kStartsWithFieldHas);
 }
 
 TEST(Hong2002TwoLinkTest, InvalidParametersThrowNamingFieldAndValue) {

@@ -13,6 +13,7 @@
 #include <limits>
 #include <string>
 
+#include "support/expect_invalid.h"
 #include "support/test_vectors.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
@@ -275,15 +276,8 @@ void ExpectInvalid(void (*mutate)(Planar2RParameters&), const std::string& field
                    const std::string& value_text) {
   Planar2RParameters p;
   mutate(p);
-  try {
-    Planar2R arm(p);
-    ADD_FAILURE() << "expected InvalidArgument for " << field;
-  } catch (const tsm::InvalidArgument& e) {
-    EXPECT_EQ(e.field(), field);
-    const std::string what = e.what();
-    EXPECT_EQ(what.rfind(field + ": ", 0), 0u) << what;
-    EXPECT_NE(what.find(value_text), std::string::npos) << what;
-  }
+  tsm::test::ExpectInvalid([&] { Planar2R arm(p); }, field, value_text,
+                           tsm::test::Message::kStartsWithFieldHas);
 }
 
 TEST(Planar2RTest, InvalidParametersThrowNamingFieldAndValue) {

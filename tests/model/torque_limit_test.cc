@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "support/expect_invalid.h"
 #include "support/test_vectors.h"
 #include "tsm/common/error.h"
 
@@ -62,14 +63,8 @@ TEST(TorqueLimitTest, InfiniteLimitMeansNoLimitOnThatJoint) {
 }
 
 void ExpectInvalid(const Vec& limit, const std::string& field, const std::string& value_text) {
-  try {
-    TorqueLimit t(limit);
-    ADD_FAILURE() << "expected InvalidArgument for " << field;
-  } catch (const tsm::InvalidArgument& e) {
-    EXPECT_EQ(e.field(), field);
-    const std::string what = e.what();
-    EXPECT_NE(what.find(value_text), std::string::npos) << what;
-  }
+  tsm::test::ExpectInvalid([&] { TorqueLimit t(limit); }, field, value_text,
+                           tsm::test::Message::kContains);
 }
 
 TEST(TorqueLimitTest, NonPositiveLimitThrows) {
