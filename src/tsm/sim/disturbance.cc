@@ -4,6 +4,7 @@
 
 #include "tsm/common/bit_equal.h"
 #include "tsm/common/error.h"
+#include "tsm/common/fast_sine.h"
 #include "tsm/common/random.h"
 
 namespace tsm {
@@ -69,7 +70,7 @@ Vec BandLimitedNoise::Evaluate(double t) const {
     double sum = 0.0;
     for (int k = 0; k < components_; ++k) {
       const int idx = i * components_ + k;
-      sum += std::sin(omega_[idx] * t + phase_[idx]);
+      sum += FastSin(omega_[idx] * t + phase_[idx]);
     }
     out(i) = amplitude_(i) * sum / components_;
   }

@@ -76,7 +76,9 @@ class StepDisturbance final : public DisturbanceSignal {
 /// Seeded band-limited noise: per joint, a sum of `components` sinusoids of
 /// amplitude A/components with frequencies drawn uniformly in
 /// [f_low, f_high] Hz and uniform phases. Smooth, bounded by A, and a pure
-/// function of (seed, t).
+/// function of (seed, t). The sines are FastSin's (within 2e-16 of
+/// std::sin, at less than half the cost: the signal is evaluated at every
+/// RK4 stage of every sample of a robustness study).
 class BandLimitedNoise final : public DisturbanceSignal {
  public:
   BandLimitedNoise(Vec amplitude, double f_low_hz, double f_high_hz, int components,
