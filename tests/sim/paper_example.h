@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "support/test_vectors.h"
 #include "tsm/control/reaching_laws/boundary_layer.h"
 #include "tsm/control/reaching_laws/continuous.h"
 #include "tsm/control/reaching_laws/discontinuous.h"
@@ -26,11 +27,8 @@
 
 namespace tsm::test {
 
-inline Vec V2(double a, double b) {
-  Vec v(2);
-  v << a, b;
-  return v;
-}
+/// The 2-vector (a, b) (support/test_vectors.h's Vec2, under this fixture's short name).
+inline Vec V2(double a, double b) { return Vec2(a, b); }
 
 inline std::shared_ptr<const Manipulator> PaperPlant() {
   return std::make_shared<Hong2002TwoLink>(Hong2002Parameters{18.8, 13.2, 9.8});
