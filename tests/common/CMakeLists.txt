@@ -1,4 +1,2 @@
 tsm_add_test(common_random_test random_test.cc tsm::core)
-tsm_add_test(common_spd_solve_test spd_solve_test.cc tsm::core)
-tsm_add_test(common_spd_solver_test spd_solver_test.cc tsm::core)
 tsm_add_test(common_fast_sine_test fast_sine_test.cc tsm::core)

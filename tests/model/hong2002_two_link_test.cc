@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "support/expect_invalid.h"
 #include "support/random_spd.h"
@@ -20,7 +22,6 @@ using tsm::Hong2002Parameters;
 using tsm::Hong2002TwoLink;
 using tsm::Mat;
 using tsm::Rng;
-using tsm::SpdSolver;
 using tsm::Vec;
 
 using tsm::test::Vec2;
@@ -48,7 +49,7 @@ TEST(Hong2002TwoLinkTest, MatricesMatchSection5ClosedForms) {
     EXPECT_EQ(m(1, 0), 0.0);
     EXPECT_EQ(m(1, 1), 13.2);
     // C = 0.
-    EXPECT_EQ(plant.C(q, qdot), Mat::Zero(2, 2));
+    EXPECT_EQ(plant.CoriolisMatrix(q, qdot).value(), Mat::Zero(2, 2));
     EXPECT_EQ(plant.CoriolisTorque(q, qdot), Vec::Zero(2));
     // G = g [0, m2 q2].
     const Vec g = plant.G(q);
@@ -67,10 +68,11 @@ TEST(Hong2002TwoLinkTest, GravityIsGradientOfPotentialEnergy) {
     for (int i = 0; i < 2; ++i) {
       Vec dq = Vec::Zero(2);
       dq(i) = h;
-      const double fd = (plant.PotentialEnergy(q + dq) - plant.PotentialEnergy(q - dq)) / (2 * h);
+      const double fd =
+          (plant.PotentialEnergy(q + dq).value() - plant.PotentialEnergy(q - dq).value()) / (2 * h);
       EXPECT_NEAR(plant.G(q)(i), fd, 1e-7);
     }
-    EXPECT_NEAR(plant.PotentialEnergy(q), 0.5 * 9.8 * 13.2 * q(1) * q(1), 1e-10);
+    EXPECT_NEAR(plant.PotentialEnergy(q).value(), 0.5 * 9.8 * 13.2 * q(1) * q(1), 1e-10);
   }
 }
 
@@ -89,7 +91,7 @@ TEST(Hong2002TwoLinkTest, ClosedFormForwardDynamicsIsTheGenericOneBitForBit) {
   // that simulations do not change; inputs span decades, signs and ±0.
   const Hong2002TwoLink plant(Hong2002Parameters{18.8 * 1.07, 13.2 * 0.93, 9.8});
   Rng rng(5);
-  SpdSolver fast, generic;
+  const std::unique_ptr<tsm::ManipulatorData> data = plant.CreateData();
   const auto value = [&] {
     const double u = rng.Uniform();
     if (u < 0.05) return 0.0;
@@ -99,10 +101,29 @@ TEST(Hong2002TwoLinkTest, ClosedFormForwardDynamicsIsTheGenericOneBitForBit) {
   for (int k = 0; k < 10000; ++k) {
     const Vec q = Vec2(value(), value()), qdot = Vec2(value(), value());
     const Vec tau = Vec2(value(), value());
-    const Vec a = plant.ForwardDynamics(q, qdot, tau, fast);
-    const Vec b = plant.Manipulator::ForwardDynamics(q, qdot, tau, generic);
+    const Vec a = plant.ForwardDynamics(q, qdot, tau, *data);
+    const Vec b = tsm::test::LltSolve(plant.M(q), tau - plant.CoriolisTorque(q, qdot) - plant.G(q));
     ASSERT_TRUE(tsm::test::SameBits(a, b)) << "q " << q.transpose() << " tau " << tau.transpose();
     ASSERT_TRUE(tsm::test::SameBits(a, plant.ForwardDynamics(q, qdot, tau)));
+  }
+}
+
+TEST(Hong2002TwoLinkTest, ForwardDynamicsWithSpecialTorquesIsEigensLlt) {
+  // Moved from the removed SpdSolver test: the factor of the constant M is
+  // formed once; zeros, subnormals, infinities and NaN solve as Eigen does.
+  const Hong2002TwoLink plant{Hong2002Parameters{}};
+  const std::unique_ptr<tsm::ManipulatorData> data = plant.CreateData();
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> values = {0.0, -0.0, 1.5, -2.25, 1e-310, 1e308, inf, -inf, nan};
+  const Vec q = Vec2(0.0, 0.0), qdot = Vec2(0.0, 0.0);  // G(0) = 0: b = τ
+  for (double b0 : values) {
+    for (double b1 : values) {
+      const Vec tau = Vec2(b0, b1);
+      EXPECT_TRUE(tsm::test::SameBits(plant.ForwardDynamics(q, qdot, tau, *data),
+                                      tsm::test::LltSolve(plant.M(q), tau)))
+          << tau.transpose();
+    }
   }
 }
 

@@ -11,7 +11,9 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "support/expect_invalid.h"
 #include "support/test_vectors.h"
@@ -113,7 +115,7 @@ TEST(Planar2RTest, MdotMinusTwoCIsSkewSymmetric) {
     Vec q, qdot;
     RandomState(rng, q, qdot);
     const Mat mdot = (arm.M(q + h * qdot) - arm.M(q - h * qdot)) / (2.0 * h);
-    const Mat n = mdot - 2.0 * arm.C(q, qdot);
+    const Mat n = mdot - 2.0 * arm.CoriolisMatrix(q, qdot).value();
     const Mat sym = n + n.transpose();
     EXPECT_LT(sym.cwiseAbs().maxCoeff(), 1e-7)
         << "q=" << q.transpose() << " qdot=" << qdot.transpose();
@@ -140,7 +142,7 @@ TEST(Planar2RTest, CoriolisTorqueMatchesLagrangian) {
     const Vec expected = mdot * qdot - grad;
     const Vec c_qdot = arm.CoriolisTorque(q, qdot);
     EXPECT_LT((c_qdot - expected).cwiseAbs().maxCoeff(), 1e-6);
-    EXPECT_LT((arm.C(q, qdot) * qdot - c_qdot).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((arm.CoriolisMatrix(q, qdot).value() * qdot - c_qdot).cwiseAbs().maxCoeff(), 1e-12);
   }
 }
 
@@ -151,7 +153,7 @@ TEST(Planar2RTest, PotentialEnergyMatchesLinkHeights) {
   for (int k = 0; k < 50; ++k) {
     Vec q, qdot;
     RandomState(rng, q, qdot);
-    EXPECT_NEAR(arm.PotentialEnergy(q), PotentialFromHeights(p, q), 1e-11);
+    EXPECT_NEAR(arm.PotentialEnergy(q).value(), PotentialFromHeights(p, q), 1e-11);
   }
 }
 
@@ -167,7 +169,8 @@ TEST(Planar2RTest, GravityIsGradientOfPotentialEnergy) {
     for (int i = 0; i < 2; ++i) {
       Vec dq = Vec::Zero(2);
       dq(i) = h;
-      const double fd = (arm.PotentialEnergy(q + dq) - arm.PotentialEnergy(q - dq)) / (2.0 * h);
+      const double fd =
+          (arm.PotentialEnergy(q + dq).value() - arm.PotentialEnergy(q - dq).value()) / (2.0 * h);
       EXPECT_NEAR(g(i), fd, 1e-7) << "i=" << i << " q=" << q.transpose();
     }
   }
@@ -195,7 +198,8 @@ TEST(Planar2RTest, ForwardDynamicsSolvesEquationOfMotion) {
     RandomState(rng, q, qdot);
     const Vec tau = Vec2(rng.Uniform(-100, 100), rng.Uniform(-50, 50));
     const Vec qddot = arm.ForwardDynamics(q, qdot, tau);
-    const Vec residual = arm.M(q) * qddot + arm.C(q, qdot) * qdot + arm.G(q) - tau;
+    const Vec residual =
+        arm.M(q) * qddot + arm.CoriolisMatrix(q, qdot).value() * qdot + arm.G(q) - tau;
     EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-10);
   }
 }
@@ -213,7 +217,7 @@ TEST(Planar2RTest, EnergyConservedInFreeMotion) {
   const Vec zero = Vec::Zero(2);
   Vec q = Vec2(0.3, -0.5), qdot = Vec2(1.0, -0.7);
   auto energy = [&](const Vec& x, const Vec& v) {
-    return arm.KineticEnergy(x, v) + arm.PotentialEnergy(x);
+    return arm.KineticEnergy(x, v) + arm.PotentialEnergy(x).value();
   };
   const double e0 = energy(q, qdot);
   ASSERT_GT(std::fabs(e0), 1.0);
@@ -253,7 +257,7 @@ TEST(Planar2RTest, WithScaledLinksScalesMassAndInertiaPerLink) {
     RandomState(rng, q, qdot);
     const Mat expected = InertiaFromJacobians(ps, q);
     EXPECT_LT((scaled->M(q) - expected).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_NEAR(scaled->PotentialEnergy(q), PotentialFromHeights(ps, q), 1e-11);
+    EXPECT_NEAR(scaled->PotentialEnergy(q).value(), PotentialFromHeights(ps, q), 1e-11);
     // The original is unchanged.
     EXPECT_LT((arm.M(q) - InertiaFromJacobians(p, q)).cwiseAbs().maxCoeff(), 1e-12);
   }
@@ -261,7 +265,7 @@ TEST(Planar2RTest, WithScaledLinksScalesMassAndInertiaPerLink) {
   const auto same = arm.WithScaledLinks(Vec2(1.0, 1.0));
   const Vec q = Vec2(0.2, 1.1), qdot = Vec2(-0.3, 0.8);
   EXPECT_EQ(same->M(q), arm.M(q));
-  EXPECT_EQ(same->C(q, qdot), arm.C(q, qdot));
+  EXPECT_EQ(same->CoriolisMatrix(q, qdot).value(), arm.CoriolisMatrix(q, qdot).value());
   EXPECT_EQ(same->G(q), arm.G(q));
 }
 

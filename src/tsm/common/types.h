@@ -10,7 +10,7 @@
 namespace tsm {
 
 /// Largest number of joints a model may have.
-inline constexpr int kMaxDof = 6;
+inline constexpr int kMaxDof = 7;
 
 /// Joint-space vector (n entries, n <= kMaxDof).
 using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;

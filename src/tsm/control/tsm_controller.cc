@@ -17,8 +17,8 @@ TsmController::TsmController(std::shared_ptr<const Manipulator> nominal, Sliding
   }
 }
 
-ControlOutput TsmController::Compute(const Vec& q, const Vec& qdot,
-                                     const ReferenceSample& ref) const {
+ControlOutput TsmController::Compute(const Vec& q, const Vec& qdot, const ReferenceSample& ref,
+                                     ManipulatorData& data) const {
   const int n = dof();
   ControlOutput out;
   out.s.resize(n);
@@ -32,7 +32,7 @@ ControlOutput TsmController::Compute(const Vec& q, const Vec& qdot,
     v(i) = surface_.EquivalentTerm(i, edot);
   }
   for (int i = 0; i < n; ++i) v(i) = ref.qddot(i) - law_->r(i, out.s(i)) - v(i);
-  out.tau = nominal_->M(q) * v + nominal_->CoriolisTorque(q, qdot) + nominal_->G(q);
+  out.tau = nominal_->InverseDynamics(q, qdot, v, data);  // M0 v + C0 q̇ + G0, eq. (24)
   return out;
 }
 

@@ -2,7 +2,8 @@
 // Inverse-dynamics TSM controller, eq. (24), on the nominal model (M0, C0, G0):
 //   v = q̈_d − r(s) − (1/(βγ)) sig(q̃̇)^(2−γ)
 //   τ = M0(q) v + C0(q, q̇) q̇ + G0(q)
-// Immutable: one controller can be shared by concurrent simulations.
+// Immutable: one controller can be shared by concurrent simulations, each
+// passing its own workspace of the nominal model (CreateData()).
 #include <memory>
 
 #include "tsm/control/reaching_law.h"
@@ -25,8 +26,15 @@ class TsmController {
                 std::shared_ptr<const ReachingLaw> law);
 
   int dof() const { return surface_.dof(); }
+  /// A workspace for Compute (the nominal model's data).
+  std::unique_ptr<ManipulatorData> CreateData() const { return nominal_->CreateData(); }
   /// τ of eq. (24) from the measured state and the reference sample.
-  ControlOutput Compute(const Vec& q, const Vec& qdot, const ReferenceSample& ref) const;
+  ControlOutput Compute(const Vec& q, const Vec& qdot, const ReferenceSample& ref,
+                        ManipulatorData& data) const;
+  /// The same with a temporary workspace (one-off calls).
+  ControlOutput Compute(const Vec& q, const Vec& qdot, const ReferenceSample& ref) const {
+    return Compute(q, qdot, ref, *CreateData());
+  }
 
   const Manipulator& nominal() const { return *nominal_; }
   const SlidingSurface& surface() const { return surface_; }

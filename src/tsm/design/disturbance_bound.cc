@@ -18,9 +18,10 @@ Vec AccelerationBoundFromTorque(const Manipulator& nominal, const Reference& ref
   }
   Vec bound = Vec::Zero(n);
   const Vec torque_bound = D + omega;
+  const std::unique_ptr<ManipulatorData> data = nominal.CreateData();
   for (int k = 0; k <= samples; ++k) {
     const double t = horizon * k / samples;
-    const Mat M0inv = nominal.M(reference.Evaluate(t).q).inverse();
+    const Mat M0inv = nominal.M(reference.Evaluate(t).q, *data).inverse();
     bound = bound.cwiseMax(M0inv.cwiseAbs() * torque_bound);  // eq. (28), row i of M0⁻¹
   }
   return bound;

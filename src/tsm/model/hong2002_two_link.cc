@@ -13,32 +13,43 @@ Hong2002TwoLink::Hong2002TwoLink(const Hong2002Parameters& p) : p_(p) {
   m_ = Mat::Zero(2, 2);
   m_(0, 0) = p_.m1 + p_.m2;
   m_(1, 1) = p_.m2;
+  small_spd::Factor2(m_, factor_);  // positive definite: m1, m2 > 0
 }
 
-Mat Hong2002TwoLink::M(const Vec& /*q*/) const { return m_; }
+Mat Hong2002TwoLink::DoM(const Vec& /*q*/, ManipulatorData& /*data*/) const { return m_; }
 
-Mat Hong2002TwoLink::C(const Vec& /*q*/, const Vec& /*qdot*/) const { return Mat::Zero(2, 2); }
+std::optional<Mat> Hong2002TwoLink::CoriolisMatrix(const Vec& /*q*/, const Vec& /*qdot*/) const {
+  return Mat::Zero(2, 2);
+}
 
-Vec Hong2002TwoLink::G(const Vec& q) const {
+Vec Hong2002TwoLink::DoG(const Vec& q, ManipulatorData& /*data*/) const {
   Vec g(2);
   g << 0.0, p_.g * p_.m2 * q(1);
   return g;
 }
 
-Vec Hong2002TwoLink::ForwardDynamics(const Vec& q, const Vec& /*qdot*/, const Vec& tau,
-                                     SpdSolver& solver) const {
+Vec Hong2002TwoLink::DoForwardDynamics(const Vec& q, const Vec& /*qdot*/, const Vec& tau,
+                                       ManipulatorData& /*data*/) const {
   // τ − C q̇ − G entry by entry: τ − 0 is τ exactly, and G(0) = 0.
-  Vec b(2);
-  b(0) = tau(0) - 0.0 - 0.0;
-  b(1) = tau(1) - 0.0 - p_.g * p_.m2 * q(1);
-  return solver.Solve(m_, b);
+  Vec x;
+  small_spd::Substitute2(factor_, tau(0) - 0.0 - 0.0, tau(1) - 0.0 - p_.g * p_.m2 * q(1), x);
+  return x;
 }
 
-double Hong2002TwoLink::PotentialEnergy(const Vec& q) const {
+Vec Hong2002TwoLink::DoInverseDynamics(const Vec& q, const Vec& /*qdot*/, const Vec& qddot,
+                                       ManipulatorData& /*data*/) const {
+  Vec tau(2);
+  tau(0) = m_(0, 0) * qddot(0);
+  tau(1) = m_(1, 1) * qddot(1) + p_.g * p_.m2 * q(1);
+  return tau;
+}
+
+std::optional<double> Hong2002TwoLink::PotentialEnergy(const Vec& q) const {
   return 0.5 * p_.g * p_.m2 * q(1) * q(1);
 }
 
-Vec Hong2002TwoLink::CoriolisTorque(const Vec& /*q*/, const Vec& /*qdot*/) const {
+Vec Hong2002TwoLink::DoCoriolisTorque(const Vec& /*q*/, const Vec& /*qdot*/,
+                                      ManipulatorData& /*data*/) const {
   return Vec::Zero(2);
 }
 

@@ -2,6 +2,7 @@
 // The two-link plant of the paper's Section 5 (after Hong et al., 2002):
 // M = diag(m1 + m2, m2), C = 0, G = g [0, m2 q2]ᵀ.
 #include "tsm/model/manipulator.h"
+#include "tsm/model/small_spd_solve.h"
 
 namespace tsm {
 
@@ -18,23 +19,29 @@ class Hong2002TwoLink final : public Manipulator {
 
   int dof() const override { return 2; }
   std::string name() const override { return "hong2002_two_link"; }
-  Mat M(const Vec& q) const override;
-  Mat C(const Vec& q, const Vec& qdot) const override;
-  Vec G(const Vec& q) const override;
-  double PotentialEnergy(const Vec& q) const override;
-  Vec CoriolisTorque(const Vec& q, const Vec& qdot) const override;
+  std::optional<Mat> CoriolisMatrix(const Vec& q, const Vec& qdot) const override;
+  std::optional<double> PotentialEnergy(const Vec& q) const override;
   std::unique_ptr<Manipulator> WithScaledLinks(const Vec& factors) const override;
-  /// Bit for bit the generic M⁻¹(τ − C q̇ − G), without forming M (constant)
-  /// or C q̇ (zero) at every call.
-  Vec ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                      SpdSolver& solver) const override;
-  using Manipulator::ForwardDynamics;
 
   const Hong2002Parameters& parameters() const { return p_; }
 
+ protected:
+  Mat DoM(const Vec& q, ManipulatorData& data) const override;
+  Vec DoG(const Vec& q, ManipulatorData& data) const override;
+  Vec DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const override;
+  /// Bit for bit the generic M⁻¹(τ − C q̇ − G), with the Cholesky factor of
+  /// the constant M formed once, and without forming C q̇ (zero).
+  Vec DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
+                        ManipulatorData& data) const override;
+  /// M q̈ + G without forming M and C q̇ (equal to the generic formula up to
+  /// the sign of a zero).
+  Vec DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,
+                        ManipulatorData& data) const override;
+
  private:
   Hong2002Parameters p_;
-  Mat m_;  ///< M, formed once
+  Mat m_;                          ///< M, formed once
+  small_spd::SmallFactor factor_;  ///< its Cholesky factor
 };
 
 }  // namespace tsm

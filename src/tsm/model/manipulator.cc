@@ -1,17 +1,43 @@
 #include "tsm/model/manipulator.h"
 
-#include "tsm/common/spd_solve.h"
-
 namespace tsm {
 
-Vec Manipulator::ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau) const {
-  // M is SPD; bit-identical to M(q).llt().solve(τ − C q̇ − G).
-  return SolveSpd(M(q), tau - CoriolisTorque(q, qdot) - G(q));
+std::unique_ptr<ManipulatorData> Manipulator::CreateData() const {
+  return std::make_unique<ManipulatorData>(dof());
 }
 
-Vec Manipulator::ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                                 SpdSolver& solver) const {
-  return solver.Solve(M(q), tau - CoriolisTorque(q, qdot) - G(q));
+std::optional<Mat> Manipulator::CoriolisMatrix(const Vec& /*q*/, const Vec& /*qdot*/) const {
+  return std::nullopt;
+}
+
+std::optional<double> Manipulator::PotentialEnergy(const Vec& /*q*/) const { return std::nullopt; }
+
+Vec Manipulator::DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
+                                   ManipulatorData& data) const {
+  data.m = DoM(q, data);
+  data.llt.compute(data.m);
+  return data.llt.solve(tau - DoCoriolisTorque(q, qdot, data) - DoG(q, data));
+}
+
+Vec Manipulator::DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,
+                                   ManipulatorData& data) const {
+  return DoM(q, data) * qddot + DoCoriolisTorque(q, qdot, data) + DoG(q, data);
+}
+
+Mat Manipulator::M(const Vec& q) const { return M(q, *CreateData()); }
+
+Vec Manipulator::G(const Vec& q) const { return G(q, *CreateData()); }
+
+Vec Manipulator::CoriolisTorque(const Vec& q, const Vec& qdot) const {
+  return CoriolisTorque(q, qdot, *CreateData());
+}
+
+Vec Manipulator::ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau) const {
+  return ForwardDynamics(q, qdot, tau, *CreateData());
+}
+
+Vec Manipulator::InverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot) const {
+  return InverseDynamics(q, qdot, qddot, *CreateData());
 }
 
 double Manipulator::KineticEnergy(const Vec& q, const Vec& qdot) const {

@@ -2,14 +2,22 @@
 // Rigid n-joint manipulator, eq. (10): M(q) q̈ + C(q, q̇) q̇ + G(q) = τ.
 //
 // Implementations are immutable after construction, so one object can be
-// shared read-only by many simulations on many threads. The simulated plant
-// and the controller's nominal model (M0, C0, G0, eq. 21) are separate
-// objects; their difference is the model error F of eq. (22).
+// shared read-only by many simulations on many threads; every call that
+// needs scratch space takes the caller's ManipulatorData (CreateData()).
+// The simulated plant and the controller's nominal model (M0, C0, G0,
+// eq. 21) are separate objects; their difference is the model error F of
+// eq. (22).
+//
+// Public calls are non-virtual and forward to protected Do* hooks, so a
+// model overrides only what it computes faster than the generic formulas.
+// The overloads without data create a workspace per call: for tests and
+// one-off evaluations, not for loops.
 #include <memory>
+#include <optional>
 #include <string>
 
-#include "tsm/common/spd_solver.h"
 #include "tsm/common/types.h"
+#include "tsm/model/manipulator_data.h"
 
 namespace tsm {
 
@@ -21,33 +29,57 @@ class Manipulator {
   virtual int dof() const = 0;
   /// Model name as used in problem specs (e.g. "planar_2r").
   virtual std::string name() const = 0;
+  /// A workspace for this model's dynamics calls (one per run or thread).
+  virtual std::unique_ptr<ManipulatorData> CreateData() const;
 
   /// Inertia matrix M(q) [kg·m²], symmetric positive definite.
-  virtual Mat M(const Vec& q) const = 0;
-  /// Coriolis/centripetal matrix C(q, q̇) [kg·m²/s], with Ṁ − 2C skew-symmetric.
-  virtual Mat C(const Vec& q, const Vec& qdot) const = 0;
+  Mat M(const Vec& q, ManipulatorData& data) const { return DoM(q, data); }
   /// Gravity torque G(q) [N·m].
-  virtual Vec G(const Vec& q) const = 0;
-  /// Potential energy [J] whose gradient is G(q) (for energy checks).
-  virtual double PotentialEnergy(const Vec& q) const = 0;
+  Vec G(const Vec& q, ManipulatorData& data) const { return DoG(q, data); }
+  /// C(q, q̇) q̇ [N·m].
+  Vec CoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const {
+    return DoCoriolisTorque(q, qdot, data);
+  }
+  /// Forward dynamics q̈ = M⁻¹ (τ − C q̇ − G) [rad/s²].
+  Vec ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau, ManipulatorData& data) const {
+    return DoForwardDynamics(q, qdot, tau, data);
+  }
+  /// Inverse dynamics τ = M q̈ + C q̇ + G [N·m]: the controller's eq. (24)
+  /// term M0 v + C0 q̇ + G0 in one call (one recursion for a recursive model).
+  Vec InverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,
+                      ManipulatorData& data) const {
+    return DoInverseDynamics(q, qdot, qddot, data);
+  }
 
-  /// C(q, q̇) q̇ [N·m]. Override when cheaper than forming C.
-  virtual Vec CoriolisTorque(const Vec& q, const Vec& qdot) const { return C(q, qdot) * qdot; }
+  /// Optional capability: the Coriolis/centripetal matrix C(q, q̇)
+  /// [kg·m²/s] with Ṁ − 2C skew-symmetric; nullopt when the model has none.
+  virtual std::optional<Mat> CoriolisMatrix(const Vec& q, const Vec& qdot) const;
+  /// Optional capability: the potential energy [J] whose gradient is G(q).
+  virtual std::optional<double> PotentialEnergy(const Vec& q) const;
 
   /// A copy with every link mass and inertia multiplied by the given factor
   /// (one factor per link), for model-error studies.
   virtual std::unique_ptr<Manipulator> WithScaledLinks(const Vec& factors) const = 0;
 
-  /// Forward dynamics q̈ = M⁻¹ (τ − C q̇ − G).
+  // One-off forms with a temporary workspace.
+  Mat M(const Vec& q) const;
+  Vec G(const Vec& q) const;
+  Vec CoriolisTorque(const Vec& q, const Vec& qdot) const;
   Vec ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau) const;
-  /// The same, bit for bit, solving with `solver` (which reuses the factor of
-  /// M when M(q) repeats, as for a plant whose inertia does not depend on q).
-  /// The simulation's hot path: override with a closed form that performs
-  /// the very same operations when forming M, C q̇ and G costs more.
-  virtual Vec ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                              SpdSolver& solver) const;
+  Vec InverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot) const;
   /// Kinetic energy ½ q̇ᵀ M q̇ [J].
   double KineticEnergy(const Vec& q, const Vec& qdot) const;
+
+ protected:
+  virtual Mat DoM(const Vec& q, ManipulatorData& data) const = 0;
+  virtual Vec DoG(const Vec& q, ManipulatorData& data) const = 0;
+  virtual Vec DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const = 0;
+  /// Generic: M⁻¹ (τ − C q̇ − G) by Eigen's Cholesky in data.
+  virtual Vec DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
+                                ManipulatorData& data) const;
+  /// Generic: M q̈ + C q̇ + G.
+  virtual Vec DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,
+                                ManipulatorData& data) const;
 };
 
 }  // namespace tsm

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "tsm/common/error.h"
+#include "tsm/model/small_spd_solve.h"
 
 namespace tsm {
 
@@ -23,7 +24,7 @@ Planar2R::Planar2R(const Planar2RParameters& p) : p_(p) {
     throw InvalidArgument("lc2", FormatValue(p.lc2) + " exceeds l2 = " + FormatValue(p.l2));
 }
 
-Mat Planar2R::M(const Vec& q) const {
+Mat Planar2R::DoM(const Vec& q, ManipulatorData& /*data*/) const {
   const double c2 = std::cos(q(1));
   const double m22 = p_.m2 * p_.lc2 * p_.lc2 + p_.I2;
   const double m12 = m22 + p_.m2 * p_.l1 * p_.lc2 * c2;
@@ -34,7 +35,7 @@ Mat Planar2R::M(const Vec& q) const {
   return m;
 }
 
-Mat Planar2R::C(const Vec& q, const Vec& qdot) const {
+std::optional<Mat> Planar2R::CoriolisMatrix(const Vec& q, const Vec& qdot) const {
   // Christoffel form: h = −m2 l1 lc2 sin q2.
   const double h = -p_.m2 * p_.l1 * p_.lc2 * std::sin(q(1));
   Mat c(2, 2);
@@ -42,7 +43,16 @@ Mat Planar2R::C(const Vec& q, const Vec& qdot) const {
   return c;
 }
 
-Vec Planar2R::G(const Vec& q) const {
+Vec Planar2R::DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& /*data*/) const {
+  return *CoriolisMatrix(q, qdot) * qdot;
+}
+
+Vec Planar2R::DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
+                                ManipulatorData& data) const {
+  return SolveSmallSpd(DoM(q, data), tau - DoCoriolisTorque(q, qdot, data) - DoG(q, data));
+}
+
+Vec Planar2R::DoG(const Vec& q, ManipulatorData& /*data*/) const {
   const double c12 = std::cos(q(0) + q(1));
   Vec g(2);
   g << (p_.m1 * p_.lc1 + p_.m2 * p_.l1) * p_.g * std::cos(q(0)) + p_.m2 * p_.lc2 * p_.g * c12,
@@ -50,7 +60,7 @@ Vec Planar2R::G(const Vec& q) const {
   return g;
 }
 
-double Planar2R::PotentialEnergy(const Vec& q) const {
+std::optional<double> Planar2R::PotentialEnergy(const Vec& q) const {
   return (p_.m1 * p_.lc1 + p_.m2 * p_.l1) * p_.g * std::sin(q(0)) +
          p_.m2 * p_.lc2 * p_.g * std::sin(q(0) + q(1));
 }

@@ -26,13 +26,20 @@ class Planar2R final : public Manipulator {
 
   int dof() const override { return 2; }
   std::string name() const override { return "planar_2r"; }
-  Mat M(const Vec& q) const override;
-  Mat C(const Vec& q, const Vec& qdot) const override;
-  Vec G(const Vec& q) const override;
-  double PotentialEnergy(const Vec& q) const override;
+  std::optional<Mat> CoriolisMatrix(const Vec& q, const Vec& qdot) const override;
+  std::optional<double> PotentialEnergy(const Vec& q) const override;
   std::unique_ptr<Manipulator> WithScaledLinks(const Vec& factors) const override;
 
   const Planar2RParameters& parameters() const { return p_; }
+
+ protected:
+  Mat DoM(const Vec& q, ManipulatorData& data) const override;
+  Vec DoG(const Vec& q, ManipulatorData& data) const override;
+  Vec DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const override;
+  /// M⁻¹(τ − C q̇ − G) with the closed-form 2 x 2 Cholesky solve (bit for
+  /// bit Eigen's LLT, at a fraction of its cost).
+  Vec DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
+                        ManipulatorData& data) const override;
 
  private:
   Planar2RParameters p_;

@@ -28,11 +28,13 @@ void EnvelopeTrace::Observe(const StepRecord& r) {
 }
 
 LumpedDisturbanceMonitor::LumpedDisturbanceMonitor(const ClosedLoop& loop)
-    : loop_(loop), max_abs_(Vec::Zero(loop.dof())) {}
+    : loop_(loop),
+      nominal_data_(loop.controller->nominal().CreateData()),
+      max_abs_(Vec::Zero(loop.dof())) {}
 
 void LumpedDisturbanceMonitor::Observe(const StepRecord& r) {
   const Vec nominal =
-      loop_.controller->nominal().ForwardDynamics(r.q, r.qdot, r.tau_cmd, nominal_solver_);
+      loop_.controller->nominal().ForwardDynamics(r.q, r.qdot, r.tau_cmd, *nominal_data_);
   for (int i = 0; i < max_abs_.size(); ++i) {
     max_abs_(i) = std::max(max_abs_(i), std::abs(r.qddot(i) - nominal(i)));
   }

@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "tsm/common/spd_solver.h"
 #include "tsm/robust/sampling.h"
 #include "tsm/sim/metrics.h"
 #include "tsm/sim/simulator.h"
@@ -57,7 +56,7 @@ class LumpedDisturbanceMonitor final : public Observer {
 
  private:
   const ClosedLoop& loop_;
-  SpdSolver nominal_solver_;  ///< keeps the factor of M0 between calls
+  std::unique_ptr<ManipulatorData> nominal_data_;  ///< the nominal model's workspace
   Vec max_abs_;
 };
 

@@ -30,13 +30,13 @@ struct ClosedLoop {
   Vec PlantAcceleration(double t, const Vec& q, const Vec& qdot, const Vec& tau) const;
   /// The same with the disturbance value d = disturbance.Evaluate(t, dof())
   /// supplied by the caller (a simulation evaluates it once per instant) and
-  /// the run's own SPD solver (which keeps the factor of M between calls).
+  /// the run's own workspace of the plant (plant->CreateData()).
   Vec PlantAcceleration(const Vec& q, const Vec& qdot, const Vec& tau, const Vec& d,
-                        SpdSolver& solver) const {
+                        ManipulatorData& plant_data) const {
     if (disturbance.level == DisturbanceLevel::kTorque) {
-      return plant->ForwardDynamics(q, qdot, tau + d, solver);  // M q̈ + C q̇ + G = τ + τ_d
+      return plant->ForwardDynamics(q, qdot, tau + d, plant_data);  // M q̈ + C q̇ + G = τ + τ_d
     }
-    return plant->ForwardDynamics(q, qdot, tau, solver) + d;  // q̈ = M⁻¹(τ − C q̇ − G) + d
+    return plant->ForwardDynamics(q, qdot, tau, plant_data) + d;  // q̈ = M⁻¹(τ − C q̇ − G) + d
   }
 };
 

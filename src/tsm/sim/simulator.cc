@@ -58,48 +58,83 @@ SampledSchedule SampledScheduleOf(const SimulationOptions& o) {
 // generic_rk_algorithm: t + stage.c * dt).
 constexpr double kMidStage = 0.5, kEndStage = 1.0;
 
-// The integrator state [q; q̇] of an N-joint loop. A compile-time size lets
-// odeint use array_algebra (loops of known length, no resizing) and makes
-// the copies between the state and the joint vectors straight-line code; it
-// lives on the stack, so a step allocates nothing.
-template <int N>
-using State = std::array<double, 2 * N>;
+// The integrator state [q; q̇] of an n-joint loop: 2n doubles in a buffer
+// of fixed capacity, so a step allocates nothing. odeint sees a resizable
+// range (range_algebra over the 2n entries; see the traits below), so one
+// instantiation serves every joint count.
+class State {
+ public:
+  using value_type = double;
+  using iterator = double*;
+  using const_iterator = const double*;
 
-// q or q̇ of a state.
-template <int N>
-Vec Joints(const State<N>& x, int offset) {
-  Vec v(N);
-  for (int i = 0; i < N; ++i) v(i) = x[offset + i];
+  State() { v_.fill(0.0); }
+  explicit State(int n) : size_(2 * n) { v_.fill(0.0); }
+  double& operator[](int i) { return v_[i]; }
+  double operator[](int i) const { return v_[i]; }
+  const double* data() const { return v_.data(); }
+  iterator begin() { return v_.data(); }
+  iterator end() { return v_.data() + size_; }
+  const_iterator begin() const { return v_.data(); }
+  const_iterator end() const { return v_.data() + size_; }
+  int size() const { return size_; }
+  void resize(int size) { size_ = size; }
+
+ private:
+  std::array<double, 2 * kMaxDof + kMaxDof> v_;  ///< + kMaxDof: Joints() reads a whole capacity
+  int size_ = 0;
+};
+
+}  // namespace
+}  // namespace tsm
+
+// odeint's resizing of State: its temporaries take the size of the state.
+namespace boost::numeric::odeint {
+template <>
+struct is_resizeable<tsm::State> : boost::true_type {};
+template <>
+struct same_size_impl<tsm::State, tsm::State> {
+  static bool same_size(const tsm::State& a, const tsm::State& b) { return a.size() == b.size(); }
+};
+template <>
+struct resize_impl<tsm::State, tsm::State> {
+  static void resize(tsm::State& a, const tsm::State& b) { a.resize(b.size()); }
+};
+}  // namespace boost::numeric::odeint
+
+namespace tsm {
+namespace {
+
+// The n entries of a state from `offset`: q (offset 0) or q̇ (offset n).
+// Copies the whole capacity (kMaxDof entries, all initialised): a copy of
+// fixed length is a few vector moves, where one of runtime length becomes a
+// call to memcpy that costs more than copying a few joints.
+Vec Joints(const State& x, int offset, int n) {
+  Vec v(n);
+  std::copy_n(x.data() + offset, kMaxDof, v.data());
   return v;
 }
-template <int N>
-Vec Head(const State<N>& x) {
-  return Joints<N>(x, 0);
-}
-template <int N>
-Vec Tail(const State<N>& x) {
-  return Joints<N>(x, N);
-}
 
-// to = from for N-joint vectors, entry by entry (Eigen's assignment of such
-// short vectors is mostly the overhead of a call to memcpy).
-template <int N>
+// to = from for n-joint vectors, entry by entry, for the same reason (the
+// bound is fixed; entries past n are skipped, not read).
 void Assign(Vec& to, const Vec& from) {
-  to.resize(N);
-  for (int i = 0; i < N; ++i) to(i) = from(i);
+  const int n = static_cast<int>(from.size());
+  to.resize(n);
+  for (int i = 0; i < kMaxDof; ++i) {
+    if (i < n) to(i) = from(i);
+  }
 }
-template <int N>
 void Assign(ReferenceSample& to, const ReferenceSample& from) {
-  Assign<N>(to.q, from.q);
-  Assign<N>(to.qdot, from.qdot);
-  Assign<N>(to.qddot, from.qddot);
+  Assign(to.q, from.q);
+  Assign(to.qdot, from.qdot);
+  Assign(to.qddot, from.qddot);
 }
 
-// The values (for N joints) of a pure function of time at the last two
+// The values of a pure function of time at the last two
 // distinct instants asked for. One RK4 step evaluates the right-hand side at
 // t, twice at t + h/2 and at t + h, which is usually the next step's t; a
 // sampled run also observes at the sample instants. Per run, so never shared.
-template <int N, typename T>
+template <typename T>
 class InstantCache {
  public:
   template <typename Evaluate>
@@ -110,7 +145,7 @@ class InstantCache {
     Entry& e = entries_[next_];
     next_ = 1 - next_;
     e.t = t;
-    Assign<N>(e.value, evaluate(t));
+    Assign(e.value, evaluate(t));
     return e.value;
   }
 
@@ -123,9 +158,8 @@ class InstantCache {
   int next_ = 0;
 };
 
-// One run of an N-joint loop: owns the scratch state; the loop and options
-// are read-only.
-template <int N>
+// One run of an n-joint loop: owns the scratch state (the plant's and the
+// controller's workspaces among it); the loop and options are read-only.
 class Run {
  public:
   Run(const ClosedLoop& loop, const SimulationOptions& options,
@@ -133,19 +167,24 @@ class Run {
       : loop_(loop),
         opt_(options),
         observers_(observers),
+        n_(loop.dof()),
         noiseless_(options.noise_sigma_q.size() == 0 && options.noise_sigma_qdot.size() == 0),
-        rng_(options.noise_seed, /*stream=*/0x6d656173ULL) {
+        rng_(options.noise_seed, /*stream=*/0x6d656173ULL),
+        plant_data_(loop.plant->CreateData()),
+        controller_data_(loop.controller->CreateData()) {
     for (Vec* v : {&record_.q, &record_.qdot, &record_.ref.q, &record_.ref.qdot, &record_.ref.qddot,
                    &record_.e, &record_.edot, &record_.s, &record_.tau_cmd, &record_.tau,
                    &record_.disturbance, &record_.qddot}) {
-      v->resize(N);
+      v->resize(n_);
     }
   }
 
   SimulationResult Execute() {
-    State<N> x;
-    Eigen::Map<Eigen::VectorXd>(x.data(), N) = loop_.q0;
-    Eigen::Map<Eigen::VectorXd>(x.data() + N, N) = loop_.qdot0;
+    State x(n_);
+    for (int i = 0; i < n_; ++i) {
+      x[i] = loop_.q0(i);
+      x[n_ + i] = loop_.qdot0(i);
+    }
     if (opt_.implementation == Implementation::kSampled) {
       RunSampled(x);
     } else if (opt_.method == IntegratorMethod::kDopri5) {
@@ -162,26 +201,26 @@ class Run {
   }
 
   const Vec& DisturbanceAt(double t) {
-    return disturbance_.At(t, [this](double s) { return loop_.disturbance.Evaluate(s, N); });
+    return disturbance_.At(t, [this](double s) { return loop_.disturbance.Evaluate(s, n_); });
   }
 
   // The law at (t, q, q̇): the commanded τ and s of eq. (24), (13).
   ControlOutput Control(double t, const Vec& q, const Vec& qdot) {
-    return loop_.controller->Compute(q, qdot, ReferenceAt(t));
+    return loop_.controller->Compute(q, qdot, ReferenceAt(t), *controller_data_);
   }
 
   // dx/dt = [q̇; q̈] under the applied torque τ.
-  void Derivative(double t, const Vec& q, const Vec& qdot, const Vec& tau, State<N>& dxdt) {
-    const Vec qddot = loop_.PlantAcceleration(q, qdot, tau, DisturbanceAt(t), solver_);
-    for (int i = 0; i < N; ++i) {
+  void Derivative(double t, const Vec& q, const Vec& qdot, const Vec& tau, State& dxdt) {
+    const Vec qddot = loop_.PlantAcceleration(q, qdot, tau, DisturbanceAt(t), *plant_data_);
+    for (int i = 0; i < n_; ++i) {
       dxdt[i] = qdot(i);
-      dxdt[N + i] = qddot(i);
+      dxdt[n_ + i] = qddot(i);
     }
   }
 
   // The plant right-hand side with τ either evaluated (continuous) or held.
-  void Rhs(const State<N>& x, State<N>& dxdt, double t) {
-    const Vec q = Head<N>(x), qdot = Tail<N>(x);
+  void Rhs(const State& x, State& dxdt, double t) {
+    const Vec q = Joints(x, 0, n_), qdot = Joints(x, n_, n_);
     if (held_) {
       Derivative(t, q, qdot, held_tau_, dxdt);
     } else {
@@ -190,11 +229,11 @@ class Run {
   }
 
   auto System() {
-    return [this](const State<N>& x, State<N>& dxdt, double t) { Rhs(x, dxdt, t); };
+    return [this](const State& x, State& dxdt, double t) { Rhs(x, dxdt, t); };
   }
 
   // Checks the state after a step; false (and a status) when the run must end.
-  bool Healthy(const State<N>& x, double t) {
+  bool Healthy(const State& x, double t) {
     double largest = 0.0;
     for (double v : x) {
       if (!std::isfinite(v)) return Fail(SimulationStatus::kNonFinite, t, "non-finite state");
@@ -221,17 +260,17 @@ class Run {
   // the applied one, dxdt the derivative at (t, x) under tau. `s`, when
   // given, is eq. (13) already evaluated on the true state at t (the law's
   // own s when it saw the true state).
-  bool Observe(double t, const State<N>& x, const State<N>& dxdt, const Vec& tau_cmd,
-               const Vec& tau, const Vec* s = nullptr) {
+  bool Observe(double t, const State& x, const State& dxdt, const Vec& tau_cmd, const Vec& tau,
+               const Vec* s = nullptr) {
     StepRecord& r = record_;  // sized once; filled joint by joint
     const ReferenceSample& ref = ReferenceAt(t);
     const Vec& d = DisturbanceAt(t);
     const SlidingSurface& surface = loop_.controller->surface();
     r.t = t;
     bool finite = true;
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < n_; ++i) {
       r.q(i) = x[i];
-      r.qdot(i) = x[N + i];
+      r.qdot(i) = x[n_ + i];
       r.ref.q(i) = ref.q(i);
       r.ref.qdot(i) = ref.qdot(i);
       r.ref.qddot(i) = ref.qddot(i);
@@ -241,7 +280,7 @@ class Run {
       r.tau_cmd(i) = tau_cmd(i);
       r.tau(i) = tau(i);
       r.disturbance(i) = d(i);
-      r.qddot(i) = dxdt[N + i];
+      r.qddot(i) = dxdt[n_ + i];
       finite = finite && std::isfinite(tau_cmd(i));
     }
     if (!finite) return Fail(SimulationStatus::kNonFinite, t, "non-finite torque");
@@ -255,18 +294,18 @@ class Run {
   // at the start of the step, where the run also observes, so both come from
   // one evaluation of the law, handed to do_step instead of letting the
   // stepper evaluate it again.
-  bool ObserveContinuous(double t, const State<N>& x, State<N>& dxdt) {
-    const Vec q = Head<N>(x), qdot = Tail<N>(x);
+  bool ObserveContinuous(double t, const State& x, State& dxdt) {
+    const Vec q = Joints(x, 0, n_), qdot = Joints(x, n_, n_);
     const ControlOutput u = Control(t, q, qdot);
     const Vec tau = loop_.torque_limit.Apply(u.tau);
     Derivative(t, q, qdot, tau, dxdt);
     return Observe(t, x, dxdt, u.tau, tau, &u.s);
   }
 
-  void RunFixed(State<N>& x) {
+  void RunFixed(State& x) {
     const auto [steps, h] = FixedStepOf(opt_);
-    odeint::runge_kutta4<State<N>> stepper;
-    State<N> dxdt;
+    odeint::runge_kutta4<State> stepper;
+    State dxdt(n_);
     if (!ObserveContinuous(0.0, x, dxdt)) return;
     for (std::int64_t k = 0; k < steps; ++k) {
       stepper.do_step(System(), x, dxdt, k * h, h);
@@ -275,12 +314,12 @@ class Run {
     }
   }
 
-  void RunAdaptive(State<N>& x) {
+  void RunAdaptive(State& x) {
     auto controlled =
-        odeint::make_controlled(opt_.abs_tol, opt_.rel_tol, odeint::runge_kutta_dopri5<State<N>>());
-    odeint::runge_kutta4<State<N>> floor_stepper;
+        odeint::make_controlled(opt_.abs_tol, opt_.rel_tol, odeint::runge_kutta_dopri5<State>());
+    odeint::runge_kutta4<State> floor_stepper;
     double t = 0.0, h = std::min(opt_.dt, 1e-4);
-    State<N> dxdt;  // observed only: dopri5 keeps its own
+    State dxdt(n_);  // observed only: dopri5 keeps its own
     if (!ObserveContinuous(0.0, x, dxdt)) return;
     while (t < opt_.horizon) {
       h = std::min({h, opt_.dt, opt_.horizon - t});
@@ -311,26 +350,26 @@ class Run {
   // The law on the measurement at sample instant t; without noise its s is
   // the observed one. Leaves dx/dt at (t, x) under the new torque in `dxdt`
   // (the first RK4 stage of the step that follows).
-  bool SampleAndObserve(double t, const State<N>& x, State<N>& dxdt) {
-    Vec qm = Head<N>(x), qdotm = Tail<N>(x);
+  bool SampleAndObserve(double t, const State& x, State& dxdt) {
+    Vec qm = Joints(x, 0, n_), qdotm = Joints(x, n_, n_);
     AddNoise(qm, qdotm);
     const ControlOutput u = Control(t, qm, qdotm);
-    Assign<N>(held_cmd_, u.tau);
-    Assign<N>(held_tau_, loop_.torque_limit.Apply(u.tau));
+    Assign(held_cmd_, u.tau);
+    Assign(held_tau_, loop_.torque_limit.Apply(u.tau));
     Rhs(x, dxdt, t);
     return Observe(t, x, dxdt, held_cmd_, held_tau_, noiseless_ ? &u.s : nullptr);
   }
 
   // Observes between sample instants under the held torque; leaves dx/dt.
-  bool ObserveHeld(double t, const State<N>& x, State<N>& dxdt) {
+  bool ObserveHeld(double t, const State& x, State& dxdt) {
     Rhs(x, dxdt, t);
     return Observe(t, x, dxdt, held_cmd_, held_tau_);
   }
 
-  void RunSampled(State<N>& x) {
+  void RunSampled(State& x) {
     const SampledSchedule schedule = SampledScheduleOf(opt_);
-    odeint::runge_kutta4<State<N>> stepper;
-    State<N> dxdt;
+    odeint::runge_kutta4<State> stepper;
+    State dxdt(n_);
     held_ = true;
     for (std::int64_t k = 0; k < schedule.samples; ++k) {
       const SampledSchedule::Interval interval = schedule.Sample(k);
@@ -348,13 +387,15 @@ class Run {
   const ClosedLoop& loop_;
   const SimulationOptions& opt_;
   const std::vector<Observer*>& observers_;
+  const int n_;           ///< joints
   const bool noiseless_;  ///< the measurement is the true state
   Rng rng_;
   bool held_ = false;
-  Vec held_cmd_, held_tau_;  ///< commanded and applied τ of the current sample
-  InstantCache<N, ReferenceSample> reference_;
-  InstantCache<N, Vec> disturbance_;
-  SpdSolver solver_;  ///< keeps the factor of the plant's M between evaluations
+  Vec held_cmd_, held_tau_;                      ///< commanded and applied τ of the current sample
+  std::unique_ptr<ManipulatorData> plant_data_;  ///< the plant's workspace
+  std::unique_ptr<ManipulatorData> controller_data_;  ///< the nominal model's workspace
+  InstantCache<ReferenceSample> reference_;
+  InstantCache<Vec> disturbance_;
   StepRecord record_;
   SimulationResult result_;
 };
@@ -417,28 +458,15 @@ std::string ToString(SimulationStatus status) {
   return "unknown";
 }
 
-namespace {
-
-// Run<N> for N = loop.dof(), tried from N upwards.
-template <int N>
-SimulationResult RunWithDof(const ClosedLoop& loop, const SimulationOptions& options,
-                            const std::vector<Observer*>& observers) {
-  if (loop.dof() == N) return Run<N>(loop, options, observers).Execute();
-  if constexpr (N < kMaxDof) {
-    return RunWithDof<N + 1>(loop, options, observers);
-  } else {
-    throw InvalidArgument("plant", std::to_string(loop.dof()) + " joints; 1 to " +
-                                       std::to_string(kMaxDof) + " are supported");
-  }
-}
-
-}  // namespace
-
 SimulationResult Simulate(const ClosedLoop& loop, const SimulationOptions& options,
                           const std::vector<Observer*>& observers) {
   loop.Validate();
   options.Validate();
-  return RunWithDof<1>(loop, options, observers);
+  if (loop.dof() < 1 || loop.dof() > kMaxDof) {
+    throw InvalidArgument("plant", std::to_string(loop.dof()) + " joints; 1 to " +
+                                       std::to_string(kMaxDof) + " are supported");
+  }
+  return Run(loop, options, observers).Execute();
 }
 
 }  // namespace tsm

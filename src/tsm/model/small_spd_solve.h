@@ -1,13 +1,14 @@
 #pragma once
-// Solve A x = b for a symmetric positive definite A (an inertia matrix) by
-// Cholesky factorisation A = L Lᵀ, as Eigen's LLT does.
+// Solve A x = b for the 1 x 1 or 2 x 2 inertia matrix of a small hand-coded
+// model by Cholesky factorisation A = L Lᵀ, as Eigen's LLT does: the
+// two-joint models' shortcut (Manipulator's generic forward dynamics uses
+// Eigen's LLT, whose dynamic-size overhead dwarfs the arithmetic of a
+// 2 x 2 matrix).
 //
-// For n = 1 and n = 2 the factorisation and the two triangular solves are
-// written out: Eigen's dynamic-size LLT costs far more than the arithmetic
-// for a 2 x 2 matrix. The closed forms perform Eigen's operations in Eigen's
-// order (llt_inplace::unblocked, then triangular_solve_vector for L and Lᵀ,
+// The factorisation and the two triangular solves are written out. The closed forms perform Eigen's
+// operations in Eigen's order (llt_inplace::unblocked, then triangular_solve_vector for L and Lᵀ,
 // which skip the division of a zero entry), so the result is bit-identical
-// to A.llt().solve(b); tests/common/spd_solve_test.cc checks that. Like
+// to A.llt().solve(b); tests/model/small_spd_solve_test.cc checks that. Like
 // Eigen, only the lower triangle of A is read. When the factorisation breaks
 // down (A not positive definite, or NaN) the general LLT is used, so even
 // that case matches.
@@ -16,7 +17,7 @@
 #include "tsm/common/types.h"
 
 namespace tsm {
-namespace spd_detail {
+namespace small_spd {
 
 // Eigen's triangular solves leave a zero entry as it is instead of dividing it.
 inline void DivideUnlessZero(double& x, double d) {
@@ -94,18 +95,18 @@ inline bool FactorSmall(const Mat& a, SmallFactor& f) {
   return (a.rows() == 1 && Factor1(a, f)) || (a.rows() == 2 && Factor2(a, f));
 }
 
-}  // namespace spd_detail
+}  // namespace small_spd
 
 /// x = A⁻¹ b for a symmetric positive definite A, equal bit for bit to
 /// A.llt().solve(b). b may be an expression (e.g. τ − C q̇ − G): the closed
 /// forms read its entries one at a time instead of materialising it, which
 /// also spares a vector load of entries just stored one by one.
 template <typename Rhs>
-Vec SolveSpd(const Mat& a, const Eigen::MatrixBase<Rhs>& b) {
+Vec SolveSmallSpd(const Mat& a, const Eigen::MatrixBase<Rhs>& b) {
   Vec x;
-  spd_detail::SmallFactor f;
-  if (spd_detail::FactorSmall(a, f)) {
-    spd_detail::Substitute(static_cast<int>(a.rows()), f, b, x);
+  small_spd::SmallFactor f;
+  if (small_spd::FactorSmall(a, f)) {
+    small_spd::Substitute(static_cast<int>(a.rows()), f, b, x);
   } else {
     x = a.llt().solve(b);
   }
