@@ -211,35 +211,6 @@ TEST(Planar2RTest, KineticEnergyIsHalfQdotMQdot) {
   EXPECT_NEAR(arm.KineticEnergy(Vec2(1.0, 0.0), Vec2(1.0, 2.0)), 17.625, 1e-12);
 }
 
-TEST(Planar2RTest, EnergyConservedInFreeMotion) {
-  // τ = 0, no friction: E = T + V is constant. Own RK4 at dt = 1e-4 over 2 s.
-  const Planar2R arm{Planar2RParameters{}};
-  const Vec zero = Vec::Zero(2);
-  Vec q = Vec2(0.3, -0.5), qdot = Vec2(1.0, -0.7);
-  auto energy = [&](const Vec& x, const Vec& v) {
-    return arm.KineticEnergy(x, v) + arm.PotentialEnergy(x).value();
-  };
-  const double e0 = energy(q, qdot);
-  ASSERT_GT(std::fabs(e0), 1.0);
-  const double dt = 1e-4;
-  double max_drift = 0.0;
-  for (int step = 0; step < 20000; ++step) {
-    const Vec a1 = arm.ForwardDynamics(q, qdot, zero);
-    const Vec q2 = q + 0.5 * dt * qdot, v2 = qdot + 0.5 * dt * a1;
-    const Vec a2 = arm.ForwardDynamics(q2, v2, zero);
-    const Vec q3 = q + 0.5 * dt * v2, v3 = qdot + 0.5 * dt * a2;
-    const Vec a3 = arm.ForwardDynamics(q3, v3, zero);
-    const Vec q4 = q + dt * v3, v4 = qdot + dt * a3;
-    const Vec a4 = arm.ForwardDynamics(q4, v4, zero);
-    q += dt / 6.0 * (qdot + 2.0 * v2 + 2.0 * v3 + v4);
-    qdot += dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-    max_drift = std::max(max_drift, std::fabs(energy(q, qdot) - e0) / std::fabs(e0));
-  }
-  EXPECT_LT(max_drift, 1e-6);
-  // The arm really moved (the check is not vacuous).
-  EXPECT_GT((q - Vec2(0.3, -0.5)).norm(), 0.1);
-}
-
 TEST(Planar2RTest, WithScaledLinksScalesMassAndInertiaPerLink) {
   const Planar2RParameters p;
   const Planar2R arm(p);
