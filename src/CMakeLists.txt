@@ -10,6 +10,8 @@ add_library(tsm_core
   tsm/reference/quintic_reference.cc
   tsm/reference/tabulated_reference.cc
   tsm/control/sliding_surface.cc
+  tsm/control/law_descriptor.cc
+  tsm/control/law_registry.cc
   tsm/control/reaching_laws/discontinuous.cc
   tsm/control/reaching_laws/boundary_layer.cc
   tsm/control/reaching_laws/continuous.cc

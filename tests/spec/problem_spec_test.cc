@@ -43,12 +43,13 @@ TEST(ProblemSpec, LoadsThePaperFig4Spec) {
   EXPECT_EQ(spec.controller.law, "continuous_tsm");
   EXPECT_EQ(spec.controller.beta, V2(0.5, 0.5));
   EXPECT_EQ(spec.controller.gamma, V2(1.48, 1.48));
-  ASSERT_TRUE(spec.controller.k1 && spec.controller.k2 && spec.controller.rho);
-  EXPECT_EQ(*spec.controller.k1, V2(16, 16));
-  EXPECT_EQ(*spec.controller.k2, V2(16, 16));
-  EXPECT_EQ(*spec.controller.rho, V2(0.2, 0.2));
-  EXPECT_FALSE(spec.controller.k);
-  EXPECT_FALSE(spec.controller.epsilon);
+  const ControllerSpec& c = spec.controller;
+  ASSERT_TRUE(c.Find("k1") && c.Find("k2") && c.Find("rho"));
+  EXPECT_EQ(*c.Find("k1"), V2(16, 16));
+  EXPECT_EQ(*c.Find("k2"), V2(16, 16));
+  EXPECT_EQ(*c.Find("rho"), V2(0.2, 0.2));
+  EXPECT_FALSE(c.Find("k"));
+  EXPECT_FALSE(c.Find("epsilon"));
   EXPECT_EQ(spec.eta1, V2(1, 1));
   EXPECT_EQ(spec.eta2, V2(1, 1));
   EXPECT_EQ(spec.eta3, V2(0.1, 0.1));
@@ -137,9 +138,9 @@ TEST(ProblemSpec, ScalarIsBroadcastToEveryJoint) {
   const ProblemSpec spec = ParseProblemSpec(j, "x.json");
   EXPECT_EQ(spec.controller.beta, V2(0.5, 0.5));
   EXPECT_EQ(spec.controller.gamma, V2(1.5, 1.5));
-  EXPECT_EQ(*spec.controller.k1, V2(16, 16));
-  EXPECT_EQ(*spec.controller.k2, V2(16, 16));
-  EXPECT_EQ(*spec.controller.rho, V2(0.2, 0.2));
+  EXPECT_EQ(*spec.controller.Find("k1"), V2(16, 16));
+  EXPECT_EQ(*spec.controller.Find("k2"), V2(16, 16));
+  EXPECT_EQ(*spec.controller.Find("rho"), V2(0.2, 0.2));
   EXPECT_EQ(spec.q_error, V2(0.001, 0.001));
   EXPECT_EQ(spec.qdot_error, V2(0.01, 0.01));
   EXPECT_EQ(Values(spec.resolved["controller"]["gamma"]), (std::vector<double>{1.5, 1.5}));
@@ -256,6 +257,24 @@ TEST(ProblemSpec, TheSpecsOwnLawIsCheckedAtLoadTime) {
   j["controller"]["law"] = "pid";
   EXPECT_TRUE(
       RejectsAt(j, "/controller/law", {"expected one of", "\"continuous_tsm\"", "\"pid\""}));
+}
+
+TEST(ProblemSpec, ControllerKeysComeFromTheLawRegistry) {
+  // Unknown keys name the chosen law's parameters; every registered law's
+  // parameters are accepted and range-checked by their descriptor when given.
+  nlohmann::json j = Fig4();
+  j["controller"]["k3"] = 1.0;
+  EXPECT_TRUE(
+      RejectsAt(j, "/controller/k3",
+                {"unknown key \"k3\"", "law continuous_tsm takes k1, k2, rho with beta, gamma",
+                 "allowed here: ", "epsilon"}));
+  j = Fig4();
+  j["controller"]["epsilon"] = {0.05, -1.0};  // boundary-layer gain, not used by the spec's law
+  EXPECT_TRUE(RejectsAt(j, "/controller/epsilon", {"epsilon[1]: -1 must be finite and > 0"}));
+  j["controller"]["epsilon"] = 0.05;
+  const ProblemSpec spec = ParseProblemSpec(j, "x.json");
+  ASSERT_TRUE(spec.controller.Find("epsilon"));
+  EXPECT_EQ(*spec.controller.Find("epsilon"), V2(0.05, 0.05));
 }
 
 TEST(ProblemSpec, SBandIsOptionalAndPositive) {

@@ -17,12 +17,14 @@ TEST(FeasibilityTest, PaperTaskIsFeasibleAndTheBoxShrinksByEq35) {
   // Δ1 = 3/(k1 − 1) >= 3/59 at k1 <= 60 cannot reach Δ_required ≈ 4.4e-4, so
   // Δ2 must (eq. 35): k2 >= η2 + d̄/Δ^ρ at the smallest ρ of the box.
   EXPECT_FALSE(r.shrunk.empty());
-  EXPECT_GT(r.box.k2.lo, setup.options.box.k2.lo);
-  const double beta = setup.options.box.beta.hi, eta3 = 0.1;
-  const double delta_q = 0.001 / (beta / (beta - eta3) + 1.0);                        // eq. (42)
-  const double delta_v = (beta - eta3) * std::pow(0.01, setup.options.box.gamma.lo);  // eq. (41)
-  const double k2_min = 1.0 + 3.0 / std::pow(std::min(delta_q, delta_v), setup.options.box.rho.lo);
-  EXPECT_NEAR(r.box.k2.lo, k2_min, 1e-9 * k2_min);
+  EXPECT_GT(r.box.at("k2").lo, setup.options.box.at("k2").lo);
+  const double beta = setup.options.box.at("beta").hi, eta3 = 0.1;
+  const double delta_q = 0.001 / (beta / (beta - eta3) + 1.0);  // eq. (42)
+  const double delta_v =
+      (beta - eta3) * std::pow(0.01, setup.options.box.at("gamma").lo);  // eq. (41)
+  const double k2_min =
+      1.0 + 3.0 / std::pow(std::min(delta_q, delta_v), setup.options.box.at("rho").lo);
+  EXPECT_NEAR(r.box.at("k2").lo, k2_min, 1e-9 * k2_min);
 }
 
 TEST(FeasibilityTest, InfeasibleTaskSaysWhichBoundFailsAndByHowMuch) {

@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "tsm/control/law_registry.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/trajectory_csv.h"
 #include "tsm/report/convergence_check.h"
@@ -21,8 +22,7 @@ Runner AddSimulateCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("simulate", "One closed-loop run of the spec's controller");
   cmd->add_option("spec", opt->spec, "Problem spec (JSON)")->required();
-  cmd->add_option("--law", opt->law, "Override the spec's law")
-      ->check(CLI::IsMember({"discontinuous_tsm", "boundary_layer_tsm", "continuous_tsm"}));
+  cmd->add_option("--law", opt->law, "Override the spec's law")->check(CLI::IsMember(LawNames()));
   cmd->add_option("--csv", opt->csv, "Write the trajectory to this CSV file");
   cmd->add_flag("--json", opt->json, "Print JSON instead of a table");
   cmd->add_option("--gains", opt->gains,

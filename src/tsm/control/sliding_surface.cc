@@ -13,11 +13,19 @@ SlidingSurface::SlidingSurface(Vec beta, Vec gamma)
                                        " values (one per joint), got " +
                                        std::to_string(gamma_.size()));
   }
+  const std::vector<LawParameter>& p = Parameters();
   for (int i = 0; i < dof(); ++i) {
     const std::string idx = "[" + std::to_string(i) + "]";
-    RequireGreater("beta" + idx, beta_(i), 0.0);
-    RequireOpenInterval("gamma" + idx, gamma_(i), 1.0, 2.0);
+    p[0].Check("beta" + idx, beta_(i));
+    p[1].Check("gamma" + idx, gamma_(i));
   }
+}
+
+const std::vector<LawParameter>& SlidingSurface::Parameters() {
+  static const std::vector<LawParameter> p = {
+      OpenRange("beta", "s^gamma rad^(1-gamma)", 0.0, kInfinity, {0.12, 2.0}),
+      OpenRange("gamma", "1", 1.0, 2.0, {1.05, 1.95})};  // 1 < γ < 2, eq. (13)
+  return p;
 }
 
 Vec SlidingSurface::s(const Vec& e, const Vec& edot) const {

@@ -1,8 +1,11 @@
 #pragma once
 // Non-singular terminal sliding surface, eq. (13):
 //   s = q̃ + β sig(q̃̇)^γ,   β > 0, 1 < γ < 2 (per joint).
+#include <vector>
+
 #include "tsm/common/signed_power.h"
 #include "tsm/common/types.h"
+#include "tsm/control/law_descriptor.h"
 
 namespace tsm {
 
@@ -11,6 +14,9 @@ class SlidingSurface {
   /// Throws InvalidArgument naming beta[i] or gamma[i] when β <= 0 or γ ∉ (1, 2),
   /// or when the sizes differ.
   SlidingSurface(Vec beta, Vec gamma);
+  /// β and γ declared like a reaching law's parameters (ranges, units,
+  /// scale), for the tuner; β first.
+  static const std::vector<LawParameter>& Parameters();
 
   int dof() const { return static_cast<int>(beta_.size()); }
   /// s, eq. (13).

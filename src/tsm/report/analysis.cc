@@ -23,7 +23,8 @@ Vec LumpedDisturbanceBound(const ProblemSpec& spec) {
 Analysis Analyze(const ProblemSpec& spec) {
   const ControllerSpec& c = spec.controller;
   const JsonNode controller(spec.resolved["controller"], spec.file, "/controller");
-  if (!c.k1 || !c.k2 || !c.rho) {
+  const Vec *k1 = c.Find("k1"), *k2 = c.Find("k2"), *rho = c.Find("rho");
+  if (!k1 || !k2 || !rho) {
     controller.Fail(
         "the analytic bounds (eqs. 33-42) are for the continuous law (45): "
         "k1, k2 and rho are required");
@@ -36,7 +37,7 @@ Analysis Analyze(const ProblemSpec& spec) {
   Analysis a;
   for (int i = 0; i < spec.dof; ++i) {
     JointAnalysis j{};
-    j.design = {d_bar(i),   (*c.k1)(i),   (*c.k2)(i),   (*c.rho)(i), c.beta(i),
+    j.design = {d_bar(i),   (*k1)(i),     (*k2)(i),     (*rho)(i),   c.beta(i),
                 c.gamma(i), spec.eta1(i), spec.eta2(i), spec.eta3(i)};
     j.signal_bound = signal_bound(i);
     AtNode(JsonNode(spec.resolved.at("margins"), spec.file, "/margins"),

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "tsm/control/law_registry.h"
 #include "tsm/report/analysis.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/json_node.h"
@@ -10,12 +11,18 @@
 namespace tsm {
 namespace {
 
+// The law's parameters in its descriptor's order, then β, γ (eq. 13).
+std::vector<std::string> GainNames(const std::string& law) {
+  std::vector<std::string> names = FindLaw(law)->ParameterNames();
+  names.push_back("beta");
+  names.push_back("gamma");
+  return names;
+}
+
 nlohmann::json GainsJson(const Gains& g) {
-  return {{"k1", ToJson(g.k1)},
-          {"k2", ToJson(g.k2)},
-          {"rho", ToJson(g.rho)},
-          {"beta", ToJson(g.beta)},
-          {"gamma", ToJson(g.gamma)}};
+  nlohmann::json out = nlohmann::json::object();
+  for (const std::string& name : GainNames(g.law)) out[name] = ToJson(g.Get(name));
+  return out;
 }
 
 nlohmann::json PerJoint(const std::vector<JointMetrics>& joints,
@@ -44,19 +51,15 @@ nlohmann::json ScenarioJson(const ScenarioOutcome& s, double step) {
 }
 
 nlohmann::json BoxJson(const SearchBox& b) {
-  return {{"k1", {b.k1.lo, b.k1.hi}},
-          {"k2", {b.k2.lo, b.k2.hi}},
-          {"rho", {b.rho.lo, b.rho.hi}},
-          {"beta", {b.beta.lo, b.beta.hi}},
-          {"gamma", {b.gamma.lo, b.gamma.hi}}};
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [name, in] : b) out[name] = {in.lo, in.hi};
+  return out;
 }
 
 ProblemSpec WithGains(const ProblemSpec& spec, const Gains& g) {
   ProblemSpec s = spec;
-  s.controller.law = "continuous_tsm";
-  s.controller.k1 = g.k1;
-  s.controller.k2 = g.k2;
-  s.controller.rho = g.rho;
+  s.controller.law = g.law;
+  for (const auto& [name, v] : g.law_gains) s.controller.gains[name] = v;
   s.controller.beta = g.beta;
   s.controller.gamma = g.gamma;
   return s;
@@ -89,11 +92,10 @@ nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
   }
   nlohmann::json out = {
       {"spec", spec.name},
-      {"law", "continuous_tsm"},
+      {"law", g.law},
       {"gains", GainsJson(g)},
       {"margins",
        {{"eta1", ToJson(spec.eta1)}, {"eta2", ToJson(spec.eta2)}, {"eta3", ToJson(spec.eta3)}}},
-      {"bounds", {{"joints", ToJson(Analyze(WithGains(spec, g)))["joints"]}}},
       {"verification", verification},
       {"margins_left", margins_left},
       {"objective", {{"name", setup.problem.weights.Name()}, {"value", final_eval.objective}}},
@@ -107,6 +109,9 @@ nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
       {"tuning", setup.resolved},
       {"version", TSM_VERSION},
   };
+  if (FindLaw(g.law)->paper_bounds_apply) {  // eqs. (33)-(42) for the tuned gains
+    out["bounds"] = {{"joints", ToJson(Analyze(WithGains(spec, g)))["joints"]}};
+  }
   if (baseline) {
     out["baseline"] = {
         {"gains", GainsJson(baseline->gains)},
@@ -149,11 +154,9 @@ std::string TuningSummary(const ProblemSpec& spec, const TuningSetup& setup, con
     out += line + "\n";
   };
   const Gains* b = baseline ? &baseline->gains : nullptr;
-  row("k1", g.k1, b ? &b->k1 : nullptr);
-  row("k2", g.k2, b ? &b->k2 : nullptr);
-  row("rho", g.rho, b ? &b->rho : nullptr);
-  row("beta", g.beta, b ? &b->beta : nullptr);
-  row("gamma", g.gamma, b ? &b->gamma : nullptr);
+  for (const std::string& name : GainNames(g.law)) {
+    row(name.c_str(), g.Get(name), b ? &b->Get(name) : nullptr);
+  }
   const Evaluation& v = r.verification.front().evaluation;
   out += "  objective " + setup.problem.weights.Name() + ": " + FormatNumber(v.objective);
   if (baseline) {
@@ -185,12 +188,12 @@ std::string TuningSummary(const ProblemSpec& spec, const TuningSetup& setup, con
 void ApplyGainsFile(const std::string& path, ProblemSpec& spec) {
   const nlohmann::json json = ReadJsonFile(path);
   const JsonNode root(json, path);
-  if (const auto law = root.Find("law")) {
-    if (law->String() != "continuous_tsm") law->Expected("\"continuous_tsm\"");
-  }
+  // Files without "law" predate other tuned laws: they hold continuous_tsm.
+  const std::string law = root.Has("law") ? root.At("law").Choice(LawNames()) : "continuous_tsm";
+  const std::vector<std::string> names = GainNames(law);
   const JsonNode gains = root.At("gains");
-  gains.RequireKeys({"k1", "k2", "rho", "beta", "gamma"});
-  auto get = [&](const char* key) {
+  gains.RequireKeys(names);
+  auto get = [&](const std::string& key) {
     const JsonNode node = gains.At(key);
     if (!node.value().is_array() || static_cast<int>(node.ArraySize()) != spec.dof) {
       node.Expected(std::to_string(spec.dof) + " values (the spec " + spec.file + " has " +
@@ -198,17 +201,18 @@ void ApplyGainsFile(const std::string& path, ProblemSpec& spec) {
     }
     return node.PerJoint(spec.dof);
   };
-  const Gains g{get("k1"), get("k2"), get("rho"), get("beta"), get("gamma")};
+  Gains g{law, {}, Vec(), Vec()};
+  for (const std::string& name : names) g.Set(name, get(name));  // descriptor order
   ProblemSpec s = WithGains(spec, g);
   AtNode(gains, [&] {
-    MakeReachingLaw(s, "continuous_tsm");
+    FindLaw(law)->factory(g.law_gains);
     SlidingSurface(g.beta, g.gamma);
   });
   spec = s;
-  spec.resolved["controller"] = {{"law", "continuous_tsm"}, {"k1", ToJson(g.k1)},
-                                 {"k2", ToJson(g.k2)},      {"rho", ToJson(g.rho)},
-                                 {"beta", ToJson(g.beta)},  {"gamma", ToJson(g.gamma)},
-                                 {"gains_file", path}};
+  nlohmann::json controller = GainsJson(g);
+  controller["law"] = law;
+  controller["gains_file"] = path;
+  spec.resolved["controller"] = controller;
 }
 
 }  // namespace tsm

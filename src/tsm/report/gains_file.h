@@ -21,9 +21,9 @@ nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
 std::string TuningSummary(const ProblemSpec& spec, const TuningSetup& setup,
                           const TuningResult& result, const std::optional<Evaluation>& baseline);
 
-/// Replaces the spec's controller by the gains of a gains file (law
-/// continuous_tsm). Throws SpecError naming the gains file and the JSON path
-/// when it is malformed or for another joint count.
+/// Replaces the spec's controller by the gains of a gains file (any
+/// registered law; a file without "law" holds continuous_tsm). Throws SpecError naming the gains
+/// file and the JSON path when it is malformed or for another joint count.
 void ApplyGainsFile(const std::string& path, ProblemSpec& spec);
 
 }  // namespace tsm

@@ -1,5 +1,6 @@
 #include "tsm/report/robust_study.h"
 
+#include "tsm/control/law_registry.h"
 #include "tsm/reference/tabulated_reference.h"
 #include "tsm/report/analysis.h"
 #include "tsm/report/spec_simulation.h"
@@ -34,7 +35,7 @@ std::vector<double> SettlingEstimate(const ProblemSpec& spec, const SamplingConf
 /// the bounds.
 nlohmann::json AnalyticBounds(const ProblemSpec& spec, const std::string& law,
                               const SamplingConfig& sampling) {
-  if (law != "continuous_tsm") return nullptr;
+  if (!FindLaw(law)->paper_bounds_apply) return nullptr;
   try {
     const Analysis a = Analyze(spec);
     nlohmann::json d_bar, delta, q_bound, qdot_bound;

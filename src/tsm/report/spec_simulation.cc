@@ -16,7 +16,7 @@ Vec SBand(const ProblemSpec& spec) {
   if (spec.s_band) return *spec.s_band;
   Vec band = Vec::Constant(spec.dof, 1e-6);
   const ControllerSpec& c = spec.controller;
-  if (!c.k1 || !c.k2 || !c.rho) return band;
+  if (!c.Find("k1") || !c.Find("k2") || !c.Find("rho")) return band;
   try {
     const Analysis a = Analyze(spec);
     for (int i = 0; i < spec.dof; ++i) {

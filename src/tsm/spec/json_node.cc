@@ -105,11 +105,15 @@ std::string JsonNode::String() const {
 }
 
 std::string JsonNode::Choice(std::initializer_list<const char*> choices) const {
+  return Choice(std::vector<std::string>(choices.begin(), choices.end()));
+}
+
+std::string JsonNode::Choice(const std::vector<std::string>& choices) const {
   std::string list;
-  for (const char* c : choices) list += std::string(list.empty() ? "" : " | ") + "\"" + c + "\"";
+  for (const std::string& c : choices) list += (list.empty() ? "" : " | ") + ("\"" + c + "\"");
   if (!value_->is_string()) Expected("one of " + list);
   const std::string v = value_->get<std::string>();
-  for (const char* c : choices) {
+  for (const std::string& c : choices) {
     if (v == c) return v;
   }
   Expected("one of " + list);

@@ -41,6 +41,7 @@ class JsonNode {
   std::string String() const;
   /// One of `choices`.
   std::string Choice(std::initializer_list<const char*> choices) const;
+  std::string Choice(const std::vector<std::string>& choices) const;
   bool Bool() const;
   /// n numbers, or one number meaning the same value on every joint.
   Vec PerJoint(int n) const;

@@ -5,9 +5,7 @@
 #include <sstream>
 
 #include "tsm/common/error.h"
-#include "tsm/control/reaching_laws/boundary_layer.h"
-#include "tsm/control/reaching_laws/continuous.h"
-#include "tsm/control/reaching_laws/discontinuous.h"
+#include "tsm/control/law_registry.h"
 #include "tsm/spec/json_vec.h"
 #include "tsm/spec/sections.h"
 
@@ -37,8 +35,8 @@ void ParseMargins(const std::optional<JsonNode>& node, ProblemSpec& spec, nlohma
     if (node->Has("eta3")) spec.eta3 = PositivePerJoint(node->At("eta3"), n);
   }
   // eta < gain, eqs. (29), (30), (40); checked here so that every command rejects them.
-  auto below = [&](const char* eta_name, const Vec& eta, const char* gain_name,
-                   const std::optional<Vec>& gain, const char* eq) {
+  auto below = [&](const char* eta_name, const Vec& eta, const char* gain_name, const Vec* gain,
+                   const char* eq) {
     if (!gain) return;
     const bool given = node && node->Has(eta_name);
     for (int i = 0; i < n; ++i) {
@@ -50,9 +48,9 @@ void ParseMargins(const std::optional<JsonNode>& node, ProblemSpec& spec, nlohma
                           gain_name + "[" + std::to_string(i) + "] = " + FormatValue((*gain)(i)));
     }
   };
-  below("eta1", spec.eta1, "k1", spec.controller.k1, "eq. 29");
-  below("eta2", spec.eta2, "k2", spec.controller.k2, "eq. 30");
-  below("eta3", spec.eta3, "beta", spec.controller.beta, "0 < eta3 < beta, eq. 40");
+  below("eta1", spec.eta1, "k1", spec.controller.Find("k1"), "eq. 29");
+  below("eta2", spec.eta2, "k2", spec.controller.Find("k2"), "eq. 30");
+  below("eta3", spec.eta3, "beta", &spec.controller.beta, "0 < eta3 < beta, eq. 40");
   echo = {{"eta1", ToJson(spec.eta1)}, {"eta2", ToJson(spec.eta2)}, {"eta3", ToJson(spec.eta3)}};
 }
 
@@ -184,24 +182,16 @@ std::shared_ptr<const ReachingLaw> MakeReachingLaw(const ProblemSpec& spec,
   const ControllerSpec& c = spec.controller;
   const nlohmann::json& raw = spec.resolved["controller"];
   const JsonNode node(raw, spec.file, "/controller");
-  auto need = [&](const std::optional<Vec>& v, const char* key) -> const Vec& {
-    if (!v) node.Fail("law \"" + law + "\" needs \"" + key + "\" (missing)");
-    return *v;
-  };
-  return AtNode(node, [&]() -> std::shared_ptr<const ReachingLaw> {
-    if (law == "continuous_tsm") {
-      return std::make_shared<const ContinuousReaching>(
-          ContinuousGains{need(c.k1, "k1"), need(c.k2, "k2"), need(c.rho, "rho")});
-    }
-    if (law == "boundary_layer_tsm") {
-      const Vec& k = need(c.k, "k");  // in order: argument evaluation order is unspecified
-      return std::make_shared<const BoundaryLayerReaching>(k, need(c.epsilon, "epsilon"));
-    }
-    if (law == "discontinuous_tsm")
-      return std::make_shared<const DiscontinuousReaching>(need(c.k, "k"));
-    node.Fail("unknown law \"" + law +
-              "\" (expected discontinuous_tsm | boundary_layer_tsm | continuous_tsm)");
-  });
+  const LawDescriptor* descriptor = FindLaw(law);
+  if (!descriptor) {
+    std::string names;
+    for (const std::string& name : LawNames()) names += (names.empty() ? "" : " | ") + name;
+    node.Fail("unknown law \"" + law + "\" (expected " + names + ")");
+  }
+  for (const LawParameter& p : descriptor->parameters) {
+    if (!c.Find(p.name)) node.Fail("law \"" + law + "\" needs \"" + p.name + "\" (missing)");
+  }
+  return AtNode(node, [&] { return descriptor->factory(c.gains); });
 }
 
 ClosedLoop MakeClosedLoop(const ProblemSpec& spec, const std::string& law) {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "tsm/control/law_descriptor.h"
 #include "tsm/control/reaching_law.h"
 #include "tsm/model/manipulator.h"
 #include "tsm/model/torque_limit.h"
@@ -20,11 +21,14 @@ namespace tsm {
 /// than the spec's own may be selected (e.g. `simulate --law`) when their
 /// gains are present.
 struct ControllerSpec {
-  std::string law;  ///< "discontinuous_tsm" | "boundary_layer_tsm" | "continuous_tsm"
+  std::string law;  ///< a registered law (control/law_registry.h)
   Vec beta, gamma;  ///< sliding surface, eq. (13)
-  std::optional<Vec> k1, k2, rho;  ///< continuous law (45)
-  std::optional<Vec> k;            ///< laws (43), (44)
-  std::optional<Vec> epsilon;      ///< boundary layer (44)
+  LawGains gains;   ///< every registered law's parameters the spec gives, by name
+  /// The gain called `name`, or null when the spec does not give it.
+  const Vec* Find(const std::string& name) const {
+    const auto it = gains.find(name);
+    return it == gains.end() ? nullptr : &it->second;
+  }
 };
 
 struct DisturbanceSpec {

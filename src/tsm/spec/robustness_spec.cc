@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "tsm/control/law_registry.h"
 #include "tsm/spec/json_node.h"
 #include "tsm/spec/json_vec.h"
 
@@ -156,8 +157,7 @@ void ParseLaws(const std::optional<JsonNode>& node, const ProblemSpec& spec, Rob
   if (node) {
     for (size_t i = 0; i < node->ArraySize(); ++i) {
       const JsonNode law = node->Element(i);
-      const std::string name =
-          law.Choice({"discontinuous_tsm", "boundary_layer_tsm", "continuous_tsm"});
+      const std::string name = law.Choice(LawNames());
       try {
         MakeReachingLaw(spec, name);
       } catch (const SpecError& e) {

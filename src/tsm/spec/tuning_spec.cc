@@ -1,8 +1,11 @@
 #include "tsm/spec/tuning_spec.h"
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 
+#include "tsm/control/law_registry.h"
+#include "tsm/control/sliding_surface.h"
 #include "tsm/report/analysis.h"
 #include "tsm/spec/json_node.h"
 #include "tsm/spec/json_vec.h"
@@ -17,41 +20,69 @@ Interval ParseInterval(const std::optional<JsonNode>& node, Interval fallback) {
   return {v[0], v[1]};
 }
 
+// The margin η called `name` ("eta1", "eta2"; a LawParameter's margin).
+const Vec& Margin(const ProblemSpec& spec, const std::string& name) {
+  return name == "eta1" ? spec.eta1 : name == "eta2" ? spec.eta2 : spec.eta3;
+}
+
+// Where an interval for `p` must lie, and why: above its margin when the
+// paper's bounds apply (eqs. 29, 30, 40), else inside its declared range;
+// infinite ends are capped at `cap` so that a log scale stays finite.
+struct Allowed {
+  double lo, hi;
+  std::string why;
+};
+
+Allowed AllowedInterval(const LawParameter& p, const ProblemSpec& spec, bool paper, double cap) {
+  const bool margin = paper && !p.margin.empty();
+  Allowed a{margin ? std::max(p.lo, Margin(spec, p.margin).maxCoeff()) : p.lo,
+            std::isinf(p.hi) ? cap : p.hi, ""};
+  if (margin) {
+    a.why = p.name + " > " + p.margin;
+  } else if (std::isinf(p.hi)) {
+    a.why = p.name + " > " + FormatValue(p.lo);
+  } else {
+    a.why = FormatValue(p.lo) + " < " + p.name + " < " + FormatValue(p.hi);
+  }
+  return a;
+}
+
 SearchBox ParseBox(const std::optional<JsonNode>& node, const ProblemSpec& spec,
-                   nlohmann::json& echo) {
-  // Defaults: a sensible box inside 1 < γ < 2, 0 < ρ < 1, β > η3, k1 > η1, k2 > η2.
-  SearchBox box{{1.05 * spec.eta1.maxCoeff(), 60.0},
-                {1.05 * spec.eta2.maxCoeff(), 200.0},
-                {0.02, 0.9},
-                {1.2 * spec.eta3.maxCoeff(), std::max(2.0, 2.0 * spec.eta3.maxCoeff())},
-                {1.05, 1.95}};
+                   const LawDescriptor& law, nlohmann::json& echo) {
+  // Defaults: the law's declared boxes, above the margins the paper's bounds
+  // need (k1 > η1, k2 > η2); β > η3 and 1 < γ < 2 for the surface.
+  std::vector<std::pair<LawParameter, Allowed>> params;
+  SearchBox box;
+  for (const LawParameter& p : law.parameters) {
+    params.emplace_back(p, AllowedInterval(p, spec, law.paper_bounds_apply, 1e9));
+    box[p.name] = law.paper_bounds_apply && !p.margin.empty()
+                      ? Interval{1.05 * Margin(spec, p.margin).maxCoeff(), p.box.hi}
+                      : p.box;
+  }
+  const LawParameter& beta = SlidingSurface::Parameters()[0];
+  const LawParameter& gamma = SlidingSurface::Parameters()[1];
+  params.emplace_back(beta, Allowed{spec.eta3.maxCoeff(), 1e6, "beta > eta3"});
+  params.emplace_back(gamma, AllowedInterval(gamma, spec, false, 2.0));
+  box["beta"] = {1.2 * spec.eta3.maxCoeff(), std::max(2.0, 2.0 * spec.eta3.maxCoeff())};
+  box["gamma"] = gamma.box;
+  std::vector<std::string> keys;
+  for (const auto& [p, allowed] : params) keys.push_back(p.name);
   if (node) {
-    node->RequireKeys({"k1", "k2", "rho", "beta", "gamma"});
-    box.k1 = ParseInterval(node->Find("k1"), box.k1);
-    box.k2 = ParseInterval(node->Find("k2"), box.k2);
-    box.rho = ParseInterval(node->Find("rho"), box.rho);
-    box.beta = ParseInterval(node->Find("beta"), box.beta);
-    box.gamma = ParseInterval(node->Find("gamma"), box.gamma);
+    node->RequireKeys(keys);
+    for (const std::string& key : keys) box[key] = ParseInterval(node->Find(key), box[key]);
   }
   const JsonNode where = node ? *node : JsonNode(echo, spec.file, "/tuning/box");
-  auto require = [&](const char* key, const Interval& in, double lo, double hi, const char* why) {
-    if (!(in.lo > lo && in.hi < hi)) {
-      throw SpecError(spec.file, where.path() + "/" + key,
-                      "expected an interval inside (" + FormatValue(lo) + ", " + FormatValue(hi) +
-                          ") (" + why + "), found [" + FormatValue(in.lo) + ", " +
-                          FormatValue(in.hi) + "]");
+  echo = nlohmann::json::object();
+  for (const auto& [p, a] : params) {
+    const Interval& in = box[p.name];
+    if (!(in.lo > a.lo && in.hi < a.hi)) {
+      throw SpecError(spec.file, where.path() + "/" + p.name,
+                      "expected an interval inside (" + FormatValue(a.lo) + ", " +
+                          FormatValue(a.hi) + ") (" + a.why + "), found [" + FormatValue(in.lo) +
+                          ", " + FormatValue(in.hi) + "]");
     }
-  };
-  require("k1", box.k1, spec.eta1.maxCoeff(), 1e9, "k1 > eta1");
-  require("k2", box.k2, spec.eta2.maxCoeff(), 1e9, "k2 > eta2");
-  require("rho", box.rho, 0.0, 1.0, "0 < rho < 1");
-  require("beta", box.beta, spec.eta3.maxCoeff(), 1e6, "beta > eta3");
-  require("gamma", box.gamma, 1.0, 2.0, "1 < gamma < 2");
-  echo = {{"k1", {box.k1.lo, box.k1.hi}},
-          {"k2", {box.k2.lo, box.k2.hi}},
-          {"rho", {box.rho.lo, box.rho.hi}},
-          {"beta", {box.beta.lo, box.beta.hi}},
-          {"gamma", {box.gamma.lo, box.gamma.hi}}};
+    echo[p.name] = {in.lo, in.hi};
+  }
   return box;
 }
 
@@ -170,8 +201,13 @@ std::vector<Scenario> ParseScenarios(const std::optional<JsonNode>& node, const 
 
 std::optional<Gains> SpecGains(const ProblemSpec& spec) {
   const ControllerSpec& c = spec.controller;
-  if (!c.k1 || !c.k2 || !c.rho) return std::nullopt;
-  return Gains{*c.k1, *c.k2, *c.rho, c.beta, c.gamma};
+  Gains g{c.law, {}, c.beta, c.gamma};
+  for (const LawParameter& p : FindLaw(c.law)->parameters) {
+    const Vec* v = c.Find(p.name);
+    if (!v) return std::nullopt;
+    g.law_gains[p.name] = *v;
+  }
+  return g;
 }
 
 TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
@@ -184,6 +220,7 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   nlohmann::json& echo = t.resolved;
   TuningProblem& p = t.problem;
   TuningOptions& o = t.options;
+  p.law = FindLaw(spec.controller.law);
   p.nominal = spec.nominal;
   p.reference = spec.reference;
   p.torque_limit = spec.torque_limit;
@@ -198,7 +235,7 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   p.final_window = spec.final_window;
   p.hf_cutoff_hz = spec.hf_cutoff_hz;
   p.threads = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-  o.box = ParseBox(node.Find("box"), spec, echo["box"]);
+  o.box = ParseBox(node.Find("box"), spec, *p.law, echo["box"]);
   o.shared_gains = node.Has("shared_gains") ? node.At("shared_gains").Bool() : true;
   o.seed = static_cast<std::uint64_t>(node.Has("seed") ? node.At("seed").Integer(0, 1LL << 53) : 0);
   o.global_evaluations = static_cast<int>(node.Has("global_evaluations")

@@ -20,7 +20,8 @@ struct TuningSetup {
 TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads);
 
 /// The spec's own controller gains as a Gains (for comparison and as the
-/// global search's start point); empty when the spec lacks k1, k2 or rho.
+/// global search's start point); empty when the spec lacks a parameter of
+/// its law.
 std::optional<Gains> SpecGains(const ProblemSpec& spec);
 
 }  // namespace tsm

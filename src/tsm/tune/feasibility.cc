@@ -24,10 +24,11 @@ FeasibilityReport CheckAnalyticFeasibility(const TuningProblem& p, const SearchB
   SearchBox& box = r.box;
   for (int j = 0; j < p.dof(); ++j) {
     const std::string joint = "joint " + std::to_string(j + 1);
-    const double ratio = p.d_bar(j) / (box.k2.hi - p.eta2(j));
-    JointDesign best{p.d_bar(j),  box.k1.hi,    box.k2.hi, BestRho(ratio, box.rho),
-                     box.beta.hi, box.gamma.lo, p.eta1(j), p.eta2(j),
-                     p.eta3(j)};
+    const double ratio = p.d_bar(j) / (box.at("k2").hi - p.eta2(j));
+    JointDesign best{
+        p.d_bar(j),        box.at("k1").hi,    box.at("k2").hi, BestRho(ratio, box.at("rho")),
+        box.at("beta").hi, box.at("gamma").lo, p.eta1(j),       p.eta2(j),
+        p.eta3(j)};
     const RobustnessBounds b = ComputeRobustnessBounds(best);
     const std::string corner = " at the most favourable corner of the box (k1 = " + Fmt(best.k1) +
                                ", k2 = " + Fmt(best.k2) + ", rho = " + Fmt(best.rho) +
@@ -47,13 +48,13 @@ FeasibilityReport CheckAnalyticFeasibility(const TuningProblem& p, const SearchB
     if (!r.failures.empty()) continue;
 
     // γ above the eq. (41) limit at the smallest Δ of the box fails everywhere.
-    const double a = b.delta / (box.beta.hi - p.eta3(j));
+    const double a = b.delta / (box.at("beta").hi - p.eta3(j));
     if (a < 1.0 && p.specs.qdot_error(j) < 1.0) {
       const double gamma_max = std::log(a) / std::log(p.specs.qdot_error(j));
-      if (gamma_max < box.gamma.hi) {
+      if (gamma_max < box.at("gamma").hi) {
         r.shrunk.push_back("gamma <= " + Fmt(gamma_max) +
                            " (eq. 41 at the smallest Delta of the box, " + joint + ")");
-        box.gamma.hi = std::max(box.gamma.lo, gamma_max);
+        box.at("gamma").hi = std::max(box.at("gamma").lo, gamma_max);
       }
     }
     // If Δ1 cannot reach the required Δ anywhere, Δ2 must (eq. 35): k2 bounded below.
@@ -61,18 +62,18 @@ FeasibilityReport CheckAnalyticFeasibility(const TuningProblem& p, const SearchB
         ComputeInverseDesign(best, {p.specs.q_error(j), p.specs.qdot_error(j)}, j);
     if (b.delta1 > std::min(inv.delta_required, inv.delta_required_qdot)) {
       JointDesign at_lo = best;
-      at_lo.rho = box.rho.lo;
+      at_lo.rho = box.at("rho").lo;
       const double k2_min =
           ComputeInverseDesign(at_lo, {p.specs.q_error(j), p.specs.qdot_error(j)}, j).k2_min;
-      if (k2_min > box.k2.lo && k2_min <= box.k2.hi) {
+      if (k2_min > box.at("k2").lo && k2_min <= box.at("k2").hi) {
         r.shrunk.push_back("k2 >= " + Fmt(k2_min) + " (eq. 35 with Delta1 out of reach, " + joint +
                            ")");
-        box.k2.lo = k2_min;
+        box.at("k2").lo = k2_min;
       }
-      if (inv.rho_max && *inv.rho_max < box.rho.hi && *inv.rho_max >= box.rho.lo) {
+      if (inv.rho_max && *inv.rho_max < box.at("rho").hi && *inv.rho_max >= box.at("rho").lo) {
         r.shrunk.push_back("rho <= " + Fmt(*inv.rho_max) + " (eq. 35 at the largest k2, " + joint +
                            ")");
-        box.rho.hi = *inv.rho_max;
+        box.at("rho").hi = *inv.rho_max;
       }
     }
   }

@@ -16,7 +16,8 @@ struct FeasibilityReport {
   std::vector<std::string> failures;  ///< one line per failing bound (when infeasible)
 };
 
-/// Uses the most favourable corner of the box for each bound: largest k1,
+/// For a law whose descriptor has paper_bounds_apply (its box holds k1, k2,
+/// rho, beta, gamma). Uses the most favourable corner of the box for each bound: largest k1,
 /// k2 and β, smallest γ, and the ρ that minimises Δ2. A bound that fails
 /// there fails everywhere in the box.
 FeasibilityReport CheckAnalyticFeasibility(const TuningProblem& problem, const SearchBox& box);

@@ -4,28 +4,27 @@
 #include <cmath>
 
 #include "tsm/common/error.h"
+#include "tsm/control/sliding_surface.h"
 
 namespace tsm {
 namespace {
 
-constexpr const char* kNames[] = {"k1", "k2", "rho", "beta", "gamma"};
-
-void CheckInterval(const char* name, const Interval& in, double lo, double hi) {
-  const std::string field = std::string("tuning.box.") + name;
-  RequireOpenInterval(field + "[0]", in.lo, lo, hi);
-  RequireOpenInterval(field + "[1]", in.hi, lo, hi);
+void CheckInterval(const LawParameter& p, const SearchBox& box) {
+  const std::string field = "tuning.box." + p.name;
+  const auto it = box.find(p.name);
+  if (it == box.end()) throw InvalidArgument(field, "missing");
+  const Interval& in = it->second;
+  for (const auto& [end, value] : {std::pair{"[0]", in.lo}, std::pair{"[1]", in.hi}}) {
+    if (!std::isfinite(value)) {
+      throw InvalidArgument(field + end, FormatValue(value) + " must be finite");
+    }
+    p.Check(field + end, value);
+  }
   if (!(in.lo <= in.hi)) {
     throw InvalidArgument(
         field, "empty interval [" + FormatValue(in.lo) + ", " + FormatValue(in.hi) + "]");
   }
 }
-
-const Interval& Get(const SearchBox& b, int p) {
-  const Interval* all[] = {&b.k1, &b.k2, &b.rho, &b.beta, &b.gamma};
-  return *all[p];
-}
-
-bool LogScale(int p) { return p < 2; }  // k1, k2
 
 double ToUnit(double v, const Interval& in, bool log) {
   if (in.hi == in.lo) return 0.5;
@@ -39,45 +38,65 @@ double FromUnit(double u, const Interval& in, bool log) {
   return log ? in.lo * std::pow(in.hi / in.lo, u) : in.lo + u * (in.hi - in.lo);
 }
 
-Vec* Field(Gains& g, int p) {
-  Vec* all[] = {&g.k1, &g.k2, &g.rho, &g.beta, &g.gamma};
-  return all[p];
-}
-
 }  // namespace
 
-Parameterization::Parameterization(SearchBox box, int dof, bool shared)
-    : box_(box), dof_(dof), shared_(shared) {
-  CheckInterval("k1", box.k1, 0.0, 1e9);
-  CheckInterval("k2", box.k2, 0.0, 1e9);
-  CheckInterval("rho", box.rho, 0.0, 1.0);
-  CheckInterval("beta", box.beta, 0.0, 1e6);
-  CheckInterval("gamma", box.gamma, 1.0, 2.0);
+const Vec& Gains::Get(const std::string& name) const {
+  if (name == "beta") return beta;
+  if (name == "gamma") return gamma;
+  const auto it = law_gains.find(name);
+  if (it == law_gains.end()) throw InvalidArgument(name, "not a parameter of law " + law);
+  return it->second;
+}
+
+void Gains::Set(const std::string& name, Vec value) {
+  if (name == "beta") {
+    beta = std::move(value);
+  } else if (name == "gamma") {
+    gamma = std::move(value);
+  } else {
+    law_gains[name] = std::move(value);
+  }
+}
+
+Parameterization::Parameterization(const LawDescriptor& law, SearchBox box, int dof, bool shared)
+    : law_(law.name), params_(law.parameters), box_(std::move(box)), dof_(dof), shared_(shared) {
+  for (const LawParameter& p : SlidingSurface::Parameters()) params_.push_back(p);
+  for (const LawParameter& p : params_) CheckInterval(p, box_);
 }
 
 Gains Parameterization::ToGains(const std::vector<double>& x) const {
-  Gains g{Vec(dof_), Vec(dof_), Vec(dof_), Vec(dof_), Vec(dof_)};
-  for (int j = 0; j < dof_; ++j) {
-    const int base = shared_ ? 0 : 5 * j;
-    for (int p = 0; p < 5; ++p)
-      (*Field(g, p))(j) = FromUnit(x[base + p], Get(box_, p), LogScale(p));
+  Gains g;
+  g.law = law_;
+  const int m = per_joint();
+  for (int p = 0; p < m; ++p) {
+    const LawParameter& param = params_[p];
+    Vec v(dof_);
+    for (int j = 0; j < dof_; ++j) {
+      v(j) = FromUnit(x[(shared_ ? 0 : m * j) + p], box_.at(param.name), param.log_scale);
+    }
+    g.Set(param.name, v);
   }
   return g;
 }
 
 std::vector<double> Parameterization::FromGains(const Gains& g) const {
   std::vector<double> x(size());
-  Gains copy = g;
-  for (int j = 0; j < (shared_ ? 1 : dof_); ++j) {
-    for (int p = 0; p < 5; ++p)
-      x[5 * j + p] = ToUnit((*Field(copy, p))(j), Get(box_, p), LogScale(p));
+  const int m = per_joint();
+  for (int i = 0; i < size(); ++i) {
+    const LawParameter& param = params_[i % m];
+    x[i] = ToUnit(Value(g, i), box_.at(param.name), param.log_scale);
   }
   return x;
 }
 
 std::string Parameterization::Name(int i) const {
-  const std::string name = kNames[i % 5];
-  return shared_ ? name : name + "[" + std::to_string(i / 5) + "]";
+  const std::string& name = params_[i % per_joint()].name;
+  return shared_ ? name : name + "[" + std::to_string(i / per_joint()) + "]";
+}
+
+double Parameterization::Value(const Gains& g, int i) const {
+  const int j = shared_ ? 0 : i / per_joint();
+  return g.Get(params_[i % per_joint()].name)(j);
 }
 
 }  // namespace tsm

@@ -42,12 +42,8 @@ std::vector<std::string> DescribeChanges(const Parameterization& param,
   std::vector<std::string> out;
   const Gains a = param.ToGains(from), b = param.ToGains(to);
   for (int i = 0; i < param.size(); ++i) {
-    const int p = i % 5, j = param.shared() ? 0 : i / 5;
-    const Vec* va[] = {&a.k1, &a.k2, &a.rho, &a.beta, &a.gamma};
-    const Vec* vb[] = {&b.k1, &b.k2, &b.rho, &b.beta, &b.gamma};
-    if (Fmt((*va[p])(j)) != Fmt((*vb[p])(j))) {
-      out.push_back(param.Name(i) + ": " + Fmt((*va[p])(j)) + " -> " + Fmt((*vb[p])(j)));
-    }
+    const std::string va = Fmt(param.Value(a, i)), vb = Fmt(param.Value(b, i));
+    if (va != vb) out.push_back(param.Name(i) + ": " + va + " -> " + vb);
   }
   return out;
 }
@@ -83,13 +79,18 @@ std::string ToString(TuningStatus status) {
 
 TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
   TuningResult r;
-  r.feasibility = CheckAnalyticFeasibility(problem, o.box);
+  if (problem.HasAnalyticBounds()) {
+    r.feasibility = CheckAnalyticFeasibility(problem, o.box);
+  } else {  // tuned by simulation only
+    r.feasibility.feasible = true;
+    r.feasibility.box = o.box;
+  }
   if (!r.feasibility.feasible) {
     r.status = TuningStatus::kAnalyticallyInfeasible;
     r.message = "no point of the search box can meet the accuracy specs analytically";
     return r;
   }
-  const Parameterization param(r.feasibility.box, problem.dof(), o.shared_gains);
+  const Parameterization param(*problem.law, r.feasibility.box, problem.dof(), o.shared_gains);
   const TuningProblem search = SearchProblem(problem);
   TuningEvaluator ev(search, param,
                      o.global_evaluations + o.local_evaluations + 40 * o.ceres_iterations + 50,

@@ -7,7 +7,6 @@
 #include <thread>
 
 #include "tsm/common/bit_equal.h"
-#include "tsm/control/reaching_laws/continuous.h"
 #include "tsm/control/tsm_controller.h"
 #include "tsm/design/robustness_bounds.h"
 #include "tsm/sim/closed_loop.h"
@@ -82,7 +81,7 @@ std::string ObjectiveWeights::Name() const {
 }
 
 int TuningProblem::NumConstraints() const {
-  int per_joint = 4;  // eq. (42), eq. (41), settle q, settle qdot
+  int per_joint = HasAnalyticBounds() ? 4 : 2;  // eq. (42), eq. (41), settle q, settle qdot
   if (specs.peak_torque_limit) ++per_joint;
   if (specs.chattering_budget) ++per_joint;
   return per_joint * dof();
@@ -90,8 +89,10 @@ int TuningProblem::NumConstraints() const {
 
 std::vector<double> TuningProblem::AnalyticConstraints(const Gains& g) const {
   std::vector<double> c;
+  if (!HasAnalyticBounds()) return c;
+  const Vec &k1 = g.Get("k1"), &k2 = g.Get("k2"), &rho = g.Get("rho");
   for (int j = 0; j < dof(); ++j) {
-    const JointDesign d{d_bar(j),   g.k1(j), g.k2(j), g.rho(j), g.beta(j),
+    const JointDesign d{d_bar(j),   k1(j),   k2(j),   rho(j), g.beta(j),
                         g.gamma(j), eta1(j), eta2(j), eta3(j)};
     const RobustnessBounds b = ComputeRobustnessBounds(d);
     c.push_back(b.q_error_bound / specs.q_error(j) - 1.0);        // eq. (42)
@@ -108,8 +109,7 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
   e.analytic_ok = std::all_of(analytic.begin(), analytic.end(), [](double v) { return v <= 0.0; });
 
   auto controller = std::make_shared<const TsmController>(
-      nominal, SlidingSurface(gains.beta, gains.gamma),
-      std::make_shared<const ContinuousReaching>(ContinuousGains{gains.k1, gains.k2, gains.rho}));
+      nominal, SlidingSurface(gains.beta, gains.gamma), law->factory(gains.law_gains));
   const MetricThresholds thresholds{specs.q_error, specs.qdot_error, Vec::Constant(dof(), 1e-6),
                                     final_window, hf_cutoff_hz};
   e.scenarios.resize(scenarios.size());
@@ -162,10 +162,12 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
       chatter = std::max(chatter, m.chattering_index);
     }
     const std::string idx = "[" + std::to_string(j) + "]";
-    e.constraints.push_back(analytic[2 * j]);
-    e.constraint_names.push_back("q_error_bound" + idx);
-    e.constraints.push_back(analytic[2 * j + 1]);
-    e.constraint_names.push_back("qdot_error_bound" + idx);
+    if (HasAnalyticBounds()) {
+      e.constraints.push_back(analytic[2 * j]);
+      e.constraint_names.push_back("q_error_bound" + idx);
+      e.constraints.push_back(analytic[2 * j + 1]);
+      e.constraint_names.push_back("qdot_error_bound" + idx);
+    }
     e.constraints.push_back(c_q);
     e.constraint_names.push_back((specs.settle_deadline ? "settle_time_q" : "final_abs_q_error") +
                                  idx);

@@ -1,14 +1,16 @@
 #pragma once
-// The tuning problem of the continuous TSM law (eqs. 24/45): choose per-joint
-// k1, k2, ρ, β, γ so that the accuracy specs are met provably (eqs. 33–42)
-// and demonstrably (simulation on every verification scenario), optimising
-// an objective measured in simulation. Immutable and thread-safe: Evaluate()
+// The tuning problem of a reaching law of eq. (24): choose its per-joint
+// parameters and β, γ so that the accuracy specs are met provably (eqs.
+// 33–42, for a law whose descriptor says the paper's bounds apply) and
+// demonstrably (simulation on every verification scenario), optimising an
+// objective measured in simulation. Immutable and thread-safe: Evaluate()
 // may be called concurrently.
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "tsm/control/law_descriptor.h"
 #include "tsm/model/manipulator.h"
 #include "tsm/model/torque_limit.h"
 #include "tsm/reference/reference.h"
@@ -59,7 +61,7 @@ struct ScenarioOutcome {
 /// scaled so that 1 means "100 % over the limit".
 struct Evaluation {
   Gains gains;
-  bool analytic_ok = false;  ///< eqs. (41), (42) meet the specs
+  bool analytic_ok = false;  ///< eqs. (41), (42) meet the specs (true when they do not apply)
   bool simulated = false;    ///< false when skipped because analytic_ok is false
   bool feasible = false;
   double objective = 0.0;
@@ -72,6 +74,7 @@ struct Evaluation {
 };
 
 struct TuningProblem {
+  const LawDescriptor* law = nullptr;  ///< the law tuned (control/law_registry.h)
   std::shared_ptr<const Manipulator> nominal;
   std::shared_ptr<const Reference> reference;
   TorqueLimit torque_limit = TorqueLimit::None(0);
@@ -91,8 +94,10 @@ struct TuningProblem {
   /// Analytic and simulated constraints and the objective. Never throws for
   /// a numerical failure: a diverging simulation makes the candidate infeasible.
   Evaluation Evaluate(const Gains& gains, const SimulationOptions* options = nullptr) const;
+  /// Whether the analytic bounds (eqs. 33–42) constrain the law.
+  bool HasAnalyticBounds() const { return law->paper_bounds_apply; }
   /// Analytic part only (eqs. 33–42): constraint values per joint for the
-  /// q̃ and q̃̇ bounds.
+  /// q̃ and q̃̇ bounds; empty when the law has no analytic bounds.
   std::vector<double> AnalyticConstraints(const Gains& gains) const;
 };
 
