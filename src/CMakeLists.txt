@@ -15,6 +15,7 @@ add_library(tsm_core
   tsm/control/reaching_laws/discontinuous.cc
   tsm/control/reaching_laws/boundary_layer.cc
   tsm/control/reaching_laws/continuous.cc
+  tsm/control/reaching_laws/double_power.cc
   tsm/control/tsm_controller.cc
   tsm/design/robustness_bounds.cc
   tsm/design/inverse_design.cc

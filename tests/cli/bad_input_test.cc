@@ -277,7 +277,8 @@ TEST_P(BadInput, UnknownLawOption) {
   EXPECT_TRUE(Contains(err, "--law"));
   EXPECT_TRUE(Contains(err, "sliding_pid"));
   if (command() == "simulate") {
-    EXPECT_TRUE(Contains(err, "continuous_tsm"));  // says what is allowed
+    EXPECT_TRUE(Contains(err, "continuous_tsm"));    // says what is allowed
+    EXPECT_TRUE(Contains(err, "double_power_tsm"));  // every registered law
   }
 }
 

@@ -257,8 +257,10 @@ TEST(Simulate, LawOptionSelectsAnotherLawOfTheSpec) {
   nlohmann::json spec = Fig4Spec();
   spec["controller"]["k"] = 20;
   spec["controller"]["epsilon"] = 0.05;
+  spec["controller"]["alpha"] = 1.5;  // with k1, k2, rho: the double-power law
   const std::string path = WriteSpec(dir, spec);
-  for (const char* law : {"boundary_layer_tsm", "discontinuous_tsm", "continuous_tsm"}) {
+  for (const char* law :
+       {"boundary_layer_tsm", "discontinuous_tsm", "continuous_tsm", "double_power_tsm"}) {
     const RunResult r = RunTsmTune({"simulate", path, "--law", law, "--json"});
     ASSERT_EQ(r.exit_code, 0) << r;
     const nlohmann::json out = nlohmann::json::parse(r.out);

@@ -26,8 +26,14 @@ TEST(PaperReportTest, RegeneratesReportWithPaperNumbersAndFigures) {
   EXPECT_NE(text.find("Best agreement among the γ the paper allows (γ ≤ 1.48): **γ = 1.48**"),
             std::string::npos);
   EXPECT_NE(text.find("not reproduced"), std::string::npos);
-  for (const char* svg : {"fig1.svg", "fig2.svg", "fig3.svg", "fig4.svg", "fig4_log.svg",
-                          "s_decay.svg", "fig1_1khz.svg", "fig3_1khz.svg"}) {
+  // The law added through the registry has its rows in the Figs. 1-3 tables.
+  for (const char* row : {"| — | double_power_tsm | continuous, RK4 1e-4 | ",
+                          "| — | double_power_tsm | sampled 1 kHz | "}) {
+    EXPECT_NE(text.find(row), std::string::npos) << row;
+  }
+  for (const char* svg :
+       {"fig1.svg", "fig2.svg", "fig3.svg", "fig4.svg", "fig4_log.svg", "s_decay.svg",
+        "fig1_1khz.svg", "fig3_1khz.svg", "double_power_tsm.svg", "double_power_tsm_1khz.svg"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + svg)) << svg;
     EXPECT_NE(text.find(std::string("(") + svg + ")"), std::string::npos) << svg;
   }

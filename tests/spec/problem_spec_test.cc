@@ -14,6 +14,7 @@
 #include "tsm/control/reaching_laws/boundary_layer.h"
 #include "tsm/control/reaching_laws/continuous.h"
 #include "tsm/control/reaching_laws/discontinuous.h"
+#include "tsm/control/reaching_laws/double_power.h"
 #include "tsm/model/hong2002_two_link.h"
 #include "tsm/model/planar_2r.h"
 
@@ -275,6 +276,35 @@ TEST(ProblemSpec, ControllerKeysComeFromTheLawRegistry) {
   const ProblemSpec spec = ParseProblemSpec(j, "x.json");
   ASSERT_TRUE(spec.controller.Find("epsilon"));
   EXPECT_EQ(*spec.controller.Find("epsilon"), V2(0.05, 0.05));
+}
+
+TEST(ProblemSpec, DoublePowerLawThroughTheRegistry) {
+  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_double_power.json");
+  EXPECT_EQ(spec.controller.law, "double_power_tsm");
+  EXPECT_NE(
+      dynamic_cast<const DoublePowerReaching*>(MakeReachingLaw(spec, spec.controller.law).get()),
+      nullptr);
+  EXPECT_EQ(*spec.controller.Find("alpha"), V2(1.5, 1.5));
+  // It shares k1, k2, rho with (45), so the same spec runs the Fig. 3 law too.
+  EXPECT_NE(dynamic_cast<const ContinuousReaching*>(MakeReachingLaw(spec, "continuous_tsm").get()),
+            nullptr);
+  // The descriptor's ranges, rejected at load time at the offending member.
+  nlohmann::json j = ReadJsonFile("problems/yu2005_double_power.json");
+  for (double alpha : {1.0, 0.5, -2.0}) {
+    j["controller"]["alpha"] = alpha;
+    EXPECT_TRUE(RejectsAt(j, "/controller/alpha", {"alpha[0]", "must be finite and > 1"})) << alpha;
+  }
+  j["controller"]["alpha"] = {1.5, 1.0};
+  EXPECT_TRUE(RejectsAt(j, "/controller/alpha", {"alpha[1]: 1 must be finite and > 1"}));
+  j["controller"]["alpha"] = 1.5;
+  j["controller"]["rho"] = 1.0;
+  EXPECT_TRUE(RejectsAt(j, "/controller/rho", {"rho[0]: 1 is outside the allowed range (0, 1)"}));
+  j["controller"]["rho"] = 0.2;
+  j["controller"].erase("alpha");
+  EXPECT_TRUE(RejectsAt(j, "/controller", {"law \"double_power_tsm\" needs \"alpha\" (missing)"}));
+  j["controller"]["k3"] = 1;
+  EXPECT_TRUE(RejectsAt(j, "/controller/k3",
+                        {"law double_power_tsm takes k1, alpha, k2, rho with beta, gamma"}));
 }
 
 TEST(ProblemSpec, SBandIsOptionalAndPositive) {

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include "support/temp_dir.h"
 #include "tsm/report/gains_file.h"
 #include "tsm/spec/tuning_spec.h"
 
@@ -74,6 +77,46 @@ TEST(TunerTest, UnreachableDeadlineEndsWithNoFeasibleCandidate) {
   EXPECT_EQ(r.status, TuningStatus::kNoFeasibleCandidate);
   EXPECT_NE(r.message.find("no gains"), std::string::npos);
   EXPECT_FALSE(r.gains);
+}
+
+TEST(TunerTest, LawWithoutThePapersBoundsIsTunedBySimulationOnly) {
+  // The paper's task under the double-power law: its descriptor's parameters
+  // and boxes, no analytic feasibility step or constraints (eqs. 33-42 are
+  // for (45)), and a gains file that reads back as the same law and gains.
+  nlohmann::json j = ReadJsonFile("problems/yu2005_fig4_tune.json");
+  j["controller"]["law"] = "double_power_tsm";
+  j["controller"]["alpha"] = 1.5;
+  const ProblemSpec spec = ParseProblemSpec(j, "double_power_tune.json");
+  TuningSetup s = MakeTuningSetup(spec, 2);
+  s.options.global_evaluations = 20;
+  s.options.local_evaluations = 8;
+  s.options.ceres_iterations = 1;
+  EXPECT_EQ(s.problem.law->name, "double_power_tsm");
+  EXPECT_EQ(s.problem.NumConstraints(), 2 * 2);  // settle q, settle q̇ per joint
+  for (const char* key : {"k1", "alpha", "k2", "rho", "beta", "gamma"}) {
+    EXPECT_TRUE(s.resolved["box"].contains(key)) << key;
+  }
+  EXPECT_EQ(s.resolved["box"]["alpha"], nlohmann::json({1.1, 3.0}));  // the descriptor's box
+  const TuningResult r = Tune(s.problem, s.options);
+  ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
+  EXPECT_TRUE(r.feasibility.shrunk.empty());
+  EXPECT_EQ(r.gains->law, "double_power_tsm");
+  EXPECT_EQ(r.verification.front().evaluation.constraint_names.front(), "settle_time_q[0]");
+
+  const nlohmann::json file = GainsFileJson(spec, s, r, std::nullopt);
+  EXPECT_EQ(file["law"], "double_power_tsm");
+  EXPECT_FALSE(file.contains("bounds"));
+  EXPECT_EQ(file["gains"].size(), 6u);
+  test::TempDir dir;
+  const std::string path = dir.Write("g.json", file.dump(2));
+  ProblemSpec applied = LoadProblemSpec("problems/yu2005_fig4_tune.json");  // a continuous spec
+  ApplyGainsFile(path, applied);
+  EXPECT_EQ(applied.controller.law, "double_power_tsm");
+  const Gains back = *SpecGains(applied);
+  for (const char* key : {"k1", "alpha", "k2", "rho", "beta", "gamma"}) {
+    EXPECT_EQ(back.Get(key), r.gains->Get(key)) << key;
+  }
+  EXPECT_EQ(applied.resolved["controller"]["law"], "double_power_tsm");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "tsm/control/reaching_laws/boundary_layer.h"
 #include "tsm/control/reaching_laws/continuous.h"
 #include "tsm/control/reaching_laws/discontinuous.h"
+#include "tsm/control/reaching_laws/double_power.h"
 
 namespace tsm {
 
@@ -13,6 +14,7 @@ const std::vector<LawDescriptor>& Laws() {
       DiscontinuousReaching::Descriptor(),
       BoundaryLayerReaching::Descriptor(),
       ContinuousReaching::Descriptor(),
+      DoublePowerReaching::Descriptor(),
   };
   return laws;
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 
+#include "tsm/control/law_registry.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/analysis.h"
 #include "tsm/report/gnuplot.h"
@@ -59,6 +60,18 @@ DataTable ErrorTable(const SpecSimulation& sim, size_t stride = 3) {
     data.push_back(row);
   }
   return data;
+}
+
+// The law added through the registry (problems/yu2005_double_power.json),
+// shown beside Figs. 1–3 under key kNewLaw.
+constexpr int kNewLaw = 5;
+
+// "1".."3" for the paper's figures, "—" for the added law.
+std::string FigureLabel(int n) { return n == kNewLaw ? "—" : std::to_string(n); }
+// "Fig. 3: continuous_tsm", or the added law's name.
+std::string RunTitle(int n, const ProblemSpec& spec) {
+  return n == kNewLaw ? spec.controller.law
+                      : "Fig. " + std::to_string(n) + ": " + spec.controller.law;
 }
 
 // Columns of ErrorTable for a 2-joint run: 1-2 e, 3-4 edot, 5-6 s, 7-8 tau.
@@ -247,7 +260,7 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
       "peak \\|τ\\| j1 |");
   r.Line("|---|---|---|---|---|---|---|---|");
   // chattering index of joint 1 per (figure, implementation)
-  std::map<std::pair<int, std::string>, double> chatter;
+  std::map<std::pair<int, std::string>, double> chatter, peak;
   for (const auto& [n, spec] : figs) {
     if (n == 4) continue;
     const std::vector<std::pair<std::string, SimulationOptions>> runs = {
@@ -257,7 +270,8 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
     for (const auto& [label, options] : runs) {
       const SpecSimulation sim = SimulateSpec(spec, "", false, &options);
       chatter[{n, label}] = sim.joints[0].chattering_index;
-      r.Line("| " + std::to_string(n) + " | " + spec.controller.law + " | " + label + " | " +
+      peak[{n, label}] = sim.joints[0].peak_torque;
+      r.Line("| " + FigureLabel(n) + " | " + spec.controller.law + " | " + label + " | " +
              F(sim.joints[0].chattering_index, "%.4g") + " | " +
              F(sim.joints[1].chattering_index, "%.4g") + " | " +
              F(sim.joints[0].tau_hf_rms, "%.3g") + " | " + F(sim.joints[1].tau_hf_rms, "%.3g") +
@@ -286,7 +300,16 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
       "× below (43) sampled at the same rate, while (44) stays smooth (" +
       F(c(2, "sampled 1 kHz"), "%.3g") +
       " N·m/s). \"Chattering-free\" is a property of the continuous-time law, not of its digital "
-      "implementation.");
+      "implementation. The double-power law (" +
+      FindLaw(figs.at(kNewLaw).controller.law)->formula +
+      ", problems/yu2005_double_power.json: the Fig. 3 gains with α = 1.5; not in the paper) "
+      "chatters like (45), " +
+      F(c(kNewLaw, "continuous, RK4 1e-4"), "%.3g") + " N·m/s in continuous time and " +
+      F(c(kNewLaw, "sampled 1 kHz"), "%.3g") +
+      " N·m/s sampled at 1 kHz, since near s = 0 both are dominated by k2 sig(s)^ρ; its α term "
+      "raises the initial torque peak from " +
+      F(peak.at({3, "continuous, RK4 1e-4"}), "%.0f") + " to " +
+      F(peak.at({kNewLaw, "continuous, RK4 1e-4"}), "%.0f") + " N·m.");
   r.Line();
   r.Line(
       "Finite-time vs asymptotic: the instant after which |s| stays below each band (RK4, dt = "
@@ -308,15 +331,14 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
       t.push_back(SimulateSpec(s, "", false, &o).joints[0].reach_time_s);
     }
     const std::string gap = t[0] && t[1] ? F(*t[1] - *t[0], "%.4f s") : "n/a";
-    r.Line("| " + std::to_string(n) + " | " + spec.controller.law + " | " + F(t[0]) + " | " +
-           F(t[1]) + " | " + F(t[2]) + " | " + gap + " |");
+    r.Line("| " + FigureLabel(n) + " | " + spec.controller.law + " | " + F(t[0]) + " | " + F(t[1]) +
+           " | " + F(t[2]) + " | " + gap + " |");
     const SpecSimulation sim = SimulateSpec(spec, "", true);
     for (size_t k = 0; k < sim.trajectory.size(); ++k) {
       if (decay.size() <= k) decay.push_back({sim.trajectory[k].t});
       decay[k].push_back(sim.trajectory[k].s(0));
     }
-    series.push_back({static_cast<int>(series.size()) + 1,
-                      "Fig. " + std::to_string(n) + ": " + spec.controller.law});
+    series.push_back({static_cast<int>(series.size()) + 1, RunTitle(n, spec)});
   }
   r.Line();
   r.Line(
@@ -328,7 +350,7 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
       "approach, independent of the step.");
   r.Line();
   Figure fig;
-  fig.title = "|s| of joint 1 under the three laws (RK4, dt = 1e-4)";
+  fig.title = "|s| of joint 1 under each law (RK4, dt = 1e-4)";
   fig.height_px = 500;
   PlotPanel p;
   p.title = "approach to s = 0";
@@ -340,7 +362,7 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
   p.y_max = 10.0;
   fig.panels = {p};
   RenderSvg(fig, decay, out_dir + "/s_decay.svg");
-  r.Line("![|s| under the three laws](s_decay.svg)");
+  r.Line("![|s| under each law](s_decay.svg)");
   r.Line();
   r.Line(
       "A caveat on (43) in the continuous implementation: RK4 applied to sign(s) settles into a "
@@ -354,19 +376,16 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
   r.Line();
   for (const auto& [n, spec] : figs) {
     if (n == 4) continue;
-    const std::string stem = "fig" + std::to_string(n);
-    RenderSvg(
-        TrajectoryFigure("Fig. " + std::to_string(n) + ": " + spec.controller.law + ", continuous",
-                         false, spec),
-        ErrorTable(SimulateSpec(spec, "", true)), out_dir + "/" + stem + ".svg");
+    const std::string stem = n == kNewLaw ? spec.controller.law : "fig" + std::to_string(n);
+    const std::string title = RunTitle(n, spec);
+    RenderSvg(TrajectoryFigure(title + ", continuous", false, spec),
+              ErrorTable(SimulateSpec(spec, "", true)), out_dir + "/" + stem + ".svg");
     const SimulationOptions o = Sampled1kHz(spec);
-    RenderSvg(TrajectoryFigure(
-                  "Fig. " + std::to_string(n) + ": " + spec.controller.law + ", sampled at 1 kHz",
-                  false, spec),
+    RenderSvg(TrajectoryFigure(title + ", sampled at 1 kHz", false, spec),
               ErrorTable(SimulateSpec(spec, "", true, &o)), out_dir + "/" + stem + "_1khz.svg");
-    r.Line("![Fig. " + std::to_string(n) + ", continuous](" + stem + ".svg)");
+    r.Line("![" + title + ", continuous](" + stem + ".svg)");
     r.Line();
-    r.Line("![Fig. " + std::to_string(n) + ", sampled at 1 kHz](" + stem + "_1khz.svg)");
+    r.Line("![" + title + ", sampled at 1 kHz](" + stem + "_1khz.svg)");
     r.Line();
   }
 }
@@ -378,13 +397,15 @@ void WritePaperReport(const std::string& problems_dir, const std::string& out_di
   for (int n = 1; n <= 4; ++n) {
     figs.emplace(n, LoadProblemSpec(problems_dir + "/yu2005_fig" + std::to_string(n) + ".json"));
   }
+  figs.emplace(kNewLaw, LoadProblemSpec(problems_dir + "/yu2005_double_power.json"));
   MakeOutputFolder(out_dir);
   Report r;
   r.Line("# Reproduction of Yu, Yu, Shirinzadeh & Man (2005), Section 5");
   r.Line();
   r.Line("Generated by `tsm-paper-report -o " + out_dir +
          "` (tsm-tune " TSM_VERSION
-         ") from problems/yu2005_fig{1,2,3,4}.json. Do not edit: regenerate.");
+         ") from problems/yu2005_fig{1,2,3,4}.json and problems/yu2005_double_power.json. Do not "
+         "edit: regenerate.");
   r.Line();
   AnalyticSection(figs.at(4), r);
   Fig4Section(figs.at(4), out_dir, r);
