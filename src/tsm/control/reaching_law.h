@@ -11,7 +11,7 @@ namespace tsm {
 class ReachingLaw {
  public:
   virtual ~ReachingLaw() = default;
-  /// Law name as used in specs: "discontinuous_tsm", "boundary_layer_tsm", "continuous_tsm".
+  /// Law name as used in specs: a registered name (control/law_registry.h).
   virtual std::string name() const = 0;
   virtual int dof() const = 0;
   /// r_i(s_i) for joint i [rad/s²].

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "tsm/control/law_registry.h"
 #include "tsm/report/analysis.h"
 #include "tsm/report/joint_metrics_json.h"
 #include "tsm/report/text_table.h"
@@ -16,7 +17,8 @@ Vec SBand(const ProblemSpec& spec) {
   if (spec.s_band) return *spec.s_band;
   Vec band = Vec::Constant(spec.dof, 1e-6);
   const ControllerSpec& c = spec.controller;
-  if (!c.Find("k1") || !c.Find("k2") || !c.Find("rho")) return band;
+  const bool bounded = FindLaw(c.law)->paper_bounds_apply;  // Δ of eq. (33) is for (45)
+  if (!bounded || !c.Find("k1") || !c.Find("k2") || !c.Find("rho")) return band;
   try {
     const Analysis a = Analyze(spec);
     for (int i = 0; i < spec.dof; ++i) {
