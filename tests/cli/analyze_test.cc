@@ -106,6 +106,17 @@ TEST(Analyze, ScalarIsAcceptedForEveryPerJointValue) {
   EXPECT_EQ(scalar["resolved_spec"]["specs"], arrays["resolved_spec"]["specs"]);
 }
 
+TEST(Analyze, SaysWhenTheSpecsLawIsNotCoveredByTheBounds) {
+  const RunResult r = RunTsmTune({"analyze", "problems/yu2005_double_power.json"});
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(Contains(r.out,
+                       "warning: the spec's law double_power_tsm is not covered by the "
+                       "paper's bounds (eqs. 33-42)"));
+  const RunResult own = RunTsmTune({"analyze", "problems/yu2005_fig3.json"});
+  EXPECT_EQ(own.exit_code, 0) << own;
+  EXPECT_FALSE(Contains(own.out, "not covered"));
+}
+
 TEST(Analyze, NeedsTheContinuousLawGains) {
   TempDir dir;
   nlohmann::json spec = Fig4Spec();

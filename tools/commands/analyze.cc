@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "tsm/control/law_registry.h"
 #include "tsm/report/analysis.h"
 #include "tsm/report/gains_file.h"
 #include "tsm/spec/problem_spec.h"
@@ -26,7 +27,12 @@ Runner AddAnalyzeCommand(CLI::App& app) {
     if (!*cmd) return -1;
     ProblemSpec spec = LoadProblemSpec(opt->spec);
     if (!opt->gains.empty()) ApplyGainsFile(opt->gains, spec);
-    const Analysis analysis = Analyze(spec);
+    Analysis analysis = Analyze(spec);
+    if (!FindLaw(spec.controller.law)->paper_bounds_apply) {  // say whose bounds these are
+      analysis.warnings.push_back("the spec's law " + spec.controller.law +
+                                  " is not covered by the paper's bounds (eqs. 33-42); these are "
+                                  "the bounds of continuous_tsm (45) with the spec's k1, k2, rho");
+    }
     if (opt->json) {
       nlohmann::json out = ToJson(analysis);
       out["spec"] = spec.name;
