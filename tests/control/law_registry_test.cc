@@ -14,16 +14,12 @@
 #include "support/test_vectors.h"
 #include "tsm/common/error.h"
 
+namespace tsm {
 namespace {
 
-using tsm::LawDescriptor;
-using tsm::LawGains;
-using tsm::LawParameter;
-using tsm::Laws;
-using tsm::Vec;
-using tsm::test::ExpectInvalid;
-using tsm::test::Message;
-using tsm::test::Vec2;
+using test::ExpectInvalid;
+using test::Message;
+using test::Vec2;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -42,7 +38,7 @@ TEST(LawRegistryTest, NamesAreUniqueAndFound) {
   std::set<std::string> names;
   for (const LawDescriptor& law : Laws()) {
     EXPECT_TRUE(names.insert(law.name).second) << law.name;
-    EXPECT_EQ(tsm::FindLaw(law.name), &law);
+    EXPECT_EQ(FindLaw(law.name), &law);
     EXPECT_FALSE(law.formula.empty()) << law.name;
     EXPECT_FALSE(law.equations.empty()) << law.name;
     EXPECT_FALSE(law.parameters.empty()) << law.name;
@@ -54,8 +50,8 @@ TEST(LawRegistryTest, NamesAreUniqueAndFound) {
       EXPECT_FALSE(p.unit.empty()) << p.name;
     }
   }
-  EXPECT_EQ(tsm::LawNames().size(), Laws().size());
-  EXPECT_EQ(tsm::FindLaw("pid"), nullptr);
+  EXPECT_EQ(LawNames().size(), Laws().size());
+  EXPECT_EQ(FindLaw("pid"), nullptr);
   // The paper's three laws, in the order the messages list them.
   ASSERT_GE(Laws().size(), 3u);
   EXPECT_EQ(Laws()[0].name, "discontinuous_tsm");
@@ -70,7 +66,7 @@ TEST(LawRegistryTest, SharedParameterNamesMeanTheSameRange) {
   // A spec's controller section holds one value per name for every law.
   for (const LawDescriptor& law : Laws()) {
     for (const LawParameter& p : law.parameters) {
-      const LawParameter* first = tsm::FindLawParameter(p.name);
+      const LawParameter* first = FindLawParameter(p.name);
       ASSERT_NE(first, nullptr);
       EXPECT_EQ(first->RangeText(), p.RangeText()) << law.name << " " << p.name;
     }
@@ -109,9 +105,8 @@ TEST(LawRegistryTest, EveryLawRejectsValuesOutsideItsRanges) {
         LawGains g = MidpointGains(law);
         g[p.name](1) = v;
         const std::string field = p.name + "[1]";
-        ExpectInvalid([&] { law.factory(g); }, field, tsm::FormatValue(v),
-                      Message::kStartsWithFieldHas);
-        ExpectInvalid([&] { p.Check(field, v); }, field, tsm::FormatValue(v),
+        ExpectInvalid([&] { law.factory(g); }, field, FormatValue(v), Message::kStartsWithFieldHas);
+        ExpectInvalid([&] { p.Check(field, v); }, field, FormatValue(v),
                       Message::kStartsWithFieldHas);
       }
       LawGains missing = MidpointGains(law);
@@ -122,11 +117,11 @@ TEST(LawRegistryTest, EveryLawRejectsValuesOutsideItsRanges) {
 }
 
 TEST(LawParameterTest, RangeTextAndMessageShapes) {
-  const LawParameter k = tsm::PositiveGain("k", "rad/s²", {1.0, 100.0});
+  const LawParameter k = PositiveGain("k", "rad/s²", {1.0, 100.0});
   EXPECT_EQ(k.RangeText(), "(0, inf)");
   EXPECT_TRUE(k.log_scale);
   ExpectInvalid([&] { k.Check("k[0]", -3.0); }, "k[0]", "k[0]: -3 must be finite and > 0");
-  const LawParameter rho = tsm::OpenRange("rho", "1", 0.0, 1.0, {0.02, 0.9});
+  const LawParameter rho = OpenRange("rho", "1", 0.0, 1.0, {0.02, 0.9});
   EXPECT_EQ(rho.RangeText(), "(0, 1)");
   EXPECT_FALSE(rho.log_scale);
   ExpectInvalid([&] { rho.Check("rho[1]", 1.0); }, "rho[1]",
@@ -144,3 +139,4 @@ TEST(LawParameterTest, RangeTextAndMessageShapes) {
 }
 
 }  // namespace
+}  // namespace tsm
