@@ -10,9 +10,12 @@ add_library(tsm_core
   tsm/reference/quintic_reference.cc
   tsm/reference/tabulated_reference.cc
   tsm/control/sliding_surface.cc
+  tsm/control/law_descriptor.cc
+  tsm/control/law_registry.cc
   tsm/control/reaching_laws/discontinuous.cc
   tsm/control/reaching_laws/boundary_layer.cc
   tsm/control/reaching_laws/continuous.cc
+  tsm/control/reaching_laws/double_power.cc
   tsm/control/tsm_controller.cc
   tsm/design/robustness_bounds.cc
   tsm/design/inverse_design.cc

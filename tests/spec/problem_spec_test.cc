@@ -14,6 +14,7 @@
 #include "tsm/control/reaching_laws/boundary_layer.h"
 #include "tsm/control/reaching_laws/continuous.h"
 #include "tsm/control/reaching_laws/discontinuous.h"
+#include "tsm/control/reaching_laws/double_power.h"
 #include "tsm/model/hong2002_two_link.h"
 #include "tsm/model/planar_2r.h"
 
@@ -43,12 +44,13 @@ TEST(ProblemSpec, LoadsThePaperFig4Spec) {
   EXPECT_EQ(spec.controller.law, "continuous_tsm");
   EXPECT_EQ(spec.controller.beta, V2(0.5, 0.5));
   EXPECT_EQ(spec.controller.gamma, V2(1.48, 1.48));
-  ASSERT_TRUE(spec.controller.k1 && spec.controller.k2 && spec.controller.rho);
-  EXPECT_EQ(*spec.controller.k1, V2(16, 16));
-  EXPECT_EQ(*spec.controller.k2, V2(16, 16));
-  EXPECT_EQ(*spec.controller.rho, V2(0.2, 0.2));
-  EXPECT_FALSE(spec.controller.k);
-  EXPECT_FALSE(spec.controller.epsilon);
+  const ControllerSpec& c = spec.controller;
+  ASSERT_TRUE(c.Find("k1") && c.Find("k2") && c.Find("rho"));
+  EXPECT_EQ(*c.Find("k1"), V2(16, 16));
+  EXPECT_EQ(*c.Find("k2"), V2(16, 16));
+  EXPECT_EQ(*c.Find("rho"), V2(0.2, 0.2));
+  EXPECT_FALSE(c.Find("k"));
+  EXPECT_FALSE(c.Find("epsilon"));
   EXPECT_EQ(spec.eta1, V2(1, 1));
   EXPECT_EQ(spec.eta2, V2(1, 1));
   EXPECT_EQ(spec.eta3, V2(0.1, 0.1));
@@ -137,9 +139,9 @@ TEST(ProblemSpec, ScalarIsBroadcastToEveryJoint) {
   const ProblemSpec spec = ParseProblemSpec(j, "x.json");
   EXPECT_EQ(spec.controller.beta, V2(0.5, 0.5));
   EXPECT_EQ(spec.controller.gamma, V2(1.5, 1.5));
-  EXPECT_EQ(*spec.controller.k1, V2(16, 16));
-  EXPECT_EQ(*spec.controller.k2, V2(16, 16));
-  EXPECT_EQ(*spec.controller.rho, V2(0.2, 0.2));
+  EXPECT_EQ(*spec.controller.Find("k1"), V2(16, 16));
+  EXPECT_EQ(*spec.controller.Find("k2"), V2(16, 16));
+  EXPECT_EQ(*spec.controller.Find("rho"), V2(0.2, 0.2));
   EXPECT_EQ(spec.q_error, V2(0.001, 0.001));
   EXPECT_EQ(spec.qdot_error, V2(0.01, 0.01));
   EXPECT_EQ(Values(spec.resolved["controller"]["gamma"]), (std::vector<double>{1.5, 1.5}));
@@ -256,6 +258,53 @@ TEST(ProblemSpec, TheSpecsOwnLawIsCheckedAtLoadTime) {
   j["controller"]["law"] = "pid";
   EXPECT_TRUE(
       RejectsAt(j, "/controller/law", {"expected one of", "\"continuous_tsm\"", "\"pid\""}));
+}
+
+TEST(ProblemSpec, ControllerKeysComeFromTheLawRegistry) {
+  // Unknown keys name the chosen law's parameters; every registered law's
+  // parameters are accepted and range-checked by their descriptor when given.
+  nlohmann::json j = Fig4();
+  j["controller"]["k3"] = 1.0;
+  EXPECT_TRUE(
+      RejectsAt(j, "/controller/k3",
+                {"unknown key \"k3\"", "law continuous_tsm takes k1, k2, rho with beta, gamma",
+                 "allowed here: ", "epsilon"}));
+  j = Fig4();
+  j["controller"]["epsilon"] = {0.05, -1.0};  // boundary-layer gain, not used by the spec's law
+  EXPECT_TRUE(RejectsAt(j, "/controller/epsilon", {"epsilon[1]: -1 must be finite and > 0"}));
+  j["controller"]["epsilon"] = 0.05;
+  const ProblemSpec spec = ParseProblemSpec(j, "x.json");
+  ASSERT_TRUE(spec.controller.Find("epsilon"));
+  EXPECT_EQ(*spec.controller.Find("epsilon"), V2(0.05, 0.05));
+}
+
+TEST(ProblemSpec, DoublePowerLawThroughTheRegistry) {
+  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_double_power.json");
+  EXPECT_EQ(spec.controller.law, "double_power_tsm");
+  EXPECT_NE(
+      dynamic_cast<const DoublePowerReaching*>(MakeReachingLaw(spec, spec.controller.law).get()),
+      nullptr);
+  EXPECT_EQ(*spec.controller.Find("alpha"), V2(1.5, 1.5));
+  // It shares k1, k2, rho with (45), so the same spec runs the Fig. 3 law too.
+  EXPECT_NE(dynamic_cast<const ContinuousReaching*>(MakeReachingLaw(spec, "continuous_tsm").get()),
+            nullptr);
+  // The descriptor's ranges, rejected at load time at the offending member.
+  nlohmann::json j = ReadJsonFile("problems/yu2005_double_power.json");
+  for (double alpha : {1.0, 0.5, -2.0}) {
+    j["controller"]["alpha"] = alpha;
+    EXPECT_TRUE(RejectsAt(j, "/controller/alpha", {"alpha[0]", "must be finite and > 1"})) << alpha;
+  }
+  j["controller"]["alpha"] = {1.5, 1.0};
+  EXPECT_TRUE(RejectsAt(j, "/controller/alpha", {"alpha[1]: 1 must be finite and > 1"}));
+  j["controller"]["alpha"] = 1.5;
+  j["controller"]["rho"] = 1.0;
+  EXPECT_TRUE(RejectsAt(j, "/controller/rho", {"rho[0]: 1 is outside the allowed range (0, 1)"}));
+  j["controller"]["rho"] = 0.2;
+  j["controller"].erase("alpha");
+  EXPECT_TRUE(RejectsAt(j, "/controller", {"law \"double_power_tsm\" needs \"alpha\" (missing)"}));
+  j["controller"]["k3"] = 1;
+  EXPECT_TRUE(RejectsAt(j, "/controller/k3",
+                        {"law double_power_tsm takes k1, alpha, k2, rho with beta, gamma"}));
 }
 
 TEST(ProblemSpec, SBandIsOptionalAndPositive) {
