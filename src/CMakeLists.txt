@@ -2,6 +2,7 @@
 add_library(tsm_core
   tsm/common/error.cc
   tsm/common/random.cc
+  tsm/common/thread_pool.cc
   tsm/model/manipulator.cc
   tsm/model/hong2002_two_link.cc
   tsm/model/planar_2r.cc
@@ -27,7 +28,7 @@ add_library(tsm_core
   tsm/sim/trajectory.cc
 )
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers)
+target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
 add_library(tsm::core ALIAS tsm_core)
 
 # The tuner: NLopt and Ceres stages on top of the simulator.

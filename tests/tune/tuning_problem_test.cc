@@ -62,7 +62,7 @@ TEST(TuningProblemTest, ReusedOutcomeEqualsASeparateSimulation) {
   coarse.dt = 1e-3;
   for (int threads : {1, 2}) {
     TuningProblem reused = s.problem;
-    reused.threads = forced.threads = threads;
+    reused.pool = forced.pool = std::make_shared<ThreadPool>(threads);
     const Evaluation a = reused.Evaluate(*s.options.start, &coarse);
     const Evaluation b = forced.Evaluate(*s.options.start, &coarse);
     ASSERT_EQ(a.scenarios.size(), b.scenarios.size());

@@ -14,9 +14,9 @@
 #include <sstream>
 
 #include "tsm/common/error.h"
+#include "tsm/common/thread_pool.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/joint_metrics_json.h"
-#include "tsm/robust/parallel_samples.h"
 #include "tsm/spec/json_vec.h"
 #include "tsm/spec/spec_error.h"
 
@@ -210,7 +210,8 @@ CheckpointContent ReadCheckpoint(const std::string& path, int threads) {
   };
   const std::function<void(std::uint64_t, SampleRecord &&)> keep =
       [&](std::uint64_t i, SampleRecord&& r) { parsed[i] = std::move(r); };
-  RunSamplesInParallel(line_numbers, threads, parse, keep);
+  ThreadPool pool(threads);
+  ForEachIndex(pool, line_numbers, parse, keep);
   std::map<std::uint64_t, SampleRecord> by_index;
   for (size_t i = 1; i < parsed.size(); ++i)
     by_index.emplace(parsed[i].index, std::move(parsed[i]));

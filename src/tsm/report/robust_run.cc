@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "tsm/common/thread_pool.h"
 #include "tsm/report/robust_report.h"
-#include "tsm/robust/parallel_samples.h"
 
 namespace tsm {
 
@@ -43,7 +43,8 @@ StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
     ++result.ran;
     if (options.progress) options.progress(result.ran, todo.size());
   };
-  RunSamplesInParallel(todo, options.threads, work, sink, options.stop);
+  ThreadPool pool(options.threads);
+  ForEachIndex(pool, todo, work, sink, options.stop);
   result.complete = !limited && result.ran == todo.size();
   if (result.complete) {
     std::sort(content.records.begin(), content.records.end(),

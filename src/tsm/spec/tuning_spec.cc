@@ -197,7 +197,8 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   p.scenarios = ParseScenarios(node.Find("scenarios"), spec, echo["scenarios"]);
   p.final_window = spec.final_window;
   p.hf_cutoff_hz = spec.hf_cutoff_hz;
-  p.threads = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  p.pool = std::make_shared<ThreadPool>(
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   o.box = ParseBox(node.Find("box"), spec, echo["box"]);
   o.shared_gains = node.Has("shared_gains") ? node.At("shared_gains").Bool() : true;
   o.seed = static_cast<std::uint64_t>(node.Has("seed") ? node.At("seed").Integer(0, 1LL << 53) : 0);

@@ -1,10 +1,8 @@
 #include "tsm/tune/tuning_problem.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <thread>
 
 #include "tsm/common/bit_equal.h"
 #include "tsm/control/reaching_laws/continuous.h"
@@ -39,23 +37,6 @@ std::vector<size_t> FirstSameRun(const std::vector<Scenario>& scenarios) {
     }
   }
   return first;
-}
-
-// Runs job(k) for every k in `jobs` on `threads` threads, the caller's among
-// them. Each free thread takes the next job, so a thread that the OS holds
-// back (a shared machine) does not hold up the others; which thread runs a
-// job never changes its result.
-template <typename Job>
-void RunInParallel(const std::vector<size_t>& jobs, int threads, const Job& job) {
-  const size_t workers = std::min<size_t>(std::max(1, threads), jobs.size());
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t k = next++; k < jobs.size(); k = next++) job(jobs[k]);
-  };
-  std::vector<std::thread> helpers;
-  for (size_t w = 1; w < workers; ++w) helpers.emplace_back(work);
-  work();
-  for (std::thread& t : helpers) t.join();
 }
 
 }  // namespace
@@ -126,7 +107,12 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
   for (size_t i = 0; i < scenarios.size(); ++i) {
     if (first[i] == i) distinct.push_back(i);
   }
-  RunInParallel(distinct, threads, run);
+  auto run_distinct = [&](std::size_t k) { run(distinct[k]); };
+  if (pool) {
+    pool->ForEach(distinct.size(), run_distinct);
+  } else {
+    for (std::size_t k = 0; k < distinct.size(); ++k) run_distinct(k);
+  }
   for (size_t i = 0; i < scenarios.size(); ++i) {
     if (first[i] == i) continue;
     e.scenarios[i] = e.scenarios[first[i]];

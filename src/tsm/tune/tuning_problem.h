@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tsm/common/thread_pool.h"
 #include "tsm/model/manipulator.h"
 #include "tsm/model/torque_limit.h"
 #include "tsm/reference/reference.h"
@@ -83,7 +84,9 @@ struct TuningProblem {
   SimulationOptions simulation;  ///< the implementation under test (search step)
   double final_window = 1.5;
   double hf_cutoff_hz = 50.0;
-  int threads = 1;  ///< distinct scenarios of one candidate run in parallel
+  /// Runs the distinct scenarios of one candidate in parallel; null: on the
+  /// caller's thread. Shared by copies of the problem.
+  std::shared_ptr<ThreadPool> pool;
 
   int dof() const { return nominal->dof(); }
   /// Number of constraints Evaluate() returns.
