@@ -15,10 +15,13 @@ add_library(tsm_core
   tsm/control/reaching_laws/boundary_layer.cc
   tsm/control/reaching_laws/continuous.cc
   tsm/control/tsm_controller.cc
+  tsm/design/design_error.cc
   tsm/design/robustness_bounds.cc
   tsm/design/inverse_design.cc
   tsm/design/settling_time.cc
   tsm/design/disturbance_bound.cc
+  tsm/design/lumped_disturbance.cc
+  tsm/design/analysis.cc
   tsm/sim/disturbance.cc
   tsm/sim/closed_loop.cc
   tsm/sim/simulation_options.cc
@@ -64,6 +67,7 @@ add_library(tsm_app
   tsm/spec/problem_spec.cc
   tsm/spec/tuning_spec.cc
   tsm/spec/robustness_spec.cc
+  tsm/spec/design_spec.cc
   tsm/io/atomic_file.cc
   tsm/io/trajectory_csv.cc
   tsm/report/analysis.cc

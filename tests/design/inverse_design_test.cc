@@ -183,14 +183,14 @@ TEST(InverseDesignTest, InvalidSpecsThrow) {
     ComputeInverseDesign(Fig4Design(), AccuracySpec{0.0, 0.01}, 1);
     ADD_FAILURE() << "expected InvalidArgument";
   } catch (const tsm::InvalidArgument& e) {
-    EXPECT_EQ(e.field(), "specs.q_error[1]");
-    EXPECT_EQ(std::string(e.what()), "specs.q_error[1]: 0 must be finite and > 0");
+    EXPECT_EQ(e.field(), "q_error[1]");
+    EXPECT_EQ(std::string(e.what()), "q_error[1]: 0 must be finite and > 0");
   }
   try {
     ComputeInverseDesign(Fig4Design(), AccuracySpec{0.001, -0.01}, 0);
     ADD_FAILURE() << "expected InvalidArgument";
   } catch (const tsm::InvalidArgument& e) {
-    EXPECT_EQ(e.field(), "specs.qdot_error[0]");
+    EXPECT_EQ(e.field(), "qdot_error[0]");
     EXPECT_NE(std::string(e.what()).find("-0.01"), std::string::npos);
   }
   // An invalid design is rejected too (η3 >= β).
@@ -200,7 +200,7 @@ TEST(InverseDesignTest, InvalidSpecsThrow) {
     ComputeInverseDesign(j, kFig4Spec, 0);
     ADD_FAILURE() << "expected InvalidArgument";
   } catch (const tsm::InvalidArgument& e) {
-    EXPECT_EQ(e.field(), "margins.eta3[0]");
+    EXPECT_EQ(e.field(), "eta3[0]");
   }
 }
 

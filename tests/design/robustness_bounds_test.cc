@@ -12,6 +12,7 @@
 #include "support/expect_invalid.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
+#include "tsm/design/design_error.h"
 
 namespace {
 
@@ -138,39 +139,40 @@ TEST(RobustnessBoundsTest, ValidDesignPasses) {
 void ExpectInvalid(const JointDesign& j, int joint, const std::string& field,
                    const std::string& expected_what) {
   tsm::test::ExpectInvalid([&] { tsm::ValidateJointDesign(j, joint); }, field, expected_what);
+  // The error is a DesignError whose field id and joint give the same name.
+  try {
+    tsm::ValidateJointDesign(j, joint);
+  } catch (const tsm::DesignError& e) {
+    EXPECT_EQ(tsm::FieldId(e.id(), e.joint()), field);
+    EXPECT_EQ(e.joint(), joint);
+  }
 }
 
 TEST(RobustnessBoundsTest, ValidateRejectsMarginsOutOfRange) {
   JointDesign j = Fig4Design();
   j.eta1 = 16.0;  // η1 = k1: eq. (29) needs η1 < k1
-  ExpectInvalid(j, 0, "margins.eta1[0]",
-                "margins.eta1[0]: 16 is outside the allowed range (0, 16)");
+  ExpectInvalid(j, 0, "eta1[0]", "eta1[0]: 16 is outside the allowed range (0, 16)");
   j.eta1 = 20.0;
-  ExpectInvalid(j, 1, "margins.eta1[1]",
-                "margins.eta1[1]: 20 is outside the allowed range (0, 16)");
+  ExpectInvalid(j, 1, "eta1[1]", "eta1[1]: 20 is outside the allowed range (0, 16)");
   j = Fig4Design();
   j.eta2 = 16.0;  // eq. (30): η2 < k2
-  ExpectInvalid(j, 1, "margins.eta2[1]",
-                "margins.eta2[1]: 16 is outside the allowed range (0, 16)");
+  ExpectInvalid(j, 1, "eta2[1]", "eta2[1]: 16 is outside the allowed range (0, 16)");
   j = Fig4Design();
   j.eta3 = 0.5;  // eq. (40): η3 < β
-  ExpectInvalid(j, 0, "margins.eta3[0]",
-                "margins.eta3[0]: 0.5 is outside the allowed range (0, 0.5)");
+  ExpectInvalid(j, 0, "eta3[0]", "eta3[0]: 0.5 is outside the allowed range (0, 0.5)");
   j.eta3 = 0.0;  // η3 > 0
-  ExpectInvalid(j, 0, "margins.eta3[0]",
-                "margins.eta3[0]: 0 is outside the allowed range (0, 0.5)");
+  ExpectInvalid(j, 0, "eta3[0]", "eta3[0]: 0 is outside the allowed range (0, 0.5)");
   j.eta3 = -0.1;
-  ExpectInvalid(j, 0, "margins.eta3[0]",
-                "margins.eta3[0]: -0.1 is outside the allowed range (0, 0.5)");
+  ExpectInvalid(j, 0, "eta3[0]", "eta3[0]: -0.1 is outside the allowed range (0, 0.5)");
   j = Fig4Design();
   j.eta1 = 0.0;  // η1 > 0
-  ExpectInvalid(j, 0, "margins.eta1[0]", "margins.eta1[0]: 0 is outside the allowed range (0, 16)");
+  ExpectInvalid(j, 0, "eta1[0]", "eta1[0]: 0 is outside the allowed range (0, 16)");
 }
 
 TEST(RobustnessBoundsTest, ValidateRejectsGainsOutOfRange) {
   JointDesign j = Fig4Design();
   j.d_bar = -3.0;
-  ExpectInvalid(j, 1, "disturbance.bound[1]", "disturbance.bound[1]: -3 must be finite and >= 0");
+  ExpectInvalid(j, 1, "d_bar[1]", "d_bar[1]: -3 must be finite and >= 0");
   j = Fig4Design();
   j.k1 = 0.0;
   ExpectInvalid(j, 0, "k1[0]", "k1[0]: 0 must be finite and > 0");

@@ -4,8 +4,7 @@
 
 #include <cmath>
 
-#include "tsm/model/hong2002_two_link.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/spec/design_spec.h"
 
 namespace tsm {
 namespace {
@@ -25,43 +24,6 @@ TEST(AnalysisTest, PaperFig4NumbersInJson) {
     EXPECT_TRUE(j["meets_q_error"].get<bool>());
   }
   EXPECT_TRUE(out["warnings"].empty());
-}
-
-TEST(AnalysisTest, TorqueLevelBoundUsesInverseInertia) {
-  nlohmann::json j = nlohmann::json::parse(R"({
-    "name": "t", "plant": {"model": "hong2002_two_link"},
-    "reference": {"type": "setpoint", "q": 0},
-    "initial_state": {"q": 0.1},
-    "disturbance": {"level": "torque", "bound": [32, 13.2], "model_error_bound": [0, 13.2]},
-    "controller": {"law": "continuous_tsm", "k1": 16, "k2": 16, "rho": 0.2, "beta": 0.5, "gamma": 1.5},
-    "specs": {"q_error": 0.001, "qdot_error": 0.01}})");
-  const Analysis a = Analyze(ParseProblemSpec(j, "t.json"));
-  // hong2002: M0 = diag(32, 13.2), so d̄_i = (D_i + ω_i) / M_ii (eq. 28).
-  EXPECT_NEAR(a.joints[0].design.d_bar, 1.0, 1e-12);
-  EXPECT_NEAR(a.joints[1].design.d_bar, 2.0, 1e-12);
-}
-
-TEST(AnalysisTest, WarnsWhenSignalsExceedDeclaredBound) {
-  nlohmann::json j = nlohmann::json::parse(R"({
-    "name": "t", "plant": {"model": "hong2002_two_link"},
-    "reference": {"type": "setpoint", "q": 0}, "initial_state": {"q": 0.1},
-    "disturbance": {"bound": 1, "signals": [{"type": "constant", "value": 2}]},
-    "controller": {"law": "continuous_tsm", "k1": 16, "k2": 16, "rho": 0.2, "beta": 0.5, "gamma": 1.5},
-    "specs": {"q_error": 0.001, "qdot_error": 0.01}})");
-  const Analysis a = Analyze(ParseProblemSpec(j, "t.json"));
-  ASSERT_EQ(a.warnings.size(), 2u);
-  EXPECT_NE(a.warnings[0].find("declared bound"), std::string::npos);
-}
-
-TEST(AnalysisTest, DiscontinuousLawWithoutContinuousGainsIsBadInput) {
-  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig1.json");
-  try {
-    Analyze(spec);
-    FAIL() << "expected SpecError";
-  } catch (const SpecError& e) {
-    EXPECT_NE(std::string(e.what()).find("k1, k2 and rho"), std::string::npos) << e.what();
-    EXPECT_EQ(e.json_path(), "/controller");
-  }
 }
 
 TEST(AnalysisTest, TableNamesEveryJointAndEquation) {

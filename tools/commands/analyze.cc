@@ -6,6 +6,7 @@
 #include "exit_codes.h"
 #include "tsm/report/analysis.h"
 #include "tsm/report/gains_file.h"
+#include "tsm/spec/design_spec.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm::cli {

@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
 
-#include "tsm/common/error.h"
+#include "tsm/design/design_error.h"
 
 namespace tsm {
 namespace {
@@ -28,9 +27,8 @@ std::optional<ExponentRange> ValidExponents(double a, double c, double lo, doubl
 }  // namespace
 
 InverseDesign ComputeInverseDesign(const JointDesign& j, const AccuracySpec& spec, int joint) {
-  const std::string idx = "[" + std::to_string(joint) + "]";
-  RequireGreater("specs.q_error" + idx, spec.q_error, 0.0);
-  RequireGreater("specs.qdot_error" + idx, spec.qdot_error, 0.0);
+  RequireGreater(DesignField::kQError, joint, spec.q_error, 0.0);
+  RequireGreater(DesignField::kQdotError, joint, spec.qdot_error, 0.0);
   ValidateJointDesign(j, joint);
 
   InverseDesign d{};

@@ -36,7 +36,7 @@ struct InverseDesign {
   std::optional<double> rho_max;
 };
 
-/// Throws InvalidArgument unless e_q, e_v > 0 (and the design is valid).
+/// Throws DesignError unless e_q, e_v > 0 (and the design is valid).
 InverseDesign ComputeInverseDesign(const JointDesign& j, const AccuracySpec& spec, int joint);
 
 }  // namespace tsm

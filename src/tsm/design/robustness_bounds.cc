@@ -3,23 +3,22 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <string>
 
-#include "tsm/common/error.h"
+#include "tsm/design/design_error.h"
 
 namespace tsm {
 
 void ValidateJointDesign(const JointDesign& j, int joint) {
-  const std::string idx = "[" + std::to_string(joint) + "]";
-  RequireAtLeast("disturbance.bound" + idx, j.d_bar, 0.0);
-  RequireGreater("k1" + idx, j.k1, 0.0);
-  RequireGreater("k2" + idx, j.k2, 0.0);
-  RequireOpenInterval("rho" + idx, j.rho, 0.0, 1.0);
-  RequireGreater("beta" + idx, j.beta, 0.0);
-  RequireOpenInterval("gamma" + idx, j.gamma, 1.0, 2.0);
-  RequireOpenInterval("margins.eta1" + idx, j.eta1, 0.0, j.k1);    // η1 < k1, eq. (29)
-  RequireOpenInterval("margins.eta2" + idx, j.eta2, 0.0, j.k2);    // η2 < k2, eq. (30)
-  RequireOpenInterval("margins.eta3" + idx, j.eta3, 0.0, j.beta);  // 0 < η3 < β, eq. (40)
+  using F = DesignField;
+  RequireAtLeast(F::kDBar, joint, j.d_bar, 0.0);
+  RequireGreater(F::kK1, joint, j.k1, 0.0);
+  RequireGreater(F::kK2, joint, j.k2, 0.0);
+  RequireOpenInterval(F::kRho, joint, j.rho, 0.0, 1.0);
+  RequireGreater(F::kBeta, joint, j.beta, 0.0);
+  RequireOpenInterval(F::kGamma, joint, j.gamma, 1.0, 2.0);
+  RequireOpenInterval(F::kEta1, joint, j.eta1, 0.0, j.k1);    // η1 < k1, eq. (29)
+  RequireOpenInterval(F::kEta2, joint, j.eta2, 0.0, j.k2);    // η2 < k2, eq. (30)
+  RequireOpenInterval(F::kEta3, joint, j.eta3, 0.0, j.beta);  // 0 < η3 < β, eq. (40)
 }
 
 double QdotErrorBound(double delta, double beta, double gamma, double eta3) {

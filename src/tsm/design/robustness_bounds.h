@@ -33,7 +33,7 @@ struct RobustnessBounds {
   double q_error_bound_tight;     ///< eq. (42) with Δ = delta_tight
 };
 
-/// Throws InvalidArgument unless η1 < k1, η2 < k2, 0 < η3 < β, η1, η2 > 0,
+/// Throws DesignError unless η1 < k1, η2 < k2, 0 < η3 < β, η1, η2 > 0,
 /// d̄ >= 0 and the gains are in range (k1, k2 > 0, 0 < ρ < 1, β > 0, 1 < γ < 2).
 void ValidateJointDesign(const JointDesign& j, int joint);
 

@@ -1,69 +1,11 @@
 #include "tsm/report/analysis.h"
 
-#include <cmath>
-#include <cstdio>
 #include <functional>
 
-#include "tsm/common/error.h"
-#include "tsm/design/disturbance_bound.h"
-#include "tsm/design/settling_time.h"
 #include "tsm/report/text_table.h"
-#include "tsm/spec/json_node.h"
 #include "tsm/spec/json_vec.h"
 
 namespace tsm {
-
-Vec LumpedDisturbanceBound(const ProblemSpec& spec) {
-  const DisturbanceSpec& d = spec.disturbance;
-  if (d.disturbance.level == DisturbanceLevel::kAcceleration) return d.bound;
-  return AccelerationBoundFromTorque(*spec.nominal, *spec.reference, spec.simulation.horizon,
-                                     d.bound, d.model_error_bound);
-}
-
-Analysis Analyze(const ProblemSpec& spec) {
-  const ControllerSpec& c = spec.controller;
-  const JsonNode controller(spec.resolved["controller"], spec.file, "/controller");
-  if (!c.k1 || !c.k2 || !c.rho) {
-    controller.Fail(
-        "the analytic bounds (eqs. 33-42) are for the continuous law (45): "
-        "k1, k2 and rho are required");
-  }
-  const Vec d_bar = LumpedDisturbanceBound(spec);
-  const Vec signal_bound = spec.disturbance.disturbance.SignalBound(spec.dof);
-  const ReferenceSample ref0 = spec.reference->Evaluate(0.0);
-  const Vec e0 = spec.q0 - ref0.q, edot0 = spec.qdot0 - ref0.qdot;
-  const Vec s0 = SlidingSurface(c.beta, c.gamma).s(e0, edot0);
-  Analysis a;
-  for (int i = 0; i < spec.dof; ++i) {
-    JointAnalysis j{};
-    j.design = {d_bar(i),   (*c.k1)(i),   (*c.k2)(i),   (*c.rho)(i), c.beta(i),
-                c.gamma(i), spec.eta1(i), spec.eta2(i), spec.eta3(i)};
-    j.signal_bound = signal_bound(i);
-    AtNode(JsonNode(spec.resolved.at("margins"), spec.file, "/margins"),
-           [&] { ValidateJointDesign(j.design, i); });
-    j.bounds = ComputeRobustnessBounds(j.design);
-    j.inverse = ComputeInverseDesign(j.design, {spec.q_error(i), spec.qdot_error(i)}, i);
-    j.reach_time_bound = ReachingTime(s0(i), j.design.k1, j.design.k2, j.design.rho);
-    j.sliding_time_bound = SlidingTime(e0(i), j.design.beta, j.design.gamma);
-    j.meets_q_error = j.bounds.q_error_bound <= spec.q_error(i);
-    j.meets_qdot_error = j.bounds.qdot_error_bound <= spec.qdot_error(i);
-    if (spec.disturbance.disturbance.level == DisturbanceLevel::kAcceleration &&
-        signal_bound(i) > spec.disturbance.bound(i) * (1.0 + 1e-12)) {
-      a.warnings.push_back("joint " + std::to_string(i + 1) +
-                           ": the disturbance signals may reach " + FormatValue(signal_bound(i)) +
-                           " > declared bound " + FormatValue(spec.disturbance.bound(i)) +
-                           "; the analytic guarantee assumes the declared bound");
-    }
-    a.joints.push_back(j);
-  }
-  if (spec.nominal != spec.plant &&
-      spec.disturbance.disturbance.level == DisturbanceLevel::kAcceleration) {
-    a.warnings.push_back(
-        "nominal model differs from the plant: the model error F adds to the "
-        "acceleration-level disturbance; the declared bound must include it");
-  }
-  return a;
-}
 
 nlohmann::json ToJson(const Analysis& analysis) {
   nlohmann::json joints = nlohmann::json::array();

@@ -4,6 +4,7 @@
 
 #include "tsm/report/analysis.h"
 #include "tsm/report/text_table.h"
+#include "tsm/spec/design_spec.h"
 #include "tsm/spec/json_node.h"
 #include "tsm/spec/json_vec.h"
 

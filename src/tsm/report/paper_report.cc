@@ -6,10 +6,10 @@
 #include <map>
 
 #include "tsm/io/atomic_file.h"
-#include "tsm/report/analysis.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/spec_simulation.h"
 #include "tsm/report/text_table.h"
+#include "tsm/spec/design_spec.h"
 
 namespace tsm {
 namespace {

@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <functional>
 
-#include "tsm/report/analysis.h"
 #include "tsm/report/joint_metrics_json.h"
 #include "tsm/report/text_table.h"
 #include "tsm/sim/trajectory.h"
+#include "tsm/spec/design_spec.h"
 #include "tsm/spec/json_vec.h"
 #include "tsm/spec/spec_error.h"
 

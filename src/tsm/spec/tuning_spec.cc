@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <thread>
 
-#include "tsm/report/analysis.h"
+#include "tsm/spec/design_spec.h"
 #include "tsm/spec/json_node.h"
 #include "tsm/spec/json_vec.h"
 

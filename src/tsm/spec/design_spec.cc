@@ -1,0 +1,69 @@
+#include "tsm/spec/design_spec.h"
+
+#include "tsm/design/lumped_disturbance.h"
+#include "tsm/spec/spec_error.h"
+
+namespace tsm {
+
+std::string SpecPath(DesignField field) {
+  switch (field) {
+    case DesignField::kDBar:
+      return "/disturbance/bound";
+    case DesignField::kEta1:
+    case DesignField::kEta2:
+    case DesignField::kEta3:
+      return std::string("/margins/") + FieldName(field);
+    case DesignField::kQError:
+    case DesignField::kQdotError:
+      return std::string("/specs/") + FieldName(field);
+    default:
+      return std::string("/controller/") + FieldName(field);
+  }
+}
+
+Vec LumpedDisturbanceBound(const ProblemSpec& spec) {
+  const DisturbanceSpec& d = spec.disturbance;
+  const DeclaredDisturbance declared{d.disturbance.level == DisturbanceLevel::kTorque, d.bound,
+                                     d.model_error_bound};
+  return LumpedDisturbanceBound(declared, *spec.nominal, *spec.reference, spec.simulation.horizon);
+}
+
+DesignInput MakeDesignInput(const ProblemSpec& spec) {
+  const ControllerSpec& c = spec.controller;
+  if (!c.k1 || !c.k2 || !c.rho) {
+    throw SpecError(spec.file, "/controller",
+                    "the analytic bounds (eqs. 33-42) are for the continuous law (45): "
+                    "k1, k2 and rho are required");
+  }
+  const bool acceleration = spec.disturbance.disturbance.level == DisturbanceLevel::kAcceleration;
+  const ReferenceSample ref0 = spec.reference->Evaluate(0.0);
+  DesignInput in;
+  in.d_bar = LumpedDisturbanceBound(spec);
+  in.k1 = *c.k1;
+  in.k2 = *c.k2;
+  in.rho = *c.rho;
+  in.beta = c.beta;
+  in.gamma = c.gamma;
+  in.eta1 = spec.eta1;
+  in.eta2 = spec.eta2;
+  in.eta3 = spec.eta3;
+  in.q_error = spec.q_error;
+  in.qdot_error = spec.qdot_error;
+  in.e0 = spec.q0 - ref0.q;
+  in.edot0 = spec.qdot0 - ref0.qdot;
+  in.signal_bound = spec.disturbance.disturbance.SignalBound(spec.dof);
+  if (acceleration) in.declared_acceleration_bound = spec.disturbance.bound;
+  in.unmodelled_model_error = acceleration && spec.nominal != spec.plant;
+  return in;
+}
+
+Analysis Analyze(const ProblemSpec& spec) {
+  const DesignInput in = MakeDesignInput(spec);
+  try {
+    return Analyze(in);
+  } catch (const DesignError& e) {
+    throw SpecError(spec.file, SpecPath(e.id()), e.what());
+  }
+}
+
+}  // namespace tsm
