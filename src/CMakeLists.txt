@@ -71,18 +71,18 @@ add_library(tsm_app
   tsm/io/atomic_file.cc
   tsm/io/trajectory_csv.cc
   tsm/report/analysis.cc
-  tsm/report/spec_simulation.cc
-  tsm/report/convergence_check.cc
+  tsm/study/spec_simulation.cc
+  tsm/study/convergence_check.cc
   tsm/report/gains_file.cc
-  tsm/report/joint_metrics_json.cc
-  tsm/report/robust_study.cc
-  tsm/report/robust_checkpoint.cc
+  tsm/io/joint_metrics_json.cc
+  tsm/study/robust_study.cc
+  tsm/io/robust_checkpoint.cc
   tsm/report/robust_summary.cc
   tsm/report/robust_figures.cc
   tsm/report/robust_report.cc
-  tsm/report/robust_run.cc
-  tsm/report/robust_replay.cc
-  tsm/report/robust_merge.cc
+  tsm/study/robust_run.cc
+  tsm/study/robust_replay.cc
+  tsm/study/robust_merge.cc
   tsm/report/gnuplot.cc
   tsm/report/paper_report.cc
 )

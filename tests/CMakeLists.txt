@@ -8,7 +8,7 @@ function(tsm_add_test name source)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-foreach(module common model reference control design sim tune robust spec io report cli)
+foreach(module common model reference control design sim tune robust spec io study report cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -10,8 +10,8 @@
 #include <filesystem>
 
 #include "thread_sweep.h"
-#include "tsm/report/robust_run.h"
 #include "tsm/spec/robustness_spec.h"
+#include "tsm/study/robust_run.h"
 
 namespace {
 

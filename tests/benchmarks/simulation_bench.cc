@@ -4,9 +4,9 @@
 //   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
-#include "tsm/report/spec_simulation.h"
 #include "tsm/sim/metrics.h"
 #include "tsm/spec/problem_spec.h"
+#include "tsm/study/spec_simulation.h"
 
 namespace {
 

@@ -1,7 +1,4 @@
 tsm_add_test(report_analysis_test analysis_test.cc tsm::app)
-tsm_add_test(report_spec_simulation_test spec_simulation_test.cc tsm::app)
-tsm_add_test(report_convergence_check_test convergence_check_test.cc tsm::app)
 tsm_add_test(report_gnuplot_test gnuplot_test.cc tsm::app)
 tsm_add_test(report_paper_report_test paper_report_test.cc tsm::app)
-tsm_add_test(report_robust_study_test robust_study_test.cc tsm::app)
 tsm_add_test(report_committed_robust_report_test committed_robust_report_test.cc tsm::app)

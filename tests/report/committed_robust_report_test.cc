@@ -10,8 +10,8 @@
 
 #include "support/temp_dir.h"
 #include "tsm/report/gains_file.h"
-#include "tsm/report/robust_replay.h"
-#include "tsm/report/robust_study.h"
+#include "tsm/study/robust_replay.h"
+#include "tsm/study/robust_study.h"
 
 namespace tsm {
 namespace {

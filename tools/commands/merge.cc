@@ -6,10 +6,10 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/report/robust_merge.h"
 #include "tsm/report/robust_report.h"
-#include "tsm/report/robust_run.h"
 #include "tsm/report/robust_summary.h"
+#include "tsm/study/robust_merge.h"
+#include "tsm/study/robust_run.h"
 
 namespace tsm::cli {
 

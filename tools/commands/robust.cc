@@ -16,10 +16,10 @@
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_file.h"
-#include "tsm/report/robust_replay.h"
-#include "tsm/report/robust_run.h"
 #include "tsm/report/robust_summary.h"
 #include "tsm/spec/spec_error.h"
+#include "tsm/study/robust_replay.h"
+#include "tsm/study/robust_run.h"
 
 namespace tsm::cli {
 namespace {

@@ -7,9 +7,9 @@
 
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gnuplot.h"
-#include "tsm/report/spec_simulation.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/design_spec.h"
+#include "tsm/study/spec_simulation.h"
 
 namespace tsm {
 namespace {

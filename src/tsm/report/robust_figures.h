@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "tsm/report/robust_checkpoint.h"
+#include "tsm/io/robust_checkpoint.h"
 
 namespace tsm {
 

@@ -7,8 +7,8 @@
 #include <map>
 
 #include "tsm/common/format.h"
-#include "tsm/report/robust_study.h"
 #include "tsm/robust/statistics.h"
+#include "tsm/study/robust_study.h"
 
 namespace tsm {
 namespace {

@@ -1,4 +1,4 @@
-#include "tsm/report/convergence_check.h"
+#include "tsm/study/convergence_check.h"
 
 #include <gtest/gtest.h>
 

@@ -1,13 +1,13 @@
-#include "tsm/report/robust_replay.h"
+#include "tsm/study/robust_replay.h"
 
 #include <cmath>
 #include <filesystem>
 #include <memory>
 
 #include "tsm/io/atomic_file.h"
+#include "tsm/io/robust_checkpoint.h"
 #include "tsm/io/trajectory_csv.h"
 #include "tsm/report/gnuplot.h"
-#include "tsm/report/robust_checkpoint.h"
 #include "tsm/sim/trajectory.h"
 
 namespace tsm {

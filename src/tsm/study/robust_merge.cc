@@ -1,9 +1,9 @@
-#include "tsm/report/robust_merge.h"
+#include "tsm/study/robust_merge.h"
 
 #include <map>
 
-#include "tsm/report/robust_run.h"
 #include "tsm/spec/spec_error.h"
+#include "tsm/study/robust_run.h"
 
 namespace tsm {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "tsm/report/spec_simulation.h"
+#include "tsm/study/spec_simulation.h"
 
 namespace tsm {
 

@@ -1,4 +1,4 @@
-// A Monte-Carlo robustness study run into folders (tsm/report/robust_run.h
+// A Monte-Carlo robustness study run into folders (tsm/study/robust_run.h
 // and the checkpoint, summary, merge and replay around it): the report does
 // not depend on the thread count, on interruptions and resumes, or on
 // sharding and merging; a replayed sample equals its checkpoint record; a
@@ -6,7 +6,7 @@
 // laws × implementations; bad robustness sections fail at their JSON path;
 // success counts match the records; and on the paper's Fig. 4 gains the
 // analytic guarantee |s| <= Δ of eq. (33) holds on every sample.
-#include "tsm/report/robust_study.h"
+#include "tsm/study/robust_study.h"
 
 #include <gtest/gtest.h>
 #include <stdlib.h>
@@ -24,16 +24,16 @@
 
 #include "support/temp_dir.h"
 #include "tsm/common/error.h"
+#include "tsm/io/robust_checkpoint.h"
 #include "tsm/report/gnuplot.h"
-#include "tsm/report/robust_checkpoint.h"
-#include "tsm/report/robust_merge.h"
-#include "tsm/report/robust_replay.h"
 #include "tsm/report/robust_report.h"
-#include "tsm/report/robust_run.h"
 #include "tsm/robust/statistics.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/robustness_spec.h"
 #include "tsm/spec/spec_error.h"
+#include "tsm/study/robust_merge.h"
+#include "tsm/study/robust_replay.h"
+#include "tsm/study/robust_run.h"
 
 namespace tsm {
 namespace {
@@ -491,7 +491,7 @@ TEST(RobustStudyEditTest, FolderOfAnEditedProblemIsRefused) {
     edited[nlohmann::json::json_pointer(c.pointer)] = c.value;
     const RobustStudy other = MakeStudy(edited);
     EXPECT_THROW(RunStudy(other, dir, 1), SpecError)
-        << "BUG (src/tsm/report/robust_study.cc MakeRobustStudy: the study configuration, "
+        << "BUG (src/tsm/study/robust_study.cc MakeRobustStudy: the study configuration, "
         << "which the checkpoint header compares, omits the " << c.what << " (" << c.pointer
         << "), so a folder of the unedited problem is silently resumed and its report mixes "
         << "samples of two problems)";

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "tsm/report/robust_study.h"
+#include "tsm/study/robust_study.h"
 
 namespace tsm {
 

@@ -8,8 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "tsm/report/robust_checkpoint.h"
-#include "tsm/report/robust_study.h"
+#include "tsm/io/robust_checkpoint.h"
+#include "tsm/study/robust_study.h"
 
 namespace tsm {
 

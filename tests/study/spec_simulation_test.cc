@@ -1,4 +1,4 @@
-#include "tsm/report/spec_simulation.h"
+#include "tsm/study/spec_simulation.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "tsm/report/joint_metrics_json.h"
+#include "tsm/io/joint_metrics_json.h"
 
 #include <limits>
 

@@ -1,4 +1,4 @@
-#include "tsm/report/robust_run.h"
+#include "tsm/study/robust_run.h"
 
 #include <algorithm>
 #include <filesystem>

@@ -1,9 +1,9 @@
-#include "tsm/report/spec_simulation.h"
+#include "tsm/study/spec_simulation.h"
 
 #include <cstdio>
 #include <functional>
 
-#include "tsm/report/joint_metrics_json.h"
+#include "tsm/io/joint_metrics_json.h"
 #include "tsm/report/text_table.h"
 #include "tsm/sim/trajectory.h"
 #include "tsm/spec/design_spec.h"

@@ -1,11 +1,11 @@
-#include "tsm/report/robust_study.h"
+#include "tsm/study/robust_study.h"
 
 #include "tsm/reference/tabulated_reference.h"
-#include "tsm/report/spec_simulation.h"
 #include "tsm/sim/simulator.h"
 #include "tsm/spec/design_spec.h"
 #include "tsm/spec/json_vec.h"
 #include "tsm/spec/spec_error.h"
+#include "tsm/study/spec_simulation.h"
 
 namespace tsm {
 namespace {

@@ -1,4 +1,4 @@
-#include "tsm/report/robust_checkpoint.h"
+#include "tsm/io/robust_checkpoint.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -16,7 +16,7 @@
 #include "tsm/common/error.h"
 #include "tsm/common/thread_pool.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/report/joint_metrics_json.h"
+#include "tsm/io/joint_metrics_json.h"
 #include "tsm/spec/json_vec.h"
 #include "tsm/spec/spec_error.h"
 
