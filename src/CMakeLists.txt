@@ -56,8 +56,9 @@ add_library(tsm_robust
 target_link_libraries(tsm_robust PUBLIC tsm::core Threads::Threads)
 add_library(tsm::robust ALIAS tsm_robust)
 
-# The application layer: JSON specs → library objects, I/O, reports.
-add_library(tsm_app
+# Problem specs: JSON → library objects (the tuning and robustness sections
+# resolve into the tuner's and the study's inputs).
+add_library(tsm_spec
   tsm/spec/json_node.cc
   tsm/spec/manipulator_spec.cc
   tsm/spec/reference_spec.cc
@@ -68,23 +69,50 @@ add_library(tsm_app
   tsm/spec/tuning_spec.cc
   tsm/spec/robustness_spec.cc
   tsm/spec/design_spec.cc
+)
+target_link_libraries(tsm_spec PUBLIC tsm::core tsm::tune tsm::robust nlohmann_json::nlohmann_json)
+add_library(tsm::spec ALIAS tsm_spec)
+
+# File formats: atomic writes, trajectory CSV, metrics JSON, the study checkpoint.
+add_library(tsm_io
   tsm/io/atomic_file.cc
   tsm/io/trajectory_csv.cc
-  tsm/report/analysis.cc
+  tsm/io/joint_metrics_json.cc
+  tsm/io/robust_checkpoint.cc
+)
+target_link_libraries(tsm_io PUBLIC tsm::spec)
+add_library(tsm::io ALIAS tsm_io)
+
+# Studies: simulate a spec, step-halving check, robustness studies (run,
+# resume, merge, replay). Typed results; no formatting.
+add_library(tsm_study
   tsm/study/spec_simulation.cc
   tsm/study/convergence_check.cc
-  tsm/report/gains_file.cc
-  tsm/io/joint_metrics_json.cc
   tsm/study/robust_study.cc
-  tsm/io/robust_checkpoint.cc
-  tsm/report/robust_summary.cc
-  tsm/report/robust_figures.cc
-  tsm/report/robust_report.cc
   tsm/study/robust_run.cc
   tsm/study/robust_replay.cc
   tsm/study/robust_merge.cc
+)
+target_link_libraries(tsm_study PUBLIC tsm::spec tsm::io)
+add_library(tsm::study ALIAS tsm_study)
+
+# Presentation: tables, JSON, SVG (gnuplot) and HTML, the paper report.
+add_library(tsm_report
+  tsm/report/analysis.cc
+  tsm/report/simulation_report.cc
+  tsm/report/convergence_report.cc
+  tsm/report/gains_file.cc
+  tsm/report/robust_summary.cc
+  tsm/report/robust_figures.cc
+  tsm/report/robust_report.cc
+  tsm/report/replay_figures.cc
   tsm/report/gnuplot.cc
   tsm/report/paper_report.cc
 )
-target_link_libraries(tsm_app PUBLIC tsm::core tsm::tune tsm::robust nlohmann_json::nlohmann_json)
+target_link_libraries(tsm_report PUBLIC tsm::study)
+add_library(tsm::report ALIAS tsm_report)
+
+# Everything the executables use.
+add_library(tsm_app INTERFACE)
+target_link_libraries(tsm_app INTERFACE tsm::report)
 add_library(tsm::app ALIAS tsm_app)

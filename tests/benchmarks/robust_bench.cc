@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "thread_sweep.h"
+#include "tsm/report/robust_report.h"
 #include "tsm/spec/robustness_spec.h"
 #include "tsm/study/robust_run.h"
 
@@ -30,7 +31,7 @@ void BM_Robust10kFig4Sampled1kHz(benchmark::State& state) {
     std::filesystem::remove(tsm::CheckpointPath(dir));
     const tsm::StudyRunResult r = tsm::RunRobustStudy(study, dir, options);
     if (!r.complete) state.SkipWithError("study incomplete");
-    benchmark::DoNotOptimize(r.summary);
+    benchmark::DoNotOptimize(tsm::WriteRobustReport(dir, r.content, options.shard));
   }
   state.counters["samples_per_s"] = benchmark::Counter(
       10000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);

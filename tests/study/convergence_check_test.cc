@@ -35,8 +35,6 @@ TEST(ConvergenceCheckTest, DiscontinuousLawChatteringIsFlaggedAsNotConverged) {
   const ConvergenceCheck c = CheckConvergence(spec, SimulateSpec(spec, "", false));
   EXPECT_FALSE(Find(c, "chattering_index", 0).converged);
   EXPECT_FALSE(c.all_converged());
-  EXPECT_NE(FormatConvergence(c).find("NOT converged: chattering_index"), std::string::npos);
-  EXPECT_FALSE(ToJson(c)["all_converged"].get<bool>());
 }
 
 }  // namespace

@@ -26,6 +26,7 @@
 #include "tsm/common/error.h"
 #include "tsm/io/robust_checkpoint.h"
 #include "tsm/report/gnuplot.h"
+#include "tsm/report/replay_figures.h"
 #include "tsm/report/robust_report.h"
 #include "tsm/robust/statistics.h"
 #include "tsm/spec/problem_spec.h"
@@ -92,13 +93,23 @@ RobustStudy MakeStudy(const nlohmann::json& spec_json) {
   return MakeRobustStudy({ControllerChoice{"spec", spec}}, setup);
 }
 
-StudyRunResult RunStudy(const RobustStudy& study, const std::string& dir, int threads = 1,
-                        std::uint64_t max_new = 0, Shard shard = {}) {
+/// A run and, when it completes, its report (as `tsm-tune robust` writes it).
+struct RunOutcome {
+  std::uint64_t resumed = 0, ran = 0;
+  bool complete = false;
+  nlohmann::json summary;
+};
+
+RunOutcome RunStudy(const RobustStudy& study, const std::string& dir, int threads = 1,
+                    std::uint64_t max_new = 0, Shard shard = {}) {
   StudyRunOptions o;
   o.threads = threads;
   o.max_new_samples = max_new;
   o.shard = shard;
-  return RunRobustStudy(study, dir, o);
+  const StudyRunResult r = RunRobustStudy(study, dir, o);
+  RunOutcome out{r.resumed, r.ran, r.complete, nullptr};
+  if (r.complete) out.summary = WriteRobustReport(dir, r.content, shard);
+  return out;
 }
 
 std::string SummaryOf(const std::string& dir) { return ReadFile(fs::path(dir) / "summary.json"); }
@@ -109,7 +120,7 @@ class RobustStudyTest : public ::testing::Test {
     study_ = new RobustStudy(MakeStudy(Fig4(0.5, SmallRobustness())));
     reference_ = new TempDir;
     reference_dir_ = new std::string(reference_->Sub("one_run"));
-    const StudyRunResult r = RunStudy(*study_, *reference_dir_, 1);
+    const RunOutcome r = RunStudy(*study_, *reference_dir_, 1);
     ASSERT_TRUE(r.complete);
     ASSERT_EQ(r.ran, 24u);
   }
@@ -161,7 +172,7 @@ TEST_F(RobustStudyTest, ThreadCountDoesNotChangeTheReport) {
   const std::string html = ReadFile(fs::path(reference_dir()) / "report.html");
   for (int threads : {2, 4}) {
     const std::string dir = tmp.Sub("threads_" + std::to_string(threads));
-    const StudyRunResult r = RunStudy(study(), dir, threads);
+    const RunOutcome r = RunStudy(study(), dir, threads);
     ASSERT_TRUE(r.complete);
     EXPECT_EQ(SummaryOf(dir), summary) << threads << " threads";
     EXPECT_EQ(ReadFile(fs::path(dir) / "report.html"), html) << threads << " threads";
@@ -177,23 +188,23 @@ TEST_F(RobustStudyTest, ThreadCountDoesNotChangeTheReport) {
 TEST_F(RobustStudyTest, ResumedRunGivesTheUninterruptedSummary) {
   const TempDir tmp;
   const std::string dir = tmp.Sub("resumed");
-  const StudyRunResult first = RunStudy(study(), dir, 2, 7);
+  const RunOutcome first = RunStudy(study(), dir, 2, 7);
   EXPECT_FALSE(first.complete);
   EXPECT_EQ(first.ran, 7u);
   EXPECT_EQ(first.resumed, 0u);
   EXPECT_FALSE(fs::exists(fs::path(dir) / "summary.json")) << "an incomplete run writes no report";
   EXPECT_EQ(Lines(CheckpointPath(dir)).size(), 8u);
-  const StudyRunResult second = RunStudy(study(), dir, 2, 5);
+  const RunOutcome second = RunStudy(study(), dir, 2, 5);
   EXPECT_FALSE(second.complete);
   EXPECT_EQ(second.resumed, 7u);
-  const StudyRunResult last = RunStudy(study(), dir, 3);
+  const RunOutcome last = RunStudy(study(), dir, 3);
   EXPECT_TRUE(last.complete);
   EXPECT_EQ(last.resumed, 12u);
   EXPECT_EQ(last.ran, 12u);
   EXPECT_EQ(SummaryOf(dir), SummaryOf(reference_dir()));
   EXPECT_EQ(last.summary, nlohmann::json::parse(SummaryOf(reference_dir())));
   // Nothing left to run: a rerun rebuilds the same report.
-  const StudyRunResult again = RunStudy(study(), dir, 1);
+  const RunOutcome again = RunStudy(study(), dir, 1);
   EXPECT_TRUE(again.complete);
   EXPECT_EQ(again.ran, 0u);
   EXPECT_EQ(again.resumed, 24u);
@@ -213,7 +224,7 @@ TEST_F(RobustStudyTest, TornLastLineIsDroppedOnResume) {
   }
   const CheckpointContent read = ReadCheckpoint(CheckpointPath(dir));
   EXPECT_EQ(read.records.size(), 5u) << "the torn line is not a record";
-  const StudyRunResult r = RunStudy(study(), dir, 2);
+  const RunOutcome r = RunStudy(study(), dir, 2);
   EXPECT_TRUE(r.complete);
   EXPECT_EQ(r.resumed, 5u);
   EXPECT_EQ(r.ran, 19u);
@@ -228,7 +239,7 @@ TEST_F(RobustStudyTest, ShardsMergeToTheOneRunReport) {
   std::vector<std::string> dirs;
   for (std::uint64_t k = 1; k <= 3; ++k) {
     dirs.push_back(tmp.Sub("shard_" + std::to_string(k)));
-    const StudyRunResult r = RunStudy(study(), dirs.back(), 2, 0, Shard{k, 3});
+    const RunOutcome r = RunStudy(study(), dirs.back(), 2, 0, Shard{k, 3});
     ASSERT_TRUE(r.complete);
     EXPECT_EQ(r.ran, 8u);
     const nlohmann::json s = nlohmann::json::parse(SummaryOf(dirs.back()));
@@ -294,6 +305,7 @@ TEST_F(RobustStudyTest, ReplayedSampleEqualsItsCheckpointRecord) {
   }
   for (std::uint64_t index : {0u, 17u}) {
     const ReplayOutput out = ReplaySample(study(), index, dir, 0.01);
+    RenderReplayFigures(study(), index, out);
     ASSERT_EQ(by_index.count(index), 1u);
     EXPECT_EQ(out.record, by_index[index]) << "sample " << index;
     EXPECT_EQ(fs::path(out.folder), fs::path(dir) / ("replay_" + std::to_string(index)));
@@ -365,7 +377,7 @@ TEST(RobustStudyVariantsTest, LawsTimesImplementationsOnCommonSamples) {
   // One sample runs on every variant: one record with one entry per variant.
   const TempDir tmp;
   const std::string dir = tmp.Sub("variants");
-  const StudyRunResult r = RunStudy(study, dir, 2);
+  const RunOutcome r = RunStudy(study, dir, 2);
   ASSERT_TRUE(r.complete);
   for (const SampleRecord& rec : ReadCheckpoint(CheckpointPath(dir)).records) {
     ASSERT_EQ(rec.variants.size(), 6u);
@@ -510,7 +522,7 @@ TEST(RobustStudyCountsTest, SuccessRatesMatchACountOfTheRecords) {
   const RobustStudy study = MakeStudy(j);
   const TempDir tmp;
   const std::string dir = tmp.Sub("counts");
-  const StudyRunResult r = RunStudy(study, dir, 2);
+  const RunOutcome r = RunStudy(study, dir, 2);
   ASSERT_TRUE(r.complete);
   const nlohmann::json summary = nlohmann::json::parse(SummaryOf(dir));
   EXPECT_EQ(r.summary, summary);
@@ -576,7 +588,7 @@ TEST(RobustStudyAnalyticTest, PaperGainsKeepEverySampleWithinDelta) {
   EXPECT_NEAR(analytic["delta"][1].get<double>(), 0.00032, 1e-12);
   const TempDir tmp;
   const std::string dir = tmp.Sub("analytic");
-  const StudyRunResult r = RunStudy(study, dir, 2);
+  const RunOutcome r = RunStudy(study, dir, 2);
   ASSERT_TRUE(r.complete);
   const nlohmann::json& v = r.summary["variants"][0];
   EXPECT_EQ(v["statuses"], (nlohmann::json{{"ok", 6}}));
@@ -608,7 +620,7 @@ TEST(RobustStudyDivergenceTest, DivergedSamplesAreCountedNotFatal) {
   j["simulation"]["divergence_limit"] = 3.1;
   j["robustness"]["initial_state"] = {{"q", 0.2}};
   const test::TempDir tmp;
-  const StudyRunResult r = RunStudy(MakeStudy(j), tmp.Sub("diverging"), 2);
+  const RunOutcome r = RunStudy(MakeStudy(j), tmp.Sub("diverging"), 2);
   ASSERT_TRUE(r.complete);
   const nlohmann::json& v = r.summary["variants"][0];
   ASSERT_TRUE(v["statuses"].contains("diverged")) << v["statuses"].dump();

@@ -16,6 +16,8 @@
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_file.h"
+#include "tsm/report/replay_figures.h"
+#include "tsm/report/robust_report.h"
 #include "tsm/report/robust_summary.h"
 #include "tsm/spec/spec_error.h"
 #include "tsm/study/robust_replay.h"
@@ -90,6 +92,7 @@ class Progress {
 int Replay(const RobustStudy& study, const ProblemSpec& spec, std::uint64_t index,
            const std::string& dir) {
   const ReplayOutput out = ReplaySample(study, index, dir, spec.record_interval);
+  RenderReplayFigures(study, index, out);
   const nlohmann::json record = nlohmann::json::parse(out.record);
   std::cout << "sample " << index << " (seed " << study.setup.seed
             << "): " << record.at("sample").dump() << "\n";
@@ -148,7 +151,8 @@ int Run(const Options& o) {
               << "; run the same command again to resume\n";
     return kExitInterrupted;
   }
-  std::cout << FormatRobustSummary(r.summary) << "report written to "
+  const nlohmann::json summary = WriteRobustReport(dir, r.content, shard);
+  std::cout << FormatRobustSummary(summary) << "report written to "
             << (std::filesystem::path(dir) / "report.html").string() << "\n";
   return kExitOk;
 }

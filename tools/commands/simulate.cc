@@ -6,10 +6,10 @@
 #include "exit_codes.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/trajectory_csv.h"
+#include "tsm/report/convergence_report.h"
 #include "tsm/report/gains_file.h"
+#include "tsm/report/simulation_report.h"
 #include "tsm/spec/problem_spec.h"
-#include "tsm/study/convergence_check.h"
-#include "tsm/study/spec_simulation.h"
 
 namespace tsm::cli {
 

@@ -168,13 +168,16 @@ int QuantizeEnvelope(double x) {
 
 double EnvelopeValue(int quantized) { return std::pow(10.0, quantized / 100.0); }
 
-std::string SampleRecordLine(const SampleOutcome& outcome) {
+nlohmann::json SampleRecordJson(const SampleOutcome& outcome) {
   nlohmann::json variants = nlohmann::json::array();
   for (const VariantOutcome& v : outcome.variants) variants.push_back(VariantJson(v));
-  const nlohmann::json j = {{"index", outcome.sample.index},
-                            {"sample", SampleJson(outcome.sample)},
-                            {"variants", variants}};
-  return j.dump();
+  return {{"index", outcome.sample.index},
+          {"sample", SampleJson(outcome.sample)},
+          {"variants", variants}};
+}
+
+std::string SampleRecordLine(const SampleOutcome& outcome) {
+  return SampleRecordJson(outcome).dump();
 }
 
 SampleRecord ParseSampleRecord(const std::string& line) {

@@ -49,6 +49,8 @@ struct SampleRecord {
 int QuantizeEnvelope(double x);
 double EnvelopeValue(int quantized);
 
+/// The checkpoint record of a finished sample, as JSON.
+nlohmann::json SampleRecordJson(const SampleOutcome& outcome);
 /// One checkpoint line (no newline) for a finished sample.
 std::string SampleRecordLine(const SampleOutcome& outcome);
 /// The record of a line; throws std::runtime_error when malformed.

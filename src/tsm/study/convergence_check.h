@@ -1,7 +1,6 @@
 #pragma once
 // Step-halving check: the same run at half the integration step, and for
 // every metric whether it changed by more than its resolution.
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -27,8 +26,5 @@ struct ConvergenceCheck {
 /// Tolerances: settle and reach times 2 observation intervals of the coarse
 /// run; every other metric 1 % relative (with an absolute floor of 1e-9).
 ConvergenceCheck CheckConvergence(const ProblemSpec& spec, const SpecSimulation& coarse);
-
-nlohmann::json ToJson(const ConvergenceCheck& check);
-std::string FormatConvergence(const ConvergenceCheck& check);
 
 }  // namespace tsm

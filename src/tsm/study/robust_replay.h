@@ -4,6 +4,7 @@
 // the index, so its metrics equal those in the study's checkpoint).
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "tsm/study/robust_study.h"
 
@@ -12,11 +13,17 @@ namespace tsm {
 struct ReplayOutput {
   std::string folder;  ///< DIR/replay_INDEX
   std::string record;  ///< the sample's checkpoint line (same as in the study)
+  /// Per variant, the trajectory at the record interval.
+  std::vector<std::vector<StepRecord>> trajectories;
 };
 
-/// Writes DIR/replay_INDEX/: sample.json (the record, indented),
-/// variant_V.csv (trajectory at `record_interval`) and, when gnuplot is
-/// available, variant_V.svg, for every variant V (1-based, as in the report).
+/// The path of variant v's files in a replay folder, without extension:
+/// FOLDER/variant_V (V = v + 1, as in the report).
+std::string ReplayStem(const ReplayOutput& out, size_t v);
+
+/// Writes DIR/replay_INDEX/: sample.json (the record, indented) and
+/// variant_V.csv (trajectory at `record_interval`) for every variant V
+/// (figures: report/replay_figures.h).
 ReplayOutput ReplaySample(const RobustStudy& study, std::uint64_t index, const std::string& dir,
                           double record_interval);
 

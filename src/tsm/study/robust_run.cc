@@ -4,7 +4,6 @@
 #include <filesystem>
 
 #include "tsm/common/thread_pool.h"
-#include "tsm/report/robust_report.h"
 
 namespace tsm {
 
@@ -34,7 +33,7 @@ StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
         SampleRecordLine(RunSample(study.variants, study.setup.sampling, study.declared_bound,
                                    study.setup.seed, index, study.setup.trace_bins)));
   };
-  CheckpointContent content;
+  CheckpointContent& content = result.content;
   content.records = std::move(writer.resumed());
   const std::function<void(std::uint64_t, SampleRecord &&)> sink = [&](std::uint64_t,
                                                                        SampleRecord&& record) {
@@ -50,7 +49,8 @@ StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
     std::sort(content.records.begin(), content.records.end(),
               [](const SampleRecord& a, const SampleRecord& b) { return a.index < b.index; });
     content.header = nlohmann::json::parse(CheckpointHeader(study.config, options.shard).dump());
-    result.summary = WriteRobustReport(dir, content, options.shard);
+  } else {
+    content.records.clear();
   }
   return result;
 }

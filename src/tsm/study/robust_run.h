@@ -1,11 +1,11 @@
 #pragma once
 // Running a robustness study into its output folder: resume from the
-// checkpoint, run the shard's remaining samples on all threads, append each
-// as it finishes, then rebuild the report from the checkpoint.
+// checkpoint, run the shard's remaining samples on all threads and append
+// each as it finishes. The records, as the checkpoint holds them, are what
+// the report (report/robust_report.h) is built from.
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "tsm/io/robust_checkpoint.h"
@@ -16,8 +16,8 @@ namespace tsm {
 struct StudyRunOptions {
   int threads = 1;
   Shard shard;
-  /// When it becomes true the run stops after the samples in flight (no
-  /// report is written; running again resumes).
+  /// When it becomes true the run stops after the samples in flight
+  /// (running again resumes).
   const std::atomic<bool>* stop = nullptr;
   /// Stop after this many new samples (0: no limit); for tests of resume.
   std::uint64_t max_new_samples = 0;
@@ -29,7 +29,7 @@ struct StudyRunResult {
   std::uint64_t resumed = 0;  ///< samples already in the checkpoint
   std::uint64_t ran = 0;      ///< samples run now
   bool complete = false;      ///< every sample of the shard is in the checkpoint
-  nlohmann::json summary;     ///< when complete
+  CheckpointContent content;  ///< when complete: the header and every record, by index
 };
 
 /// The checkpoint file of an output folder.

@@ -1,7 +1,6 @@
 #pragma once
 // One closed-loop run of a problem spec, with its metrics, as the
 // `simulate` command reports it.
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -32,10 +31,5 @@ MetricThresholds SpecThresholds(const ProblemSpec& spec);
 /// trajectory at spec.record_interval.
 SpecSimulation SimulateSpec(const ProblemSpec& spec, const std::string& law, bool record,
                             const SimulationOptions* override_options = nullptr);
-
-/// `simulate --json` (the contract of README).
-nlohmann::json ToJson(const ProblemSpec& spec, const SpecSimulation& sim);
-/// Human-readable table.
-std::string FormatSimulationTable(const ProblemSpec& spec, const SpecSimulation& sim);
 
 }  // namespace tsm
