@@ -92,6 +92,8 @@ add_library(tsm_study
   tsm/study/robust_run.cc
   tsm/study/robust_replay.cc
   tsm/study/robust_merge.cc
+  tsm/study/study_config.cc
+  tsm/study/robust_summary.cc
 )
 target_link_libraries(tsm_study PUBLIC tsm::spec tsm::io)
 add_library(tsm::study ALIAS tsm_study)

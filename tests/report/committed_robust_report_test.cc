@@ -32,7 +32,7 @@ RobustStudy PaperStudy() {
   return MakeRobustStudy({{"spec", spec}, tuned}, MakeRobustnessSetup(spec));
 }
 
-/// Max over joints of final |q̃|/spec and |q̃̇|/spec (robust_summary.h).
+/// Max over joints of final |q̃|/spec and |q̃̇|/spec (study/robust_summary.h).
 double SpecRatio(const nlohmann::json& variant, const nlohmann::json& specs) {
   double worst = 0.0;
   for (size_t j = 0; j < variant["joints"].size(); ++j) {
@@ -47,7 +47,7 @@ double SpecRatio(const nlohmann::json& variant, const nlohmann::json& specs) {
 TEST(CommittedRobustReportTest, ConfigurationIsTheCurrentStudy) {
   const nlohmann::json committed = CommittedSummary();
   const RobustStudy study = PaperStudy();
-  EXPECT_EQ(committed["config"], study.config)
+  EXPECT_EQ(committed["config"], ToJson(study.config))
       << "reports/yu2005_robust/ is stale: regenerate it with the command in README";
   EXPECT_EQ(committed["samples"], 1000);
 }

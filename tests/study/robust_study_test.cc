@@ -28,6 +28,7 @@
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/replay_figures.h"
 #include "tsm/report/robust_report.h"
+#include "tsm/report/robust_summary.h"
 #include "tsm/robust/statistics.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/robustness_spec.h"
@@ -108,7 +109,7 @@ RunOutcome RunStudy(const RobustStudy& study, const std::string& dir, int thread
   o.shard = shard;
   const StudyRunResult r = RunRobustStudy(study, dir, o);
   RunOutcome out{r.resumed, r.ran, r.complete, nullptr};
-  if (r.complete) out.summary = WriteRobustReport(dir, r.content, shard);
+  if (r.complete) out.summary = ToJson(WriteRobustReport(dir, r.content, shard));
   return out;
 }
 
@@ -150,7 +151,7 @@ TEST_F(RobustStudyTest, OneRunWritesCheckpointSummaryAndReport) {
   const nlohmann::json header = nlohmann::json::parse(lines[0]);
   EXPECT_EQ(header["checkpoint"], "tsm-robust/1");
   EXPECT_EQ(header["shard"], "1/1");
-  EXPECT_EQ(header["config"], study().config);
+  EXPECT_EQ(header["config"], ToJson(study().config));
   const nlohmann::json summary = nlohmann::json::parse(SummaryOf(dir.string()));
   EXPECT_EQ(summary["samples"], 24);
   EXPECT_EQ(summary["seed"], 11);
@@ -369,11 +370,11 @@ TEST(RobustStudyVariantsTest, LawsTimesImplementationsOnCommonSamples) {
                         "spec / continuous", "spec / 500 Hz", "spec / 1000 Hz",
                         "spec boundary_layer_tsm / continuous", "spec boundary_layer_tsm / 500 Hz",
                         "spec boundary_layer_tsm / 1000 Hz"}));
-  ASSERT_EQ(study.config["variants"].size(), 6u);
-  EXPECT_FALSE(study.config["variants"][0]["analytic"].is_null());  // continuous law: eqs. 33-42
-  EXPECT_TRUE(study.config["variants"][3]["analytic"].is_null());   // boundary layer: none
-  EXPECT_EQ(study.config["variants"][4]["law"], "boundary_layer_tsm");
-  EXPECT_EQ(study.config["robustness"]["implementations"][1]["sample_rate_hz"], 500.0);
+  ASSERT_EQ(study.config.variants.size(), 6u);
+  EXPECT_TRUE(study.config.variants[0].analytic.has_value());   // continuous law: eqs. 33-42
+  EXPECT_FALSE(study.config.variants[3].analytic.has_value());  // boundary layer: none
+  EXPECT_EQ(study.config.variants[4].law, "boundary_layer_tsm");
+  EXPECT_EQ(study.config.robustness["implementations"][1]["sample_rate_hz"], 500.0);
   // One sample runs on every variant: one record with one entry per variant.
   const TempDir tmp;
   const std::string dir = tmp.Sub("variants");
@@ -582,10 +583,10 @@ TEST(RobustStudyAnalyticTest, PaperGainsKeepEverySampleWithinDelta) {
       {"implementations", {"continuous"}}};
   const RobustStudy study = MakeStudy(Fig4(6.0, robustness));
   ASSERT_EQ(study.variants.size(), 1u);
-  const nlohmann::json& analytic = study.config["variants"][0]["analytic"];
-  ASSERT_FALSE(analytic.is_null());
-  EXPECT_NEAR(analytic["delta"][0].get<double>(), 0.00032, 1e-12);
-  EXPECT_NEAR(analytic["delta"][1].get<double>(), 0.00032, 1e-12);
+  const std::optional<VariantBounds>& analytic = study.config.variants[0].analytic;
+  ASSERT_TRUE(analytic.has_value());
+  EXPECT_NEAR(analytic->delta[0], 0.00032, 1e-12);
+  EXPECT_NEAR(analytic->delta[1], 0.00032, 1e-12);
   const TempDir tmp;
   const std::string dir = tmp.Sub("analytic");
   const RunOutcome r = RunStudy(study, dir, 2);

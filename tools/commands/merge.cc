@@ -28,7 +28,7 @@ Runner AddMergeCommand(CLI::App& app) {
     const CheckpointContent merged = MergeCheckpoints(opt->dirs);
     MakeOutputFolder(opt->output);
     WriteFileAtomically(CheckpointPath(opt->output), CheckpointText(merged));
-    const nlohmann::json summary = WriteRobustReport(opt->output, merged, Shard{});
+    const RobustSummary summary = WriteRobustReport(opt->output, merged, Shard{});
     std::cout << "merged " << merged.records.size() << " samples from " << opt->dirs.size()
               << " folder(s)\n"
               << FormatRobustSummary(summary) << "report written to "

@@ -151,7 +151,7 @@ int Run(const Options& o) {
               << "; run the same command again to resume\n";
     return kExitInterrupted;
   }
-  const nlohmann::json summary = WriteRobustReport(dir, r.content, shard);
+  const RobustSummary summary = WriteRobustReport(dir, r.content, shard);
   std::cout << FormatRobustSummary(summary) << "report written to "
             << (std::filesystem::path(dir) / "report.html").string() << "\n";
   return kExitOk;

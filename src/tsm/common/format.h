@@ -12,4 +12,12 @@ inline std::string FormatShort(double v) {
   return buf;
 }
 
+/// `v` with `digits` significant digits ("%.*g"): what a report shows to
+/// people, e.g. 2.877 for 2.876764501497308 at 4 digits.
+inline std::string FormatDigits(double v, int digits) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
 }  // namespace tsm

@@ -1,5 +1,6 @@
 #include "tsm/io/joint_metrics_json.h"
 
+#include <cmath>
 #include <limits>
 
 #include "tsm/spec/json_vec.h"
@@ -12,10 +13,10 @@ std::optional<double> OptionalTime(const nlohmann::json& j) {
   return j.get<double>();
 }
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
 /// JSON has no inf or NaN (nlohmann writes null): null reads back as +inf.
-double Number(const nlohmann::json& j) {
-  return j.is_null() ? std::numeric_limits<double>::infinity() : j.get<double>();
-}
+double Number(const nlohmann::json& j) { return j.is_null() ? kInf : j.get<double>(); }
 
 }  // namespace
 
@@ -55,6 +56,29 @@ JointMetrics JointMetricsFromJson(const nlohmann::json& j) {
   m.tau_hf_rms = Number(j.at("tau_hf_rms"));
   m.saturation_fraction = Number(j.at("saturation_fraction"));
   return m;
+}
+
+JointMetrics AsStored(const JointMetrics& m) {
+  auto number = [](double x) { return std::isfinite(x) ? x : kInf; };
+  auto time = [](const std::optional<double>& t) {
+    return t && std::isfinite(*t) ? t : std::optional<double>();
+  };
+  JointMetrics s = m;
+  s.settle_time_q = time(m.settle_time_q);
+  s.settle_time_qdot = time(m.settle_time_qdot);
+  s.reach_time_s = time(m.reach_time_s);
+  s.final_abs_q_error = number(m.final_abs_q_error);
+  s.final_abs_qdot_error = number(m.final_abs_qdot_error);
+  s.final_abs_s = number(m.final_abs_s);
+  s.max_abs_q_error = number(m.max_abs_q_error);
+  s.max_abs_qdot_error = number(m.max_abs_qdot_error);
+  s.peak_torque = number(m.peak_torque);
+  s.rms_torque = number(m.rms_torque);
+  s.chattering_index = number(m.chattering_index);
+  s.torque_total_variation = number(m.torque_total_variation);
+  s.tau_hf_rms = number(m.tau_hf_rms);
+  s.saturation_fraction = number(m.saturation_fraction);
+  return s;
 }
 
 }  // namespace tsm

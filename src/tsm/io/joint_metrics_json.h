@@ -12,5 +12,8 @@ namespace tsm {
 nlohmann::json ToJson(const JointMetrics& m);
 /// Throws nlohmann::json::exception when a field is missing or mistyped.
 JointMetrics JointMetricsFromJson(const nlohmann::json& j);
+/// What JointMetricsFromJson(ToJson(m)) gives, without the JSON: non-finite
+/// metrics become +inf, non-finite times empty.
+JointMetrics AsStored(const JointMetrics& m);
 
 }  // namespace tsm

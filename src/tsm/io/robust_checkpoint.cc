@@ -180,6 +180,30 @@ std::string SampleRecordLine(const SampleOutcome& outcome) {
   return SampleRecordJson(outcome).dump();
 }
 
+SampleRecord MakeSampleRecord(const SampleOutcome& outcome) {
+  const nlohmann::json j = SampleRecordJson(outcome);
+  SampleRecord r;
+  r.index = outcome.sample.index;
+  r.sample = j.at("sample");
+  for (const VariantOutcome& v : outcome.variants) {
+    VariantRecord vr;
+    vr.status = ToString(v.status);
+    for (const JointMetrics& m : v.joints) vr.joints.push_back(AsStored(m));
+    vr.max_lumped_disturbance = v.max_lumped_disturbance.unaryExpr(
+        [](double x) { return std::isfinite(x) ? x : std::numeric_limits<double>::infinity(); });
+    for (const auto& signals : v.envelope) {
+      std::array<std::vector<int>, kEnvelopeSignals> e;
+      for (int k = 0; k < kEnvelopeSignals; ++k) {
+        for (double x : signals[k]) e[k].push_back(QuantizeEnvelope(x));
+      }
+      vr.envelope.push_back(std::move(e));
+    }
+    r.variants.push_back(std::move(vr));
+  }
+  r.line = j.dump();
+  return r;
+}
+
 SampleRecord ParseSampleRecord(const std::string& line) {
   try {
     const nlohmann::json j = nlohmann::json::parse(line);

@@ -53,6 +53,9 @@ double EnvelopeValue(int quantized);
 nlohmann::json SampleRecordJson(const SampleOutcome& outcome);
 /// One checkpoint line (no newline) for a finished sample.
 std::string SampleRecordLine(const SampleOutcome& outcome);
+/// The record of a finished sample, equal to ParseSampleRecord of its line
+/// (values JSON cannot hold read back as +inf), without parsing it.
+SampleRecord MakeSampleRecord(const SampleOutcome& outcome);
 /// The record of a line; throws std::runtime_error when malformed.
 SampleRecord ParseSampleRecord(const std::string& line);
 

@@ -13,29 +13,28 @@ namespace {
 const char* const kSignalNames[kEnvelopeSignals] = {"|q err| [rad]", "|qdot err| [rad/s]", "|s|"};
 
 /// Horizontal lines of a signal's panel: the spec band and the analytic bound.
-std::vector<double> Bands(const nlohmann::json& config, const nlohmann::json& variant, int signal,
+std::vector<double> Bands(const StudyConfig& config, const VariantConfig& variant, int signal,
                           int j) {
   std::vector<double> lines;
-  const nlohmann::json& specs = config.at("specs");
-  const nlohmann::json& analytic = variant.at("analytic");
+  const std::optional<VariantBounds>& analytic = variant.analytic;
   if (signal == kEnvelopeQError) {
-    lines.push_back(specs.at("q_error")[j].get<double>());
-    if (!analytic.is_null()) lines.push_back(analytic.at("q_error_bound")[j].get<double>());
+    lines.push_back(config.specs.q_error(j));
+    if (analytic) lines.push_back(analytic->q_error_bound[j]);
   } else if (signal == kEnvelopeQdotError) {
-    lines.push_back(specs.at("qdot_error")[j].get<double>());
-    if (!analytic.is_null()) lines.push_back(analytic.at("qdot_error_bound")[j].get<double>());
+    lines.push_back(config.specs.qdot_error(j));
+    if (analytic) lines.push_back(analytic->qdot_error_bound[j]);
   } else {
-    lines.push_back(variant.at("s_band")[j].get<double>());
+    lines.push_back(variant.s_band(j));
   }
   return lines;
 }
 
 /// Rows: bin centre, then per joint and signal p5, p50, p95, max.
-DataTable EnvelopeTable(const nlohmann::json& config, const std::vector<SampleRecord>& records,
+DataTable EnvelopeTable(const StudyConfig& config, const std::vector<SampleRecord>& records,
                         size_t v) {
-  const int dof = config.at("dof").get<int>();
-  const int bins = config.at("robustness").at("trace_bins").get<int>();
-  const double horizon = config.at("horizon").get<double>();
+  const int dof = config.dof;
+  const int bins = config.trace_bins;
+  const double horizon = config.horizon;
   DataTable table(bins);
   std::vector<double> values(records.size());
   for (int b = 0; b < bins; ++b) {
@@ -54,11 +53,10 @@ DataTable EnvelopeTable(const nlohmann::json& config, const std::vector<SampleRe
   return table;
 }
 
-Figure EnvelopeFigure(const nlohmann::json& config, const nlohmann::json& variant, size_t n) {
-  const int dof = config.at("dof").get<int>();
+Figure EnvelopeFigure(const StudyConfig& config, const VariantConfig& variant, size_t n) {
+  const int dof = config.dof;
   Figure f;
-  f.title = "envelopes over " + std::to_string(n) +
-            " samples: " + variant.at("label").get<std::string>() +
+  f.title = "envelopes over " + std::to_string(n) + " samples: " + variant.label +
             " (dashed: spec band, analytic bound)";
   f.rows = kEnvelopeSignals;
   f.cols = dof;
@@ -132,10 +130,10 @@ DataTable EcdfTable(const std::vector<SampleRecord>& records, size_t variants, i
 
 }  // namespace
 
-std::vector<std::string> RenderRobustFigures(const std::string& dir, const nlohmann::json& config,
+std::vector<std::string> RenderRobustFigures(const std::string& dir, const StudyConfig& config,
                                              const std::vector<SampleRecord>& records) {
   if (records.empty()) return {};
-  const nlohmann::json& variants = config.at("variants");
+  const std::vector<VariantConfig>& variants = config.variants;
   std::vector<std::string> names;
   for (size_t v = 0; v < variants.size(); ++v) {
     const std::string name = "envelopes_" + std::to_string(v + 1) + ".svg";
@@ -143,7 +141,7 @@ std::vector<std::string> RenderRobustFigures(const std::string& dir, const nlohm
               EnvelopeTable(config, records, v), (std::filesystem::path(dir) / name).string());
     names.push_back(name);
   }
-  const int dof = config.at("dof").get<int>();
+  const int dof = config.dof;
   Figure f;
   f.title = "empirical CDFs across samples (same samples for every variant)";
   f.rows = static_cast<int>(std::size(kEcdfMetrics));
@@ -163,7 +161,7 @@ std::vector<std::string> RenderRobustFigures(const std::string& dir, const nlohm
       p.y_max = 1.02;
       p.table = static_cast<int>(tables.size());
       for (size_t v = 0; v < variants.size(); ++v) {
-        p.series.push_back({static_cast<int>(v) + 1, variants[v].at("label").get<std::string>()});
+        p.series.push_back({static_cast<int>(v) + 1, variants[v].label});
       }
       tables.push_back(EcdfTable(records, variants.size(), j, m));
       f.panels.push_back(p);

@@ -6,17 +6,17 @@
 // - empirical CDFs of settle time, peak torque and chattering index per
 //   joint, one curve per variant (common random numbers: the curves compare
 //   controllers on the very same samples).
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "tsm/io/robust_checkpoint.h"
+#include "tsm/study/study_config.h"
 
 namespace tsm {
 
 /// Renders envelopes_<v>.svg for every variant v and ecdf.svg into `dir`;
 /// returns their file names (empty when there are no records).
-std::vector<std::string> RenderRobustFigures(const std::string& dir, const nlohmann::json& config,
+std::vector<std::string> RenderRobustFigures(const std::string& dir, const StudyConfig& config,
                                              const std::vector<SampleRecord>& records);
 
 }  // namespace tsm

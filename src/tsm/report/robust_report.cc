@@ -1,6 +1,7 @@
 #include "tsm/report/robust_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -13,6 +14,8 @@
 
 namespace tsm {
 namespace {
+
+constexpr int kDigits = 4;  // significant digits of every number in the page
 
 std::string Escape(const std::string& s) {
   std::string out;
@@ -37,22 +40,45 @@ std::string Escape(const std::string& s) {
   return out;
 }
 
-std::string Num(const nlohmann::json& j) {
-  return j.is_null() ? "&infin;" : Escape(FormatShort(j.get<double>()));
+/// A number at kDigits; +∞ (a time not held, a run that did not complete).
+std::string Num(double v) {
+  if (std::isinf(v) && v > 0) return "&infin;";
+  return Escape(FormatDigits(v, kDigits));
 }
 
-std::string Percent(double x) { return FormatShort(100.0 * x) + "&nbsp;%"; }
+std::string Percent(double x) { return FormatDigits(100.0 * x, kDigits) + "&nbsp;%"; }
 
-std::string Interval(const nlohmann::json& s) {
-  return Percent(s.at("rate").get<double>()) + " <small>[" +
-         Percent(s.at("wilson95")[0].get<double>()) + ", " +
-         Percent(s.at("wilson95")[1].get<double>()) + "]</small>";
+std::string Interval(const SuccessRate& s) {
+  return Percent(s.rate) + " <small>[" + Percent(s.low) + ", " + Percent(s.high) + "]</small>";
 }
 
-/// "a / b" over the joints of a percentile entry.
-std::string PerJoint(const nlohmann::json& per_joint, const char* key) {
+/// "a / b" over the joints.
+template <typename T, typename F>
+std::string PerJoint(const std::vector<T>& joints, F&& show) {
   std::string out;
-  for (size_t j = 0; j < per_joint.size(); ++j) out += (j ? " / " : "") + Num(per_joint[j].at(key));
+  for (size_t j = 0; j < joints.size(); ++j) out += (j ? " / " : "") + show(joints[j]);
+  return out;
+}
+
+std::string Values(const std::vector<double>& v) {
+  return PerJoint(v, [](double x) { return Num(x); });
+}
+
+std::string Values(const Vec& v) {
+  return Values(std::vector<double>(v.data(), v.data() + v.size()));
+}
+
+/// "joints 1 and 2", "joint 2", "no joint".
+std::string JointList(const std::vector<bool>& which) {
+  std::vector<std::string> names;
+  for (size_t j = 0; j < which.size(); ++j) {
+    if (which[j]) names.push_back(std::to_string(j + 1));
+  }
+  if (names.empty()) return "no joint";
+  std::string out = names.size() == 1 ? "joint " : "joints ";
+  for (size_t k = 0; k < names.size(); ++k) {
+    out += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
+  }
   return out;
 }
 
@@ -71,104 +97,136 @@ std::string Row(const std::vector<std::string>& cells, const char* tag = "td") {
   return out + "</tr>\n";
 }
 
-std::string ComparisonTable(const nlohmann::json& summary) {
+/// The specs a sample must meet, in words: "|q̃| ≤ 0.001 / 0.001 rad and ...".
+std::string SpecsSentence(const StudyConfig& c) {
+  const AccuracySpecs& s = c.specs;
+  std::string out = "|q&#771;| &le; " + Values(s.q_error) + " rad and |q&#771;&#775;| &le; " +
+                    Values(s.qdot_error) + " rad/s (joint 1 / joint 2 / &hellip;) ";
+  out += s.settle_deadline ? "held from t = " + Num(*s.settle_deadline) + " s on"
+                           : "over the final window, the last " + Num(c.final_window) + " s";
+  if (s.peak_torque_limit)
+    out += ", peak |&tau;| &le; " + Values(*s.peak_torque_limit) + " N&middot;m";
+  if (s.chattering_budget) {
+    out += ", chattering index &le; " + Num(*s.chattering_budget) + " N&middot;m/s";
+  }
+  return out;
+}
+
+/// "ok: 998, diverged: 2".
+std::string Statuses(const std::map<std::string, std::int64_t>& statuses) {
+  std::string out;
+  for (const auto& [status, count] : statuses) {
+    out += (out.empty() ? "" : ", ") + Escape(status) + ": " + std::to_string(count);
+  }
+  return out.empty() ? "none" : out;
+}
+
+std::string ComparisonTable(const RobustSummary& summary) {
   std::string out =
-      "<table>\n" + Row({"variant", "meets the specs [95 % Wilson]", "per joint",
+      "<table>\n" + Row({"variant", "meets the specs [%, 95 % Wilson]", "per joint [%]",
                          "p95 settle |q err| [s]", "p95 peak |tau| [N m]", "p95 chattering [N m/s]",
-                         "p99 final |q err| [rad]", "analytic violations"},
+                         "p99 final |q err| [rad]", "analytic violations [samples]"},
                         "th");
-  for (const nlohmann::json& v : summary.at("variants")) {
-    std::string joints;
-    for (const nlohmann::json& s : v.at("success").at("joints")) {
-      joints += (joints.empty() ? "" : " / ") + Percent(s.at("rate").get<double>());
-    }
-    const nlohmann::json& p = v.at("percentiles");
-    const nlohmann::json& a = v.at("analytic_check");
-    out +=
-        Row({Escape(v.at("label").get<std::string>()), Interval(v.at("success").at("overall")),
-             joints, PerJoint(p.at("settle_time_q"), "p95"), PerJoint(p.at("peak_torque"), "p95"),
-             PerJoint(p.at("chattering_index"), "p95"), PerJoint(p.at("final_abs_q_error"), "p99"),
-             a.is_null() ? "n/a (no bound for this law)"
-                         : std::to_string(a.at("violation_count").get<std::int64_t>()) + " of " +
-                               std::to_string(a.at("within_bound").get<std::int64_t>())});
+  for (const VariantSummary& v : summary.variants) {
+    auto p = [&](const char* metric, double Percentiles::*at) {
+      return PerJoint(PercentilesOf(v, metric).joints,
+                      [&](const Percentiles& q) { return Num(q.*at); });
+    };
+    const std::optional<AnalyticCheck>& a = v.analytic_check;
+    out += Row({Escape(v.label), Interval(v.success),
+                PerJoint(v.joint_success, [](const SuccessRate& s) { return Percent(s.rate); }),
+                p("settle_time_q", &Percentiles::p95), p("peak_torque", &Percentiles::p95),
+                p("chattering_index", &Percentiles::p95), p("final_abs_q_error", &Percentiles::p99),
+                a ? std::to_string(a->violation_count) + " of " + std::to_string(a->within_bound)
+                  : "n/a (no bound for this law)"});
   }
   return out + "</table>\n";
 }
 
-std::string PercentileTable(const nlohmann::json& p) {
-  std::string out = "<table>\n" + Row({"metric", "joint", "p5", "p50", "p95", "p99", "max"}, "th");
-  for (const auto& [name, joints] : p.items()) {
-    for (size_t j = 0; j < joints.size(); ++j) {
-      const nlohmann::json& q = joints[j];
-      out += Row({Escape(name), std::to_string(j + 1), Num(q.at("p5")), Num(q.at("p50")),
-                  Num(q.at("p95")), Num(q.at("p99")), Num(q.at("max"))});
+/// Cells p5, p50, p95, p99, max (or dashes when there were no values).
+std::vector<std::string> PercentileCells(const Percentiles& q) {
+  if (q.empty) return std::vector<std::string>(5, "&ndash;");
+  return {Num(q.p5), Num(q.p50), Num(q.p95), Num(q.p99), Num(q.max)};
+}
+
+std::string PercentileTable(const VariantSummary& v) {
+  std::string out = "<table>\n" + Row({"metric [unit]", "joint", "p5 [unit]", "p50 [unit]",
+                                       "p95 [unit]", "p99 [unit]", "max [unit]"},
+                                      "th");
+  for (const MetricPercentiles& m : v.percentiles) {
+    for (size_t j = 0; j < m.joints.size(); ++j) {
+      std::vector<std::string> row = {Escape(m.metric) + " [" + Escape(m.unit) + "]",
+                                      std::to_string(j + 1)};
+      for (std::string& c : PercentileCells(m.joints[j])) row.push_back(std::move(c));
+      out += Row(row);
     }
   }
   return out + "</table>\n";
 }
 
-std::string AnalyticSection(const nlohmann::json& a) {
-  if (a.is_null())
-    return "<p>No analytic bound for this law (eqs. 33&ndash;42 are for law 45).</p>\n";
+std::string AnalyticSection(const std::optional<AnalyticCheck>& check) {
+  if (!check) return "<p>No analytic bound for this law (eqs. 33&ndash;42 are for law 45).</p>\n";
+  const AnalyticCheck& a = *check;
   std::string out =
       "<p>The guarantee |s| &le; &Delta; (eq. 33) and |q&#771;| &le; "
       "(&beta;/(&beta;&minus;&eta;3)+1)&Delta; (eq. 42) "
       "is checked on the final window of every completed sample whose realized lumped disturbance "
       "|q&#776; &minus; M0<sup>&minus;1</sup>(&tau; &minus; C0 q&#775; &minus; G0)| stayed within "
       "d&#772; = " +
-      Escape(a.at("d_bar").dump()) + " on every joint: <b>" +
-      std::to_string(a.at("within_bound").get<std::int64_t>()) + "</b> samples, <b>" +
-      std::to_string(a.at("violation_count").get<std::int64_t>()) +
-      "</b> of them violate it. The |q&#771;| bound is ultimate; it is checked on joints whose "
-      "settling "
-      "estimate "
-      "(eqs. 10 + 8, worst corner of the initial-state box: " +
-      Escape(a.at("settling_estimate").dump()) + " s) ends before the final window starts (" +
-      Escape(FormatShort(a.at("final_window_start").get<double>())) +
-      " s): " + Escape(a.at("q_bound_checked").dump()) +
+      Values(a.d_bar) + " rad/s&sup2; on every joint: <b>" + std::to_string(a.within_bound) +
+      "</b> samples, <b>" + std::to_string(a.violation_count) +
+      "</b> of them violate it. The |q&#771;| bound is ultimate: it is checked on the joints whose "
+      "settling estimate (eqs. 10 + 8, worst corner of the initial-state box: " +
+      Values(a.settling_estimate) + " s) ends before the final window starts at " +
+      Num(a.final_window_start) + " s, here on " + JointList(a.q_bound_checked) +
       ". For sampled implementations the bound is a continuous-time result; "
       "a violation there measures the effect of sampling and noise.</p>\n";
-  out += "<table>\n" + Row({"joint", "final |s|/&Delta; p50", "p95", "max",
-                            "final |q err|/bound p50", "p95", "max"},
+  out += "<table>\n" + Row({"joint", "final |s|/&Delta; p50 [ratio]", "p95 [ratio]", "max [ratio]",
+                            "final |q err|/bound p50 [ratio]", "p95 [ratio]", "max [ratio]"},
                            "th");
-  const nlohmann::json& t = a.at("tightness");
-  for (size_t j = 0; j < t.size(); ++j) {
-    const nlohmann::json& s = t[j].at("final_abs_s_over_delta");
-    const nlohmann::json& q = t[j].at("final_abs_q_error_over_bound");
-    auto get = [](const nlohmann::json& o, const char* k) {
-      return o.contains(k) ? Num(o.at(k)) : "&ndash;";
+  for (size_t j = 0; j < a.tightness.size(); ++j) {
+    auto cells = [](const Percentiles& q) -> std::vector<std::string> {
+      if (q.empty) return {"&ndash;", "&ndash;", "&ndash;"};
+      return {Num(q.p50), Num(q.p95), Num(q.max)};
     };
-    out += Row({std::to_string(j + 1), get(s, "p50"), get(s, "p95"), get(s, "max"), get(q, "p50"),
-                get(q, "p95"), get(q, "max")});
+    std::vector<std::string> row = {std::to_string(j + 1)};
+    for (const Percentiles* q :
+         {&a.tightness[j].s_over_delta, &a.tightness[j].q_error_over_bound}) {
+      for (std::string& c : cells(*q)) row.push_back(std::move(c));
+    }
+    out += Row(row);
   }
   out += "</table>\n";
-  const nlohmann::json& v = a.at("violations");
-  if (!v.empty()) {
+  if (!a.violations.empty()) {
     out +=
         "<p class=\"flag\">Flagged samples (a violated bound or a simulation error, either way a "
         "finding):</p>\n<table>\n" +
-        Row({"sample", "joint", "final |s|", "&Delta;", "final |q err|", "q bound", "max lumped d"},
+        Row({"sample", "joint", "final |s| [rad]", "&Delta; [rad]", "final |q err| [rad]",
+             "q bound [rad]", "max lumped d [rad/s&sup2;]"},
             "th");
-    for (size_t i = 0; i < v.size() && i < 50; ++i) {
-      out += Row({std::to_string(v[i].at("index").get<std::uint64_t>()),
-                  std::to_string(v[i].at("joint").get<int>() + 1), Num(v[i].at("final_abs_s")),
-                  Num(v[i].at("delta")), Num(v[i].at("final_abs_q_error")),
-                  Num(v[i].at("q_error_bound")), Num(v[i].at("max_lumped_disturbance"))});
+    for (size_t i = 0; i < a.violations.size() && i < 50; ++i) {
+      const BoundViolation& v = a.violations[i];
+      out += Row({std::to_string(v.index), std::to_string(v.joint + 1), Num(v.final_abs_s),
+                  Num(v.delta), Num(v.final_abs_q_error), Num(v.q_error_bound),
+                  Num(v.max_lumped_disturbance)});
     }
     out += "</table>\n";
   }
   return out;
 }
 
-std::string WorstTable(const nlohmann::json& worst) {
-  std::string out =
-      "<table>\n" +
-      Row({"sample", "max final error / spec", "status", "disturbance", "link factors"}, "th");
-  for (const nlohmann::json& w : worst) {
-    out += Row({std::to_string(w.at("index").get<std::uint64_t>()), Num(w.at("spec_ratio")),
-                Escape(w.at("status").get<std::string>()),
-                Escape(w.at("sample").at("family").get<std::string>()),
-                Escape(w.at("sample").at("link_factors").dump())});
+/// The link factors of a drawn sample, "0.93 / 1.05".
+std::string LinkFactors(const nlohmann::json& sample) {
+  return Values(sample.at("link_factors").get<std::vector<double>>());
+}
+
+std::string WorstTable(const std::vector<WorstSample>& worst) {
+  std::string out = "<table>\n" + Row({"sample", "max final error / spec [ratio]", "status",
+                                       "disturbance", "link factors [&times;]"},
+                                      "th");
+  for (const WorstSample& w : worst) {
+    out += Row({std::to_string(w.index), Num(w.spec_ratio), Escape(w.status),
+                Escape(w.sample.at("family").get<std::string>()), LinkFactors(w.sample)});
   }
   return out + "</table>\n";
 }
@@ -183,38 +241,34 @@ constexpr const char* kStyle =
 
 }  // namespace
 
-std::string RobustReportHtml(const nlohmann::json& summary, const std::string& dir,
+std::string RobustReportHtml(const RobustSummary& summary, const std::string& dir,
                              const std::vector<std::string>& figures) {
-  const nlohmann::json& config = summary.at("config");
-  const std::string spec = Escape(summary.at("spec").get<std::string>());
+  const StudyConfig& config = summary.config;
+  const std::string spec = Escape(config.spec);
   std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Robustness of " +
       spec + "</title><style>" + kStyle + "</style></head><body>\n";
-  html += "<h1>Robustness of " + spec + "</h1>\n<p>" +
-          std::to_string(summary.at("samples").get<std::uint64_t>()) +
-          " Monte-Carlo samples, seed " + std::to_string(summary.at("seed").get<std::uint64_t>()) +
-          ", tsm-tune " + Escape(summary.at("version").get<std::string>()) +
-          (summary.contains("shard") ? ", shard " + Escape(summary.at("shard").get<std::string>())
-                                     : "") +
+  html += "<h1>Robustness of " + spec + "</h1>\n<p>" + std::to_string(summary.samples) +
+          " Monte-Carlo samples, seed " + std::to_string(config.seed) + ", tsm-tune " +
+          Escape(config.version) +
+          (summary.shard.n > 1 ? ", shard " + Escape(summary.shard.ToString()) : "") +
           ". Every variant runs on the same samples (common random numbers). A sample meets the "
-          "specs when its "
-          "run completes and every joint meets them (" +
-          Escape(config.at("specs").dump()) +
-          "). Any sample can be replayed alone with "
+          "specs when its run completes and every joint meets them: " +
+          SpecsSentence(config) +
+          ". Any sample can be replayed alone with "
           "<code>tsm-tune robust SPEC --replay INDEX</code>.</p>\n";
   html += "<h2>Comparison</h2>\n" + ComparisonTable(summary);
-  const nlohmann::json& variants = summary.at("variants");
-  for (size_t v = 0; v < variants.size(); ++v) {
-    const nlohmann::json& s = variants[v];
-    html += "<h2>" + Escape(s.at("label").get<std::string>()) +
-            "</h2>\n<p>Statuses: " + Escape(s.at("statuses").dump()) + "</p>\n";
+  for (size_t v = 0; v < summary.variants.size(); ++v) {
+    const VariantSummary& s = summary.variants[v];
+    html +=
+        "<h2>" + Escape(s.label) + "</h2>\n<p>Runs by status: " + Statuses(s.statuses) + ".</p>\n";
     const std::string envelope = "envelopes_" + std::to_string(v + 1) + ".svg";
     if (std::find(figures.begin(), figures.end(), envelope) != figures.end()) {
       html += InlineSvg((std::filesystem::path(dir) / envelope).string());
     }
-    html += "<h3>Percentiles</h3>\n" + PercentileTable(s.at("percentiles"));
-    html += "<h3>Analytic guarantee</h3>\n" + AnalyticSection(s.at("analytic_check"));
-    html += "<h3>Worst samples</h3>\n" + WorstTable(s.at("worst"));
+    html += "<h3>Percentiles</h3>\n" + PercentileTable(s);
+    html += "<h3>Analytic guarantee</h3>\n" + AnalyticSection(s.analytic_check);
+    html += "<h3>Worst samples</h3>\n" + WorstTable(s.worst);
   }
   if (std::find(figures.begin(), figures.end(), "ecdf.svg") != figures.end()) {
     html +=
@@ -222,16 +276,17 @@ std::string RobustReportHtml(const nlohmann::json& summary, const std::string& d
   } else {
     html += "<p>Figures were not drawn (gnuplot not found or no samples).</p>\n";
   }
-  html += "<h2>Configuration</h2>\n<pre>" + Escape(config.dump(2)) + "</pre>\n</body></html>\n";
+  html += "<h2>Configuration</h2>\n<p>The study as its checkpoint header records it.</p>\n<pre>" +
+          Escape(ToJson(config).dump(2)) + "</pre>\n</body></html>\n";
   return html;
 }
 
-nlohmann::json WriteRobustReport(const std::string& dir, const CheckpointContent& content,
-                                 const Shard& shard) {
-  const nlohmann::json& config = content.header.at("config");
-  const nlohmann::json summary = RobustSummaryJson(config, content.records, shard);
+RobustSummary WriteRobustReport(const std::string& dir, const CheckpointContent& content,
+                                const Shard& shard) {
+  const StudyConfig config = StudyConfigFromJson(content.header.at("config"));
+  const RobustSummary summary = SummarizeStudy(config, content.records, shard);
   WriteFileAtomically((std::filesystem::path(dir) / "summary.json").string(),
-                      summary.dump(2) + "\n");
+                      ToJson(summary).dump(2) + "\n");
   std::vector<std::string> figures;
   if (GnuplotAvailable()) figures = RenderRobustFigures(dir, config, content.records);
   WriteFileAtomically((std::filesystem::path(dir) / "report.html").string(),

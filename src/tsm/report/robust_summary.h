@@ -1,30 +1,24 @@
 #pragma once
-// summary.json of a robustness study, built from its configuration and its
-// records alone (so a resumed run, merged shards and one run agree), and the
-// short text printed at the end of `tsm-tune robust`.
-//
-// Per variant: success rate against the specs (AccuracySpecs::JointMeets on
-// a completed run) per joint and overall with a 95 % Wilson interval;
-// percentiles (p5, p50, p95, p99, max; a settle time not held counts as +∞
-// and shows as null) of settle times, peak torque, chattering index, final
-// |q̃|, |q̃̇|, |s| and the realized lumped disturbance; the analytic check;
-// the worst samples.
+// A robustness study's summary (study/robust_summary.h) as summary.json
+// (fields: README.md, "The robustness report") and as the short text printed
+// at the end of `tsm-tune robust`.
 #include <nlohmann/json.hpp>
 #include <string>
-#include <vector>
 
-#include "tsm/io/robust_checkpoint.h"
+#include "tsm/study/robust_summary.h"
 
 namespace tsm {
 
-/// Relative slack when comparing a simulated value with an analytic bound.
-inline constexpr double kBoundTolerance = 1e-9;
-
-nlohmann::json RobustSummaryJson(const nlohmann::json& config,
-                                 const std::vector<SampleRecord>& records, const Shard& shard);
+/// summary.json. Values JSON cannot hold (+∞: a time not held, a run that
+/// did not complete) are null.
+nlohmann::json ToJson(const RobustSummary& summary);
 
 /// A few lines per variant: success rate and interval, p95 of the main
 /// metrics, analytic-check findings.
-std::string FormatRobustSummary(const nlohmann::json& summary);
+std::string FormatRobustSummary(const RobustSummary& summary);
+
+/// The percentiles of `metric` in a variant's summary (every metric of
+/// study/robust_summary.cc is there).
+const MetricPercentiles& PercentilesOf(const VariantSummary& v, const std::string& metric);
 
 }  // namespace tsm

@@ -13,7 +13,8 @@ std::string CheckpointPath(const std::string& dir) {
 
 StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
                               const StudyRunOptions& options) {
-  CheckpointWriter writer(CheckpointPath(dir), CheckpointHeader(study.config, options.shard));
+  const nlohmann::json header = CheckpointHeader(ToJson(study.config), options.shard);
+  CheckpointWriter writer(CheckpointPath(dir), header);
   std::vector<std::uint64_t> todo;
   StudyRunResult result;
   for (std::uint64_t i = 0; i < study.setup.samples; ++i) {
@@ -26,12 +27,11 @@ StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
   }
   const bool limited = options.max_new_samples > 0 && options.max_new_samples < todo.size();
   if (limited) todo.resize(options.max_new_samples);
-  // Each worker also parses its own line, so that the report is built from
-  // exactly what the checkpoint holds without reading it back.
+  // Each record holds what its checkpoint line reads back as, so the report
+  // of this run equals that of a resumed one.
   const std::function<SampleRecord(std::uint64_t)> work = [&](std::uint64_t index) {
-    return ParseSampleRecord(
-        SampleRecordLine(RunSample(study.variants, study.setup.sampling, study.declared_bound,
-                                   study.setup.seed, index, study.setup.trace_bins)));
+    return MakeSampleRecord(RunSample(study.variants, study.setup.sampling, study.declared_bound,
+                                      study.setup.seed, index, study.setup.trace_bins));
   };
   CheckpointContent& content = result.content;
   content.records = std::move(writer.resumed());
@@ -48,7 +48,7 @@ StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
   if (result.complete) {
     std::sort(content.records.begin(), content.records.end(),
               [](const SampleRecord& a, const SampleRecord& b) { return a.index < b.index; });
-    content.header = nlohmann::json::parse(CheckpointHeader(study.config, options.shard).dump());
+    content.header = nlohmann::json::parse(header.dump());  // as the file holds it
   } else {
     content.records.clear();
   }

@@ -1,0 +1,199 @@
+#include "tsm/study/robust_summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "tsm/robust/statistics.h"
+
+namespace tsm {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using JointValue = std::function<double(const VariantRecord&, int joint)>;
+
+double TimeOrInf(const std::optional<double>& t) { return t ? *t : kInf; }
+
+struct SummaryMetric {
+  const char* name;
+  const char* unit;
+  JointValue value;
+};
+
+const std::vector<SummaryMetric>& SummaryMetrics() {
+  static const std::vector<SummaryMetric> metrics = {
+      {"settle_time_q", "s", [](auto& v, int j) { return TimeOrInf(v.joints[j].settle_time_q); }},
+      {"settle_time_qdot", "s",
+       [](auto& v, int j) { return TimeOrInf(v.joints[j].settle_time_qdot); }},
+      {"peak_torque", "N m", [](auto& v, int j) { return v.joints[j].peak_torque; }},
+      {"chattering_index", "N m/s", [](auto& v, int j) { return v.joints[j].chattering_index; }},
+      {"final_abs_q_error", "rad", [](auto& v, int j) { return v.joints[j].final_abs_q_error; }},
+      {"final_abs_qdot_error", "rad/s",
+       [](auto& v, int j) { return v.joints[j].final_abs_qdot_error; }},
+      {"final_abs_s", "rad", [](auto& v, int j) { return v.joints[j].final_abs_s; }},
+      {"max_lumped_disturbance", "rad/s^2",
+       [](auto& v, int j) { return v.max_lumped_disturbance(j); }},
+  };
+  return metrics;
+}
+
+bool Completed(const VariantRecord& v) { return v.status == "ok"; }
+
+Percentiles PercentilesOf(std::vector<double> values) {
+  Percentiles p;
+  if (values.empty()) return p;
+  const std::vector<double> q = Quantiles(values, {0.05, 0.50, 0.95, 0.99, 1.0});
+  p = {false, q[0], q[1], q[2], q[3], q[4]};
+  return p;
+}
+
+/// Percentiles of f over `records` (variant v, joint j); a run that did not
+/// complete counts as +∞.
+Percentiles MetricPercentilesOf(const std::vector<SampleRecord>& records, size_t v, int j,
+                                const JointValue& f) {
+  std::vector<double> values;
+  values.reserve(records.size());
+  for (const SampleRecord& r : records) {
+    const VariantRecord& vr = r.variants[v];
+    values.push_back(Completed(vr) ? f(vr, j) : kInf);
+  }
+  return PercentilesOf(std::move(values));
+}
+
+SuccessRate Rate(std::int64_t k, std::int64_t n) {
+  const ProportionInterval p = WilsonInterval(k, n);
+  return {k, n, p.estimate, p.low, p.high};
+}
+
+/// How far a sample is from the specs: max over joints of the final-window
+/// |q̃|/spec and |q̃̇|/spec; +∞ when the run did not complete.
+double SpecRatio(const VariantRecord& v, const AccuracySpecs& specs) {
+  if (!Completed(v)) return kInf;
+  double worst = 0.0;
+  for (size_t j = 0; j < v.joints.size(); ++j) {
+    const int i = static_cast<int>(j);
+    worst = std::max({worst, v.joints[j].final_abs_q_error / specs.q_error(i),
+                      v.joints[j].final_abs_qdot_error / specs.qdot_error(i)});
+  }
+  return worst;
+}
+
+std::vector<WorstSample> Worst(const std::vector<SampleRecord>& records, size_t v,
+                               const AccuracySpecs& specs, int count) {
+  std::vector<std::pair<double, const SampleRecord*>> scored;
+  for (const SampleRecord& r : records) scored.emplace_back(SpecRatio(r.variants[v], specs), &r);
+  const auto n = std::min(scored.size(), static_cast<size_t>(count));
+  // Largest ratio first; ties by sample index.
+  std::partial_sort(scored.begin(), scored.begin() + static_cast<std::ptrdiff_t>(n), scored.end(),
+                    [](const auto& a, const auto& b) {
+                      return a.first > b.first ||
+                             (a.first == b.first && a.second->index < b.second->index);
+                    });
+  std::vector<WorstSample> out;
+  for (size_t k = 0; k < n; ++k) {
+    const SampleRecord& r = *scored[k].second;
+    out.push_back({r.index, scored[k].first, r.variants[v].status, r.sample});
+  }
+  return out;
+}
+
+/// The analytic guarantee checked on every completed sample whose realized
+/// lumped disturbance stayed within the bound d̄ used by it: |s| <= Δ
+/// (eq. 33) over the final window, and |q̃| <= the eq. (42) bound when the
+/// final window starts after the settling estimate of eqs. (10) + (8) (the
+/// q̃ bound is ultimate: it holds once the error has slid in).
+std::optional<AnalyticCheck> Check(const StudyConfig& config,
+                                   const std::vector<SampleRecord>& records, size_t v) {
+  const std::optional<VariantBounds>& bounds = config.variants[v].analytic;
+  if (!bounds) return std::nullopt;
+  const int dof = config.dof;
+  AnalyticCheck a;
+  a.d_bar = bounds->d_bar;
+  a.settling_estimate = bounds->settling_estimate;
+  a.final_window_start = config.final_window_start();
+  for (int j = 0; j < dof; ++j)
+    a.q_bound_checked.push_back(a.final_window_start >= a.settling_estimate[j]);
+  std::vector<std::vector<double>> s_ratio(dof), q_ratio(dof);
+  for (const SampleRecord& r : records) {
+    const VariantRecord& vr = r.variants[v];
+    bool inside = Completed(vr);
+    for (int j = 0; j < dof && inside; ++j) {
+      inside = vr.max_lumped_disturbance(j) <= a.d_bar[j] * (1.0 + kBoundTolerance);
+    }
+    if (!inside) continue;
+    ++a.within_bound;
+    const size_t before = a.violations.size();
+    for (int j = 0; j < dof; ++j) {
+      const JointMetrics& m = vr.joints[j];
+      const double delta = bounds->delta[j], q_bound = bounds->q_error_bound[j];
+      s_ratio[j].push_back(m.final_abs_s / delta);
+      if (a.q_bound_checked[j]) q_ratio[j].push_back(m.final_abs_q_error / q_bound);
+      const bool q_violated = a.q_bound_checked[j] && q_ratio[j].back() > 1.0 + kBoundTolerance;
+      if (s_ratio[j].back() > 1.0 + kBoundTolerance || q_violated) {
+        a.violations.push_back({r.index, j, m.final_abs_s, delta, m.final_abs_q_error, q_bound,
+                                vr.max_lumped_disturbance(j)});
+      }
+    }
+    a.violation_count += a.violations.size() > before;
+  }
+  for (int j = 0; j < dof; ++j) {
+    a.tightness.push_back(
+        {PercentilesOf(std::move(s_ratio[j])), PercentilesOf(std::move(q_ratio[j]))});
+  }
+  return a;
+}
+
+VariantSummary Summarize(const StudyConfig& config, const std::vector<SampleRecord>& records,
+                         size_t v) {
+  const int dof = config.dof;
+  const VariantConfig& info = config.variants[v];
+  VariantSummary s;
+  s.label = info.label;
+  s.controller = info.controller;
+  s.law = info.law;
+  s.implementation = info.implementation;
+  std::vector<std::int64_t> joint_ok(dof, 0);
+  std::int64_t all_ok = 0;
+  for (const SampleRecord& r : records) {
+    const VariantRecord& vr = r.variants[v];
+    ++s.statuses[vr.status];
+    bool all = Completed(vr);
+    for (int j = 0; j < dof; ++j) {
+      const bool ok = Completed(vr) && config.specs.JointMeets(vr.joints[j], j);
+      joint_ok[j] += ok;
+      all = all && ok;
+    }
+    all_ok += all;
+  }
+  const auto n = static_cast<std::int64_t>(records.size());
+  s.success = Rate(all_ok, n);
+  for (int j = 0; j < dof; ++j) s.joint_success.push_back(Rate(joint_ok[j], n));
+  for (const SummaryMetric& m : SummaryMetrics()) {
+    MetricPercentiles p{m.name, m.unit, {}};
+    for (int j = 0; j < dof; ++j) p.joints.push_back(MetricPercentilesOf(records, v, j, m.value));
+    s.percentiles.push_back(std::move(p));
+  }
+  s.analytic_check = Check(config, records, v);
+  s.worst = Worst(records, v, config.specs, config.worst);
+  return s;
+}
+
+}  // namespace
+
+RobustSummary SummarizeStudy(const StudyConfig& config, const std::vector<SampleRecord>& records,
+                             const Shard& shard) {
+  RobustSummary out;
+  out.config = config;
+  out.samples = records.size();
+  out.shard = shard;
+  if (!records.empty()) {
+    for (size_t v = 0; v < config.variants.size(); ++v) {
+      out.variants.push_back(Summarize(config, records, v));
+    }
+  }
+  return out;
+}
+
+}  // namespace tsm
