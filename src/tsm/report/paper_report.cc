@@ -182,7 +182,9 @@ void Fig4Section(const ProblemSpec& fig4, const std::string& out_dir, Report& r)
   // Which γ reproduces the paper best.
   r.Line("### Which γ reproduces the paper's times");
   r.Line();
-  r.Line("| γ | settle q̃ j1 | settle q̃ j2 | settle q̃̇ j1 | settle q̃̇ j2 | mean \\|deviation\\| |");
+  r.Line(
+      "| γ | settle q̃ j1 [s] | settle q̃ j2 [s] | settle q̃̇ j1 [s] | settle q̃̇ j2 [s] | "
+      "mean \\|deviation\\| |");
   r.Line("|---|---|---|---|---|---|");
   double best_gamma = 0.0, best_err = 1e9;
   for (double gamma : {1.30, 1.40, 1.45, 1.46, 1.47, 1.4771, 1.48, 1.49}) {
@@ -243,8 +245,8 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
       "[N·m/s]; HF RMS = RMS of τ above 50 Hz (first-order high-pass) over the same window [N·m].");
   r.Line();
   r.Line(
-      "| figure | law | implementation | chattering j1 | chattering j2 | HF RMS j1 | HF RMS j2 | "
-      "peak \\|τ\\| j1 |");
+      "| figure | law | implementation | chattering j1 [N·m/s] | chattering j2 [N·m/s] | "
+      "HF RMS j1 [N·m] | HF RMS j2 [N·m] | peak \\|τ\\| j1 [N·m] |");
   r.Line("|---|---|---|---|---|---|---|---|");
   // chattering index of joint 1 per (figure, implementation)
   std::map<std::pair<int, std::string>, double> chatter;
@@ -293,8 +295,8 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
       "1e-5, joint 1):");
   r.Line();
   r.Line(
-      "| figure | law | \\|s\\| ≤ 1e-2 | \\|s\\| ≤ 1e-4 | \\|s\\| ≤ 1e-6 | time from 1e-2 to 1e-4 "
-      "|");
+      "| figure | law | \\|s\\| ≤ 1e-2 [s] | \\|s\\| ≤ 1e-4 [s] | \\|s\\| ≤ 1e-6 [s] | "
+      "time from 1e-2 to 1e-4 |");
   r.Line("|---|---|---|---|---|---|");
   DataTable decay;
   std::vector<PlotSeries> series;

@@ -100,8 +100,10 @@ std::string Row(const std::vector<std::string>& cells, const char* tag = "td") {
 /// The specs a sample must meet, in words: "|q̃| ≤ 0.001 / 0.001 rad and ...".
 std::string SpecsSentence(const StudyConfig& c) {
   const AccuracySpecs& s = c.specs;
+  std::string joints;
+  for (int j = 0; j < c.dof; ++j) joints += (j ? " / " : "") + ("joint " + std::to_string(j + 1));
   std::string out = "|q&#771;| &le; " + Values(s.q_error) + " rad and |q&#771;&#775;| &le; " +
-                    Values(s.qdot_error) + " rad/s (joint 1 / joint 2 / &hellip;) ";
+                    Values(s.qdot_error) + " rad/s (" + joints + ") ";
   out += s.settle_deadline ? "held from t = " + Num(*s.settle_deadline) + " s on"
                            : "over the final window, the last " + Num(c.final_window) + " s";
   if (s.peak_torque_limit)

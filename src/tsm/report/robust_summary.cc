@@ -77,9 +77,11 @@ nlohmann::json ToJson(const VariantSummary& v) {
           {"worst", worst}};
 }
 
-std::string Percent(double x) { return FormatShort(100.0 * x) + " %"; }
+constexpr int kDigits = 4;  // significant digits of the printed summary
 
-std::string Show(double x) { return std::isfinite(x) ? FormatShort(x) : "inf"; }
+std::string Percent(double x) { return FormatDigits(100.0 * x, kDigits) + " %"; }
+
+std::string Show(double x) { return std::isfinite(x) ? FormatDigits(x, kDigits) : "inf"; }
 
 }  // namespace
 
