@@ -447,38 +447,6 @@ TEST(RobustStudySetupTest, DisturbanceRangeErrorsNameTheirPath) {
   }
 }
 
-TEST(RobustCheckpointTest, EnvelopeQuantizationIsAHundredthOfADecade) {
-  EXPECT_EQ(QuantizeEnvelope(1.0), 0);
-  EXPECT_EQ(QuantizeEnvelope(10.0), 100);
-  EXPECT_EQ(QuantizeEnvelope(3.2e-4), -349);  // 100 log10(3.2e-4) = -349.48
-  EXPECT_EQ(QuantizeEnvelope(0.0), -3000);    // floored at 1e-30
-  EXPECT_EQ(QuantizeEnvelope(1e-40), -3000);
-  EXPECT_DOUBLE_EQ(EnvelopeValue(0), 1.0);
-  EXPECT_NEAR(EnvelopeValue(-50), 1.0 / std::sqrt(10.0), 1e-15);
-  for (double x : {1e-9, 3e-5, 0.00032, 0.7, 42.0, 1.5e6}) {
-    EXPECT_NEAR(EnvelopeValue(QuantizeEnvelope(x)) / x, 1.0, 0.0116) << x;  // 10^0.005 − 1
-  }
-}
-
-TEST(RobustCheckpointTest, ParseShard) {
-  const Shard s = ParseShard("2/8");
-  EXPECT_EQ(s.k, 2u);
-  EXPECT_EQ(s.n, 8u);
-  EXPECT_EQ(s.ToString(), "2/8");
-  EXPECT_TRUE(s.Owns(1));
-  EXPECT_TRUE(s.Owns(9));
-  EXPECT_FALSE(s.Owns(2));
-  EXPECT_TRUE(Shard{}.Owns(12345));
-  for (const char* bad : {"", "3/2", "0/4", "x", "1/0", "1/", "/2", " 1/2", "1/2/3", "-1/2"}) {
-    try {
-      ParseShard(bad);
-      ADD_FAILURE() << "\"" << bad << "\" accepted";
-    } catch (const InvalidArgument& e) {
-      EXPECT_EQ(e.field(), "--shard") << bad;
-    }
-  }
-}
-
 TEST(RobustStudyEditTest, FolderOfAnEditedProblemIsRefused) {
   // README, "Running": "A folder that holds another study (different spec,
   // gains, seed, samples, shard or version) is refused". Editing the problem

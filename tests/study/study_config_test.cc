@@ -1,0 +1,51 @@
+// The configuration of a robustness study (tsm/study/study_config.h): its
+// JSON reads back to the same struct and writes the same JSON again.
+#include "tsm/study/study_config.h"
+
+#include <gtest/gtest.h>
+
+#include "tsm/spec/problem_spec.h"
+#include "tsm/spec/robustness_spec.h"
+#include "tsm/study/robust_study.h"
+
+namespace tsm {
+namespace {
+
+RobustStudy SmallStudy() {
+  nlohmann::json j = ReadJsonFile("problems/yu2005_fig4.json");
+  j["robustness"] = {{"samples", 5}, {"seed", 3}, {"implementations", {"continuous", 1000}}};
+  j["specs"]["settle_deadline"] = 3.0;
+  j["specs"]["peak_torque_limit"] = {2500, 800};
+  const ProblemSpec spec = ParseProblemSpec(j, "study_config_test.json");
+  return MakeRobustStudy({{"spec", spec}}, MakeRobustnessSetup(spec));
+}
+
+TEST(StudyConfigTest, JsonReadsBackToTheSameConfig) {
+  const StudyConfig config = SmallStudy().config;
+  const nlohmann::json json = ToJson(config);
+  const StudyConfig back = StudyConfigFromJson(nlohmann::json::parse(json.dump()));
+  EXPECT_EQ(ToJson(back), json);
+  EXPECT_EQ(back.samples, 5u);
+  EXPECT_EQ(back.seed, 3u);
+  EXPECT_EQ(back.dof, 2);
+  EXPECT_EQ(back.trace_bins, config.trace_bins);
+  EXPECT_EQ(back.worst, config.worst);
+  EXPECT_EQ(back.specs.settle_deadline, 3.0);
+  ASSERT_TRUE(back.specs.peak_torque_limit.has_value());
+  EXPECT_EQ((*back.specs.peak_torque_limit)(1), 800.0);
+  EXPECT_FALSE(back.specs.chattering_budget.has_value());
+  ASSERT_EQ(back.variants.size(), 2u);
+  EXPECT_EQ(back.variants[1].label, "spec / 1000 Hz");
+  ASSERT_TRUE(back.variants[0].analytic.has_value());  // Fig. 4 runs law (45)
+  EXPECT_EQ(back.variants[0].analytic->delta, config.variants[0].analytic->delta);
+  EXPECT_DOUBLE_EQ(back.final_window_start(), config.horizon - config.final_window);
+}
+
+TEST(StudyConfigTest, MissingFieldIsAJsonError) {
+  nlohmann::json json = ToJson(SmallStudy().config);
+  json.erase("horizon");
+  EXPECT_THROW(StudyConfigFromJson(json), nlohmann::json::exception);
+}
+
+}  // namespace
+}  // namespace tsm
