@@ -94,6 +94,7 @@ add_library(tsm_study
   tsm/study/robust_merge.cc
   tsm/study/study_config.cc
   tsm/study/robust_summary.cc
+  tsm/study/gains_file.cc
 )
 target_link_libraries(tsm_study PUBLIC tsm::spec tsm::io)
 add_library(tsm::study ALIAS tsm_study)

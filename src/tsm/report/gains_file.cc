@@ -4,7 +4,6 @@
 
 #include "tsm/report/analysis.h"
 #include "tsm/report/text_table.h"
-#include "tsm/spec/design_spec.h"
 #include "tsm/spec/json_node.h"
 #include "tsm/spec/json_vec.h"
 
@@ -65,21 +64,14 @@ ProblemSpec WithGains(const ProblemSpec& spec, const Gains& g) {
 
 }  // namespace
 
-nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
-                             const TuningResult& r, const std::optional<Evaluation>& baseline) {
-  const Gains& g = *r.gains;
+nlohmann::json ToJson(const GainsFile& f) {
   nlohmann::json verification = nlohmann::json::array();
-  for (const Verification& v : r.verification) {
-    for (const ScenarioOutcome& s : v.evaluation.scenarios)
-      verification.push_back(ScenarioJson(s, v.options.dt));
-  }
+  for (const VerifiedScenario& v : f.verification)
+    verification.push_back(ScenarioJson(v.outcome, v.step));
   nlohmann::json margins_left = nlohmann::json::object();
-  const Evaluation& final_eval = r.verification.front().evaluation;
-  for (size_t i = 0; i < final_eval.constraints.size(); ++i) {
-    margins_left[final_eval.constraint_names[i]] = -final_eval.constraints[i];
-  }
+  for (const auto& [name, left] : f.margins_left) margins_left[name] = left;
   nlohmann::json stages = nlohmann::json::array();
-  for (const StageReport& st : r.stages) {
+  for (const StageReport& st : f.stages) {
     stages.push_back(
         {{"name", st.name},
          {"algorithm", st.algorithm},
@@ -89,34 +81,38 @@ nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
          {"termination", st.termination}});
   }
   nlohmann::json out = {
-      {"spec", spec.name},
-      {"law", "continuous_tsm"},
-      {"gains", GainsJson(g)},
-      {"margins",
-       {{"eta1", ToJson(spec.eta1)}, {"eta2", ToJson(spec.eta2)}, {"eta3", ToJson(spec.eta3)}}},
-      {"bounds", {{"joints", ToJson(Analyze(WithGains(spec, g)))["joints"]}}},
+      {"spec", f.spec},
+      {"law", f.law},
+      {"gains", GainsJson(f.gains)},
+      {"margins", {{"eta1", ToJson(f.eta1)}, {"eta2", ToJson(f.eta2)}, {"eta3", ToJson(f.eta3)}}},
+      {"bounds", {{"joints", ToJson(f.bounds)["joints"]}}},
       {"verification", verification},
       {"margins_left", margins_left},
-      {"objective", {{"name", setup.problem.weights.Name()}, {"value", final_eval.objective}}},
+      {"objective", {{"name", f.objective_name}, {"value", f.objective}}},
       {"optimiser",
        {{"stages", stages},
-        {"evaluations", r.evaluations},
-        {"ceres_changes", r.ceres_changes},
-        {"search_box", BoxJson(r.feasibility.box)},
-        {"box_shrunk", r.feasibility.shrunk}}},
-      {"seed", setup.options.seed},
-      {"tuning", setup.resolved},
-      {"version", TSM_VERSION},
+        {"evaluations", f.evaluations},
+        {"ceres_changes", f.ceres_changes},
+        {"search_box", BoxJson(f.search_box)},
+        {"box_shrunk", f.box_shrunk}}},
+      {"seed", f.seed},
+      {"tuning", f.tuning},
+      {"version", f.version},
   };
-  if (baseline) {
+  if (f.baseline) {
     out["baseline"] = {
-        {"gains", GainsJson(baseline->gains)},
-        {"objective", baseline->objective},
-        {"feasible", baseline->feasible},
+        {"gains", GainsJson(f.baseline->gains)},
+        {"objective", f.baseline->objective},
+        {"feasible", f.baseline->feasible},
         {"note",
          "the spec's own controller, simulated on the same scenarios at the verification step"}};
   }
   return out;
+}
+
+nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
+                             const TuningResult& r, const std::optional<Evaluation>& baseline) {
+  return ToJson(MakeGainsFile(spec, setup, r, baseline));
 }
 
 std::string TuningSummary(const ProblemSpec& spec, const TuningSetup& setup, const TuningResult& r,

@@ -8,11 +8,15 @@
 
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/tuning_spec.h"
+#include "tsm/study/gains_file.h"
 
 namespace tsm {
 
-/// The gains file of a successful tuning (status kOk). `baseline` is the
-/// spec's own controller evaluated the same way, when it has one.
+/// The gains file as JSON (fields: README.md, "The gains file").
+nlohmann::json ToJson(const GainsFile& file);
+
+/// ToJson(MakeGainsFile(...)) (study/gains_file.h): the file of a successful
+/// tuning (status kOk).
 nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
                              const TuningResult& result, const std::optional<Evaluation>& baseline);
 

@@ -66,4 +66,15 @@ Analysis Analyze(const ProblemSpec& spec) {
   }
 }
 
+Analysis Analyze(const ProblemSpec& spec, const Gains& gains) {
+  ProblemSpec s = spec;
+  ControllerSpec& c = s.controller;
+  c.k1 = gains.k1;
+  c.k2 = gains.k2;
+  c.rho = gains.rho;
+  c.beta = gains.beta;
+  c.gamma = gains.gamma;
+  return Analyze(s);
+}
+
 }  // namespace tsm

@@ -6,6 +6,7 @@
 #include "tsm/design/analysis.h"
 #include "tsm/design/design_error.h"
 #include "tsm/spec/problem_spec.h"
+#include "tsm/tune/parameterization.h"
 
 namespace tsm {
 
@@ -23,5 +24,7 @@ DesignInput MakeDesignInput(const ProblemSpec& spec);
 /// Analyze(MakeDesignInput(spec)); a DesignError becomes a SpecError at
 /// SpecPath of its field.
 Analysis Analyze(const ProblemSpec& spec);
+/// The same with the spec's controller replaced by `gains` of law (45).
+Analysis Analyze(const ProblemSpec& spec, const Gains& gains);
 
 }  // namespace tsm

@@ -1,0 +1,40 @@
+#include "tsm/study/gains_file.h"
+
+#include "tsm/spec/design_spec.h"
+
+namespace tsm {
+
+GainsFile MakeGainsFile(const ProblemSpec& spec, const TuningSetup& setup, const TuningResult& r,
+                        const std::optional<Evaluation>& baseline) {
+  GainsFile f;
+  f.spec = spec.name;
+  f.law = "continuous_tsm";
+  f.gains = *r.gains;
+  f.eta1 = spec.eta1;
+  f.eta2 = spec.eta2;
+  f.eta3 = spec.eta3;
+  f.bounds = Analyze(spec, f.gains);
+  for (const Verification& v : r.verification) {
+    for (const ScenarioOutcome& s : v.evaluation.scenarios)
+      f.verification.push_back({s, v.options.dt});
+  }
+  const Evaluation& final_eval = r.verification.front().evaluation;
+  for (size_t i = 0; i < final_eval.constraints.size(); ++i) {
+    f.margins_left.emplace_back(final_eval.constraint_names[i], -final_eval.constraints[i]);
+  }
+  f.objective_name = setup.problem.weights.Name();
+  f.objective = final_eval.objective;
+  f.stages = r.stages;
+  f.evaluations = r.evaluations;
+  f.ceres_changes = r.ceres_changes;
+  f.search_box = r.feasibility.box;
+  f.box_shrunk = r.feasibility.shrunk;
+  f.seed = setup.options.seed;
+  f.tuning = setup.resolved;
+  f.version = TSM_VERSION;
+  if (baseline)
+    f.baseline = GainsBaseline{baseline->gains, baseline->objective, baseline->feasible};
+  return f;
+}
+
+}  // namespace tsm

@@ -1,0 +1,58 @@
+#pragma once
+// What the gains file of a successful tuning holds (`tsm-tune SPEC.json`),
+// as a struct; report/gains_file.h writes it as JSON. It holds no timings,
+// so the same inputs give the same file whatever the thread count.
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tsm/design/analysis.h"
+#include "tsm/spec/problem_spec.h"
+#include "tsm/spec/tuning_spec.h"
+
+namespace tsm {
+
+/// One scenario of the final verification, at the step it ran at.
+struct VerifiedScenario {
+  ScenarioOutcome outcome;
+  double step = 0.0;  ///< [s]
+};
+
+/// The spec's own controller, evaluated like the tuned gains.
+struct GainsBaseline {
+  Gains gains;
+  double objective = 0.0;
+  bool feasible = false;
+};
+
+struct GainsFile {
+  std::string spec;  ///< the spec's name
+  std::string law;
+  Gains gains;
+  Vec eta1, eta2, eta3;                        ///< the spec's margins, eqs. (29), (30), (40)
+  Analysis bounds;                             ///< of the tuned gains (eqs. 33–42)
+  std::vector<VerifiedScenario> verification;  ///< at the spec's step, then at half of it
+  /// Per constraint, the fraction of its limit left at the spec's step.
+  std::vector<std::pair<std::string, double>> margins_left;
+  std::string objective_name;
+  double objective = 0.0;  ///< at the spec's step
+  std::vector<StageReport> stages;
+  int evaluations = 0;
+  std::vector<std::string> ceres_changes;
+  SearchBox search_box;
+  std::vector<std::string> box_shrunk;
+  std::uint64_t seed = 0;
+  nlohmann::json tuning;  ///< the resolved tuning section
+  std::string version;
+  std::optional<GainsBaseline> baseline;
+};
+
+/// The gains file of a successful tuning (status kOk). `baseline` is the
+/// spec's own controller evaluated the same way, when it has one.
+GainsFile MakeGainsFile(const ProblemSpec& spec, const TuningSetup& setup,
+                        const TuningResult& result, const std::optional<Evaluation>& baseline);
+
+}  // namespace tsm
