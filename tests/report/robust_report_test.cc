@@ -1,0 +1,57 @@
+// report.html of a robustness study (report/robust_report.h) is written for
+// people: the specs and findings in words, no raw JSON in its prose, numbers
+// at 4 significant digits and a unit in every column header.
+#include "tsm/report/robust_report.h"
+
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "support/robust_summary_fixture.h"
+
+namespace tsm {
+namespace {
+
+/// The page up to its configuration appendix (which echoes the JSON on purpose).
+std::string Prose(const std::string& html) {
+  return html.substr(0, html.find("<h2>Configuration"));
+}
+
+TEST(RobustReportTest, ProseHasNoRawJson) {
+  RobustSummary s = test::HandMadeSummary();
+  AnalyticCheck& a = *s.variants[0].analytic_check;
+  a.d_bar = {3.0};
+  a.settling_estimate = {2.876764501497308};
+  a.final_window_start = 4.5;
+  a.q_bound_checked = {true};
+  const std::string html = RobustReportHtml(s, ".", {});
+  const std::string prose = Prose(html);
+  for (const char* json : {"[true", "{\"", "\":", "[3]", "[2.87"}) {
+    EXPECT_EQ(prose.find(json), std::string::npos) << json;
+  }
+  EXPECT_NE(prose.find("rad/s (joint 1)"), std::string::npos);       // the specs in words
+  EXPECT_NE(prose.find("diverged: 1, ok: 2"), std::string::npos);    // not {"diverged":1,...}
+  EXPECT_NE(prose.find("2.877 s) ends before"), std::string::npos);  // 4 digits
+  EXPECT_NE(prose.find("here on joint 1."), std::string::npos);      // not [true]
+  EXPECT_EQ(prose.find("2.876764501497308"), std::string::npos);
+  EXPECT_NE(html.find("<h2>Configuration"), std::string::npos);
+}
+
+TEST(RobustReportTest, EveryColumnHeaderHasAUnit) {
+  const std::string prose = Prose(RobustReportHtml(test::HandMadeSummary(), ".", {}));
+  // Identifiers (variant, metric name, joint, sample, status, disturbance) need none.
+  const std::regex header("<th>([^<]*)</th>");
+  int headers = 0;
+  for (auto it = std::sregex_iterator(prose.begin(), prose.end(), header);
+       it != std::sregex_iterator(); ++it) {
+    const std::string h = (*it)[1];
+    ++headers;
+    const bool identifier =
+        h == "variant" || h == "joint" || h == "sample" || h == "status" || h == "disturbance";
+    EXPECT_TRUE(identifier || h.find('[') != std::string::npos) << "no unit in \"" << h << "\"";
+  }
+  EXPECT_GT(headers, 15);
+}
+
+}  // namespace
+}  // namespace tsm
