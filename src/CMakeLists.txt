@@ -109,6 +109,7 @@ add_library(tsm_report
   tsm/report/robust_figures.cc
   tsm/report/robust_report.cc
   tsm/report/replay_figures.cc
+  tsm/report/replay_summary.cc
   tsm/report/gnuplot.cc
   tsm/report/paper_report.cc
 )

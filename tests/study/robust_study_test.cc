@@ -27,6 +27,7 @@
 #include "tsm/io/robust_checkpoint.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/replay_figures.h"
+#include "tsm/report/replay_summary.h"
 #include "tsm/report/robust_report.h"
 #include "tsm/report/robust_summary.h"
 #include "tsm/robust/statistics.h"
@@ -307,6 +308,13 @@ TEST_F(RobustStudyTest, ReplayedSampleEqualsItsCheckpointRecord) {
   for (std::uint64_t index : {0u, 17u}) {
     const ReplayOutput out = ReplaySample(study(), index, dir, 0.01);
     RenderReplayFigures(study(), index, out);
+    EXPECT_EQ(out.result.line, out.record);
+    // What `--replay` prints: the sample and its metrics in words, no JSON.
+    const std::string text = FormatReplay(study(), index, out);
+    EXPECT_EQ(text.rfind("sample " + std::to_string(index) + " (seed 11): disturbance ", 0), 0u)
+        << text;
+    EXPECT_NE(text.find("spec / 1000 Hz: status ok"), std::string::npos) << text;
+    EXPECT_EQ(text.find('{'), std::string::npos) << text;
     ASSERT_EQ(by_index.count(index), 1u);
     EXPECT_EQ(out.record, by_index[index]) << "sample " << index;
     EXPECT_EQ(fs::path(out.folder), fs::path(dir) / ("replay_" + std::to_string(index)));

@@ -17,6 +17,7 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_file.h"
 #include "tsm/report/replay_figures.h"
+#include "tsm/report/replay_summary.h"
 #include "tsm/report/robust_report.h"
 #include "tsm/report/robust_summary.h"
 #include "tsm/spec/spec_error.h"
@@ -93,16 +94,7 @@ int Replay(const RobustStudy& study, const ProblemSpec& spec, std::uint64_t inde
            const std::string& dir) {
   const ReplayOutput out = ReplaySample(study, index, dir, spec.record_interval);
   RenderReplayFigures(study, index, out);
-  const nlohmann::json record = nlohmann::json::parse(out.record);
-  std::cout << "sample " << index << " (seed " << study.setup.seed
-            << "): " << record.at("sample").dump() << "\n";
-  for (size_t v = 0; v < study.variants.size(); ++v) {
-    std::cout << "  " << study.variants[v].label() << ": status "
-              << record["variants"][v]["status"].get<std::string>() << "\n";
-    for (const nlohmann::json& j : record["variants"][v]["joints"])
-      std::cout << "    " << j.dump() << "\n";
-  }
-  std::cout << "trajectories and figures written to " << out.folder << "\n";
+  std::cout << FormatReplay(study, index, out);
   return kExitOk;
 }
 

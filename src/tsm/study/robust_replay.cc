@@ -28,8 +28,9 @@ ReplayOutput ReplaySample(const RobustStudy& study, std::uint64_t index, const s
   const SampleOutcome outcome =
       RunSample(study.variants, study.setup.sampling, study.declared_bound, study.setup.seed, index,
                 study.setup.trace_bins, observers);
+  out.result = MakeSampleRecord(outcome);
+  out.record = out.result.line;
   nlohmann::json record = SampleRecordJson(outcome);
-  out.record = record.dump();
   for (size_t v = 0; v < study.variants.size(); ++v) {
     record["variants"][v]["label"] = study.variants[v].label();
     record["variants"][v].erase("envelope");

@@ -6,13 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "tsm/io/robust_checkpoint.h"
 #include "tsm/study/robust_study.h"
 
 namespace tsm {
 
 struct ReplayOutput {
-  std::string folder;  ///< DIR/replay_INDEX
-  std::string record;  ///< the sample's checkpoint line (same as in the study)
+  std::string folder;   ///< DIR/replay_INDEX
+  std::string record;   ///< the sample's checkpoint line (same as in the study)
+  SampleRecord result;  ///< the same record as a struct
   /// Per variant, the trajectory at the record interval.
   std::vector<std::vector<StepRecord>> trajectories;
 };
