@@ -218,6 +218,12 @@ SampleRecord ParseSampleRecord(const std::string& line) {
   }
 }
 
+std::string CheckpointText(const CheckpointContent& content) {
+  std::string text = content.header.dump() + "\n";
+  for (const SampleRecord& r : content.records) text += r.line + "\n";
+  return text;
+}
+
 CheckpointContent ReadCheckpoint(const std::string& path, int threads) {
   const std::string text = ReadAll(path);
   if (text.empty()) {

@@ -64,6 +64,9 @@ struct CheckpointContent {
   std::vector<SampleRecord> records;  ///< sorted by index, one per index
 };
 
+/// The checkpoint text of `content`: its header, then its records' lines.
+std::string CheckpointText(const CheckpointContent& content);
+
 /// Reads a checkpoint, parsing its lines on `threads` threads; throws
 /// SpecError naming the file and line when it is not one. A torn
 /// (unterminated) last line is ignored.

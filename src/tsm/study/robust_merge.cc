@@ -52,10 +52,4 @@ CheckpointContent MergeCheckpoints(const std::vector<std::string>& dirs) {
   return merged;
 }
 
-std::string CheckpointText(const CheckpointContent& content) {
-  std::string text = content.header.dump() + "\n";
-  for (const SampleRecord& r : content.records) text += r.line + "\n";
-  return text;
-}
-
 }  // namespace tsm

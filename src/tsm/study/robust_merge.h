@@ -14,7 +14,4 @@ namespace tsm {
 /// how many and some indices).
 CheckpointContent MergeCheckpoints(const std::vector<std::string>& dirs);
 
-/// The checkpoint text of `content` (header as shard 1/1, records by index).
-std::string CheckpointText(const CheckpointContent& content);
-
 }  // namespace tsm
