@@ -13,3 +13,6 @@ foreach(module common model reference control design sim tune robust spec io stu
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# The include graph of src/tsm follows the layers (README.md, "Layout").
+tsm_add_test(layering_test layering_test.cc)

@@ -1,0 +1,49 @@
+// The layers of src/tsm (README.md, "Layout") include only layers below
+// them: common → model → reference → control → design → sim → tune / robust
+// → spec → io → study → report. The CMake libraries follow the same order;
+// this test also catches header-only arrows back, which no linker sees.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Rank of each layer. Layers that share a rank (model and reference, tune and
+// robust) may not include each other.
+const std::map<std::string, int>& Ranks() {
+  static const std::map<std::string, int> ranks = {
+      {"common", 0}, {"model", 1},  {"reference", 1}, {"control", 2}, {"design", 3}, {"sim", 4},
+      {"tune", 5},   {"robust", 5}, {"spec", 6},      {"io", 7},      {"study", 8},  {"report", 9}};
+  return ranks;
+}
+
+TEST(LayeringTest, EveryIncludePointsDown) {
+  const fs::path root = "src/tsm";
+  ASSERT_TRUE(fs::is_directory(root)) << "run from the project root";
+  const std::regex include("#include \"tsm/([a-z_]+)/");
+  int checked = 0;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(root)) {
+    if (!e.is_regular_file()) continue;
+    const std::string layer = fs::relative(e.path(), root).begin()->string();
+    ASSERT_TRUE(Ranks().count(layer)) << "unknown layer " << layer << " (add it to this test)";
+    std::ifstream in(e.path());
+    for (std::string line; std::getline(in, line);) {
+      std::smatch m;
+      if (!std::regex_search(line, m, include) || m[1] == layer) continue;
+      ++checked;
+      const auto to = Ranks().find(m[1]);
+      ASSERT_NE(to, Ranks().end()) << e.path() << ": " << line;
+      EXPECT_LT(to->second, Ranks().at(layer))
+          << e.path() << " (" << layer << ") includes " << line;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+}  // namespace
