@@ -2,6 +2,7 @@
 add_library(tsm_core
   tsm/common/error.cc
   tsm/common/random.cc
+  tsm/common/thread_pool.cc
   tsm/model/manipulator.cc
   tsm/model/hong2002_two_link.cc
   tsm/model/planar_2r.cc
@@ -17,10 +18,13 @@ add_library(tsm_core
   tsm/control/reaching_laws/continuous.cc
   tsm/control/reaching_laws/double_power.cc
   tsm/control/tsm_controller.cc
+  tsm/design/design_error.cc
   tsm/design/robustness_bounds.cc
   tsm/design/inverse_design.cc
   tsm/design/settling_time.cc
   tsm/design/disturbance_bound.cc
+  tsm/design/lumped_disturbance.cc
+  tsm/design/analysis.cc
   tsm/sim/disturbance.cc
   tsm/sim/closed_loop.cc
   tsm/sim/simulation_options.cc
@@ -30,7 +34,7 @@ add_library(tsm_core
   tsm/sim/trajectory.cc
 )
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers)
+target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
 add_library(tsm::core ALIAS tsm_core)
 
 # The tuner: NLopt and Ceres stages on top of the simulator.
@@ -55,8 +59,9 @@ add_library(tsm_robust
 target_link_libraries(tsm_robust PUBLIC tsm::core Threads::Threads)
 add_library(tsm::robust ALIAS tsm_robust)
 
-# The application layer: JSON specs → library objects, I/O, reports.
-add_library(tsm_app
+# Problem specs: JSON → library objects (the tuning and robustness sections
+# resolve into the tuner's and the study's inputs).
+add_library(tsm_spec
   tsm/spec/json_node.cc
   tsm/spec/manipulator_spec.cc
   tsm/spec/reference_spec.cc
@@ -66,23 +71,55 @@ add_library(tsm_app
   tsm/spec/problem_spec.cc
   tsm/spec/tuning_spec.cc
   tsm/spec/robustness_spec.cc
+  tsm/spec/design_spec.cc
+)
+target_link_libraries(tsm_spec PUBLIC tsm::core tsm::tune tsm::robust nlohmann_json::nlohmann_json)
+add_library(tsm::spec ALIAS tsm_spec)
+
+# File formats: atomic writes, trajectory CSV, metrics JSON, the study checkpoint.
+add_library(tsm_io
   tsm/io/atomic_file.cc
   tsm/io/trajectory_csv.cc
+  tsm/io/joint_metrics_json.cc
+  tsm/io/robust_checkpoint.cc
+)
+target_link_libraries(tsm_io PUBLIC tsm::spec)
+add_library(tsm::io ALIAS tsm_io)
+
+# Studies: simulate a spec, step-halving check, robustness studies (run,
+# resume, merge, replay). Typed results; no formatting.
+add_library(tsm_study
+  tsm/study/spec_simulation.cc
+  tsm/study/convergence_check.cc
+  tsm/study/robust_study.cc
+  tsm/study/robust_run.cc
+  tsm/study/robust_replay.cc
+  tsm/study/robust_merge.cc
+  tsm/study/study_config.cc
+  tsm/study/robust_summary.cc
+  tsm/study/gains_file.cc
+)
+target_link_libraries(tsm_study PUBLIC tsm::spec tsm::io)
+add_library(tsm::study ALIAS tsm_study)
+
+# Presentation: tables, JSON, SVG (gnuplot) and HTML, the paper report.
+add_library(tsm_report
   tsm/report/analysis.cc
-  tsm/report/spec_simulation.cc
-  tsm/report/convergence_check.cc
+  tsm/report/simulation_report.cc
+  tsm/report/convergence_report.cc
   tsm/report/gains_file.cc
-  tsm/report/joint_metrics_json.cc
-  tsm/report/robust_study.cc
-  tsm/report/robust_checkpoint.cc
   tsm/report/robust_summary.cc
   tsm/report/robust_figures.cc
   tsm/report/robust_report.cc
-  tsm/report/robust_run.cc
-  tsm/report/robust_replay.cc
-  tsm/report/robust_merge.cc
+  tsm/report/replay_figures.cc
+  tsm/report/replay_summary.cc
   tsm/report/gnuplot.cc
   tsm/report/paper_report.cc
 )
-target_link_libraries(tsm_app PUBLIC tsm::core tsm::tune tsm::robust nlohmann_json::nlohmann_json)
+target_link_libraries(tsm_report PUBLIC tsm::study)
+add_library(tsm::report ALIAS tsm_report)
+
+# Everything the executables use.
+add_library(tsm_app INTERFACE)
+target_link_libraries(tsm_app INTERFACE tsm::report)
 add_library(tsm::app ALIAS tsm_app)

@@ -6,10 +6,10 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/report/robust_merge.h"
 #include "tsm/report/robust_report.h"
-#include "tsm/report/robust_run.h"
 #include "tsm/report/robust_summary.h"
+#include "tsm/study/robust_merge.h"
+#include "tsm/study/robust_run.h"
 
 namespace tsm::cli {
 
@@ -28,7 +28,7 @@ Runner AddMergeCommand(CLI::App& app) {
     const CheckpointContent merged = MergeCheckpoints(opt->dirs);
     MakeOutputFolder(opt->output);
     WriteFileAtomically(CheckpointPath(opt->output), CheckpointText(merged));
-    const nlohmann::json summary = WriteRobustReport(opt->output, merged, Shard{});
+    const RobustSummary summary = WriteRobustReport(opt->output, merged, Shard{});
     std::cout << "merged " << merged.records.size() << " samples from " << opt->dirs.size()
               << " folder(s)\n"
               << FormatRobustSummary(summary) << "report written to "

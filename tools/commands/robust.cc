@@ -16,10 +16,13 @@
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_file.h"
-#include "tsm/report/robust_replay.h"
-#include "tsm/report/robust_run.h"
+#include "tsm/report/replay_figures.h"
+#include "tsm/report/replay_summary.h"
+#include "tsm/report/robust_report.h"
 #include "tsm/report/robust_summary.h"
 #include "tsm/spec/spec_error.h"
+#include "tsm/study/robust_replay.h"
+#include "tsm/study/robust_run.h"
 
 namespace tsm::cli {
 namespace {
@@ -90,16 +93,8 @@ class Progress {
 int Replay(const RobustStudy& study, const ProblemSpec& spec, std::uint64_t index,
            const std::string& dir) {
   const ReplayOutput out = ReplaySample(study, index, dir, spec.record_interval);
-  const nlohmann::json record = nlohmann::json::parse(out.record);
-  std::cout << "sample " << index << " (seed " << study.setup.seed
-            << "): " << record.at("sample").dump() << "\n";
-  for (size_t v = 0; v < study.variants.size(); ++v) {
-    std::cout << "  " << study.variants[v].label() << ": status "
-              << record["variants"][v]["status"].get<std::string>() << "\n";
-    for (const nlohmann::json& j : record["variants"][v]["joints"])
-      std::cout << "    " << j.dump() << "\n";
-  }
-  std::cout << "trajectories and figures written to " << out.folder << "\n";
+  RenderReplayFigures(study, index, out);
+  std::cout << FormatReplay(study, index, out);
   return kExitOk;
 }
 
@@ -148,7 +143,8 @@ int Run(const Options& o) {
               << "; run the same command again to resume\n";
     return kExitInterrupted;
   }
-  std::cout << FormatRobustSummary(r.summary) << "report written to "
+  const RobustSummary summary = WriteRobustReport(dir, r.content, shard);
+  std::cout << FormatRobustSummary(summary) << "report written to "
             << (std::filesystem::path(dir) / "report.html").string() << "\n";
   return kExitOk;
 }

@@ -7,9 +7,9 @@
 #include "tsm/control/law_registry.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/trajectory_csv.h"
-#include "tsm/report/convergence_check.h"
+#include "tsm/report/convergence_report.h"
 #include "tsm/report/gains_file.h"
-#include "tsm/report/spec_simulation.h"
+#include "tsm/report/simulation_report.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm::cli {

@@ -1,0 +1,58 @@
+#include "tsm/study/robust_run.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "tsm/common/thread_pool.h"
+
+namespace tsm {
+
+std::string CheckpointPath(const std::string& dir) {
+  return (std::filesystem::path(dir) / "samples.jsonl").string();
+}
+
+StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
+                              const StudyRunOptions& options) {
+  const nlohmann::json header = CheckpointHeader(ToJson(study.config), options.shard);
+  CheckpointWriter writer(CheckpointPath(dir), header);
+  std::vector<std::uint64_t> todo;
+  StudyRunResult result;
+  for (std::uint64_t i = 0; i < study.setup.samples; ++i) {
+    if (!options.shard.Owns(i)) continue;
+    if (writer.done().count(i)) {
+      ++result.resumed;
+    } else {
+      todo.push_back(i);
+    }
+  }
+  const bool limited = options.max_new_samples > 0 && options.max_new_samples < todo.size();
+  if (limited) todo.resize(options.max_new_samples);
+  // Each record holds what its checkpoint line reads back as, so the report
+  // of this run equals that of a resumed one.
+  const std::function<SampleRecord(std::uint64_t)> work = [&](std::uint64_t index) {
+    return MakeSampleRecord(RunSample(study.variants, study.setup.sampling, study.declared_bound,
+                                      study.setup.seed, index, study.setup.trace_bins));
+  };
+  CheckpointContent& content = result.content;
+  content.records = std::move(writer.resumed());
+  const std::function<void(std::uint64_t, SampleRecord &&)> sink = [&](std::uint64_t,
+                                                                       SampleRecord&& record) {
+    writer.Append(record.line);
+    content.records.push_back(std::move(record));
+    ++result.ran;
+    if (options.progress) options.progress(result.ran, todo.size());
+  };
+  ThreadPool pool(options.threads);
+  ForEachIndex(pool, todo, work, sink, options.stop);
+  result.complete = !limited && result.ran == todo.size();
+  if (result.complete) {
+    std::sort(content.records.begin(), content.records.end(),
+              [](const SampleRecord& a, const SampleRecord& b) { return a.index < b.index; });
+    content.header = nlohmann::json::parse(header.dump());  // as the file holds it
+  } else {
+    content.records.clear();
+  }
+  return result;
+}
+
+}  // namespace tsm

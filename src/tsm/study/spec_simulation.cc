@@ -1,0 +1,49 @@
+#include "tsm/study/spec_simulation.h"
+
+#include "tsm/control/law_registry.h"
+#include "tsm/sim/trajectory.h"
+#include "tsm/spec/design_spec.h"
+#include "tsm/spec/spec_error.h"
+
+namespace tsm {
+
+Vec SBand(const ProblemSpec& spec) {
+  if (spec.s_band) return *spec.s_band;
+  Vec band = Vec::Constant(spec.dof, 1e-6);
+  const ControllerSpec& c = spec.controller;
+  const bool bounded = FindLaw(c.law)->paper_bounds_apply;  // Δ of eq. (33) is for (45)
+  if (!bounded || !c.Find("k1") || !c.Find("k2") || !c.Find("rho")) return band;
+  try {
+    const Analysis a = Analyze(spec);
+    for (int i = 0; i < spec.dof; ++i) {
+      if (a.joints[i].bounds.delta > 0.0) band(i) = a.joints[i].bounds.delta;
+    }
+  } catch (const SpecError&) {
+    // Margins invalid for the analytic bounds: keep the numerical floor.
+  }
+  return band;
+}
+
+MetricThresholds SpecThresholds(const ProblemSpec& spec) {
+  return {spec.q_error, spec.qdot_error, SBand(spec), spec.final_window, spec.hf_cutoff_hz};
+}
+
+SpecSimulation SimulateSpec(const ProblemSpec& spec, const std::string& law, bool record,
+                            const SimulationOptions* override_options) {
+  SpecSimulation out;
+  out.law = law.empty() ? spec.controller.law : law;
+  const SimulationOptions& options = override_options ? *override_options : spec.simulation;
+  const ClosedLoop loop = MakeClosedLoop(spec, out.law);
+  out.thresholds = SpecThresholds(spec);
+  MetricsAccumulator metrics(out.thresholds, spec.torque_limit, options.horizon);
+  TrajectoryRecorder recorder(spec.record_interval);
+  std::vector<Observer*> observers = {&metrics};
+  if (record) observers.push_back(&recorder);
+  out.result = Simulate(loop, options, observers);
+  out.time_resolution = options.ObservationInterval();
+  out.joints = metrics.Finish(out.result.ok());
+  if (record) out.trajectory = recorder.records();
+  return out;
+}
+
+}  // namespace tsm
