@@ -13,8 +13,9 @@ Vec AccelerationBoundFromTorque(const Manipulator& nominal, const Reference& ref
   if (samples < 1) throw InvalidArgument("samples", std::to_string(samples) + " must be >= 1");
   RequireAtLeast("horizon", horizon, 0.0);
   if (D.size() != n || omega.size() != n) {
-    throw InvalidArgument("disturbance.bound",
-                          "expected " + std::to_string(n) + " values per bound");
+    throw InvalidArgument(
+        "D/omega", "expected " + std::to_string(n) + " values (one per joint) in each, got " +
+                       std::to_string(D.size()) + " and " + std::to_string(omega.size()));
   }
   Vec bound = Vec::Zero(n);
   const Vec torque_bound = D + omega;

@@ -32,7 +32,7 @@ struct GainsFile {
   std::string spec;  ///< the spec's name
   std::string law;
   Gains gains;
-  Vec eta1, eta2, eta3;                        ///< the spec's margins, eqs. (29), (30), (40)
+  Vec eta1, eta2, eta3;  ///< the spec's margins, eqs. (29), (30), (40)
   /// Eqs. (33)–(42) for the tuned gains, when the paper's bounds cover the law.
   std::optional<Analysis> bounds;
   std::vector<VerifiedScenario> verification;  ///< at the spec's step, then at half of it
