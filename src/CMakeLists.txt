@@ -72,6 +72,7 @@ add_library(tsm_spec
   tsm/spec/tuning_spec.cc
   tsm/spec/robustness_spec.cc
   tsm/spec/design_spec.cc
+  tsm/spec/gains_spec.cc
 )
 target_link_libraries(tsm_spec PUBLIC tsm::core tsm::tune tsm::robust nlohmann_json::nlohmann_json)
 add_library(tsm::spec ALIAS tsm_spec)

@@ -7,12 +7,20 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <string>
 
 namespace {
 
 namespace fs = std::filesystem;
+
+// The layer of a line `#include "tsm/LAYER/..."`, or "" (no std::regex:
+// GCC 12 warns inside it under the sanitizers).
+std::string IncludedLayer(const std::string& line) {
+  const std::string prefix = "#include \"tsm/";
+  if (line.rfind(prefix, 0) != 0) return "";
+  const size_t end = line.find('/', prefix.size());
+  return end == std::string::npos ? "" : line.substr(prefix.size(), end - prefix.size());
+}
 
 // Rank of each layer. Layers that share a rank (model and reference, tune and
 // robust) may not include each other.
@@ -26,7 +34,6 @@ const std::map<std::string, int>& Ranks() {
 TEST(LayeringTest, EveryIncludePointsDown) {
   const fs::path root = "src/tsm";
   ASSERT_TRUE(fs::is_directory(root)) << "run from the project root";
-  const std::regex include("#include \"tsm/([a-z_]+)/");
   int checked = 0;
   for (const fs::directory_entry& e : fs::recursive_directory_iterator(root)) {
     if (!e.is_regular_file()) continue;
@@ -34,10 +41,10 @@ TEST(LayeringTest, EveryIncludePointsDown) {
     ASSERT_TRUE(Ranks().count(layer)) << "unknown layer " << layer << " (add it to this test)";
     std::ifstream in(e.path());
     for (std::string line; std::getline(in, line);) {
-      std::smatch m;
-      if (!std::regex_search(line, m, include) || m[1] == layer) continue;
+      const std::string to_layer = IncludedLayer(line);
+      if (to_layer.empty() || to_layer == layer) continue;
       ++checked;
-      const auto to = Ranks().find(m[1]);
+      const auto to = Ranks().find(to_layer);
       ASSERT_NE(to, Ranks().end()) << e.path() << ": " << line;
       EXPECT_LT(to->second, Ranks().at(layer))
           << e.path() << " (" << layer << ") includes " << line;

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/temp_dir.h"
-#include "tsm/report/gains_file.h"
+#include "tsm/spec/gains_spec.h"
 #include "tsm/study/robust_replay.h"
 #include "tsm/study/robust_study.h"
 

@@ -5,8 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <regex>
-
 #include "support/robust_summary_fixture.h"
 
 namespace tsm {
@@ -40,11 +38,13 @@ TEST(RobustReportTest, ProseHasNoRawJson) {
 TEST(RobustReportTest, EveryColumnHeaderHasAUnit) {
   const std::string prose = Prose(RobustReportHtml(test::HandMadeSummary(), ".", {}));
   // Identifiers (variant, metric name, joint, sample, status, disturbance) need none.
-  const std::regex header("<th>([^<]*)</th>");
+  // (Searched without std::regex, in which GCC 12 warns under the sanitizers.)
   int headers = 0;
-  for (auto it = std::sregex_iterator(prose.begin(), prose.end(), header);
-       it != std::sregex_iterator(); ++it) {
-    const std::string h = (*it)[1];
+  for (size_t at = prose.find("<th>"); at != std::string::npos; at = prose.find("<th>", at)) {
+    at += 4;
+    const size_t end = prose.find('<', at);
+    ASSERT_NE(end, std::string::npos);
+    const std::string h = prose.substr(at, end - at);
     ++headers;
     const bool identifier =
         h == "variant" || h == "joint" || h == "sample" || h == "status" || h == "disturbance";

@@ -5,7 +5,7 @@
 // a wide margin.
 #include <gtest/gtest.h>
 
-#include "tsm/report/gains_file.h"
+#include "tsm/spec/gains_spec.h"
 #include "tsm/spec/tuning_spec.h"
 
 namespace tsm {

@@ -6,6 +6,7 @@
 
 #include "support/temp_dir.h"
 #include "tsm/report/gains_file.h"
+#include "tsm/spec/gains_spec.h"
 #include "tsm/spec/tuning_spec.h"
 
 namespace tsm {

@@ -6,8 +6,8 @@
 #include "exit_codes.h"
 #include "tsm/control/law_registry.h"
 #include "tsm/report/analysis.h"
-#include "tsm/report/gains_file.h"
 #include "tsm/spec/design_spec.h"
+#include "tsm/spec/gains_spec.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm::cli {

@@ -8,8 +8,8 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/trajectory_csv.h"
 #include "tsm/report/convergence_report.h"
-#include "tsm/report/gains_file.h"
 #include "tsm/report/simulation_report.h"
+#include "tsm/spec/gains_spec.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm::cli {

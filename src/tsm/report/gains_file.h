@@ -1,11 +1,12 @@
 #pragma once
-// The gains file `tsm-tune SPEC.json` writes, and reading one back
-// (`simulate/analyze --gains`). The file is a pure function of the spec and
+// The gains file `tsm-tune SPEC.json` writes (reading one back is
+// spec/gains_spec.h). The file is a pure function of the spec and
 // the seed: it holds no timings, so the same inputs give a byte-identical
 // file whatever the thread count.
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tsm/spec/gains_spec.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/tuning_spec.h"
 #include "tsm/study/gains_file.h"
@@ -24,10 +25,5 @@ nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
 /// own, objective and per-scenario verification, margins left.
 std::string TuningSummary(const ProblemSpec& spec, const TuningSetup& setup,
                           const TuningResult& result, const std::optional<Evaluation>& baseline);
-
-/// Replaces the spec's controller by the gains of a gains file (any
-/// registered law; a file without "law" holds continuous_tsm). Throws SpecError naming the gains
-/// file and the JSON path when it is malformed or for another joint count.
-void ApplyGainsFile(const std::string& path, ProblemSpec& spec);
 
 }  // namespace tsm
