@@ -87,7 +87,7 @@ target_link_libraries(tsm_io PUBLIC tsm::spec)
 add_library(tsm::io ALIAS tsm_io)
 
 # Studies: simulate a spec, step-halving check, robustness studies (run,
-# resume, merge, replay). Typed results; no formatting.
+# resume, merge, replay), the paper's example. Typed results; no formatting.
 add_library(tsm_study
   tsm/study/spec_simulation.cc
   tsm/study/convergence_check.cc
@@ -98,6 +98,7 @@ add_library(tsm_study
   tsm/study/study_config.cc
   tsm/study/robust_summary.cc
   tsm/study/gains_file.cc
+  tsm/study/paper_study.cc
 )
 target_link_libraries(tsm_study PUBLIC tsm::spec tsm::io)
 add_library(tsm::study ALIAS tsm_study)

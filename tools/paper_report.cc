@@ -21,7 +21,9 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : tsm::cli::kExitBadInput;
   }
   try {
-    tsm::WritePaperReport(problems, out);
+    const auto figs = tsm::LoadPaperProblems(problems);
+    tsm::MakeOutputFolder(out);  // before the runs: a bad folder fails at once
+    tsm::WritePaperReport(tsm::RunPaperStudy(figs), out);
     std::cout << "wrote " << out << "/README.md\n";
     return tsm::cli::kExitOk;
   } catch (const tsm::SpecError& e) {

@@ -15,7 +15,7 @@ namespace {
 TEST(PaperReportTest, RegeneratesReportWithPaperNumbersAndFigures) {
   std::string dir = (std::filesystem::temp_directory_path() / "tsm_report_XXXXXX").string();
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
-  WritePaperReport("problems", dir);
+  WritePaperReport(RunPaperStudy(LoadPaperProblems("problems")), dir);
   std::ifstream in(dir + "/README.md");
   std::stringstream md;
   md << in.rdbuf();

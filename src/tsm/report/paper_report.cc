@@ -1,24 +1,17 @@
 #include "tsm/report/paper_report.h"
 
-#include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tsm/control/law_registry.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gnuplot.h"
-#include "tsm/report/text_table.h"
-#include "tsm/spec/design_spec.h"
-#include "tsm/study/spec_simulation.h"
 
 namespace tsm {
 namespace {
-
-// The numbers the paper reports (Section 5 text and eq. 47).
-constexpr double kPaperDelta1 = 0.2, kPaperDelta2 = 0.00032, kPaperDeltaRequired = 0.00044;
-constexpr double kPaperGammaMax = 1.48, kPaperSettleQ = 2.56, kPaperSettleQdot = 2.6;
-constexpr double kPaperReachDelta = 0.385;
 
 std::string F(double v, const char* fmt = "%.4g") {
   char buf[64];
@@ -30,22 +23,6 @@ std::string F(const std::optional<double>& v, const char* fmt = "%.4f") {
 }
 std::string Pct(const std::optional<double>& v, double ref) {
   return v ? F(100.0 * (*v - ref) / ref, "%+.2f %%") : "n/a";
-}
-
-SimulationOptions Sampled1kHz(const ProblemSpec& spec) {
-  SimulationOptions o = spec.simulation;
-  o.implementation = Implementation::kSampled;
-  o.sample_rate_hz = 1000.0;
-  o.method = IntegratorMethod::kRk4;
-  o.dt = 1e-3;
-  return o;
-}
-
-SimulationOptions FixedStep(const ProblemSpec& spec, double dt) {
-  SimulationOptions o = spec.simulation;
-  o.method = IntegratorMethod::kRk4;
-  o.dt = dt;
-  return o;
 }
 
 // Every `stride`-th recorded row (keeps the committed SVGs small).
@@ -62,20 +39,16 @@ DataTable ErrorTable(const SpecSimulation& sim, size_t stride = 3) {
   return data;
 }
 
-// The law added through the registry (problems/yu2005_double_power.json),
-// shown beside Figs. 1–3 under key kNewLaw.
-constexpr int kNewLaw = 5;
-
 // "1".."3" for the paper's figures, "—" for the added law.
-std::string FigureLabel(int n) { return n == kNewLaw ? "—" : std::to_string(n); }
+std::string FigureLabel(int n) { return n == kAddedLaw ? "—" : std::to_string(n); }
 // "Fig. 3: continuous_tsm", or the added law's name.
-std::string RunTitle(int n, const ProblemSpec& spec) {
-  return n == kNewLaw ? spec.controller.law
-                      : "Fig. " + std::to_string(n) + ": " + spec.controller.law;
+std::string RunTitle(const LawRuns& l) {
+  return l.key == kAddedLaw ? l.law : "Fig. " + std::to_string(l.key) + ": " + l.law;
 }
 
 // Columns of ErrorTable for a 2-joint run: 1-2 e, 3-4 edot, 5-6 s, 7-8 tau.
-Figure TrajectoryFigure(const std::string& title, bool log_errors, const ProblemSpec& spec) {
+// The log panels draw the run's bands (its spec's accuracy specs and SBand).
+Figure TrajectoryFigure(const std::string& title, bool log_errors, const MetricThresholds& bands) {
   Figure fig;
   fig.title = title;
   fig.rows = log_errors ? 3 : 4;
@@ -91,9 +64,9 @@ Figure TrajectoryFigure(const std::string& title, bool log_errors, const Problem
       p.series = {
           {1 + 2 * row + joint, log_errors ? std::string("|") + names[row] + "|" : names[row]}};
       p.log_y = log_errors;
-      if (log_errors && row == 0) p.hlines = {spec.q_error(joint)};
-      if (log_errors && row == 1) p.hlines = {spec.qdot_error(joint)};
-      if (log_errors && row == 2) p.hlines = {SBand(spec)(joint)};
+      if (log_errors && row == 0) p.hlines = {bands.q_band(joint)};
+      if (log_errors && row == 1) p.hlines = {bands.qdot_band(joint)};
+      if (log_errors && row == 2) p.hlines = {bands.s_band(joint)};
       if (log_errors) {
         p.y_min = 1e-9;
         p.y_max = 10.0;
@@ -104,14 +77,27 @@ Figure TrajectoryFigure(const std::string& title, bool log_errors, const Problem
   return fig;
 }
 
+std::string Percent(const std::optional<double>& fraction) {
+  return fraction ? F(100.0 * *fraction, "%.2f %%") : "n/a";
+}
+
+// The γ sweep's conclusion; the sweep's γ = 1.49 is above the paper's bound.
+std::string BestGammaSentence(const PaperStudy& study) {
+  if (!study.best_gamma) return "No γ ≤ 1.48 holds all four settle times.";
+  const GammaRun& best = study.gammas[*study.best_gamma];
+  return "Best agreement among the γ the paper allows (γ ≤ 1.48): **γ = " + F(best.gamma, "%.4g") +
+         "** (mean deviation " + Percent(best.mean_deviation) +
+         "). Settling gets later as γ decreases; γ = 1.49 would agree slightly better still but "
+         "breaks the paper's own γ ≤ 1.48 (eq. 41).";
+}
+
 struct Report {
   std::string md;
   void Line(const std::string& s = "") { md += s + "\n"; }
 };
 
-void AnalyticSection(const ProblemSpec& fig4, Report& r) {
-  const Analysis a = Analyze(fig4);
-  const JointAnalysis& j = a.joints[0];
+void AnalyticSection(const PaperStudy& study, Report& r) {
+  const JointAnalysis& j = study.fig4_analysis.joints[0];
   r.Line("## 1. Analytic design of the Fig. 4 task (both joints identical)");
   r.Line();
   r.Line(
@@ -153,11 +139,12 @@ void AnalyticSection(const ProblemSpec& fig4, Report& r) {
   r.Line();
 }
 
-void Fig4Section(const ProblemSpec& fig4, const std::string& out_dir, Report& r) {
-  const SpecSimulation sim = SimulateSpec(fig4, "", /*record=*/true);
+void Fig4Section(const PaperStudy& study, const std::string& out_dir, Report& r) {
+  const SpecSimulation& sim = study.fig4;
+  const JointAnalysis& design = study.fig4_analysis.joints[0];
   r.Line("## 2. Fig. 4: closed-loop simulation, paper vs tool");
   r.Line();
-  r.Line("Continuous implementation, RK4 with dt = " + F(fig4.simulation.dt, "%g") +
+  r.Line("Continuous implementation, RK4 with dt = " + F(study.fig4_dt, "%g") +
          " s (observation resolution " + F(sim.time_resolution, "%g") + " s), status " +
          ToString(sim.result.status) +
          ". Settle time = the time after which the error *stays* in the band until t = 6 s.");
@@ -180,12 +167,13 @@ void Fig4Section(const ProblemSpec& fig4, const std::string& out_dir, Report& r)
          " N·m on joint 2, at t = 0 (from q̃(0) = 3 rad). Final-window "
          "max |q̃| = " +
          F(a.final_abs_q_error, "%.3g") + " rad against the eq. (42) bound " +
-         F(Analyze(fig4).joints[0].bounds.q_error_bound, "%.3g") + " rad.");
+         F(design.bounds.q_error_bound, "%.3g") + " rad.");
   r.Line();
-  RenderSvg(TrajectoryFigure("Fig. 4: continuous TSM (45) with disturbance 3 sin t", false, fig4),
+  RenderSvg(TrajectoryFigure("Fig. 4: continuous TSM (45) with disturbance 3 sin t", false,
+                             sim.thresholds),
             ErrorTable(sim), out_dir + "/fig4.svg");
   RenderSvg(TrajectoryFigure("Fig. 4: errors and |s| against the spec bands and Delta (dashed)",
-                             true, fig4),
+                             true, sim.thresholds),
             ErrorTable(sim), out_dir + "/fig4_log.svg");
   r.Line("![Fig. 4](fig4.svg)");
   r.Line();
@@ -199,36 +187,17 @@ void Fig4Section(const ProblemSpec& fig4, const std::string& out_dir, Report& r)
       "| γ | settle q̃ j1 [s] | settle q̃ j2 [s] | settle q̃̇ j1 [s] | settle q̃̇ j2 [s] | "
       "mean \\|deviation\\| |");
   r.Line("|---|---|---|---|---|---|");
-  double best_gamma = 0.0, best_err = 1e9;
-  for (double gamma : {1.30, 1.40, 1.45, 1.46, 1.47, 1.4771, 1.48, 1.49}) {
-    ProblemSpec s = fig4;
-    s.controller.gamma = Vec::Constant(s.dof, gamma);
-    const SpecSimulation g = SimulateSpec(s, "", false);
-    double err = 0.0;
-    int count = 0;
-    for (const JointMetrics& m : g.joints) {
-      if (m.settle_time_q)
-        err += std::fabs(*m.settle_time_q - kPaperSettleQ) / kPaperSettleQ, ++count;
-      if (m.settle_time_qdot)
-        err += std::fabs(*m.settle_time_qdot - kPaperSettleQdot) / kPaperSettleQdot, ++count;
-    }
-    err = count == 4 ? err / count : 1e9;
-    if (gamma <= kPaperGammaMax && err < best_err) best_err = err, best_gamma = gamma;
-    r.Line("| " + F(gamma, "%.4g") + " | " + F(g.joints[0].settle_time_q) + " | " +
+  for (const GammaRun& g : study.gammas) {
+    r.Line("| " + F(g.gamma, "%.4g") + " | " + F(g.joints[0].settle_time_q) + " | " +
            F(g.joints[1].settle_time_q) + " | " + F(g.joints[0].settle_time_qdot) + " | " +
-           F(g.joints[1].settle_time_qdot) + " | " + F(100.0 * err, "%.2f %%") + " |");
+           F(g.joints[1].settle_time_qdot) + " | " + Percent(g.mean_deviation) + " |");
   }
   r.Line();
-  r.Line("Best agreement among the γ the paper allows (γ ≤ 1.48): **γ = " + F(best_gamma, "%.4g") +
-         "** (mean deviation " + F(100.0 * best_err, "%.2f %%") +
-         "). Settling gets later as γ decreases; γ = 1.49 would agree slightly better still but "
-         "breaks the "
-         "paper's own γ ≤ 1.48 (eq. 41).");
+  r.Line(BestGammaSentence(study));
   r.Line();
 
   // The 0.385 s figure under other readings.
-  SimulationOptions o = Sampled1kHz(fig4);
-  const SpecSimulation at1k = SimulateSpec(fig4, "", false, &o);
+  const SpecSimulation& at1k = study.fig4_1khz;
   r.Line("### Why \"Δ reached at t = 0.385 s\" is not reproduced");
   r.Line();
   r.Line(
@@ -238,7 +207,7 @@ void Fig4Section(const ProblemSpec& fig4, const std::string& out_dir, Report& r)
       "implementation, and at " +
       F(at1k.joints[0].reach_time_s) + " s / " + F(at1k.joints[1].reach_time_s) +
       " s sampled at 1 kHz. The reaching-law estimate of eq. (10) gives " +
-      F(Analyze(fig4).joints[0].reach_time_bound, "%.3f") +
+      F(design.reach_time_bound, "%.3f") +
       " s. None of these is near 0.385 s. "
       "The paper does not say how it integrated or sampled the law, nor how it read the time off "
       "its "
@@ -249,8 +218,14 @@ void Fig4Section(const ProblemSpec& fig4, const std::string& out_dir, Report& r)
   r.Line();
 }
 
-void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string& out_dir,
-                       Report& r) {
+// The chattering table's rows of one law.
+std::vector<std::pair<const char*, const SpecSimulation*>> ChatteringRuns(const LawRuns& l) {
+  return {{"continuous, RK4 1e-4", &l.rk4_1e4},
+          {"continuous, RK4 5e-5", &l.rk4_5e5},
+          {"sampled 1 kHz", &l.sampled_1khz}};
+}
+
+void ChatteringTable(const PaperStudy& study, Report& r) {
   r.Line("## 3. Figs. 1–3: chattering and finite-time vs asymptotic approach to s = 0");
   r.Line();
   r.Line(
@@ -261,96 +236,65 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
       "| figure | law | implementation | chattering j1 [N·m/s] | chattering j2 [N·m/s] | "
       "HF RMS j1 [N·m] | HF RMS j2 [N·m] | peak \\|τ\\| j1 [N·m] |");
   r.Line("|---|---|---|---|---|---|---|---|");
-  // chattering index of joint 1 per (figure, implementation)
-  std::map<std::pair<int, std::string>, double> chatter, peak;
-  for (const auto& [n, spec] : figs) {
-    if (n == 4) continue;
-    const std::vector<std::pair<std::string, SimulationOptions>> runs = {
-        {"continuous, RK4 1e-4", FixedStep(spec, 1e-4)},
-        {"continuous, RK4 5e-5", FixedStep(spec, 5e-5)},
-        {"sampled 1 kHz", Sampled1kHz(spec)}};
-    for (const auto& [label, options] : runs) {
-      const SpecSimulation sim = SimulateSpec(spec, "", false, &options);
-      chatter[{n, label}] = sim.joints[0].chattering_index;
-      peak[{n, label}] = sim.joints[0].peak_torque;
-      r.Line("| " + FigureLabel(n) + " | " + spec.controller.law + " | " + label + " | " +
-             F(sim.joints[0].chattering_index, "%.4g") + " | " +
-             F(sim.joints[1].chattering_index, "%.4g") + " | " +
-             F(sim.joints[0].tau_hf_rms, "%.3g") + " | " + F(sim.joints[1].tau_hf_rms, "%.3g") +
-             " | " + F(sim.joints[0].peak_torque, "%.1f") + " |");
+  for (const LawRuns& l : study.laws) {
+    for (const auto& [label, run] : ChatteringRuns(l)) {
+      const std::vector<JointMetrics>& j = run->joints;
+      r.Line("| " + FigureLabel(l.key) + " | " + l.law + " | " + label + " | " +
+             F(j[0].chattering_index, "%.4g") + " | " + F(j[1].chattering_index, "%.4g") + " | " +
+             F(j[0].tau_hf_rms, "%.3g") + " | " + F(j[1].tau_hf_rms, "%.3g") + " | " +
+             F(j[0].peak_torque, "%.1f") + " |");
     }
   }
-  auto c = [&](int n, const char* label) { return chatter.at({n, label}); };
   r.Line();
+}
+
+void ChatteringFindings(const PaperStudy& study, Report& r) {
+  // Joint 1's chattering index of one run of figure n.
+  auto c = [&](int n, SpecSimulation LawRuns::*run) {
+    return (study.law(n).*run).joints[0].chattering_index;
+  };
+  auto peak = [&](int n) { return study.law(n).rk4_1e4.joints[0].peak_torque; };
+  const auto rk4_1e4 = &LawRuns::rk4_1e4, rk4_5e5 = &LawRuns::rk4_5e5;
+  const auto sampled = &LawRuns::sampled_1khz;
   r.Line(
       "Measured (joint 1): in the continuous implementation the discontinuous law (43) chatters at "
-      "the "
-      "integration step — its index is " +
-      F(c(1, "continuous, RK4 1e-4"), "%.3g") + " N·m/s at dt = 1e-4 and " +
-      F(c(1, "continuous, RK4 5e-5"), "%.3g") +
-      " at dt = 5e-5, so it does not converge (it grows as the step "
-      "shrinks) — while (44) and (45) give " +
-      F(c(2, "continuous, RK4 1e-4"), "%.3g") + " and " + F(c(3, "continuous, RK4 1e-4"), "%.3g") +
-      " N·m/s, the variation of the smooth feed-forward torque: "
-      "the paper's claims for Figs. 1–3 hold for the continuous-time laws. Sampled at 1 kHz, (45) "
-      "with "
-      "ρ = 0.2 behaves almost like sign(s) near s = 0 and chatters too: " +
-      F(c(3, "sampled 1 kHz"), "%.3g") + " N·m/s, " +
-      F(c(3, "sampled 1 kHz") / c(3, "continuous, RK4 1e-4"), "%.0f") +
-      "× its continuous-time value and " +
-      F(c(1, "sampled 1 kHz") / c(3, "sampled 1 kHz"), "%.1f") +
+      "the integration step — its index is " +
+      F(c(1, rk4_1e4), "%.3g") + " N·m/s at dt = 1e-4 and " + F(c(1, rk4_5e5), "%.3g") +
+      " at dt = 5e-5, so it does not converge (it grows as the step shrinks) — while (44) and "
+      "(45) give " +
+      F(c(2, rk4_1e4), "%.3g") + " and " + F(c(3, rk4_1e4), "%.3g") +
+      " N·m/s, the variation of the smooth feed-forward torque: the paper's claims for Figs. 1–3 "
+      "hold for the continuous-time laws. Sampled at 1 kHz, (45) with ρ = 0.2 behaves almost like "
+      "sign(s) near s = 0 and chatters too: " +
+      F(c(3, sampled), "%.3g") + " N·m/s, " + F(c(3, sampled) / c(3, rk4_1e4), "%.0f") +
+      "× its continuous-time value and " + F(c(1, sampled) / c(3, sampled), "%.1f") +
       "× below (43) sampled at the same rate, while (44) stays smooth (" +
-      F(c(2, "sampled 1 kHz"), "%.3g") +
+      F(c(2, sampled), "%.3g") +
       " N·m/s). \"Chattering-free\" is a property of the continuous-time law, not of its digital "
       "implementation. The double-power law (" +
-      FindLaw(figs.at(kNewLaw).controller.law)->formula +
+      FindLaw(study.law(kAddedLaw).law)->formula +
       ", problems/yu2005_double_power.json: the Fig. 3 gains with α = 1.5; not in the paper) "
       "chatters like (45), " +
-      F(c(kNewLaw, "continuous, RK4 1e-4"), "%.3g") + " N·m/s in continuous time and " +
-      F(c(kNewLaw, "sampled 1 kHz"), "%.3g") +
+      F(c(kAddedLaw, rk4_1e4), "%.3g") + " N·m/s in continuous time and " +
+      F(c(kAddedLaw, sampled), "%.3g") +
       " N·m/s sampled at 1 kHz, since near s = 0 both are dominated by k2 sig(s)^ρ; its α term "
       "raises the initial torque peak from " +
-      F(peak.at({3, "continuous, RK4 1e-4"}), "%.0f") + " to " +
-      F(peak.at({kNewLaw, "continuous, RK4 1e-4"}), "%.0f") + " N·m.");
+      F(peak(3), "%.0f") + " to " + F(peak(kAddedLaw), "%.0f") + " N·m.");
   r.Line();
-  r.Line(
-      "Finite-time vs asymptotic: the instant after which |s| stays below each band (RK4, dt = "
-      "1e-5, joint 1):");
-  r.Line();
-  r.Line(
-      "| figure | law | \\|s\\| ≤ 1e-2 [s] | \\|s\\| ≤ 1e-4 [s] | \\|s\\| ≤ 1e-6 [s] | "
-      "time from 1e-2 to 1e-4 |");
-  r.Line("|---|---|---|---|---|---|");
-  DataTable decay;
+}
+
+// |s| of joint 1 under each law, from each law's continuous run: column
+// 1 + i is laws[i].
+Figure DecayFigure(const PaperStudy& study, DataTable& decay) {
   std::vector<PlotSeries> series;
-  for (const auto& [n, spec] : figs) {
-    if (n == 4) continue;
-    std::vector<std::optional<double>> t;
-    for (double band : {1e-2, 1e-4, 1e-6}) {
-      ProblemSpec s = spec;
-      s.s_band = Vec::Constant(s.dof, band);
-      SimulationOptions o = FixedStep(s, 1e-5);
-      t.push_back(SimulateSpec(s, "", false, &o).joints[0].reach_time_s);
+  for (const LawRuns& l : study.laws) {
+    const std::vector<StepRecord>& traj = l.continuous.trajectory;
+    for (size_t k = 0; k < traj.size(); ++k) {
+      if (decay.size() <= k) decay.push_back({traj[k].t});
+      decay[k].push_back(traj[k].s(0));
     }
-    const std::string gap = t[0] && t[1] ? F(*t[1] - *t[0], "%.4f s") : "n/a";
-    r.Line("| " + FigureLabel(n) + " | " + spec.controller.law + " | " + F(t[0]) + " | " + F(t[1]) +
-           " | " + F(t[2]) + " | " + gap + " |");
-    const SpecSimulation sim = SimulateSpec(spec, "", true);
-    for (size_t k = 0; k < sim.trajectory.size(); ++k) {
-      if (decay.size() <= k) decay.push_back({sim.trajectory[k].t});
-      decay[k].push_back(sim.trajectory[k].s(0));
-    }
-    series.push_back({static_cast<int>(series.size()) + 1, RunTitle(n, spec)});
+    series.push_back({static_cast<int>(series.size()) + 1, RunTitle(l)});
   }
-  r.Line();
-  r.Line(
-      "Under (43) and (45) |s| falls from 1e-2 to 1e-4 within about a millisecond: s reaches zero "
-      "in "
-      "finite time, and what remains is the integrator's floor (it shrinks with the step). Under "
-      "(44) "
-      "the bands are passed at evenly spaced times on a log scale — exponential, i.e. asymptotic, "
-      "approach, independent of the step.");
-  r.Line();
   Figure fig;
   fig.title = "|s| of joint 1 under each law (RK4, dt = 1e-4)";
   fig.height_px = 500;
@@ -363,28 +307,53 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
   p.y_min = 1e-10;
   p.y_max = 10.0;
   fig.panels = {p};
+  return fig;
+}
+
+void FiniteTimeSection(const PaperStudy& study, const std::string& out_dir, Report& r) {
+  r.Line(
+      "Finite-time vs asymptotic: the instant after which |s| stays below each band (RK4, dt = "
+      "1e-5, joint 1):");
+  r.Line();
+  r.Line(
+      "| figure | law | \\|s\\| ≤ 1e-2 [s] | \\|s\\| ≤ 1e-4 [s] | \\|s\\| ≤ 1e-6 [s] | "
+      "time from 1e-2 to 1e-4 |");
+  r.Line("|---|---|---|---|---|---|");
+  for (const LawRuns& l : study.laws) {
+    const auto& t = l.decay_reach;
+    const std::string gap = t[0] && t[1] ? F(*t[1] - *t[0], "%.4f s") : "n/a";
+    r.Line("| " + FigureLabel(l.key) + " | " + l.law + " | " + F(t[0]) + " | " + F(t[1]) + " | " +
+           F(t[2]) + " | " + gap + " |");
+  }
+  r.Line();
+  r.Line(
+      "Under (43) and (45) |s| falls from 1e-2 to 1e-4 within about a millisecond: s reaches zero "
+      "in finite time, and what remains is the integrator's floor (it shrinks with the step). "
+      "Under (44) the bands are passed at evenly spaced times on a log scale — exponential, i.e. "
+      "asymptotic, approach, independent of the step.");
+  r.Line();
+  DataTable decay;
+  const Figure fig = DecayFigure(study, decay);
   RenderSvg(fig, decay, out_dir + "/s_decay.svg");
   r.Line("![|s| under each law](s_decay.svg)");
   r.Line();
   r.Line(
       "A caveat on (43) in the continuous implementation: RK4 applied to sign(s) settles into a "
       "discrete sliding regime with a small offset of s (the plateau near 1e-4 above, which "
-      "shrinks "
-      "with the step), so torques observed at step ends can look smooth for a while and then "
-      "switch "
-      "every step. The sampled implementation is the physically meaningful one for this law; both "
-      "are "
-      "shown.");
+      "shrinks with the step), so torques observed at step ends can look smooth for a while and "
+      "then switch every step. The sampled implementation is the physically meaningful one for "
+      "this law; both are shown.");
   r.Line();
-  for (const auto& [n, spec] : figs) {
-    if (n == 4) continue;
-    const std::string stem = n == kNewLaw ? spec.controller.law : "fig" + std::to_string(n);
-    const std::string title = RunTitle(n, spec);
-    RenderSvg(TrajectoryFigure(title + ", continuous", false, spec),
-              ErrorTable(SimulateSpec(spec, "", true)), out_dir + "/" + stem + ".svg");
-    const SimulationOptions o = Sampled1kHz(spec);
-    RenderSvg(TrajectoryFigure(title + ", sampled at 1 kHz", false, spec),
-              ErrorTable(SimulateSpec(spec, "", true, &o)), out_dir + "/" + stem + "_1khz.svg");
+}
+
+void LawFigures(const PaperStudy& study, const std::string& out_dir, Report& r) {
+  for (const LawRuns& l : study.laws) {
+    const std::string stem = l.key == kAddedLaw ? l.law : "fig" + std::to_string(l.key);
+    const std::string title = RunTitle(l);
+    RenderSvg(TrajectoryFigure(title + ", continuous", false, l.continuous.thresholds),
+              ErrorTable(l.continuous), out_dir + "/" + stem + ".svg");
+    RenderSvg(TrajectoryFigure(title + ", sampled at 1 kHz", false, l.sampled_1khz.thresholds),
+              ErrorTable(l.sampled_1khz), out_dir + "/" + stem + "_1khz.svg");
     r.Line("![" + title + ", continuous](" + stem + ".svg)");
     r.Line();
     r.Line("![" + title + ", sampled at 1 kHz](" + stem + "_1khz.svg)");
@@ -394,12 +363,7 @@ void ChatteringSection(const std::map<int, ProblemSpec>& figs, const std::string
 
 }  // namespace
 
-void WritePaperReport(const std::string& problems_dir, const std::string& out_dir) {
-  std::map<int, ProblemSpec> figs;
-  for (int n = 1; n <= 4; ++n) {
-    figs.emplace(n, LoadProblemSpec(problems_dir + "/yu2005_fig" + std::to_string(n) + ".json"));
-  }
-  figs.emplace(kNewLaw, LoadProblemSpec(problems_dir + "/yu2005_double_power.json"));
+void WritePaperReport(const PaperStudy& study, const std::string& out_dir) {
   MakeOutputFolder(out_dir);
   Report r;
   r.Line("# Reproduction of Yu, Yu, Shirinzadeh & Man (2005), Section 5");
@@ -409,9 +373,12 @@ void WritePaperReport(const std::string& problems_dir, const std::string& out_di
          ") from problems/yu2005_fig{1,2,3,4}.json and problems/yu2005_double_power.json. Do not "
          "edit: regenerate.");
   r.Line();
-  AnalyticSection(figs.at(4), r);
-  Fig4Section(figs.at(4), out_dir, r);
-  ChatteringSection(figs, out_dir, r);
+  AnalyticSection(study, r);
+  Fig4Section(study, out_dir, r);
+  ChatteringTable(study, r);
+  ChatteringFindings(study, r);
+  FiniteTimeSection(study, out_dir, r);
+  LawFigures(study, out_dir, r);
   WriteFileAtomically(out_dir + "/README.md", r.md);
 }
 
