@@ -179,8 +179,10 @@ void Fig4Section(const PaperStudy& study, const std::string& out_dir, Report& r)
   r.Line();
   r.Line("![Fig. 4, errors on a log scale against the bands](fig4_log.svg)");
   r.Line();
+}
 
-  // Which γ reproduces the paper best.
+// Which γ reproduces the paper best.
+void GammaSweepSection(const PaperStudy& study, Report& r) {
   r.Line("### Which γ reproduces the paper's times");
   r.Line();
   r.Line(
@@ -195,8 +197,12 @@ void Fig4Section(const PaperStudy& study, const std::string& out_dir, Report& r)
   r.Line();
   r.Line(BestGammaSentence(study));
   r.Line();
+}
 
-  // The 0.385 s figure under other readings.
+// The 0.385 s figure under other readings.
+void ReachTimeSection(const PaperStudy& study, Report& r) {
+  const JointMetrics& a = study.fig4.joints[0];
+  const JointMetrics& b = study.fig4.joints[1];
   const SpecSimulation& at1k = study.fig4_1khz;
   r.Line("### Why \"Δ reached at t = 0.385 s\" is not reproduced");
   r.Line();
@@ -207,7 +213,7 @@ void Fig4Section(const PaperStudy& study, const std::string& out_dir, Report& r)
       "implementation, and at " +
       F(at1k.joints[0].reach_time_s) + " s / " + F(at1k.joints[1].reach_time_s) +
       " s sampled at 1 kHz. The reaching-law estimate of eq. (10) gives " +
-      F(design.reach_time_bound, "%.3f") +
+      F(study.fig4_analysis.joints[0].reach_time_bound, "%.3f") +
       " s. None of these is near 0.385 s. "
       "The paper does not say how it integrated or sampled the law, nor how it read the time off "
       "its "
@@ -375,6 +381,8 @@ void WritePaperReport(const PaperStudy& study, const std::string& out_dir) {
   r.Line();
   AnalyticSection(study, r);
   Fig4Section(study, out_dir, r);
+  GammaSweepSection(study, r);
+  ReachTimeSection(study, r);
   ChatteringTable(study, r);
   ChatteringFindings(study, r);
   FiniteTimeSection(study, out_dir, r);
