@@ -22,6 +22,7 @@ if(TSM_SANITIZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -29,6 +30,8 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
+find_package(orocos_kdl 1.4 REQUIRED)
+find_package(KdlParser REQUIRED)  # cmake/FindKdlParser.cmake
 
 add_compile_definitions(TSM_VERSION="${PROJECT_VERSION}")
 

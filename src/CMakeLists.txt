@@ -37,6 +37,13 @@ target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
 add_library(tsm::core ALIAS tsm_core)
 
+# Serial arms from URDF (model layer), dynamics by orocos-kdl. A library of
+# its own: kdl_parser brings ROS's shared libraries, which nothing else needs.
+add_library(tsm_urdf tsm/model/urdf_manipulator.cc)
+target_include_directories(tsm_urdf SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
+target_link_libraries(tsm_urdf PUBLIC tsm::core ${orocos_kdl_LIBRARIES} PRIVATE KdlParser::KdlParser)
+add_library(tsm::urdf ALIAS tsm_urdf)
+
 # The tuner: NLopt and Ceres stages on top of the simulator.
 add_library(tsm_tune
   tsm/tune/parameterization.cc

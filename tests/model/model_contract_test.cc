@@ -21,6 +21,7 @@
 #include "tsm/common/random.h"
 #include "tsm/model/hong2002_two_link.h"
 #include "tsm/model/planar_2r.h"
+#include "tsm/model/urdf_manipulator.h"
 
 namespace {
 
@@ -44,6 +45,13 @@ std::vector<ModelCase> Models() {
        [] { return std::make_shared<tsm::Hong2002TwoLink>(tsm::Hong2002Parameters{}); }},
       {"planar_2r", [] { return std::make_shared<tsm::Planar2R>(tsm::Planar2RParameters{}); }},
       {"planar_2r_heavy_tip", [heavy_tip] { return std::make_shared<tsm::Planar2R>(heavy_tip); }},
+      {"urdf_planar_2r",
+       [] {
+         tsm::UrdfOptions o{"base", "tip", Vec::Zero(3)};
+         o.gravity(1) = -9.81;
+         return std::shared_ptr<const Manipulator>(
+             tsm::UrdfManipulator::FromFile("robots/planar_2r.urdf", o));
+       }},
   };
 }
 
