@@ -127,7 +127,7 @@ TEST(Simulate, ScalarIsAcceptedForEveryPerJointValue) {
   EXPECT_EQ(out["resolved_spec"]["controller"]["gamma"], nlohmann::json({1.48, 1.48}));
   ASSERT_EQ(out["joints"].size(), 2u);
   // Same reference, gains and start on both joints, and the error dynamics do
-  // not depend on M (NOTES.md): both joints track alike.
+  // not depend on M (docs/paper.md): both joints track alike.
   EXPECT_NEAR(out["joints"][0]["final_abs_q_error"].get<double>(),
               out["joints"][1]["final_abs_q_error"].get<double>(), 1e-9);
 }

@@ -1,6 +1,6 @@
 // Tests for the non-singular terminal sliding surface, eq. (13):
 // s = q̃ + β sig(q̃̇)^γ, 1 < γ < 2, and the equivalent term (1/(βγ)) sig(q̃̇)^(2−γ)
-// of eq. (24) with the signed power of NOTES.md misprint 1.
+// of eq. (24) with the signed power of docs/paper.md misprint 1.
 #include "tsm/control/sliding_surface.h"
 
 #include <gtest/gtest.h>
@@ -68,7 +68,7 @@ TEST(SlidingSurfaceTest, EquivalentTermExactValues) {
 }
 
 TEST(SlidingSurfaceTest, EquivalentTermIsOddInVelocityError) {
-  // Misprint 1 of NOTES.md: the term is sig(ė)^(2−γ)/(βγ), odd in ė. The printed
+  // Misprint 1 of docs/paper.md: the term is sig(ė)^(2−γ)/(βγ), odd in ė. The printed
   // |ė|^(2−γ)/(βγ) is even and would fail both checks below for ė < 0.
   const SlidingSurface surface(Vec2(0.5, 1.3), Vec2(1.48, 1.1));
   tsm::Rng rng(32);
@@ -87,7 +87,7 @@ TEST(SlidingSurfaceTest, EquivalentTermIsOddInVelocityError) {
 }
 
 TEST(SlidingSurfaceTest, EquivalentTermKeepsSConstantWithoutReaching) {
-  // NOTES.md derivation: ṡ = ė + βγ|ė|^(γ−1) ë, and ë = −(1/(βγ)) sig(ė)^(2−γ) gives
+  // docs/paper.md derivation: ṡ = ė + βγ|ė|^(γ−1) ë, and ë = −(1/(βγ)) sig(ė)^(2−γ) gives
   // ṡ = ė − sign(ė)|ė| = 0. Check ṡ by a central difference along (ė, ë) for both
   // signs of ė; with the unsigned power ṡ = 2ė for ė < 0.
   const SlidingSurface surface(Vec2(0.5, 0.8), Vec2(1.5, 1.3));

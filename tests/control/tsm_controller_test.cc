@@ -1,7 +1,7 @@
 // Tests for the inverse-dynamics TSM controller, eq. (24) (tsm/control/tsm_controller.h):
 //   v = q̈_d − r(s) − (1/(βγ)) sig(q̃̇)^(2−γ),  τ = M0 v + C0 q̇ + G0.
 // With the nominal model equal to the plant, q̈ = M⁻¹(τ − C q̇ − G) = v exactly, i.e.
-// q̈ − q̈_d = −r(s) − (1/(βγ)) sig(ė)^(2−γ) (closed-loop identity of NOTES.md).
+// q̈ − q̈_d = −r(s) − (1/(βγ)) sig(ė)^(2−γ) (closed-loop identity of docs/paper.md).
 #include "tsm/control/tsm_controller.h"
 
 #include <gtest/gtest.h>
@@ -56,7 +56,7 @@ std::shared_ptr<const tsm::ReachingLaw> MakeLaw(const std::string& name) {
       tsm::ContinuousGains{Vec2(kK1[0], kK1[1]), Vec2(kK2[0], kK2[1]), Vec2(kRho[0], kRho[1])});
 }
 
-// r_i(s) by the table of NOTES.md (eqs. 43, 44, 45), written out.
+// r_i(s) by the table of docs/paper.md (eqs. 43, 44, 45), written out.
 double ExpectedR(const std::string& law, int i, double s) {
   if (law == "discontinuous") return kK[i] * ((s > 0) - (s < 0));
   if (law == "boundary_layer") return kK[i] * std::max(-1.0, std::min(1.0, s / kEps[i]));
@@ -139,7 +139,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 TEST(TsmControllerTest, Hong2002TorqueAtThePapersInitialState) {
-  // Fig. 4 design (NOTES.md): k1 = k2 = 16, ρ = 0.2, β = 0.5, γ = 1.48; q0 = [3, 3],
+  // Fig. 4 design (docs/paper.md): k1 = k2 = 16, ρ = 0.2, β = 0.5, γ = 1.48; q0 = [3, 3],
   // q̇0 = 0, t = 0 so q_d = 0, q̇_d = [0.9, 2], q̈_d = 0. Eq. (45) with M = diag(32, 13.2),
   // G = [0, 9.8 · 13.2 · q2]: τ_i = M_ii v_i + G_i.
   const auto plant = std::make_shared<tsm::Hong2002TwoLink>(tsm::Hong2002Parameters{});
@@ -156,7 +156,7 @@ TEST(TsmControllerTest, Hong2002TorqueAtThePapersInitialState) {
     EXPECT_NEAR(out.s(i), s, 1e-14);
     EXPECT_NEAR(out.tau(i), m[i] * v + g[i], 1e-10);
   }
-  // NOTES.md: "the paper's gains ask for close to 2 kN·m on joint 1 at t = 0".
+  // docs/paper.md: "the paper's gains ask for close to 2 kN·m on joint 1 at t = 0".
   EXPECT_GT(std::fabs(out.tau(0)), 1800.0);
   EXPECT_LT(std::fabs(out.tau(0)), 2000.0);
 }

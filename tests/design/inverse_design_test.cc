@@ -1,6 +1,6 @@
 // Tests for the inverse design (tsm/design/inverse_design.h): from the accuracy
 // specs to Δ, γ, k1, k2 and ρ limits by inverting eqs. (34), (35), (41), (42).
-// Reference numbers: the paper's Fig. 4 design task (NOTES.md, misprint 3 reading
+// Reference numbers: the paper's Fig. 4 design task (docs/paper.md, misprint 3 reading
 // |q̃| <= 0.001, |q̃̇| <= 0.01).
 #include "tsm/design/inverse_design.h"
 

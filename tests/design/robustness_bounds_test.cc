@@ -1,5 +1,5 @@
 // Tests for the Section 4 robustness bounds (tsm/design/robustness_bounds.h),
-// on the paper's Fig. 4 design (NOTES.md "The paper's Section 5 example", eq. 47):
+// on the paper's Fig. 4 design (docs/paper.md "The paper's Section 5 example", eq. 47):
 // d̄ = 3, k1 = k2 = 16, η1 = η2 = 1, ρ = 0.2, β = 0.5, γ = 1.48, η3 = 0.1.
 #include "tsm/design/robustness_bounds.h"
 

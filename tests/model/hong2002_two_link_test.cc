@@ -27,7 +27,7 @@ using tsm::Vec;
 using tsm::test::Vec2;
 
 TEST(Hong2002TwoLinkTest, DefaultsAreThePapersMasses) {
-  // Section 5: m1 = 18.8, m2 = 13.2; g = 9.8 per NOTES.md ("a fair reading").
+  // Section 5: m1 = 18.8, m2 = 13.2; g = 9.8 per docs/paper.md ("a fair reading").
   const Hong2002TwoLink plant{Hong2002Parameters{}};
   EXPECT_EQ(plant.parameters().m1, 18.8);
   EXPECT_EQ(plant.parameters().m2, 13.2);

@@ -37,7 +37,7 @@ TEST(SmallSpdSolveTest, MatchesEigenLltBitForBitOnRandomSystems) {
 }
 
 TEST(SmallSpdSolveTest, MatchesEigenLltOnDiagonalMatrices) {
-  // The paper's plant (NOTES.md, Section 5): M = diag(m1 + m2, m2).
+  // The paper's plant (docs/paper.md, Section 5): M = diag(m1 + m2, m2).
   Mat a = Mat::Zero(2, 2);
   a(0, 0) = 18.8 + 13.2;
   a(1, 1) = 13.2;

@@ -149,7 +149,7 @@ TEST(DisturbanceTest, SumOfSignalsAndOfBounds) {
   EXPECT_EQ(ToString(DisturbanceLevel::kAcceleration), "acceleration");
 }
 
-// Hong et al. plant (NOTES.md): M = diag(m1 + m2, m2), C = 0, G = g [0, m2 q2].
+// Hong et al. plant (docs/paper.md): M = diag(m1 + m2, m2), C = 0, G = g [0, m2 q2].
 // Torque level: q̈ = M⁻¹(τ + τ_d − G); acceleration level: q̈ = M⁻¹(τ − G) + d.
 TEST(DisturbanceTest, SameAsComparesKindsAndValuesBitForBit) {
   const SinusoidDisturbance a(V2(3.0, 3.0), V2(1.0, 1.0), V2(0.0, 0.0));

@@ -1,5 +1,5 @@
 // The double-power reaching law (control/reaching_laws/double_power.h) in
-// the closed loop of the paper's Section 5 plant (NOTES.md):
+// the closed loop of the paper's Section 5 plant (docs/paper.md):
 // - on the Fig. 3 task (no disturbance, β = 0.5, γ = 1.5) s reaches small
 //   bands in finite time;
 // - on the Fig. 4 task (d = 3 sin t, Fig. 4 gains, α = 1.5) s stays within

@@ -1,6 +1,6 @@
 #pragma once
 // Shared fixture: the closed loop of the paper's Section 5 example, Fig. 4
-// (see /work/shared/paper/NOTES.md, "The paper's Section 5 example").
+// (see docs/paper.md, "The paper's Section 5 example").
 //
 // Plant = nominal = Hong2002TwoLink{m1 = 18.8, m2 = 13.2, g = 9.8};
 // q_d = [0.6 sin 1.5t, sin 2t]; q0 = [3, 3], q̇0 = [0, 0];
@@ -34,7 +34,7 @@ inline std::shared_ptr<const Manipulator> PaperPlant() {
   return std::make_shared<Hong2002TwoLink>(Hong2002Parameters{18.8, 13.2, 9.8});
 }
 
-/// q_d = [0.6 sin 1.5t, sin 2t] (NOTES.md, Section 5 example).
+/// q_d = [0.6 sin 1.5t, sin 2t] (docs/paper.md, Section 5 example).
 inline std::shared_ptr<const Reference> PaperReference() {
   return std::make_shared<SinusoidReference>(
       V2(0.0, 0.0), std::vector<SinusoidTerm>{{V2(0.6, 1.0), V2(1.5, 2.0), V2(0.0, 0.0)}});

@@ -1,10 +1,10 @@
-// The paper's Fig. 4 (Section 5; NOTES.md "The paper's Section 5 example")
+// The paper's Fig. 4 (Section 5; docs/paper.md "The paper's Section 5 example")
 // in the continuous implementation, RK4, dt = 1e-4 s.
 //
 // Paper, Section 5 text: "the control objectives for the angular position
 // tracking q̃ and the angular velocity tracking q̃̇ are achieved at t = 2.56 s
 // and t = 2.6 s respectively"; "the region Δ in (47) is reached at
-// t = 0.385 s". The paper does not say which γ ≤ 1.48 it used (NOTES.md), so
+// t = 0.385 s". The paper does not say which γ ≤ 1.48 it used (docs/paper.md), so
 // γ ∈ {1.40, 1.45, 1.48} is swept and the best match is reported.
 #include <gtest/gtest.h>
 
@@ -114,7 +114,7 @@ TEST(PaperFig4Test, GammaSweepReportsBestMatch) {
 // e = [3, 3], ė = −q̇_d(0) = −[0.9, 2], q̈_d(0) = 0,
 // s = e + β sig(ė)^γ, v = −(k1 s + k2 sig(s)^ρ) − sig(ė)^(2−γ)/(βγ),
 // τ = M0 v + G0 with M0 = diag(32, 13.2), G0 = [0, 9.8·13.2·3].
-// NOTES.md: "the paper's gains ask for close to 2 kN·m on joint 1 at t = 0",
+// docs/paper.md: "the paper's gains ask for close to 2 kN·m on joint 1 at t = 0",
 // and that is the run's peak.
 TEST(PaperFig4Test, InitialTorqueIsThePeakAndMatchesEq24ByHand) {
   const double beta = 0.5, gamma = 1.48, k = 16.0, rho = 0.2;

@@ -1,5 +1,5 @@
 // Simulator behaviour (src/tsm/sim/simulator.h): failure statuses, the three
-// reaching laws of the paper's Figs. 1–3 (NOTES.md table), the sampled
+// reaching laws of the paper's Figs. 1–3 (docs/paper.md table), the sampled
 // implementation (zero-order hold, measurement noise, torque limit), dopri5's
 // step floor, and concurrent runs on one shared ClosedLoop.
 #include "tsm/sim/simulator.h"

@@ -1,6 +1,6 @@
 // Step-halving study on the paper's Fig. 4 loop (paper_example.h): every
 // metric at dt and dt/2, in the continuous implementation (RK4, dt = 1e-4 s)
-// and the sampled one (1 kHz, sub-step dt = 1e-3 s). NOTES.md warns that not
+// and the sampled one (1 kHz, sub-step dt = 1e-3 s). docs/paper.md warns that not
 // every metric converges under the continuous law; this test prints the
 // table, asserts what converges, and says which metrics do not.
 //

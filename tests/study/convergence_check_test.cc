@@ -28,7 +28,7 @@ TEST(ConvergenceCheckTest, Fig4SettleTimesConvergeUnderStepHalving) {
 
 TEST(ConvergenceCheckTest, DiscontinuousLawChatteringIsFlaggedAsNotConverged) {
   // Law (43) in continuous time switches every integration step, so its total
-  // variation doubles when the step halves (NOTES.md, "What the paper does not say").
+  // variation doubles when the step halves (docs/paper.md, "What the paper does not say").
   ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig1.json");
   spec.simulation.horizon = 4.0;
   spec.final_window = 1.0;

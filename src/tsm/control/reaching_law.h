@@ -1,5 +1,5 @@
 #pragma once
-// Reaching term r(s) of the inverse-dynamics TSM law (NOTES.md table):
+// Reaching term r(s) of the inverse-dynamics TSM law (docs/paper.md table):
 // the controller commands q̈ = q̈_d − r(s) − (1/(βγ)) sig(q̃̇)^(2−γ).
 #include <memory>
 #include <string>

@@ -26,7 +26,7 @@ class SlidingSurface {
     return e + beta_(i) * sig(edot, gamma_(i));  // eq. (13)
   }
   /// The velocity-error feedback of eq. (24), (1/(βγ)) sig(q̃̇)^(2−γ), with the
-  /// signed power of NOTES.md misprint 1.
+  /// signed power of docs/paper.md misprint 1.
   Vec EquivalentTerm(const Vec& edot) const;
   /// Its entry for joint i.
   double EquivalentTerm(int i, double edot) const {

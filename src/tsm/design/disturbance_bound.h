@@ -1,6 +1,6 @@
 #pragma once
 // Lumped acceleration-level disturbance bound d̄ from torque-level bounds:
-// |M0⁻¹(τ_d − F)|_i <= Σ_j |M0⁻¹(q)|_ij (D_j + ω_j) (eq. 28, NOTES.md misprint 2),
+// |M0⁻¹(τ_d − F)|_i <= Σ_j |M0⁻¹(q)|_ij (D_j + ω_j) (eq. 28, docs/paper.md misprint 2),
 // maximised over q = q_d(t) on a grid of the horizon.
 #include "tsm/common/types.h"
 #include "tsm/model/manipulator.h"

@@ -102,7 +102,7 @@ void AnalyticSection(const PaperStudy& study, Report& r) {
   r.Line();
   r.Line(
       "d̄ = 3, k1 = k2 = 16, η1 = η2 = 1, ρ = 0.2, β = 0.5, η3 = 0.1, γ = 1.48, specs |q̃| ≤ 0.001 "
-      "rad, |q̃̇| ≤ 0.01 rad/s (NOTES.md misprint 3).");
+      "rad, |q̃̇| ≤ 0.01 rad/s (docs/paper.md misprint 3).");
   r.Line();
   r.Line("| quantity | equation | paper | tool | agrees at the paper's digits |");
   r.Line("|---|---|---|---|---|");
