@@ -24,6 +24,12 @@ KDL::JntArray ToJnt(const Vec& v) {
   return a;
 }
 
+// a = v into an array sized once (no allocation per call).
+const KDL::JntArray& Fill(KDL::JntArray& a, const Vec& v) {
+  for (int i = 0; i < v.size(); ++i) a(i) = v(i);
+  return a;
+}
+
 Vec FromJnt(const KDL::JntArray& a) {
   Vec v(static_cast<int>(a.rows()));
   for (int i = 0; i < v.size(); ++i) v(i) = a(i);
@@ -37,11 +43,15 @@ struct UrdfData final : ManipulatorData {
         dyn(chain, g),
         rne(chain, g),
         h(n),
+        q(n),
+        qdot(n),
+        qddot(n),
         out(n),
         wrenches(chain.getNrOfSegments(), KDL::Wrench::Zero()) {}
   KDL::ChainDynParam dyn;
   KDL::ChainIdSolver_RNE rne;
   KDL::JntSpaceInertiaMatrix h;
+  KDL::JntArray q, qdot, qddot;  ///< the call's inputs
   KDL::JntArray out;
   KDL::Wrenches wrenches;  ///< no external wrenches
 };
@@ -106,7 +116,7 @@ std::unique_ptr<ManipulatorData> UrdfManipulator::CreateData() const {
 
 Mat UrdfManipulator::DoM(const Vec& q, ManipulatorData& data) const {
   UrdfData& d = Data(data);
-  Check(d.dyn.JntToMass(ToJnt(q), d.h), "JntToMass");
+  Check(d.dyn.JntToMass(Fill(d.q, q), d.h), "JntToMass");
   Mat m(dof(), dof());
   for (int i = 0; i < dof(); ++i)
     for (int j = 0; j < dof(); ++j) m(i, j) = d.h(i, j);
@@ -115,20 +125,21 @@ Mat UrdfManipulator::DoM(const Vec& q, ManipulatorData& data) const {
 
 Vec UrdfManipulator::DoG(const Vec& q, ManipulatorData& data) const {
   UrdfData& d = Data(data);
-  Check(d.dyn.JntToGravity(ToJnt(q), d.out), "JntToGravity");
+  Check(d.dyn.JntToGravity(Fill(d.q, q), d.out), "JntToGravity");
   return FromJnt(d.out);
 }
 
 Vec UrdfManipulator::DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const {
   UrdfData& d = Data(data);
-  Check(d.dyn.JntToCoriolis(ToJnt(q), ToJnt(qdot), d.out), "JntToCoriolis");
+  Check(d.dyn.JntToCoriolis(Fill(d.q, q), Fill(d.qdot, qdot), d.out), "JntToCoriolis");
   return FromJnt(d.out);
 }
 
 Vec UrdfManipulator::DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,
                                        ManipulatorData& data) const {
   UrdfData& d = Data(data);
-  Check(d.rne.CartToJnt(ToJnt(q), ToJnt(qdot), ToJnt(qddot), d.wrenches, d.out), "CartToJnt");
+  Check(d.rne.CartToJnt(Fill(d.q, q), Fill(d.qdot, qdot), Fill(d.qddot, qddot), d.wrenches, d.out),
+        "CartToJnt");
   return FromJnt(d.out);
 }
 

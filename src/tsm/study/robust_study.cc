@@ -76,7 +76,7 @@ nlohmann::json WithoutGainsPath(nlohmann::json resolved) {
   return resolved;
 }
 
-nlohmann::json GainsJson(const ProblemSpec& spec) {
+nlohmann::json ControllerJson(const ProblemSpec& spec) {
   return WithoutGainsPath(spec.resolved).at("controller");
 }
 
@@ -93,8 +93,9 @@ RobustStudy MakeRobustStudy(const std::vector<ControllerChoice>& controllers,
     for (const ImplementationChoice& impl : setup.implementations) {
       study.variants.push_back(MakeVariant(c.spec, c.label, law, impl));
       const Variant& v = study.variants.back();
-      config.variants.push_back({v.label(), v.controller, law, v.implementation, GainsJson(c.spec),
-                                 v.thresholds.s_band, AnalyticBounds(c.spec, law, setup.sampling)});
+      config.variants.push_back({v.label(), v.controller, law, v.implementation,
+                                 ControllerJson(c.spec), v.thresholds.s_band,
+                                 AnalyticBounds(c.spec, law, setup.sampling)});
     }
   };
   add(controllers.front(), spec.controller.law);
