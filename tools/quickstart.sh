@@ -35,13 +35,14 @@ case "$mode" in
     ;;
   test)
     mkdir -p build
-    build build -DTSM_WERROR=ON
-    ctest --test-dir build --output-on-failure -j "$JOBS"
+    # Explicit ON: the first command caches BUILD_TESTING=OFF in the same build/.
+    build build -DTSM_WERROR=ON -DBUILD_TESTING=ON -DTSM_BENCHMARKS=ON
+    ctest --test-dir build --output-on-failure --no-tests=error -j "$JOBS"
     if [[ "${TSM_SKIP_SANITIZERS:-0}" != 1 ]]; then
       mkdir -p build-asan
       build build-asan -DTSM_SANITIZERS=ON -DTSM_BENCHMARKS=OFF -DTSM_WERROR=ON
       ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        ctest --test-dir build-asan --output-on-failure -j "$JOBS"
+        ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$JOBS"
     fi
     ;;
   *)
