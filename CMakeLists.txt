@@ -30,6 +30,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
+find_package(Pagmo 2.18 REQUIRED)
 find_package(orocos_kdl 1.4 REQUIRED)
 find_package(KdlParser REQUIRED)  # cmake/FindKdlParser.cmake
 find_package(urdfdom REQUIRED)

@@ -59,9 +59,11 @@ add_library(tsm_tune
   tsm/tune/evaluator.cc
   tsm/tune/nlopt_stages.cc
   tsm/tune/ceres_stage.cc
+  tsm/tune/candidate_cutoff.cc
+  tsm/tune/evolution_stage.cc
   tsm/tune/tuner.cc
 )
-target_link_libraries(tsm_tune PUBLIC tsm::core PRIVATE NLopt::nlopt Ceres::ceres Threads::Threads)
+target_link_libraries(tsm_tune PUBLIC tsm::core PRIVATE NLopt::nlopt Ceres::ceres Pagmo::pagmo Threads::Threads)
 add_library(tsm::tune ALIAS tsm_tune)
 
 # Monte-Carlo robustness studies on top of the simulator.

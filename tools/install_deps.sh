@@ -3,7 +3,8 @@
 set -euo pipefail
 PKGS=(build-essential cmake pkg-config libeigen3-dev libboost-dev nlohmann-json3-dev
       libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev libceres-dev
-      gnuplot-nox liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libconsole-bridge-dev libmujoco-dev)
+      gnuplot-nox liborocos-kdl-dev libkdl-parser-dev liburdfdom-dev libconsole-bridge-dev libmujoco-dev
+      libpagmo-dev)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

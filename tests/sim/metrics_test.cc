@@ -219,6 +219,29 @@ TEST(MetricsAccumulatorTest, RunThatEndedEarlyHasNoSettleTimes) {
   EXPECT_DOUBLE_EQ(early.max_abs_q_error, 1.0);
 }
 
+// The same sequence as above, cut at t = 1.0 and t = 0.3: each bound from
+// the prefix is at most the completed run's value (closed forms: settle 0.5,
+// ∫τ² over T = 2 s of τ = 1 → RMS 1; a prefix of length L → sqrt(L/T)).
+TEST(MetricsAccumulatorTest, AtLeastBoundsTheCompletedRun) {
+  const double horizon = 2.0;
+  MetricsAccumulator acc(OneJoint(0.1, 1.5), TorqueLimit::None(1), horizon);
+  for (int k = 0; k <= 20; ++k) {
+    acc.Observe(Record(0.1 * k, k < 5 ? 1.0 : 0.0, 1.0, 1.0));
+    const JointMetrics m = acc.AtLeast().at(0);
+    const double t = 0.1 * k;
+    EXPECT_NEAR(m.rms_torque, std::sqrt(t / horizon), 1e-12) << t;
+    EXPECT_DOUBLE_EQ(m.peak_torque, 1.0);
+    ASSERT_TRUE(m.settle_time_q && m.settle_time_qdot);
+    // Outside the band up to 0.4 s: the settle time is at least now; after,
+    // it is the entry at 0.5 s.
+    EXPECT_NEAR(*m.settle_time_q, k < 5 ? t : 0.5, 1e-12) << t;
+    EXPECT_LE(*m.settle_time_q, 0.5 + 1e-12);
+  }
+  const JointMetrics done = acc.Finish(true).at(0);
+  EXPECT_NEAR(done.rms_torque, 1.0, 1e-12);
+  EXPECT_NEAR(*done.settle_time_q, 0.5, 1e-12);
+}
+
 TEST(MetricsAccumulatorTest, JointsAreIndependent) {
   MetricThresholds th;
   th.q_band = th.qdot_band = th.s_band = Vec::Constant(2, 0.1);

@@ -142,6 +142,37 @@ TEST(SimulatorFailureTest, TinyDivergenceLimitStopsAfterTheFirstStep) {
   EXPECT_FALSE(r.ok());
 }
 
+// An observer that is done at a given instant ends the run there.
+class DoneAt final : public Observer {
+ public:
+  explicit DoneAt(double t) : t_(t) {}
+  void Observe(const StepRecord& r) override {
+    ++count;
+    last = r.t;
+  }
+  bool Done() const override { return last >= t_; }
+  int count = 0;
+  double last = -1.0;
+
+ private:
+  double t_;
+};
+
+TEST(SimulatorTest, AnObserverThatIsDoneStopsTheRun) {
+  for (const SimulationOptions& o : {test::ContinuousOptions(), test::SampledOptions()}) {
+    const Implementation impl = o.implementation;
+    DoneAt done(0.25);
+    FiniteObserver other;
+    const SimulationResult r = Simulate(test::Fig4Loop(), o, {&done, &other});
+    EXPECT_EQ(r.status, SimulationStatus::kStopped) << ToString(impl);
+    EXPECT_EQ(ToString(r.status), "stopped");
+    EXPECT_FALSE(r.ok());
+    EXPECT_GE(r.t_end, 0.25);
+    EXPECT_LT(r.t_end, 0.25 + o.dt + 1e-12);
+    EXPECT_EQ(other.count, done.count);  // every observer saw the last observation
+  }
+}
+
 TEST(SimulatorFailureTest, NaNDisturbanceEndsNonFiniteWithoutShowingNaN) {
   for (Implementation impl : {Implementation::kContinuous, Implementation::kSampled}) {
     SCOPED_TRACE(ToString(impl));

@@ -7,6 +7,7 @@
 #include <nlopt.hpp>
 
 #include "tsm/tune/ceres_stage.h"
+#include "tsm/tune/evolution_stage.h"
 #include "tsm/tune/nlopt_stages.h"
 
 namespace tsm {
@@ -39,6 +40,53 @@ TEST(OptimiserStagesTest, IsresFindsTheConstrainedOptimum) {
   ASSERT_TRUE(r.found_feasible) << r.termination;
   EXPECT_NEAR(r.objective, 0.02, 2e-3);
   EXPECT_EQ(r.algorithm, "GN_ISRES");
+}
+
+TEST(OptimiserStagesTest, EvolutionStrategiesFindTheConstrainedOptimum) {
+  for (EvolutionStrategy es : {EvolutionStrategy::kCmaes, EvolutionStrategy::kXnes}) {
+    Quadratic q(0.8, 4000);
+    std::vector<double> x = {0.5, 0.1};
+    const StageReport r = RunEvolutionStage(q, x, 1500, /*seed=*/7, es);
+    ASSERT_TRUE(r.found_feasible) << ToString(es) << ": " << r.termination;
+    EXPECT_NEAR(r.objective, 0.02, 1e-4) << ToString(es);
+    EXPECT_LE(r.evaluations, 1500) << ToString(es);
+    EXPECT_NE(r.termination.find("budget spent in run"), std::string::npos) << r.termination;
+  }
+}
+
+TEST(OptimiserStagesTest, EvolutionStageIsDeterministicForASeed) {
+  auto run = [](std::uint64_t seed) {
+    Quadratic q(0.8, 600);
+    std::vector<double> x = {0.5, 0.1};
+    RunEvolutionStage(q, x, 300, seed, EvolutionStrategy::kCmaes);
+    return x;
+  };
+  EXPECT_EQ(run(3), run(3));
+  EXPECT_NE(run(3), run(4));
+}
+
+// Deb's rules: feasible (by objective) < simulated infeasible (by violation)
+// < analytically infeasible (unsimulated).
+TEST(OptimiserStagesTest, RankValueOrdersByFeasibilityThenViolation) {
+  Evaluation feasible_a, feasible_b, cut_loser, sim_small, sim_large, analytic;
+  feasible_a.feasible = feasible_b.feasible = true;
+  feasible_a.simulated = feasible_b.simulated = cut_loser.simulated = true;
+  feasible_a.objective = 3.0;
+  feasible_b.objective = 5.0;
+  feasible_a.constraints = feasible_b.constraints = {-0.1};
+  cut_loser.cut_off = true;  // stopped because it must exceed the best objective
+  cut_loser.objective = 4.0;
+  cut_loser.constraints = {-0.5};
+  sim_small.simulated = sim_large.simulated = true;
+  sim_small.objective = sim_large.objective = 1.0;
+  sim_small.constraints = {0.1};
+  sim_large.constraints = {2.0};
+  analytic.constraints = {0.01};
+  EXPECT_LT(RankValue(feasible_a), RankValue(cut_loser));
+  EXPECT_LT(RankValue(cut_loser), RankValue(feasible_b));
+  EXPECT_LT(RankValue(feasible_b), RankValue(sim_small));
+  EXPECT_LT(RankValue(sim_small), RankValue(sim_large));
+  EXPECT_LT(RankValue(sim_large), RankValue(analytic));
 }
 
 TEST(OptimiserStagesTest, CobylaPolishesToTheProjection) {

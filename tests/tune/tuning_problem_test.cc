@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "tsm/spec/tuning_spec.h"
+#include "tsm/tune/candidate_cutoff.h"
 
 namespace tsm {
 namespace {
@@ -72,6 +73,65 @@ TEST(TuningProblemTest, ReusedOutcomeEqualsASeparateSimulation) {
     EXPECT_EQ(a.objective, b.objective);
     EXPECT_EQ(a.feasible, b.feasible);
   }
+}
+
+// Early termination (tune/candidate_cutoff.h) on the paper task at a coarse
+// step: the spec's own gains meet every constraint (peak 1894 N·m).
+class CutoffTest : public ::testing::Test {
+ protected:
+  CutoffTest() : setup_(MakeTuningSetup(LoadProblemSpec("problems/yu2005_fig4_tune.json"), 1)) {
+    coarse_ = setup_.problem.simulation;
+    coarse_.dt = 1e-3;
+  }
+  Evaluation Run(const TuningProblem& p, const Cutoff* cutoff) const {
+    return p.Evaluate(*setup_.options.start, &coarse_, cutoff);
+  }
+  TuningSetup setup_;
+  SimulationOptions coarse_;
+};
+
+TEST_F(CutoffTest, AFeasibleCandidateUnderNoObjectiveCutoffRunsInFull) {
+  const Evaluation full = Run(setup_.problem, nullptr);
+  ASSERT_TRUE(full.feasible);
+  const Cutoff constraints_only;
+  const Evaluation cut = Run(setup_.problem, &constraints_only);
+  EXPECT_FALSE(cut.cut_off);
+  EXPECT_TRUE(cut.feasible);
+  EXPECT_EQ(cut.objective, full.objective);
+  EXPECT_EQ(cut.constraints, full.constraints);
+}
+
+TEST_F(CutoffTest, ALoserIsStoppedWithALowerBoundAboveTheCutoff) {
+  const Evaluation full = Run(setup_.problem, nullptr);
+  const Cutoff losers{true, 0.5 * full.objective};
+  const Evaluation cut = Run(setup_.problem, &losers);
+  EXPECT_TRUE(cut.cut_off);
+  EXPECT_FALSE(cut.feasible);
+  EXPECT_GT(cut.objective, losers.objective);
+  EXPECT_LE(cut.objective, full.objective);
+  for (const ScenarioOutcome& s : cut.scenarios) {
+    EXPECT_TRUE(s.stopped) << s.scenario;
+    EXPECT_EQ(s.status, "stopped");
+  }
+}
+
+TEST_F(CutoffTest, AMissedDeadlineStopsTheRunWithALowerBoundOnTheViolation) {
+  TuningProblem tight = setup_.problem;
+  tight.specs.settle_deadline = 0.5;  // the spec's gains settle after about 1.4 s
+  const Evaluation full = Run(tight, nullptr);
+  const Cutoff constraints_only;
+  const Evaluation cut = Run(tight, &constraints_only);
+  ASSERT_FALSE(full.feasible);
+  EXPECT_TRUE(cut.cut_off);
+  ASSERT_EQ(cut.constraints.size(), full.constraints.size());
+  bool violated = false;
+  for (size_t i = 0; i < cut.constraints.size(); ++i) {
+    EXPECT_LE(cut.constraints[i], full.constraints[i] + 1e-12) << cut.constraint_names[i];
+    if (cut.constraint_names[i].rfind("settle_time", 0) == 0 && cut.constraints[i] > 0.0)
+      violated = true;
+  }
+  EXPECT_TRUE(violated);
+  for (const ScenarioOutcome& s : cut.scenarios) EXPECT_TRUE(s.stopped) << s.scenario;
 }
 
 }  // namespace

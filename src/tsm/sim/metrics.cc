@@ -90,4 +90,15 @@ std::vector<JointMetrics> MetricsAccumulator::Finish(bool completed) const {
   return out;
 }
 
+std::vector<JointMetrics> MetricsAccumulator::AtLeast() const {
+  std::vector<JointMetrics> out = Finish(false);
+  for (size_t i = 0; i < joints_.size(); ++i) {
+    const JointState& j = joints_[i];
+    out[i].settle_time_q = j.q.settle_time_at_least(last_t_);
+    out[i].settle_time_qdot = j.qdot.settle_time_at_least(last_t_);
+    out[i].rms_torque = std::sqrt(j.sum_tau2 / horizon_);
+  }
+  return out;
+}
+
 }  // namespace tsm

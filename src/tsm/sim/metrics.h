@@ -47,6 +47,9 @@ class BandHold {
   void Observe(double t, double value);
   /// The settle time, if the band is held at the last observation.
   std::optional<double> settle_time() const { return held_from_; }
+  /// What the settle time will be at least, whatever comes after `t_last`,
+  /// the last observation: the band entry when held, else past t_last.
+  double settle_time_at_least(double t_last) const { return held_from_.value_or(t_last); }
 
  private:
   double band_;
@@ -61,6 +64,10 @@ class MetricsAccumulator final : public Observer {
   /// Metrics per joint. When `completed` is false (the run ended before the
   /// horizon) every settle time is empty.
   std::vector<JointMetrics> Finish(bool completed) const;
+  /// Per joint, lower bounds on what the completed run's metrics will be,
+  /// from the observations so far: peak torque, RMS torque (∫τ² dt over the
+  /// whole horizon) and the settle times. Other fields as Finish(false).
+  std::vector<JointMetrics> AtLeast() const;
   double final_window_start() const { return window_start_; }
 
  private:

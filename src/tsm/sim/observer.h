@@ -23,6 +23,10 @@ class Observer {
  public:
   virtual ~Observer() = default;
   virtual void Observe(const StepRecord& record) = 0;
+  /// True once the observer needs no more observations: the run then ends
+  /// after this one with status kStopped (the tuner cuts off candidates
+  /// that can no longer win).
+  virtual bool Done() const { return false; }
 };
 
 }  // namespace tsm

@@ -327,9 +327,13 @@ class Run {
       finite = finite && std::isfinite(tau_cmd(i));
     }
     if (!finite) return Fail(SimulationStatus::kNonFinite, t, "non-finite torque");
-    for (Observer* o : observers_) o->Observe(r);
+    bool done = false;
+    for (Observer* o : observers_) {
+      o->Observe(r);
+      done = done || o->Done();
+    }
     result_.t_end = t;
-    return true;
+    return !done || Fail(SimulationStatus::kStopped, t, "stopped by an observer");
   }
 
   // Observes the continuous loop at (t, x), where the law sees the true
@@ -503,6 +507,8 @@ std::string ToString(SimulationStatus status) {
       return "non_finite";
     case SimulationStatus::kStepLimit:
       return "step_limit";
+    case SimulationStatus::kStopped:
+      return "stopped";
   }
   return "unknown";
 }

@@ -27,6 +27,7 @@ enum class SimulationStatus {
   kDiverged,   ///< |q| or |q̇| exceeded divergence_limit
   kNonFinite,  ///< a NaN or inf appeared in the state or the torque
   kStepLimit,  ///< max_steps integration steps were taken before the horizon
+  kStopped,    ///< an observer said it was done (Observer::Done)
 };
 
 struct SimulationResult {

@@ -224,9 +224,7 @@ ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file
   ParseSpecs(root.At("specs"), spec, echo["specs"]);
   ResolveRegionRadius(spec, echo["disturbance"]);
   if (const auto tuning = root.Find("tuning")) {
-    tuning->RequireKeys({"box", "objective", "scenarios", "shared_gains", "seed",
-                         "global_evaluations", "local_evaluations", "ceres_iterations",
-                         "time_budget_s", "search_dt"});
+    tuning->RequireKeys(TuningKeys());
     spec.tuning = tuning->value();  // resolved by MakeTuningSetup (spec/tuning_spec.h)
   }
   if (const auto robustness = root.Find("robustness")) {

@@ -24,4 +24,7 @@ ControllerSpec ParseController(const JsonNode& node, int n, nlohmann::json& echo
 void ParseSimulation(const std::optional<JsonNode>& node, int n, ProblemSpec& spec,
                      nlohmann::json& echo);
 
+/// The keys a "tuning" section may hold (resolved by spec/tuning_spec.h).
+const std::vector<std::string>& TuningKeys();
+
 }  // namespace tsm

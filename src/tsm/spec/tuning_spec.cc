@@ -9,6 +9,7 @@
 #include "tsm/spec/design_spec.h"
 #include "tsm/spec/json_node.h"
 #include "tsm/spec/json_vec.h"
+#include "tsm/spec/sections.h"
 
 namespace tsm {
 namespace {
@@ -199,6 +200,23 @@ std::vector<Scenario> ParseScenarios(const std::optional<JsonNode>& node, const 
 
 }  // namespace
 
+const std::vector<std::string>& TuningKeys() {
+  static const std::vector<std::string> kKeys = {"box",
+                                                 "objective",
+                                                 "scenarios",
+                                                 "shared_gains",
+                                                 "seed",
+                                                 "global_method",
+                                                 "early_stop",
+                                                 "population",
+                                                 "global_evaluations",
+                                                 "local_evaluations",
+                                                 "ceres_iterations",
+                                                 "time_budget_s",
+                                                 "search_dt"};
+  return kKeys;
+}
+
 std::optional<Gains> SpecGains(const ProblemSpec& spec) {
   const ControllerSpec& c = spec.controller;
   Gains g{c.law, {}, c.beta, c.gamma};
@@ -215,8 +233,7 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   static const nlohmann::json kEmpty = nlohmann::json::object();
   const nlohmann::json& raw = spec.tuning ? *spec.tuning : kEmpty;
   const JsonNode node(raw, spec.file, "/tuning");
-  node.RequireKeys({"box", "objective", "scenarios", "shared_gains", "seed", "global_evaluations",
-                    "local_evaluations", "ceres_iterations", "time_budget_s", "search_dt"});
+  node.RequireKeys(TuningKeys());
   nlohmann::json& echo = t.resolved;
   TuningProblem& p = t.problem;
   TuningOptions& o = t.options;
@@ -239,6 +256,13 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   o.box = ParseBox(node.Find("box"), spec, *p.law, echo["box"]);
   o.shared_gains = node.Has("shared_gains") ? node.At("shared_gains").Bool() : true;
   o.seed = static_cast<std::uint64_t>(node.Has("seed") ? node.At("seed").Integer(0, 1LL << 53) : 0);
+  if (node.Has("global_method")) {
+    o.global_method =
+        *ParseGlobalMethod(node.At("global_method").Choice({"isres", "cmaes", "xnes"}));
+  }
+  o.population = static_cast<int>(node.Has("population") ? node.At("population").Integer(5, 100000)
+                                                         : o.population);
+  o.early_stop = node.Has("early_stop") ? node.At("early_stop").Bool() : o.early_stop;
   o.global_evaluations = static_cast<int>(node.Has("global_evaluations")
                                               ? node.At("global_evaluations").Integer(1, 1000000)
                                               : o.global_evaluations);
@@ -268,6 +292,9 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   o.verify_fine.min_step = std::min(o.verify_fine.min_step, o.verify_fine.dt / 2.0);
   echo["shared_gains"] = o.shared_gains;
   echo["seed"] = o.seed;
+  echo["global_method"] = ToString(o.global_method);
+  echo["early_stop"] = o.early_stop;
+  echo["population"] = o.population;
   echo["global_evaluations"] = o.global_evaluations;
   echo["local_evaluations"] = o.local_evaluations;
   echo["ceres_iterations"] = o.ceres_iterations;

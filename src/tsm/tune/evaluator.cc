@@ -2,8 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "tsm/tune/candidate_cutoff.h"
 
 namespace tsm {
+
+double RankValue(const Evaluation& e) {
+  constexpr double kInfeasible = 1e12;  // above any objective
+  double violation = 0.0;
+  for (double c : e.constraints) violation += std::isfinite(c) ? std::max(0.0, c) : 1e300;
+  if (e.feasible || (e.cut_off && violation == 0.0)) return e.objective;
+  const double tier = e.simulated ? 1.0 : 2.0;
+  return kInfeasible * (tier + violation / (1.0 + violation));
+}
+
+double Evaluator::ObjectiveCutoff() const {
+  if (cutoff_ != CutoffMode::kLosers || best_.empty())
+    return std::numeric_limits<double>::infinity();
+  return best_.front().second.objective;
+}
 
 Evaluator::Evaluator(int dimension, int num_constraints, int max_evaluations, double time_budget_s)
     : dimension_(dimension),
@@ -117,7 +135,8 @@ Evaluation TuningEvaluator::Compute(const std::vector<double>& x, bool cheap_ok,
     }
     return e;
   }
-  Evaluation e = problem_.Evaluate(gains);
+  const Cutoff stop{cutoff() != CutoffMode::kNone, ObjectiveCutoff()};
+  Evaluation e = problem_.Evaluate(gains, nullptr, cutoff() == CutoffMode::kNone ? nullptr : &stop);
   const ObjectiveWeights& w = problem_.weights;
   const double weights[] = {w.peak_torque, w.rms_torque, w.settle_time, w.chattering};
   for (int k = 0; k < 4; ++k) {

@@ -15,6 +15,19 @@
 
 namespace tsm {
 
+/// Which runs a stage lets the evaluator stop early (tune/candidate_cutoff.h).
+enum class CutoffMode {
+  kNone,         ///< full runs (stages that differentiate)
+  kConstraints,  ///< stop a run once it must violate a constraint
+  kLosers,       ///< also once it must lose to the best feasible candidate
+};
+
+/// A total order for population methods, by Deb's feasibility rules: a
+/// feasible candidate (or a cut-off loser) ranks by its objective, below
+/// every infeasible one; simulated infeasible candidates rank by their total
+/// violation, below every analytically infeasible (unsimulated) one.
+double RankValue(const Evaluation& e);
+
 class Evaluator {
  public:
   /// `max_evaluations` full evaluations and `time_budget_s` seconds in all.
@@ -30,6 +43,7 @@ class Evaluator {
   int num_constraints() const { return num_constraints_; }
   bool Exhausted() const;
   int evaluations() const { return evaluations_; }
+  void set_cutoff(CutoffMode mode) { cutoff_ = mode; }
   /// Best feasible candidates so far, best first (at most kKeep).
   const std::vector<std::pair<std::vector<double>, Evaluation>>& best() const { return best_; }
 
@@ -39,6 +53,10 @@ class Evaluator {
  protected:
   /// The evaluation proper; set `counted` false when it was skipped cheaply.
   virtual Evaluation Compute(const std::vector<double>& x, bool cheap_ok, bool& counted) = 0;
+  CutoffMode cutoff() const { return cutoff_; }
+  /// The objective a run must beat to be worth finishing (kLosers and a
+  /// feasible candidate known; else infinity).
+  double ObjectiveCutoff() const;
 
  private:
   void Record(const std::vector<double>& x, const Evaluation& e);
@@ -48,6 +66,7 @@ class Evaluator {
   double time_budget_s_;
   std::chrono::steady_clock::time_point start_;
   int evaluations_ = 0;
+  CutoffMode cutoff_ = CutoffMode::kNone;
   std::deque<std::pair<std::vector<double>, Evaluation>> cache_;
   std::vector<std::pair<std::vector<double>, Evaluation>> best_;
 };

@@ -7,6 +7,7 @@
 #include "tsm/sim/simulator.h"
 #include "tsm/tune/ceres_stage.h"
 #include "tsm/tune/evaluator.h"
+#include "tsm/tune/evolution_stage.h"
 #include "tsm/tune/nlopt_stages.h"
 
 namespace tsm {
@@ -63,6 +64,25 @@ TuningProblem SearchProblem(const TuningProblem& problem) {
 
 }  // namespace
 
+std::string ToString(GlobalMethod m) {
+  switch (m) {
+    case GlobalMethod::kIsres:
+      return "isres";
+    case GlobalMethod::kCmaes:
+      return "cmaes";
+    case GlobalMethod::kXnes:
+      return "xnes";
+  }
+  return "unknown";
+}
+
+std::optional<GlobalMethod> ParseGlobalMethod(const std::string& name) {
+  for (GlobalMethod m : {GlobalMethod::kIsres, GlobalMethod::kCmaes, GlobalMethod::kXnes}) {
+    if (ToString(m) == name) return m;
+  }
+  return std::nullopt;
+}
+
 std::string ToString(TuningStatus status) {
   switch (status) {
     case TuningStatus::kOk:
@@ -98,12 +118,22 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
   std::vector<double> x =
       o.start ? param.FromGains(*o.start) : std::vector<double>(param.size(), 0.5);
 
-  r.stages.push_back(RunNloptGlobal(ev, x, o.global_evaluations, o.seed));
+  ev.set_cutoff(o.early_stop ? CutoffMode::kLosers : CutoffMode::kNone);
+  if (o.global_method == GlobalMethod::kIsres) {
+    r.stages.push_back(RunNloptGlobal(ev, x, o.global_evaluations, o.seed));
+  } else {
+    const EvolutionStrategy es = o.global_method == GlobalMethod::kXnes ? EvolutionStrategy::kXnes
+                                                                        : EvolutionStrategy::kCmaes;
+    r.stages.push_back(RunEvolutionStage(ev, x, o.global_evaluations, o.seed, es, o.population));
+  }
   if (!ev.best().empty()) {
-    r.stages.push_back(RunNloptLocal(ev, x, o.local_evaluations));
+    if (o.local_evaluations > 0) r.stages.push_back(RunNloptLocal(ev, x, o.local_evaluations));
     const std::vector<double> before = x;
-    r.stages.push_back(RunCeresStage(ev, x, o.ceres_iterations));
-    if (r.stages.back().improved) r.ceres_changes = DescribeChanges(param, before, x);
+    ev.set_cutoff(CutoffMode::kNone);  // Ceres differentiates: full runs only
+    if (o.ceres_iterations > 0) {
+      r.stages.push_back(RunCeresStage(ev, x, o.ceres_iterations));
+      if (r.stages.back().improved) r.ceres_changes = DescribeChanges(param, before, x);
+    }
   }
   r.evaluations = ev.evaluations();
   if (ev.best().empty()) {

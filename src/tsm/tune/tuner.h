@@ -14,11 +14,27 @@
 
 namespace tsm {
 
+/// The global stage's optimiser.
+enum class GlobalMethod {
+  kIsres,  ///< NLopt GN_ISRES (stochastic ranking evolution strategy)
+  kCmaes,  ///< pagmo2 CMA-ES with IPOP restarts (tune/evolution_stage.h)
+  kXnes,   ///< pagmo2 xNES with IPOP restarts
+};
+
+/// "isres", "cmaes", "xnes".
+std::string ToString(GlobalMethod m);
+/// The method called `name`; empty when there is none.
+std::optional<GlobalMethod> ParseGlobalMethod(const std::string& name);
+
 struct TuningOptions {
   SearchBox box;
   bool shared_gains = true;
   std::uint64_t seed = 0;
-  int global_evaluations = 200;  ///< simulated evaluations for GN_ISRES
+  GlobalMethod global_method = GlobalMethod::kIsres;
+  /// Stop a candidate's runs once it must fail or lose (tune/candidate_cutoff.h).
+  bool early_stop = false;
+  int global_evaluations = 200;  ///< simulated evaluations of the global stage
+  int population = 0;            ///< first population of cmaes/xnes (0: 4 + ⌊3 ln m⌋)
   int local_evaluations = 60;    ///< for LN_COBYLA
   int ceres_iterations = 2;
   double time_budget_s =

@@ -9,6 +9,7 @@
 #include "tsm/design/robustness_bounds.h"
 #include "tsm/sim/closed_loop.h"
 #include "tsm/sim/simulator.h"
+#include "tsm/tune/candidate_cutoff.h"
 
 namespace tsm {
 namespace {
@@ -17,10 +18,6 @@ namespace {
 // twice the horizon.
 double SettleConstraint(const std::optional<double>& t, double deadline, double horizon) {
   return t.value_or(2.0 * horizon) / deadline - 1.0;
-}
-
-double SettleTime(const JointMetrics& m, double horizon) {
-  return std::max(m.settle_time_q.value_or(horizon), m.settle_time_qdot.value_or(horizon));
 }
 
 // For each scenario, the index of the first scenario with the same run.
@@ -39,6 +36,20 @@ std::vector<size_t> FirstSameRun(const std::vector<Scenario>& scenarios) {
 }
 
 }  // namespace
+
+double WeightedObjective(const ObjectiveWeights& w, const std::vector<JointMetrics>& joints,
+                         double horizon) {
+  double peak = 0.0, rms = 0.0, settle = 0.0, chatter = 0.0;
+  for (const JointMetrics& m : joints) {
+    peak = std::max(peak, m.peak_torque);
+    rms = std::max(rms, m.rms_torque);
+    settle = std::max(
+        settle, std::max(m.settle_time_q.value_or(horizon), m.settle_time_qdot.value_or(horizon)));
+    chatter = std::max(chatter, m.chattering_index);
+  }
+  return w.peak_torque * peak + w.rms_torque * rms + w.settle_time * settle +
+         w.chattering * chatter;
+}
 
 bool Scenario::SameRunAs(const Scenario& other) const {
   return plant == other.plant && BitEqual(q0, other.q0) && BitEqual(qdot0, other.qdot0) &&
@@ -82,7 +93,8 @@ std::vector<double> TuningProblem::AnalyticConstraints(const Gains& g) const {
   return c;
 }
 
-Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* options) const {
+Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* options,
+                                   const Cutoff* cutoff) const {
   const SimulationOptions& opt = options ? *options : simulation;
   Evaluation e;
   e.gains = gains;
@@ -98,8 +110,17 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
     const Scenario& sc = scenarios[i];
     ClosedLoop loop{sc.plant, torque_limit, reference, controller, sc.disturbance, sc.q0, sc.qdot0};
     MetricsAccumulator metrics(thresholds, torque_limit, opt.horizon);
-    const SimulationResult r = Simulate(loop, opt, {&metrics});
-    e.scenarios[i] = {sc.name, r.ok(), ToString(r.status), metrics.Finish(r.ok()), false};
+    std::optional<CandidateCutoff> stop;
+    std::vector<Observer*> observers{&metrics};
+    if (cutoff) observers.push_back(&stop.emplace(metrics, *this, opt.horizon, *cutoff));
+    const SimulationResult r = Simulate(loop, opt, observers);
+    const bool stopped = r.status == SimulationStatus::kStopped;
+    e.scenarios[i] = {sc.name,
+                      r.ok(),
+                      stopped,
+                      ToString(r.status),
+                      stopped ? metrics.AtLeast() : metrics.Finish(r.ok()),
+                      false};
   };
   // A scenario whose run equals an earlier one's takes that one's outcome.
   const std::vector<size_t> first = FirstSameRun(scenarios);
@@ -123,12 +144,11 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
   // Constraints, joint by joint, worst scenario.
   const int n = dof();
   const double deadline = specs.settle_deadline.value_or(0.0);
-  double peak = 0.0, rms = 0.0, settle = 0.0, chatter = 0.0;
   for (int j = 0; j < n; ++j) {
     double c_q = -1.0, c_qd = -1.0, c_peak = -1.0, c_chat = -1.0;
     for (ScenarioOutcome& s : e.scenarios) {
       const JointMetrics& m = s.joints[j];
-      const double fail = s.ok ? 0.0 : 1.0;  // a failed run violates everything
+      const double fail = s.ok || s.stopped ? 0.0 : 1.0;  // a failed run violates everything
       if (specs.settle_deadline) {
         c_q = std::max(c_q, SettleConstraint(m.settle_time_q, deadline, opt.horizon) + fail);
         c_qd = std::max(c_qd, SettleConstraint(m.settle_time_qdot, deadline, opt.horizon) + fail);
@@ -142,10 +162,6 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
       if (specs.chattering_budget) {
         c_chat = std::max(c_chat, m.chattering_index / *specs.chattering_budget - 1.0 + fail);
       }
-      peak = std::max(peak, m.peak_torque);
-      rms = std::max(rms, m.rms_torque);
-      settle = std::max(settle, SettleTime(m, opt.horizon));
-      chatter = std::max(chatter, m.chattering_index);
     }
     const std::string idx = "[" + std::to_string(j) + "]";
     if (HasAnalyticBounds()) {
@@ -169,11 +185,15 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
       e.constraint_names.push_back("chattering_index" + idx);
     }
   }
-  e.objective = weights.peak_torque * peak + weights.rms_torque * rms +
-                weights.settle_time * settle + weights.chattering * chatter;
-  e.feasible = std::all_of(e.constraints.begin(), e.constraints.end(),
-                           [](double v) { return v <= 0.0 && std::isfinite(v); }) &&
-               std::isfinite(e.objective);
+  std::vector<JointMetrics> all;
+  for (const ScenarioOutcome& s : e.scenarios) {
+    all.insert(all.end(), s.joints.begin(), s.joints.end());
+    e.cut_off = e.cut_off || s.stopped;
+  }
+  e.objective = WeightedObjective(weights, all, opt.horizon);
+  e.feasible = !e.cut_off && std::all_of(e.constraints.begin(), e.constraints.end(), [](double v) {
+    return v <= 0.0 && std::isfinite(v);
+  }) && std::isfinite(e.objective);
   for (ScenarioOutcome& s : e.scenarios) {
     s.meets_specs = s.ok;
     for (int j = 0; j < n && s.meets_specs; ++j) s.meets_specs = specs.JointMeets(s.joints[j], j);

@@ -31,6 +31,15 @@ struct ObjectiveWeights {
   std::string Name() const;
 };
 
+/// Σ w·(metric maximised over `joints`), the settle time of a joint being
+/// max(settle_q, settle_qdot) and `horizon` when unheld.
+double WeightedObjective(const ObjectiveWeights& w, const std::vector<JointMetrics>& joints,
+                         double horizon);
+
+/// When Evaluate() may stop a candidate's runs before the horizon
+/// (tune/candidate_cutoff.h).
+struct Cutoff;
+
 /// What must hold for a candidate to be accepted.
 using TuningSpecs = AccuracySpecs;
 
@@ -52,8 +61,9 @@ struct Scenario {
 /// Metrics of one candidate on one scenario.
 struct ScenarioOutcome {
   std::string scenario;
-  bool ok = false;     ///< simulation reached the horizon
-  std::string status;  ///< simulation status
+  bool ok = false;       ///< simulation reached the horizon
+  bool stopped = false;  ///< cut off early: `joints` hold lower bounds
+  std::string status;    ///< simulation status
   std::vector<JointMetrics> joints;
   bool meets_specs = false;
 };
@@ -65,6 +75,9 @@ struct Evaluation {
   bool analytic_ok = false;  ///< eqs. (41), (42) meet the specs (true when they do not apply)
   bool simulated = false;    ///< false when skipped because analytic_ok is false
   bool feasible = false;
+  /// A run was cut off (false for a full evaluation): never feasible; the
+  /// objective and constraint values are lower bounds on the full ones.
+  bool cut_off = false;
   double objective = 0.0;
   std::vector<double> constraints;
   std::vector<std::string> constraint_names;
@@ -95,8 +108,11 @@ struct TuningProblem {
   /// Number of constraints Evaluate() returns.
   int NumConstraints() const;
   /// Analytic and simulated constraints and the objective. Never throws for
-  /// a numerical failure: a diverging simulation makes the candidate infeasible.
-  Evaluation Evaluate(const Gains& gains, const SimulationOptions* options = nullptr) const;
+  /// a numerical failure: a diverging simulation makes the candidate
+  /// infeasible. With `cutoff`, runs stop once the candidate must fail or
+  /// lose (Evaluation::cut_off).
+  Evaluation Evaluate(const Gains& gains, const SimulationOptions* options = nullptr,
+                      const Cutoff* cutoff = nullptr) const;
   /// Whether the analytic bounds (eqs. 33–42) constrain the law.
   bool HasAnalyticBounds() const { return law->paper_bounds_apply; }
   /// Analytic part only (eqs. 33–42): constraint values per joint for the
