@@ -53,6 +53,7 @@ add_library(tsm::mujoco ALIAS tsm_mujoco)
 
 # The tuner: NLopt and Ceres stages on top of the simulator.
 add_library(tsm_tune
+  tsm/tune/bound_coordinates.cc
   tsm/tune/parameterization.cc
   tsm/tune/tuning_problem.cc
   tsm/tune/feasibility.cc

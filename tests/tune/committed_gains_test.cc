@@ -5,6 +5,9 @@
 // a wide margin.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "tsm/spec/gains_spec.h"
 #include "tsm/spec/tuning_spec.h"
 
@@ -40,6 +43,31 @@ TEST(CommittedGainsTest, PaperTaskContinuous) {
 TEST(CommittedGainsTest, PaperTaskSampledAt1kHz) {
   CheckCommitted("problems/yu2005_fig4_tune_1khz.json",
                  "reports/yu2005_tune/yu2005_fig4_tune_1khz.gains.json", 0.6);
+}
+
+// The best known value of each tuning task (reports/tuner/, the long
+// searches whose commands README lists): the committed gains reproduce the
+// objective the file records, at the spec's own step, and meet every
+// constraint. The seed-robustness table is measured against these values.
+void CheckBestKnown(const char* spec_path, const char* gains_path) {
+  ProblemSpec spec = LoadProblemSpec(spec_path);
+  const TuningSetup setup = MakeTuningSetup(spec, 2);
+  ApplyGainsFile(gains_path, spec);
+  const Evaluation e = setup.problem.Evaluate(*SpecGains(spec), &setup.options.verify);
+  std::ifstream in(gains_path);
+  const double recorded = nlohmann::json::parse(in).at("objective").at("value").get<double>();
+  EXPECT_TRUE(e.feasible);
+  EXPECT_NEAR(e.objective, recorded, 1e-9 * recorded);
+}
+
+TEST(CommittedGainsTest, BestKnownOfThePaperTask) {
+  CheckBestKnown("problems/yu2005_fig4_tune.json",
+                 "reports/tuner/yu2005_fig4_tune.best_known.gains.json");
+}
+
+TEST(CommittedGainsTest, BestKnownOfThePlanarTask) {
+  CheckBestKnown("problems/planar_2r_tune.json",
+                 "reports/tuner/planar_2r_tune.best_known.gains.json");
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
-// tsm-tune SPEC.json [-o GAINS.json] [--threads N] [--seed S]
+// tsm-tune SPEC.json [-o GAINS.json] [--threads N] [--seed S] [--tuning KEY=VALUE]...
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -8,17 +9,42 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_file.h"
 #include "tsm/spec/problem_spec.h"
+#include "tsm/spec/sections.h"
 #include "tsm/spec/tuning_spec.h"
 
 namespace tsm::cli {
 
 std::string DefaultGainsPath(const ProblemSpec& spec) { return spec.name + ".gains.json"; }
 
+namespace {
+
+// Applies "KEY=VALUE" to the spec's tuning section; VALUE is JSON, or a
+// string when it does not parse as JSON (--tuning global_method=cmaes).
+void OverrideTuning(ProblemSpec& spec, const std::string& assignment) {
+  const size_t eq = assignment.find('=');
+  const std::string key = assignment.substr(0, eq);
+  const std::vector<std::string>& keys = TuningKeys();
+  if (eq == std::string::npos || std::find(keys.begin(), keys.end(), key) == keys.end()) {
+    std::string allowed;
+    for (const std::string& k : keys) allowed += (allowed.empty() ? "" : ", ") + k;
+    throw InvalidArgument("--tuning",
+                          "\"" + assignment + "\": expected KEY=VALUE with KEY one of " + allowed);
+  }
+  const std::string text = assignment.substr(eq + 1);
+  nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (value.is_discarded()) value = text;
+  if (!spec.tuning) spec.tuning = nlohmann::json::object();
+  (*spec.tuning)[key] = value;
+}
+
+}  // namespace
+
 Runner AddTuneCommand(CLI::App& app) {
   struct Options {
     std::string spec, output;
     int threads = 0;
     std::optional<std::uint64_t> seed;
+    std::vector<std::string> tuning;
   };
   auto opt = std::make_shared<Options>();
   app.add_option("spec", opt->spec, "Problem spec to tune (JSON)");
@@ -27,9 +53,13 @@ Runner AddTuneCommand(CLI::App& app) {
                  "Threads for the scenarios of a candidate (0: all cores)")
       ->check(CLI::Range(0, 256));
   app.add_option("--seed", opt->seed, "Override tuning.seed");
+  app.add_option("--tuning", opt->tuning,
+                 "Override a field of the spec's tuning section: KEY=VALUE (VALUE in JSON; "
+                 "repeatable), e.g. --tuning global_method=cmaes");
   return [&app, opt]() {
     if (opt->spec.empty() || !app.get_subcommands().empty()) return -1;
-    const ProblemSpec spec = LoadProblemSpec(opt->spec);
+    ProblemSpec spec = LoadProblemSpec(opt->spec);
+    for (const std::string& assignment : opt->tuning) OverrideTuning(spec, assignment);
     TuningSetup setup = MakeTuningSetup(spec, opt->threads);
     if (opt->seed) {
       setup.options.seed = *opt->seed;

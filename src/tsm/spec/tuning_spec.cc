@@ -263,6 +263,8 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   o.population = static_cast<int>(node.Has("population") ? node.At("population").Integer(5, 100000)
                                                          : o.population);
   o.early_stop = node.Has("early_stop") ? node.At("early_stop").Bool() : o.early_stop;
+  o.bound_coordinates =
+      node.Has("bound_coordinates") ? node.At("bound_coordinates").Bool() : o.bound_coordinates;
   o.global_evaluations = static_cast<int>(node.Has("global_evaluations")
                                               ? node.At("global_evaluations").Integer(1, 1000000)
                                               : o.global_evaluations);
@@ -295,6 +297,7 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   echo["global_method"] = ToString(o.global_method);
   echo["early_stop"] = o.early_stop;
   echo["population"] = o.population;
+  echo["bound_coordinates"] = o.bound_coordinates;
   echo["global_evaluations"] = o.global_evaluations;
   echo["local_evaluations"] = o.local_evaluations;
   echo["ceres_iterations"] = o.ceres_iterations;

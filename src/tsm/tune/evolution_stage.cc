@@ -68,8 +68,7 @@ StageReport RunEvolutionStage(Evaluator& ev, std::vector<double>& x, int max_eva
   const unsigned lambda0 = population > 0
                                ? static_cast<unsigned>(std::max(5, population))
                                : 4 + static_cast<unsigned>(std::floor(3.0 * std::log(m)));
-  r.algorithm = (strategy == EvolutionStrategy::kXnes ? "xNES" : "CMA-ES") +
-                std::string(" (pagmo2), IPOP restarts from population ") + std::to_string(lambda0);
+  r.algorithm = strategy == EvolutionStrategy::kXnes ? "xNES" : "CMA-ES";
   Problem::Budget budget{&ev, ev.evaluations(), max_evaluations, 0,
                          static_cast<long>(kCallsPerEvaluation) * max_evaluations};
   const pagmo::problem problem(Problem{&budget, m});
@@ -84,8 +83,9 @@ StageReport RunEvolutionStage(Evaluator& ev, std::vector<double>& x, int max_eva
       MakeAlgorithm(strategy, run_seed).evolve(pop);
     }
   } catch (const BudgetSpent&) {
-    r.termination = "budget spent in run " + std::to_string(runs + 1) + " (population " +
-                    std::to_string(lambda) + ")";
+    r.termination = "pagmo2, IPOP: budget spent in run " + std::to_string(runs + 1) +
+                    " (population " + std::to_string(lambda) + ", first " +
+                    std::to_string(lambda0) + ")";
   } catch (const std::exception& e) {
     r.termination = std::string("failure: ") + e.what();
   }

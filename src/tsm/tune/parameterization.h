@@ -10,6 +10,7 @@
 
 #include "tsm/common/types.h"
 #include "tsm/control/law_descriptor.h"
+#include "tsm/tune/bound_coordinates.h"
 
 namespace tsm {
 
@@ -34,6 +35,12 @@ class Parameterization {
   /// the box lacks one, an interval is empty, or an end is outside the
   /// parameter's declared range or infinite.
   Parameterization(const LawDescriptor& law, SearchBox box, int dof, bool shared);
+  /// With bound coordinates (tune/bound_coordinates.h; one entry per joint,
+  /// for a law with k1, k2, ρ whose paper bounds apply): x's ρ and γ are
+  /// fractions of the ranges meeting eqs. (42) and (41) where those ranges
+  /// are not empty, and plain box coordinates where they are.
+  Parameterization(const LawDescriptor& law, SearchBox box, int dof, bool shared,
+                   std::vector<JointBoundData> bounds);
 
   /// Length of x.
   int size() const { return (shared_ ? 1 : dof_) * per_joint(); }
@@ -43,6 +50,7 @@ class Parameterization {
   bool shared() const { return shared_; }
   const SearchBox& box() const { return box_; }
   const std::string& law() const { return law_; }
+  bool bound_coordinates() const { return !bounds_.empty(); }
 
   Gains ToGains(const std::vector<double>& x) const;
   /// Inverse of ToGains (gains clamped into the box; shared: joint 0's values).
@@ -58,6 +66,13 @@ class Parameterization {
   SearchBox box_;
   int dof_;
   bool shared_;
+  std::vector<JointBoundData> bounds_;  ///< empty: plain box coordinates
+
+  /// ρ and γ ranges meeting eqs. (42), (41) at joint j's k1, k2, β and, for
+  /// γ, at `rho` (intersected over the joints when shared).
+  std::optional<Interval> RhoRange(const Gains& g, int j) const;
+  std::optional<Interval> GammaRange(const Gains& g, int j) const;
+  int Index(const std::string& name) const;
 };
 
 }  // namespace tsm

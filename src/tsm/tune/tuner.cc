@@ -62,6 +62,19 @@ TuningProblem SearchProblem(const TuningProblem& problem) {
   return search;
 }
 
+Parameterization MakeParameterization(const TuningProblem& problem, const TuningOptions& o,
+                                      const SearchBox& box) {
+  if (!o.bound_coordinates || !problem.HasAnalyticBounds()) {
+    return Parameterization(*problem.law, box, problem.dof(), o.shared_gains);
+  }
+  std::vector<JointBoundData> bounds;
+  for (int j = 0; j < problem.dof(); ++j) {
+    bounds.push_back({problem.d_bar(j), problem.eta1(j), problem.eta2(j), problem.eta3(j),
+                      problem.specs.q_error(j), problem.specs.qdot_error(j)});
+  }
+  return Parameterization(*problem.law, box, problem.dof(), o.shared_gains, std::move(bounds));
+}
+
 }  // namespace
 
 std::string ToString(GlobalMethod m) {
@@ -110,7 +123,7 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
     r.message = "no point of the search box can meet the accuracy specs analytically";
     return r;
   }
-  const Parameterization param(*problem.law, r.feasibility.box, problem.dof(), o.shared_gains);
+  const Parameterization param = MakeParameterization(problem, o, r.feasibility.box);
   const TuningProblem search = SearchProblem(problem);
   TuningEvaluator ev(search, param,
                      o.global_evaluations + o.local_evaluations + 40 * o.ceres_iterations + 50,

@@ -33,6 +33,9 @@ struct TuningOptions {
   GlobalMethod global_method = GlobalMethod::kIsres;
   /// Stop a candidate's runs once it must fail or lose (tune/candidate_cutoff.h).
   bool early_stop = false;
+  /// Search ρ and γ as fractions of the ranges meeting eqs. (42), (41)
+  /// (tune/bound_coordinates.h); only for laws the paper's bounds cover.
+  bool bound_coordinates = false;
   int global_evaluations = 200;  ///< simulated evaluations of the global stage
   int population = 0;            ///< first population of cmaes/xnes (0: 4 + ⌊3 ln m⌋)
   int local_evaluations = 60;    ///< for LN_COBYLA
