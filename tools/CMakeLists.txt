@@ -4,6 +4,7 @@ add_executable(tsm-tune
   commands/simulate.cc
   commands/tune.cc
   commands/robust.cc
+  commands/progress.cc
   commands/merge.cc
   commands/command_hint.cc
 )

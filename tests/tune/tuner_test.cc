@@ -44,6 +44,45 @@ TEST(TunerTest, SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads) {
   EXPECT_EQ(files[0], files[1]);
 }
 
+// The new search options keep the thread-count independence: early stop
+// (each scenario's cut depends only on its own run and the best before the
+// candidate), CMA-ES and the bound coordinates.
+TEST(TunerTest, EarlyStopCmaesAndBoundCoordinatesAreThreadCountIndependent) {
+  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune.json");
+  std::string files[2];
+  for (int threads : {1, 2}) {
+    TuningSetup s = SmallSetup(threads);
+    s.options.global_method = GlobalMethod::kCmaes;
+    s.options.early_stop = true;
+    s.options.bound_coordinates = true;
+    s.options.global_evaluations = 40;
+    const TuningResult r = Tune(s.problem, s.options);
+    ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
+    EXPECT_EQ(r.stages.front().algorithm, "CMA-ES");
+    files[threads - 1] = GainsFileJson(spec, s, r, std::nullopt).dump(2);
+  }
+  EXPECT_EQ(files[0], files[1]);
+}
+
+TEST(TunerTest, AStopRequestEndsTheSearchAsInterrupted) {
+  TuningSetup s = SmallSetup(1);
+  std::atomic<bool> stop{false};
+  std::vector<int> seen;
+  s.options.stop = &stop;
+  s.options.progress = [&](int done, int total) {
+    seen.push_back(done);
+    EXPECT_LE(done, total);
+    if (done == 5) stop.store(true);  // as Ctrl-C would, mid-search
+  };
+  const TuningResult r = Tune(s.problem, s.options);
+  EXPECT_EQ(r.status, TuningStatus::kInterrupted);
+  EXPECT_EQ(ToString(r.status), "interrupted");
+  EXPECT_EQ(r.evaluations, 5);
+  EXPECT_FALSE(r.gains.has_value());
+  ASSERT_EQ(seen.size(), 5u);
+  EXPECT_EQ(seen.back(), 5);
+}
+
 TEST(TunerTest, TunedGainsMeetEverySpecAtAFinerStep) {
   const TuningSetup s = SmallSetup(2);
   const TuningResult r = Tune(s.problem, s.options);

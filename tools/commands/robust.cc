@@ -1,11 +1,7 @@
 // tsm-tune robust SPEC.json [--gains G] [--compare G]... [--samples N] [--threads T]
 //                 [--seed S] [-o DIR] [--shard K/N] [--replay INDEX]
-#include <unistd.h>
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -13,6 +9,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "progress.h"
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/replay_figures.h"
@@ -27,10 +24,6 @@
 
 namespace tsm::cli {
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void OnInterrupt(int) { g_stop.store(true); }
 
 struct Options {
   std::string spec, gains, output, shard = "1/1";
@@ -65,31 +58,6 @@ std::vector<ControllerChoice> Controllers(const ProblemSpec& spec, const Options
   }
   return out;
 }
-
-/// A progress bar with rate and ETA on stderr, when stderr is a terminal.
-class Progress {
- public:
-  Progress() : tty_(isatty(STDERR_FILENO) != 0), start_(Clock::now()) {}
-  void operator()(std::uint64_t done, std::uint64_t total) {
-    if (!tty_) return;
-    const auto now = Clock::now();
-    if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
-    last_ = now;
-    const double s = std::chrono::duration<double>(now - start_).count();
-    const double rate = s > 0.0 ? static_cast<double>(done) / s : 0.0;
-    const int width = 30, filled = total ? static_cast<int>(width * done / total) : width;
-    std::fprintf(stderr, "\r[%s%s] %llu/%llu  %.1f samples/s  ETA %.0f s ",
-                 std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
-                 static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
-                 rate, rate > 0.0 ? static_cast<double>(total - done) / rate : 0.0);
-    if (done == total) std::fprintf(stderr, "\n");
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  bool tty_;
-  Clock::time_point start_, last_;
-};
 
 int Replay(const RobustStudy& study, const ProblemSpec& spec, std::uint64_t index,
            const std::string& dir) {
@@ -129,17 +97,14 @@ int Run(const Options& o) {
   run.threads = o.threads > 0 ? o.threads
                               : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   run.shard = shard;
-  run.stop = &g_stop;
-  Progress progress;
+  const InterruptGuard interrupt;
+  run.stop = &interrupt.flag();
+  Progress progress("samples");
   run.progress = [&progress](std::uint64_t done, std::uint64_t total) { progress(done, total); };
-  std::signal(SIGINT, OnInterrupt);
-  std::signal(SIGTERM, OnInterrupt);
   const auto start = std::chrono::steady_clock::now();
   const StudyRunResult r = RunRobustStudy(study, dir, run);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   std::cout << "ran " << r.ran << " samples in " << seconds << " s on " << run.threads
             << " thread(s)" << (r.resumed ? ", resumed after " + std::to_string(r.resumed) : "")
             << (shard.n > 1 ? ", shard " + shard.ToString() : "") << "\n";

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "progress.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_file.h"
 #include "tsm/spec/problem_spec.h"
@@ -67,7 +68,17 @@ Runner AddTuneCommand(CLI::App& app) {
     }
     const std::string out = opt->output.empty() ? DefaultGainsPath(spec) : opt->output;
     CheckWritable(out);  // fail before the search, create nothing
+    const InterruptGuard interrupt;
+    Progress progress("candidates");
+    setup.options.stop = &interrupt.flag();
+    setup.options.progress = [&progress](int done, int total) {
+      progress(static_cast<std::uint64_t>(done), static_cast<std::uint64_t>(total));
+    };
     const TuningResult result = Tune(setup.problem, setup.options);
+    if (result.status == TuningStatus::kInterrupted) {
+      std::cerr << "tsm-tune: " << result.message << "; nothing written\n";
+      return kExitInterrupted;
+    }
     std::optional<Evaluation> baseline;
     if (setup.options.start && result.status != TuningStatus::kAnalyticallyInfeasible) {
       baseline = setup.problem.Evaluate(*setup.options.start, &setup.options.verify);

@@ -209,6 +209,7 @@ const std::vector<std::string>& TuningKeys() {
                                                  "global_method",
                                                  "early_stop",
                                                  "population",
+                                                 "bound_coordinates",
                                                  "global_evaluations",
                                                  "local_evaluations",
                                                  "ceres_iterations",

@@ -33,7 +33,7 @@ Evaluator::Evaluator(int dimension, int num_constraints, int max_evaluations, do
 bool Evaluator::Exhausted() const {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  return evaluations_ >= max_evaluations_ || elapsed >= time_budget_s_;
+  return evaluations_ >= max_evaluations_ || elapsed >= time_budget_s_ || Stopped();
 }
 
 const Evaluation& Evaluator::Evaluate(const std::vector<double>& x, bool cheap_ok) {
@@ -46,6 +46,7 @@ const Evaluation& Evaluator::Evaluate(const std::vector<double>& x, bool cheap_o
   if (counted) {
     ++evaluations_;
     Record(x, e);
+    if (progress_) progress_(evaluations_, max_evaluations_);
   }
   cache_.emplace_back(x, std::move(e));
   if (cache_.size() > 4) cache_.pop_front();

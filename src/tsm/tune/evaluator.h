@@ -5,7 +5,9 @@
 // evaluation and time budget, and the best feasible candidates seen, in
 // evaluation order (deterministic). The optimiser stages see only this
 // interface, so they can be tested on problems with a known optimum.
+#include <atomic>
 #include <chrono>
+#include <functional>
 #include <deque>
 #include <vector>
 
@@ -44,6 +46,12 @@ class Evaluator {
   bool Exhausted() const;
   int evaluations() const { return evaluations_; }
   void set_cutoff(CutoffMode mode) { cutoff_ = mode; }
+  /// Exhausted() once `*stop` is set (Ctrl-C); may be null.
+  void set_stop(const std::atomic<bool>* stop) { stop_ = stop; }
+  bool Stopped() const { return stop_ && stop_->load(); }
+  /// Called after each counted evaluation with (evaluations, max_evaluations).
+  void set_progress(std::function<void(int, int)> progress) { progress_ = std::move(progress); }
+  int max_evaluations() const { return max_evaluations_; }
   /// Best feasible candidates so far, best first (at most kKeep).
   const std::vector<std::pair<std::vector<double>, Evaluation>>& best() const { return best_; }
 
@@ -67,6 +75,8 @@ class Evaluator {
   std::chrono::steady_clock::time_point start_;
   int evaluations_ = 0;
   CutoffMode cutoff_ = CutoffMode::kNone;
+  const std::atomic<bool>* stop_ = nullptr;
+  std::function<void(int, int)> progress_;
   std::deque<std::pair<std::vector<double>, Evaluation>> cache_;
   std::vector<std::pair<std::vector<double>, Evaluation>> best_;
 };

@@ -106,6 +106,8 @@ std::string ToString(TuningStatus status) {
       return "no_feasible_candidate";
     case TuningStatus::kVerificationFailed:
       return "verification_failed";
+    case TuningStatus::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }
@@ -132,6 +134,8 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
       o.start ? param.FromGains(*o.start) : std::vector<double>(param.size(), 0.5);
 
   ev.set_cutoff(o.early_stop ? CutoffMode::kLosers : CutoffMode::kNone);
+  ev.set_stop(o.stop);
+  ev.set_progress(o.progress);
   if (o.global_method == GlobalMethod::kIsres) {
     r.stages.push_back(RunNloptGlobal(ev, x, o.global_evaluations, o.seed));
   } else {
@@ -139,16 +143,22 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
                                                                         : EvolutionStrategy::kCmaes;
     r.stages.push_back(RunEvolutionStage(ev, x, o.global_evaluations, o.seed, es, o.population));
   }
-  if (!ev.best().empty()) {
+  if (!ev.best().empty() && !ev.Stopped()) {
     if (o.local_evaluations > 0) r.stages.push_back(RunNloptLocal(ev, x, o.local_evaluations));
     const std::vector<double> before = x;
     ev.set_cutoff(CutoffMode::kNone);  // Ceres differentiates: full runs only
-    if (o.ceres_iterations > 0) {
+    if (o.ceres_iterations > 0 && !ev.Stopped()) {
       r.stages.push_back(RunCeresStage(ev, x, o.ceres_iterations));
       if (r.stages.back().improved) r.ceres_changes = DescribeChanges(param, before, x);
     }
   }
   r.evaluations = ev.evaluations();
+  if (ev.Stopped()) {
+    r.status = TuningStatus::kInterrupted;
+    r.message = "interrupted after " + std::to_string(ev.evaluations()) + " simulated candidates";
+    return r;
+  }
+  if (o.progress) o.progress(ev.max_evaluations(), ev.max_evaluations());  // stages ended early
   if (ev.best().empty()) {
     r.status = TuningStatus::kNoFeasibleCandidate;
     r.message = "the search found no gains meeting every constraint on every scenario (" +

@@ -2,7 +2,9 @@
 // The whole tuning method (issue 3): analytic feasibility, NLopt global
 // search, NLopt local polish, Ceres refinement, final verification at the
 // search step and at a finer step.
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +47,10 @@ struct TuningOptions {
   std::optional<Gains> start;  ///< start point of the global search (default: box centre)
   /// Verification steps: the implementation's own step and a finer one.
   SimulationOptions verify, verify_fine;
+  /// When set, the search ends at the next candidate (status kInterrupted).
+  const std::atomic<bool>* stop = nullptr;
+  /// Called after each simulated candidate with (candidates, the evaluator's cap).
+  std::function<void(int, int)> progress;
 };
 
 enum class TuningStatus {
@@ -52,6 +58,7 @@ enum class TuningStatus {
   kAnalyticallyInfeasible,  ///< no point of the box meets eqs. (41)/(42)
   kNoFeasibleCandidate,     ///< the search found no candidate meeting every constraint
   kVerificationFailed,      ///< feasible at the search step, not at the verification steps
+  kInterrupted,             ///< stopped by TuningOptions::stop before the search ended
 };
 
 struct Verification {
