@@ -12,10 +12,14 @@
 namespace tsm {
 namespace {
 
-// A small budget keeps this fast (and affordable under the sanitizers).
+// A small budget keeps this fast (and affordable under the sanitizers); the
+// three-stage ISRES, COBYLA, Ceres pipeline (the spec itself uses CMA-ES).
 TuningSetup SmallSetup(int threads) {
   const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune.json");
   TuningSetup s = MakeTuningSetup(spec, threads);
+  s.options.global_method = GlobalMethod::kIsres;
+  s.options.early_stop = false;
+  s.options.bound_coordinates = false;
   s.options.global_evaluations = 20;
   s.options.local_evaluations = 8;
   s.options.ceres_iterations = 1;
