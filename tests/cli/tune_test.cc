@@ -1,6 +1,9 @@
 // tsm-tune SPEC.json: exit codes, the gains file, and feeding it back.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "cli_test_util.h"
 
 namespace tsm::cli_test {
@@ -70,6 +73,39 @@ TEST(Tune, UnknownTuningKeyIsBadInput) {
   const RunResult r = RunTsmTune({WriteSpec(dir, j), "-o", dir.File("g.json")});
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_TRUE(Contains(r.err, "/tuning/objetive"));
+}
+
+TEST(Tune, TuningOverridesReplaceSpecFields) {
+  const TempDir dir;
+  const std::string gains = dir.File("g.json");
+  const RunResult r = RunTsmTune({WriteSpec(dir, SmallTuneSpec()), "-o", gains, "--tuning",
+                                  "global_method=isres", "--tuning", "early_stop=false"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(Contains(r.out, "GN_ISRES"));
+  std::ifstream in(gains);
+  const nlohmann::json g = nlohmann::json::parse(in);
+  EXPECT_EQ(g["tuning"]["global_method"], "isres");
+  EXPECT_EQ(g["tuning"]["early_stop"], false);
+  EXPECT_EQ(g["tuning"]["bound_coordinates"], true);  // from the spec
+}
+
+TEST(Tune, BadTuningOverridesAreBadInput) {
+  const TempDir dir;
+  const std::string spec = WriteSpec(dir, SmallTuneSpec()), gains = dir.File("g.json");
+  const struct {
+    const char* assignment;
+    const char* expected;
+  } cases[] = {{"objetive=1", "--tuning: \"objetive=1\": expected KEY=VALUE"},
+               {"global_method", "expected KEY=VALUE"},
+               {"global_method=cma", "/tuning/global_method"},
+               {"population=3", "/tuning/population"},
+               {"early_stop=yes", "/tuning/early_stop"}};
+  for (const auto& c : cases) {
+    const RunResult r = RunTsmTune({spec, "-o", gains, "--tuning", c.assignment});
+    EXPECT_EQ(r.exit_code, 2) << c.assignment << r;
+    EXPECT_TRUE(Contains(r.err, c.expected)) << c.assignment << r;
+    EXPECT_FALSE(std::filesystem::exists(gains)) << c.assignment;
+  }
 }
 
 TEST(Tune, BoxOutsideTheAllowedRangeIsBadInput) {
