@@ -20,6 +20,11 @@ endif()
 if(TSM_SANITIZERS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Under ASan, Eigen switches to its own aligned allocator; the uninstrumented
+  # libraries (pagmo2's CMA-ES keeps Eigen members) still use malloc, and an
+  # object allocated there and freed here would mismatch. Keep malloc (16-byte
+  # aligned on x86-64 glibc and ASan alike).
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
