@@ -127,16 +127,18 @@ TEST(PaperFig4Test, InitialTorqueIsThePeakAndMatchesEq24ByHand) {
   const double tau1 = tau0(-0.9, 18.8 + 13.2, 0.0);
   const double tau2 = tau0(-2.0, 13.2, 9.8 * 13.2 * 3.0);
 
-  TrajectoryRecorder first(1e9);  // keeps only the t = 0 observation
-  const Outcome o = test::RunWithMetrics(test::Fig4Loop(), test::ContinuousOptions(),
-                                         test::Fig4Thresholds(), {&first});
-  ASSERT_TRUE(o.result.ok());
-  ASSERT_EQ(first.records().size(), 1u);
-  EXPECT_NEAR(first.records()[0].tau(0), tau1, 1e-9 * std::fabs(tau1));
-  EXPECT_NEAR(first.records()[0].tau(1), tau2, 1e-9 * std::fabs(tau2));
+  const ClosedLoop loop = test::Fig4Loop();
+  const Vec tau = loop.controller->Compute(loop.q0, loop.qdot0, loop.reference->Evaluate(0.0)).tau;
+  EXPECT_NEAR(tau(0), tau1, 1e-9 * std::fabs(tau1));
+  EXPECT_NEAR(tau(1), tau2, 1e-9 * std::fabs(tau2));
   EXPECT_GT(std::fabs(tau1), 1800.0);
   EXPECT_LT(std::fabs(tau1), 2000.0);
-  EXPECT_DOUBLE_EQ(o.metrics[0].peak_torque, std::fabs(tau1));
+  // The run records each step's mean torque: the peak is the first step's,
+  // within what τ falls in 1e-4 s (≈ 13 kN·m/s, the next records' slope).
+  const Outcome o = test::RunWithMetrics(loop, test::ContinuousOptions(), test::Fig4Thresholds());
+  ASSERT_TRUE(o.result.ok());
+  EXPECT_LE(o.metrics[0].peak_torque, std::fabs(tau1));
+  EXPECT_NEAR(o.metrics[0].peak_torque, std::fabs(tau1), 1e-3 * std::fabs(tau1));
 }
 
 }  // namespace

@@ -259,8 +259,10 @@ LawRun RunLaw(std::shared_ptr<const ReachingLaw> law, const SimulationOptions& o
 
 // Fig. 1 (eq. 43, k = 10) vs Fig. 3 (eq. 45, k1 = 10, k2 = 30, ρ = 0.2), no
 // disturbance, β = 0.5, γ = 1.5: the paper claims intense chattering for the
-// first and none for the second. Measured (dt = 1e-4): 6.4e6 / 2.6e6 N·m/s
-// vs 32.7 / 95.9 N·m/s — the latter is the smooth variation of τ itself.
+// first and none for the second. Measured (dt = 1e-4, torques averaged over
+// each step as the run records them): 4.8e3 / 2.0e3 N·m/s vs 54.6 / 105
+// N·m/s, τ_hf_rms 2.5 / 1.1 vs 0.28 / 0.36 N·m. The step mean smooths the
+// sign law's switching within a step, so the ratio is a lower bound.
 TEST(SimulatorLawsTest, DiscontinuousLawChattersContinuousLawDoesNot) {
   const LawRun sign = RunLaw(test::Fig1Law(), test::ContinuousOptions());
   const LawRun cont = RunLaw(test::Fig3Law(), test::ContinuousOptions());
@@ -274,8 +276,8 @@ TEST(SimulatorLawsTest, DiscontinuousLawChattersContinuousLawDoesNot) {
         "(ratio %.3g); tau_hf_rms %.4g vs %.4g N·m\n",
         i + 1, a.chattering_index, b.chattering_index, a.chattering_index / b.chattering_index,
         a.tau_hf_rms, b.tau_hf_rms);
-    EXPECT_GT(a.chattering_index, 1000.0 * b.chattering_index);
-    EXPECT_GT(a.tau_hf_rms, 100.0 * b.tau_hf_rms);
+    EXPECT_GT(a.chattering_index, 15.0 * b.chattering_index);
+    EXPECT_GT(a.tau_hf_rms, 3.0 * b.tau_hf_rms);
     // Both reach q̃ = 0 in finite time (Figs. 1 and 3): the 0.001 band is held.
     EXPECT_TRUE(a.settle_time_q.has_value());
     EXPECT_TRUE(b.settle_time_q.has_value());
@@ -662,10 +664,50 @@ void ExpectObservedAccelerationIsThePlants(const SimulationOptions& o) {
   }
 }
 
-TEST(SimulatorObservedAccelerationTest, ContinuousRk4) {
+// The continuous RK4 path: each record but the last carries the torques of
+// the step that follows it, averaged with RK4's weights 1, 2, 2, 1, and
+// q̈ = Δq̇/h; the next record's state is that step. Checked against one
+// classical RK4 step written out here from the loop's law and plant.
+TEST(SimulatorObservedAccelerationTest, ContinuousRk4RecordsTheStepsMeanTorque) {
   SimulationOptions o = test::ContinuousOptions(1e-3);
   o.horizon = 0.5;
-  ExpectObservedAccelerationIsThePlants(o);
+  ClosedLoop loop = test::Fig4Loop();
+  loop.plant = loop.plant->WithScaledLinks(test::V2(1.1, 0.9));  // M ≠ M0
+  TrajectoryRecorder recorder;
+  ASSERT_TRUE(Simulate(loop, o, {&recorder}).ok());
+  const std::vector<StepRecord>& rec = recorder.records();
+  ASSERT_EQ(rec.size(), 501u);
+  const double h = o.dt;
+  auto applied = [&](double t, const Vec& q, const Vec& qdot) {
+    return loop.torque_limit.Apply(
+        loop.controller->Compute(q, qdot, loop.reference->Evaluate(t)).tau);
+  };
+  for (size_t k = 0; k + 1 < rec.size(); k += 50) {
+    SCOPED_TRACE("t = " + std::to_string(rec[k].t));
+    const double t = rec[k].t;
+    const Vec &q = rec[k].q, &v = rec[k].qdot;
+    const Vec tau1 = applied(t, q, v), a1 = loop.PlantAcceleration(t, q, v, tau1);
+    const Vec q2 = q + 0.5 * h * v, v2 = v + 0.5 * h * a1;
+    const Vec tau2 = applied(t + 0.5 * h, q2, v2),
+              a2 = loop.PlantAcceleration(t + 0.5 * h, q2, v2, tau2);
+    const Vec q3 = q + 0.5 * h * v2, v3 = v + 0.5 * h * a2;
+    const Vec tau3 = applied(t + 0.5 * h, q3, v3),
+              a3 = loop.PlantAcceleration(t + 0.5 * h, q3, v3, tau3);
+    const Vec q4 = q + h * v3, v4 = v + h * a3;
+    const Vec tau4 = applied(t + h, q4, v4), a4 = loop.PlantAcceleration(t + h, q4, v4, tau4);
+    const Vec mean_tau = (tau1 + 2.0 * tau2 + 2.0 * tau3 + tau4) / 6.0;
+    const Vec next_qdot = v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_NEAR(rec[k].tau(i), mean_tau(i), 1e-9 * (1.0 + std::fabs(mean_tau(i))));
+      EXPECT_NEAR(rec[k + 1].qdot(i), next_qdot(i), 1e-9 * (1.0 + std::fabs(next_qdot(i))));
+      EXPECT_NEAR(rec[k].qddot(i), (rec[k + 1].qdot(i) - v(i)) / h, 1e-9);
+    }
+  }
+  // The last record has no step after it: the law's own torque there.
+  const StepRecord& last = rec.back();
+  const Vec tau_end = applied(last.t, last.q, last.qdot);
+  EXPECT_EQ(last.tau, tau_end);
+  EXPECT_EQ(last.qddot, loop.PlantAcceleration(last.t, last.q, last.qdot, tau_end));
 }
 
 TEST(SimulatorObservedAccelerationTest, Adaptive) {

@@ -6,13 +6,13 @@
 //
 // Finding (continuous, RK4): on the sliding phase (s ≈ 0, |q̃̇| ~ 3 rad/s)
 // fixed-step RK4 on ṡ ∝ −k2 sig(s)^ρ has a spurious equilibrium |s*| ∝ h^(1/(1−ρ))
-// = h^1.25, so the reaching term k2 |s*|^ρ ∝ h^0.25 biases τ by tens of N·m
-// at dt = 1e-4 and shrinks only slowly with the step. Settle times, final
-// errors, the chattering index and tau_hf_rms (both measured on the smooth
-// final window) converge; rms_torque, the joint-2 peak (reached at the
-// reaching instant) and the torque total variation do not converge at the
-// 0.1 % level — the total variation grows without bound as dt shrinks.
-// In the sampled implementation every metric converges.
+// = h^1.25 at the step points, where the reaching term k2 |s*|^ρ is tens of
+// N·m; the stages inside the step straddle the surface and cancel it. The
+// run records each step's RK4-weighted mean torque (the one that moved the
+// state), so rms_torque converges; only the joint-2 peak (at the reaching
+// instant, 0.7 % per halving) and the torque total variation (grows without
+// bound as dt shrinks) do not at the 0.1 % level. In the sampled
+// implementation every metric converges.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,16 +119,16 @@ TEST(StepConvergenceTest, ContinuousImplementation) {
     EXPECT_LE(Rel(a[i].chattering_index, b[i].chattering_index), 1e-3) << "joint " << i + 1;
     EXPECT_LE(Rel(a[i].tau_hf_rms, b[i].tau_hf_rms), 1e-3) << "joint " << i + 1;
   }
-  // NOT converged at the 0.1 % level (measured: rms 0.2 % / 1.1 %, joint-2
-  // peak 2.8 % per halving; see the header comment). Bounded here so that a
-  // regression that makes them worse still fails.
+  // RMS of the step-mean torque: measured 1.5e-4 / 3.1e-5 per halving.
   for (int i = 0; i < 2; ++i) {
-    EXPECT_LE(Rel(a[i].rms_torque, b[i].rms_torque), 0.03) << "joint " << i + 1;
+    EXPECT_LE(Rel(a[i].rms_torque, b[i].rms_torque), 1e-3) << "joint " << i + 1;
   }
-  EXPECT_LE(Rel(a[1].peak_torque, b[1].peak_torque), 0.06);
+  // NOT converged at the 0.1 % level (measured 0.7 % per halving); bounded
+  // so that a regression that makes it worse still fails.
+  EXPECT_LE(Rel(a[1].peak_torque, b[1].peak_torque), 0.02);
   std::printf(
-      "[continuous rk4] NOT converged at 0.1 %%: rms_torque (both joints), peak_torque "
-      "(joint 2, at the reaching instant), torque_total_variation (grows with 1/dt)\n");
+      "[continuous rk4] NOT converged at 0.1 %%: peak_torque (joint 2, at the reaching instant), "
+      "torque_total_variation (grows with 1/dt)\n");
 }
 
 TEST(StepConvergenceTest, SampledImplementation) {

@@ -30,10 +30,13 @@ TEST(TunerTest, PaperGainsEvaluateAsThePaperReports) {
   const TuningSetup s = SmallSetup(1);
   const Evaluation e = s.problem.Evaluate(*s.options.start, &s.options.verify);
   // The paper's gains meet eqs. (41)/(42) (Δ2 = 0.00032 <= 0.000444) and settle
-  // by 2.61 s < 3 s; their peak torque is τ(0) on joint 1, about 1.9 kN·m.
+  // by 2.61 s < 3 s; their peak torque is the first step's mean torque on
+  // joint 1, within 0.1 % of τ(0) = 1894.5 N·m by hand from eq. (24)
+  // (tests/sim/paper_fig4_test.cc).
   EXPECT_TRUE(e.analytic_ok);
   EXPECT_TRUE(e.feasible);
-  EXPECT_NEAR(e.objective, 1894.5, 0.5);
+  EXPECT_LE(e.objective, 1894.5);
+  EXPECT_NEAR(e.objective, 1894.5, 1.9);
 }
 
 TEST(TunerTest, SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads) {

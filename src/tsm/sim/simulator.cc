@@ -231,9 +231,12 @@ class Run {
     const Vec q = Joints(x, 0, n_), qdot = Joints(x, n_, n_);
     if (held_) {
       Derivative(t, q, qdot, held_tau_, dxdt);
-    } else {
-      Derivative(t, q, qdot, loop_.torque_limit.Apply(Control(t, q, qdot).tau), dxdt);
+      return;
     }
+    const ControlOutput u = Control(t, q, qdot);
+    const Vec tau = loop_.torque_limit.Apply(u.tau);
+    step_mean_.Add(u.tau, tau);
+    Derivative(t, q, qdot, tau, dxdt);
   }
 
   auto System() {
@@ -353,16 +356,49 @@ class Run {
     return Observe(t, x, dxdt, u.tau, tau, &u.s);
   }
 
+  // The law at (t, x), where it sees the true state: its output, the
+  // applied torque and dx/dt there (the first RK4 stage of the next step).
+  struct PointControl {
+    ControlOutput u;
+    Vec tau;
+  };
+  PointControl ControlAt(double t, const State& x, State& dxdt) {
+    const Vec q = Joints(x, 0, n_), qdot = Joints(x, n_, n_);
+    PointControl p{Control(t, q, qdot), {}};
+    p.tau = loop_.torque_limit.Apply(p.u.tau);
+    if (engine_) {
+      LoadEngine(t, x, p.tau, dxdt);
+    } else {
+      Derivative(t, q, qdot, p.tau, dxdt);
+    }
+    return p;
+  }
+
+  // Each observation of the own plant carries the torques of the step that
+  // follows it averaged with RK4's weights, and q̈ = Δq̇/h: where the law is
+  // too stiff for the step (sig(s)^ρ near s = 0), the stages straddle the
+  // surface and the torque at the step's start alone is far from the one
+  // that moved the state. An engine holds the start's torque over its step.
   void RunFixed(State& x) {
     const auto [steps, h] = FixedStepOf(opt_);
     odeint::runge_kutta4<State> stepper;
-    State dxdt(n_);
-    if (!ObserveContinuous(0.0, x, dxdt)) return;
+    State dxdt(n_), x0(n_);
+    PointControl p = ControlAt(0.0, x, dxdt);
     for (std::int64_t k = 0; k < steps; ++k) {
+      x0 = x;
+      step_mean_.Start(p.u.tau, p.tau, /*stages=*/engine_ ? 1 : 4);
+      State mean_dxdt = dxdt;
       Advance(stepper, x, dxdt, k * h, h);
+      if (!engine_) {
+        for (int i = 0; i < n_; ++i) mean_dxdt[n_ + i] = (x[n_ + i] - x0[n_ + i]) / h;
+      }
+      step_mean_.Finish();
+      if (!Observe(k * h, x0, mean_dxdt, step_mean_.cmd, step_mean_.tau, &p.u.s)) return;
       const double t = (k + 1) * h;
-      if (!Healthy(x, t) || !ObserveContinuous(t, x, dxdt)) return;
+      if (!Healthy(x, t)) return;
+      p = ControlAt(t, x, dxdt);
     }
+    Observe(steps * h, x, dxdt, p.u.tau, p.tau, &p.u.s);
   }
 
   void RunAdaptive(State& x) {
@@ -451,6 +487,35 @@ class Run {
   InstantCache<Vec> disturbance_;
   StepRecord record_;
   SimulationResult result_;
+
+  // The commanded and applied torques of one RK4 step's stages, weighted
+  // 1, 2, 2, 1 (classical RK4); Rhs adds stages 2 to 4.
+  struct StepMean {
+    Vec cmd, tau;
+    int stage = 0, stages = 0;
+    double weight = 0.0;
+    void Start(const Vec& c, const Vec& t, int n_stages) {
+      Assign(cmd, c);
+      Assign(tau, t);
+      stage = 1;
+      stages = n_stages;
+      weight = 1.0;
+    }
+    void Add(const Vec& c, const Vec& t) {
+      if (stage == 0 || stage >= stages) return;  // not in a fixed RK4 step
+      const double w = stage == 3 ? 1.0 : 2.0;
+      cmd += w * c;
+      tau += w * t;
+      weight += w;
+      ++stage;
+    }
+    void Finish() {
+      cmd /= weight;
+      tau /= weight;
+      stage = 0;
+    }
+  };
+  StepMean step_mean_;
 };
 
 }  // namespace
