@@ -259,10 +259,10 @@ LawRun RunLaw(std::shared_ptr<const ReachingLaw> law, const SimulationOptions& o
 
 // Fig. 1 (eq. 43, k = 10) vs Fig. 3 (eq. 45, k1 = 10, k2 = 30, ρ = 0.2), no
 // disturbance, β = 0.5, γ = 1.5: the paper claims intense chattering for the
-// first and none for the second. Measured (dt = 1e-4, torques averaged over
-// each step as the run records them): 4.8e3 / 2.0e3 N·m/s vs 54.6 / 105
-// N·m/s, τ_hf_rms 2.5 / 1.1 vs 0.28 / 0.36 N·m. The step mean smooths the
-// sign law's switching within a step, so the ratio is a lower bound.
+// first and none for the second. Measured (dt = 1e-4): 6.4e6 / 2.6e6 N·m/s
+// vs 54.6 / 105 N·m/s — the latter is the smooth variation of τ itself (the
+// step means a continuous law's run records; the sign law's keep each step
+// start's torque, its switching).
 TEST(SimulatorLawsTest, DiscontinuousLawChattersContinuousLawDoesNot) {
   const LawRun sign = RunLaw(test::Fig1Law(), test::ContinuousOptions());
   const LawRun cont = RunLaw(test::Fig3Law(), test::ContinuousOptions());
@@ -276,8 +276,8 @@ TEST(SimulatorLawsTest, DiscontinuousLawChattersContinuousLawDoesNot) {
         "(ratio %.3g); tau_hf_rms %.4g vs %.4g N·m\n",
         i + 1, a.chattering_index, b.chattering_index, a.chattering_index / b.chattering_index,
         a.tau_hf_rms, b.tau_hf_rms);
-    EXPECT_GT(a.chattering_index, 15.0 * b.chattering_index);
-    EXPECT_GT(a.tau_hf_rms, 3.0 * b.tau_hf_rms);
+    EXPECT_GT(a.chattering_index, 1000.0 * b.chattering_index);
+    EXPECT_GT(a.tau_hf_rms, 100.0 * b.tau_hf_rms);
     // Both reach q̃ = 0 in finite time (Figs. 1 and 3): the 0.001 band is held.
     EXPECT_TRUE(a.settle_time_q.has_value());
     EXPECT_TRUE(b.settle_time_q.has_value());
@@ -664,50 +664,131 @@ void ExpectObservedAccelerationIsThePlants(const SimulationOptions& o) {
   }
 }
 
-// The continuous RK4 path: each record but the last carries the torques of
-// the step that follows it, averaged with RK4's weights 1, 2, 2, 1, and
-// q̈ = Δq̇/h; the next record's state is that step. Checked against one
-// classical RK4 step written out here from the loop's law and plant.
+// One classical RK4 step of h from (t, q, q̇) written out from the loop's
+// law and plant: the state after it and the stages' torques weighted 1, 2,
+// 2, 1 (their sum and the weights' sum, so that substeps can be pooled).
+struct HandStep {
+  Vec q, qdot, weighted_tau;
+  double weight;
+};
+HandStep Rk4ByHand(const ClosedLoop& loop, double t, const Vec& q, const Vec& v, double h) {
+  auto applied = [&](double ti, const Vec& qi, const Vec& vi) {
+    return loop.torque_limit.Apply(
+        loop.controller->Compute(qi, vi, loop.reference->Evaluate(ti)).tau);
+  };
+  const Vec tau1 = applied(t, q, v), a1 = loop.PlantAcceleration(t, q, v, tau1);
+  const Vec q2 = q + 0.5 * h * v, v2 = v + 0.5 * h * a1;
+  const Vec tau2 = applied(t + 0.5 * h, q2, v2),
+            a2 = loop.PlantAcceleration(t + 0.5 * h, q2, v2, tau2);
+  const Vec q3 = q + 0.5 * h * v2, v3 = v + 0.5 * h * a2;
+  const Vec tau3 = applied(t + 0.5 * h, q3, v3),
+            a3 = loop.PlantAcceleration(t + 0.5 * h, q3, v3, tau3);
+  const Vec q4 = q + h * v3, v4 = v + h * a3;
+  const Vec tau4 = applied(t + h, q4, v4), a4 = loop.PlantAcceleration(t + h, q4, v4, tau4);
+  return {q + h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4),
+          v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4), tau1 + 2.0 * tau2 + 2.0 * tau3 + tau4,
+          6.0};
+}
+
+void ExpectNearVec(const Vec& a, const Vec& b, double rel) {
+  for (int i = 0; i < a.size(); ++i) EXPECT_NEAR(a(i), b(i), rel * (1.0 + std::fabs(b(i))));
+}
+
+bool Crosses(const StepRecord& a, const StepRecord& b) {
+  for (int i = 0; i < a.s.size(); ++i) {
+    if (a.s(i) * b.s(i) < 0.0) return true;
+  }
+  return false;
+}
+
+std::vector<StepRecord> RecordedRun(const ClosedLoop& loop, const SimulationOptions& o) {
+  TrajectoryRecorder recorder;
+  EXPECT_TRUE(Simulate(loop, o, {&recorder}).ok());
+  return recorder.records();
+}
+
+ClosedLoop HeavierPlantFig4Loop() {
+  ClosedLoop loop = test::Fig4Loop();
+  loop.plant = loop.plant->WithScaledLinks(test::V2(1.1, 0.9));  // M ≠ M0
+  return loop;
+}
+
+// The continuous RK4 path under a continuous law: each record but the last
+// carries the torques of the step that follows it averaged with RK4's
+// weights, and q̈ = Δq̇/h; the next record's state is that step.
 TEST(SimulatorObservedAccelerationTest, ContinuousRk4RecordsTheStepsMeanTorque) {
   SimulationOptions o = test::ContinuousOptions(1e-3);
   o.horizon = 0.5;
-  ClosedLoop loop = test::Fig4Loop();
-  loop.plant = loop.plant->WithScaledLinks(test::V2(1.1, 0.9));  // M ≠ M0
-  TrajectoryRecorder recorder;
-  ASSERT_TRUE(Simulate(loop, o, {&recorder}).ok());
-  const std::vector<StepRecord>& rec = recorder.records();
+  const ClosedLoop loop = HeavierPlantFig4Loop();
+  const std::vector<StepRecord> rec = RecordedRun(loop, o);
   ASSERT_EQ(rec.size(), 501u);
-  const double h = o.dt;
-  auto applied = [&](double t, const Vec& q, const Vec& qdot) {
-    return loop.torque_limit.Apply(
-        loop.controller->Compute(q, qdot, loop.reference->Evaluate(t)).tau);
-  };
-  for (size_t k = 0; k + 1 < rec.size(); k += 50) {
+  int checked = 0;
+  for (size_t k = 0; k + 1 < rec.size(); k += 7) {
+    if (Crosses(rec[k], rec[k + 1])) continue;  // refined (next test)
     SCOPED_TRACE("t = " + std::to_string(rec[k].t));
-    const double t = rec[k].t;
-    const Vec &q = rec[k].q, &v = rec[k].qdot;
-    const Vec tau1 = applied(t, q, v), a1 = loop.PlantAcceleration(t, q, v, tau1);
-    const Vec q2 = q + 0.5 * h * v, v2 = v + 0.5 * h * a1;
-    const Vec tau2 = applied(t + 0.5 * h, q2, v2),
-              a2 = loop.PlantAcceleration(t + 0.5 * h, q2, v2, tau2);
-    const Vec q3 = q + 0.5 * h * v2, v3 = v + 0.5 * h * a2;
-    const Vec tau3 = applied(t + 0.5 * h, q3, v3),
-              a3 = loop.PlantAcceleration(t + 0.5 * h, q3, v3, tau3);
-    const Vec q4 = q + h * v3, v4 = v + h * a3;
-    const Vec tau4 = applied(t + h, q4, v4), a4 = loop.PlantAcceleration(t + h, q4, v4, tau4);
-    const Vec mean_tau = (tau1 + 2.0 * tau2 + 2.0 * tau3 + tau4) / 6.0;
-    const Vec next_qdot = v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-    for (int i = 0; i < 2; ++i) {
-      EXPECT_NEAR(rec[k].tau(i), mean_tau(i), 1e-9 * (1.0 + std::fabs(mean_tau(i))));
-      EXPECT_NEAR(rec[k + 1].qdot(i), next_qdot(i), 1e-9 * (1.0 + std::fabs(next_qdot(i))));
-      EXPECT_NEAR(rec[k].qddot(i), (rec[k + 1].qdot(i) - v(i)) / h, 1e-9);
-    }
+    const HandStep step = Rk4ByHand(loop, rec[k].t, rec[k].q, rec[k].qdot, o.dt);
+    ExpectNearVec(rec[k].tau, step.weighted_tau / step.weight, 1e-9);
+    ExpectNearVec(rec[k + 1].q, step.q, 1e-9);
+    ExpectNearVec(rec[k + 1].qdot, step.qdot, 1e-9);
+    ExpectNearVec(rec[k].qddot, (rec[k + 1].qdot - rec[k].qdot) / o.dt, 1e-9);
+    ++checked;
   }
+  EXPECT_GT(checked, 60);
   // The last record has no step after it: the law's own torque there.
   const StepRecord& last = rec.back();
-  const Vec tau_end = applied(last.t, last.q, last.qdot);
+  const Vec tau_end = loop.torque_limit.Apply(
+      loop.controller->Compute(last.q, last.qdot, loop.reference->Evaluate(last.t)).tau);
   EXPECT_EQ(last.tau, tau_end);
   EXPECT_EQ(last.qddot, loop.PlantAcceleration(last.t, last.q, last.qdot, tau_end));
+}
+
+// A step across s = 0 (the reaching instant) is taken in 16 RK4 substeps,
+// its record's torque pooled over all their stages.
+// The loop: Fig. 4's plant and reference, a constant disturbance at the
+// bound (the tuner's "constant_minus_bound" scenario) and gains the paper
+// task's tuning found (ρ = 0.064: the reaching term is almost a switch), under
+// which s overshoots the surface at the reaching instant.
+TEST(SimulatorObservedAccelerationTest, ContinuousRk4RefinesTheStepAcrossTheSurface) {
+  SimulationOptions o = test::ContinuousOptions(5e-4);
+  o.horizon = 1.0;
+  ClosedLoop loop = test::Fig4Loop();
+  loop.disturbance.signals = {std::make_shared<ConstantDisturbance>(test::V2(-3.0, -3.0))};
+  loop.controller = std::make_shared<TsmController>(
+      test::PaperPlant(), SlidingSurface(test::V2(0.252, 0.252), test::V2(1.118, 1.118)),
+      std::make_shared<ContinuousReaching>(ContinuousGains{
+          test::V2(1.873, 1.873), test::V2(6.059, 6.059), test::V2(0.0644, 0.0644)}));
+  const std::vector<StepRecord> rec = RecordedRun(loop, o);
+  size_t k = 0;
+  while (k + 1 < rec.size() && !Crosses(rec[k], rec[k + 1])) ++k;
+  ASSERT_LT(k + 1, rec.size()) << "no step crosses s = 0";
+  const double hs = o.dt / 16.0;
+  Vec q = rec[k].q, v = rec[k].qdot, weighted = Vec::Zero(2);
+  double weight = 0.0;
+  for (int j = 0; j < 16; ++j) {
+    const HandStep step = Rk4ByHand(loop, rec[k].t + j * hs, q, v, hs);
+    q = step.q;
+    v = step.qdot;
+    weighted += step.weighted_tau;
+    weight += step.weight;
+  }
+  ExpectNearVec(rec[k + 1].q, q, 1e-9);
+  ExpectNearVec(rec[k + 1].qdot, v, 1e-9);
+  ExpectNearVec(rec[k].tau, weighted / weight, 1e-9);
+  // One step alone lands elsewhere.
+  const HandStep single = Rk4ByHand(loop, rec[k].t, rec[k].q, rec[k].qdot, o.dt);
+  EXPECT_GT((single.qdot - v).norm(), 1e-6);
+}
+
+// A switching law (sign) keeps the torque at each step's start: the plant's
+// q̈ there under it, as in the sampled path.
+TEST(SimulatorObservedAccelerationTest, ContinuousRk4WithSwitchingLawRecordsStepStarts) {
+  SimulationOptions o = test::ContinuousOptions(1e-3);
+  o.horizon = 0.5;
+  ClosedLoop loop = test::PaperLoop(test::Fig1Law());
+  loop.plant = loop.plant->WithScaledLinks(test::V2(1.1, 0.9));
+  for (const StepRecord& r : RecordedRun(loop, o)) {
+    ASSERT_EQ(r.qddot, loop.PlantAcceleration(r.t, r.q, r.qdot, r.tau)) << "t = " << r.t;
+  }
 }
 
 TEST(SimulatorObservedAccelerationTest, Adaptive) {

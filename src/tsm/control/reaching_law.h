@@ -16,6 +16,9 @@ class ReachingLaw {
   virtual int dof() const = 0;
   /// r_i(s_i) for joint i [rad/s²].
   virtual double r(int i, double s) const = 0;
+  /// Whether r is continuous in s, at s = 0 too (false for sign(s)): the
+  /// simulator then records each step's mean torque (sim/simulator.h).
+  virtual bool continuous() const { return true; }
   /// r(s) for every joint.
   Vec Evaluate(const Vec& s) const {
     Vec out(s.size());

@@ -64,6 +64,11 @@ double UsualStep(const SimulationOptions& o) {
 // generic_rk_algorithm: t + stage.c * dt).
 constexpr double kMidStage = 0.5, kEndStage = 1.0;
 
+// A continuous step across s = 0 is taken again in this many substeps: the
+// reaching instant, where a step that lands far past the surface makes a
+// torque transient of its own size.
+constexpr int kCrossingSubsteps = 16;
+
 // The integrator state [q; q̇] of an n-joint loop: 2n doubles in a buffer
 // of fixed capacity, so a step allocates nothing. odeint sees a resizable
 // range (range_algebra over the 2n entries; see the traits below), so one
@@ -374,22 +379,58 @@ class Run {
     return p;
   }
 
-  // Each observation of the own plant carries the torques of the step that
-  // follows it averaged with RK4's weights, and q̈ = Δq̇/h: where the law is
-  // too stiff for the step (sig(s)^ρ near s = 0), the stages straddle the
-  // surface and the torque at the step's start alone is far from the one
-  // that moved the state. An engine holds the start's torque over its step.
+  // Under a law continuous in s, each observation of the own plant carries
+  // the torques of the step that follows it averaged with RK4's weights, and
+  // q̈ = Δq̇/h: where the law is too stiff for the step (sig(s)^ρ near
+  // s = 0), the stages straddle the surface and the torque at the step's
+  // start alone is far from the one that moved the state. A step that
+  // crosses the surface is taken again in substeps (the reaching instant).
+  // A switching law's records keep the torque at the step's start (its
+  // switching is what an actuator would see); an engine holds that torque
+  // over its step.
+  // True when some joint's s (eq. 13) at (t, x) has the other sign than `s0`.
+  bool CrossesSurface(const Vec& s0, double t, const State& x) {
+    const ReferenceSample& ref = ReferenceAt(t);
+    const SlidingSurface& surface = loop_.controller->surface();
+    for (int i = 0; i < n_; ++i) {
+      const double s = surface.s(i, x[i] - ref.q(i), x[n_ + i] - ref.qdot(i));
+      if ((s0(i) > 0.0 && s < 0.0) || (s0(i) < 0.0 && s > 0.0)) return true;
+    }
+    return false;
+  }
+
+  // The step from (t, x0) again in kCrossingSubsteps RK4 steps, its torque
+  // means pooled; `p`, `dxdt`: the law and dx/dt at (t, x0).
+  void RefineStep(odeint::runge_kutta4<State>& stepper, State& x, const State& x0, double t,
+                  double h, PointControl p, State dxdt) {
+    x = x0;
+    const double hs = h / kCrossingSubsteps;
+    step_mean_.Start(p.u.tau, p.tau, 4);
+    for (int j = 0; j < kCrossingSubsteps; ++j) {
+      if (j > 0) {
+        p = ControlAt(t + j * hs, x, dxdt);
+        step_mean_.Continue(p.u.tau, p.tau);
+      }
+      Advance(stepper, x, dxdt, t + j * hs, hs);
+    }
+  }
+
   void RunFixed(State& x) {
     const auto [steps, h] = FixedStepOf(opt_);
     odeint::runge_kutta4<State> stepper;
-    State dxdt(n_), x0(n_);
+    const bool averaged = !engine_ && loop_.controller->law().continuous();
+    State dxdt(n_), x0(n_), dxdt0(n_);
     PointControl p = ControlAt(0.0, x, dxdt);
     for (std::int64_t k = 0; k < steps; ++k) {
       x0 = x;
-      step_mean_.Start(p.u.tau, p.tau, /*stages=*/engine_ ? 1 : 4);
-      State mean_dxdt = dxdt;
+      dxdt0 = dxdt;
+      step_mean_.Start(p.u.tau, p.tau, /*stages=*/averaged ? 4 : 1);
       Advance(stepper, x, dxdt, k * h, h);
-      if (!engine_) {
+      if (averaged && CrossesSurface(p.u.s, (k + 1) * h, x)) {
+        RefineStep(stepper, x, x0, k * h, h, p, dxdt0);
+      }
+      State mean_dxdt = dxdt0;
+      if (averaged) {
         for (int i = 0; i < n_; ++i) mean_dxdt[n_ + i] = (x[n_ + i] - x0[n_ + i]) / h;
       }
       step_mean_.Finish();
@@ -500,6 +541,13 @@ class Run {
       stage = 1;
       stages = n_stages;
       weight = 1.0;
+    }
+    // The first stage of a further step pooled into the same mean.
+    void Continue(const Vec& c, const Vec& t) {
+      cmd += c;
+      tau += t;
+      weight += 1.0;
+      stage = 1;
     }
     void Add(const Vec& c, const Vec& t) {
       if (stage == 0 || stage >= stages) return;  // not in a fixed RK4 step

@@ -8,12 +8,14 @@
 // divergence_limit ends the run with a status that says so; nothing past
 // that instant is observed.
 //
-// What a record's torque is: in the continuous fixed-step path, the mean of
-// the RK4 step that starts at it (weights 1, 2, 2, 1), with q̈ = Δq̇/h — where
-// the law is too stiff for the step the stages straddle s = 0 and the
+// What a record's torque is: in the continuous fixed-step path under a law
+// continuous in s, the mean of the RK4 step that starts at it (weights 1, 2,
+// 2, 1), with q̈ = Δq̇/h, and a step across s = 0 is taken in substeps —
+// where the law is too stiff for the step the stages straddle s = 0 and the
 // torque at the step's start alone misstates the applied one (README,
-// "Which torque a continuous run records"); sampled runs and engines record
-// the held torque; dopri5 the law's torque at each accepted step.
+// "Which torque a continuous run records"). A switching law (sign), dopri5
+// and sampled runs record the law's torque at each step point, an engine
+// the torque it holds.
 //
 // With a plant engine in the loop (ClosedLoop::engine), the fixed-step
 // continuous and the sampled paths advance the plant with the engine

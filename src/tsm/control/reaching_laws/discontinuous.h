@@ -12,6 +12,7 @@ class DiscontinuousReaching final : public ReachingLaw {
   /// Throws InvalidArgument naming k[i] unless every k > 0.
   explicit DiscontinuousReaching(Vec k);
   std::string name() const override { return Descriptor().name; }
+  bool continuous() const override { return false; }
   int dof() const override { return static_cast<int>(k_.size()); }
   double r(int i, double s) const override;
   const Vec& k() const { return k_; }
