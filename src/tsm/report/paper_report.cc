@@ -164,7 +164,8 @@ void Fig4Section(const PaperStudy& study, const std::string& out_dir, Report& r)
   r.Line();
   r.Line("Peak torque (not in the paper's text): " + F(a.peak_torque, "%.1f") +
          " N·m on joint 1, " + F(b.peak_torque, "%.1f") +
-         " N·m on joint 2, at t = 0 (from q̃(0) = 3 rad). Final-window "
+         " N·m on joint 2 (joint 1's at t = 0, from q̃(0) = 3 rad; joint 2's as it reaches "
+         "s = 0). Final-window "
          "max |q̃| = " +
          F(a.final_abs_q_error, "%.3g") + " rad against the eq. (42) bound " +
          F(design.bounds.q_error_bound, "%.3g") + " rad.");

@@ -68,6 +68,8 @@ constexpr double kMidStage = 0.5, kEndStage = 1.0;
 // reaching instant, where a step that lands far past the surface makes a
 // torque transient of its own size.
 constexpr int kCrossingSubsteps = 16;
+// Steps a joint's s must keep its sign before a crossing counts as reaching.
+constexpr std::int64_t kQuietSteps = 10;
 
 // The integrator state [q; q̇] of an n-joint loop: 2n doubles in a buffer
 // of fixed capacity, so a step allocates nothing. odeint sees a resizable
@@ -141,10 +143,11 @@ void Assign(ReferenceSample& to, const ReferenceSample& from) {
   Assign(to.qddot, from.qddot);
 }
 
-// The values of a pure function of time at the last two
-// distinct instants asked for. One RK4 step evaluates the right-hand side at
-// t, twice at t + h/2 and at t + h, which is usually the next step's t; a
-// sampled run also observes at the sample instants. Per run, so never shared.
+// The values of a pure function of time at the last three distinct instants
+// asked for. One RK4 step evaluates the right-hand side at t, twice at
+// t + h/2 and at t + h, which is usually the next step's t; the continuous
+// path observes t after the step, a sampled run at the sample instants. Per
+// run, so never shared.
 template <typename T>
 class InstantCache {
  public:
@@ -154,7 +157,7 @@ class InstantCache {
       if (e.t == t) return e.value;
     }
     Entry& e = entries_[next_];
-    next_ = 1 - next_;
+    next_ = (next_ + 1) % kEntries;
     e.t = t;
     Assign(e.value, evaluate(t));
     return e.value;
@@ -165,7 +168,8 @@ class InstantCache {
     double t = std::numeric_limits<double>::quiet_NaN();  // equal to no instant
     T value;
   };
-  std::array<Entry, 2> entries_;
+  static constexpr int kEntries = 3;
+  std::array<Entry, kEntries> entries_;
   int next_ = 0;
 };
 
@@ -283,8 +287,9 @@ class Run {
     }
   }
 
-  // Checks the state after a step; false (and a status) when the run must end.
-  bool Healthy(const State& x, double t) {
+  // Checks the state after a step (counted unless it is one taken again);
+  // false (and a status) when the run must end.
+  bool Healthy(const State& x, double t, bool count_step = true) {
     double largest = 0.0;
     for (double v : x) {
       if (!std::isfinite(v)) return Fail(SimulationStatus::kNonFinite, t, "non-finite state");
@@ -295,7 +300,7 @@ class Run {
                   "|state| = " + FormatValue(largest) + " exceeds divergence_limit " +
                       FormatValue(opt_.divergence_limit));
     }
-    if (++result_.steps > opt_.max_steps) {
+    if (count_step && ++result_.steps > opt_.max_steps) {
       return Fail(SimulationStatus::kStepLimit, t, "more than max_steps integration steps");
     }
     return true;
@@ -388,15 +393,19 @@ class Run {
   // A switching law's records keep the torque at the step's start (its
   // switching is what an actuator would see); an engine holds that torque
   // over its step.
-  // True when some joint's s (eq. 13) at (t, x) has the other sign than `s0`.
-  bool CrossesSurface(const Vec& s0, double t, const State& x) {
-    const ReferenceSample& ref = ReferenceAt(t);
-    const SlidingSurface& surface = loop_.controller->surface();
+  // True when step k took some joint's s (eq. 13) from `s0` to `s1` of the
+  // other sign after kQuietSteps steps on one side: a reaching instant.
+  // Crossings in quick succession are a chattering regime, which substeps
+  // do not resolve; they are only counted.
+  bool ReachesSurface(std::int64_t k, const Vec& s0, const Vec& s1) {
+    bool reaches = false;
     for (int i = 0; i < n_; ++i) {
-      const double s = surface.s(i, x[i] - ref.q(i), x[n_ + i] - ref.qdot(i));
-      if ((s0(i) > 0.0 && s < 0.0) || (s0(i) < 0.0 && s > 0.0)) return true;
+      if ((s0(i) > 0.0 && s1(i) < 0.0) || (s0(i) < 0.0 && s1(i) > 0.0)) {
+        reaches = reaches || k - last_crossing_[i] > kQuietSteps;
+        last_crossing_[i] = k;
+      }
     }
-    return false;
+    return reaches;
   }
 
   // The step from (t, x0) again in kCrossingSubsteps RK4 steps, its torque
@@ -404,6 +413,7 @@ class Run {
   void RefineStep(odeint::runge_kutta4<State>& stepper, State& x, const State& x0, double t,
                   double h, PointControl p, State dxdt) {
     x = x0;
+    ++result_.refined_steps;
     const double hs = h / kCrossingSubsteps;
     step_mean_.Start(p.u.tau, p.tau, 4);
     for (int j = 0; j < kCrossingSubsteps; ++j) {
@@ -419,25 +429,32 @@ class Run {
     const auto [steps, h] = FixedStepOf(opt_);
     odeint::runge_kutta4<State> stepper;
     const bool averaged = !engine_ && loop_.controller->law().continuous();
+    last_crossing_.assign(n_, -kQuietSteps - 1);
     State dxdt(n_), x0(n_), dxdt0(n_);
-    PointControl p = ControlAt(0.0, x, dxdt);
+    PointControl p = ControlAt(0.0, x, dxdt), next;
     for (std::int64_t k = 0; k < steps; ++k) {
       x0 = x;
       dxdt0 = dxdt;
       step_mean_.Start(p.u.tau, p.tau, /*stages=*/averaged ? 4 : 1);
       Advance(stepper, x, dxdt, k * h, h);
-      if (averaged && CrossesSurface(p.u.s, (k + 1) * h, x)) {
+      const double t = (k + 1) * h;
+      bool healthy = Healthy(x, t);
+      if (healthy) next = ControlAt(t, x, dxdt);
+      if (healthy && averaged && ReachesSurface(k, p.u.s, next.u.s)) {
         RefineStep(stepper, x, x0, k * h, h, p, dxdt0);
+        healthy = Healthy(x, t, /*count_step=*/false);
+        if (healthy) next = ControlAt(t, x, dxdt);
       }
       State mean_dxdt = dxdt0;
       if (averaged) {
         for (int i = 0; i < n_; ++i) mean_dxdt[n_ + i] = (x[n_ + i] - x0[n_ + i]) / h;
       }
       step_mean_.Finish();
-      if (!Observe(k * h, x0, mean_dxdt, step_mean_.cmd, step_mean_.tau, &p.u.s)) return;
-      const double t = (k + 1) * h;
-      if (!Healthy(x, t)) return;
-      p = ControlAt(t, x, dxdt);
+      // A failed step still shows the instant it started from.
+      if (!Observe(k * h, x0, mean_dxdt, step_mean_.cmd, step_mean_.tau, &p.u.s) || !healthy) {
+        return;
+      }
+      std::swap(p, next);
     }
     Observe(steps * h, x, dxdt, p.u.tau, p.tau, &p.u.s);
   }
@@ -564,6 +581,7 @@ class Run {
     }
   };
   StepMean step_mean_;
+  std::vector<std::int64_t> last_crossing_;  ///< per joint: the last step across s = 0
 };
 
 }  // namespace

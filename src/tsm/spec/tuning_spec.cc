@@ -258,8 +258,7 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   o.shared_gains = node.Has("shared_gains") ? node.At("shared_gains").Bool() : true;
   o.seed = static_cast<std::uint64_t>(node.Has("seed") ? node.At("seed").Integer(0, 1LL << 53) : 0);
   if (node.Has("global_method")) {
-    o.global_method =
-        *ParseGlobalMethod(node.At("global_method").Choice({"isres", "cmaes", "xnes"}));
+    o.global_method = *ParseGlobalMethod(node.At("global_method").Choice(GlobalMethodNames()));
   }
   o.population = static_cast<int>(node.Has("population") ? node.At("population").Integer(5, 100000)
                                                          : o.population);

@@ -7,8 +7,8 @@
 // interface, so they can be tested on problems with a known optimum.
 #include <atomic>
 #include <chrono>
-#include <functional>
 #include <deque>
+#include <functional>
 #include <vector>
 
 #include "tsm/tune/parameterization.h"
@@ -86,6 +86,11 @@ class Evaluator {
 class StageScope {
  public:
   explicit StageScope(const Evaluator& ev);
+  /// True once the evaluator is exhausted or this stage has spent
+  /// `max_evaluations` simulated candidates.
+  bool Spent(int max_evaluations) const {
+    return ev_.Exhausted() || ev_.evaluations() - start_count_ >= max_evaluations;
+  }
   /// Fills evaluations, found_feasible, objective, improved and seconds of
   /// `r`, and moves `x` to the best feasible point when there is one.
   void Finish(StageReport& r, std::vector<double>& x) const;

@@ -24,7 +24,8 @@ struct BudgetSpent {};
 struct Problem {
   struct Budget {
     Evaluator* evaluator = nullptr;
-    int start_count = 0, max_evaluations = 0;
+    const StageScope* scope = nullptr;
+    int max_evaluations = 0;
     long calls = 0, max_calls = 0;
   };
   Budget* budget = nullptr;
@@ -32,8 +33,7 @@ struct Problem {
 
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
     Evaluator& ev = *budget->evaluator;
-    if (ev.Exhausted() || ev.evaluations() - budget->start_count >= budget->max_evaluations ||
-        ++budget->calls > budget->max_calls) {
+    if (budget->scope->Spent(budget->max_evaluations) || ++budget->calls > budget->max_calls) {
       throw BudgetSpent{};
     }
     return {RankValue(ev.Evaluate(x))};
@@ -69,7 +69,7 @@ StageReport RunEvolutionStage(Evaluator& ev, std::vector<double>& x, int max_eva
                                ? static_cast<unsigned>(std::max(5, population))
                                : 4 + static_cast<unsigned>(std::floor(3.0 * std::log(m)));
   r.algorithm = strategy == EvolutionStrategy::kXnes ? "xNES" : "CMA-ES";
-  Problem::Budget budget{&ev, ev.evaluations(), max_evaluations, 0,
+  Problem::Budget budget{&ev, &scope, max_evaluations, 0,
                          static_cast<long>(kCallsPerEvaluation) * max_evaluations};
   const pagmo::problem problem(Problem{&budget, m});
   int runs = 0;

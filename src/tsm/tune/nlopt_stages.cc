@@ -9,15 +9,12 @@ namespace {
 
 struct Context {
   Evaluator* evaluator;
-  int stage_evaluations = 0;
+  const StageScope* scope;
   int max_evaluations = 0;
-  int start_count = 0;
 };
 
 void CheckBudget(Context& c) {
-  if (c.evaluator->Exhausted() || c.evaluator->evaluations() - c.start_count >= c.max_evaluations) {
-    throw nlopt::forced_stop();
-  }
+  if (c.scope->Spent(c.max_evaluations)) throw nlopt::forced_stop();
 }
 
 double Objective(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
@@ -58,7 +55,7 @@ StageReport Run(Evaluator& ev, std::vector<double>& x, int max_evaluations, nlop
   StageReport r;
   r.name = name;
   r.algorithm = alg_name;
-  Context c{&ev, 0, max_evaluations, ev.evaluations()};
+  Context c{&ev, &scope, max_evaluations};
   const unsigned m = static_cast<unsigned>(x.size());
   try {
     nlopt::opt opt(alg, m);

@@ -89,11 +89,22 @@ std::string ToString(GlobalMethod m) {
   return "unknown";
 }
 
+namespace {
+constexpr GlobalMethod kGlobalMethods[] = {GlobalMethod::kIsres, GlobalMethod::kCmaes,
+                                           GlobalMethod::kXnes};
+}  // namespace
+
 std::optional<GlobalMethod> ParseGlobalMethod(const std::string& name) {
-  for (GlobalMethod m : {GlobalMethod::kIsres, GlobalMethod::kCmaes, GlobalMethod::kXnes}) {
+  for (GlobalMethod m : kGlobalMethods) {
     if (ToString(m) == name) return m;
   }
   return std::nullopt;
+}
+
+std::vector<std::string> GlobalMethodNames() {
+  std::vector<std::string> names;
+  for (GlobalMethod m : kGlobalMethods) names.push_back(ToString(m));
+  return names;
 }
 
 std::string ToString(TuningStatus status) {

@@ -27,6 +27,8 @@ enum class GlobalMethod {
 std::string ToString(GlobalMethod m);
 /// The method called `name`; empty when there is none.
 std::optional<GlobalMethod> ParseGlobalMethod(const std::string& name);
+/// Every method's ToString(), in declaration order.
+std::vector<std::string> GlobalMethodNames();
 
 struct TuningOptions {
   SearchBox box;
