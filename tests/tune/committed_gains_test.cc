@@ -45,11 +45,11 @@ TEST(CommittedGainsTest, PaperTaskSampledAt1kHz) {
                  "reports/yu2005_tune/yu2005_fig4_tune_1khz.gains.json", 0.6);
 }
 
-// The best known value of each tuning task (reports/tuner/, the long
-// searches whose commands README lists): the committed gains reproduce the
+// The best known value of each tuning task (reports/tuner/, the searches
+// whose commands its README lists): the committed gains reproduce the
 // objective the file records, at the spec's own step, and meet every
 // constraint. The seed-robustness table is measured against these values.
-void CheckBestKnown(const char* spec_path, const char* gains_path) {
+double CheckBestKnown(const char* spec_path, const char* gains_path) {
   ProblemSpec spec = LoadProblemSpec(spec_path);
   const TuningSetup setup = MakeTuningSetup(spec, 2);
   ApplyGainsFile(gains_path, spec);
@@ -58,16 +58,24 @@ void CheckBestKnown(const char* spec_path, const char* gains_path) {
   const double recorded = nlohmann::json::parse(in).at("objective").at("value").get<double>();
   EXPECT_TRUE(e.feasible);
   EXPECT_NEAR(e.objective, recorded, 1e-9 * recorded);
+  return recorded;
 }
 
 TEST(CommittedGainsTest, BestKnownOfThePaperTask) {
   CheckBestKnown("problems/yu2005_fig4_tune.json",
-                 "reports/yu2005_tune/yu2005_fig4_tune.gains.json");
+                 "reports/tuner/yu2005_fig4_tune.best_known.gains.json");
 }
 
-TEST(CommittedGainsTest, BestKnownOfThePlanarTask) {
-  CheckBestKnown("problems/planar_2r_tune.json",
-                 "reports/tuner/planar_2r_tune.best_known.gains.json");
+// The 2 % band of the planar task, on a recorded result: the worst of seeds
+// 0…9 under the spec's own configuration (reports/tuner/sweeps/planar.default.tsv)
+// still reproduces its objective and lies within 2 % of the best known.
+TEST(CommittedGainsTest, PlanarTaskWorstSeedIsWithinTwoPercentOfTheBestKnown) {
+  const double best = CheckBestKnown("problems/planar_2r_tune.json",
+                                     "reports/tuner/planar_2r_tune.best_known.gains.json");
+  const double worst = CheckBestKnown("problems/planar_2r_tune.json",
+                                      "reports/tuner/planar_2r_tune.worst_seed.gains.json");
+  EXPECT_GE(worst, best);
+  EXPECT_LE(worst, 1.02 * best);
 }
 
 }  // namespace
