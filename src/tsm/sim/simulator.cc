@@ -384,15 +384,6 @@ class Run {
     return p;
   }
 
-  // Under a law continuous in s, each observation of the own plant carries
-  // the torques of the step that follows it averaged with RK4's weights, and
-  // q̈ = Δq̇/h: where the law is too stiff for the step (sig(s)^ρ near
-  // s = 0), the stages straddle the surface and the torque at the step's
-  // start alone is far from the one that moved the state. A step that
-  // crosses the surface is taken again in substeps (the reaching instant).
-  // A switching law's records keep the torque at the step's start (its
-  // switching is what an actuator would see); an engine holds that torque
-  // over its step.
   // True when step k took some joint's s (eq. 13) from `s0` to `s1` of the
   // other sign after kQuietSteps steps on one side: a reaching instant.
   // Crossings in quick succession are a chattering regime, which substeps
@@ -425,6 +416,15 @@ class Run {
     }
   }
 
+  // Under a law continuous in s, each observation of the own plant carries
+  // the torques of the step that follows it averaged with RK4's weights, and
+  // q̈ = Δq̇/h: where the law is too stiff for the step (sig(s)^ρ near
+  // s = 0), the stages straddle the surface and the torque at the step's
+  // start alone is far from the one that moved the state. A step that
+  // crosses the surface is taken again in substeps (the reaching instant).
+  // A switching law's records keep the torque at the step's start (its
+  // switching is what an actuator would see); an engine holds that torque
+  // over its step.
   void RunFixed(State& x) {
     const auto [steps, h] = FixedStepOf(opt_);
     odeint::runge_kutta4<State> stepper;
