@@ -349,23 +349,6 @@ class Run {
     return !done || Fail(SimulationStatus::kStopped, t, "stopped by an observer");
   }
 
-  // Observes the continuous loop at (t, x), where the law sees the true
-  // state, and leaves dx/dt there in `dxdt`: the classical RK4 step needs it
-  // at the start of the step, where the run also observes, so both come from
-  // one evaluation of the law, handed to do_step instead of letting the
-  // stepper evaluate it again.
-  bool ObserveContinuous(double t, const State& x, State& dxdt) {
-    const Vec q = Joints(x, 0, n_), qdot = Joints(x, n_, n_);
-    const ControlOutput u = Control(t, q, qdot);
-    const Vec tau = loop_.torque_limit.Apply(u.tau);
-    if (engine_) {
-      LoadEngine(t, x, tau, dxdt);
-    } else {
-      Derivative(t, q, qdot, tau, dxdt);
-    }
-    return Observe(t, x, dxdt, u.tau, tau, &u.s);
-  }
-
   // The law at (t, x), where it sees the true state: its output, the
   // applied torque and dx/dt there (the first RK4 stage of the next step).
   struct PointControl {
@@ -382,6 +365,13 @@ class Run {
       Derivative(t, q, qdot, p.tau, dxdt);
     }
     return p;
+  }
+
+  // Observes the adaptive loop at an accepted point (t, x), where the law
+  // sees the true state, and leaves dx/dt there in `dxdt`.
+  bool ObserveContinuous(double t, const State& x, State& dxdt) {
+    const PointControl p = ControlAt(t, x, dxdt);
+    return Observe(t, x, dxdt, p.u.tau, p.tau, &p.u.s);
   }
 
   // True when step k took some joint's s (eq. 13) from `s0` to `s1` of the
@@ -445,13 +435,12 @@ class Run {
         healthy = Healthy(x, t, /*count_step=*/false);
         if (healthy) next = ControlAt(t, x, dxdt);
       }
-      State mean_dxdt = dxdt0;
-      if (averaged) {
-        for (int i = 0; i < n_; ++i) mean_dxdt[n_ + i] = (x[n_ + i] - x0[n_ + i]) / h;
+      if (averaged) {  // dxdt0 becomes the step's mean: q̈ = Δq̇/h
+        for (int i = 0; i < n_; ++i) dxdt0[n_ + i] = (x[n_ + i] - x0[n_ + i]) / h;
       }
       step_mean_.Finish();
       // A failed step still shows the instant it started from.
-      if (!Observe(k * h, x0, mean_dxdt, step_mean_.cmd, step_mean_.tau, &p.u.s) || !healthy) {
+      if (!Observe(k * h, x0, dxdt0, step_mean_.cmd, step_mean_.tau, &p.u.s) || !healthy) {
         return;
       }
       std::swap(p, next);
