@@ -235,14 +235,15 @@ TEST(UrdfSpecTest, MujocoEngineFromTheCommandLine) {
   EXPECT_FALSE(a["resolved_spec"]["plant"].contains("engine"));  // the default is not echoed
   EXPECT_EQ(b["resolved_spec"]["plant"]["engine"], "mujoco");
   EXPECT_EQ(b["status"], "ok");
-  // Same plant, two integrators: the same settle times to 0.5 ms. Not to two
+  // Same plant, two integrators: the same settle times to 1 ms. Not to two
   // observation intervals (2e-5 s): MuJoCo holds the continuous law over each
   // step, a zero-order hold at 50 kHz, where the own RK4 evaluates it at its
-  // stages (measured 0.12 and 0.32 ms; the sampled runs of the real arms
-  // agree to two intervals, tests/study/engine_cross_check_test.cc).
+  // stages and halves the steps that do not resolve it (measured 0.12 and
+  // 0.52 ms; the sampled runs of the real arms agree to two intervals,
+  // tests/study/engine_cross_check_test.cc).
   for (int j = 0; j < 2; ++j) {
     const double ta = a["joints"][j]["settle_time_q"], tb = b["joints"][j]["settle_time_q"];
-    EXPECT_NEAR(ta, tb, 5e-4) << "joint " << j + 1;
+    EXPECT_NEAR(ta, tb, 1e-3) << "joint " << j + 1;
   }
   const RunResult both = RunTsmTune({"simulate", "--compare-engines", spec});
   ASSERT_EQ(both.exit_code, 0) << both;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -19,6 +20,7 @@
 #include "paper_example.h"
 #include "tsm/common/error.h"
 #include "tsm/reference/tabulated_reference.h"
+#include "tsm/sim/stage_resolution.h"
 #include "tsm/sim/trajectory.h"
 
 namespace tsm {
@@ -572,9 +574,11 @@ class RecordingReference final : public Reference {
   std::shared_ptr<const Reference> inner_;
 };
 
-// Every instant at which a run with `o` asks the reference is listed.
+// Every instant at which a run with `o` asks the reference is listed. The
+// law switches (sign), so no continuous step is taken again in halves, which
+// ask between the listed instants (a tabulated reference forwards those).
 void ExpectReferenceAskedOnlyAtListedInstants(const SimulationOptions& o) {
-  ClosedLoop loop = test::Fig4Loop();
+  ClosedLoop loop = test::PaperLoop(test::Fig1Law());
   auto recording = std::make_shared<RecordingReference>(loop.reference);
   loop.reference = recording;
   Simulate(loop, o, {});
@@ -670,6 +674,8 @@ void ExpectObservedAccelerationIsThePlants(const SimulationOptions& o) {
 struct HandStep {
   Vec q, qdot, weighted_tau;
   double weight;
+  std::array<Vec, 4> stage_tau;
+  double start_scale() const { return stage_tau[0].cwiseAbs().maxCoeff(); }
 };
 HandStep Rk4ByHand(const ClosedLoop& loop, double t, const Vec& q, const Vec& v, double h) {
   auto applied = [&](double ti, const Vec& qi, const Vec& vi) {
@@ -687,7 +693,7 @@ HandStep Rk4ByHand(const ClosedLoop& loop, double t, const Vec& q, const Vec& v,
   const Vec tau4 = applied(t + h, q4, v4), a4 = loop.PlantAcceleration(t + h, q4, v4, tau4);
   return {q + h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4),
           v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4), tau1 + 2.0 * tau2 + 2.0 * tau3 + tau4,
-          6.0};
+          6.0, {tau1, tau2, tau3, tau4}};
 }
 
 void ExpectNearVec(const Vec& a, const Vec& b, double rel) {
@@ -713,42 +719,81 @@ ClosedLoop HeavierPlantFig4Loop() {
   return loop;
 }
 
+// The applied torque at each record's state: the start of the step from it,
+// one of the torques the run's resolution scale is the largest of.
+std::vector<Vec> StartTorques(const ClosedLoop& loop, const std::vector<StepRecord>& rec) {
+  std::vector<Vec> out;
+  for (const StepRecord& r : rec) {
+    out.push_back(loop.torque_limit.Apply(
+        loop.controller->Compute(r.q, r.qdot, loop.reference->Evaluate(r.t)).tau));
+  }
+  return out;
+}
+
 // The continuous RK4 path under a continuous law: each record but the last
 // carries the torques of the step that follows it averaged with RK4's
-// weights, and q̈ = Δq̇/h; the next record's state is that step.
+// weights, and q̈ = Δq̇/h; the next record's state is that step. Checked on
+// the steps whose stages resolve the law against the largest start torque so
+// far, a lower bound of the run's scale; the others are taken in halves
+// (next test).
 TEST(SimulatorObservedAccelerationTest, ContinuousRk4RecordsTheStepsMeanTorque) {
-  SimulationOptions o = test::ContinuousOptions(1e-3);
+  SimulationOptions o = test::ContinuousOptions(1e-4);
   o.horizon = 0.5;
   const ClosedLoop loop = HeavierPlantFig4Loop();
   const std::vector<StepRecord> rec = RecordedRun(loop, o);
-  ASSERT_EQ(rec.size(), 501u);
+  ASSERT_EQ(rec.size(), 5001u);
+  const std::vector<Vec> start = StartTorques(loop, rec);
   int checked = 0;
-  for (size_t k = 0; k + 1 < rec.size(); k += 7) {
-    if (Crosses(rec[k], rec[k + 1])) continue;  // refined (next test)
+  double scale = 0.0;
+  for (size_t k = 0; k + 1 < rec.size(); ++k) {
+    scale = std::max(scale, start[k].cwiseAbs().maxCoeff());
     SCOPED_TRACE("t = " + std::to_string(rec[k].t));
     const HandStep step = Rk4ByHand(loop, rec[k].t, rec[k].q, rec[k].qdot, o.dt);
+    if (!StagesResolve(step.stage_tau, scale)) continue;
     ExpectNearVec(rec[k].tau, step.weighted_tau / step.weight, 1e-9);
     ExpectNearVec(rec[k + 1].q, step.q, 1e-9);
     ExpectNearVec(rec[k + 1].qdot, step.qdot, 1e-9);
     ExpectNearVec(rec[k].qddot, (rec[k + 1].qdot - rec[k].qdot) / o.dt, 1e-9);
     ++checked;
   }
-  EXPECT_GT(checked, 60);
+  EXPECT_GT(checked, 300);
   // The last record has no step after it: the law's own torque there.
   const StepRecord& last = rec.back();
-  const Vec tau_end = loop.torque_limit.Apply(
-      loop.controller->Compute(last.q, last.qdot, loop.reference->Evaluate(last.t)).tau);
-  EXPECT_EQ(last.tau, tau_end);
-  EXPECT_EQ(last.qddot, loop.PlantAcceleration(last.t, last.q, last.qdot, tau_end));
+  EXPECT_EQ(last.tau, start.back());
+  EXPECT_EQ(last.qddot, loop.PlantAcceleration(last.t, last.q, last.qdot, start.back()));
 }
 
-// A step across s = 0 (the reaching instant) is taken in 16 RK4 substeps,
-// its record's torque pooled over all their stages.
-// The loop: Fig. 4's plant and reference, a constant disturbance at the
-// bound (the tuner's "constant_minus_bound" scenario) and gains the paper
-// task's tuning found (ρ = 0.064: the reaching term is almost a switch), under
-// which s overshoots the surface at the reaching instant.
-TEST(SimulatorObservedAccelerationTest, ContinuousRk4RefinesTheStepAcrossTheSurface) {
+// One step from (t, q, v) taken as the simulator documents it: a piece whose
+// stages do not resolve the law against `scale` (raised by each piece's start
+// torque) is taken again as two halves, down to h/32. Accumulates the pieces'
+// RK4-weighted torques times their durations; counts the pieces.
+struct HalvedStep {
+  Vec q, v, tau_time;
+  double scale;
+  int pieces = 0;
+};
+void HalveByHand(const ClosedLoop& loop, double t, double h, int halvings, HalvedStep& s) {
+  const HandStep step = Rk4ByHand(loop, t, s.q, s.v, h);
+  s.scale = std::max(s.scale, step.start_scale());
+  if (halvings == 5 || StagesResolve(step.stage_tau, s.scale)) {
+    s.q = step.q;
+    s.v = step.qdot;
+    s.tau_time += h * step.weighted_tau / step.weight;
+    ++s.pieces;
+    return;
+  }
+  HalveByHand(loop, t, h / 2.0, halvings + 1, s);
+  HalveByHand(loop, t + h / 2.0, h / 2.0, halvings + 1, s);
+}
+
+// The reaching instant: the first step whose stages do not resolve the law
+// is the one into s = 0, taken in halves where its stages straddle the
+// surface, its record's torque the pieces' mean by duration. The loop: Fig.
+// 4's plant and reference, a constant disturbance at the bound (the tuner's
+// "constant_minus_bound" scenario) and gains the paper task's tuning found
+// (ρ = 0.064: the reaching term is almost a switch). No earlier step was
+// halved, so the run's scale there is the largest start torque so far.
+TEST(SimulatorObservedAccelerationTest, ContinuousRk4TakesAnUnresolvedStepAgainInHalves) {
   SimulationOptions o = test::ContinuousOptions(5e-4);
   o.horizon = 1.0;
   ClosedLoop loop = test::Fig4Loop();
@@ -758,25 +803,25 @@ TEST(SimulatorObservedAccelerationTest, ContinuousRk4RefinesTheStepAcrossTheSurf
       std::make_shared<ContinuousReaching>(ContinuousGains{
           test::V2(1.873, 1.873), test::V2(6.059, 6.059), test::V2(0.0644, 0.0644)}));
   const std::vector<StepRecord> rec = RecordedRun(loop, o);
+  const std::vector<Vec> start = StartTorques(loop, rec);
   size_t k = 0;
-  while (k + 1 < rec.size() && !Crosses(rec[k], rec[k + 1])) ++k;
-  ASSERT_LT(k + 1, rec.size()) << "no step crosses s = 0";
-  const double hs = o.dt / 16.0;
-  Vec q = rec[k].q, v = rec[k].qdot, weighted = Vec::Zero(2);
-  double weight = 0.0;
-  for (int j = 0; j < 16; ++j) {
-    const HandStep step = Rk4ByHand(loop, rec[k].t + j * hs, q, v, hs);
-    q = step.q;
-    v = step.qdot;
-    weighted += step.weighted_tau;
-    weight += step.weight;
+  double scale = 0.0;
+  for (; k + 1 < rec.size(); ++k) {
+    scale = std::max(scale, start[k].cwiseAbs().maxCoeff());
+    const HandStep step = Rk4ByHand(loop, rec[k].t, rec[k].q, rec[k].qdot, o.dt);
+    if (!StagesResolve(step.stage_tau, scale)) break;
   }
-  ExpectNearVec(rec[k + 1].q, q, 1e-9);
-  ExpectNearVec(rec[k + 1].qdot, v, 1e-9);
-  ExpectNearVec(rec[k].tau, weighted / weight, 1e-9);
-  // One step alone lands elsewhere.
-  const HandStep single = Rk4ByHand(loop, rec[k].t, rec[k].q, rec[k].qdot, o.dt);
-  EXPECT_GT((single.qdot - v).norm(), 1e-6);
+  ASSERT_LT(k + 2, rec.size()) << "every step resolves the law";
+  EXPECT_TRUE(Crosses(rec[k], rec[k + 1]) || Crosses(rec[k + 1], rec[k + 2])) << rec[k].t;
+  HalvedStep halved{rec[k].q, rec[k].qdot, Vec::Zero(2), scale};
+  HalveByHand(loop, rec[k].t, o.dt, 0, halved);
+  EXPECT_GT(halved.pieces, 2);
+  ExpectNearVec(rec[k + 1].q, halved.q, 1e-9);
+  ExpectNearVec(rec[k + 1].qdot, halved.v, 1e-9);
+  ExpectNearVec(rec[k].tau, halved.tau_time / o.dt, 1e-9);
+  // The step taken whole lands elsewhere, by far more than the match above.
+  const HandStep whole = Rk4ByHand(loop, rec[k].t, rec[k].q, rec[k].qdot, o.dt);
+  EXPECT_GT((whole.qdot - halved.v).norm(), 1e-7);
 }
 
 // A switching law (sign) keeps the torque at each step's start: the plant's

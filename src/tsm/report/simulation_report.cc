@@ -22,6 +22,7 @@ nlohmann::json ToJson(const ProblemSpec& spec, const SpecSimulation& sim) {
       {"t_end", sim.result.t_end},
       {"steps", sim.result.steps},
       {"forced_steps", sim.result.forced_steps},
+      {"halved_steps", sim.result.halved_steps},
       {"thresholds",
        {{"q_error", ToJson(sim.thresholds.q_band)},
         {"qdot_error", ToJson(sim.thresholds.qdot_band)},

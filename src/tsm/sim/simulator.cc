@@ -9,6 +9,7 @@
 
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
+#include "tsm/sim/stage_resolution.h"
 
 namespace tsm {
 namespace {
@@ -64,12 +65,25 @@ double UsualStep(const SimulationOptions& o) {
 // generic_rk_algorithm: t + stage.c * dt).
 constexpr double kMidStage = 0.5, kEndStage = 1.0;
 
-// A continuous step across s = 0 is taken again in this many substeps: the
-// reaching instant, where a step that lands far past the surface makes a
-// torque transient of its own size.
-constexpr int kCrossingSubsteps = 16;
+// A continuous step whose stages do not resolve the law
+// (tsm/sim/stage_resolution.h) is taken again as two halves, recursively,
+// down to h / 2^kMaxHalvings.
+constexpr int kMaxHalvings = 5;
+// Halving may spend at most this many extra RK4 steps per step of the run,
+// in all: enough to resolve reaching instants and a stiff sliding phase,
+// while a regime that even the finest pieces do not resolve (chattering,
+// which halving does not cure) runs whole steps once it is spent.
+constexpr std::int64_t kHalvingWorkPerStep = 2;
+// Back-off of halving in a regime that halving does not resolve
+// (HalvingPolicy): after this many failed steps in a row, steps are taken
+// whole for kBackOffSteps, doubling up to kMaxBackOffSteps.
+constexpr int kFailedRun = 50;
+constexpr std::int64_t kBackOffSteps = 10, kMaxBackOffSteps = 640;
 // Steps a joint's s must keep its sign before a crossing counts as reaching.
 constexpr std::int64_t kQuietSteps = 10;
+// The torque scale of that resolution (the largest |τ| so far) is at least
+// this [N·m], so that a loop at rest does not ask for an exact torque.
+constexpr double kTorqueScaleFloor = 1e-3;
 
 // The integrator state [q; q̇] of an n-joint loop: 2n doubles in a buffer
 // of fixed capacity, so a step allocates nothing. odeint sees a resizable
@@ -374,67 +388,111 @@ class Run {
     return Observe(t, x, dxdt, p.u.tau, p.tau, &p.u.s);
   }
 
-  // True when step k took some joint's s (eq. 13) from `s0` to `s1` of the
-  // other sign after kQuietSteps steps on one side: a reaching instant.
-  // Crossings in quick succession are a chattering regime, which substeps
-  // do not resolve; they are only counted.
-  bool ReachesSurface(std::int64_t k, const Vec& s0, const Vec& s1) {
-    bool reaches = false;
-    for (int i = 0; i < n_; ++i) {
-      if ((s0(i) > 0.0 && s1(i) < 0.0) || (s0(i) < 0.0 && s1(i) > 0.0)) {
-        reaches = reaches || k - last_crossing_[i] > kQuietSteps;
-        last_crossing_[i] = k;
-      }
+  // Advances x over [t, t + h] from the law `p` and dx/dt `dxdt` at (t, x),
+  // pooling the torques of the pieces it keeps; a piece whose stages do not
+  // resolve the law is taken again as two halves while `halvings` is below
+  // kMaxHalvings and the run's halving work lasts. False when a piece stayed
+  // unresolved.
+  bool AdvanceResolved(odeint::runge_kutta4<State>& stepper, State& x, double t, double h,
+                       const PointControl& p, const State& dxdt, int halvings) {
+    const State x0 = x;
+    step_mean_.StartPiece(p.u.tau, p.tau);
+    torque_scale_ = std::max(torque_scale_, p.tau.cwiseAbs().maxCoeff());
+    Advance(stepper, x, dxdt, t, h);
+    const bool resolved = step_mean_.PieceResolved(torque_scale_);
+    if (resolved || halvings >= kMaxHalvings || halving_work_left_ < 2) {
+      step_mean_.KeepPiece(h);
+      return resolved;
     }
-    return reaches;
+    x = x0;
+    halving_work_left_ -= 2;  // the piece just taken, and one more
+    const double half = h / 2.0;
+    const bool first = AdvanceResolved(stepper, x, t, half, p, dxdt, halvings + 1);
+    State dxdt_mid(n_);
+    const PointControl mid = ControlAt(t + half, x, dxdt_mid);
+    return AdvanceResolved(stepper, x, t + half, half, mid, dxdt_mid, halvings + 1) && first;
   }
 
-  // The step from (t, x0) again in kCrossingSubsteps RK4 steps, its torque
-  // means pooled; `p`, `dxdt`: the law and dx/dt at (t, x0).
-  void RefineStep(odeint::runge_kutta4<State>& stepper, State& x, const State& x0, double t,
-                  double h, PointControl p, State dxdt) {
-    x = x0;
-    ++result_.refined_steps;
-    const double hs = h / kCrossingSubsteps;
-    step_mean_.Start(p.u.tau, p.tau, 4);
-    for (int j = 0; j < kCrossingSubsteps; ++j) {
-      if (j > 0) {
-        p = ControlAt(t + j * hs, x, dxdt);
-        step_mean_.Continue(p.u.tau, p.tau);
+  // Which steps may be halved. A regime that even the finest pieces leave
+  // unresolved for kFailedRun steps in a row (chattering at every scale,
+  // which halving does not cure) is stepped whole for kBackOffSteps, twice
+  // as long after each further failed step, up to kMaxBackOffSteps; a
+  // resolved step ends the back-off, and so does a reaching instant (a
+  // joint's s across 0 after kQuietSteps on one side), which is taken again.
+  class HalvingPolicy {
+   public:
+    explicit HalvingPolicy(int n) : last_crossing_(n, -kQuietSteps - 1) {}
+    bool Halves(std::int64_t k) const { return k >= whole_until_; }
+    void Record(std::int64_t k, bool resolved) {
+      if (resolved) {
+        failed_ = 0;
+        back_off_ = 0;
+      } else if (++failed_ >= kFailedRun) {
+        back_off_ = std::min(kMaxBackOffSteps, back_off_ == 0 ? kBackOffSteps : 2 * back_off_);
+        whole_until_ = k + 1 + back_off_;
       }
-      Advance(stepper, x, dxdt, t + j * hs, hs);
     }
-  }
+    // True when step k took some joint's s from `s0` to `s1` of the other
+    // sign after kQuietSteps steps on one side.
+    bool Reaches(std::int64_t k, const Vec& s0, const Vec& s1) {
+      bool reaches = false;
+      for (int i = 0; i < s0.size(); ++i) {
+        if ((s0(i) > 0.0 && s1(i) < 0.0) || (s0(i) < 0.0 && s1(i) > 0.0)) {
+          reaches = reaches || k - last_crossing_[i] > kQuietSteps;
+          last_crossing_[i] = k;
+        }
+      }
+      return reaches;
+    }
+    void EndBackOff() {
+      failed_ = 0;
+      back_off_ = 0;
+      whole_until_ = 0;
+    }
+
+   private:
+    std::vector<std::int64_t> last_crossing_;
+    std::int64_t whole_until_ = 0, back_off_ = 0;
+    int failed_ = 0;
+  };
 
   // Under a law continuous in s, each observation of the own plant carries
-  // the torques of the step that follows it averaged with RK4's weights, and
-  // q̈ = Δq̇/h: where the law is too stiff for the step (sig(s)^ρ near
-  // s = 0), the stages straddle the surface and the torque at the step's
-  // start alone is far from the one that moved the state. A step that
-  // crosses the surface is taken again in substeps (the reaching instant).
-  // A switching law's records keep the torque at the step's start (its
-  // switching is what an actuator would see); an engine holds that torque
-  // over its step.
+  // the torques of the step that follows it averaged with RK4's weights (and
+  // over its pieces by duration), and q̈ = Δq̇/h: where the law is too stiff
+  // for the step (sig(s)^ρ near s = 0), the stages straddle the surface and
+  // the torque at the step's start alone is far from the one that moved the
+  // state; such a step is taken again in halves (HalvingPolicy). A switching
+  // law's records keep the torque at the step's start (its switching is what
+  // an actuator would see); an engine holds that torque over its step.
   void RunFixed(State& x) {
     const auto [steps, h] = FixedStepOf(opt_);
     odeint::runge_kutta4<State> stepper;
     const bool averaged = !engine_ && loop_.controller->law().continuous();
-    last_crossing_.assign(n_, -kQuietSteps - 1);
+    step_mean_.stages = averaged ? 4 : 1;
+    halving_work_left_ = averaged ? kHalvingWorkPerStep * steps : 0;
+    HalvingPolicy policy(n_);
     State dxdt(n_), x0(n_), dxdt0(n_);
     PointControl p = ControlAt(0.0, x, dxdt), next;
     for (std::int64_t k = 0; k < steps; ++k) {
       x0 = x;
       dxdt0 = dxdt;
-      step_mean_.Start(p.u.tau, p.tau, /*stages=*/averaged ? 4 : 1);
-      Advance(stepper, x, dxdt, k * h, h);
+      step_mean_.Start(n_);
+      const bool halves = averaged && policy.Halves(k);
+      const int floor = halves ? 0 : kMaxHalvings;
+      bool resolved = AdvanceResolved(stepper, x, k * h, h, p, dxdt0, floor);
       const double t = (k + 1) * h;
       bool healthy = Healthy(x, t);
       if (healthy) next = ControlAt(t, x, dxdt);
-      if (healthy && averaged && ReachesSurface(k, p.u.s, next.u.s)) {
-        RefineStep(stepper, x, x0, k * h, h, p, dxdt0);
+      if (healthy && averaged && policy.Reaches(k, p.u.s, next.u.s) && !halves) {
+        x = x0;
+        step_mean_.Start(n_);
+        policy.EndBackOff();
+        resolved = AdvanceResolved(stepper, x, k * h, h, p, dxdt0, 0);
         healthy = Healthy(x, t, /*count_step=*/false);
         if (healthy) next = ControlAt(t, x, dxdt);
       }
+      if (averaged && policy.Halves(k)) policy.Record(k, resolved);
+      if (step_mean_.step_pieces() > 1) ++result_.halved_steps;
       if (averaged) {  // dxdt0 becomes the step's mean: q̈ = Δq̇/h
         for (int i = 0; i < n_; ++i) dxdt0[n_ + i] = (x[n_ + i] - x0[n_ + i]) / h;
       }
@@ -535,42 +593,62 @@ class Run {
   StepRecord record_;
   SimulationResult result_;
 
-  // The commanded and applied torques of one RK4 step's stages, weighted
-  // 1, 2, 2, 1 (classical RK4); Rhs adds stages 2 to 4.
+  // The commanded and applied torques of one RK4 step: each piece's stages
+  // (Rhs adds stages 2 to 4), and the mean over the pieces kept, each
+  // weighted 1, 2, 2, 1 (classical RK4) and by its duration.
   struct StepMean {
-    Vec cmd, tau;
-    int stage = 0, stages = 0;
-    double weight = 0.0;
-    void Start(const Vec& c, const Vec& t, int n_stages) {
-      Assign(cmd, c);
-      Assign(tau, t);
-      stage = 1;
-      stages = n_stages;
-      weight = 1.0;
+    Vec cmd, tau;  ///< the step's means, after Finish
+    std::array<Vec, 4> stage_cmd, stage_tau;
+    int stage = 0, stages = 1;  ///< stages: 4 when averaged, 1 (the start) when not
+    void Start(int n) {
+      cmd_sum_.setZero(n);
+      tau_sum_.setZero(n);
+      duration_ = 0.0;
+      step_pieces_ = 0;
     }
-    // The first stage of a further step pooled into the same mean.
-    void Continue(const Vec& c, const Vec& t) {
-      cmd += c;
-      tau += t;
-      weight += 1.0;
+    void StartPiece(const Vec& c, const Vec& t) {
+      Assign(stage_cmd[0], c);
+      Assign(stage_tau[0], t);
       stage = 1;
     }
     void Add(const Vec& c, const Vec& t) {
       if (stage == 0 || stage >= stages) return;  // not in a fixed RK4 step
-      const double w = stage == 3 ? 1.0 : 2.0;
-      cmd += w * c;
-      tau += w * t;
-      weight += w;
+      Assign(stage_cmd[stage], c);
+      Assign(stage_tau[stage], t);
       ++stage;
     }
-    void Finish() {
-      cmd /= weight;
-      tau /= weight;
+    bool PieceResolved(double scale) const {
+      return stages == 1 || StagesResolve(stage_tau, scale);
+    }
+    void KeepPiece(double h) {
+      Assign(cmd, Mean(stage_cmd));
+      Assign(tau, Mean(stage_tau));
+      cmd_sum_ += h * cmd;
+      tau_sum_ += h * tau;
+      duration_ += h;
+      ++step_pieces_;
       stage = 0;
     }
+    // The means over the pieces kept; a step kept whole is its own mean.
+    int step_pieces() const { return step_pieces_; }
+    void Finish() {
+      if (step_pieces_ == 1) return;
+      Assign(cmd, cmd_sum_ / duration_);
+      Assign(tau, tau_sum_ / duration_);
+    }
+
+   private:
+    Vec Mean(const std::array<Vec, 4>& v) const {
+      if (stages == 1) return v[0];
+      return (v[0] + 2.0 * (v[1] + v[2]) + v[3]) / 6.0;
+    }
+    Vec cmd_sum_, tau_sum_;
+    double duration_ = 0.0;
+    int step_pieces_ = 0;
   };
   StepMean step_mean_;
-  std::vector<std::int64_t> last_crossing_;  ///< per joint: the last step across s = 0
+  std::int64_t halving_work_left_ = 0;  ///< RK4 steps halving may still spend
+  double torque_scale_ = kTorqueScaleFloor;  ///< the largest |τ| at a piece's start so far
 };
 
 }  // namespace

@@ -10,12 +10,15 @@
 //
 // What a record's torque is: in the continuous fixed-step path under a law
 // continuous in s, the mean of the RK4 step that starts at it (weights 1, 2,
-// 2, 1), with q̈ = Δq̇/h, and a step across s = 0 is taken in substeps —
-// where the law is too stiff for the step the stages straddle s = 0 and the
-// torque at the step's start alone misstates the applied one (README,
-// "Which torque a continuous run records"). A switching law (sign), dopri5
-// and sampled runs record the law's torque at each step point, an engine
-// the torque it holds.
+// 2, 1), with q̈ = Δq̇/h. A step whose four stages do not resolve the law
+// (tsm/sim/stage_resolution.h: where sig(s)^ρ is too stiff for the step,
+// at a reaching instant or in a stiff sliding phase, they straddle the
+// surface) is taken again as two halves, recursively, down to h/32, within
+// a work budget of two extra RK4 steps per step of the run; a regime that
+// even h/32 does not resolve for 50 steps running is stepped whole for a
+// while (README, "Which torque a continuous run records"). A switching law
+// (sign), dopri5 and sampled runs record the law's torque at each step
+// point, an engine the torque it holds.
 //
 // With a plant engine in the loop (ClosedLoop::engine), the fixed-step
 // continuous and the sampled paths advance the plant with the engine
@@ -45,7 +48,7 @@ struct SimulationResult {
   double t_end = 0.0;              ///< last observed instant [s]
   std::int64_t steps = 0;          ///< accepted integration steps
   std::int64_t forced_steps = 0;   ///< dopri5 steps taken at the floor min_step
-  std::int64_t refined_steps = 0;  ///< continuous RK4 steps retaken in substeps (reaching s = 0)
+  std::int64_t halved_steps = 0;  ///< continuous RK4 steps taken again in halves
   bool ok() const { return status == SimulationStatus::kOk; }
 };
 

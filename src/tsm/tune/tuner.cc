@@ -155,9 +155,12 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
     r.stages.push_back(RunEvolutionStage(ev, x, o.global_evaluations, o.seed, es, o.population));
   }
   if (!ev.best().empty() && !ev.Stopped()) {
+    // Full runs from here: COBYLA models the objective and constraints it
+    // is given, and a cut-off run's are bounds, not values; Ceres
+    // differentiates.
+    ev.set_cutoff(CutoffMode::kNone);
     if (o.local_evaluations > 0) r.stages.push_back(RunNloptLocal(ev, x, o.local_evaluations));
     const std::vector<double> before = x;
-    ev.set_cutoff(CutoffMode::kNone);  // Ceres differentiates: full runs only
     if (o.ceres_iterations > 0 && !ev.Stopped()) {
       r.stages.push_back(RunCeresStage(ev, x, o.ceres_iterations));
       if (r.stages.back().improved) r.ceres_changes = DescribeChanges(param, before, x);
