@@ -74,13 +74,6 @@ constexpr int kMaxHalvings = 5;
 // while a regime that even the finest pieces do not resolve (chattering,
 // which halving does not cure) runs whole steps once it is spent.
 constexpr std::int64_t kHalvingWorkPerStep = 2;
-// Back-off of halving in a regime that halving does not resolve
-// (HalvingPolicy): after this many failed steps in a row, steps are taken
-// whole for kBackOffSteps, doubling up to kMaxBackOffSteps.
-constexpr int kFailedRun = 50;
-constexpr std::int64_t kBackOffSteps = 10, kMaxBackOffSteps = 640;
-// Steps a joint's s must keep its sign before a crossing counts as reaching.
-constexpr std::int64_t kQuietSteps = 10;
 // The torque scale of that resolution (the largest |τ| so far) is at least
 // this [N·m], so that a loop at rest does not ask for an exact torque.
 constexpr double kTorqueScaleFloor = 1e-3;
@@ -391,77 +384,33 @@ class Run {
   // Advances x over [t, t + h] from the law `p` and dx/dt `dxdt` at (t, x),
   // pooling the torques of the pieces it keeps; a piece whose stages do not
   // resolve the law is taken again as two halves while `halvings` is below
-  // kMaxHalvings and the run's halving work lasts. False when a piece stayed
-  // unresolved.
-  bool AdvanceResolved(odeint::runge_kutta4<State>& stepper, State& x, double t, double h,
+  // kMaxHalvings and the run's halving work lasts.
+  void AdvanceResolved(odeint::runge_kutta4<State>& stepper, State& x, double t, double h,
                        const PointControl& p, const State& dxdt, int halvings) {
     const State x0 = x;
     step_mean_.StartPiece(p.u.tau, p.tau);
     torque_scale_ = std::max(torque_scale_, p.tau.cwiseAbs().maxCoeff());
     Advance(stepper, x, dxdt, t, h);
-    const bool resolved = step_mean_.PieceResolved(torque_scale_);
-    if (resolved || halvings >= kMaxHalvings || halving_work_left_ < 2) {
+    if (halvings >= kMaxHalvings || halving_work_left_ < 2 ||
+        step_mean_.PieceResolved(torque_scale_)) {
       step_mean_.KeepPiece(h);
-      return resolved;
+      return;
     }
     x = x0;
     halving_work_left_ -= 2;  // the piece just taken, and one more
     const double half = h / 2.0;
-    const bool first = AdvanceResolved(stepper, x, t, half, p, dxdt, halvings + 1);
+    AdvanceResolved(stepper, x, t, half, p, dxdt, halvings + 1);
     State dxdt_mid(n_);
     const PointControl mid = ControlAt(t + half, x, dxdt_mid);
-    return AdvanceResolved(stepper, x, t + half, half, mid, dxdt_mid, halvings + 1) && first;
+    AdvanceResolved(stepper, x, t + half, half, mid, dxdt_mid, halvings + 1);
   }
-
-  // Which steps may be halved. A regime that even the finest pieces leave
-  // unresolved for kFailedRun steps in a row (chattering at every scale,
-  // which halving does not cure) is stepped whole for kBackOffSteps, twice
-  // as long after each further failed step, up to kMaxBackOffSteps; a
-  // resolved step ends the back-off, and so does a reaching instant (a
-  // joint's s across 0 after kQuietSteps on one side), which is taken again.
-  class HalvingPolicy {
-   public:
-    explicit HalvingPolicy(int n) : last_crossing_(n, -kQuietSteps - 1) {}
-    bool Halves(std::int64_t k) const { return k >= whole_until_; }
-    void Record(std::int64_t k, bool resolved) {
-      if (resolved) {
-        failed_ = 0;
-        back_off_ = 0;
-      } else if (++failed_ >= kFailedRun) {
-        back_off_ = std::min(kMaxBackOffSteps, back_off_ == 0 ? kBackOffSteps : 2 * back_off_);
-        whole_until_ = k + 1 + back_off_;
-      }
-    }
-    // True when step k took some joint's s from `s0` to `s1` of the other
-    // sign after kQuietSteps steps on one side.
-    bool Reaches(std::int64_t k, const Vec& s0, const Vec& s1) {
-      bool reaches = false;
-      for (int i = 0; i < s0.size(); ++i) {
-        if ((s0(i) > 0.0 && s1(i) < 0.0) || (s0(i) < 0.0 && s1(i) > 0.0)) {
-          reaches = reaches || k - last_crossing_[i] > kQuietSteps;
-          last_crossing_[i] = k;
-        }
-      }
-      return reaches;
-    }
-    void EndBackOff() {
-      failed_ = 0;
-      back_off_ = 0;
-      whole_until_ = 0;
-    }
-
-   private:
-    std::vector<std::int64_t> last_crossing_;
-    std::int64_t whole_until_ = 0, back_off_ = 0;
-    int failed_ = 0;
-  };
 
   // Under a law continuous in s, each observation of the own plant carries
   // the torques of the step that follows it averaged with RK4's weights (and
   // over its pieces by duration), and q̈ = Δq̇/h: where the law is too stiff
   // for the step (sig(s)^ρ near s = 0), the stages straddle the surface and
   // the torque at the step's start alone is far from the one that moved the
-  // state; such a step is taken again in halves (HalvingPolicy). A switching
+  // state; such a step is taken again in halves (AdvanceResolved). A switching
   // law's records keep the torque at the step's start (its switching is what
   // an actuator would see); an engine holds that torque over its step.
   void RunFixed(State& x) {
@@ -470,28 +419,16 @@ class Run {
     const bool averaged = !engine_ && loop_.controller->law().continuous();
     step_mean_.stages = averaged ? 4 : 1;
     halving_work_left_ = averaged ? kHalvingWorkPerStep * steps : 0;
-    HalvingPolicy policy(n_);
     State dxdt(n_), x0(n_), dxdt0(n_);
     PointControl p = ControlAt(0.0, x, dxdt), next;
     for (std::int64_t k = 0; k < steps; ++k) {
       x0 = x;
       dxdt0 = dxdt;
       step_mean_.Start(n_);
-      const bool halves = averaged && policy.Halves(k);
-      const int floor = halves ? 0 : kMaxHalvings;
-      bool resolved = AdvanceResolved(stepper, x, k * h, h, p, dxdt0, floor);
+      AdvanceResolved(stepper, x, k * h, h, p, dxdt0, 0);
       const double t = (k + 1) * h;
-      bool healthy = Healthy(x, t);
+      const bool healthy = Healthy(x, t);
       if (healthy) next = ControlAt(t, x, dxdt);
-      if (healthy && averaged && policy.Reaches(k, p.u.s, next.u.s) && !halves) {
-        x = x0;
-        step_mean_.Start(n_);
-        policy.EndBackOff();
-        resolved = AdvanceResolved(stepper, x, k * h, h, p, dxdt0, 0);
-        healthy = Healthy(x, t, /*count_step=*/false);
-        if (healthy) next = ControlAt(t, x, dxdt);
-      }
-      if (averaged && policy.Halves(k)) policy.Record(k, resolved);
       if (step_mean_.step_pieces() > 1) ++result_.halved_steps;
       if (averaged) {  // dxdt0 becomes the step's mean: q̈ = Δq̇/h
         for (int i = 0; i < n_; ++i) dxdt0[n_ + i] = (x[n_ + i] - x0[n_ + i]) / h;

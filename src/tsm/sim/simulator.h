@@ -14,9 +14,8 @@
 // (tsm/sim/stage_resolution.h: where sig(s)^ρ is too stiff for the step,
 // at a reaching instant or in a stiff sliding phase, they straddle the
 // surface) is taken again as two halves, recursively, down to h/32, within
-// a work budget of two extra RK4 steps per step of the run; a regime that
-// even h/32 does not resolve for 50 steps running is stepped whole for a
-// while (README, "Which torque a continuous run records"). A switching law
+// a work budget of two extra RK4 steps per step of the run (README, "Which
+// torque a continuous run records"). A switching law
 // (sign), dopri5 and sampled runs record the law's torque at each step
 // point, an engine the torque it holds.
 //

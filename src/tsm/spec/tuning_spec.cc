@@ -212,6 +212,7 @@ const std::vector<std::string>& TuningKeys() {
                                                  "bound_coordinates",
                                                  "global_evaluations",
                                                  "local_evaluations",
+                                                 "polish_evaluations",
                                                  "ceres_iterations",
                                                  "time_budget_s",
                                                  "search_dt"};
@@ -271,6 +272,9 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   o.local_evaluations = static_cast<int>(node.Has("local_evaluations")
                                              ? node.At("local_evaluations").Integer(0, 1000000)
                                              : o.local_evaluations);
+  o.polish_evaluations = static_cast<int>(node.Has("polish_evaluations")
+                                              ? node.At("polish_evaluations").Integer(0, 1000000)
+                                              : o.polish_evaluations);
   o.ceres_iterations =
       static_cast<int>(node.Has("ceres_iterations") ? node.At("ceres_iterations").Integer(0, 1000)
                                                     : o.ceres_iterations);
@@ -300,6 +304,7 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   echo["bound_coordinates"] = o.bound_coordinates;
   echo["global_evaluations"] = o.global_evaluations;
   echo["local_evaluations"] = o.local_evaluations;
+  echo["polish_evaluations"] = o.polish_evaluations;
   echo["ceres_iterations"] = o.ceres_iterations;
   echo["time_budget_s"] = o.time_budget_s;
   echo["search_dt"] = search_dt;

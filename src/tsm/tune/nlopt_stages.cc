@@ -50,7 +50,8 @@ std::string ResultName(nlopt::result r) {
 }
 
 StageReport Run(Evaluator& ev, std::vector<double>& x, int max_evaluations, nlopt::algorithm alg,
-                const char* name, const char* alg_name, std::uint64_t seed) {
+                const char* name, const char* alg_name, std::uint64_t seed,
+                double initial_step = 0.0) {
   const StageScope scope(ev);
   StageReport r;
   r.name = name;
@@ -69,7 +70,7 @@ StageReport Run(Evaluator& ev, std::vector<double>& x, int max_evaluations, nlop
       nlopt::srand(seed);
       opt.set_population(std::max(16u, 4 * m + 8));
     } else {
-      opt.set_initial_step(std::vector<double>(m, 0.05));
+      opt.set_initial_step(std::vector<double>(m, initial_step));
       opt.set_xtol_rel(1e-4);
     }
     double f = 0.0;
@@ -94,8 +95,9 @@ StageReport RunNloptGlobal(Evaluator& evaluator, std::vector<double>& x, int max
   return Run(evaluator, x, max_evaluations, nlopt::GN_ISRES, "nlopt-global", "GN_ISRES", seed);
 }
 
-StageReport RunNloptLocal(Evaluator& evaluator, std::vector<double>& x, int max_evaluations) {
-  return Run(evaluator, x, max_evaluations, nlopt::LN_COBYLA, "nlopt-local", "LN_COBYLA", 0);
+StageReport RunNloptLocal(Evaluator& evaluator, std::vector<double>& x, int max_evaluations,
+                          const char* name, double initial_step) {
+  return Run(evaluator, x, max_evaluations, nlopt::LN_COBYLA, name, "LN_COBYLA", 0, initial_step);
 }
 
 }  // namespace tsm

@@ -15,6 +15,8 @@ namespace tsm {
 /// `x` is the start point (in [0, 1]^m); on return, the stage's best point.
 StageReport RunNloptGlobal(Evaluator& evaluator, std::vector<double>& x, int max_evaluations,
                            std::uint64_t seed);
-StageReport RunNloptLocal(Evaluator& evaluator, std::vector<double>& x, int max_evaluations);
+/// `initial_step`: COBYLA's first step, as a fraction of the unit box.
+StageReport RunNloptLocal(Evaluator& evaluator, std::vector<double>& x, int max_evaluations,
+                          const char* name = "nlopt-local", double initial_step = 0.05);
 
 }  // namespace tsm

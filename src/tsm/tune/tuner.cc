@@ -13,11 +13,19 @@
 namespace tsm {
 namespace {
 
-// Verifies the candidates in `ev.best()` in order; the first that meets every
-// constraint at both verification steps wins.
-bool Verify(const TuningProblem& problem, const TuningOptions& o, const Evaluator& ev,
+// The polish's first COBYLA step (of the unit box): it starts at an optimum
+// of a nearby problem.
+constexpr double kPolishStep = 0.02;
+// Evaluations the polish's evaluator allows beyond its stage's budget.
+constexpr int kPolishSlack = 10;
+
+using Candidates = std::vector<std::pair<std::vector<double>, Evaluation>>;
+
+// Verifies `candidates` in order; the first that meets every constraint at
+// both verification steps wins.
+bool Verify(const TuningProblem& problem, const TuningOptions& o, const Candidates& candidates,
             TuningResult& r) {
-  for (const auto& [x, e] : ev.best()) {
+  for (const auto& [x, e] : candidates) {
     std::vector<Verification> v;
     bool ok = true;
     for (const SimulationOptions* opt : {&o.verify, &o.verify_fine}) {
@@ -73,6 +81,28 @@ Parameterization MakeParameterization(const TuningProblem& problem, const Tuning
                       problem.specs.q_error(j), problem.specs.qdot_error(j)});
   }
   return Parameterization(*problem.law, box, problem.dof(), o.shared_gains, std::move(bounds));
+}
+
+// COBYLA at the verification step from the search's best `x`, on full runs
+// with a small first step; its best candidates go before the search's.
+void Polish(const TuningProblem& problem, const TuningOptions& o, const Parameterization& param,
+            const Evaluator& search, std::vector<double>& x, TuningResult& r,
+            Candidates& candidates) {
+  TuningProblem fine = problem;
+  fine.simulation = o.verify;
+  const TuningProblem polish_problem = SearchProblem(fine);
+  double spent = 0.0;
+  for (const StageReport& s : r.stages) spent += s.seconds;
+  TuningEvaluator ev(polish_problem, param, o.polish_evaluations + kPolishSlack,
+                     std::max(0.0, o.time_budget_s - spent));
+  ev.set_stop(o.stop);
+  if (o.progress) {
+    const int before = search.evaluations(), cap = search.max_evaluations();
+    ev.set_progress([&o, before, cap](int n, int max) { o.progress(before + n, cap + max); });
+  }
+  r.stages.push_back(RunNloptLocal(ev, x, o.polish_evaluations, "polish", kPolishStep));
+  r.evaluations += ev.evaluations();
+  candidates.insert(candidates.begin(), ev.best().begin(), ev.best().end());
 }
 
 }  // namespace
@@ -146,7 +176,10 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
 
   ev.set_cutoff(o.early_stop ? CutoffMode::kLosers : CutoffMode::kNone);
   ev.set_stop(o.stop);
-  ev.set_progress(o.progress);
+  const int polish_cap = o.polish_evaluations > 0 ? o.polish_evaluations + kPolishSlack : 0;
+  if (o.progress) {
+    ev.set_progress([&o, polish_cap](int n, int max) { o.progress(n, max + polish_cap); });
+  }
   if (o.global_method == GlobalMethod::kIsres) {
     r.stages.push_back(RunNloptGlobal(ev, x, o.global_evaluations, o.seed));
   } else {
@@ -167,21 +200,27 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
     }
   }
   r.evaluations = ev.evaluations();
+  Candidates candidates = ev.best();
+  if (o.polish_evaluations > 0 && !candidates.empty() && !ev.Stopped()) {
+    x = candidates.front().first;
+    Polish(problem, o, param, ev, x, r, candidates);
+  }
   if (ev.Stopped()) {
     r.status = TuningStatus::kInterrupted;
-    r.message = "interrupted after " + std::to_string(ev.evaluations()) + " simulated candidates";
+    r.message = "interrupted after " + std::to_string(r.evaluations) + " simulated candidates";
     return r;
   }
-  if (o.progress) o.progress(ev.max_evaluations(), ev.max_evaluations());  // stages ended early
-  if (ev.best().empty()) {
+  const int cap = ev.max_evaluations() + polish_cap;
+  if (o.progress) o.progress(cap, cap);  // stages ended early
+  if (candidates.empty()) {
     r.status = TuningStatus::kNoFeasibleCandidate;
     r.message = "the search found no gains meeting every constraint on every scenario (" +
-                std::to_string(ev.evaluations()) +
+                std::to_string(r.evaluations) +
                 " simulated candidates); widen the box, relax "
                 "the specs or raise the evaluation budget";
     return r;
   }
-  if (!Verify(problem, o, ev, r)) {
+  if (!Verify(problem, o, candidates, r)) {
     r.status = TuningStatus::kVerificationFailed;
     r.message =
         "the best candidates meet the constraints at the search step but not at the "

@@ -43,6 +43,9 @@ struct TuningOptions {
   int global_evaluations = 200;  ///< simulated evaluations of the global stage
   int population = 0;            ///< first population of cmaes/xnes (0: 4 + ⌊3 ln m⌋)
   int local_evaluations = 60;    ///< for LN_COBYLA
+  /// LN_COBYLA again at the verification step (`verify`), from the search's
+  /// best: the search step's optimum is not quite the spec step's.
+  int polish_evaluations = 0;
   int ceres_iterations = 2;
   double time_budget_s =
       300.0;  ///< wall-clock cap for all stages (binding makes results timing-dependent)
