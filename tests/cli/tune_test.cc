@@ -16,6 +16,7 @@ nlohmann::json SmallTuneSpec() {
   j["tuning"]["global_evaluations"] = 12;
   j["tuning"]["local_evaluations"] = 4;
   j["tuning"]["ceres_iterations"] = 1;
+  j["tuning"]["polish_evaluations"] = 2;
   return j;
 }
 
@@ -31,7 +32,7 @@ TEST(Tune, WritesGainsFileThatFeedsBackIntoSimulateAndAnalyze) {
                           "optimiser", "seed"}) {
     EXPECT_TRUE(g.contains(key)) << key;
   }
-  EXPECT_EQ(g["optimiser"]["stages"].size(), 3u);
+  EXPECT_EQ(g["optimiser"]["stages"].size(), 4u);  // global, local, Ceres, polish
   EXPECT_EQ(g["gains"]["k1"].size(), 2u);
   for (const auto& v : g["verification"]) EXPECT_TRUE(v["meets_specs"].get<bool>()) << v.dump();
   EXPECT_TRUE(LacksTemporaryFiles(dir));

@@ -692,8 +692,10 @@ HandStep Rk4ByHand(const ClosedLoop& loop, double t, const Vec& q, const Vec& v,
   const Vec q4 = q + h * v3, v4 = v + h * a3;
   const Vec tau4 = applied(t + h, q4, v4), a4 = loop.PlantAcceleration(t + h, q4, v4, tau4);
   return {q + h / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4),
-          v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4), tau1 + 2.0 * tau2 + 2.0 * tau3 + tau4,
-          6.0, {tau1, tau2, tau3, tau4}};
+          v + h / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4),
+          tau1 + 2.0 * tau2 + 2.0 * tau3 + tau4,
+          6.0,
+          {tau1, tau2, tau3, tau4}};
 }
 
 void ExpectNearVec(const Vec& a, const Vec& b, double rel) {

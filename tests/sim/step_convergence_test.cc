@@ -112,23 +112,23 @@ TEST(StepConvergenceTest, ContinuousImplementation) {
   PrintTable(s);
   ExpectTimesAndFinalErrorsConverge(s);
   const JointMetrics *a = s.coarse.metrics.data(), *b = s.fine.metrics.data();
-  // Joint 1's peak is |τ(0)| (paper_fig4_test): step-independent.
-  EXPECT_LE(Rel(a[0].peak_torque, b[0].peak_torque), 1e-3);
+  // Joint 1's peak is |τ(0)| (paper_fig4_test): step-independent. Joint 2's
+  // is at the reaching instant, whose steps are halved until their stages
+  // resolve the law: measured 1.9e-5 per halving (0.7 % with whole steps).
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LE(Rel(a[i].peak_torque, b[i].peak_torque), 1e-3) << "joint " << i + 1;
+  }
   // The final window is on the smooth part of the run: both converge.
   for (int i = 0; i < 2; ++i) {
     EXPECT_LE(Rel(a[i].chattering_index, b[i].chattering_index), 1e-3) << "joint " << i + 1;
     EXPECT_LE(Rel(a[i].tau_hf_rms, b[i].tau_hf_rms), 1e-3) << "joint " << i + 1;
   }
-  // RMS of the step-mean torque: measured 1.5e-4 / 3.1e-5 per halving.
+  // RMS of the step-mean torque: measured 2.4e-4 / 4.5e-5 per halving.
   for (int i = 0; i < 2; ++i) {
     EXPECT_LE(Rel(a[i].rms_torque, b[i].rms_torque), 1e-3) << "joint " << i + 1;
   }
-  // NOT converged at the 0.1 % level (measured 0.7 % per halving); bounded
-  // so that a regression that makes it worse still fails.
-  EXPECT_LE(Rel(a[1].peak_torque, b[1].peak_torque), 0.02);
   std::printf(
-      "[continuous rk4] NOT converged at 0.1 %%: peak_torque (joint 2, at the reaching instant), "
-      "torque_total_variation (grows with 1/dt)\n");
+      "[continuous rk4] NOT converged at 0.1 %%: torque_total_variation (grows with 1/dt)\n");
 }
 
 TEST(StepConvergenceTest, SampledImplementation) {

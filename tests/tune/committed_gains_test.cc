@@ -61,21 +61,26 @@ double CheckBestKnown(const char* spec_path, const char* gains_path) {
   return recorded;
 }
 
+// The 2 % band of a task, on a recorded result: the worst of seeds 0…9
+// under the spec's own configuration (reports/tuner/sweeps/*.default.tsv)
+// still reproduces its objective and lies within 2 % of the best known.
+void ExpectWorstSeedWithinTwoPercent(const char* spec_path, const char* best_path,
+                                     const char* worst_path) {
+  const double best = CheckBestKnown(spec_path, best_path);
+  const double worst = CheckBestKnown(spec_path, worst_path);
+  EXPECT_GE(worst, best);
+  EXPECT_LE(worst, 1.02 * best);
+}
+
 TEST(CommittedGainsTest, BestKnownOfThePaperTask) {
   CheckBestKnown("problems/yu2005_fig4_tune.json",
                  "reports/tuner/yu2005_fig4_tune.best_known.gains.json");
 }
 
-// The 2 % band of the planar task, on a recorded result: the worst of seeds
-// 0…9 under the spec's own configuration (reports/tuner/sweeps/planar.default.tsv)
-// still reproduces its objective and lies within 2 % of the best known.
 TEST(CommittedGainsTest, PlanarTaskWorstSeedIsWithinTwoPercentOfTheBestKnown) {
-  const double best = CheckBestKnown("problems/planar_2r_tune.json",
-                                     "reports/tuner/planar_2r_tune.best_known.gains.json");
-  const double worst = CheckBestKnown("problems/planar_2r_tune.json",
-                                      "reports/tuner/planar_2r_tune.worst_seed.gains.json");
-  EXPECT_GE(worst, best);
-  EXPECT_LE(worst, 1.02 * best);
+  ExpectWorstSeedWithinTwoPercent("problems/planar_2r_tune.json",
+                                  "reports/tuner/planar_2r_tune.best_known.gains.json",
+                                  "reports/tuner/planar_2r_tune.worst_seed.gains.json");
 }
 
 }  // namespace

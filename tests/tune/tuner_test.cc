@@ -23,6 +23,7 @@ TuningSetup SmallSetup(int threads) {
   s.options.global_evaluations = 20;
   s.options.local_evaluations = 8;
   s.options.ceres_iterations = 1;
+  s.options.polish_evaluations = 2;
   return s;
 }
 
@@ -101,10 +102,16 @@ TEST(TunerTest, TunedGainsMeetEverySpecAtAFinerStep) {
   for (const ScenarioOutcome& sc : e.scenarios) EXPECT_TRUE(sc.meets_specs) << sc.scenario;
   const Evaluation paper = s.problem.Evaluate(*s.options.start, &finer);
   EXPECT_LT(e.objective, paper.objective);  // the full budget's margin: gains_file_test.cc
-  ASSERT_EQ(r.stages.size(), 3u);
+  ASSERT_EQ(r.stages.size(), 4u);
   EXPECT_EQ(r.stages[0].name, "nlopt-global");
   EXPECT_EQ(r.stages[1].name, "nlopt-local");
   EXPECT_EQ(r.stages[2].name, "ceres");
+  EXPECT_EQ(r.stages[3].name, "polish");
+  EXPECT_EQ(r.stages[3].evaluations, 2);
+  // Every candidate is counted once: the search's cap and the polish's.
+  int counted = 0;
+  for (const StageReport& st : r.stages) counted += st.evaluations;
+  EXPECT_EQ(r.evaluations, counted);
 }
 
 TEST(TunerTest, InfeasibleTaskStopsBeforeAnySimulation) {

@@ -434,6 +434,8 @@ class Run {
         for (int i = 0; i < n_; ++i) dxdt0[n_ + i] = (x[n_ + i] - x0[n_ + i]) / h;
       }
       step_mean_.Finish();
+      // A mean of saturated pieces may round past the limit by an ulp.
+      Assign(step_mean_.tau, loop_.torque_limit.Apply(step_mean_.tau));
       // A failed step still shows the instant it started from.
       if (!Observe(k * h, x0, dxdt0, step_mean_.cmd, step_mean_.tau, &p.u.s) || !healthy) {
         return;
@@ -584,7 +586,7 @@ class Run {
     int step_pieces_ = 0;
   };
   StepMean step_mean_;
-  std::int64_t halving_work_left_ = 0;  ///< RK4 steps halving may still spend
+  std::int64_t halving_work_left_ = 0;       ///< RK4 steps halving may still spend
   double torque_scale_ = kTorqueScaleFloor;  ///< the largest |τ| at a piece's start so far
 };
 

@@ -43,10 +43,10 @@ enum class SimulationStatus {
 
 struct SimulationResult {
   SimulationStatus status = SimulationStatus::kOk;
-  std::string message;             ///< empty when ok
-  double t_end = 0.0;              ///< last observed instant [s]
-  std::int64_t steps = 0;          ///< accepted integration steps
-  std::int64_t forced_steps = 0;   ///< dopri5 steps taken at the floor min_step
+  std::string message;            ///< empty when ok
+  double t_end = 0.0;             ///< last observed instant [s]
+  std::int64_t steps = 0;         ///< accepted integration steps
+  std::int64_t forced_steps = 0;  ///< dopri5 steps taken at the floor min_step
   std::int64_t halved_steps = 0;  ///< continuous RK4 steps taken again in halves
   bool ok() const { return status == SimulationStatus::kOk; }
 };

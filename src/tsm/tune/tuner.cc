@@ -16,6 +16,9 @@ namespace {
 // The polish's first COBYLA step (of the unit box): it starts at an optimum
 // of a nearby problem.
 constexpr double kPolishStep = 0.02;
+// How much tighter the search holds the simulated limits than the
+// verification (SearchProblem).
+constexpr double kSearchMargin = 1e-3;
 // Evaluations the polish's evaluator allows beyond its stage's budget.
 constexpr int kPolishSlack = 10;
 
@@ -59,9 +62,16 @@ std::vector<std::string> DescribeChanges(const Parameterization& param,
 
 // The problem the stages search: `problem` with its reference tabulated at
 // the instants of the search's simulations (the same for every candidate
-// and scenario), which changes no result.
+// and scenario), which changes no result, and its simulated limits (settle
+// deadline, peak torque, chattering budget) kSearchMargin tighter: an
+// optimum sits on such a limit, which the verification's two steps place a
+// little differently.
 TuningProblem SearchProblem(const TuningProblem& problem) {
   TuningProblem search = problem;
+  AccuracySpecs& specs = search.specs;
+  if (specs.settle_deadline) *specs.settle_deadline *= 1.0 - kSearchMargin;
+  if (specs.peak_torque_limit) *specs.peak_torque_limit *= 1.0 - kSearchMargin;
+  if (specs.chattering_budget) *specs.chattering_budget *= 1.0 - kSearchMargin;
   const TimeGrid grid = ReferenceInstants(problem.simulation);
   if (!grid.instants.empty()) {
     search.reference =
