@@ -294,9 +294,9 @@ class Run {
     }
   }
 
-  // Checks the state after a step (counted unless it is one taken again);
-  // false (and a status) when the run must end.
-  bool Healthy(const State& x, double t, bool count_step = true) {
+  // Checks the state after a step, and counts the step; false (and a
+  // status) when the run must end.
+  bool Healthy(const State& x, double t) {
     double largest = 0.0;
     for (double v : x) {
       if (!std::isfinite(v)) return Fail(SimulationStatus::kNonFinite, t, "non-finite state");
@@ -307,7 +307,7 @@ class Run {
                   "|state| = " + FormatValue(largest) + " exceeds divergence_limit " +
                       FormatValue(opt_.divergence_limit));
     }
-    if (count_step && ++result_.steps > opt_.max_steps) {
+    if (++result_.steps > opt_.max_steps) {
       return Fail(SimulationStatus::kStepLimit, t, "more than max_steps integration steps");
     }
     return true;
