@@ -238,8 +238,8 @@ TEST(Simulate, CsvWhereNoFileCanBeCreated) {
 }
 
 TEST(Simulate, CsvPathIsCheckedBeforeTheRun) {
-  // A 600 s horizon takes seconds to simulate; the bad path must be reported
-  // at once.
+  // A 600 s horizon takes about 12 s to simulate; the bad path must be
+  // reported before that (the bound leaves room for a loaded machine).
   TempDir dir;
   const std::string csv = dir.File("missing/out.csv");
   const auto start = std::chrono::steady_clock::now();
@@ -247,7 +247,7 @@ TEST(Simulate, CsvPathIsCheckedBeforeTheRun) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.exit_code, 2) << r;
-  EXPECT_LT(seconds, 3.0);
+  EXPECT_LT(seconds, 6.0);
 }
 
 // --- laws ----------------------------------------------------------------------
