@@ -14,6 +14,7 @@ nlohmann::json SmallTuneSpec() {
   std::ifstream in("problems/yu2005_fig4_tune.json");
   nlohmann::json j = nlohmann::json::parse(in);
   j["tuning"]["global_evaluations"] = 12;
+  j["tuning"]["starts"] = 1;
   j["tuning"]["local_evaluations"] = 4;
   j["tuning"]["ceres_iterations"] = 1;
   j["tuning"]["polish_evaluations"] = 2;
@@ -100,6 +101,8 @@ TEST(Tune, BadTuningOverridesAreBadInput) {
                {"global_method", "expected KEY=VALUE"},
                {"global_method=cma", "/tuning/global_method"},
                {"population=3", "/tuning/population"},
+               {"starts=0", "/tuning/starts"},
+               {"starts=13", "at most global_evaluations (12) starts"},
                {"early_stop=yes", "/tuning/early_stop"}};
   for (const auto& c : cases) {
     const RunResult r = RunTsmTune({spec, "-o", gains, "--tuning", c.assignment});

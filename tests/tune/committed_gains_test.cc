@@ -35,7 +35,7 @@ void CheckCommitted(const char* spec_path, const char* gains_path, double max_ra
 }
 
 TEST(CommittedGainsTest, PaperTaskContinuous) {
-  // Peak torque 354.0 N·m against the paper's 1894 N·m (README, "Tuning").
+  // Peak torque 351.8 N·m against the paper's 1894 N·m (README, "Tuning").
   CheckCommitted("problems/yu2005_fig4_tune.json",
                  "reports/yu2005_tune/yu2005_fig4_tune.gains.json", 0.3);
 }
@@ -75,6 +75,12 @@ void ExpectWorstSeedWithinTwoPercent(const char* spec_path, const char* best_pat
 TEST(CommittedGainsTest, BestKnownOfThePaperTask) {
   CheckBestKnown("problems/yu2005_fig4_tune.json",
                  "reports/tuner/yu2005_fig4_tune.best_known.gains.json");
+}
+
+TEST(CommittedGainsTest, PaperTaskWorstSeedIsWithinTwoPercentOfTheBestKnown) {
+  ExpectWorstSeedWithinTwoPercent("problems/yu2005_fig4_tune.json",
+                                  "reports/tuner/yu2005_fig4_tune.best_known.gains.json",
+                                  "reports/tuner/yu2005_fig4_tune.worst_seed.gains.json");
 }
 
 TEST(CommittedGainsTest, PlanarTaskWorstSeedIsWithinTwoPercentOfTheBestKnown) {

@@ -3,6 +3,7 @@
 // to x0 + x1 <= 0.8, whose optimum is the projection (0.2, 0.6), f* = 0.02.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlopt.hpp>
 
@@ -99,6 +100,44 @@ TEST(OptimiserStagesTest, CobylaPolishesToTheProjection) {
   EXPECT_NEAR(x[1], 0.6, 1e-3);
   EXPECT_NEAR(r.objective, 0.02, 1e-4);
   EXPECT_TRUE(r.improved);
+}
+
+// min over [0, 1]² of max(1 + x0 + x1, 3 − 2·x0 + x1): x1 = 0 and the two
+// pieces equal at x0 = 2/3, f* = 5/3 (closed form). The objective's kink
+// runs through the optimum; the epigraph form models each piece.
+class Minimax final : public Evaluator {
+ public:
+  explicit Minimax(bool parts) : Evaluator(2, 1, 1000, 60.0), parts_(parts) {}
+
+ protected:
+  Evaluation Compute(const std::vector<double>& x, bool, bool& counted) override {
+    counted = true;
+    Evaluation e;
+    const double a = 1.0 + x[0] + x[1], b = 3.0 - 2.0 * x[0] + x[1];
+    e.objective = std::max(a, b);
+    if (parts_) e.objective_parts = {a, b};
+    e.constraints = {x[0] - 0.9};
+    e.feasible = e.constraints[0] <= 0.0;
+    return e;
+  }
+
+ private:
+  bool parts_;
+};
+
+TEST(OptimiserStagesTest, CobylaUsesTheEpigraphOfAMinimaxObjective) {
+  Minimax q(/*parts=*/true);
+  std::vector<double> x = {0.2, 0.8};
+  const StageReport r = RunNloptLocal(q, x, 200);
+  EXPECT_EQ(r.algorithm, "LN_COBYLA (epigraph)");
+  ASSERT_TRUE(r.found_feasible) << r.termination;
+  EXPECT_NEAR(x[0], 2.0 / 3.0, 1e-4);
+  EXPECT_NEAR(x[1], 0.0, 1e-4);
+  EXPECT_NEAR(r.objective, 5.0 / 3.0, 1e-4);
+
+  Minimax plain(/*parts=*/false);
+  std::vector<double> y = {0.2, 0.8};
+  EXPECT_EQ(RunNloptLocal(plain, y, 200).algorithm, "LN_COBYLA");
 }
 
 TEST(OptimiserStagesTest, CeresFindsTheUnconstrainedMinimum) {

@@ -21,6 +21,7 @@ TuningSetup SmallSetup(int threads) {
   s.options.early_stop = false;
   s.options.bound_coordinates = false;
   s.options.global_evaluations = 20;
+  s.options.starts = 1;
   s.options.local_evaluations = 8;
   s.options.ceres_iterations = 1;
   s.options.polish_evaluations = 2;
@@ -54,7 +55,7 @@ TEST(TunerTest, SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads) {
 
 // The new search options keep the thread-count independence: early stop
 // (each scenario's cut depends only on its own run and the best before the
-// candidate), CMA-ES and the bound coordinates.
+// candidate), CMA-ES, the bound coordinates and several starts.
 TEST(TunerTest, EarlyStopCmaesAndBoundCoordinatesAreThreadCountIndependent) {
   const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune.json");
   std::string files[2];
@@ -64,9 +65,16 @@ TEST(TunerTest, EarlyStopCmaesAndBoundCoordinatesAreThreadCountIndependent) {
     s.options.early_stop = true;
     s.options.bound_coordinates = true;
     s.options.global_evaluations = 40;
+    s.options.starts = 2;
     const TuningResult r = Tune(s.problem, s.options);
     ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
     EXPECT_EQ(r.stages.front().algorithm, "CMA-ES");
+    // Two starts of 20 global and 2 local candidates, then the local rest.
+    ASSERT_GE(r.stages.size(), 5u);
+    EXPECT_EQ(r.stages[0].evaluations, 20);
+    EXPECT_EQ(r.stages[1].name, "nlopt-local");
+    EXPECT_EQ(r.stages[2].name, "evolution");
+    EXPECT_EQ(r.stages[2].evaluations, 20);
     files[threads - 1] = GainsFileJson(spec, s, r, std::nullopt).dump(2);
   }
   EXPECT_EQ(files[0], files[1]);
@@ -114,6 +122,24 @@ TEST(TunerTest, TunedGainsMeetEverySpecAtAFinerStep) {
   EXPECT_EQ(r.evaluations, counted);
 }
 
+// Where the actuator saturates at the peak-torque limit, a run that
+// saturates meets the limit exactly: the search must not hold it tighter
+// (SearchProblem), or no saturating candidate is ever feasible. The paper's
+// gains start at 1894.5 N·m (PaperGainsEvaluateAsThePaperReports).
+TEST(TunerTest, APeakLimitAtTheActuatorLimitAcceptsSaturatedRuns) {
+  TuningSetup s = SmallSetup(2);
+  const Vec limit = Vec::Constant(2, 1500.0);
+  s.problem.torque_limit = TorqueLimit(limit);
+  s.problem.specs.peak_torque_limit = limit;
+  s.options.global_evaluations = 1;  // the spec's own gains only
+  s.options.local_evaluations = 0;
+  s.options.ceres_iterations = 0;
+  s.options.polish_evaluations = 0;
+  const TuningResult r = Tune(s.problem, s.options);
+  ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
+  EXPECT_DOUBLE_EQ(r.best->objective, 1500.0);
+}
+
 TEST(TunerTest, InfeasibleTaskStopsBeforeAnySimulation) {
   const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_infeasible.json");
   const TuningSetup s = MakeTuningSetup(spec, 1);
@@ -143,6 +169,7 @@ TEST(TunerTest, LawWithoutThePapersBoundsIsTunedBySimulationOnly) {
   const ProblemSpec spec = ParseProblemSpec(j, "double_power_tune.json");
   TuningSetup s = MakeTuningSetup(spec, 2);
   s.options.global_evaluations = 20;
+  s.options.starts = 1;
   s.options.local_evaluations = 8;
   s.options.ceres_iterations = 1;
   EXPECT_EQ(s.problem.law->name, "double_power_tsm");

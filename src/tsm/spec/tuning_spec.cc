@@ -211,6 +211,7 @@ const std::vector<std::string>& TuningKeys() {
                                                  "population",
                                                  "bound_coordinates",
                                                  "global_evaluations",
+                                                 "starts",
                                                  "local_evaluations",
                                                  "polish_evaluations",
                                                  "ceres_iterations",
@@ -269,6 +270,11 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   o.global_evaluations = static_cast<int>(node.Has("global_evaluations")
                                               ? node.At("global_evaluations").Integer(1, 1000000)
                                               : o.global_evaluations);
+  o.starts = static_cast<int>(node.Has("starts") ? node.At("starts").Integer(1, 64) : o.starts);
+  if (o.starts > o.global_evaluations) {
+    node.At("starts").Expected("at most global_evaluations (" +
+                               std::to_string(o.global_evaluations) + ") starts");
+  }
   o.local_evaluations = static_cast<int>(node.Has("local_evaluations")
                                              ? node.At("local_evaluations").Integer(0, 1000000)
                                              : o.local_evaluations);
@@ -303,6 +309,7 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   echo["population"] = o.population;
   echo["bound_coordinates"] = o.bound_coordinates;
   echo["global_evaluations"] = o.global_evaluations;
+  echo["starts"] = o.starts;
   echo["local_evaluations"] = o.local_evaluations;
   echo["polish_evaluations"] = o.polish_evaluations;
   echo["ceres_iterations"] = o.ceres_iterations;

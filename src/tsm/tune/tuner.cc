@@ -1,5 +1,7 @@
 #include "tsm/tune/tuner.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 
 #include "tsm/common/format.h"
@@ -21,6 +23,15 @@ constexpr double kPolishStep = 0.02;
 constexpr double kSearchMargin = 1e-3;
 // Evaluations the polish's evaluator allows beyond its stage's budget.
 constexpr int kPolishSlack = 10;
+// COBYLA's first step in a local search (of the unit box); restarts
+// alternate between it and twice it.
+constexpr double kLocalStep = 0.05;
+// The relative step at which a local COBYLA run ends: below it the search
+// step's roughness (about 0.2 % of the objective on the paper task) steers
+// the trust region, and a restart spends the budget better.
+constexpr double kLocalXtol = 1e-2;
+// Seed stride between independent starts.
+constexpr std::uint64_t kStartSeedStride = 7919;
 
 using Candidates = std::vector<std::pair<std::vector<double>, Evaluation>>;
 
@@ -70,7 +81,15 @@ TuningProblem SearchProblem(const TuningProblem& problem) {
   TuningProblem search = problem;
   AccuracySpecs& specs = search.specs;
   if (specs.settle_deadline) *specs.settle_deadline *= 1.0 - kSearchMargin;
-  if (specs.peak_torque_limit) *specs.peak_torque_limit *= 1.0 - kSearchMargin;
+  if (specs.peak_torque_limit) {
+    // Not where the actuator saturates at or below the limit: a clamped
+    // torque meets it exactly, and a tighter limit would reject every run.
+    Vec& peak = *specs.peak_torque_limit;
+    const TorqueLimit& actuator = problem.torque_limit;
+    for (Eigen::Index j = 0; j < peak.size(); ++j) {
+      if (!(actuator.active() && actuator.limit()(j) <= peak(j))) peak(j) *= 1.0 - kSearchMargin;
+    }
+  }
   if (specs.chattering_budget) *specs.chattering_budget *= 1.0 - kSearchMargin;
   const TimeGrid grid = ReferenceInstants(problem.simulation);
   if (!grid.instants.empty()) {
@@ -93,23 +112,58 @@ Parameterization MakeParameterization(const TuningProblem& problem, const Tuning
   return Parameterization(*problem.law, box, problem.dof(), o.shared_gains, std::move(bounds));
 }
 
+// Ctrl-C and the progress bar: `ev`'s candidates count from `offset` of `total`.
+void AttachControls(Evaluator& ev, const TuningOptions& o, int offset, int total) {
+  ev.set_stop(o.stop);
+  if (o.progress)
+    ev.set_progress([&o, offset, total](int n, int) { o.progress(offset + n, total); });
+}
+
+// Adds `more` to the best candidates `pool` (best first, one entry per
+// point, at most Evaluator::kKeep; ties keep their order).
+void MergeBest(Candidates& pool, const Candidates& more) {
+  for (const auto& c : more) {
+    const bool seen =
+        std::any_of(pool.begin(), pool.end(), [&c](const auto& p) { return p.first == c.first; });
+    if (!seen) pool.push_back(c);
+  }
+  std::stable_sort(pool.begin(), pool.end(), [](const auto& a, const auto& b) {
+    return a.second.objective < b.second.objective;
+  });
+  if (pool.size() > Evaluator::kKeep) pool.resize(Evaluator::kKeep);
+}
+
+StageReport GlobalSearch(Evaluator& ev, std::vector<double>& x, int budget, std::uint64_t seed,
+                         const TuningOptions& o) {
+  if (o.global_method == GlobalMethod::kIsres) return RunNloptGlobal(ev, x, budget, seed);
+  const EvolutionStrategy es =
+      o.global_method == GlobalMethod::kXnes ? EvolutionStrategy::kXnes : EvolutionStrategy::kCmaes;
+  return RunEvolutionStage(ev, x, budget, seed, es, o.population);
+}
+
+// COBYLA on full runs from `x` until `budget` candidates are spent,
+// restarted from the best point while more than a first model's worth is left.
+void LocalSearch(Evaluator& ev, std::vector<double>& x, int budget, TuningResult& r) {
+  ev.set_cutoff(CutoffMode::kNone);  // COBYLA models values, not a cut-off run's bounds
+  int left = budget;
+  for (int k = 0; left > (k == 0 ? 0 : ev.dimension() + 2) && !ev.Exhausted(); ++k) {
+    const double step = k % 2 ? 2.0 * kLocalStep : kLocalStep;
+    r.stages.push_back(RunNloptLocal(ev, x, left, "nlopt-local", step, kLocalXtol));
+    if (r.stages.back().evaluations == 0) break;
+    left -= r.stages.back().evaluations;
+  }
+}
+
 // COBYLA at the verification step from the search's best `x`, on full runs
 // with a small first step; its best candidates go before the search's.
 void Polish(const TuningProblem& problem, const TuningOptions& o, const Parameterization& param,
-            const Evaluator& search, std::vector<double>& x, TuningResult& r,
-            Candidates& candidates) {
+            double seconds_left, int progress_offset, int progress_total, std::vector<double>& x,
+            TuningResult& r, Candidates& candidates) {
   TuningProblem fine = problem;
   fine.simulation = o.verify;
   const TuningProblem polish_problem = SearchProblem(fine);
-  double spent = 0.0;
-  for (const StageReport& s : r.stages) spent += s.seconds;
-  TuningEvaluator ev(polish_problem, param, o.polish_evaluations + kPolishSlack,
-                     std::max(0.0, o.time_budget_s - spent));
-  ev.set_stop(o.stop);
-  if (o.progress) {
-    const int before = search.evaluations(), cap = search.max_evaluations();
-    ev.set_progress([&o, before, cap](int n, int max) { o.progress(before + n, cap + max); });
-  }
+  TuningEvaluator ev(polish_problem, param, o.polish_evaluations + kPolishSlack, seconds_left);
+  AttachControls(ev, o, progress_offset, progress_total);
   r.stages.push_back(RunNloptLocal(ev, x, o.polish_evaluations, "polish", kPolishStep));
   r.evaluations += ev.evaluations();
   candidates.insert(candidates.begin(), ev.best().begin(), ev.best().end());
@@ -178,50 +232,58 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
   }
   const Parameterization param = MakeParameterization(problem, o, r.feasibility.box);
   const TuningProblem search = SearchProblem(problem);
-  TuningEvaluator ev(search, param,
-                     o.global_evaluations + o.local_evaluations + 40 * o.ceres_iterations + 50,
-                     o.time_budget_s);
-  std::vector<double> x =
+  const auto t0 = std::chrono::steady_clock::now();
+  auto seconds_left = [&] {
+    const double spent =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::max(0.0, o.time_budget_s - spent);
+  };
+  const std::vector<double> x0 =
       o.start ? param.FromGains(*o.start) : std::vector<double>(param.size(), 0.5);
-
-  ev.set_cutoff(o.early_stop ? CutoffMode::kLosers : CutoffMode::kNone);
-  ev.set_stop(o.stop);
   const int polish_cap = o.polish_evaluations > 0 ? o.polish_evaluations + kPolishSlack : 0;
-  if (o.progress) {
-    ev.set_progress([&o, polish_cap](int n, int max) { o.progress(n, max + polish_cap); });
+  const int start_local = o.starts > 1 ? o.local_evaluations / (2 * o.starts) : 0;
+  const int final_local = o.local_evaluations - o.starts * start_local;
+  const int final_cap = final_local + 40 * o.ceres_iterations + 10;
+  const int total = o.global_evaluations + o.starts * start_local + final_cap + polish_cap;
+  auto stopped = [&o] { return o.stop && o.stop->load(); };
+
+  // Independent starts: each a global search and, when there are several, a
+  // short local search; the best candidates of all go on.
+  Candidates candidates;
+  for (int k = 0; k < o.starts && !stopped(); ++k) {
+    const int share = o.global_evaluations / o.starts + (k < o.global_evaluations % o.starts);
+    TuningEvaluator ev(search, param, share + start_local + 10, seconds_left());
+    AttachControls(ev, o, r.evaluations, total);
+    ev.set_cutoff(o.early_stop ? CutoffMode::kLosers : CutoffMode::kNone);
+    std::vector<double> x = x0;
+    r.stages.push_back(GlobalSearch(ev, x, share, o.seed + kStartSeedStride * k, o));
+    if (start_local > 0 && !ev.best().empty()) LocalSearch(ev, x, start_local, r);
+    r.evaluations += ev.evaluations();
+    MergeBest(candidates, ev.best());
   }
-  if (o.global_method == GlobalMethod::kIsres) {
-    r.stages.push_back(RunNloptGlobal(ev, x, o.global_evaluations, o.seed));
-  } else {
-    const EvolutionStrategy es = o.global_method == GlobalMethod::kXnes ? EvolutionStrategy::kXnes
-                                                                        : EvolutionStrategy::kCmaes;
-    r.stages.push_back(RunEvolutionStage(ev, x, o.global_evaluations, o.seed, es, o.population));
-  }
-  if (!ev.best().empty() && !ev.Stopped()) {
-    // Full runs from here: COBYLA models the objective and constraints it
-    // is given, and a cut-off run's are bounds, not values; Ceres
-    // differentiates.
-    ev.set_cutoff(CutoffMode::kNone);
-    if (o.local_evaluations > 0) r.stages.push_back(RunNloptLocal(ev, x, o.local_evaluations));
+  std::vector<double> x = candidates.empty() ? x0 : candidates.front().first;
+  if (!candidates.empty() && !stopped()) {
+    TuningEvaluator ev(search, param, final_cap, seconds_left());
+    AttachControls(ev, o, r.evaluations, total);
+    LocalSearch(ev, x, final_local, r);
     const std::vector<double> before = x;
-    if (o.ceres_iterations > 0 && !ev.Stopped()) {
+    if (o.ceres_iterations > 0 && !ev.Exhausted()) {
       r.stages.push_back(RunCeresStage(ev, x, o.ceres_iterations));
       if (r.stages.back().improved) r.ceres_changes = DescribeChanges(param, before, x);
     }
+    r.evaluations += ev.evaluations();
+    MergeBest(candidates, ev.best());
   }
-  r.evaluations = ev.evaluations();
-  Candidates candidates = ev.best();
-  if (o.polish_evaluations > 0 && !candidates.empty() && !ev.Stopped()) {
+  if (o.polish_evaluations > 0 && !candidates.empty() && !stopped()) {
     x = candidates.front().first;
-    Polish(problem, o, param, ev, x, r, candidates);
+    Polish(problem, o, param, seconds_left(), r.evaluations, total, x, r, candidates);
   }
-  if (ev.Stopped()) {
+  if (stopped()) {
     r.status = TuningStatus::kInterrupted;
     r.message = "interrupted after " + std::to_string(r.evaluations) + " simulated candidates";
     return r;
   }
-  const int cap = ev.max_evaluations() + polish_cap;
-  if (o.progress) o.progress(cap, cap);  // stages ended early
+  if (o.progress) o.progress(total, total);  // stages ended early
   if (candidates.empty()) {
     r.status = TuningStatus::kNoFeasibleCandidate;
     r.message = "the search found no gains meeting every constraint on every scenario (" +

@@ -40,9 +40,13 @@ struct TuningOptions {
   /// Search ρ and γ as fractions of the ranges meeting eqs. (42), (41)
   /// (tune/bound_coordinates.h); only for laws the paper's bounds cover.
   bool bound_coordinates = false;
-  int global_evaluations = 200;  ///< simulated evaluations of the global stage
-  int population = 0;            ///< first population of cmaes/xnes (0: 4 + ⌊3 ln m⌋)
-  int local_evaluations = 60;    ///< for LN_COBYLA
+  int global_evaluations = 200;  ///< simulated evaluations of the global stage, in all
+  /// Independent global searches (seeds seed, seed + 7919, ...) sharing
+  /// global_evaluations, each followed by a short local search; the best
+  /// continues. Several basins hold near-optimal gains.
+  int starts = 1;
+  int population = 0;          ///< first population of cmaes/xnes (0: 4 + ⌊3 ln m⌋)
+  int local_evaluations = 60;  ///< for LN_COBYLA, in all (restarted until spent)
   /// LN_COBYLA again at the verification step (`verify`), from the search's
   /// best: the search step's optimum is not quite the spec step's.
   int polish_evaluations = 0;

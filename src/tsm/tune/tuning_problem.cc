@@ -1,6 +1,7 @@
 #include "tsm/tune/tuning_problem.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -35,20 +36,36 @@ std::vector<size_t> FirstSameRun(const std::vector<Scenario>& scenarios) {
   return first;
 }
 
+// Each weighted objective metric of one joint's run.
+std::array<double, 4> WeightedMetrics(const ObjectiveWeights& w, const JointMetrics& m,
+                                      double horizon) {
+  const double settle =
+      std::max(m.settle_time_q.value_or(horizon), m.settle_time_qdot.value_or(horizon));
+  return {w.peak_torque * m.peak_torque, w.rms_torque * m.rms_torque, w.settle_time * settle,
+          w.chattering * m.chattering_index};
+}
 }  // namespace
 
 double WeightedObjective(const ObjectiveWeights& w, const std::vector<JointMetrics>& joints,
                          double horizon) {
-  double peak = 0.0, rms = 0.0, settle = 0.0, chatter = 0.0;
+  std::array<double, 4> worst{};
   for (const JointMetrics& m : joints) {
-    peak = std::max(peak, m.peak_torque);
-    rms = std::max(rms, m.rms_torque);
-    settle = std::max(
-        settle, std::max(m.settle_time_q.value_or(horizon), m.settle_time_qdot.value_or(horizon)));
-    chatter = std::max(chatter, m.chattering_index);
+    const std::array<double, 4> v = WeightedMetrics(w, m, horizon);
+    for (size_t k = 0; k < v.size(); ++k) worst[k] = std::max(worst[k], v[k]);
   }
-  return w.peak_torque * peak + w.rms_torque * rms + w.settle_time * settle +
-         w.chattering * chatter;
+  return worst[0] + worst[1] + worst[2] + worst[3];
+}
+
+std::vector<double> ObjectiveParts(const ObjectiveWeights& w,
+                                   const std::vector<JointMetrics>& joints, double horizon) {
+  const std::array<double, 4> weights{w.peak_torque, w.rms_torque, w.settle_time, w.chattering};
+  if (std::count(weights.begin(), weights.end(), 0.0) != 3) return {};
+  const size_t k = static_cast<size_t>(
+      std::find_if(weights.begin(), weights.end(), [](double v) { return v != 0.0; }) -
+      weights.begin());
+  std::vector<double> parts;
+  for (const JointMetrics& m : joints) parts.push_back(WeightedMetrics(w, m, horizon)[k]);
+  return parts;
 }
 
 bool Scenario::SameRunAs(const Scenario& other) const {
@@ -191,6 +208,7 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
     e.cut_off = e.cut_off || s.stopped;
   }
   e.objective = WeightedObjective(weights, all, opt.horizon);
+  e.objective_parts = ObjectiveParts(weights, all, opt.horizon);
   e.feasible = !e.cut_off && std::all_of(e.constraints.begin(), e.constraints.end(), [](double v) {
     return v <= 0.0 && std::isfinite(v);
   }) && std::isfinite(e.objective);

@@ -36,6 +36,11 @@ struct ObjectiveWeights {
 double WeightedObjective(const ObjectiveWeights& w, const std::vector<JointMetrics>& joints,
                          double horizon);
 
+/// The values whose maximum is WeightedObjective() when one weight is
+/// nonzero (that weight times each joint's metric); empty otherwise.
+std::vector<double> ObjectiveParts(const ObjectiveWeights& w,
+                                   const std::vector<JointMetrics>& joints, double horizon);
+
 /// When Evaluate() may stop a candidate's runs before the horizon
 /// (tune/candidate_cutoff.h).
 struct Cutoff;
@@ -79,6 +84,9 @@ struct Evaluation {
   /// objective and constraint values are lower bounds on the full ones.
   bool cut_off = false;
   double objective = 0.0;
+  /// ObjectiveParts() over every scenario and joint: a minimax objective's
+  /// pieces, which a local method can model one by one (epigraph form).
+  std::vector<double> objective_parts;
   std::vector<double> constraints;
   std::vector<std::string> constraint_names;
   std::vector<ScenarioOutcome> scenarios;
