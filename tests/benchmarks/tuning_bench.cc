@@ -1,5 +1,6 @@
 // Whole tunings (all stages and the final verification), wall time:
-// problems/yu2005_fig4_tune.json (1 and 2 threads) and
+// problems/yu2005_fig4_tune.json (1 and 2 threads; target: at most 10 s on
+// 2), problems/planar_2r_tune.json (2 threads; target: at most 20 s) and
 // problems/puma560_tune.json (6 joints, 30 parameters, KDL dynamics; 2
 // threads; target: at most 120 s). Run:
 //   build/tests/benchmarks/tsm_bench_tuning --benchmark_repetitions=3
@@ -25,9 +26,11 @@ void Tune(benchmark::State& state, const char* file) {
 }
 
 void BM_TuneFig4(benchmark::State& state) { Tune(state, "yu2005_fig4_tune.json"); }
+void BM_TunePlanar2r(benchmark::State& state) { Tune(state, "planar_2r_tune.json"); }
 void BM_TunePuma560(benchmark::State& state) { Tune(state, "puma560_tune.json"); }
 
 BENCHMARK(BM_TuneFig4)->Apply(tsm::bench::OneAndTwoThreads);
+BENCHMARK(BM_TunePlanar2r)->Apply(tsm::bench::TwoThreads);
 BENCHMARK(BM_TunePuma560)->Apply(tsm::bench::TwoThreads);
 
 }  // namespace

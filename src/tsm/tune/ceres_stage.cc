@@ -38,6 +38,10 @@ class Residuals {
 
 }  // namespace
 
+int CeresStageBudget(int max_iterations, int m) {
+  return 1 + max_iterations * (1 + kLineSearchTrials) * (2 * m + 1);
+}
+
 StageReport RunCeresStage(Evaluator& ev, std::vector<double>& x, int max_iterations) {
   // Ceres reports through glog; its failures are in the stage's termination
   // message, so keep glog quiet below FATAL.

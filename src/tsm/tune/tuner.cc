@@ -154,6 +154,79 @@ void LocalSearch(Evaluator& ev, std::vector<double>& x, int budget, TuningResult
   }
 }
 
+// Simulated-candidate budgets of one Tune() call.
+struct Budgets {
+  int start_local;  ///< COBYLA after each start's global search (several starts only)
+  int final_local;  ///< COBYLA from the best of all starts
+  int final_cap;    ///< the final evaluator's cap (COBYLA, Ceres, slack)
+  int polish_cap;
+  int total;  ///< what the progress bar counts to
+};
+
+Budgets MakeBudgets(const TuningOptions& o, int m) {
+  Budgets b;
+  b.start_local = o.starts > 1 ? o.local_evaluations / (2 * o.starts) : 0;
+  b.final_local = o.local_evaluations - o.starts * b.start_local;
+  b.final_cap = b.final_local + CeresStageBudget(o.ceres_iterations, m) + 10;
+  b.polish_cap = o.polish_evaluations > 0 ? o.polish_evaluations + kPolishSlack : 0;
+  b.total = o.global_evaluations + o.starts * b.start_local + b.final_cap + b.polish_cap;
+  return b;
+}
+
+// The wall-clock budget left of TuningOptions::time_budget_s.
+class Deadline {
+ public:
+  explicit Deadline(double budget_s) : budget_s_(budget_s), t0_(std::chrono::steady_clock::now()) {}
+  double SecondsLeft() const {
+    const double spent =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    return std::max(0.0, budget_s_ - spent);
+  }
+
+ private:
+  double budget_s_;
+  std::chrono::steady_clock::time_point t0_;
+};
+
+bool StopRequested(const TuningOptions& o) { return o.stop && o.stop->load(); }
+
+// Stages 2 and 3 once per start (tuning.starts), each on its own evaluator
+// (its own losers' cut-off and best); the best candidates of all starts.
+Candidates RunStarts(const TuningProblem& search, const Parameterization& param,
+                     const TuningOptions& o, const Budgets& b, const std::vector<double>& x0,
+                     const Deadline& deadline, TuningResult& r) {
+  Candidates candidates;
+  for (int k = 0; k < o.starts && !StopRequested(o); ++k) {
+    const int share = o.global_evaluations / o.starts + (k < o.global_evaluations % o.starts);
+    TuningEvaluator ev(search, param, share + b.start_local + 10, deadline.SecondsLeft());
+    AttachControls(ev, o, r.evaluations, b.total);
+    ev.set_cutoff(o.early_stop ? CutoffMode::kLosers : CutoffMode::kNone);
+    std::vector<double> x = x0;
+    r.stages.push_back(GlobalSearch(ev, x, share, o.seed + kStartSeedStride * k, o));
+    if (b.start_local > 0 && !ev.best().empty()) LocalSearch(ev, x, b.start_local, r);
+    r.evaluations += ev.evaluations();
+    MergeBest(candidates, ev.best());
+  }
+  return candidates;
+}
+
+// The rest of stage 3 and stage 4 from the best candidate so far.
+void ContinueBest(const TuningProblem& search, const Parameterization& param,
+                  const TuningOptions& o, const Budgets& b, const Deadline& deadline,
+                  TuningResult& r, Candidates& candidates) {
+  TuningEvaluator ev(search, param, b.final_cap, deadline.SecondsLeft());
+  AttachControls(ev, o, r.evaluations, b.total);
+  std::vector<double> x = candidates.front().first;
+  LocalSearch(ev, x, b.final_local, r);
+  const std::vector<double> before = x;
+  if (o.ceres_iterations > 0 && !ev.Exhausted()) {
+    r.stages.push_back(RunCeresStage(ev, x, o.ceres_iterations));
+    if (r.stages.back().improved) r.ceres_changes = DescribeChanges(param, before, x);
+  }
+  r.evaluations += ev.evaluations();
+  MergeBest(candidates, ev.best());
+}
+
 // COBYLA at the verification step from the search's best `x`, on full runs
 // with a small first step; its best candidates go before the search's.
 void Polish(const TuningProblem& problem, const TuningOptions& o, const Parameterization& param,
@@ -232,58 +305,24 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
   }
   const Parameterization param = MakeParameterization(problem, o, r.feasibility.box);
   const TuningProblem search = SearchProblem(problem);
-  const auto t0 = std::chrono::steady_clock::now();
-  auto seconds_left = [&] {
-    const double spent =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return std::max(0.0, o.time_budget_s - spent);
-  };
+  const Deadline deadline(o.time_budget_s);
+  const Budgets b = MakeBudgets(o, param.size());
   const std::vector<double> x0 =
       o.start ? param.FromGains(*o.start) : std::vector<double>(param.size(), 0.5);
-  const int polish_cap = o.polish_evaluations > 0 ? o.polish_evaluations + kPolishSlack : 0;
-  const int start_local = o.starts > 1 ? o.local_evaluations / (2 * o.starts) : 0;
-  const int final_local = o.local_evaluations - o.starts * start_local;
-  const int final_cap = final_local + 40 * o.ceres_iterations + 10;
-  const int total = o.global_evaluations + o.starts * start_local + final_cap + polish_cap;
-  auto stopped = [&o] { return o.stop && o.stop->load(); };
-
-  // Independent starts: each a global search and, when there are several, a
-  // short local search; the best candidates of all go on.
-  Candidates candidates;
-  for (int k = 0; k < o.starts && !stopped(); ++k) {
-    const int share = o.global_evaluations / o.starts + (k < o.global_evaluations % o.starts);
-    TuningEvaluator ev(search, param, share + start_local + 10, seconds_left());
-    AttachControls(ev, o, r.evaluations, total);
-    ev.set_cutoff(o.early_stop ? CutoffMode::kLosers : CutoffMode::kNone);
-    std::vector<double> x = x0;
-    r.stages.push_back(GlobalSearch(ev, x, share, o.seed + kStartSeedStride * k, o));
-    if (start_local > 0 && !ev.best().empty()) LocalSearch(ev, x, start_local, r);
-    r.evaluations += ev.evaluations();
-    MergeBest(candidates, ev.best());
+  Candidates candidates = RunStarts(search, param, o, b, x0, deadline, r);
+  if (!candidates.empty() && !StopRequested(o)) {
+    ContinueBest(search, param, o, b, deadline, r, candidates);
   }
-  std::vector<double> x = candidates.empty() ? x0 : candidates.front().first;
-  if (!candidates.empty() && !stopped()) {
-    TuningEvaluator ev(search, param, final_cap, seconds_left());
-    AttachControls(ev, o, r.evaluations, total);
-    LocalSearch(ev, x, final_local, r);
-    const std::vector<double> before = x;
-    if (o.ceres_iterations > 0 && !ev.Exhausted()) {
-      r.stages.push_back(RunCeresStage(ev, x, o.ceres_iterations));
-      if (r.stages.back().improved) r.ceres_changes = DescribeChanges(param, before, x);
-    }
-    r.evaluations += ev.evaluations();
-    MergeBest(candidates, ev.best());
+  if (o.polish_evaluations > 0 && !candidates.empty() && !StopRequested(o)) {
+    std::vector<double> x = candidates.front().first;
+    Polish(problem, o, param, deadline.SecondsLeft(), r.evaluations, b.total, x, r, candidates);
   }
-  if (o.polish_evaluations > 0 && !candidates.empty() && !stopped()) {
-    x = candidates.front().first;
-    Polish(problem, o, param, seconds_left(), r.evaluations, total, x, r, candidates);
-  }
-  if (stopped()) {
+  if (StopRequested(o)) {
     r.status = TuningStatus::kInterrupted;
     r.message = "interrupted after " + std::to_string(r.evaluations) + " simulated candidates";
     return r;
   }
-  if (o.progress) o.progress(total, total);  // stages ended early
+  if (o.progress) o.progress(b.total, b.total);  // stages ended early
   if (candidates.empty()) {
     r.status = TuningStatus::kNoFeasibleCandidate;
     r.message = "the search found no gains meeting every constraint on every scenario (" +
