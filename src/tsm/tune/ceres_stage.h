@@ -12,12 +12,12 @@
 
 namespace tsm {
 
-/// `x` is the start point; on return, the best feasible point so far.
 /// The most simulated candidates RunCeresStage() spends on m parameters:
 /// the start, then per iteration a Jacobian (2m + 1 candidates) for the step
 /// and one for each line-search trial.
 int CeresStageBudget(int max_iterations, int m);
 
+/// `x` is the start point; on return, the best feasible point so far.
 StageReport RunCeresStage(Evaluator& evaluator, std::vector<double>& x, int max_iterations);
 
 }  // namespace tsm
