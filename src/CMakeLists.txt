@@ -27,6 +27,7 @@ add_library(tsm_core
   tsm/design/analysis.cc
   tsm/sim/disturbance.cc
   tsm/sim/closed_loop.cc
+  tsm/sim/controller_hardware.cc
   tsm/sim/simulation_options.cc
   tsm/sim/simulator.cc
   tsm/sim/metrics.cc

@@ -1,5 +1,6 @@
 tsm_add_test(sim_metrics_test metrics_test.cc tsm::core)
 tsm_add_test(sim_disturbance_test disturbance_test.cc tsm::core)
+tsm_add_test(sim_controller_hardware_test controller_hardware_test.cc tsm::core)
 tsm_add_test(sim_simulator_test simulator_test.cc tsm::core Threads::Threads)
 tsm_add_test(sim_paper_fig4_test paper_fig4_test.cc tsm::core)
 tsm_add_test(sim_step_convergence_test step_convergence_test.cc tsm::core)

@@ -443,6 +443,23 @@ TEST(SimulatorSampledTest, TorqueIsHeldBetweenSamples) {
   EXPECT_NE(rs[1].q, rs[0].q);
 }
 
+// A one-sample delay in a closed loop: the torque applied over sample k is
+// the one the law computed at sample k − 1, and zero over the first sample
+// (tests/sim/controller_hardware_test.cc checks the pieces on their own).
+TEST(SimulatorSampledTest, OneSampleDelayAppliesTheCommandOneSampleLate) {
+  SimulationOptions o = test::SampledOptions(1000.0, 1e-3);
+  o.horizon = 0.2;
+  o.hardware.delay_samples = 1;
+  TrajectoryRecorder rec;
+  const SimulationResult r = Simulate(test::Fig4Loop(), o, {&rec});
+  ASSERT_TRUE(r.ok()) << r.message;
+  const auto& rs = rec.records();
+  ASSERT_EQ(rs.size(), 201u);  // one observation per sample and the final instant
+  EXPECT_EQ(rs[0].tau, Vec::Zero(2));
+  EXPECT_NE(rs[0].tau_cmd, Vec::Zero(2));
+  for (size_t k = 1; k < rs.size(); ++k) EXPECT_EQ(rs[k].tau, rs[k - 1].tau_cmd) << k;
+}
+
 SimulationOptions NoisyOptions(std::uint64_t seed) {
   SimulationOptions o = test::SampledOptions(1000.0, 1e-3);
   o.noise_sigma_q = V2(1e-4, 1e-4);

@@ -74,6 +74,42 @@ TEST(SimulationSpec, MeasurementNoiseIsRejectedForTheContinuousImplementation) {
                         "/simulation/measurement_noise", {"\"sampled\""}));
 }
 
+TEST(SimulationSpec, ControllerHardware) {
+  const ProblemSpec spec = Parse(R"({"implementation": "sampled", "sample_rate_hz": 500,
+      "delay": {"seconds": 0.004}, "quantization": [1e-4, 2e-4],
+      "velocity_estimate": {"filter": "first_order", "cutoff_hz": 40},
+      "torque_rate_limit": 1e4})");
+  const ControllerHardwareOptions& h = spec.simulation.hardware;
+  EXPECT_EQ(h.delay_samples, 2);  // 4 ms at 500 Hz
+  EXPECT_EQ(h.quantization, V2(1e-4, 2e-4));
+  EXPECT_EQ(h.velocity_estimate, VelocityEstimate::kFirstOrder);
+  EXPECT_DOUBLE_EQ(h.cutoff_hz, 40.0);
+  EXPECT_EQ(h.torque_rate_limit, V2(1e4, 1e4));
+  const nlohmann::json& echo = spec.resolved["simulation"];
+  EXPECT_EQ(echo["delay"]["samples"], 2);
+  EXPECT_EQ(echo["velocity_estimate"]["filter"], "first_order");
+  const ProblemSpec plain = Parse(R"({"implementation": "sampled", "sample_rate_hz": 500})");
+  EXPECT_TRUE(plain.simulation.hardware.Ideal());
+  EXPECT_EQ(plain.resolved["simulation"]["velocity_estimate"], "measured");
+}
+
+TEST(SimulationSpec, ControllerHardwareErrors) {
+  const std::string sampled = R"({"implementation": "sampled", "sample_rate_hz": 1000, )";
+  EXPECT_TRUE(RejectsAt(WithSimulation(sampled + R"("delay": {"seconds": 0.0015}})"),
+                        "/simulation/delay/seconds", {"whole number of samples", "0.0015"}));
+  EXPECT_TRUE(RejectsAt(WithSimulation(sampled + R"("delay": {"samples": 1, "seconds": 0.001}})"),
+                        "/simulation/delay", {"{\"samples\": n} or {\"seconds\": t}"}));
+  EXPECT_TRUE(RejectsAt(WithSimulation(sampled + R"("quantization": [1e-4, 0]})"),
+                        "/simulation/quantization", {"simulation.quantization", "> 0"}));
+  EXPECT_TRUE(RejectsAt(WithSimulation(sampled + R"("velocity_estimate": {"filter": "kalman"}})"),
+                        "/simulation/velocity_estimate/filter", {"first_order", "levant"}));
+  EXPECT_TRUE(RejectsAt(WithSimulation(sampled + R"("velocity_estimate": {"filter": "levant"}})"),
+                        "/simulation/velocity_estimate/lipschitz", {"lipschitz"}));
+  EXPECT_TRUE(RejectsAt(WithSimulation(R"({"torque_rate_limit": 100})"),
+                        "/simulation/torque_rate_limit",
+                        {"needs \"implementation\": \"sampled\""}));
+}
+
 TEST(SimulationSpec, Integrator) {
   const ProblemSpec spec = Parse(R"({"horizon": 1, "integrator": {"method": "dopri5",
       "dt": 0.01, "abs_tol": 1e-9, "rel_tol": 1e-8, "min_step": 1e-7}})");

@@ -31,6 +31,11 @@ void SimulationOptions::Validate() const {
     RequireAtLeast("simulation.measurement_noise.qdot", noise_sigma_qdot(i), 0.0);
   }
   RequireGreater("simulation.divergence_limit", divergence_limit, 0.0);
+  if (implementation != Implementation::kSampled && !hardware.Ideal()) {
+    throw InvalidArgument("simulation",
+                          "delay, quantization, velocity_estimate and torque_rate_limit need "
+                          "\"implementation\": \"sampled\"");
+  }
 }
 
 double SimulationOptions::ObservationInterval() const {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tsm/common/types.h"
+#include "tsm/sim/controller_hardware.h"
 
 namespace tsm {
 
@@ -32,6 +33,9 @@ struct SimulationOptions {
   /// q̇ [rad/s] per joint (sampled implementation); empty = none.
   Vec noise_sigma_q, noise_sigma_qdot;
   std::uint64_t noise_seed = 0;
+  /// The controller's delay, encoder, q̇ estimate and torque-rate limit
+  /// (sampled implementation); the default passes everything unchanged.
+  ControllerHardwareOptions hardware;
   /// A run whose |q| or |q̇| exceeds this ends with status "diverged".
   double divergence_limit = 1e6;
   /// Hard cap on integration steps (guards against step-size collapse).

@@ -5,6 +5,7 @@
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "tsm/common/error.h"
@@ -484,11 +485,13 @@ class Run {
   bool SampleAndObserve(double t, const State& x, State& dxdt) {
     Vec qm = Joints(x, 0, n_), qdotm = Joints(x, n_, n_);
     AddNoise(qm, qdotm);
+    hardware_->Measure(qm, qdotm);
     const ControlOutput u = Control(t, qm, qdotm);
     Assign(held_cmd_, u.tau);
-    Assign(held_tau_, loop_.torque_limit.Apply(u.tau));
+    Assign(held_tau_, hardware_->Actuate(u.tau, loop_.torque_limit));
     HeldDerivative(t, x, dxdt);
-    return Observe(t, x, dxdt, held_cmd_, held_tau_, noiseless_ ? &u.s : nullptr);
+    const bool exact = noiseless_ && opt_.hardware.Ideal();  // the law saw the true state
+    return Observe(t, x, dxdt, held_cmd_, held_tau_, exact ? &u.s : nullptr);
   }
 
   // Observes between sample instants under the held torque; leaves dx/dt.
@@ -499,6 +502,8 @@ class Run {
 
   void RunSampled(State& x) {
     const SampledSchedule schedule = SampledScheduleOf(opt_);
+    opt_.hardware.Validate(n_);
+    hardware_.emplace(opt_.hardware, schedule.period, n_);
     odeint::runge_kutta4<State> stepper;
     State dxdt(n_);
     held_ = true;
@@ -523,6 +528,7 @@ class Run {
   Rng rng_;
   bool held_ = false;
   Vec held_cmd_, held_tau_;                      ///< commanded and applied τ of the current sample
+  std::optional<ControllerHardware> hardware_;   ///< sampled runs
   std::unique_ptr<ManipulatorData> plant_data_;  ///< the plant's workspace
   std::unique_ptr<ManipulatorData> controller_data_;  ///< the nominal model's workspace
   std::unique_ptr<PlantStepper>

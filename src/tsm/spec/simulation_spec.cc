@@ -52,6 +52,63 @@ void ParseNoise(const std::optional<JsonNode>& node, int n, SimulationOptions& o
       {"q", ToJson(o.noise_sigma_q)}, {"qdot", ToJson(o.noise_sigma_qdot)}, {"seed", o.noise_seed}};
 }
 
+// A whole number of samples from {"samples": n} or {"seconds": t}.
+int ParseDelay(const JsonNode& node, double rate_hz) {
+  node.RequireKeys({"samples", "seconds"});
+  if (node.Has("samples") == node.Has("seconds")) {
+    node.Fail("give the delay as {\"samples\": n} or {\"seconds\": t}");
+  }
+  if (node.Has("samples")) return static_cast<int>(node.At("samples").Integer(0, 1000000));
+  const JsonNode seconds = node.At("seconds");
+  const double t = seconds.Number(), n = std::round(t * rate_hz);
+  if (t < 0.0 || std::fabs(t * rate_hz - n) > 1e-9 * std::max(1.0, n) || n > 1e6) {
+    seconds.Expected("a delay of a whole number of samples (of 1/sample_rate_hz = " +
+                     FormatValue(1.0 / rate_hz) + " s)");
+  }
+  return static_cast<int>(n);
+}
+
+void ParseVelocityEstimate(const JsonNode& node, ControllerHardwareOptions& h) {
+  if (node.value().is_string()) {
+    h.velocity_estimate = node.Choice({"measured", "backward_difference"}) == "measured"
+                              ? VelocityEstimate::kMeasured
+                              : VelocityEstimate::kBackwardDifference;
+    return;
+  }
+  node.RequireKeys({"filter", "cutoff_hz", "lipschitz"});
+  if (node.At("filter").Choice({"first_order", "levant"}) == "first_order") {
+    h.velocity_estimate = VelocityEstimate::kFirstOrder;
+    h.cutoff_hz = node.At("cutoff_hz").Number();
+  } else {
+    h.velocity_estimate = VelocityEstimate::kLevant;
+    h.lipschitz = node.At("lipschitz").Number();
+  }
+}
+
+// The controller hardware fields of /simulation (sampled implementation).
+void ParseHardware(const JsonNode& node, int n, SimulationOptions& o, nlohmann::json& echo) {
+  ControllerHardwareOptions& h = o.hardware;
+  for (const char* key : {"delay", "quantization", "velocity_estimate", "torque_rate_limit"}) {
+    if (node.Has(key) && o.implementation != Implementation::kSampled) {
+      node.At(key).Fail(std::string(key) + " needs \"implementation\": \"sampled\"");
+    }
+  }
+  if (o.implementation != Implementation::kSampled) return;
+  if (const auto d = node.Find("delay")) h.delay_samples = ParseDelay(*d, o.sample_rate_hz);
+  if (const auto q = node.Find("quantization")) h.quantization = q->PerJoint(n);
+  if (const auto v = node.Find("velocity_estimate")) ParseVelocityEstimate(*v, h);
+  if (const auto r = node.Find("torque_rate_limit")) h.torque_rate_limit = r->PerJoint(n);
+  echo["delay"] = {{"samples", h.delay_samples}, {"seconds", h.delay_samples / o.sample_rate_hz}};
+  if (h.quantization.size() > 0) echo["quantization"] = ToJson(h.quantization);
+  echo["velocity_estimate"] = ToString(h.velocity_estimate);
+  if (h.velocity_estimate == VelocityEstimate::kFirstOrder) {
+    echo["velocity_estimate"] = {{"filter", "first_order"}, {"cutoff_hz", h.cutoff_hz}};
+  } else if (h.velocity_estimate == VelocityEstimate::kLevant) {
+    echo["velocity_estimate"] = {{"filter", "levant"}, {"lipschitz", h.lipschitz}};
+  }
+  if (h.torque_rate_limit.size() > 0) echo["torque_rate_limit"] = ToJson(h.torque_rate_limit);
+}
+
 }  // namespace
 
 void ParseSimulation(const std::optional<JsonNode>& node, int n, ProblemSpec& spec,
@@ -62,7 +119,8 @@ void ParseSimulation(const std::optional<JsonNode>& node, int n, ProblemSpec& sp
   if (node) {
     node->RequireKeys({"horizon", "implementation", "sample_rate_hz", "measurement_noise",
                        "integrator", "final_window", "hf_cutoff_hz", "record_interval",
-                       "divergence_limit"});
+                       "divergence_limit", "delay", "quantization", "velocity_estimate",
+                       "torque_rate_limit"});
     o.horizon = node->NumberOr("horizon", o.horizon);
     if (const auto impl = node->Find("implementation")) {
       o.implementation = impl->Choice({"continuous", "sampled"}) == "sampled"
@@ -87,6 +145,7 @@ void ParseSimulation(const std::optional<JsonNode>& node, int n, ProblemSpec& sp
   if (o.implementation == Implementation::kSampled) echo["sample_rate_hz"] = o.sample_rate_hz;
   ParseIntegrator(integrator, o, echo["integrator"]);
   ParseNoise(noise, n, o, echo["measurement_noise"]);
+  if (node) ParseHardware(*node, n, o, echo);
   if (echo["measurement_noise"].is_null()) echo.erase("measurement_noise");
   spec.final_window = node ? node->NumberOr("final_window", 0.25 * o.horizon) : 0.25 * o.horizon;
   spec.hf_cutoff_hz = node ? node->NumberOr("hf_cutoff_hz", 50.0) : 50.0;
@@ -101,6 +160,7 @@ void ParseSimulation(const std::optional<JsonNode>& node, int n, ProblemSpec& sp
     RequireGreater("hf_cutoff_hz", spec.hf_cutoff_hz, 0.0);
     RequireAtLeast("record_interval", spec.record_interval, 0.0);
     o.Validate();
+    o.hardware.Validate(n);
   });
 }
 

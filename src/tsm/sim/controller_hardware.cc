@@ -1,0 +1,127 @@
+#include "tsm/sim/controller_hardware.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tsm/common/error.h"
+
+namespace tsm {
+namespace {
+
+// Levant (2003), first order: λ1 = 1.5, λ0 = 1.1 with L the bound on |f̈|.
+constexpr double kLevantLambda1 = 1.5;
+constexpr double kLevantLambda0 = 1.1;
+
+double Sign(double v) { return v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0; }
+
+void RequirePerJoint(const char* field, const Vec& v, int n, bool allow_empty) {
+  if (v.size() == 0 && allow_empty) return;
+  if (v.size() != n) {
+    throw InvalidArgument(field, "expected " + std::to_string(n) +
+                                     " values (one per joint), found " + std::to_string(v.size()));
+  }
+  for (int i = 0; i < n; ++i) RequireGreater(field, v(i), 0.0);
+}
+
+}  // namespace
+
+std::string ToString(VelocityEstimate e) {
+  switch (e) {
+    case VelocityEstimate::kMeasured:
+      return "measured";
+    case VelocityEstimate::kBackwardDifference:
+      return "backward_difference";
+    case VelocityEstimate::kFirstOrder:
+      return "first_order";
+    case VelocityEstimate::kLevant:
+      return "levant";
+  }
+  return "unknown";
+}
+
+bool ControllerHardwareOptions::Ideal() const {
+  return delay_samples == 0 && quantization.size() == 0 &&
+         velocity_estimate == VelocityEstimate::kMeasured && torque_rate_limit.size() == 0;
+}
+
+void ControllerHardwareOptions::Validate(int n) const {
+  RequireAtLeast("simulation.delay.samples", delay_samples, 0.0);
+  RequirePerJoint("simulation.quantization", quantization, n, true);
+  RequirePerJoint("simulation.torque_rate_limit", torque_rate_limit, n, true);
+  if (velocity_estimate == VelocityEstimate::kFirstOrder) {
+    RequireGreater("simulation.velocity_estimate.cutoff_hz", cutoff_hz, 0.0);
+  }
+  if (velocity_estimate == VelocityEstimate::kLevant) {
+    RequireGreater("simulation.velocity_estimate.lipschitz", lipschitz, 0.0);
+  }
+}
+
+ControllerHardware::ControllerHardware(const ControllerHardwareOptions& options, double period,
+                                       int n)
+    : o_(options), period_(period) {
+  applied_.setZero(n);
+  for (int k = 0; k < o_.delay_samples; ++k) pending_.push_back(Vec::Zero(n));
+}
+
+void ControllerHardware::Quantize(Vec& q) const {
+  for (int i = 0; i < o_.quantization.size(); ++i) {
+    q(i) = std::round(q(i) / o_.quantization(i)) * o_.quantization(i);
+  }
+}
+
+void ControllerHardware::Estimate(const Vec& q, Vec& qdot) {
+  if (o_.velocity_estimate == VelocityEstimate::kMeasured) return;
+  if (first_) {  // no earlier sample: start from the measured q̇
+    q_prev_ = q;
+    v_ = qdot;
+    z0_ = q;
+    z1_ = qdot;
+    return;
+  }
+  const Vec diff = (q - q_prev_) / period_;
+  q_prev_ = q;
+  switch (o_.velocity_estimate) {
+    case VelocityEstimate::kBackwardDifference:
+      v_ = diff;
+      break;
+    case VelocityEstimate::kFirstOrder: {
+      const double alpha = 1.0 - std::exp(-2.0 * M_PI * o_.cutoff_hz * period_);
+      v_ += alpha * (diff - v_);
+      break;
+    }
+    case VelocityEstimate::kLevant:
+      // Explicit Euler of z0' = −λ1 √L |e|^½ sign(e) + z1, z1' = −λ0 L sign(e), e = z0 − q.
+      for (int i = 0; i < q.size(); ++i) {
+        const double e = z0_(i) - q(i);
+        const double dz0 =
+            -kLevantLambda1 * std::sqrt(o_.lipschitz * std::fabs(e)) * Sign(e) + z1_(i);
+        z1_(i) += period_ * (-kLevantLambda0 * o_.lipschitz * Sign(e));
+        z0_(i) += period_ * dz0;
+      }
+      v_ = z1_;
+      break;
+    case VelocityEstimate::kMeasured:
+      break;
+  }
+  qdot = v_;
+}
+
+void ControllerHardware::Measure(Vec& q, Vec& qdot) {
+  Quantize(q);
+  Estimate(q, qdot);
+  first_ = false;
+}
+
+const Vec& ControllerHardware::Actuate(const Vec& tau_cmd, const TorqueLimit& saturation) {
+  pending_.push_back(tau_cmd);
+  Vec next = pending_.front();
+  pending_.pop_front();
+  for (int i = 0; i < o_.torque_rate_limit.size(); ++i) {
+    const double step = o_.torque_rate_limit(i) * period_;
+    next(i) = applied_(i) + std::clamp(next(i) - applied_(i), -step, step);
+  }
+  applied_ = saturation.Apply(next);
+  return applied_;
+}
+
+}  // namespace tsm

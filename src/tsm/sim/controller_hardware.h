@@ -1,0 +1,67 @@
+#pragma once
+// What a digital controller does between the plant and the law in the
+// sampled implementation: encoder quantisation of the measured q, the q̇
+// estimate the law is given (TSM laws use q̃̇ twice, eqs. 13 and 24), a
+// computation delay of whole samples, and the actuator's torque-rate limit.
+// ControllerHardware is per run (it has state); its options are immutable.
+#include <deque>
+#include <string>
+
+#include "tsm/common/types.h"
+#include "tsm/model/torque_limit.h"
+
+namespace tsm {
+
+enum class VelocityEstimate {
+  kMeasured,            ///< the measured q̇ (a velocity sensor)
+  kBackwardDifference,  ///< (q_k − q_(k−1)) / T of the measured q
+  kFirstOrder,          ///< that difference through a first-order low-pass filter
+  kLevant,              ///< Levant's first-order robust exact differentiator
+};
+
+/// "measured", "backward_difference", "first_order", "levant".
+std::string ToString(VelocityEstimate e);
+
+struct ControllerHardwareOptions {
+  /// Samples between the measurement at t_k and the torque it gives being
+  /// applied (the actuator applies zero until the first command arrives).
+  int delay_samples = 0;
+  Vec quantization;  ///< encoder resolution per joint [rad]; empty: none
+  VelocityEstimate velocity_estimate = VelocityEstimate::kMeasured;
+  double cutoff_hz = 0.0;  ///< kFirstOrder: the filter's cutoff [Hz]
+  double lipschitz = 0.0;  ///< kLevant: the bound L on |q̈| [rad/s²]
+  Vec torque_rate_limit;   ///< per joint [N·m/s]; empty: none
+
+  /// The measurement and the command pass unchanged.
+  bool Ideal() const;
+  /// Throws InvalidArgument naming the offending field (n joints).
+  void Validate(int n) const;
+};
+
+class ControllerHardware {
+ public:
+  /// `period` is the sample period T [s].
+  ControllerHardware(const ControllerHardwareOptions& options, double period, int n);
+
+  /// The measurement the law is given at this sample: q quantised, q̇
+  /// replaced by its estimate from the quantised q (the first sample's
+  /// estimate is the measured q̇).
+  void Measure(Vec& q, Vec& qdot);
+  /// The torque applied over the sample that starts now, given the law's
+  /// command of this sample: delayed, rate-limited (at most limit·T of change
+  /// per sample) and saturated by `saturation`.
+  const Vec& Actuate(const Vec& tau_cmd, const TorqueLimit& saturation);
+
+ private:
+  void Quantize(Vec& q) const;
+  void Estimate(const Vec& q, Vec& qdot);
+
+  const ControllerHardwareOptions& o_;
+  const double period_;
+  bool first_ = true;
+  Vec q_prev_, v_, z0_, z1_;  ///< estimator state
+  std::deque<Vec> pending_;   ///< commands computed but not yet applied
+  Vec applied_;
+};
+
+}  // namespace tsm
