@@ -94,6 +94,22 @@ TEST(ControllerHardwareTest, OneSampleDelayShiftsTheAppliedTorquesByOneSample) {
   for (int k = 1; k < 4; ++k) EXPECT_EQ(hw.Actuate(One(cmd[k]), none)(0), cmd[k - 1]) << k;
 }
 
+TEST(ControllerHardwareTest, AFractionalDelayQueuesTheWholeSamplesAndSwitchesLater) {
+  ControllerHardwareOptions o;
+  o.delay_seconds = 2.5e-3;  // 2.5 samples at 1 kHz
+  ControllerHardware hw(o, kT, 1);
+  EXPECT_NEAR(hw.SwitchOffset(), 0.5 * kT, 1e-15);
+  const TorqueLimit none = TorqueLimit::None(1);
+  const double cmd[] = {5.0, -2.0, 7.0, 1.0};
+  for (int k = 0; k < 2; ++k) EXPECT_EQ(hw.Actuate(One(cmd[k]), none)(0), 0.0) << k;
+  for (int k = 2; k < 4; ++k) EXPECT_EQ(hw.Actuate(One(cmd[k]), none)(0), cmd[k - 2]) << k;
+  o.delay_seconds = 3e-3;  // 3 samples up to rounding: no fraction
+  EXPECT_EQ(ControllerHardware(o, kT, 1).SwitchOffset(), 0.0);
+  o.delay_seconds = 0.0;
+  o.delay_samples = 0.25;
+  EXPECT_NEAR(ControllerHardware(o, kT, 1).SwitchOffset(), 0.25 * kT, 1e-15);
+}
+
 TEST(ControllerHardwareTest, RateLimitTurnsAStepIntoARampThenSaturates) {
   // 1000 N·m/s at 1 kHz: at most 1 N·m per sample, from 0 towards 3.5; the
   // actuator's ±3 N·m saturation caps the last samples.
@@ -120,6 +136,10 @@ TEST(ControllerHardwareTest, DefaultsAreIdealAndBadFieldsAreNamed) {
   }
   o.quantization.resize(0);
   o.velocity_estimate = VelocityEstimate::kFirstOrder;  // without a cutoff
+  EXPECT_THROW(o.Validate(3), InvalidArgument);
+  o.velocity_estimate = VelocityEstimate::kMeasured;
+  o.delay_samples = 1.0;
+  o.delay_seconds = 1e-3;  // both
   EXPECT_THROW(o.Validate(3), InvalidArgument);
 }
 

@@ -460,6 +460,59 @@ TEST(SimulatorSampledTest, OneSampleDelayAppliesTheCommandOneSampleLate) {
   for (size_t k = 1; k < rs.size(); ++k) EXPECT_EQ(rs[k].tau, rs[k - 1].tau_cmd) << k;
 }
 
+// Half a sample of delay, with two substeps per sample: the command of
+// sample k is applied from the midpoint of its interval, so the first half
+// of each interval still holds the previous command.
+TEST(SimulatorSampledTest, HalfASampleOfDelaySwitchesTheTorqueAtTheIntervalsMidpoint) {
+  SimulationOptions o = test::SampledOptions(1000.0, 5e-4);
+  o.horizon = 0.2;
+  o.hardware.delay_samples = 0.5;
+  TrajectoryRecorder rec;
+  ASSERT_TRUE(Simulate(test::Fig4Loop(), o, {&rec}).ok());
+  const auto& rs = rec.records();
+  ASSERT_EQ(rs.size(), 401u);  // the sample instants, the midpoints and the end
+  EXPECT_EQ(rs[0].tau, Vec::Zero(2));
+  for (size_t k = 0; k + 1 < rs.size(); k += 2) {
+    if (k > 0) {
+      EXPECT_EQ(rs[k].tau, rs[k - 2].tau_cmd) << k;
+    }
+    EXPECT_EQ(rs[k + 1].tau, rs[k].tau_cmd) << k;
+  }
+}
+
+// The switch inside a substep (one substep per sample) against the switch at
+// a substep's end (two): the same torque history, up to RK4's error; and the
+// fraction matters, a whole sample more or less moves the state much more.
+TEST(SimulatorSampledTest, AFractionalDelaySplitsTheSubstepItFallsIn) {
+  const auto final_q = [](double delay, double dt) {
+    SimulationOptions o = test::SampledOptions(1000.0, dt);
+    o.horizon = 0.3;
+    o.hardware.delay_samples = delay;
+    TrajectoryRecorder rec;
+    EXPECT_TRUE(Simulate(test::Fig4Loop(), o, {&rec}).ok());
+    return Vec(rec.records().back().q);
+  };
+  const Vec split = final_q(0.5, 1e-3), at_end = final_q(0.5, 5e-4);
+  const double agree = (split - at_end).norm();
+  EXPECT_LT(agree, 1e-6);
+  EXPECT_GT((final_q(0.0, 1e-3) - split).norm(), 100.0 * agree);
+  EXPECT_GT((final_q(1.0, 1e-3) - split).norm(), 100.0 * agree);
+}
+
+// A delay in seconds is that many samples of the rate.
+TEST(SimulatorSampledTest, ADelayInSecondsIsThatManySamples) {
+  SimulationOptions a = test::SampledOptions(1000.0, 1e-3), b = a;
+  a.horizon = b.horizon = 0.1;
+  a.hardware.delay_samples = 2.0;
+  b.hardware.delay_seconds = 2e-3;
+  TrajectoryRecorder ra, rb;
+  ASSERT_TRUE(Simulate(test::Fig4Loop(), a, {&ra}).ok());
+  ASSERT_TRUE(Simulate(test::Fig4Loop(), b, {&rb}).ok());
+  ASSERT_EQ(ra.records().size(), rb.records().size());
+  for (size_t k = 0; k < ra.records().size(); ++k)
+    EXPECT_EQ(ra.records()[k].tau, rb.records()[k].tau);
+}
+
 SimulationOptions NoisyOptions(std::uint64_t seed) {
   SimulationOptions o = test::SampledOptions(1000.0, 1e-3);
   o.noise_sigma_q = V2(1e-4, 1e-4);

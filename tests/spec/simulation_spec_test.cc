@@ -80,7 +80,8 @@ TEST(SimulationSpec, ControllerHardware) {
       "velocity_estimate": {"filter": "first_order", "cutoff_hz": 40},
       "torque_rate_limit": 1e4})");
   const ControllerHardwareOptions& h = spec.simulation.hardware;
-  EXPECT_EQ(h.delay_samples, 2);  // 4 ms at 500 Hz
+  EXPECT_EQ(h.delay_seconds, 0.004);
+  EXPECT_DOUBLE_EQ(h.DelayIn(1.0 / 500.0), 2.0);  // 4 ms at 500 Hz
   EXPECT_EQ(h.quantization, V2(1e-4, 2e-4));
   EXPECT_EQ(h.velocity_estimate, VelocityEstimate::kFirstOrder);
   EXPECT_DOUBLE_EQ(h.cutoff_hz, 40.0);
@@ -95,8 +96,10 @@ TEST(SimulationSpec, ControllerHardware) {
 
 TEST(SimulationSpec, ControllerHardwareErrors) {
   const std::string sampled = R"({"implementation": "sampled", "sample_rate_hz": 1000, )";
-  EXPECT_TRUE(RejectsAt(WithSimulation(sampled + R"("delay": {"seconds": 0.0015}})"),
-                        "/simulation/delay/seconds", {"whole number of samples", "0.0015"}));
+  EXPECT_TRUE(RejectsAt(WithSimulation(sampled + R"("delay": {"seconds": -0.0015}})"),
+                        "/simulation/delay/seconds", {"allowed range", "-0.0015"}));
+  EXPECT_TRUE(RejectsAt(WithSimulation(sampled + R"("delay": {"samples": 1e7}})"),
+                        "/simulation/delay/samples", {"allowed range", "10000000"}));
   EXPECT_TRUE(RejectsAt(WithSimulation(sampled + R"("delay": {"samples": 1, "seconds": 0.001}})"),
                         "/simulation/delay", {"{\"samples\": n} or {\"seconds\": t}"}));
   EXPECT_TRUE(RejectsAt(WithSimulation(sampled + R"("quantization": [1e-4, 0]})"),

@@ -12,6 +12,13 @@ namespace {
 constexpr double kLevantLambda1 = 1.5;
 constexpr double kLevantLambda0 = 1.1;
 
+// The longest delays accepted (a million samples, or an hour).
+constexpr double kMaxDelaySamples = 1e6;
+constexpr double kMaxDelaySeconds = 3600.0;
+// A delay within this many samples of a whole number is that number (a delay
+// in seconds divided by the period rounds).
+constexpr double kWholeSampleTolerance = 1e-9;
+
 double Sign(double v) { return v > 0.0 ? 1.0 : v < 0.0 ? -1.0 : 0.0; }
 
 void RequirePerJoint(const char* field, const Vec& v, int n, bool allow_empty) {
@@ -21,6 +28,13 @@ void RequirePerJoint(const char* field, const Vec& v, int n, bool allow_empty) {
                                      " values (one per joint), found " + std::to_string(v.size()));
   }
   for (int i = 0; i < n; ++i) RequireGreater(field, v(i), 0.0);
+}
+
+void RequireDelay(const char* field, double delay, double max) {
+  if (!(delay >= 0.0 && delay <= max)) {
+    throw InvalidArgument(
+        field, FormatValue(delay) + " is outside the allowed range [0, " + FormatValue(max) + "]");
+  }
 }
 
 }  // namespace
@@ -40,12 +54,16 @@ std::string ToString(VelocityEstimate e) {
 }
 
 bool ControllerHardwareOptions::Ideal() const {
-  return delay_samples == 0 && quantization.size() == 0 &&
+  return delay_samples == 0.0 && delay_seconds == 0.0 && quantization.size() == 0 &&
          velocity_estimate == VelocityEstimate::kMeasured && torque_rate_limit.size() == 0;
 }
 
 void ControllerHardwareOptions::Validate(int n) const {
-  RequireAtLeast("simulation.delay.samples", delay_samples, 0.0);
+  RequireDelay("simulation.delay.samples", delay_samples, kMaxDelaySamples);
+  RequireDelay("simulation.delay.seconds", delay_seconds, kMaxDelaySeconds);
+  if (delay_samples > 0.0 && delay_seconds > 0.0) {
+    throw InvalidArgument("simulation.delay", "give it in samples or in seconds, not both");
+  }
   RequirePerJoint("simulation.quantization", quantization, n, true);
   RequirePerJoint("simulation.torque_rate_limit", torque_rate_limit, n, true);
   if (velocity_estimate == VelocityEstimate::kFirstOrder) {
@@ -56,11 +74,22 @@ void ControllerHardwareOptions::Validate(int n) const {
   }
 }
 
+double ControllerHardwareOptions::DelayIn(double period) const {
+  return delay_seconds > 0.0 ? delay_seconds / period : delay_samples;
+}
+
 ControllerHardware::ControllerHardware(const ControllerHardwareOptions& options, double period,
                                        int n)
     : o_(options), period_(period) {
   applied_.setZero(n);
-  for (int k = 0; k < o_.delay_samples; ++k) pending_.push_back(Vec::Zero(n));
+  // A delay of (m + f) T: sample k's command is queued behind m others and
+  // applied f T after sample k + m. A fraction within rounding of 1 is one
+  // more whole sample.
+  const double delay = o_.DelayIn(period);
+  double whole = std::floor(delay);
+  if (delay - whole > 1.0 - kWholeSampleTolerance) whole += 1.0;
+  if (delay - whole > kWholeSampleTolerance) switch_offset_ = (delay - whole) * period;
+  for (int k = 0; k < static_cast<int>(whole); ++k) pending_.push_back(Vec::Zero(n));
 }
 
 void ControllerHardware::Quantize(Vec& q) const {

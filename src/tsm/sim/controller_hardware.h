@@ -2,7 +2,8 @@
 // What a digital controller does between the plant and the law in the
 // sampled implementation: encoder quantisation of the measured q, the q̇
 // estimate the law is given (TSM laws use q̃̇ twice, eqs. 13 and 24), a
-// computation delay of whole samples, and the actuator's torque-rate limit.
+// computation delay (whole and fractional samples), and the actuator's
+// torque-rate limit.
 // ControllerHardware is per run (it has state); its options are immutable.
 #include <deque>
 #include <string>
@@ -23,9 +24,12 @@ enum class VelocityEstimate {
 std::string ToString(VelocityEstimate e);
 
 struct ControllerHardwareOptions {
-  /// Samples between the measurement at t_k and the torque it gives being
-  /// applied (the actuator applies zero until the first command arrives).
-  int delay_samples = 0;
+  /// The delay between the measurement at t_k and the torque it gives being
+  /// applied, in samples or in seconds (at most one of them non-zero; in
+  /// seconds it stays fixed when the sample rate changes). The actuator
+  /// applies zero until the first command arrives.
+  double delay_samples = 0.0;
+  double delay_seconds = 0.0;
   Vec quantization;  ///< encoder resolution per joint [rad]; empty: none
   VelocityEstimate velocity_estimate = VelocityEstimate::kMeasured;
   double cutoff_hz = 0.0;  ///< kFirstOrder: the filter's cutoff [Hz]
@@ -36,6 +40,8 @@ struct ControllerHardwareOptions {
   bool Ideal() const;
   /// Throws InvalidArgument naming the offending field (n joints).
   void Validate(int n) const;
+  /// The delay in samples of `period` [s].
+  double DelayIn(double period) const;
 };
 
 class ControllerHardware {
@@ -47,10 +53,13 @@ class ControllerHardware {
   /// replaced by its estimate from the quantised q (the first sample's
   /// estimate is the measured q̇).
   void Measure(Vec& q, Vec& qdot);
-  /// The torque applied over the sample that starts now, given the law's
-  /// command of this sample: delayed, rate-limited (at most limit·T of change
-  /// per sample) and saturated by `saturation`.
+  /// The torque applied from SwitchOffset() after this sample's instant
+  /// until as long after the next one, given the law's command of this
+  /// sample: delayed, rate-limited (at most limit·T of change per sample)
+  /// and saturated by `saturation`. Until the switch the previous one holds.
   const Vec& Actuate(const Vec& tau_cmd, const TorqueLimit& saturation);
+  /// The fractional part of the delay [s], in [0, T).
+  double SwitchOffset() const { return switch_offset_; }
 
  private:
   void Quantize(Vec& q) const;
@@ -58,6 +67,7 @@ class ControllerHardware {
 
   const ControllerHardwareOptions& o_;
   const double period_;
+  double switch_offset_ = 0.0;
   bool first_ = true;
   Vec q_prev_, v_, z0_, z1_;  ///< estimator state
   std::deque<Vec> pending_;   ///< commands computed but not yet applied

@@ -62,6 +62,10 @@ double UsualStep(const SimulationOptions& o) {
   return FixedStepOf(o).h;
 }
 
+// A delayed torque switch within this fraction of a substep of the substep's
+// end happens at the end (t_k + f T and t_k + j T/substeps round apart).
+constexpr double kSwitchTolerance = 1e-9;
+
 // RK4 evaluates the right-hand side at t + c h, c = 0, 1/2, 1/2, 1 (odeint's
 // generic_rk_algorithm: t + stage.c * dt).
 constexpr double kMidStage = 0.5, kEndStage = 1.0;
@@ -480,24 +484,50 @@ class Run {
   }
 
   // The law on the measurement at sample instant t; without noise its s is
-  // the observed one. Leaves dx/dt at (t, x) under the new torque in `dxdt`
-  // (the first RK4 stage of the step that follows).
+  // the observed one. The torque it gives is applied SwitchOffset() later
+  // (now, unless the delay has a fractional part). Leaves dx/dt at (t, x)
+  // under the torque applied now in `dxdt`.
   bool SampleAndObserve(double t, const State& x, State& dxdt) {
+    if (switch_pending_) Switch();  // the last interval ended before its switch
     Vec qm = Joints(x, 0, n_), qdotm = Joints(x, n_, n_);
     AddNoise(qm, qdotm);
     hardware_->Measure(qm, qdotm);
     const ControlOutput u = Control(t, qm, qdotm);
     Assign(held_cmd_, u.tau);
-    Assign(held_tau_, hardware_->Actuate(u.tau, loop_.torque_limit));
+    Assign(next_tau_, hardware_->Actuate(u.tau, loop_.torque_limit));
+    switch_pending_ = true;
+    if (hardware_->SwitchOffset() == 0.0) Switch();
     HeldDerivative(t, x, dxdt);
     const bool exact = noiseless_ && opt_.hardware.Ideal();  // the law saw the true state
     return Observe(t, x, dxdt, held_cmd_, held_tau_, exact ? &u.s : nullptr);
+  }
+
+  void Switch() {
+    Assign(held_tau_, next_tau_);
+    switch_pending_ = false;
   }
 
   // Observes between sample instants under the held torque; leaves dx/dt.
   bool ObserveHeld(double t, const State& x, State& dxdt) {
     HeldDerivative(t, x, dxdt);
     return Observe(t, x, dxdt, held_cmd_, held_tau_);
+  }
+
+  // One substep [a, b] under the held torque. A pending switch inside it
+  // splits it there; one at its end (to rounding) happens before b is
+  // observed, so that an observation shows the torque applied from then on.
+  // The observation grid stays the same.
+  void AdvanceHeld(odeint::runge_kutta4<State>& stepper, State& x, State& dxdt, double a, double b,
+                   double t_switch) {
+    const double tolerance = kSwitchTolerance * (b - a);
+    if (switch_pending_ && t_switch < b - tolerance) {
+      Advance(stepper, x, dxdt, a, t_switch - a);
+      Switch();
+      HeldDerivative(t_switch, x, dxdt);
+      a = t_switch;
+    }
+    Advance(stepper, x, dxdt, a, b - a);
+    if (switch_pending_ && t_switch <= b + tolerance) Switch();
   }
 
   void RunSampled(State& x) {
@@ -507,12 +537,16 @@ class Run {
     odeint::runge_kutta4<State> stepper;
     State dxdt(n_);
     held_ = true;
+    held_tau_.setZero(n_);  // what the actuator applies before the first command arrives
     for (std::int64_t k = 0; k < schedule.samples; ++k) {
       const SampledSchedule::Interval interval = schedule.Sample(k);
       if (!SampleAndObserve(interval.t0, x, dxdt)) return;
+      const double t_switch = interval.t0 + hardware_->SwitchOffset();
+      double a = interval.t0;
       for (int j = 0; j < schedule.substeps; ++j) {
-        Advance(stepper, x, dxdt, interval.t0 + j * interval.h, interval.h);
         const double t = schedule.SubstepEnd(interval, j);
+        AdvanceHeld(stepper, x, dxdt, a, t, t_switch);
+        a = t;
         if (!Healthy(x, t)) return;
         if (j + 1 < schedule.substeps && !ObserveHeld(t, x, dxdt)) return;
       }
@@ -527,9 +561,11 @@ class Run {
   const bool noiseless_;  ///< the measurement is the true state
   Rng rng_;
   bool held_ = false;
-  Vec held_cmd_, held_tau_;                      ///< commanded and applied τ of the current sample
-  std::optional<ControllerHardware> hardware_;   ///< sampled runs
-  std::unique_ptr<ManipulatorData> plant_data_;  ///< the plant's workspace
+  Vec held_cmd_, held_tau_;  ///< commanded and applied τ of the current sample
+  Vec next_tau_;             ///< the τ applied from the switch on
+  bool switch_pending_ = false;
+  std::optional<ControllerHardware> hardware_;        ///< sampled runs
+  std::unique_ptr<ManipulatorData> plant_data_;       ///< the plant's workspace
   std::unique_ptr<ManipulatorData> controller_data_;  ///< the nominal model's workspace
   std::unique_ptr<PlantStepper>
       engine_;  ///< the plant in loop_.engine (null: odeint integrates it)

@@ -53,19 +53,16 @@ void ParseNoise(const std::optional<JsonNode>& node, int n, SimulationOptions& o
 }
 
 // A whole number of samples from {"samples": n} or {"seconds": t}.
-int ParseDelay(const JsonNode& node, double rate_hz) {
+// {"samples": n} or {"seconds": t}, whole or fractional.
+void ParseDelay(const JsonNode& node, int n, ControllerHardwareOptions& h) {
   node.RequireKeys({"samples", "seconds"});
   if (node.Has("samples") == node.Has("seconds")) {
     node.Fail("give the delay as {\"samples\": n} or {\"seconds\": t}");
   }
-  if (node.Has("samples")) return static_cast<int>(node.At("samples").Integer(0, 1000000));
-  const JsonNode seconds = node.At("seconds");
-  const double t = seconds.Number(), n = std::round(t * rate_hz);
-  if (t < 0.0 || std::fabs(t * rate_hz - n) > 1e-9 * std::max(1.0, n) || n > 1e6) {
-    seconds.Expected("a delay of a whole number of samples (of 1/sample_rate_hz = " +
-                     FormatValue(1.0 / rate_hz) + " s)");
-  }
-  return static_cast<int>(n);
+  const bool samples = node.Has("samples");
+  const JsonNode value = node.At(samples ? "samples" : "seconds");
+  (samples ? h.delay_samples : h.delay_seconds) = value.Number();
+  AtNode(value, [&] { h.Validate(n); });
 }
 
 void ParseVelocityEstimate(const JsonNode& node, ControllerHardwareOptions& h) {
@@ -94,11 +91,12 @@ void ParseHardware(const JsonNode& node, int n, SimulationOptions& o, nlohmann::
     }
   }
   if (o.implementation != Implementation::kSampled) return;
-  if (const auto d = node.Find("delay")) h.delay_samples = ParseDelay(*d, o.sample_rate_hz);
+  if (const auto d = node.Find("delay")) ParseDelay(*d, n, h);
   if (const auto q = node.Find("quantization")) h.quantization = q->PerJoint(n);
   if (const auto v = node.Find("velocity_estimate")) ParseVelocityEstimate(*v, h);
   if (const auto r = node.Find("torque_rate_limit")) h.torque_rate_limit = r->PerJoint(n);
-  echo["delay"] = {{"samples", h.delay_samples}, {"seconds", h.delay_samples / o.sample_rate_hz}};
+  const double period = 1.0 / o.sample_rate_hz;
+  echo["delay"] = {{"samples", h.DelayIn(period)}, {"seconds", h.DelayIn(period) * period}};
   if (h.quantization.size() > 0) echo["quantization"] = ToJson(h.quantization);
   echo["velocity_estimate"] = ToString(h.velocity_estimate);
   if (h.velocity_estimate == VelocityEstimate::kFirstOrder) {
