@@ -116,6 +116,7 @@ add_library(tsm_study
   tsm/study/robust_replay.cc
   tsm/study/robust_merge.cc
   tsm/study/study_config.cc
+  tsm/study/rate_sweep.cc
   tsm/study/robust_summary.cc
   tsm/study/gains_file.cc
   tsm/study/paper_study.cc
@@ -134,6 +135,8 @@ add_library(tsm_report
   tsm/report/robust_summary.cc
   tsm/report/robust_figures.cc
   tsm/report/robust_report.cc
+  tsm/report/html.cc
+  tsm/report/rate_report.cc
   tsm/report/replay_figures.cc
   tsm/report/replay_summary.cc
   tsm/report/gnuplot.cc

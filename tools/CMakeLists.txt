@@ -6,6 +6,7 @@ add_executable(tsm-tune
   commands/robust.cc
   commands/progress.cc
   commands/merge.cc
+  commands/rates.cc
   commands/command_hint.cc
 )
 target_link_libraries(tsm-tune PRIVATE tsm::app CLI11::CLI11)

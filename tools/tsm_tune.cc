@@ -20,6 +20,7 @@ int Run(int argc, char** argv) {
   app.require_subcommand(0, 1);
   const std::vector<Runner> runners = {AddAnalyzeCommand(app), AddSimulateCommand(app),
                                        AddRobustCommand(app), AddMergeCommand(app),
+                                       AddRatesCommand(app),
                                        AddTuneCommand(app)};
   if (argc >= 2) {
     std::vector<std::string> names;

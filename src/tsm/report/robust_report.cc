@@ -9,42 +9,19 @@
 #include "tsm/common/format.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gnuplot.h"
+#include "tsm/report/html.h"
 #include "tsm/report/robust_figures.h"
 #include "tsm/report/robust_summary.h"
 
 namespace tsm {
 namespace {
 
-constexpr int kDigits = 4;  // significant digits of every number in the page
-
-std::string Escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-/// A number at kDigits; +∞ (a time not held, a run that did not complete).
-std::string Num(double v) {
-  if (std::isinf(v) && v > 0) return "&infin;";
-  return Escape(FormatDigits(v, kDigits));
-}
+using html::Escape;
+using html::Head;
+using html::InlineSvg;
+using html::kDigits;
+using html::Num;
+using html::Row;
 
 std::string Percent(double x) { return FormatDigits(100.0 * x, kDigits) + "&nbsp;%"; }
 
@@ -80,21 +57,6 @@ std::string JointList(const std::vector<bool>& which) {
     out += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
   }
   return out;
-}
-
-std::string InlineSvg(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  std::string svg = s.str();
-  const size_t start = svg.find("<svg");
-  return start == std::string::npos ? "" : "<div class=\"fig\">" + svg.substr(start) + "</div>\n";
-}
-
-std::string Row(const std::vector<std::string>& cells, const char* tag = "td") {
-  std::string out = "<tr>";
-  for (const std::string& c : cells) out += std::string("<") + tag + ">" + c + "</" + tag + ">";
-  return out + "</tr>\n";
 }
 
 /// The specs a sample must meet, in words: "|q̃| ≤ 0.001 / 0.001 rad and ...".
@@ -233,23 +195,13 @@ std::string WorstTable(const std::vector<WorstSample>& worst) {
   return out + "</table>\n";
 }
 
-constexpr const char* kStyle =
-    "body{font-family:Helvetica,Arial,sans-serif;max-width:1200px;margin:2em auto;color:#222}"
-    "table{border-collapse:collapse;margin:0.5em 0 1.5em}td,th{border:1px solid #ccc;padding:3px "
-    "8px;"
-    "text-align:right}th{background:#f0f0f0}td:first-child{text-align:left}.flag{color:#b00;font-"
-    "weight:bold}"
-    ".fig svg{max-width:100%;height:auto}pre{background:#f7f7f7;padding:1em;overflow-x:auto}";
-
 }  // namespace
 
 std::string RobustReportHtml(const RobustSummary& summary, const std::string& dir,
                              const std::vector<std::string>& figures) {
   const StudyConfig& config = summary.config;
   const std::string spec = Escape(config.spec);
-  std::string html =
-      "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Robustness of " +
-      spec + "</title><style>" + kStyle + "</style></head><body>\n";
+  std::string html = Head("Robustness of " + config.spec);
   html += "<h1>Robustness of " + spec + "</h1>\n<p>" + std::to_string(summary.samples) +
           " Monte-Carlo samples, seed " + std::to_string(config.seed) + ", tsm-tune " +
           Escape(config.version) +

@@ -24,6 +24,12 @@ ControllerSpec ParseController(const JsonNode& node, int n, nlohmann::json& echo
 void ParseSimulation(const std::optional<JsonNode>& node, int n, ProblemSpec& spec,
                      nlohmann::json& echo);
 
+/// The controller fields of a sampled implementation ("delay",
+/// "quantization", "velocity_estimate", "torque_rate_limit") of `node` into
+/// o.hardware; refused unless o is sampled.
+void ParseControllerHardware(const JsonNode& node, int n, SimulationOptions& o,
+                             nlohmann::json& echo);
+
 /// The keys a "tuning" section may hold (resolved by spec/tuning_spec.h).
 const std::vector<std::string>& TuningKeys();
 

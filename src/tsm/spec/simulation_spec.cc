@@ -82,8 +82,9 @@ void ParseVelocityEstimate(const JsonNode& node, ControllerHardwareOptions& h) {
   }
 }
 
-// The controller hardware fields of /simulation (sampled implementation).
-void ParseHardware(const JsonNode& node, int n, SimulationOptions& o, nlohmann::json& echo) {
+}  // namespace
+
+void ParseControllerHardware(const JsonNode& node, int n, SimulationOptions& o, nlohmann::json& echo) {
   ControllerHardwareOptions& h = o.hardware;
   for (const char* key : {"delay", "quantization", "velocity_estimate", "torque_rate_limit"}) {
     if (node.Has(key) && o.implementation != Implementation::kSampled) {
@@ -106,8 +107,6 @@ void ParseHardware(const JsonNode& node, int n, SimulationOptions& o, nlohmann::
   }
   if (h.torque_rate_limit.size() > 0) echo["torque_rate_limit"] = ToJson(h.torque_rate_limit);
 }
-
-}  // namespace
 
 void ParseSimulation(const std::optional<JsonNode>& node, int n, ProblemSpec& spec,
                      nlohmann::json& echo) {
@@ -143,7 +142,7 @@ void ParseSimulation(const std::optional<JsonNode>& node, int n, ProblemSpec& sp
   if (o.implementation == Implementation::kSampled) echo["sample_rate_hz"] = o.sample_rate_hz;
   ParseIntegrator(integrator, o, echo["integrator"]);
   ParseNoise(noise, n, o, echo["measurement_noise"]);
-  if (node) ParseHardware(*node, n, o, echo);
+  if (node) ParseControllerHardware(*node, n, o, echo);
   if (echo["measurement_noise"].is_null()) echo.erase("measurement_noise");
   spec.final_window = node ? node->NumberOr("final_window", 0.25 * o.horizon) : 0.25 * o.horizon;
   spec.hf_cutoff_hz = node ? node->NumberOr("hf_cutoff_hz", 50.0) : 50.0;

@@ -198,6 +198,29 @@ std::vector<Scenario> ParseScenarios(const std::optional<JsonNode>& node, const 
   return out;
 }
 
+// tuning.deployment: the spec's simulation, sampled at its rate with its
+// controller effects.
+std::optional<SimulationOptions> ParseDeployment(const std::optional<JsonNode>& node,
+                                                 const ProblemSpec& spec, nlohmann::json& echo) {
+  if (!node) return std::nullopt;
+  node->RequireKeys({"sample_rate_hz", "delay", "quantization", "velocity_estimate",
+                     "torque_rate_limit"});
+  SimulationOptions o = spec.simulation;
+  o.implementation = Implementation::kSampled;
+  o.method = IntegratorMethod::kRk4;
+  o.hardware = ControllerHardwareOptions();
+  const JsonNode rate = node->At("sample_rate_hz");
+  o.sample_rate_hz = rate.Number();
+  AtNode(rate, [&] { RequireOpenInterval("sample_rate_hz", o.sample_rate_hz, 0.0, 1e7); });
+  echo = {{"sample_rate_hz", o.sample_rate_hz}};
+  ParseControllerHardware(*node, spec.dof, o, echo);
+  AtNode(*node, [&] {
+    o.Validate();
+    o.hardware.Validate(spec.dof);
+  });
+  return o;
+}
+
 }  // namespace
 
 const std::vector<std::string>& TuningKeys() {
@@ -216,7 +239,8 @@ const std::vector<std::string>& TuningKeys() {
                                                  "polish_evaluations",
                                                  "ceres_iterations",
                                                  "time_budget_s",
-                                                 "search_dt"};
+                                                 "search_dt",
+                                                 "deployment"};
   return kKeys;
 }
 
@@ -289,18 +313,21 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   o.start = SpecGains(spec);
 
   // Search at a coarser step in the continuous implementation; verify at the
-  // spec's own step and at half of it.
-  const bool sampled = spec.simulation.implementation == Implementation::kSampled;
-  p.simulation = spec.simulation;
+  // spec's own step and at half of it, in the deployment when there is one.
+  t.deployment = ParseDeployment(node.Find("deployment"), spec, echo["deployment"]);
+  if (!t.deployment) echo.erase("deployment");
+  const SimulationOptions& simulated = t.deployment ? *t.deployment : spec.simulation;
+  const bool sampled = simulated.implementation == Implementation::kSampled;
+  p.simulation = simulated;
   const double search_dt =
       node.NumberOr("search_dt", sampled ? spec.simulation.dt : std::max(spec.simulation.dt, 5e-4));
   if (!(search_dt > 0.0 && search_dt <= spec.simulation.horizon))
     node.At("search_dt").Expected("a step in (0, horizon] s");
   p.simulation.dt = search_dt;
   p.simulation.min_step = std::min(p.simulation.min_step, search_dt / 2.0);
-  o.verify = spec.simulation;
-  o.verify_fine = spec.simulation;
-  o.verify_fine.dt = spec.simulation.dt / 2.0;
+  o.verify = simulated;
+  o.verify_fine = simulated;
+  o.verify_fine.dt = simulated.dt / 2.0;
   o.verify_fine.min_step = std::min(o.verify_fine.min_step, o.verify_fine.dt / 2.0);
   echo["shared_gains"] = o.shared_gains;
   echo["seed"] = o.seed;

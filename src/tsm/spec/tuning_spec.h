@@ -11,6 +11,9 @@ namespace tsm {
 struct TuningSetup {
   TuningProblem problem;
   TuningOptions options;
+  /// tuning.deployment: the sampled controller the gains are tuned for (the
+  /// search and the verification simulate it); empty: the spec's simulation.
+  std::optional<SimulationOptions> deployment;
   nlohmann::json resolved;  ///< the tuning section with every default filled in
 };
 

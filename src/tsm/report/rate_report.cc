@@ -1,0 +1,285 @@
+#include "tsm/report/rate_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+#include "tsm/io/atomic_file.h"
+#include "tsm/io/joint_metrics_json.h"
+#include "tsm/report/gnuplot.h"
+#include "tsm/report/html.h"
+#include "tsm/report/text_table.h"
+#include "tsm/spec/gains_spec.h"
+#include "tsm/spec/json_vec.h"
+
+namespace tsm {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Per joint, the worst value over the scenarios of one rate.
+struct Worst {
+  std::vector<double> q, qdot, s, peak, chattering, settle;
+};
+
+Worst WorstOf(const RatePoint& p) {
+  const std::vector<ScenarioOutcome>& sc = p.evaluation.scenarios;
+  const size_t n = sc.empty() ? 0 : sc.front().joints.size();
+  Worst w{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0),
+          std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+  for (const ScenarioOutcome& s : sc) {
+    for (size_t j = 0; j < n; ++j) {
+      const JointMetrics& m = s.joints[j];
+      const bool done = s.ok;
+      w.q[j] = std::max(w.q[j], done ? m.final_abs_q_error : kInf);
+      w.qdot[j] = std::max(w.qdot[j], done ? m.final_abs_qdot_error : kInf);
+      w.s[j] = std::max(w.s[j], done ? m.final_abs_s : kInf);
+      w.peak[j] = std::max(w.peak[j], m.peak_torque);
+      w.chattering[j] = std::max(w.chattering[j], done ? m.chattering_index : kInf);
+      w.settle[j] = std::max(
+          w.settle[j], m.settle_time_q && m.settle_time_qdot
+                           ? std::max(*m.settle_time_q, *m.settle_time_qdot)
+                           : kInf);
+    }
+  }
+  return w;
+}
+
+// The continuous-time bounds per joint: Δ (33), the q̃̇ bound (41), the q̃ bound (42).
+struct Bounds {
+  std::vector<double> delta, qdot, q;
+};
+
+std::optional<Bounds> BoundsOf(const RateReportContext& c) {
+  if (!c.bounds) return std::nullopt;
+  Bounds b;
+  for (const JointAnalysis& j : c.bounds->joints) {
+    b.delta.push_back(j.bounds.delta);
+    b.qdot.push_back(j.bounds.qdot_error_bound);
+    b.q.push_back(j.bounds.q_error_bound);
+  }
+  return b;
+}
+
+nlohmann::json Numbers(const std::vector<double>& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double x : v) out.push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr));
+  return out;
+}
+
+std::vector<double> Ratio(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> r(a.size());
+  for (size_t j = 0; j < a.size(); ++j) r[j] = a[j] / b[j];
+  return r;
+}
+
+nlohmann::json PointJson(const RatePoint& p, const std::optional<Bounds>& bounds,
+                         const char* from) {
+  nlohmann::json scenarios = nlohmann::json::array();
+  for (const ScenarioOutcome& s : p.evaluation.scenarios) {
+    nlohmann::json joints = nlohmann::json::array();
+    for (const JointMetrics& m : s.joints) joints.push_back(ToJson(m));
+    scenarios.push_back({{"scenario", s.scenario},
+                         {"status", s.status},
+                         {"meets_specs", s.meets_specs},
+                         {"joints", joints}});
+  }
+  const Worst w = WorstOf(p);
+  nlohmann::json worst = {{"final_abs_q_error", Numbers(w.q)},
+                          {"final_abs_qdot_error", Numbers(w.qdot)},
+                          {"final_abs_s", Numbers(w.s)},
+                          {"peak_torque", Numbers(w.peak)},
+                          {"chattering_index", Numbers(w.chattering)},
+                          {"settle_time", Numbers(w.settle)}};
+  if (bounds) {
+    worst["final_abs_q_error_over_bound"] = Numbers(Ratio(w.q, bounds->q));
+    worst["final_abs_qdot_error_over_bound"] = Numbers(Ratio(w.qdot, bounds->qdot));
+    worst["final_abs_s_over_delta"] = Numbers(Ratio(w.s, bounds->delta));
+  }
+  nlohmann::json out = {{"rate_hz", p.rate_hz ? nlohmann::json(*p.rate_hz) : nullptr},
+                        {"meets_specs", p.meets_specs()},
+                        {"violated", p.violated},
+                        {"worst", worst},
+                        {"scenarios", scenarios}};
+  if (from) out["from"] = from;
+  return out;
+}
+
+// The sampled points, list and bisection, by rate.
+std::vector<std::pair<const RatePoint*, const char*>> ByRate(const RateSweep& s) {
+  std::vector<std::pair<const RatePoint*, const char*>> out;
+  for (const RatePoint& p : s.rates) out.push_back({&p, "list"});
+  for (const RatePoint& p : s.bisection) out.push_back({&p, "bisection"});
+  std::stable_sort(out.begin(), out.end(),
+                   [](const auto& a, const auto& b) { return *a.first->rate_hz < *b.first->rate_hz; });
+  return out;
+}
+
+double Max(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
+
+std::string TableLine(const std::string& label, const RatePoint& p,
+                      const std::optional<Bounds>& b) {
+  const Worst w = WorstOf(p);
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%-12s %-5s %11s %11s %11s %11s %11s %11s\n", label.c_str(),
+                p.meets_specs() ? "yes" : "no", FormatNumber(Max(w.settle)).c_str(),
+                FormatNumber(b ? Max(Ratio(w.q, b->q)) : Max(w.q)).c_str(),
+                FormatNumber(b ? Max(Ratio(w.qdot, b->qdot)) : Max(w.qdot)).c_str(),
+                FormatNumber(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)).c_str(),
+                FormatNumber(Max(w.peak)).c_str(), FormatNumber(Max(w.chattering)).c_str());
+  return buf;
+}
+
+std::string RateLabel(const RatePoint& p) {
+  return p.rate_hz ? FormatNumber(*p.rate_hz) : std::string("continuous");
+}
+
+std::string Answer(const RateSweep& s) {
+  return "lowest sample rate meeting every spec on every scenario: " +
+         (s.min_sample_rate_hz ? FormatNumber(*s.min_sample_rate_hz) + " Hz" : std::string("none")) +
+         "\n  " + s.reason + "\n";
+}
+
+// Columns: rate, then per joint chattering, |q̃|, |q̃̇|, |s| (worst scenario).
+DataTable FigureData(const RateSweep& s, int n) {
+  DataTable t;
+  for (const auto& [p, from] : ByRate(s)) {
+    const Worst w = WorstOf(*p);
+    std::vector<double> row{*p->rate_hz};
+    for (const std::vector<double>* v : {&w.chattering, &w.q, &w.qdot, &w.s}) {
+      for (int j = 0; j < n; ++j) row.push_back((*v)[j]);
+    }
+    t.push_back(row);
+  }
+  return t;
+}
+
+Figure RateFigure(const RateReportContext& c, const std::optional<Bounds>& b, int n) {
+  Figure f;
+  f.title = "Sample rate sweep of " + c.spec + " (worst scenario per joint)";
+  f.rows = 2;
+  f.cols = 2;
+  const char* titles[] = {"chattering index", "final |q~|", "final |q~dot|", "final |s|"};
+  const char* units[] = {"[N m/s]", "[rad]", "[rad/s]", ""};
+  for (int k = 0; k < 4; ++k) {
+    PlotPanel p;
+    p.title = titles[k];
+    p.xlabel = "sample rate [Hz]";
+    p.ylabel = std::string(titles[k]) + " " + units[k];
+    p.log_x = p.log_y = true;
+    for (int j = 0; j < n; ++j) p.series.push_back({1 + k * n + j, "joint " + std::to_string(j + 1)});
+    for (int j = 0; j < n; ++j) {
+      if (k == 1) p.hlines.push_back(c.q_error(j));
+      if (k == 2) p.hlines.push_back(c.qdot_error(j));
+      if (k == 3 && b) p.hlines.push_back(b->delta[j]);
+    }
+    f.panels.push_back(p);
+  }
+  return f;
+}
+
+std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b) {
+  using html::Num;
+  using html::Row;
+  std::string out = "<table>\n" + Row({"sample rate [Hz]", "specs met", "settle time [s]",
+                                       b ? "final |q̃| / eq. (42)" : "final |q̃| [rad]",
+                                       b ? "final |q̃̇| / eq. (41)" : "final |q̃̇| [rad/s]",
+                                       b ? "final |s| / Δ (33)" : "final |s|",
+                                       "peak |τ| [N·m]", "chattering [N·m/s]", "violated"},
+                                      "th");
+  auto line = [&](const RatePoint& p, const std::string& label) {
+    const Worst w = WorstOf(p);
+    std::string violated;
+    for (const std::string& v : p.violated) violated += (violated.empty() ? "" : ", ") + v;
+    out += Row({label, p.meets_specs() ? "yes" : "<span class=\"flag\">no</span>",
+                Num(Max(w.settle)), Num(b ? Max(Ratio(w.q, b->q)) : Max(w.q)),
+                Num(b ? Max(Ratio(w.qdot, b->qdot)) : Max(w.qdot)),
+                Num(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)), Num(Max(w.peak)),
+                Num(Max(w.chattering)), html::Escape(violated)});
+  };
+  line(s.continuous, "continuous");
+  for (const auto& [p, from] : ByRate(s)) {
+    line(*p, html::Num(*p->rate_hz) + (std::string(from) == "bisection" ? " <small>(bisection)</small>" : ""));
+  }
+  return out + "</table>\n";
+}
+
+std::string RateHtml(const RateReportContext& c, const RateSweep& s, const std::string& svg) {
+  const std::optional<Bounds> b = BoundsOf(c);
+  std::string page = html::Head("Sample rates of " + c.spec);
+  page += "<h1>Sample rates of " + html::Escape(c.spec) + "</h1>\n<p>Gains: " +
+          html::Escape(c.gains) + ". " + html::Escape(Answer(s)) +
+          "</p>\n<p>Each rate runs the law sampled (zero-order hold) with the controller below on "
+          "every tuning scenario, and checks every constraint the tuner's verification checks. "
+          "Columns show the worst scenario and joint; the ratios compare with the "
+          "continuous-time bounds, which a sampled law need not meet.</p>\n";
+  for (const std::string& note : s.notes) page += "<p class=\"flag\">" + html::Escape(note) + "</p>\n";
+  page += HtmlTable(s, b);
+  if (!svg.empty()) page += html::InlineSvg(svg);
+  page += "<h2>Sampled implementation</h2>\n<pre>" + html::Escape(c.sampled.dump(2)) +
+          "</pre>\n</body></html>\n";
+  return page;
+}
+
+}  // namespace
+
+nlohmann::json ToJson(const RateReportContext& c, const RateSweep& s) {
+  const std::optional<Bounds> b = BoundsOf(c);
+  nlohmann::json rates = nlohmann::json::array();
+  for (const auto& [p, from] : ByRate(s)) rates.push_back(PointJson(*p, b, from));
+  nlohmann::json out = {
+      {"spec", c.spec},
+      {"gains", c.gains},
+      {"controller", GainsJson(c.gains_values)},
+      {"min_sample_rate_hz",
+       s.min_sample_rate_hz ? nlohmann::json(*s.min_sample_rate_hz) : nlohmann::json(nullptr)},
+      {"reason", s.reason},
+      {"notes", s.notes},
+      {"tolerance", c.tolerance},
+      {"sampled_implementation", c.sampled},
+      {"continuous", PointJson(s.continuous, b, nullptr)},
+      {"rates", rates}};
+  if (b) {
+    out["continuous_time_bounds"] = {{"delta", Numbers(b->delta)},
+                                     {"qdot_error_bound", Numbers(b->qdot)},
+                                     {"q_error_bound", Numbers(b->q)},
+                                     {"note", "eqs. (33), (41), (42): continuous-time guarantees"}};
+  }
+  return out;
+}
+
+std::string FormatRateTable(const RateReportContext& c, const RateSweep& s) {
+  const std::optional<Bounds> b = BoundsOf(c);
+  char head[256];
+  std::snprintf(head, sizeof head, "%-12s %-5s %11s %11s %11s %11s %11s %11s\n", "rate [Hz]",
+                "specs", "settle [s]", b ? "|q~|/(42)" : "|q~| [rad]",
+                b ? "|q~dot|/(41)" : "|q~dot|", b ? "|s|/Delta" : "|s|", "peak tau",
+                "chattering");
+  std::string out = "sample rates of " + c.spec + " (gains: " + c.gains +
+                    "; worst scenario and joint, final window)\n" + head;
+  out += TableLine("continuous", s.continuous, b);
+  for (const auto& [p, from] : ByRate(s)) {
+    out += TableLine(RateLabel(*p) + (std::string(from) == "bisection" ? "*" : ""), *p, b);
+  }
+  out += "(* added by the bisection)\n";
+  for (const std::string& note : s.notes) out += "note: " + note + "\n";
+  return out + Answer(s);
+}
+
+void WriteRateReport(const std::string& dir, const RateReportContext& c, const RateSweep& s) {
+  const std::filesystem::path d(dir);
+  WriteFileAtomically((d / "rates.json").string(), ToJson(c, s).dump(2) + "\n");
+  std::string svg;
+  const int n = static_cast<int>(c.q_error.size());
+  if (GnuplotAvailable() && !ByRate(s).empty()) {
+    svg = (d / "rates.svg").string();
+    RenderSvg(RateFigure(c, BoundsOf(c), n), FigureData(s, n), svg);
+  }
+  WriteFileAtomically((d / "rates.html").string(), RateHtml(c, s, svg));
+}
+
+}  // namespace tsm

@@ -1,0 +1,180 @@
+#include "tsm/study/rate_sweep.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tsm/common/error.h"
+#include "tsm/common/format.h"
+
+namespace tsm {
+namespace {
+
+constexpr int kRatesPerDecade = 5;
+constexpr double kFirstDefaultHz = 100.0, kLastDefaultHz = 10000.0;
+
+RatePoint Run(const TuningProblem& problem, const Gains& gains, const SimulationOptions& options,
+              std::optional<double> rate_hz) {
+  RatePoint p;
+  p.rate_hz = rate_hz;
+  p.evaluation = problem.Evaluate(gains, &options);
+  const Evaluation& e = p.evaluation;
+  for (size_t i = 0; i < e.constraints.size(); ++i) {
+    if (!(e.constraints[i] <= 0.0)) p.violated.push_back(e.constraint_names[i]);
+  }
+  return p;
+}
+
+std::string Hz(double rate) { return FormatShort(rate) + " Hz"; }
+
+// The first failing constraints of a point, for a reason.
+std::string Violations(const RatePoint& p) {
+  std::string out;
+  for (size_t i = 0; i < p.violated.size() && i < 3; ++i) {
+    out += (i ? ", " : "") + p.violated[i];
+  }
+  if (p.violated.size() > 3) out += ", ...";
+  return out.empty() ? "a run did not complete" : out;
+}
+
+// Bisection on the log of the rate between a failing and a passing rate.
+class Bisection {
+ public:
+  Bisection(const TuningProblem& problem, const Gains& gains, const RateSweepBase& base,
+            const RateSweepOptions& options, RateSweep& out)
+      : problem_(problem), gains_(gains), base_(base), options_(options), out_(out) {}
+
+  bool Stopped() const { return options_.stop && options_.stop->load(); }
+
+  const RatePoint& Try(double rate) {
+    out_.bisection.push_back(Run(problem_, gains_, AtRate(base_.sampled, rate), rate));
+    if (options_.progress) options_.progress(++done_, planned_);
+    return out_.bisection.back();
+  }
+
+  // Narrows (fail, pass) until pass/fail − 1 <= tolerance.
+  void Narrow(double& fail, double& pass) {
+    while (pass / fail - 1.0 > options_.tolerance && !Stopped()) {
+      const double mid = std::sqrt(fail * pass);
+      (Try(mid).meets_specs() ? pass : fail) = mid;
+    }
+  }
+
+  int done_ = 0, planned_ = 0;
+
+ private:
+  const TuningProblem& problem_;
+  const Gains& gains_;
+  const RateSweepBase& base_;
+  const RateSweepOptions& options_;
+  RateSweep& out_;
+};
+
+// Steps of a bisection from a bracket of ratio `ratio` down to `tolerance`.
+int BisectionSteps(double ratio, double tolerance) {
+  return std::max(0, static_cast<int>(std::ceil(std::log2(std::log(ratio) /
+                                                           std::log1p(tolerance)))));
+}
+
+void FindMinimum(Bisection& search, const RateSweepOptions& o, RateSweep& out) {
+  const std::vector<RatePoint>& rs = out.rates;
+  if (!out.continuous.meets_specs()) {
+    out.reason = "the design fails even in continuous time (" + Violations(out.continuous) +
+                 "): no sample rate can meet the specs";
+    return;
+  }
+  int last_fail = -1;
+  for (int i = 0; i < static_cast<int>(rs.size()); ++i) {
+    if (!rs[i].meets_specs()) last_fail = i;
+  }
+  for (int i = 0; i < last_fail; ++i) {
+    if (rs[i].meets_specs()) {
+      out.notes.push_back("the specs hold at " + Hz(*rs[i].rate_hz) + " but not at the higher " +
+                          Hz(*rs[last_fail].rate_hz) + ": the minimum is above the latter");
+      break;
+    }
+  }
+  if (last_fail + 1 == static_cast<int>(rs.size())) {
+    out.reason = "the specs fail at " + Hz(*rs.back().rate_hz) + ", the highest rate swept (" +
+                 Violations(rs.back()) + "), and hold in continuous time: a faster controller "
+                 "may meet them (try --rates with higher rates)";
+    return;
+  }
+  double fail = 0.0, pass = *rs[last_fail + 1].rate_hz;
+  if (last_fail >= 0) {
+    fail = *rs[last_fail].rate_hz;
+  } else {  // every rate passes: look lower until one fails
+    for (double r = pass / 2.0; r >= o.lowest_hz && fail == 0.0 && !search.Stopped(); r /= 2.0) {
+      (search.Try(r).meets_specs() ? pass : fail) = r;
+    }
+    if (fail == 0.0 && !search.Stopped()) {
+      out.min_sample_rate_hz = pass;
+      out.reason = "the specs hold at every rate tried down to " + Hz(pass);
+      return;
+    }
+  }
+  search.planned_ = search.done_ + BisectionSteps(pass / fail, o.tolerance);
+  search.Narrow(fail, pass);
+  out.min_sample_rate_hz = pass;
+  out.reason = "the specs hold at " + Hz(pass) + " and fail at " + Hz(fail) + " (bisection to " +
+               FormatValue(100.0 * o.tolerance) + " %)";
+}
+
+}  // namespace
+
+std::vector<double> DefaultRates() {
+  std::vector<double> rates;
+  const int n = static_cast<int>(std::lround(kRatesPerDecade *
+                                             std::log10(kLastDefaultHz / kFirstDefaultHz)));
+  for (int k = 0; k <= n; ++k) {
+    rates.push_back(std::round(kFirstDefaultHz * std::pow(10.0, double(k) / kRatesPerDecade)));
+  }
+  return rates;
+}
+
+RateSweepBase MakeRateSweepBase(const ProblemSpec& spec,
+                                const std::optional<SimulationOptions>& deployment) {
+  RateSweepBase b;
+  b.continuous = spec.simulation;
+  b.continuous.implementation = Implementation::kContinuous;
+  b.continuous.hardware = ControllerHardwareOptions();
+  b.continuous.noise_sigma_q.resize(0);
+  b.continuous.noise_sigma_qdot.resize(0);
+  b.sampled = deployment ? *deployment : spec.simulation;
+  b.sampled.implementation = Implementation::kSampled;
+  b.sampled.method = IntegratorMethod::kRk4;
+  return b;
+}
+
+SimulationOptions AtRate(const SimulationOptions& sampled, double rate_hz) {
+  SimulationOptions o = sampled;
+  o.sample_rate_hz = rate_hz;
+  return o;
+}
+
+RateSweep SweepRates(const TuningProblem& problem, const Gains& gains, const RateSweepBase& base,
+                     const RateSweepOptions& options) {
+  std::vector<double> rates = options.rates_hz.empty() ? DefaultRates() : options.rates_hz;
+  for (double r : rates) RequireGreater("--rates", r, 0.0);
+  std::sort(rates.begin(), rates.end());
+  rates.erase(std::unique(rates.begin(), rates.end()), rates.end());
+
+  RateSweep out;
+  Bisection search(problem, gains, base, options, out);
+  search.planned_ = static_cast<int>(rates.size()) + 1;
+  out.continuous = Run(problem, gains, base.continuous, std::nullopt);
+  if (options.progress) options.progress(++search.done_, search.planned_);
+  for (double r : rates) {
+    if (search.Stopped()) break;
+    out.rates.push_back(Run(problem, gains, AtRate(base.sampled, r), r));
+    if (options.progress) options.progress(++search.done_, search.planned_);
+  }
+  if (out.rates.size() == rates.size()) FindMinimum(search, options, out);
+  out.interrupted = search.Stopped();
+  if (out.interrupted) {
+    out.min_sample_rate_hz.reset();
+    out.reason = "interrupted";
+  }
+  return out;
+}
+
+}  // namespace tsm

@@ -1,0 +1,78 @@
+#pragma once
+// How fast the controller must run (`tsm-tune rates`): the law sampled at a
+// list of rates, and continuously, on the tuning scenarios, each checked as
+// the tuner's verification checks a candidate (every constraint of
+// TuningProblem::Evaluate), and the lowest rate at which every spec holds on
+// every scenario found by bisection between the highest failing rate of the
+// list and the next one.
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tsm/design/analysis.h"
+#include "tsm/spec/problem_spec.h"
+#include "tsm/tune/tuning_problem.h"
+
+namespace tsm {
+
+/// One implementation of the law: continuous, or sampled at rate_hz.
+struct RatePoint {
+  std::optional<double> rate_hz;  ///< empty: the continuous law
+  Evaluation evaluation;
+  std::vector<std::string> violated;  ///< the constraints not met (their names)
+  bool meets_specs() const { return evaluation.feasible; }
+};
+
+struct RateSweepOptions {
+  std::vector<double> rates_hz;  ///< empty: DefaultRates()
+  /// The bisection ends when the passing rate is within this fraction above
+  /// the failing one.
+  double tolerance = 0.02;
+  /// When the lowest rate of the list passes, the search halves it until it
+  /// fails or falls below this [Hz].
+  double lowest_hz = 1.0;
+  /// When set, the sweep ends at the next rate (RateSweep::interrupted).
+  const std::atomic<bool>* stop = nullptr;
+  /// Called after each rate with (rates done, rates planned).
+  std::function<void(int, int)> progress;
+};
+
+struct RateSweep {
+  RatePoint continuous;
+  std::vector<RatePoint> rates;      ///< the list, ascending
+  std::vector<RatePoint> bisection;  ///< the rates the search added, in the order tried
+  /// The lowest rate found at which every spec holds (within `tolerance` of
+  /// the highest failing one); empty when there is none, `reason` says why.
+  std::optional<double> min_sample_rate_hz;
+  std::string reason;              ///< why min_sample_rate_hz is what it is
+  std::vector<std::string> notes;  ///< e.g. a passing rate below a failing one
+  bool interrupted = false;
+};
+
+/// 100 Hz to 10 kHz, five rates per decade (100, 158, 251, ...), rounded to
+/// the hertz.
+std::vector<double> DefaultRates();
+
+/// The two implementations a sweep compares, from a spec: `continuous`, the
+/// spec's simulation with the continuous law (no controller effects);
+/// `sampled`, the implementation whose rate the sweep changes: the tuning
+/// deployment when the spec has one, else the spec's own simulation when
+/// sampled, else the continuous one sampled with an ideal controller.
+struct RateSweepBase {
+  SimulationOptions continuous, sampled;
+};
+RateSweepBase MakeRateSweepBase(const ProblemSpec& spec,
+                                const std::optional<SimulationOptions>& deployment);
+
+/// `base.sampled` at `rate_hz`: the sample rate replaced, the step kept
+/// (each period integrated in ⌈T/dt⌉ substeps).
+SimulationOptions AtRate(const SimulationOptions& sampled, double rate_hz);
+
+/// Runs the sweep of `gains` on `problem`'s scenarios. Throws
+/// InvalidArgument for a rate that is not finite and positive.
+RateSweep SweepRates(const TuningProblem& problem, const Gains& gains, const RateSweepBase& base,
+                     const RateSweepOptions& options);
+
+}  // namespace tsm

@@ -1,0 +1,98 @@
+// tsm-tune rates SPEC.json [--gains G] [--rates 100,200,...] [-o DIR] [--json] [--threads N]
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "exit_codes.h"
+#include "progress.h"
+#include "tsm/control/law_registry.h"
+#include "tsm/io/atomic_file.h"
+#include "tsm/report/rate_report.h"
+#include "tsm/spec/design_spec.h"
+#include "tsm/spec/gains_spec.h"
+#include "tsm/spec/problem_spec.h"
+#include "tsm/spec/spec_error.h"
+#include "tsm/spec/tuning_spec.h"
+#include "tsm/study/rate_sweep.h"
+
+namespace tsm::cli {
+namespace {
+
+struct Options {
+  std::string spec, gains, output;
+  std::vector<double> rates;
+  int threads = 0;
+  bool json = false;
+};
+
+int Run(const Options& o) {
+  ProblemSpec spec = LoadProblemSpec(o.spec);
+  if (!o.gains.empty()) ApplyGainsFile(o.gains, spec);
+  const TuningSetup setup = MakeTuningSetup(spec, o.threads);
+  const std::optional<Gains> gains = SpecGains(spec);
+  if (!gains) {
+    throw SpecError(spec.file, "/controller",
+                    "the controller lacks a parameter of its law " + spec.controller.law +
+                        "; give them in the spec or with --gains");
+  }
+  RateReportContext context;
+  context.spec = spec.name;
+  context.gains = o.gains.empty() ? "spec" : o.gains;
+  context.gains_values = *gains;
+  context.q_error = spec.q_error;
+  context.qdot_error = spec.qdot_error;
+  if (FindLaw(gains->law)->paper_bounds_apply) context.bounds = Analyze(spec, *gains);
+  context.sampled =
+      setup.deployment ? setup.resolved["deployment"] : spec.resolved["simulation"];
+  if (!o.output.empty()) MakeOutputFolder(o.output);  // fail before the sweep
+
+  RateSweepOptions options;
+  options.rates_hz = o.rates;
+  context.tolerance = options.tolerance;
+  const InterruptGuard interrupt;
+  Progress progress("rates");
+  options.stop = &interrupt.flag();
+  options.progress = [&progress](int done, int total) {
+    progress(static_cast<std::uint64_t>(done), static_cast<std::uint64_t>(total));
+  };
+  const RateSweep sweep =
+      SweepRates(setup.problem, *gains, MakeRateSweepBase(spec, setup.deployment), options);
+  if (sweep.interrupted) {
+    std::cerr << "tsm-tune: interrupted; nothing written\n";
+    return kExitInterrupted;
+  }
+  if (!o.output.empty()) WriteRateReport(o.output, context, sweep);
+  if (o.json) {
+    std::cout << ToJson(context, sweep).dump(2) << "\n";
+  } else {
+    std::cout << FormatRateTable(context, sweep);
+    if (!o.output.empty()) std::cout << "report written to " << o.output << "/rates.html\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner AddRatesCommand(CLI::App& app) {
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "rates", "Sweep the sample rate and find the lowest one meeting every spec");
+  cmd->add_option("spec", opt->spec, "Problem spec (JSON); its tuning scenarios are run")
+      ->required();
+  cmd->add_option("--gains", opt->gains, "Gains file to study (default: the spec's controller)");
+  cmd->add_option("--rates", opt->rates,
+                  "Sample rates to sweep [Hz], comma-separated (default: 100 Hz to 10 kHz, five "
+                  "per decade)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("-o,--output", opt->output, "Write rates.json, rates.svg and rates.html here");
+  cmd->add_flag("--json", opt->json, "Print JSON instead of a table");
+  cmd->add_option("--threads", opt->threads, "Threads for the scenarios of a rate (0: all cores)")
+      ->check(CLI::Range(0, 256));
+  return [cmd, opt]() {
+    if (!*cmd) return -1;
+    return Run(*opt);
+  };
+}
+
+}  // namespace tsm::cli
