@@ -30,9 +30,13 @@ TEST(Tune, WritesGainsFileThatFeedsBackIntoSimulateAndAnalyze) {
   EXPECT_TRUE(Contains(r.out, "spec's own"));
   const nlohmann::json g = nlohmann::json::parse(ReadFile(gains));
   for (const char* key : {"spec", "law", "gains", "margins", "bounds", "verification", "objective",
-                          "optimiser", "seed"}) {
+                          "optimiser", "seed", "min_sample_rate_hz", "min_sample_rate_reason"}) {
     EXPECT_TRUE(g.contains(key)) << key;
   }
+  // The rate sweep of the tuned gains and of the spec's own (tsm-tune rates).
+  EXPECT_TRUE(g["min_sample_rate_hz"].is_number() || g["min_sample_rate_hz"].is_null());
+  EXPECT_TRUE(g["baseline"].contains("min_sample_rate_hz"));
+  EXPECT_TRUE(Contains(r.out, "lowest sample rate meeting every spec"));
   EXPECT_EQ(g["optimiser"]["stages"].size(), 4u);  // global, local, Ceres, polish
   EXPECT_EQ(g["gains"]["k1"].size(), 2u);
   for (const auto& v : g["verification"]) EXPECT_TRUE(v["meets_specs"].get<bool>()) << v.dump();

@@ -5,8 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
+#include "tsm/spec/spec_error.h"
 #include "tsm/spec/tuning_spec.h"
 #include "tsm/tune/candidate_cutoff.h"
 
@@ -51,6 +53,55 @@ TEST(TuningProblemTest, DefaultScenariosOfThePaperTaskHaveOneDuplicate) {
   Scenario moved = sc[0];
   moved.q0(0) += 1e-12;
   EXPECT_FALSE(moved.SameRunAs(sc[0]));
+}
+
+// tuning.deployment (problems/yu2005_fig4_tune_deploy.json): the search and
+// both verifications simulate the 1 kHz controller with its delay and
+// encoder, at the search step, the spec's step and half of it.
+TEST(TuningProblemTest, ADeploymentIsWhatTheSearchAndTheVerificationSimulate) {
+  const TuningSetup s =
+      MakeTuningSetup(LoadProblemSpec("problems/yu2005_fig4_tune_deploy.json"), 1);
+  ASSERT_TRUE(s.deployment);
+  for (const SimulationOptions* o :
+       {&s.problem.simulation, &s.options.verify, &s.options.verify_fine}) {
+    EXPECT_EQ(o->implementation, Implementation::kSampled);
+    EXPECT_EQ(o->sample_rate_hz, 1000.0);
+    EXPECT_EQ(o->hardware.delay_samples, 1.0);
+    ASSERT_EQ(o->hardware.quantization.size(), 2);
+    EXPECT_DOUBLE_EQ(o->hardware.quantization(0), 2.0 * M_PI / 131072.0);  // 17 bits
+  }
+  EXPECT_EQ(s.problem.simulation.dt, 1e-3);  // tuning.search_dt
+  EXPECT_EQ(s.options.verify_fine.dt, s.options.verify.dt / 2.0);
+  EXPECT_EQ(s.resolved["deployment"]["delay"]["samples"], 1.0);
+}
+
+TEST(TuningProblemTest, BadDeploymentsAreNamedAtTheirJsonPath) {
+  const ProblemSpec base = LoadProblemSpec("problems/yu2005_fig4_tune_deploy.json");
+  struct Case {
+    const char* key;
+    nlohmann::json value;
+    const char* path;
+  };
+  const Case cases[] = {
+      {"sample_rate_hz", -1.0, "/tuning/deployment/sample_rate_hz"},
+      {"delay", {{"samples", -2}}, "/tuning/deployment/delay/samples"},
+      {"quantization", {1e-4, 1e-4, 1e-4}, "/tuning/deployment/quantization"},
+      {"velocity_estimate", "psychic", "/tuning/deployment/velocity_estimate"},
+      {"sensor", 1, "/tuning/deployment/sensor"},
+  };
+  for (const Case& c : cases) {
+    ProblemSpec spec = base;
+    (*spec.tuning)["deployment"][c.key] = c.value;
+    try {
+      MakeTuningSetup(spec, 1);
+      ADD_FAILURE() << c.key << " accepted";
+    } catch (const SpecError& e) {
+      EXPECT_EQ(e.json_path(), c.path) << e.what();
+    }
+  }
+  ProblemSpec missing = base;
+  (*missing.tuning)["deployment"].erase("sample_rate_hz");
+  EXPECT_THROW(MakeTuningSetup(missing, 1), SpecError);
 }
 
 TEST(TuningProblemTest, ReusedOutcomeEqualsASeparateSimulation) {

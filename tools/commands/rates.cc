@@ -1,4 +1,5 @@
 // tsm-tune rates SPEC.json [--gains G] [--rates 100,200,...] [-o DIR] [--json] [--threads N]
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 
@@ -84,7 +85,16 @@ Runner AddRatesCommand(CLI::App& app) {
                   "Sample rates to sweep [Hz], comma-separated (default: 100 Hz to 10 kHz, five "
                   "per decade)")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (end == text.c_str() || *end != '\0' || !(v > 0.0 && v < 1e7)) {
+              return "expected sample rates in (0, 1e7) Hz, found '" + text + "'";
+            }
+            return std::string();
+          },
+          "RATE"));
   cmd->add_option("-o,--output", opt->output, "Write rates.json, rates.svg and rates.html here");
   cmd->add_flag("--json", opt->json, "Print JSON instead of a table");
   cmd->add_option("--threads", opt->threads, "Threads for the scenarios of a rate (0: all cores)")

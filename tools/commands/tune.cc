@@ -38,6 +38,19 @@ void OverrideTuning(ProblemSpec& spec, const std::string& assignment) {
   (*spec.tuning)[key] = value;
 }
 
+// The sample-rate sweeps of the tuned gains and the spec's own (README,
+// "tsm-tune rates"), for the gains file.
+GainsRates SweepGainsRates(const ProblemSpec& spec, const TuningSetup& setup, const Gains& tuned,
+                           const std::atomic<bool>& stop) {
+  RateSweepOptions options;
+  options.stop = &stop;
+  const RateSweepBase base = MakeRateSweepBase(spec, setup.deployment);
+  GainsRates rates;
+  rates.tuned = SweepRates(setup.problem, tuned, base, options);
+  if (setup.options.start) rates.baseline = SweepRates(setup.problem, *setup.options.start, base, options);
+  return rates;
+}
+
 }  // namespace
 
 Runner AddTuneCommand(CLI::App& app) {
@@ -83,10 +96,18 @@ Runner AddTuneCommand(CLI::App& app) {
     if (setup.options.start && result.status != TuningStatus::kAnalyticallyInfeasible) {
       baseline = setup.problem.Evaluate(*setup.options.start, &setup.options.verify);
     }
-    std::cout << TuningSummary(spec, setup, result, baseline);
+    GainsRates rates;
+    if (result.status == TuningStatus::kOk) {
+      rates = SweepGainsRates(spec, setup, *result.gains, interrupt.flag());
+      if (interrupt.flag().load()) {
+        std::cerr << "tsm-tune: interrupted during the sample-rate sweep; nothing written\n";
+        return kExitInterrupted;
+      }
+    }
+    std::cout << TuningSummary(spec, setup, result, baseline, rates);
     if (result.status == TuningStatus::kAnalyticallyInfeasible) return kExitInfeasible;
     if (result.status != TuningStatus::kOk) return kExitNotFound;
-    WriteFileAtomically(out, GainsFileJson(spec, setup, result, baseline).dump(2) + "\n");
+    WriteFileAtomically(out, GainsFileJson(spec, setup, result, baseline, rates).dump(2) + "\n");
     std::cout << "gains written to " << out << "\n";
     return kExitOk;
   };

@@ -37,6 +37,11 @@ nlohmann::json ScenarioJson(const ScenarioOutcome& s, double step) {
       {"meets_specs", s.meets_specs}};
 }
 
+nlohmann::json RateJson(const std::optional<SampleRateAnswer>& a) {
+  if (!a || !a->min_hz) return nullptr;
+  return *a->min_hz;
+}
+
 nlohmann::json BoxJson(const SearchBox& b) {
   nlohmann::json out = nlohmann::json::object();
   for (const auto& [name, in] : b) out[name] = {in.lo, in.hi};
@@ -80,11 +85,16 @@ nlohmann::json ToJson(const GainsFile& f) {
       {"version", f.version},
   };
   if (f.bounds) out["bounds"] = {{"joints", ToJson(*f.bounds)["joints"]}};
+  if (f.min_sample_rate) {
+    out["min_sample_rate_hz"] = RateJson(f.min_sample_rate);
+    out["min_sample_rate_reason"] = f.min_sample_rate->reason;
+  }
   if (f.baseline) {
     out["baseline"] = {
         {"gains", GainsJson(f.baseline->gains)},
         {"objective", f.baseline->objective},
         {"feasible", f.baseline->feasible},
+        {"min_sample_rate_hz", RateJson(f.baseline->min_sample_rate)},
         {"note",
          "the spec's own controller, simulated on the same scenarios at the verification step"}};
   }
@@ -92,12 +102,13 @@ nlohmann::json ToJson(const GainsFile& f) {
 }
 
 nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
-                             const TuningResult& r, const std::optional<Evaluation>& baseline) {
-  return ToJson(MakeGainsFile(spec, setup, r, baseline));
+                             const TuningResult& r, const std::optional<Evaluation>& baseline,
+                             const GainsRates& rates) {
+  return ToJson(MakeGainsFile(spec, setup, r, baseline, rates));
 }
 
 std::string TuningSummary(const ProblemSpec& spec, const TuningSetup& setup, const TuningResult& r,
-                          const std::optional<Evaluation>& baseline) {
+                          const std::optional<Evaluation>& baseline, const GainsRates& rates) {
   std::string out = "tuning of " + spec.name + ": " + ToString(r.status) + "\n";
   if (!r.message.empty()) out += "  " + r.message + "\n";
   for (const std::string& f : r.feasibility.failures) out += "  infeasible: " + f + "\n";
@@ -162,7 +173,16 @@ std::string TuningSummary(const ProblemSpec& spec, const TuningSetup& setup, con
     out += (i % 4 == 0 ? "\n    " : "  ") + v.constraint_names[i] + " " +
            FormatNumber(-v.constraints[i]);
   }
-  return out + "\n";
+  out += "\n";
+  const auto rate = [](const RateSweep& s) {
+    return s.min_sample_rate_hz ? FormatNumber(*s.min_sample_rate_hz) + " Hz" : "none";
+  };
+  if (rates.tuned) {
+    out += "  lowest sample rate meeting every spec: " + rate(*rates.tuned) +
+           (rates.baseline ? " (spec's own: " + rate(*rates.baseline) + ")" : "") + "\n    " +
+           rates.tuned->reason + "\n";
+  }
+  return out;
 }
 
 }  // namespace tsm

@@ -19,11 +19,13 @@ nlohmann::json ToJson(const GainsFile& file);
 /// ToJson(MakeGainsFile(...)) (study/gains_file.h): the file of a successful
 /// tuning (status kOk).
 nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
-                             const TuningResult& result, const std::optional<Evaluation>& baseline);
+                             const TuningResult& result, const std::optional<Evaluation>& baseline,
+                             const GainsRates& rates = {});
 
 /// Human summary: stages (with timings), the tuned gains next to the spec's
 /// own, objective and per-scenario verification, margins left.
 std::string TuningSummary(const ProblemSpec& spec, const TuningSetup& setup,
-                          const TuningResult& result, const std::optional<Evaluation>& baseline);
+                          const TuningResult& result, const std::optional<Evaluation>& baseline,
+                          const GainsRates& rates = {});
 
 }  // namespace tsm

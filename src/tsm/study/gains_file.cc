@@ -5,8 +5,12 @@
 
 namespace tsm {
 
+SampleRateAnswer AnswerOf(const RateSweep& sweep) {
+  return {sweep.min_sample_rate_hz, sweep.reason};
+}
+
 GainsFile MakeGainsFile(const ProblemSpec& spec, const TuningSetup& setup, const TuningResult& r,
-                        const std::optional<Evaluation>& baseline) {
+                        const std::optional<Evaluation>& baseline, const GainsRates& rates) {
   GainsFile f;
   f.spec = spec.name;
   f.gains = *r.gains;
@@ -33,8 +37,11 @@ GainsFile MakeGainsFile(const ProblemSpec& spec, const TuningSetup& setup, const
   f.seed = setup.options.seed;
   f.tuning = setup.resolved;
   f.version = TSM_VERSION;
-  if (baseline)
-    f.baseline = GainsBaseline{baseline->gains, baseline->objective, baseline->feasible};
+  if (baseline) {
+    f.baseline = GainsBaseline{baseline->gains, baseline->objective, baseline->feasible, {}};
+    if (rates.baseline) f.baseline->min_sample_rate = AnswerOf(*rates.baseline);
+  }
+  if (rates.tuned) f.min_sample_rate = AnswerOf(*rates.tuned);
   return f;
 }
 

@@ -12,6 +12,7 @@
 #include "tsm/design/analysis.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/tuning_spec.h"
+#include "tsm/study/rate_sweep.h"
 
 namespace tsm {
 
@@ -21,11 +22,19 @@ struct VerifiedScenario {
   double step = 0.0;  ///< [s]
 };
 
+/// The answer of a sample-rate sweep (study/rate_sweep.h).
+struct SampleRateAnswer {
+  std::optional<double> min_hz;  ///< the lowest rate meeting every spec; empty: none
+  std::string reason;
+};
+SampleRateAnswer AnswerOf(const RateSweep& sweep);
+
 /// The spec's own controller, evaluated like the tuned gains.
 struct GainsBaseline {
   Gains gains;
   double objective = 0.0;
   bool feasible = false;
+  std::optional<SampleRateAnswer> min_sample_rate;
 };
 
 struct GainsFile {
@@ -49,11 +58,19 @@ struct GainsFile {
   nlohmann::json tuning;  ///< the resolved tuning section
   std::string version;
   std::optional<GainsBaseline> baseline;
+  /// The rate sweep of the tuned gains, when it was run.
+  std::optional<SampleRateAnswer> min_sample_rate;
+};
+
+/// The sample-rate answers of the tuned gains and the spec's own, when swept.
+struct GainsRates {
+  std::optional<RateSweep> tuned, baseline;
 };
 
 /// The gains file of a successful tuning (status kOk). `baseline` is the
 /// spec's own controller evaluated the same way, when it has one.
 GainsFile MakeGainsFile(const ProblemSpec& spec, const TuningSetup& setup,
-                        const TuningResult& result, const std::optional<Evaluation>& baseline);
+                        const TuningResult& result, const std::optional<Evaluation>& baseline,
+                        const GainsRates& rates = {});
 
 }  // namespace tsm

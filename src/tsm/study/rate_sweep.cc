@@ -82,27 +82,24 @@ void FindMinimum(Bisection& search, const RateSweepOptions& o, RateSweep& out) {
                  "): no sample rate can meet the specs";
     return;
   }
-  int last_fail = -1;
-  for (int i = 0; i < static_cast<int>(rs.size()); ++i) {
-    if (!rs[i].meets_specs()) last_fail = i;
-  }
-  for (int i = 0; i < last_fail; ++i) {
-    if (rs[i].meets_specs()) {
-      out.notes.push_back("the specs hold at " + Hz(*rs[i].rate_hz) + " but not at the higher " +
-                          Hz(*rs[last_fail].rate_hz) + ": the minimum is above the latter");
-      break;
-    }
-  }
-  if (last_fail + 1 == static_cast<int>(rs.size())) {
-    out.reason = "the specs fail at " + Hz(*rs.back().rate_hz) + ", the highest rate swept (" +
+  const auto first_pass = std::find_if(rs.begin(), rs.end(),
+                                       [](const RatePoint& p) { return p.meets_specs(); });
+  if (first_pass == rs.end()) {
+    out.reason = "the specs fail at every rate swept, up to " + Hz(*rs.back().rate_hz) + " (" +
                  Violations(rs.back()) + "), and hold in continuous time: a faster controller "
                  "may meet them (try --rates with higher rates)";
     return;
   }
-  double fail = 0.0, pass = *rs[last_fail + 1].rate_hz;
-  if (last_fail >= 0) {
-    fail = *rs[last_fail].rate_hz;
-  } else {  // every rate passes: look lower until one fails
+  for (auto p = first_pass; p != rs.end(); ++p) {
+    if (p->meets_specs()) continue;
+    out.notes.push_back("the specs fail again at the higher " + Hz(*p->rate_hz) + " (" +
+                        Violations(*p) + "): they do not hold at every rate above the minimum");
+    break;
+  }
+  double fail = 0.0, pass = *first_pass->rate_hz;
+  if (first_pass != rs.begin()) {
+    fail = *std::prev(first_pass)->rate_hz;
+  } else {  // the lowest rate passes: look lower until one fails
     for (double r = pass / 2.0; r >= o.lowest_hz && fail == 0.0 && !search.Stopped(); r /= 2.0) {
       (search.Try(r).meets_specs() ? pass : fail) = r;
     }

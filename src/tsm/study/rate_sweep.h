@@ -3,8 +3,9 @@
 // list of rates, and continuously, on the tuning scenarios, each checked as
 // the tuner's verification checks a candidate (every constraint of
 // TuningProblem::Evaluate), and the lowest rate at which every spec holds on
-// every scenario found by bisection between the highest failing rate of the
-// list and the next one.
+// every scenario found by bisection between the lowest passing rate of the
+// list and the one below it. A spec may fail again at higher rates (a
+// chattering budget, under encoder quantisation): that is noted, not hidden.
 #include <atomic>
 #include <functional>
 #include <optional>

@@ -54,7 +54,10 @@ const Evaluation& Evaluator::Evaluate(const std::vector<double>& x, bool cheap_o
 }
 
 void Evaluator::Record(const std::vector<double>& x, const Evaluation& e) {
-  if (!e.feasible) return;
+  if (!e.feasible) {
+    if (e.simulated && (!closest_ || RankValue(e) < RankValue(*closest_))) closest_ = e;
+    return;
+  }
   best_.emplace_back(x, e);
   std::stable_sort(best_.begin(), best_.end(), [](const auto& a, const auto& b) {
     return a.second.objective < b.second.objective;

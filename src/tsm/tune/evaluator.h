@@ -9,6 +9,7 @@
 #include <chrono>
 #include <deque>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "tsm/tune/parameterization.h"
@@ -54,6 +55,9 @@ class Evaluator {
   int max_evaluations() const { return max_evaluations_; }
   /// Best feasible candidates so far, best first (at most kKeep).
   const std::vector<std::pair<std::vector<double>, Evaluation>>& best() const { return best_; }
+  /// The simulated infeasible candidate of least total violation so far (the
+  /// first of equals): what stood in the way when none was feasible.
+  const std::optional<Evaluation>& closest() const { return closest_; }
 
   static constexpr double kSkippedObjective = 1e12;
   static constexpr size_t kKeep = 5;
@@ -79,6 +83,7 @@ class Evaluator {
   std::function<void(int, int)> progress_;
   std::deque<std::pair<std::vector<double>, Evaluation>> cache_;
   std::vector<std::pair<std::vector<double>, Evaluation>> best_;
+  std::optional<Evaluation> closest_;
 };
 
 /// Bookkeeping of one optimiser stage: what the evaluator looked like at its

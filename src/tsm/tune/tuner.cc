@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "tsm/common/format.h"
@@ -21,6 +22,8 @@ constexpr double kPolishStep = 0.02;
 // How much tighter the search holds the simulated limits than the
 // verification (SearchProblem).
 constexpr double kSearchMargin = 1e-3;
+// The violated constraints a failed search names.
+constexpr size_t kWhyConstraints = 3;
 // Evaluations the polish's evaluator allows beyond its stage's budget.
 constexpr int kPolishSlack = 10;
 // COBYLA's first step in a local search (of the unit box); restarts
@@ -190,6 +193,30 @@ class Deadline {
 
 bool StopRequested(const TuningOptions& o) { return o.stop && o.stop->load(); }
 
+void KeepClosest(TuningResult& r, const Evaluator& ev) {
+  if (ev.closest() && (!r.closest || RankValue(*ev.closest()) < RankValue(*r.closest))) {
+    r.closest = ev.closest();
+  }
+}
+
+// "settle_time_qdot[0] 41 % over, ..." for the violated constraints of `e`,
+// largest first (at most kWhyConstraints).
+std::string Violations(const Evaluation& e) {
+  std::vector<std::pair<double, std::string>> v;
+  for (size_t i = 0; i < e.constraints.size(); ++i) {
+    if (!(e.constraints[i] <= 0.0)) v.push_back({e.constraints[i], e.constraint_names[i]});
+  }
+  std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::string out;
+  for (size_t i = 0; i < v.size() && i < kWhyConstraints; ++i) {
+    char pct[32];
+    std::snprintf(pct, sizeof pct, "%.3g %%", 100.0 * v[i].first);
+    out += (i ? ", " : "") + v[i].second + " " + (std::isfinite(v[i].first) ? pct : "failed") +
+           (std::isfinite(v[i].first) ? " over" : "");
+  }
+  return out;
+}
+
 // Stages 2 and 3 once per start (tuning.starts), each on its own evaluator
 // (its own losers' cut-off and best); the best candidates of all starts.
 Candidates RunStarts(const TuningProblem& search, const Parameterization& param,
@@ -206,6 +233,7 @@ Candidates RunStarts(const TuningProblem& search, const Parameterization& param,
     if (b.start_local > 0 && !ev.best().empty()) LocalSearch(ev, x, b.start_local, r);
     r.evaluations += ev.evaluations();
     MergeBest(candidates, ev.best());
+    KeepClosest(r, ev);
   }
   return candidates;
 }
@@ -329,6 +357,10 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
                 std::to_string(r.evaluations) +
                 " simulated candidates); widen the box, relax "
                 "the specs or raise the evaluation budget";
+    if (r.closest) {
+      r.message += ". The closest candidate violates " + Violations(*r.closest) +
+                   (r.closest->cut_off ? " (at least: its runs were stopped early)" : "");
+    }
     return r;
   }
   if (!Verify(problem, o, candidates, r)) {

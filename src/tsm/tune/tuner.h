@@ -84,6 +84,9 @@ struct TuningResult {
   std::optional<Gains> gains;              ///< the verified gains (status kOk)
   std::optional<Evaluation> best;          ///< at the search step
   std::vector<Verification> verification;  ///< at verify and verify_fine
+  /// Status kNoFeasibleCandidate: the simulated candidate closest to
+  /// feasible (least total violation), whose violated constraints say why.
+  std::optional<Evaluation> closest;
   int evaluations = 0;
 };
 
