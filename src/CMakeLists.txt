@@ -25,6 +25,7 @@ add_library(tsm_core
   tsm/design/disturbance_bound.cc
   tsm/design/lumped_disturbance.cc
   tsm/design/analysis.cc
+  tsm/design/sampled_data_estimate.cc
   tsm/sim/disturbance.cc
   tsm/sim/closed_loop.cc
   tsm/sim/controller_hardware.cc

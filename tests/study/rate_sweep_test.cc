@@ -71,6 +71,27 @@ TEST(RateSweepTest, TheBisectionEndsOnAPassingRateWithin2PercentOfAFailingOne) {
   }
 }
 
+// The sampled-data estimate (design/sampled_data_estimate.h) is above the
+// simulated final |s| of every scenario at five rates of the Fig. 4 task.
+TEST(RateSweepTest, TheSampledDataEstimateBoundsTheSimulatedFinalS) {
+  const Task t = Load(kTask);
+  RateSweepOptions o;
+  o.rates_hz = {250.0, 500.0, 1000.0, 2000.0, 5000.0};
+  const RateSweep s = SweepRates(t.setup.problem, t.gains, MakeRateSweepBase(t.spec, {}), o);
+  ASSERT_EQ(s.rates.size(), 5u);
+  EXPECT_TRUE(s.continuous.estimate.empty());
+  for (const RatePoint& p : s.rates) {
+    ASSERT_EQ(p.estimate.size(), 2u);
+    for (int j = 0; j < 2; ++j) {
+      ASSERT_TRUE(p.estimate[j].converged) << *p.rate_hz;
+      for (const ScenarioOutcome& sc : p.evaluation.scenarios) {
+        ASSERT_TRUE(sc.ok);
+        EXPECT_GE(p.estimate[j].delta, sc.joints[j].final_abs_s) << *p.rate_hz << " " << sc.scenario;
+      }
+    }
+  }
+}
+
 TEST(RateSweepTest, ADesignFailingInContinuousTimeHasNoRate) {
   // The paper's gains settle in about 2.6 s (README, "Tuning"): a 1 s deadline fails.
   Task t = Load(kTask, 2.0, 1.0);

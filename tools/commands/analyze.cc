@@ -4,12 +4,14 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "tsm/common/format.h"
 #include "tsm/control/law_registry.h"
 #include "tsm/report/analysis.h"
 #include "tsm/spec/design_spec.h"
 #include "tsm/spec/gains_spec.h"
 #include "tsm/spec/json_vec.h"
 #include "tsm/spec/problem_spec.h"
+#include "tsm/study/rate_sweep.h"
 
 namespace tsm::cli {
 
@@ -45,8 +47,21 @@ Runner AddAnalyzeCommand(CLI::App& app) {
             FormatValue(spec.disturbance.model_error_bound(i)) + " N m (eq. 22 at q = q_d)");
       }
     }
+    std::vector<SampledDataEstimate> estimate;
+    if (spec.simulation.implementation == Implementation::kSampled) {
+      std::vector<JointDesign> designs;
+      for (const JointAnalysis& j : analysis.joints) designs.push_back(j.design);
+      estimate = SampledDataEstimates(
+          designs, spec.simulation,
+          FeedforwardRate(*spec.nominal, *spec.reference, spec.simulation.horizon));
+    }
     if (opt->json) {
       nlohmann::json out = ToJson(analysis);
+      if (!estimate.empty()) {
+        out["sampled_data_estimate"] = {{"sample_rate_hz", spec.simulation.sample_rate_hz},
+                                        {"joints", ToJson(estimate)},
+                                        {"note", kSampledDataEstimateNote}};
+      }
       out["spec"] = spec.name;
       out["d_bar_region"] = DisturbanceRegionJson(spec);
       out["model_error_on_reference"] = ToJson(f_ref);
@@ -54,6 +69,16 @@ Runner AddAnalyzeCommand(CLI::App& app) {
       std::cout << out.dump(2) << "\n";
     } else {
       std::cout << FormatAnalysisTable(spec, analysis);
+      for (size_t j = 0; j < estimate.size(); ++j) {
+        std::cout << "sampled-data estimate at " << spec.simulation.sample_rate_hz
+                  << " Hz, joint " << j + 1 << ": "
+                  << (estimate[j].converged
+                          ? "|s| <= " + FormatShort(estimate[j].delta) + ", |q~| <= " +
+                                FormatShort(estimate[j].q_bound)
+                          : std::string("none (no fixed point: the rate is too low)"))
+                  << "\n";
+      }
+      if (!estimate.empty()) std::cout << "  (" << kSampledDataEstimateNote << ")\n";
     }
     return kExitOk;
   };

@@ -85,6 +85,10 @@ nlohmann::json ToJson(const GainsFile& f) {
       {"version", f.version},
   };
   if (f.bounds) out["bounds"] = {{"joints", ToJson(*f.bounds)["joints"]}};
+  if (!f.sampled_data_estimate.empty()) {
+    out["sampled_data_estimate"] = {{"joints", ToJson(f.sampled_data_estimate)},
+                                    {"note", kSampledDataEstimateNote}};
+  }
   if (f.min_sample_rate) {
     out["min_sample_rate_hz"] = RateJson(f.min_sample_rate);
     out["min_sample_rate_reason"] = f.min_sample_rate->reason;

@@ -8,6 +8,7 @@
 
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/joint_metrics_json.h"
+#include "tsm/report/analysis.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
 #include "tsm/report/text_table.h"
@@ -103,6 +104,7 @@ nlohmann::json PointJson(const RatePoint& p, const std::optional<Bounds>& bounds
                         {"violated", p.violated},
                         {"worst", worst},
                         {"scenarios", scenarios}};
+  if (!p.estimate.empty()) out["sampled_data_estimate"] = ToJson(p.estimate);
   if (from) out["from"] = from;
   return out;
 }
@@ -243,6 +245,16 @@ nlohmann::json ToJson(const RateReportContext& c, const RateSweep& s) {
       {"sampled_implementation", c.sampled},
       {"continuous", PointJson(s.continuous, b, nullptr)},
       {"rates", rates}};
+  nlohmann::json fit = nlohmann::json::array();
+  for (const SFit& f : s.s_fit) {
+    fit.push_back(f.rates_used ? nlohmann::json{{"c", f.c}, {"p", f.p}, {"rates_used", f.rates_used}}
+                               : nlohmann::json{{"c", nullptr}, {"p", nullptr}, {"rates_used", 0}});
+  }
+  out["sampled_s_excess_fit"] = {
+      {"joints", fit},
+      {"note", "empirical: final |s| above the continuous law's ~ c T^p (T = 1/rate [s]) over the "
+               "rates with an excess of at least 10 %; an estimate from these runs, not a bound"}};
+  out["sampled_data_estimate_note"] = kSampledDataEstimateNote;
   if (b) {
     out["continuous_time_bounds"] = {{"delta", Numbers(b->delta)},
                                      {"qdot_error_bound", Numbers(b->qdot)},
@@ -266,6 +278,12 @@ std::string FormatRateTable(const RateReportContext& c, const RateSweep& s) {
     out += TableLine(RateLabel(*p) + (std::string(from) == "bisection" ? "*" : ""), *p, b);
   }
   out += "(* added by the bisection)\n";
+  for (size_t j = 0; j < s.s_fit.size(); ++j) {
+    if (!s.s_fit[j].rates_used) continue;
+    out += "joint " + std::to_string(j + 1) + ": final |s| above continuous ~ " +
+           FormatNumber(s.s_fit[j].c) + " T^" + FormatNumber(s.s_fit[j].p) + " (fit over " +
+           std::to_string(s.s_fit[j].rates_used) + " rates; an estimate, not a bound)\n";
+  }
   for (const std::string& note : s.notes) out += "note: " + note + "\n";
   return out + Answer(s);
 }

@@ -60,6 +60,9 @@ struct GainsFile {
   std::optional<GainsBaseline> baseline;
   /// The rate sweep of the tuned gains, when it was run.
   std::optional<SampleRateAnswer> min_sample_rate;
+  /// With tuning.deployment and the paper's bounds: the sampled-data
+  /// estimate at the deployment (design/sampled_data_estimate.h), per joint.
+  std::vector<SampledDataEstimate> sampled_data_estimate;
 };
 
 /// The sample-rate answers of the tuned gains and the spec's own, when swept.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tsm/common/error.h"
 #include "tsm/common/format.h"
@@ -11,11 +12,38 @@ namespace {
 
 constexpr int kRatesPerDecade = 5;
 constexpr double kFirstDefaultHz = 100.0, kLastDefaultHz = 10000.0;
+// A run that did not finish has no final |s|.
+constexpr double kNotFinished = std::numeric_limits<double>::infinity();
+// The fit of the excess |s| uses the rates where it is at least this
+// fraction of the continuous |s| (below, it is the integrator's noise).
+constexpr double kFitExcess = 0.1;
 
-RatePoint Run(const TuningProblem& problem, const Gains& gains, const SimulationOptions& options,
+// Per joint, the sampled-data estimate of `options` (empty: not covered).
+std::vector<SampledDataEstimate> Estimates(const TuningProblem& problem, const Gains& g,
+                                           const SimulationOptions& options, const Vec& rate) {
+  if (!problem.HasAnalyticBounds() || options.implementation != Implementation::kSampled) return {};
+  std::vector<JointDesign> joints;
+  for (int j = 0; j < problem.dof(); ++j) {
+    joints.push_back({problem.d_bar(j), g.Get("k1")(j), g.Get("k2")(j), g.Get("rho")(j),
+                      g.beta(j), g.gamma(j), problem.eta1(j), problem.eta2(j), problem.eta3(j)});
+  }
+  return SampledDataEstimates(joints, options, rate);
+}
+
+// The inputs every point of a sweep shares.
+struct SweepInputs {
+  const TuningProblem& problem;
+  const Gains& gains;
+  Vec feedforward_rate;  ///< ṁ of the sampled-data estimate
+};
+
+RatePoint Run(const SweepInputs& in, const SimulationOptions& options,
               std::optional<double> rate_hz) {
+  const TuningProblem& problem = in.problem;
+  const Gains& gains = in.gains;
   RatePoint p;
   p.rate_hz = rate_hz;
+  p.estimate = Estimates(problem, gains, options, in.feedforward_rate);
   p.evaluation = problem.Evaluate(gains, &options);
   const Evaluation& e = p.evaluation;
   for (size_t i = 0; i < e.constraints.size(); ++i) {
@@ -39,14 +67,14 @@ std::string Violations(const RatePoint& p) {
 // Bisection on the log of the rate between a failing and a passing rate.
 class Bisection {
  public:
-  Bisection(const TuningProblem& problem, const Gains& gains, const RateSweepBase& base,
-            const RateSweepOptions& options, RateSweep& out)
-      : problem_(problem), gains_(gains), base_(base), options_(options), out_(out) {}
+  Bisection(const SweepInputs& in, const RateSweepBase& base, const RateSweepOptions& options,
+            RateSweep& out)
+      : in_(in), base_(base), options_(options), out_(out) {}
 
   bool Stopped() const { return options_.stop && options_.stop->load(); }
 
   const RatePoint& Try(double rate) {
-    out_.bisection.push_back(Run(problem_, gains_, AtRate(base_.sampled, rate), rate));
+    out_.bisection.push_back(Run(in_, AtRate(base_.sampled, rate), rate));
     if (options_.progress) options_.progress(++done_, planned_);
     return out_.bisection.back();
   }
@@ -62,8 +90,7 @@ class Bisection {
   int done_ = 0, planned_ = 0;
 
  private:
-  const TuningProblem& problem_;
-  const Gains& gains_;
+  const SweepInputs& in_;
   const RateSweepBase& base_;
   const RateSweepOptions& options_;
   RateSweep& out_;
@@ -116,7 +143,64 @@ void FindMinimum(Bisection& search, const RateSweepOptions& o, RateSweep& out) {
                FormatValue(100.0 * o.tolerance) + " %)";
 }
 
+// Worst final |s| of joint j over the scenarios of a point.
+double FinalS(const RatePoint& p, int j) {
+  double worst = 0.0;
+  for (const ScenarioOutcome& s : p.evaluation.scenarios) {
+    worst = std::max(worst, s.ok ? s.joints[j].final_abs_s : kNotFinished);
+  }
+  return worst;
+}
+
+// Least squares of log(excess) on log(T) over the points with a finite
+// excess of at least kFitExcess of the continuous |s|.
+SFit FitExcess(const RateSweep& out, int j) {
+  const double sc = FinalS(out.continuous, j);
+  std::vector<std::pair<double, double>> xy;
+  for (const std::vector<RatePoint>* list : {&out.rates, &out.bisection}) {
+    for (const RatePoint& p : *list) {
+      const double excess = FinalS(p, j) - sc;
+      if (std::isfinite(excess) && excess >= kFitExcess * sc && excess > 0.0) {
+        xy.push_back({std::log(1.0 / *p.rate_hz), std::log(excess)});
+      }
+    }
+  }
+  SFit fit;
+  if (xy.size() < 2) return fit;
+  double mx = 0.0, my = 0.0;
+  for (const auto& [x, y] : xy) {
+    mx += x / xy.size();
+    my += y / xy.size();
+  }
+  double sxx = 0.0, sxy = 0.0;
+  for (const auto& [x, y] : xy) {
+    sxx += (x - mx) * (x - mx);
+    sxy += (x - mx) * (y - my);
+  }
+  if (!(sxx > 0.0)) return fit;
+  fit.p = sxy / sxx;
+  fit.c = std::exp(my - fit.p * mx);
+  fit.rates_used = static_cast<int>(xy.size());
+  return fit;
+}
+
 }  // namespace
+
+std::vector<SampledDataEstimate> SampledDataEstimates(const std::vector<JointDesign>& joints,
+                                                      const SimulationOptions& sampled,
+                                                      const Vec& feedforward_rate) {
+  const double period = 1.0 / sampled.sample_rate_hz;
+  const ControllerHardwareOptions& hw = sampled.hardware;
+  std::vector<SampledDataEstimate> out;
+  for (size_t j = 0; j < joints.size(); ++j) {
+    SampledDataInput in;
+    in.input_age = (1.0 + hw.DelayIn(period)) * period;
+    in.feedforward_rate = feedforward_rate(static_cast<int>(j));
+    in.quantization = hw.quantization.size() ? hw.quantization(static_cast<int>(j)) : 0.0;
+    out.push_back(EstimateSampledData(joints[j], in));
+  }
+  return out;
+}
 
 std::vector<double> DefaultRates() {
   std::vector<double> rates;
@@ -156,17 +240,23 @@ RateSweep SweepRates(const TuningProblem& problem, const Gains& gains, const Rat
   rates.erase(std::unique(rates.begin(), rates.end()), rates.end());
 
   RateSweep out;
-  Bisection search(problem, gains, base, options, out);
+  SweepInputs in{problem, gains, Vec()};
+  if (problem.HasAnalyticBounds()) {
+    in.feedforward_rate =
+        FeedforwardRate(*problem.nominal, *problem.reference, base.sampled.horizon);
+  }
+  Bisection search(in, base, options, out);
   search.planned_ = static_cast<int>(rates.size()) + 1;
-  out.continuous = Run(problem, gains, base.continuous, std::nullopt);
+  out.continuous = Run(in, base.continuous, std::nullopt);
   if (options.progress) options.progress(++search.done_, search.planned_);
   for (double r : rates) {
     if (search.Stopped()) break;
-    out.rates.push_back(Run(problem, gains, AtRate(base.sampled, r), r));
+    out.rates.push_back(Run(in, AtRate(base.sampled, r), r));
     if (options.progress) options.progress(++search.done_, search.planned_);
   }
   if (out.rates.size() == rates.size()) FindMinimum(search, options, out);
   out.interrupted = search.Stopped();
+  for (int j = 0; j < problem.dof() && !out.interrupted; ++j) out.s_fit.push_back(FitExcess(out, j));
   if (out.interrupted) {
     out.min_sample_rate_hz.reset();
     out.reason = "interrupted";

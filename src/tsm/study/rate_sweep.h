@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tsm/design/analysis.h"
+#include "tsm/design/sampled_data_estimate.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/tune/tuning_problem.h"
 
@@ -23,6 +24,10 @@ struct RatePoint {
   std::optional<double> rate_hz;  ///< empty: the continuous law
   Evaluation evaluation;
   std::vector<std::string> violated;  ///< the constraints not met (their names)
+  /// Per joint, the sampled-data estimate of |s| (design/sampled_data_estimate.h)
+  /// at this rate; empty for the continuous law and for laws the paper's
+  /// bounds do not cover.
+  std::vector<SampledDataEstimate> estimate;
   bool meets_specs() const { return evaluation.feasible; }
 };
 
@@ -40,6 +45,15 @@ struct RateSweepOptions {
   std::function<void(int, int)> progress;
 };
 
+/// An empirical fit, per joint, of how far the final |s| of the sampled law
+/// lies above the continuous law's: |s|_T − |s|_c ≈ c·T^p over the rates
+/// where the excess is at least 10 % of |s|_c. An estimate from the runs,
+/// not a bound.
+struct SFit {
+  double c = 0.0, p = 0.0;
+  int rates_used = 0;  ///< 0: too few rates with an excess to fit
+};
+
 struct RateSweep {
   RatePoint continuous;
   std::vector<RatePoint> rates;      ///< the list, ascending
@@ -48,6 +62,7 @@ struct RateSweep {
   /// the highest failing one); empty when there is none, `reason` says why.
   std::optional<double> min_sample_rate_hz;
   std::string reason;              ///< why min_sample_rate_hz is what it is
+  std::vector<SFit> s_fit;         ///< per joint, over the list and the bisection
   std::vector<std::string> notes;  ///< e.g. a passing rate below a failing one
   bool interrupted = false;
 };
@@ -70,6 +85,13 @@ RateSweepBase MakeRateSweepBase(const ProblemSpec& spec,
 /// `base.sampled` at `rate_hz`: the sample rate replaced, the step kept
 /// (each period integrated in ⌈T/dt⌉ substeps).
 SimulationOptions AtRate(const SimulationOptions& sampled, double rate_hz);
+
+/// Per joint, the sampled-data estimate (design/sampled_data_estimate.h) of
+/// the law sampled as `sampled` says: input age (1 + delay) T, its encoder;
+/// `feedforward_rate` is FeedforwardRate() of the spec.
+std::vector<SampledDataEstimate> SampledDataEstimates(const std::vector<JointDesign>& joints,
+                                                      const SimulationOptions& sampled,
+                                                      const Vec& feedforward_rate);
 
 /// Runs the sweep of `gains` on `problem`'s scenarios. Throws
 /// InvalidArgument for a rate that is not finite and positive.
