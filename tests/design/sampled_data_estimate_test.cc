@@ -24,7 +24,7 @@ TEST(SampledDataEstimateTest, AVanishingPeriodGivesEq33) {
   const SampledDataEstimate e = EstimateSampledData(kFig4, Age(1e-50, 0.0));
   ASSERT_TRUE(e.converged);
   EXPECT_LT(e.e_bar, 1e-6);
-  EXPECT_NEAR(e.delta, 0.00032, 1e-8);  // (3/15)^(1/0.2), eq. (35)
+  EXPECT_NEAR(e.delta, 0.00032, 1e-8);            // (3/15)^(1/0.2), eq. (35)
   EXPECT_NEAR(e.q_bound, 2.25 * e.delta, 1e-15);  // eq. (42): (β/(β − η3) + 1) Δ
 }
 

@@ -86,7 +86,8 @@ TEST(RateSweepTest, TheSampledDataEstimateBoundsTheSimulatedFinalS) {
       ASSERT_TRUE(p.estimate[j].converged) << *p.rate_hz;
       for (const ScenarioOutcome& sc : p.evaluation.scenarios) {
         ASSERT_TRUE(sc.ok);
-        EXPECT_GE(p.estimate[j].delta, sc.joints[j].final_abs_s) << *p.rate_hz << " " << sc.scenario;
+        EXPECT_GE(p.estimate[j].delta, sc.joints[j].final_abs_s)
+            << *p.rate_hz << " " << sc.scenario;
       }
     }
   }

@@ -45,6 +45,13 @@ TEST(CommittedGainsTest, PaperTaskSampledAt1kHz) {
                  "reports/yu2005_tune/yu2005_fig4_tune_1khz.gains.json", 0.6);
 }
 
+TEST(CommittedGainsTest, PaperTaskForThe1kHzDeployment) {
+  // 436.9 N·m against the paper gains' 1895 N·m in the same deployment (README,
+  // "Sample rates and the real controller").
+  CheckCommitted("problems/yu2005_fig4_tune_deploy.json",
+                 "reports/yu2005_tune/yu2005_fig4_tune_deploy.gains.json", 0.3);
+}
+
 // The best known value of each tuning task (reports/tuner/, the searches
 // whose commands its README lists): the committed gains reproduce the
 // objective the file records, at the spec's own step, and meet every

@@ -70,11 +70,11 @@ Runner AddAnalyzeCommand(CLI::App& app) {
     } else {
       std::cout << FormatAnalysisTable(spec, analysis);
       for (size_t j = 0; j < estimate.size(); ++j) {
-        std::cout << "sampled-data estimate at " << spec.simulation.sample_rate_hz
-                  << " Hz, joint " << j + 1 << ": "
+        std::cout << "sampled-data estimate at " << spec.simulation.sample_rate_hz << " Hz, joint "
+                  << j + 1 << ": "
                   << (estimate[j].converged
-                          ? "|s| <= " + FormatShort(estimate[j].delta) + ", |q~| <= " +
-                                FormatShort(estimate[j].q_bound)
+                          ? "|s| <= " + FormatShort(estimate[j].delta) +
+                                ", |q~| <= " + FormatShort(estimate[j].q_bound)
                           : std::string("none (no fixed point: the rate is too low)"))
                   << "\n";
       }

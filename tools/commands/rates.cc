@@ -43,8 +43,7 @@ int Run(const Options& o) {
   context.q_error = spec.q_error;
   context.qdot_error = spec.qdot_error;
   if (FindLaw(gains->law)->paper_bounds_apply) context.bounds = Analyze(spec, *gains);
-  context.sampled =
-      setup.deployment ? setup.resolved["deployment"] : spec.resolved["simulation"];
+  context.sampled = setup.deployment ? setup.resolved["deployment"] : spec.resolved["simulation"];
   if (!o.output.empty()) MakeOutputFolder(o.output);  // fail before the sweep
 
   RateSweepOptions options;

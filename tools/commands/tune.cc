@@ -44,10 +44,15 @@ GainsRates SweepGainsRates(const ProblemSpec& spec, const TuningSetup& setup, co
                            const std::atomic<bool>& stop) {
   RateSweepOptions options;
   options.stop = &stop;
+  Progress progress("rates");
+  options.progress = [&progress](int done, int total) {
+    progress(static_cast<std::uint64_t>(done), static_cast<std::uint64_t>(total));
+  };
   const RateSweepBase base = MakeRateSweepBase(spec, setup.deployment);
   GainsRates rates;
   rates.tuned = SweepRates(setup.problem, tuned, base, options);
-  if (setup.options.start) rates.baseline = SweepRates(setup.problem, *setup.options.start, base, options);
+  if (setup.options.start)
+    rates.baseline = SweepRates(setup.problem, *setup.options.start, base, options);
   return rates;
 }
 

@@ -20,11 +20,15 @@ nlohmann::json ToJson(const std::vector<SampledDataEstimate>& estimate) {
   nlohmann::json out = nlohmann::json::array();
   for (const SampledDataEstimate& e : estimate) {
     if (!e.converged) {
-      out.push_back({{"delta", nullptr}, {"e_bar", nullptr}, {"q_error_bound", nullptr},
+      out.push_back({{"delta", nullptr},
+                     {"e_bar", nullptr},
+                     {"q_error_bound", nullptr},
                      {"qdot_error_bound", nullptr}});
       continue;
     }
-    out.push_back({{"delta", e.delta}, {"e_bar", e.e_bar}, {"q_error_bound", e.q_bound},
+    out.push_back({{"delta", e.delta},
+                   {"e_bar", e.e_bar},
+                   {"q_error_bound", e.q_bound},
                    {"qdot_error_bound", e.qdot_bound}});
   }
   return out;

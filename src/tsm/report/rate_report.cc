@@ -39,10 +39,9 @@ Worst WorstOf(const RatePoint& p) {
       w.s[j] = std::max(w.s[j], done ? m.final_abs_s : kInf);
       w.peak[j] = std::max(w.peak[j], m.peak_torque);
       w.chattering[j] = std::max(w.chattering[j], done ? m.chattering_index : kInf);
-      w.settle[j] = std::max(
-          w.settle[j], m.settle_time_q && m.settle_time_qdot
-                           ? std::max(*m.settle_time_q, *m.settle_time_qdot)
-                           : kInf);
+      w.settle[j] = std::max(w.settle[j], m.settle_time_q && m.settle_time_qdot
+                                              ? std::max(*m.settle_time_q, *m.settle_time_qdot)
+                                              : kInf);
     }
   }
   return w;
@@ -114,8 +113,9 @@ std::vector<std::pair<const RatePoint*, const char*>> ByRate(const RateSweep& s)
   std::vector<std::pair<const RatePoint*, const char*>> out;
   for (const RatePoint& p : s.rates) out.push_back({&p, "list"});
   for (const RatePoint& p : s.bisection) out.push_back({&p, "bisection"});
-  std::stable_sort(out.begin(), out.end(),
-                   [](const auto& a, const auto& b) { return *a.first->rate_hz < *b.first->rate_hz; });
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+    return *a.first->rate_hz < *b.first->rate_hz;
+  });
   return out;
 }
 
@@ -142,7 +142,8 @@ std::string RateLabel(const RatePoint& p) {
 
 std::string Answer(const RateSweep& s) {
   return "lowest sample rate meeting every spec on every scenario: " +
-         (s.min_sample_rate_hz ? FormatNumber(*s.min_sample_rate_hz) + " Hz" : std::string("none")) +
+         (s.min_sample_rate_hz ? FormatNumber(*s.min_sample_rate_hz) + " Hz"
+                               : std::string("none")) +
          "\n  " + s.reason + "\n";
 }
 
@@ -173,7 +174,8 @@ Figure RateFigure(const RateReportContext& c, const std::optional<Bounds>& b, in
     p.xlabel = "sample rate [Hz]";
     p.ylabel = std::string(titles[k]) + " " + units[k];
     p.log_x = p.log_y = true;
-    for (int j = 0; j < n; ++j) p.series.push_back({1 + k * n + j, "joint " + std::to_string(j + 1)});
+    for (int j = 0; j < n; ++j)
+      p.series.push_back({1 + k * n + j, "joint " + std::to_string(j + 1)});
     for (int j = 0; j < n; ++j) {
       if (k == 1) p.hlines.push_back(c.q_error(j));
       if (k == 2) p.hlines.push_back(c.qdot_error(j));
@@ -191,21 +193,26 @@ std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b) {
                                        b ? "final |q̃| / eq. (42)" : "final |q̃| [rad]",
                                        b ? "final |q̃̇| / eq. (41)" : "final |q̃̇| [rad/s]",
                                        b ? "final |s| / Δ (33)" : "final |s|",
-                                       "peak |τ| [N·m]", "chattering [N·m/s]", "violated"},
+                                       "sampled-data estimate of |s| (est.)", "peak |τ| [N·m]",
+                                       "chattering [N·m/s]", "violated"},
                                       "th");
   auto line = [&](const RatePoint& p, const std::string& label) {
     const Worst w = WorstOf(p);
-    std::string violated;
+    std::string violated, estimate = p.estimate.empty() ? "—" : "";
     for (const std::string& v : p.violated) violated += (violated.empty() ? "" : ", ") + v;
+    for (size_t j = 0; j < p.estimate.size(); ++j) {
+      estimate += (j ? " / " : "") + (p.estimate[j].converged ? Num(p.estimate[j].delta) : "none");
+    }
     out += Row({label, p.meets_specs() ? "yes" : "<span class=\"flag\">no</span>",
                 Num(Max(w.settle)), Num(b ? Max(Ratio(w.q, b->q)) : Max(w.q)),
                 Num(b ? Max(Ratio(w.qdot, b->qdot)) : Max(w.qdot)),
-                Num(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)), Num(Max(w.peak)),
+                Num(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)), estimate, Num(Max(w.peak)),
                 Num(Max(w.chattering)), html::Escape(violated)});
   };
   line(s.continuous, "continuous");
   for (const auto& [p, from] : ByRate(s)) {
-    line(*p, html::Num(*p->rate_hz) + (std::string(from) == "bisection" ? " <small>(bisection)</small>" : ""));
+    line(*p, html::Num(*p->rate_hz) +
+                 (std::string(from) == "bisection" ? " <small>(bisection)</small>" : ""));
   }
   return out + "</table>\n";
 }
@@ -213,14 +220,25 @@ std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b) {
 std::string RateHtml(const RateReportContext& c, const RateSweep& s, const std::string& svg) {
   const std::optional<Bounds> b = BoundsOf(c);
   std::string page = html::Head("Sample rates of " + c.spec);
-  page += "<h1>Sample rates of " + html::Escape(c.spec) + "</h1>\n<p>Gains: " +
-          html::Escape(c.gains) + ". " + html::Escape(Answer(s)) +
+  page += "<h1>Sample rates of " + html::Escape(c.spec) +
+          "</h1>\n<p>Gains: " + html::Escape(c.gains) + ". " + html::Escape(Answer(s)) +
           "</p>\n<p>Each rate runs the law sampled (zero-order hold) with the controller below on "
           "every tuning scenario, and checks every constraint the tuner's verification checks. "
           "Columns show the worst scenario and joint; the ratios compare with the "
           "continuous-time bounds, which a sampled law need not meet.</p>\n";
-  for (const std::string& note : s.notes) page += "<p class=\"flag\">" + html::Escape(note) + "</p>\n";
+  for (const std::string& note : s.notes)
+    page += "<p class=\"flag\">" + html::Escape(note) + "</p>\n";
   page += HtmlTable(s, b);
+  page += "<p>est.: per joint, " + html::Escape(kSampledDataEstimateNote) + ".</p>\n";
+  for (size_t j = 0; j < s.s_fit.size(); ++j) {
+    if (!s.s_fit[j].rates_used) continue;
+    page += "<p>Joint " + std::to_string(j + 1) +
+            ": the final |s| above the continuous law's "
+            "fits " +
+            html::Num(s.s_fit[j].c) + "&nbsp;T<sup>" + html::Num(s.s_fit[j].p) +
+            "</sup> (T in s) over " + std::to_string(s.s_fit[j].rates_used) +
+            " rates: an empirical fit of these runs, not a bound.</p>\n";
+  }
   if (!svg.empty()) page += html::InlineSvg(svg);
   page += "<h2>Sampled implementation</h2>\n<pre>" + html::Escape(c.sampled.dump(2)) +
           "</pre>\n</body></html>\n";
@@ -247,13 +265,15 @@ nlohmann::json ToJson(const RateReportContext& c, const RateSweep& s) {
       {"rates", rates}};
   nlohmann::json fit = nlohmann::json::array();
   for (const SFit& f : s.s_fit) {
-    fit.push_back(f.rates_used ? nlohmann::json{{"c", f.c}, {"p", f.p}, {"rates_used", f.rates_used}}
-                               : nlohmann::json{{"c", nullptr}, {"p", nullptr}, {"rates_used", 0}});
+    fit.push_back(f.rates_used
+                      ? nlohmann::json{{"c", f.c}, {"p", f.p}, {"rates_used", f.rates_used}}
+                      : nlohmann::json{{"c", nullptr}, {"p", nullptr}, {"rates_used", 0}});
   }
   out["sampled_s_excess_fit"] = {
       {"joints", fit},
-      {"note", "empirical: final |s| above the continuous law's ~ c T^p (T = 1/rate [s]) over the "
-               "rates with an excess of at least 10 %; an estimate from these runs, not a bound"}};
+      {"note",
+       "empirical: final |s| above the continuous law's ~ c T^p (T = 1/rate [s]) over the "
+       "rates with an excess of at least 10 %; an estimate from these runs, not a bound"}};
   out["sampled_data_estimate_note"] = kSampledDataEstimateNote;
   if (b) {
     out["continuous_time_bounds"] = {{"delta", Numbers(b->delta)},
@@ -269,8 +289,7 @@ std::string FormatRateTable(const RateReportContext& c, const RateSweep& s) {
   char head[256];
   std::snprintf(head, sizeof head, "%-12s %-5s %11s %11s %11s %11s %11s %11s\n", "rate [Hz]",
                 "specs", "settle [s]", b ? "|q~|/(42)" : "|q~| [rad]",
-                b ? "|q~dot|/(41)" : "|q~dot|", b ? "|s|/Delta" : "|s|", "peak tau",
-                "chattering");
+                b ? "|q~dot|/(41)" : "|q~dot|", b ? "|s|/Delta" : "|s|", "peak tau", "chattering");
   std::string out = "sample rates of " + c.spec + " (gains: " + c.gains +
                     "; worst scenario and joint, final window)\n" + head;
   out += TableLine("continuous", s.continuous, b);

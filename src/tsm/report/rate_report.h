@@ -13,10 +13,10 @@ namespace tsm {
 
 /// What a sweep's report shows besides the sweep.
 struct RateReportContext {
-  std::string spec;      ///< the spec's name
-  std::string gains;     ///< where the gains came from ("spec" or a gains file)
+  std::string spec;   ///< the spec's name
+  std::string gains;  ///< where the gains came from ("spec" or a gains file)
   Gains gains_values;
-  Vec q_error, qdot_error;        ///< the specs [rad], [rad/s]
+  Vec q_error, qdot_error;         ///< the specs [rad], [rad/s]
   std::optional<Analysis> bounds;  ///< eqs. (33), (41), (42), when they cover the law
   nlohmann::json sampled;          ///< the sampled implementation swept (resolved)
   double tolerance = 0.02;

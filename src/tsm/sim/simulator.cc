@@ -513,20 +513,21 @@ class Run {
     return Observe(t, x, dxdt, held_cmd_, held_tau_);
   }
 
-  // One substep [a, b] under the held torque. A pending switch inside it
-  // splits it there; one at its end (to rounding) happens before b is
+  // One substep [a, a + h] under the held torque. A pending switch inside it
+  // splits it there; one at its end (to rounding) happens before the end is
   // observed, so that an observation shows the torque applied from then on.
   // The observation grid stays the same.
-  void AdvanceHeld(odeint::runge_kutta4<State>& stepper, State& x, State& dxdt, double a, double b,
+  void AdvanceHeld(odeint::runge_kutta4<State>& stepper, State& x, State& dxdt, double a, double h,
                    double t_switch) {
-    const double tolerance = kSwitchTolerance * (b - a);
+    const double b = a + h, tolerance = kSwitchTolerance * h;
     if (switch_pending_ && t_switch < b - tolerance) {
       Advance(stepper, x, dxdt, a, t_switch - a);
       Switch();
       HeldDerivative(t_switch, x, dxdt);
-      a = t_switch;
+      Advance(stepper, x, dxdt, t_switch, b - t_switch);
+    } else {
+      Advance(stepper, x, dxdt, a, h);
     }
-    Advance(stepper, x, dxdt, a, b - a);
     if (switch_pending_ && t_switch <= b + tolerance) Switch();
   }
 
@@ -542,11 +543,9 @@ class Run {
       const SampledSchedule::Interval interval = schedule.Sample(k);
       if (!SampleAndObserve(interval.t0, x, dxdt)) return;
       const double t_switch = interval.t0 + hardware_->SwitchOffset();
-      double a = interval.t0;
       for (int j = 0; j < schedule.substeps; ++j) {
+        AdvanceHeld(stepper, x, dxdt, interval.t0 + j * interval.h, interval.h, t_switch);
         const double t = schedule.SubstepEnd(interval, j);
-        AdvanceHeld(stepper, x, dxdt, a, t, t_switch);
-        a = t;
         if (!Healthy(x, t)) return;
         if (j + 1 < schedule.substeps && !ObserveHeld(t, x, dxdt)) return;
       }

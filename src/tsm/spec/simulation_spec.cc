@@ -84,7 +84,8 @@ void ParseVelocityEstimate(const JsonNode& node, ControllerHardwareOptions& h) {
 
 }  // namespace
 
-void ParseControllerHardware(const JsonNode& node, int n, SimulationOptions& o, nlohmann::json& echo) {
+void ParseControllerHardware(const JsonNode& node, int n, SimulationOptions& o,
+                             nlohmann::json& echo) {
   ControllerHardwareOptions& h = o.hardware;
   for (const char* key : {"delay", "quantization", "velocity_estimate", "torque_rate_limit"}) {
     if (node.Has(key) && o.implementation != Implementation::kSampled) {

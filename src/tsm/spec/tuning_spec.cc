@@ -203,8 +203,8 @@ std::vector<Scenario> ParseScenarios(const std::optional<JsonNode>& node, const 
 std::optional<SimulationOptions> ParseDeployment(const std::optional<JsonNode>& node,
                                                  const ProblemSpec& spec, nlohmann::json& echo) {
   if (!node) return std::nullopt;
-  node->RequireKeys({"sample_rate_hz", "delay", "quantization", "velocity_estimate",
-                     "torque_rate_limit"});
+  node->RequireKeys(
+      {"sample_rate_hz", "delay", "quantization", "velocity_estimate", "torque_rate_limit"});
   SimulationOptions o = spec.simulation;
   o.implementation = Implementation::kSampled;
   o.method = IntegratorMethod::kRk4;

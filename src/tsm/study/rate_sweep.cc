@@ -17,6 +17,8 @@ constexpr double kNotFinished = std::numeric_limits<double>::infinity();
 // The fit of the excess |s| uses the rates where it is at least this
 // fraction of the continuous |s| (below, it is the integrator's noise).
 constexpr double kFitExcess = 0.1;
+// A reason names at most this many violated constraints.
+constexpr size_t kReasonConstraints = 3;
 
 // Per joint, the sampled-data estimate of `options` (empty: not covered).
 std::vector<SampledDataEstimate> Estimates(const TuningProblem& problem, const Gains& g,
@@ -24,8 +26,8 @@ std::vector<SampledDataEstimate> Estimates(const TuningProblem& problem, const G
   if (!problem.HasAnalyticBounds() || options.implementation != Implementation::kSampled) return {};
   std::vector<JointDesign> joints;
   for (int j = 0; j < problem.dof(); ++j) {
-    joints.push_back({problem.d_bar(j), g.Get("k1")(j), g.Get("k2")(j), g.Get("rho")(j),
-                      g.beta(j), g.gamma(j), problem.eta1(j), problem.eta2(j), problem.eta3(j)});
+    joints.push_back({problem.d_bar(j), g.Get("k1")(j), g.Get("k2")(j), g.Get("rho")(j), g.beta(j),
+                      g.gamma(j), problem.eta1(j), problem.eta2(j), problem.eta3(j)});
   }
   return SampledDataEstimates(joints, options, rate);
 }
@@ -57,10 +59,10 @@ std::string Hz(double rate) { return FormatShort(rate) + " Hz"; }
 // The first failing constraints of a point, for a reason.
 std::string Violations(const RatePoint& p) {
   std::string out;
-  for (size_t i = 0; i < p.violated.size() && i < 3; ++i) {
+  for (size_t i = 0; i < p.violated.size() && i < kReasonConstraints; ++i) {
     out += (i ? ", " : "") + p.violated[i];
   }
-  if (p.violated.size() > 3) out += ", ...";
+  if (p.violated.size() > kReasonConstraints) out += ", ...";
   return out.empty() ? "a run did not complete" : out;
 }
 
@@ -98,8 +100,8 @@ class Bisection {
 
 // Steps of a bisection from a bracket of ratio `ratio` down to `tolerance`.
 int BisectionSteps(double ratio, double tolerance) {
-  return std::max(0, static_cast<int>(std::ceil(std::log2(std::log(ratio) /
-                                                           std::log1p(tolerance)))));
+  return std::max(0,
+                  static_cast<int>(std::ceil(std::log2(std::log(ratio) / std::log1p(tolerance)))));
 }
 
 void FindMinimum(Bisection& search, const RateSweepOptions& o, RateSweep& out) {
@@ -109,11 +111,12 @@ void FindMinimum(Bisection& search, const RateSweepOptions& o, RateSweep& out) {
                  "): no sample rate can meet the specs";
     return;
   }
-  const auto first_pass = std::find_if(rs.begin(), rs.end(),
-                                       [](const RatePoint& p) { return p.meets_specs(); });
+  const auto first_pass =
+      std::find_if(rs.begin(), rs.end(), [](const RatePoint& p) { return p.meets_specs(); });
   if (first_pass == rs.end()) {
     out.reason = "the specs fail at every rate swept, up to " + Hz(*rs.back().rate_hz) + " (" +
-                 Violations(rs.back()) + "), and hold in continuous time: a faster controller "
+                 Violations(rs.back()) +
+                 "), and hold in continuous time: a faster controller "
                  "may meet them (try --rates with higher rates)";
     return;
   }
@@ -136,7 +139,8 @@ void FindMinimum(Bisection& search, const RateSweepOptions& o, RateSweep& out) {
       return;
     }
   }
-  search.planned_ = search.done_ + BisectionSteps(pass / fail, o.tolerance);
+  search.planned_ =
+      std::max(search.planned_, search.done_ + BisectionSteps(pass / fail, o.tolerance));
   search.Narrow(fail, pass);
   out.min_sample_rate_hz = pass;
   out.reason = "the specs hold at " + Hz(pass) + " and fail at " + Hz(fail) + " (bisection to " +
@@ -204,8 +208,8 @@ std::vector<SampledDataEstimate> SampledDataEstimates(const std::vector<JointDes
 
 std::vector<double> DefaultRates() {
   std::vector<double> rates;
-  const int n = static_cast<int>(std::lround(kRatesPerDecade *
-                                             std::log10(kLastDefaultHz / kFirstDefaultHz)));
+  const int n =
+      static_cast<int>(std::lround(kRatesPerDecade * std::log10(kLastDefaultHz / kFirstDefaultHz)));
   for (int k = 0; k <= n; ++k) {
     rates.push_back(std::round(kFirstDefaultHz * std::pow(10.0, double(k) / kRatesPerDecade)));
   }
@@ -246,7 +250,9 @@ RateSweep SweepRates(const TuningProblem& problem, const Gains& gains, const Rat
         FeedforwardRate(*problem.nominal, *problem.reference, base.sampled.horizon);
   }
   Bisection search(in, base, options, out);
-  search.planned_ = static_cast<int>(rates.size()) + 1;
+  double widest = 2.0;  // the bracket the bisection will likely narrow
+  for (size_t k = 1; k < rates.size(); ++k) widest = std::max(widest, rates[k] / rates[k - 1]);
+  search.planned_ = static_cast<int>(rates.size()) + 1 + BisectionSteps(widest, options.tolerance);
   out.continuous = Run(in, base.continuous, std::nullopt);
   if (options.progress) options.progress(++search.done_, search.planned_);
   for (double r : rates) {
@@ -256,7 +262,11 @@ RateSweep SweepRates(const TuningProblem& problem, const Gains& gains, const Rat
   }
   if (out.rates.size() == rates.size()) FindMinimum(search, options, out);
   out.interrupted = search.Stopped();
-  for (int j = 0; j < problem.dof() && !out.interrupted; ++j) out.s_fit.push_back(FitExcess(out, j));
+  for (int j = 0; j < problem.dof() && !out.interrupted; ++j)
+    out.s_fit.push_back(FitExcess(out, j));
+  if (options.progress && search.done_ != search.planned_) {
+    options.progress(search.done_, search.done_);  // ended before the plan
+  }
   if (out.interrupted) {
     out.min_sample_rate_hz.reset();
     out.reason = "interrupted";

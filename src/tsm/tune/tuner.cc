@@ -206,7 +206,8 @@ std::string Violations(const Evaluation& e) {
   for (size_t i = 0; i < e.constraints.size(); ++i) {
     if (!(e.constraints[i] <= 0.0)) v.push_back({e.constraints[i], e.constraint_names[i]});
   }
-  std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::stable_sort(v.begin(), v.end(),
+                   [](const auto& a, const auto& b) { return a.first > b.first; });
   std::string out;
   for (size_t i = 0; i < v.size() && i < kWhyConstraints; ++i) {
     char pct[32];
