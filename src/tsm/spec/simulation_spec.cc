@@ -52,7 +52,6 @@ void ParseNoise(const std::optional<JsonNode>& node, int n, SimulationOptions& o
       {"q", ToJson(o.noise_sigma_q)}, {"qdot", ToJson(o.noise_sigma_qdot)}, {"seed", o.noise_seed}};
 }
 
-// A whole number of samples from {"samples": n} or {"seconds": t}.
 // {"samples": n} or {"seconds": t}, whole or fractional.
 void ParseDelay(const JsonNode& node, int n, ControllerHardwareOptions& h) {
   node.RequireKeys({"samples", "seconds"});
