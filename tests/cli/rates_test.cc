@@ -45,6 +45,22 @@ TEST(Rates, JsonHasEveryRateAndTheAnswer) {
   EXPECT_NEAR(j["continuous_time_bounds"]["delta"][0].get<double>(), 0.00032, 1e-15);
 }
 
+// The paper's gains settle in about 2.6 s (README, "Tuning"): with a 1 s
+// deadline the design fails in continuous time, and that is an answer.
+TEST(Rates, ADesignFailingInContinuousTimeAnswersNullWithTheReason) {
+  const TempDir dir;
+  std::ifstream in(kTask);
+  nlohmann::json spec = nlohmann::json::parse(in);
+  spec["specs"]["settle_deadline"] = 1.0;
+  const RunResult r = RunTsmTune({"rates", WriteSpec(dir, spec), "--rates", "1000", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["min_sample_rate_hz"].is_null());
+  EXPECT_TRUE(Contains(j["reason"].get<std::string>(), "fails even in continuous time"));
+  EXPECT_TRUE(Contains(j["reason"].get<std::string>(), "settle_time_q"));
+  EXPECT_FALSE(j["continuous"]["meets_specs"].get<bool>());
+}
+
 TEST(Rates, WritesTheReportFolder) {
   const TempDir dir;
   const std::string out = dir.File("rates");
