@@ -64,6 +64,7 @@ add_library(tsm_tune
   tsm/tune/ceres_stage.cc
   tsm/tune/candidate_cutoff.cc
   tsm/tune/evolution_stage.cc
+  tsm/tune/pareto_search.cc
   tsm/tune/tuner.cc
 )
 target_link_libraries(tsm_tune PUBLIC tsm::core PRIVATE NLopt::nlopt Ceres::ceres Pagmo::pagmo Threads::Threads)
