@@ -65,6 +65,9 @@ add_library(tsm_tune
   tsm/tune/candidate_cutoff.cc
   tsm/tune/evolution_stage.cc
   tsm/tune/pareto_search.cc
+  tsm/tune/search_problem.cc
+  tsm/tune/pareto_tuner.cc
+  tsm/tune/pareto_front.cc
   tsm/tune/tuner.cc
 )
 target_link_libraries(tsm_tune PUBLIC tsm::core PRIVATE NLopt::nlopt Ceres::ceres Pagmo::pagmo Threads::Threads)
@@ -119,6 +122,7 @@ add_library(tsm_study
   tsm/study/robust_merge.cc
   tsm/study/study_config.cc
   tsm/study/rate_sweep.cc
+  tsm/study/pareto_file.cc
   tsm/study/robust_summary.cc
   tsm/study/gains_file.cc
   tsm/study/paper_study.cc
@@ -139,6 +143,7 @@ add_library(tsm_report
   tsm/report/robust_report.cc
   tsm/report/html.cc
   tsm/report/rate_report.cc
+  tsm/report/pareto_report.cc
   tsm/report/replay_figures.cc
   tsm/report/replay_summary.cc
   tsm/report/gnuplot.cc

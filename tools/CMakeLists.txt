@@ -7,6 +7,7 @@ add_executable(tsm-tune
   commands/progress.cc
   commands/merge.cc
   commands/rates.cc
+  commands/pick.cc
   commands/command_hint.cc
 )
 target_link_libraries(tsm-tune PRIVATE tsm::app CLI11::CLI11)

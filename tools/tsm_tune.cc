@@ -18,9 +18,9 @@ int Run(int argc, char** argv) {
   CLI::App app{"tsm-tune: design, tune and verify finite-time terminal-sliding-mode controllers"};
   app.set_version_flag("--version", std::string("tsm-tune ") + TSM_VERSION);
   app.require_subcommand(0, 1);
-  const std::vector<Runner> runners = {AddAnalyzeCommand(app), AddSimulateCommand(app),
-                                       AddRobustCommand(app),  AddMergeCommand(app),
-                                       AddRatesCommand(app),   AddTuneCommand(app)};
+  const std::vector<Runner> runners = {
+      AddAnalyzeCommand(app), AddSimulateCommand(app), AddRobustCommand(app), AddMergeCommand(app),
+      AddRatesCommand(app),   AddPickCommand(app),     AddTuneCommand(app)};
   if (argc >= 2) {
     std::vector<std::string> names;
     for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());

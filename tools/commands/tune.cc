@@ -9,9 +9,12 @@
 #include "progress.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_file.h"
+#include "tsm/report/pareto_report.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/sections.h"
+#include "tsm/spec/spec_error.h"
 #include "tsm/spec/tuning_spec.h"
+#include "tsm/study/pareto_file.h"
 
 namespace tsm::cli {
 
@@ -56,6 +59,48 @@ GainsRates SweepGainsRates(const ProblemSpec& spec, const TuningSetup& setup, co
   return rates;
 }
 
+std::string Join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// The multi-objective task: the verified front into `dir` (README, "Trade-offs").
+int TuneParetoFront(const ProblemSpec& spec, TuningSetup& setup, const std::string& output) {
+  const std::string dir = output.empty() ? spec.name + ".pareto" : output;
+  MakeOutputFolder(dir);  // fail before the search
+  const InterruptGuard interrupt;
+  Progress progress("candidates");
+  setup.options.stop = &interrupt.flag();
+  setup.options.progress = [&progress](int done, int total) {
+    progress(static_cast<std::uint64_t>(done), static_cast<std::uint64_t>(total));
+  };
+  const ParetoTuningResult r = TunePareto(setup.problem, setup.options, *setup.pareto);
+  if (r.status == ParetoStatus::kInterrupted) {
+    std::cerr << "tsm-tune: " << r.message << "; nothing written\n";
+    return kExitInterrupted;
+  }
+  if (r.status == ParetoStatus::kAnalyticallyInfeasible) {
+    std::cout << "Pareto tuning of " << spec.name << ": " << ToString(r.status) << "\n  "
+              << r.message << "\n";
+    for (const std::string& f : r.feasibility.failures) std::cout << "  infeasible: " << f << "\n";
+    return kExitInfeasible;
+  }
+  if (r.status != ParetoStatus::kOk) {
+    std::cout << "Pareto tuning of " << spec.name << ": " << ToString(r.status) << "\n  "
+              << r.message << "\n";
+    return kExitNotFound;
+  }
+  std::optional<Evaluation> baseline;
+  if (setup.options.start)
+    baseline = setup.problem.Evaluate(*setup.options.start, &setup.options.verify);
+  const ParetoFile file = MakeParetoFile(spec, setup, r, baseline);
+  WriteParetoReport(dir, file);
+  std::cout << FormatParetoSummary(file) << "front written to " << dir << "/front.json, " << dir
+            << "/front.html\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 Runner AddTuneCommand(CLI::App& app) {
@@ -64,10 +109,16 @@ Runner AddTuneCommand(CLI::App& app) {
     int threads = 0;
     std::optional<std::uint64_t> seed;
     std::vector<std::string> tuning;
+    bool pareto = false;
   };
   auto opt = std::make_shared<Options>();
   app.add_option("spec", opt->spec, "Problem spec to tune (JSON)");
-  app.add_option("-o,--output", opt->output, "Gains file to write (default: ./NAME.gains.json)");
+  app.add_option("-o,--output", opt->output,
+                 "Gains file to write (default: ./NAME.gains.json); with --pareto, the folder "
+                 "(default: ./NAME.pareto)");
+  app.add_flag("--pareto", opt->pareto,
+               "Multi-objective tuning of tuning.objectives: the Pareto front (also without the "
+               "flag when the spec lists objectives)");
   app.add_option("--threads", opt->threads,
                  "Threads for the scenarios of a candidate (0: all cores)")
       ->check(CLI::Range(0, 256));
@@ -84,6 +135,12 @@ Runner AddTuneCommand(CLI::App& app) {
       setup.options.seed = *opt->seed;
       setup.resolved["seed"] = *opt->seed;
     }
+    if (opt->pareto && !setup.pareto) {
+      throw SpecError(
+          spec.file, "/tuning",
+          "--pareto needs \"objectives\": a list of 2 to 4 of " + Join(ObjectiveMetricNames()));
+    }
+    if (setup.pareto) return TuneParetoFront(spec, setup, opt->output);
     const std::string out = opt->output.empty() ? DefaultGainsPath(spec) : opt->output;
     CheckWritable(out);  // fail before the search, create nothing
     const InterruptGuard interrupt;

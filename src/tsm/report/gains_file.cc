@@ -19,6 +19,8 @@ nlohmann::json PerJoint(const std::vector<JointMetrics>& joints,
   return out;
 }
 
+}  // namespace
+
 nlohmann::json ScenarioJson(const ScenarioOutcome& s, double step) {
   return {
       {"scenario", s.scenario},
@@ -36,6 +38,8 @@ nlohmann::json ScenarioJson(const ScenarioOutcome& s, double step) {
        PerJoint(s.joints, [](auto& m) { return nlohmann::json(m.chattering_index); })},
       {"meets_specs", s.meets_specs}};
 }
+
+namespace {
 
 nlohmann::json RateJson(const std::optional<SampleRateAnswer>& a) {
   if (!a || !a->min_hz) return nullptr;

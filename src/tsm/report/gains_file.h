@@ -13,6 +13,10 @@
 
 namespace tsm {
 
+/// One scenario of a verification at `step` [s], as the gains file's
+/// "verification" entries hold it.
+nlohmann::json ScenarioJson(const ScenarioOutcome& s, double step);
+
 /// The gains file as JSON (fields: README.md, "The gains file").
 nlohmann::json ToJson(const GainsFile& file);
 

@@ -47,8 +47,13 @@ std::string PanelScript(const PlotPanel& p, const std::string& data_path) {
     const std::string col = std::to_string(p.series[i].column + 1);
     const std::string y =
         p.log_y ? "(abs($" + col + ") > 0 ? abs($" + col + ") : NaN)" : "($" + col + ")";
-    plot += (i ? ", " : "") + Quote(data_path) + " using 1:" + y +
-            (p.steps ? " with steps" : " with lines") + " lw 1.2 title " + Quote(p.series[i].label);
+    const PlotSeries& series = p.series[i];
+    const std::string style =
+        series.points ? " with points pt " + std::to_string(series.point_type) + " ps 1.1"
+        : p.steps     ? " with steps lw 1.2"
+                      : " with lines lw 1.2";
+    plot += (i ? ", " : "") + Quote(data_path) + " using " + std::to_string(series.x_column + 1) +
+            ":" + y + style + " title " + Quote(series.label);
   }
   for (double h : p.hlines) {
     plot += ", " + G(h) + " with lines dt 2 lc rgb '#888888' notitle";

@@ -7,8 +7,11 @@
 namespace tsm {
 
 struct PlotSeries {
-  int column = 1;     ///< 0-based column of the data table (column 0 is x)
-  std::string label;  ///< legend entry
+  int column = 1;       ///< 0-based column of the data table (column 0 is x)
+  std::string label;    ///< legend entry
+  int x_column = 0;     ///< the column x is read from (a scatter of two columns)
+  bool points = false;  ///< draw markers instead of lines (non-finite values are skipped)
+  int point_type = 7;   ///< gnuplot's pt when `points`
 };
 
 struct PlotPanel {

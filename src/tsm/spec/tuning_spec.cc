@@ -221,6 +221,47 @@ std::optional<SimulationOptions> ParseDeployment(const std::optional<JsonNode>& 
   return o;
 }
 
+// tuning.objectives (2 to 4 distinct metrics) and tuning.pareto {population,
+// generations}.
+std::optional<ParetoTuningOptions> ParsePareto(const JsonNode& tuning, const LawDescriptor& law,
+                                               nlohmann::json& echo) {
+  const std::optional<JsonNode> list = tuning.Find("objectives");
+  const std::optional<JsonNode> pareto = tuning.Find("pareto");
+  if (!list) {
+    if (pareto) pareto->Fail("pareto needs \"objectives\": a list of 2 to 4 metrics");
+    return std::nullopt;
+  }
+  ParetoTuningOptions o;
+  const size_t n = list->ArraySize();
+  if (n < 2 || n > 4) list->Expected("a list of 2 to 4 metrics");
+  for (size_t i = 0; i < n; ++i) {
+    const JsonNode item = list->Element(i);
+    const ObjectiveMetric m = *ParseObjectiveMetric(item.Choice(ObjectiveMetricNames()));
+    if (std::find(o.objectives.begin(), o.objectives.end(), m) != o.objectives.end()) {
+      item.Fail("\"" + ToString(m) + "\" is listed twice");
+    }
+    if (m == ObjectiveMetric::kQErrorBound && !law.paper_bounds_apply) {
+      item.Fail("q_error_bound (eq. 42) needs a law the paper's bounds cover (continuous_tsm)");
+    }
+    o.objectives.push_back(m);
+  }
+  if (pareto) {
+    pareto->RequireKeys({"population", "generations"});
+    if (pareto->Has("population")) {
+      const JsonNode pop = pareto->At("population");
+      o.population = static_cast<int>(pop.Integer(8, 100000));
+      if (o.population % 4 != 0) pop.Expected("a multiple of 4 (NSGA-II's tournament)");
+    }
+    if (pareto->Has("generations")) {
+      o.generations = static_cast<int>(pareto->At("generations").Integer(1, 100000));
+    }
+  }
+  echo["objectives"] = nlohmann::json::array();
+  for (ObjectiveMetric m : o.objectives) echo["objectives"].push_back(ToString(m));
+  echo["pareto"] = {{"population", o.population}, {"generations", o.generations}};
+  return o;
+}
+
 }  // namespace
 
 const std::vector<std::string>& TuningKeys() {
@@ -240,7 +281,9 @@ const std::vector<std::string>& TuningKeys() {
                                                  "ceres_iterations",
                                                  "time_budget_s",
                                                  "search_dt",
-                                                 "deployment"};
+                                                 "deployment",
+                                                 "objectives",
+                                                 "pareto"};
   return kKeys;
 }
 
@@ -315,6 +358,7 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   // Search at a coarser step in the continuous implementation; verify at the
   // spec's own step and at half of it, in the deployment when there is one.
   t.deployment = ParseDeployment(node.Find("deployment"), spec, echo["deployment"]);
+  t.pareto = ParsePareto(node, *p.law, echo);
   if (!t.deployment) echo.erase("deployment");
   const SimulationOptions& simulated = t.deployment ? *t.deployment : spec.simulation;
   const bool sampled = simulated.implementation == Implementation::kSampled;

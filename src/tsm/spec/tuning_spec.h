@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tsm/spec/problem_spec.h"
+#include "tsm/tune/pareto_tuner.h"
 #include "tsm/tune/tuner.h"
 
 namespace tsm {
@@ -14,6 +15,9 @@ struct TuningSetup {
   /// tuning.deployment: the sampled controller the gains are tuned for (the
   /// search and the verification simulate it); empty: the spec's simulation.
   std::optional<SimulationOptions> deployment;
+  /// tuning.objectives (and tuning.pareto): the multi-objective task; empty:
+  /// the single weighted objective.
+  std::optional<ParetoTuningOptions> pareto;
   nlohmann::json resolved;  ///< the tuning section with every default filled in
 };
 

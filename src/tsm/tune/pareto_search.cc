@@ -75,15 +75,13 @@ std::vector<size_t> NonDominated(const std::vector<std::vector<double>>& objecti
 
 ParetoResult RunNsga2(const MultiObjectiveProblem& problem, const ParetoOptions& o) {
   if (o.population < 8 || o.population % 4 != 0) {
-    throw InvalidArgument("population",
-                          "expected a multiple of 4, at least 8, found " +
-                              std::to_string(o.population));
+    throw InvalidArgument("population", "expected a multiple of 4, at least 8, found " +
+                                            std::to_string(o.population));
   }
   const pagmo::problem prob(Udp{&problem, o.pool.get()});
   const pagmo::bfe batch{pagmo::member_bfe{}};
   const unsigned seed = static_cast<unsigned>(o.seed);
-  pagmo::population pop(prob, batch, static_cast<pagmo::population::size_type>(o.population),
-                        seed);
+  pagmo::population pop(prob, batch, static_cast<pagmo::population::size_type>(o.population), seed);
   if (!o.start.empty()) pop.set_x(0, o.start);
   pagmo::nsga2 nsga(1u, kCrossover, kEtaC, 1.0 / problem.dimension(), kEtaM, seed);
   nsga.set_bfe(batch);

@@ -12,6 +12,7 @@
 #include "tsm/tune/evaluator.h"
 #include "tsm/tune/evolution_stage.h"
 #include "tsm/tune/nlopt_stages.h"
+#include "tsm/tune/search_problem.h"
 
 namespace tsm {
 namespace {
@@ -19,9 +20,6 @@ namespace {
 // The polish's first COBYLA step (of the unit box): it starts at an optimum
 // of a nearby problem.
 constexpr double kPolishStep = 0.02;
-// How much tighter the search holds the simulated limits than the
-// verification (SearchProblem).
-constexpr double kSearchMargin = 1e-3;
 // The violated constraints a failed search names.
 constexpr size_t kWhyConstraints = 3;
 // Evaluations the polish's evaluator allows beyond its stage's budget.
@@ -72,47 +70,6 @@ std::vector<std::string> DescribeChanges(const Parameterization& param,
     if (va != vb) out.push_back(param.Name(i) + ": " + va + " -> " + vb);
   }
   return out;
-}
-
-// The problem the stages search: `problem` with its reference tabulated at
-// the instants of the search's simulations (the same for every candidate
-// and scenario), which changes no result, and its simulated limits (settle
-// deadline, peak torque, chattering budget) kSearchMargin tighter: an
-// optimum sits on such a limit, which the verification's two steps place a
-// little differently.
-TuningProblem SearchProblem(const TuningProblem& problem) {
-  TuningProblem search = problem;
-  AccuracySpecs& specs = search.specs;
-  if (specs.settle_deadline) *specs.settle_deadline *= 1.0 - kSearchMargin;
-  if (specs.peak_torque_limit) {
-    // Not where the actuator saturates at or below the limit: a clamped
-    // torque meets it exactly, and a tighter limit would reject every run.
-    Vec& peak = *specs.peak_torque_limit;
-    const TorqueLimit& actuator = problem.torque_limit;
-    for (Eigen::Index j = 0; j < peak.size(); ++j) {
-      if (!(actuator.active() && actuator.limit()(j) <= peak(j))) peak(j) *= 1.0 - kSearchMargin;
-    }
-  }
-  if (specs.chattering_budget) *specs.chattering_budget *= 1.0 - kSearchMargin;
-  const TimeGrid grid = ReferenceInstants(problem.simulation);
-  if (!grid.instants.empty()) {
-    search.reference =
-        std::make_shared<const TabulatedReference>(problem.reference, grid.instants, grid.spacing);
-  }
-  return search;
-}
-
-Parameterization MakeParameterization(const TuningProblem& problem, const TuningOptions& o,
-                                      const SearchBox& box) {
-  if (!o.bound_coordinates || !problem.HasAnalyticBounds()) {
-    return Parameterization(*problem.law, box, problem.dof(), o.shared_gains);
-  }
-  std::vector<JointBoundData> bounds;
-  for (int j = 0; j < problem.dof(); ++j) {
-    bounds.push_back({problem.d_bar(j), problem.eta1(j), problem.eta2(j), problem.eta3(j),
-                      problem.specs.q_error(j), problem.specs.qdot_error(j)});
-  }
-  return Parameterization(*problem.law, box, problem.dof(), o.shared_gains, std::move(bounds));
 }
 
 // Ctrl-C and the progress bar: `ev`'s candidates count from `offset` of `total`.

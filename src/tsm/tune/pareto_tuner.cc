@@ -1,0 +1,199 @@
+#include "tsm/tune/pareto_tuner.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "tsm/design/robustness_bounds.h"
+#include "tsm/tune/search_problem.h"
+
+namespace tsm {
+namespace {
+
+struct MetricInfo {
+  ObjectiveMetric metric;
+  const char* name;
+  const char* unit;
+};
+constexpr std::array<MetricInfo, 5> kMetrics{{
+    {ObjectiveMetric::kPeakTorque, "peak_torque", "N·m"},
+    {ObjectiveMetric::kRmsTorque, "rms_torque", "N·m"},
+    {ObjectiveMetric::kSettleTime, "settle_time", "s"},
+    {ObjectiveMetric::kChattering, "chattering", "N·m/s"},
+    {ObjectiveMetric::kQErrorBound, "q_error_bound", "rad"},
+}};
+
+const MetricInfo& Info(ObjectiveMetric m) {
+  return *std::find_if(kMetrics.begin(), kMetrics.end(),
+                       [m](const MetricInfo& i) { return i.metric == m; });
+}
+
+// A violation that is not finite (a failed run) counts this much.
+constexpr double kFailedViolation = 1e6;
+
+double Violation(const Evaluation& e) {
+  double v = 0.0;
+  for (double c : e.constraints) v += std::isfinite(c) ? std::max(0.0, c) : kFailedViolation;
+  return v;
+}
+
+// max over joints of eq. (42) at the gains.
+double QErrorBound(const TuningProblem& p, const Gains& g) {
+  double worst = 0.0;
+  for (int j = 0; j < p.dof(); ++j) {
+    const JointDesign d{p.d_bar(j), g.Get("k1")(j), g.Get("k2")(j), g.Get("rho")(j), g.beta(j),
+                        g.gamma(j), p.eta1(j),      p.eta2(j),      p.eta3(j)};
+    worst = std::max(worst, ComputeRobustnessBounds(d).q_error_bound);
+  }
+  return worst;
+}
+
+// The tuning problem seen by NSGA-II: x → gains → objectives, violation.
+class TuningObjectives final : public MultiObjectiveProblem {
+ public:
+  TuningObjectives(const TuningProblem& problem, const Parameterization& param,
+                   const std::vector<ObjectiveMetric>& metrics)
+      : problem_(problem), param_(param), metrics_(metrics) {}
+  int dimension() const override { return param_.size(); }
+  int num_objectives() const override { return static_cast<int>(metrics_.size()); }
+  ObjectiveValues Evaluate(const std::vector<double>& x) const override {
+    const Gains g = param_.ToGains(x);
+    const Evaluation e = problem_.Evaluate(g);
+    return {ObjectiveValuesOf(problem_, g, e, metrics_, problem_.simulation.horizon), Violation(e)};
+  }
+
+ private:
+  const TuningProblem& problem_;  ///< without a pool: candidates run in parallel instead
+  const Parameterization& param_;
+  const std::vector<ObjectiveMetric>& metrics_;
+};
+
+// Verifies the search's front; keeps what passes both steps and stays non-dominated.
+void VerifyFront(const TuningProblem& problem, const TuningOptions& o,
+                 const ParetoTuningOptions& pareto, const Parameterization& param,
+                 const ParetoResult& found, ParetoTuningResult& r) {
+  std::vector<FrontPoint> passed;
+  for (const ParetoPoint& p : found.front) {
+    FrontPoint f{param.ToGains(p.x), {}, {}};
+    bool ok = true;
+    for (const SimulationOptions* opt : {&o.verify, &o.verify_fine}) {
+      f.verification.push_back({*opt, problem.Evaluate(f.gains, opt)});
+      ok = ok && f.verification.back().evaluation.feasible;
+    }
+    if (!ok) {
+      ++r.failed_verification;
+      continue;
+    }
+    f.objectives = ObjectiveValuesOf(problem, f.gains, f.verification.front().evaluation,
+                                     pareto.objectives, o.verify.horizon);
+    passed.push_back(std::move(f));
+  }
+  std::vector<std::vector<double>> values;
+  for (const FrontPoint& f : passed) values.push_back(f.objectives);
+  for (size_t i : NonDominated(values)) r.front.push_back(passed[i]);
+  r.dominated_after_verification = static_cast<int>(passed.size() - r.front.size());
+  std::stable_sort(r.front.begin(), r.front.end(), [](const FrontPoint& a, const FrontPoint& b) {
+    return a.objectives < b.objectives;
+  });
+}
+
+}  // namespace
+
+std::string ToString(ObjectiveMetric m) { return Info(m).name; }
+std::string Unit(ObjectiveMetric m) { return Info(m).unit; }
+
+std::optional<ObjectiveMetric> ParseObjectiveMetric(const std::string& name) {
+  for (const MetricInfo& i : kMetrics) {
+    if (name == i.name) return i.metric;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> ObjectiveMetricNames() {
+  std::vector<std::string> out;
+  for (const MetricInfo& i : kMetrics) out.push_back(i.name);
+  return out;
+}
+
+std::string ToString(ParetoStatus s) {
+  switch (s) {
+    case ParetoStatus::kOk:
+      return "ok";
+    case ParetoStatus::kAnalyticallyInfeasible:
+      return "analytically_infeasible";
+    case ParetoStatus::kNoFeasibleCandidate:
+      return "no_feasible_candidate";
+    case ParetoStatus::kInterrupted:
+      return "interrupted";
+  }
+  return "unknown";
+}
+
+std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains& gains,
+                                      const Evaluation& e,
+                                      const std::vector<ObjectiveMetric>& metrics, double horizon) {
+  std::vector<JointMetrics> all;
+  for (const ScenarioOutcome& s : e.scenarios)
+    all.insert(all.end(), s.joints.begin(), s.joints.end());
+  std::vector<double> out;
+  for (ObjectiveMetric m : metrics) {
+    if (m == ObjectiveMetric::kQErrorBound) {
+      out.push_back(QErrorBound(problem, gains));
+      continue;
+    }
+    ObjectiveWeights w;
+    (m == ObjectiveMetric::kPeakTorque   ? w.peak_torque
+     : m == ObjectiveMetric::kRmsTorque  ? w.rms_torque
+     : m == ObjectiveMetric::kSettleTime ? w.settle_time
+                                         : w.chattering) = 1.0;
+    out.push_back(WeightedObjective(w, all, horizon));
+  }
+  return out;
+}
+
+ParetoTuningResult TunePareto(const TuningProblem& problem, const TuningOptions& o,
+                              const ParetoTuningOptions& pareto) {
+  ParetoTuningResult r;
+  if (problem.HasAnalyticBounds()) {
+    r.feasibility = CheckAnalyticFeasibility(problem, o.box);
+  } else {
+    r.feasibility.feasible = true;
+    r.feasibility.box = o.box;
+  }
+  if (!r.feasibility.feasible) {
+    r.status = ParetoStatus::kAnalyticallyInfeasible;
+    r.message = "no point of the search box can meet the accuracy specs analytically";
+    return r;
+  }
+  const Parameterization param = MakeParameterization(problem, o, r.feasibility.box);
+  TuningProblem search = SearchProblem(problem);
+  ParetoOptions po;
+  po.population = pareto.population;
+  po.generations = pareto.generations;
+  po.seed = o.seed;
+  po.pool = search.pool;
+  search.pool.reset();  // the pool runs candidates, each scenario on its caller
+  po.stop = o.stop;
+  po.progress = o.progress;
+  if (o.start) po.start = param.FromGains(*o.start);
+  const TuningObjectives objectives(search, param, pareto.objectives);
+  const ParetoResult found = RunNsga2(objectives, po);
+  r.evaluations = found.evaluations;
+  r.generations = found.generations;
+  r.found = static_cast<int>(found.front.size());
+  if (found.interrupted) {
+    r.status = ParetoStatus::kInterrupted;
+    r.message = "interrupted after " + std::to_string(found.generations) + " generations";
+    return r;
+  }
+  VerifyFront(problem, o, pareto, param, found, r);
+  r.status = r.front.empty() ? ParetoStatus::kNoFeasibleCandidate : ParetoStatus::kOk;
+  if (r.front.empty()) {
+    r.message = "no point of the final front meets every constraint at both verification steps (" +
+                std::to_string(r.found) + " found, " + std::to_string(r.failed_verification) +
+                " failed the verification); raise the budget or relax the specs";
+  }
+  return r;
+}
+
+}  // namespace tsm
