@@ -4,7 +4,9 @@
 // problems/puma560_tune.json (6 joints, 30 parameters, KDL dynamics; 2
 // threads; target: at most 120 s); and the sample-rate search of `tsm-tune
 // rates` on the paper's task (default rates, continuous and bisection; the
-// paper's gains; target: at most 15 s on 2 threads). Run:
+// paper's gains; target: at most 15 s on 2 threads); and the Pareto front of
+// problems/yu2005_fig4_pareto.json (NSGA-II 64 x 60, verification included;
+// target: at most 60 s on 2 threads). Run:
 //   build/tests/benchmarks/tsm_bench_tuning --benchmark_repetitions=3
 //     --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -46,6 +48,22 @@ void BM_RatesFig4(benchmark::State& state) {
   state.counters["rates"] = rates;
 }
 
+void BM_ParetoFig4(benchmark::State& state) {
+  const tsm::ProblemSpec spec =
+      tsm::LoadProblemSpec(std::string(TSM_SOURCE_DIR "/problems/yu2005_fig4_pareto.json"));
+  const tsm::TuningSetup setup = tsm::MakeTuningSetup(spec, static_cast<int>(state.range(0)));
+  int evaluations = 0, points = 0;
+  for (auto _ : state) {
+    const tsm::ParetoTuningResult r = tsm::TunePareto(setup.problem, setup.options, *setup.pareto);
+    if (r.status != tsm::ParetoStatus::kOk) state.SkipWithError(r.message.c_str());
+    evaluations = r.evaluations;
+    points = static_cast<int>(r.front.size());
+  }
+  state.counters["candidates"] = evaluations;
+  state.counters["points"] = points;
+}
+
+BENCHMARK(BM_ParetoFig4)->Apply(tsm::bench::TwoThreads)->Unit(benchmark::kSecond);
 BENCHMARK(BM_RatesFig4)->Apply(tsm::bench::TwoThreads)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TuneFig4)->Apply(tsm::bench::OneAndTwoThreads);
 BENCHMARK(BM_TunePlanar2r)->Apply(tsm::bench::TwoThreads);

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 
@@ -24,11 +25,13 @@ void Progress::operator()(std::uint64_t done, std::uint64_t total) {
   last_ = now;
   const double s = std::chrono::duration<double>(now - start_).count();
   const double rate = s > 0.0 ? static_cast<double>(done) / s : 0.0;
-  const int width = 30, filled = total ? static_cast<int>(width * done / total) : width;
+  const int width = 30;
+  const int filled = total ? static_cast<int>(width * std::min(done, total) / total) : width;
   std::fprintf(stderr, "\r[%s%s] %llu/%llu  %.1f %s/s  ETA %.0f s ",
                std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
                static_cast<unsigned long long>(done), static_cast<unsigned long long>(total), rate,
-               unit_.c_str(), rate > 0.0 ? static_cast<double>(total - done) / rate : 0.0);
+               unit_.c_str(),
+               rate > 0.0 && total > done ? static_cast<double>(total - done) / rate : 0.0);
   if (done == total) std::fprintf(stderr, "\n");
 }
 

@@ -1,5 +1,6 @@
 #include "tsm/report/pareto_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -19,6 +20,8 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The projections' layout: at most this many panels a row.
 constexpr int kPanelsPerRow = 3;
+// An axis whose values span more than this ratio is drawn on a log scale.
+constexpr double kLogAxisSpan = 100.0;
 
 nlohmann::json Named(const ParetoFile& f, const Objectives& values) {
   nlohmann::json out = nlohmann::json::object();
@@ -66,6 +69,17 @@ DataTable FigureData(const ParetoFile& f) {
   return t;
 }
 
+// A log axis for an objective spanning more than two decades (all > 0).
+bool LogAxis(const ParetoFile& f, int objective) {
+  double lo = 0.0, hi = 0.0;
+  for (size_t i = 0; i < f.points.size(); ++i) {
+    const double v = f.points[i].objectives[static_cast<size_t>(objective)];
+    lo = i ? std::min(lo, v) : v;
+    hi = i ? std::max(hi, v) : v;
+  }
+  return lo > 0.0 && hi / lo > kLogAxisSpan;
+}
+
 Figure ProjectionFigure(const ParetoFile& f) {
   const int k = static_cast<int>(f.objectives.size());
   Figure fig;
@@ -76,6 +90,8 @@ Figure ProjectionFigure(const ParetoFile& f) {
       p.title = ToString(f.objectives[b]) + " against " + ToString(f.objectives[a]);
       p.xlabel = Label(f.objectives[a]);
       p.ylabel = Label(f.objectives[b]);
+      p.log_x = LogAxis(f, a);
+      p.log_y = LogAxis(f, b);
       p.series.push_back({b, "front", a, true, 7});
       p.series.push_back({k + b, "knee", k + a, true, 9});
       if (f.baseline) p.series.push_back({2 * k + b, "spec's own gains", 2 * k + a, true, 5});

@@ -81,4 +81,12 @@ FeasibilityReport CheckAnalyticFeasibility(const TuningProblem& p, const SearchB
   return r;
 }
 
+FeasibilityReport FeasibleBox(const TuningProblem& problem, const SearchBox& box) {
+  if (problem.HasAnalyticBounds()) return CheckAnalyticFeasibility(problem, box);
+  FeasibilityReport r;
+  r.feasible = true;
+  r.box = box;
+  return r;
+}
+
 }  // namespace tsm

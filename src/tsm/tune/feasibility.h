@@ -22,4 +22,8 @@ struct FeasibilityReport {
 /// there fails everywhere in the box.
 FeasibilityReport CheckAnalyticFeasibility(const TuningProblem& problem, const SearchBox& box);
 
+/// CheckAnalyticFeasibility for a law the paper's bounds cover; for any
+/// other law (tuned by simulation only) `box` as it is, feasible.
+FeasibilityReport FeasibleBox(const TuningProblem& problem, const SearchBox& box);
+
 }  // namespace tsm

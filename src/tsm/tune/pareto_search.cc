@@ -87,7 +87,7 @@ ParetoResult RunNsga2(const MultiObjectiveProblem& problem, const ParetoOptions&
   nsga.set_bfe(batch);
   const pagmo::algorithm algo(nsga);
   ParetoResult r;
-  const int planned = o.population * (o.generations + 1);
+  const int planned = o.population * (o.generations + 1) + (o.start.empty() ? 0 : 1);
   for (; r.generations < o.generations; ++r.generations) {
     if (o.stop && o.stop->load()) {
       r.interrupted = true;

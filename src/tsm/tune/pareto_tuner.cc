@@ -154,12 +154,7 @@ std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains&
 ParetoTuningResult TunePareto(const TuningProblem& problem, const TuningOptions& o,
                               const ParetoTuningOptions& pareto) {
   ParetoTuningResult r;
-  if (problem.HasAnalyticBounds()) {
-    r.feasibility = CheckAnalyticFeasibility(problem, o.box);
-  } else {
-    r.feasibility.feasible = true;
-    r.feasibility.box = o.box;
-  }
+  r.feasibility = FeasibleBox(problem, o.box);
   if (!r.feasibility.feasible) {
     r.status = ParetoStatus::kAnalyticallyInfeasible;
     r.message = "no point of the search box can meet the accuracy specs analytically";

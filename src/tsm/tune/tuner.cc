@@ -278,12 +278,7 @@ std::string ToString(TuningStatus status) {
 
 TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
   TuningResult r;
-  if (problem.HasAnalyticBounds()) {
-    r.feasibility = CheckAnalyticFeasibility(problem, o.box);
-  } else {  // tuned by simulation only
-    r.feasibility.feasible = true;
-    r.feasibility.box = o.box;
-  }
+  r.feasibility = FeasibleBox(problem, o.box);
   if (!r.feasibility.feasible) {
     r.status = TuningStatus::kAnalyticallyInfeasible;
     r.message = "no point of the search box can meet the accuracy specs analytically";
