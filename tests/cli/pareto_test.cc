@@ -63,6 +63,23 @@ TEST(Pareto, WritesAVerifiedFrontThatPickFeedsIntoEveryCommand) {
   EXPECT_LE(peak, g["objectives"]["peak_torque"].get<double>() * (1.0 + 1e-12));
 }
 
+// min_sample_rate is the answer of `rates` over 100 Hz and 10 kHz.
+TEST(Pareto, TheMinSampleRateObjectiveIsTheRatesAnswer) {
+  const TempDir dir;
+  nlohmann::json j = SmallParetoSpec();
+  j["tuning"]["objectives"] = {"peak_torque", "min_sample_rate"};
+  j["tuning"]["pareto"] = {{"population", 8}, {"generations", 1}};
+  const std::string spec = WriteSpec(dir, j), out = dir.File("front");
+  ASSERT_EQ(RunTsmTune({spec, "-o", out}).exit_code, 0);
+  const std::string gains = dir.File("g.json");
+  ASSERT_EQ(RunTsmTune({"pick", out, "--index", "0", "-o", gains}).exit_code, 0);
+  const RunResult r =
+      RunTsmTune({"rates", spec, "--gains", gains, "--rates", "100,10000", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["min_sample_rate_hz"],
+            nlohmann::json::parse(ReadFile(gains))["objectives"]["min_sample_rate"]);
+}
+
 TEST(Pareto, TheFrontIsByteIdenticalOnOneAndTwoThreads) {
   const TempDir dir;
   const std::string spec = WriteSpec(dir, SmallParetoSpec());

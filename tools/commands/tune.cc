@@ -75,6 +75,10 @@ int TuneParetoFront(const ProblemSpec& spec, TuningSetup& setup, const std::stri
   setup.options.progress = [&progress](int done, int total) {
     progress(static_cast<std::uint64_t>(done), static_cast<std::uint64_t>(total));
   };
+  const RateSweepBase base = MakeRateSweepBase(spec, setup.deployment);
+  setup.pareto->min_sample_rate = [&base](const TuningProblem& p, const Gains& g) {
+    return LowestSampleRate(p, g, base);
+  };
   const ParetoTuningResult r = TunePareto(setup.problem, setup.options, *setup.pareto);
   if (r.status == ParetoStatus::kInterrupted) {
     std::cerr << "tsm-tune: " << r.message << "; nothing written\n";

@@ -22,8 +22,8 @@ ParetoFile MakeParetoFile(const ProblemSpec& spec, const TuningSetup& setup,
   f.knee = KneeIndex(values);
   std::vector<Objectives> extra;
   if (baseline) {
-    const Objectives b = ObjectiveValuesOf(setup.problem, baseline->gains, *baseline, f.objectives,
-                                           setup.options.verify.horizon);
+    const Objectives b = ObjectiveValuesOf(setup.problem, baseline->gains, *baseline,
+                                           *setup.pareto, setup.options.verify.horizon);
     f.baseline = ParetoBaseline{baseline->gains, b, baseline->feasible, Dominated(values, b)};
     extra.push_back(b);
   }

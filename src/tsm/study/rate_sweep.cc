@@ -274,4 +274,11 @@ RateSweep SweepRates(const TuningProblem& problem, const Gains& gains, const Rat
   return out;
 }
 
+double LowestSampleRate(const TuningProblem& problem, const Gains& gains,
+                        const RateSweepBase& base) {
+  RateSweepOptions o;
+  o.rates_hz = {kFirstDefaultHz, kLastDefaultHz};
+  return SweepRates(problem, gains, base, o).min_sample_rate_hz.value_or(kNoSampleRateHz);
+}
+
 }  // namespace tsm

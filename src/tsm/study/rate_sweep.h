@@ -15,6 +15,7 @@
 #include "tsm/design/analysis.h"
 #include "tsm/design/sampled_data_estimate.h"
 #include "tsm/spec/problem_spec.h"
+#include "tsm/tune/pareto_tuner.h"
 #include "tsm/tune/tuning_problem.h"
 
 namespace tsm {
@@ -97,5 +98,11 @@ std::vector<SampledDataEstimate> SampledDataEstimates(const std::vector<JointDes
 /// InvalidArgument for a rate that is not finite and positive.
 RateSweep SweepRates(const TuningProblem& problem, const Gains& gains, const RateSweepBase& base,
                      const RateSweepOptions& options);
+
+/// The min_sample_rate objective of the Pareto search (tune/pareto_tuner.h):
+/// the answer of a sweep of `gains` over 100 Hz and 10 kHz alone, with the
+/// bisection between them; kNoSampleRateHz when there is none.
+double LowestSampleRate(const TuningProblem& problem, const Gains& gains,
+                        const RateSweepBase& base);
 
 }  // namespace tsm

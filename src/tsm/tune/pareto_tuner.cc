@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "tsm/design/robustness_bounds.h"
 #include "tsm/tune/search_problem.h"
@@ -15,12 +16,13 @@ struct MetricInfo {
   const char* name;
   const char* unit;
 };
-constexpr std::array<MetricInfo, 5> kMetrics{{
+constexpr std::array<MetricInfo, 6> kMetrics{{
     {ObjectiveMetric::kPeakTorque, "peak_torque", "N·m"},
     {ObjectiveMetric::kRmsTorque, "rms_torque", "N·m"},
     {ObjectiveMetric::kSettleTime, "settle_time", "s"},
     {ObjectiveMetric::kChattering, "chattering", "N·m/s"},
     {ObjectiveMetric::kQErrorBound, "q_error_bound", "rad"},
+    {ObjectiveMetric::kMinSampleRate, "min_sample_rate", "Hz"},
 }};
 
 const MetricInfo& Info(ObjectiveMetric m) {
@@ -52,20 +54,20 @@ double QErrorBound(const TuningProblem& p, const Gains& g) {
 class TuningObjectives final : public MultiObjectiveProblem {
  public:
   TuningObjectives(const TuningProblem& problem, const Parameterization& param,
-                   const std::vector<ObjectiveMetric>& metrics)
-      : problem_(problem), param_(param), metrics_(metrics) {}
+                   const ParetoTuningOptions& pareto)
+      : problem_(problem), param_(param), pareto_(pareto) {}
   int dimension() const override { return param_.size(); }
-  int num_objectives() const override { return static_cast<int>(metrics_.size()); }
+  int num_objectives() const override { return static_cast<int>(pareto_.objectives.size()); }
   ObjectiveValues Evaluate(const std::vector<double>& x) const override {
     const Gains g = param_.ToGains(x);
     const Evaluation e = problem_.Evaluate(g);
-    return {ObjectiveValuesOf(problem_, g, e, metrics_, problem_.simulation.horizon), Violation(e)};
+    return {ObjectiveValuesOf(problem_, g, e, pareto_, problem_.simulation.horizon), Violation(e)};
   }
 
  private:
   const TuningProblem& problem_;  ///< without a pool: candidates run in parallel instead
   const Parameterization& param_;
-  const std::vector<ObjectiveMetric>& metrics_;
+  const ParetoTuningOptions& pareto_;
 };
 
 // Verifies the search's front; keeps what passes both steps and stays non-dominated.
@@ -84,8 +86,8 @@ void VerifyFront(const TuningProblem& problem, const TuningOptions& o,
       ++r.failed_verification;
       continue;
     }
-    f.objectives = ObjectiveValuesOf(problem, f.gains, f.verification.front().evaluation,
-                                     pareto.objectives, o.verify.horizon);
+    f.objectives = ObjectiveValuesOf(problem, f.gains, f.verification.front().evaluation, pareto,
+                                     o.verify.horizon);
     passed.push_back(std::move(f));
   }
   std::vector<std::vector<double>> values;
@@ -131,14 +133,19 @@ std::string ToString(ParetoStatus s) {
 
 std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains& gains,
                                       const Evaluation& e,
-                                      const std::vector<ObjectiveMetric>& metrics, double horizon) {
+                                      const ParetoTuningOptions& pareto, double horizon) {
   std::vector<JointMetrics> all;
   for (const ScenarioOutcome& s : e.scenarios)
     all.insert(all.end(), s.joints.begin(), s.joints.end());
   std::vector<double> out;
-  for (ObjectiveMetric m : metrics) {
+  for (ObjectiveMetric m : pareto.objectives) {
     if (m == ObjectiveMetric::kQErrorBound) {
       out.push_back(QErrorBound(problem, gains));
+      continue;
+    }
+    if (m == ObjectiveMetric::kMinSampleRate) {
+      if (!pareto.min_sample_rate) throw std::logic_error("min_sample_rate needs its RateObjective");
+      out.push_back(pareto.min_sample_rate(problem, gains));
       continue;
     }
     ObjectiveWeights w;
@@ -171,7 +178,7 @@ ParetoTuningResult TunePareto(const TuningProblem& problem, const TuningOptions&
   po.stop = o.stop;
   po.progress = o.progress;
   if (o.start) po.start = param.FromGains(*o.start);
-  const TuningObjectives objectives(search, param, pareto.objectives);
+  const TuningObjectives objectives(search, param, pareto);
   const ParetoResult found = RunNsga2(objectives, po);
   r.evaluations = found.evaluations;
   r.generations = found.generations;

@@ -5,6 +5,7 @@
 // analytic feasibility check; every point of the final front is verified as
 // the single answer is (the spec's step and half of it), and the verified
 // points that stay non-dominated are the front.
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,7 +22,18 @@ enum class ObjectiveMetric {
   kSettleTime,   ///< max(settle_q, settle_qdot), the horizon when unheld [s]
   kChattering,   ///< chattering index [N·m/s]
   kQErrorBound,  ///< the guaranteed |q̃| of eq. (42) [rad] (laws the paper's bounds cover)
+  /// The lowest sample rate meeting every spec [Hz] (study/rate_sweep.h),
+  /// kNoSampleRateHz when none up to 10 kHz does.
+  kMinSampleRate,
 };
+
+/// The min_sample_rate of a design that no rate meets the specs at [Hz].
+inline constexpr double kNoSampleRateHz = 1e7;
+
+/// Computes the min_sample_rate objective of `gains` on `problem` (whose
+/// scenarios it runs on the caller's thread); supplied by the caller, since
+/// the rate search is a study (study/rate_sweep.h).
+using RateObjective = std::function<double(const TuningProblem&, const Gains&)>;
 
 /// "peak_torque", "rms_torque", "settle_time", "chattering", "q_error_bound".
 std::string ToString(ObjectiveMetric m);
@@ -30,16 +42,19 @@ std::vector<std::string> ObjectiveMetricNames();
 /// The unit of a metric's values ("N·m", "s", ...).
 std::string Unit(ObjectiveMetric m);
 
-/// The metrics of one evaluation of `gains`, maximised over scenarios and joints.
-std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains& gains,
-                                      const Evaluation& e,
-                                      const std::vector<ObjectiveMetric>& metrics, double horizon);
-
 struct ParetoTuningOptions {
   std::vector<ObjectiveMetric> objectives;
   int population = 64;
   int generations = 50;
+  /// Required when `objectives` holds kMinSampleRate.
+  RateObjective min_sample_rate;
 };
+
+/// The objectives of one evaluation `e` of `gains` on `problem`, each the
+/// worst over scenarios and joints.
+std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains& gains,
+                                      const Evaluation& e, const ParetoTuningOptions& pareto,
+                                      double horizon);
 
 /// A verified point of the front.
 struct FrontPoint {
