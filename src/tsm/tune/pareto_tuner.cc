@@ -36,7 +36,7 @@ constexpr double kFailedViolation = 1e6;
 double Violation(const Evaluation& e) {
   double v = 0.0;
   for (double c : e.constraints) v += std::isfinite(c) ? std::max(0.0, c) : kFailedViolation;
-  return v;
+  return !e.feasible && v == 0.0 ? kFailedViolation : v;  // e.g. a non-finite objective
 }
 
 // max over joints of eq. (42) at the gains.
