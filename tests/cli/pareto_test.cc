@@ -57,7 +57,8 @@ TEST(Pareto, WritesAVerifiedFrontThatPickFeedsIntoEveryCommand) {
   // The simulated peak torque of the picked gains is the front's, at the spec's step.
   const RunResult sim = RunTsmTune({"simulate", spec, "--gains", gains, "--json"});
   double peak = 0.0;
-  for (const nlohmann::json& j : nlohmann::json::parse(sim.out)["joints"]) {
+  const nlohmann::json simulated = nlohmann::json::parse(sim.out);
+  for (const nlohmann::json& j : simulated["joints"]) {
     peak = std::max(peak, j["peak_torque"].get<double>());
   }
   EXPECT_LE(peak, g["objectives"]["peak_torque"].get<double>() * (1.0 + 1e-12));
