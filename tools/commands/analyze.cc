@@ -49,11 +49,7 @@ Runner AddAnalyzeCommand(CLI::App& app) {
     }
     std::vector<SampledDataEstimate> estimate;
     if (spec.simulation.implementation == Implementation::kSampled) {
-      std::vector<JointDesign> designs;
-      for (const JointAnalysis& j : analysis.joints) designs.push_back(j.design);
-      estimate = SampledDataEstimates(
-          designs, spec.simulation,
-          FeedforwardRate(*spec.nominal, *spec.reference, spec.simulation.horizon));
+      estimate = SampledDataEstimates(spec, analysis, spec.simulation);
     }
     if (opt->json) {
       nlohmann::json out = ToJson(analysis);

@@ -35,6 +35,12 @@ void Progress::operator()(std::uint64_t done, std::uint64_t total) {
   if (done == total) std::fprintf(stderr, "\n");
 }
 
+std::function<void(int, int)> Progress::Callback() {
+  return [this](int done, int total) {
+    (*this)(static_cast<std::uint64_t>(done), static_cast<std::uint64_t>(total));
+  };
+}
+
 InterruptGuard::InterruptGuard() {
   g_stop.store(false);
   std::signal(SIGINT, OnInterrupt);

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace tsm::cli {
@@ -14,6 +15,9 @@ class Progress {
   /// `unit` names what is counted ("samples", "candidates").
   explicit Progress(std::string unit);
   void operator()(std::uint64_t done, std::uint64_t total);
+  /// This bar as the (done, total) callback of the tuner, the Pareto search
+  /// and the rate sweep; it must outlive the callback.
+  std::function<void(int, int)> Callback();
 
  private:
   using Clock = std::chrono::steady_clock;

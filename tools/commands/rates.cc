@@ -52,9 +52,7 @@ int Run(const Options& o) {
   const InterruptGuard interrupt;
   Progress progress("rates");
   options.stop = &interrupt.flag();
-  options.progress = [&progress](int done, int total) {
-    progress(static_cast<std::uint64_t>(done), static_cast<std::uint64_t>(total));
-  };
+  options.progress = progress.Callback();
   const RateSweep sweep =
       SweepRates(setup.problem, *gains, MakeRateSweepBase(spec, setup.deployment), options);
   if (sweep.interrupted) {

@@ -48,9 +48,7 @@ GainsRates SweepGainsRates(const ProblemSpec& spec, const TuningSetup& setup, co
   RateSweepOptions options;
   options.stop = &stop;
   Progress progress("rates");
-  options.progress = [&progress](int done, int total) {
-    progress(static_cast<std::uint64_t>(done), static_cast<std::uint64_t>(total));
-  };
+  options.progress = progress.Callback();
   const RateSweepBase base = MakeRateSweepBase(spec, setup.deployment);
   GainsRates rates;
   rates.tuned = SweepRates(setup.problem, tuned, base, options);
@@ -72,9 +70,7 @@ int TuneParetoFront(const ProblemSpec& spec, TuningSetup& setup, const std::stri
   const InterruptGuard interrupt;
   Progress progress("candidates");
   setup.options.stop = &interrupt.flag();
-  setup.options.progress = [&progress](int done, int total) {
-    progress(static_cast<std::uint64_t>(done), static_cast<std::uint64_t>(total));
-  };
+  setup.options.progress = progress.Callback();
   const RateSweepBase base = MakeRateSweepBase(spec, setup.deployment);
   setup.pareto->min_sample_rate = [&base](const TuningProblem& p, const Gains& g) {
     return LowestSampleRate(p, g, base);
@@ -150,9 +146,7 @@ Runner AddTuneCommand(CLI::App& app) {
     const InterruptGuard interrupt;
     Progress progress("candidates");
     setup.options.stop = &interrupt.flag();
-    setup.options.progress = [&progress](int done, int total) {
-      progress(static_cast<std::uint64_t>(done), static_cast<std::uint64_t>(total));
-    };
+    setup.options.progress = progress.Callback();
     const TuningResult result = Tune(setup.problem, setup.options);
     if (result.status == TuningStatus::kInterrupted) {
       std::cerr << "tsm-tune: " << result.message << "; nothing written\n";

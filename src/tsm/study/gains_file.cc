@@ -20,11 +20,7 @@ GainsFile MakeGainsFile(const ProblemSpec& spec, const TuningSetup& setup, const
   f.eta3 = spec.eta3;
   if (FindLaw(f.law)->paper_bounds_apply) f.bounds = Analyze(spec, f.gains);
   if (f.bounds && setup.deployment) {
-    std::vector<JointDesign> designs;
-    for (const JointAnalysis& j : f.bounds->joints) designs.push_back(j.design);
-    f.sampled_data_estimate = SampledDataEstimates(
-        designs, *setup.deployment,
-        FeedforwardRate(*spec.nominal, *spec.reference, setup.deployment->horizon));
+    f.sampled_data_estimate = SampledDataEstimates(spec, *f.bounds, *setup.deployment);
   }
   for (const Verification& v : r.verification) {
     for (const ScenarioOutcome& s : v.evaluation.scenarios)

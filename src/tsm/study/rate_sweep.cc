@@ -206,6 +206,15 @@ std::vector<SampledDataEstimate> SampledDataEstimates(const std::vector<JointDes
   return out;
 }
 
+std::vector<SampledDataEstimate> SampledDataEstimates(const ProblemSpec& spec,
+                                                      const Analysis& analysis,
+                                                      const SimulationOptions& sampled) {
+  std::vector<JointDesign> designs;
+  for (const JointAnalysis& j : analysis.joints) designs.push_back(j.design);
+  return SampledDataEstimates(designs, sampled,
+                              FeedforwardRate(*spec.nominal, *spec.reference, sampled.horizon));
+}
+
 std::vector<double> DefaultRates() {
   std::vector<double> rates;
   const int n =

@@ -94,6 +94,12 @@ std::vector<SampledDataEstimate> SampledDataEstimates(const std::vector<JointDes
                                                       const SimulationOptions& sampled,
                                                       const Vec& feedforward_rate);
 
+/// The same for the joints of `analysis` on `spec`'s nominal model and
+/// reference (FeedforwardRate over the horizon of `sampled`).
+std::vector<SampledDataEstimate> SampledDataEstimates(const ProblemSpec& spec,
+                                                      const Analysis& analysis,
+                                                      const SimulationOptions& sampled);
+
 /// Runs the sweep of `gains` on `problem`'s scenarios. Throws
 /// InvalidArgument for a rate that is not finite and positive.
 RateSweep SweepRates(const TuningProblem& problem, const Gains& gains, const RateSweepBase& base,
