@@ -12,19 +12,52 @@ option(TSM_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(TSM_WERROR "Treat warnings as errors" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 option(TSM_BENCHMARKS "Build the benchmarks" ON)
+option(TSM_PCH "Precompile the heavy third-party headers (JSON, Eigen, CLI11, GoogleTest)" ON)
+# libFuzzer harnesses of the input readers (tests/fuzz/, README "Fuzzing"):
+# clang only; everything is built with ASan + UBSan and coverage
+# instrumentation, so that one build also runs the normal tests sanitized.
+option(TSM_FUZZ "Build the libFuzzer harnesses (clang; implies the sanitizers' flags)" OFF)
+
+# The Python module (python/): on when pybind11 is found, off in the
+# sanitizer build, whose runtime an uninstrumented interpreter cannot load.
+if(NOT TSM_SANITIZERS AND NOT TSM_FUZZ)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    # Debian's python3-numpy, -pytest and -matplotlib belong to the system
+    # interpreter, which may not be the first python3 on PATH.
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.10 CONFIG QUIET)
+endif()
+include(CMakeDependentOption)
+cmake_dependent_option(TSM_PYTHON "Build the Python module tsm_tune (pybind11)" ON
+                       "pybind11_FOUND;NOT TSM_SANITIZERS;NOT TSM_FUZZ" OFF)
+if(TSM_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries go into the module
+endif()
 
 add_compile_options(-Wall -Wextra)
 if(TSM_WERROR)
   add_compile_options(-Werror)
 endif()
-if(TSM_SANITIZERS)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+if(TSM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "TSM_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
+endif()
+if(TSM_SANITIZERS OR TSM_FUZZ)
+  # -O1 (after the build type's flags, so it wins): what ASan recommends, and
+  # instrumented code takes two to four times longer to compile at -O3.
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   # Under ASan, Eigen switches to its own aligned allocator; the uninstrumented
   # libraries (pagmo2's CMA-ES keeps Eigen members) still use malloc, and an
   # object allocated there and freed here would mismatch. Keep malloc (16-byte
   # aligned on x86-64 glibc and ASan alike).
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+if(TSM_FUZZ)
+  # Coverage feedback in every library; only the harnesses link libFuzzer
+  # (tests/fuzz/CMakeLists.txt), the other executables keep their main().
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
@@ -41,6 +74,8 @@ find_package(KdlParser REQUIRED)  # cmake/FindKdlParser.cmake
 find_package(urdfdom REQUIRED)
 find_package(console_bridge REQUIRED)
 find_package(MuJoCo 2.2 REQUIRED)  # cmake/FindMuJoCo.cmake
+find_package(yaml-cpp 0.7 REQUIRED)  # export --format yaml
+find_package(ZLIB REQUIRED)  # CRC-32 of the robustness checkpoint's records
 
 add_compile_definitions(TSM_VERSION="${PROJECT_VERSION}")
 
@@ -51,6 +86,9 @@ if(BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(TSM_PYTHON)
+  add_subdirectory(python)  # after enable_testing(): it registers the pytest suite
 endif()
 if(TSM_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -30,6 +30,7 @@ add_library(tsm_core
   tsm/sim/closed_loop.cc
   tsm/sim/controller_hardware.cc
   tsm/sim/simulation_options.cc
+  tsm/sim/simulation_resolution.cc
   tsm/sim/simulator.cc
   tsm/sim/metrics.cc
   tsm/sim/accuracy_specs.cc
@@ -108,13 +109,15 @@ add_library(tsm_io
   tsm/io/joint_metrics_json.cc
   tsm/io/robust_checkpoint.cc
 )
-target_link_libraries(tsm_io PUBLIC tsm::spec)
+target_link_libraries(tsm_io PUBLIC tsm::spec PRIVATE ZLIB::ZLIB)
 add_library(tsm::io ALIAS tsm_io)
 
 # Studies: simulate a spec, step-halving check, robustness studies (run,
 # resume, merge, replay), the paper's example. Typed results; no formatting.
 add_library(tsm_study
   tsm/study/spec_simulation.cc
+  tsm/study/spec_analysis.cc
+  tsm/study/spec_tuning.cc
   tsm/study/convergence_check.cc
   tsm/study/robust_study.cc
   tsm/study/robust_run.cc
@@ -138,6 +141,7 @@ add_library(tsm_report
   tsm/report/simulation_report.cc
   tsm/report/convergence_report.cc
   tsm/report/gains_file.cc
+  tsm/report/gains_export.cc
   tsm/report/robust_summary.cc
   tsm/report/robust_figures.cc
   tsm/report/robust_report.cc
@@ -149,8 +153,18 @@ add_library(tsm_report
   tsm/report/gnuplot.cc
   tsm/report/paper_report.cc
 )
-target_link_libraries(tsm_report PUBLIC tsm::study)
+target_link_libraries(tsm_report PUBLIC tsm::study PRIVATE yaml-cpp)
 add_library(tsm::report ALIAS tsm_report)
+
+# The JSON layers parse nlohmann/json and Eigen once, not once per source
+# file (most of their compile time is those headers).
+if(TSM_PCH)
+  target_precompile_headers(tsm_spec PRIVATE <nlohmann/json.hpp> <Eigen/Dense> <map> <memory>
+                            <optional> <string> <vector>)
+  foreach(lib tsm_io tsm_study tsm_report)
+    target_precompile_headers(${lib} REUSE_FROM tsm_spec)
+  endforeach()
+endif()
 
 # Everything the executables use.
 add_library(tsm_app INTERFACE)

@@ -1,14 +1,48 @@
 # One GoogleTest executable per test file, one CTest registration each.
+# Every test links the modules' static libraries (no source is compiled
+# twice) and is compiled at -O1 with one shared precompiled header: a test's
+# own code is assertions around the optimised libraries, and GoogleTest, JSON
+# and Eigen are most of its compile time.
 include(GoogleTest)
+set(tsm_test_options $<$<CONFIG:Release>:-O1>)
+if(TSM_PCH)
+  add_executable(tsm_test_pch support/pch_main.cc)
+  target_link_libraries(tsm_test_pch PRIVATE tsm::app GTest::gtest)
+  target_include_directories(tsm_test_pch PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(tsm_test_pch PRIVATE ${tsm_test_options})
+  target_precompile_headers(tsm_test_pch PRIVATE <gtest/gtest.h> <nlohmann/json.hpp> <Eigen/Dense>
+                            <filesystem> <functional> <map> <memory> <optional> <string> <vector>)
+endif()
+# The slowest tests' seconds (Release, 2 cores): CTest starts the costliest
+# first, so that a fresh build, which has no timing history yet, does not end
+# waiting on one of them.
+set(tsm_test_costs tune_tuner_test=10 cli_tune_test=6 cli_urdf_spec_test=8 cli_pareto_test=7
+    report_paper_report_test=7 sim_simulator_test=5)
 function(tsm_add_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_compile_options(${name} PRIVATE ${tsm_test_options})
+  if(TSM_PCH AND ARGN)  # a test that links no module lacks their include paths and definitions
+    target_precompile_headers(${name} REUSE_FROM tsm_test_pch)
+  endif()
   add_test(NAME ${name} COMMAND ${name})
+  foreach(cost IN LISTS tsm_test_costs)
+    if(cost MATCHES "^${name}=(.*)$")
+      set_tests_properties(${name} PROPERTIES COST ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-foreach(module common model reference control design sim tune robust spec io study report cli)
+# The scale-out scripts (GNU parallel, Slurm) test the plumbing around
+# tsm-tune, whose code they run is the CLI and study tests' own: they run in
+# the normal build only (an instrumented tsm-tune makes them minutes long).
+set(tsm_test_modules common model reference control design sim tune robust spec io study report cli fuzz)
+if(NOT TSM_SANITIZERS AND NOT TSM_FUZZ)
+  list(APPEND tsm_test_modules scaleout slurm)
+endif()
+foreach(module IN LISTS tsm_test_modules)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

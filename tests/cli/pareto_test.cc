@@ -10,20 +10,36 @@
 namespace tsm::cli_test {
 namespace {
 
-// problems/yu2005_fig4_pareto.json with a small budget (the front only has to be valid).
+// problems/yu2005_fig4_pareto.json with a small budget (the front only has to
+// be valid) over 3.5 s (both bands are still checked from 3 s on).
 nlohmann::json SmallParetoSpec() {
   std::ifstream in("problems/yu2005_fig4_pareto.json");
   nlohmann::json j = nlohmann::json::parse(in);
   j["tuning"]["pareto"] = {{"population", 8}, {"generations", 3}};
+  j["simulation"]["horizon"] = 3.5;
   return j;
+}
+
+// SmallParetoSpec's front on two threads, searched once for the tests that read it.
+struct SharedFront {
+  SharedFront()
+      : spec(WriteSpec(dir, SmallParetoSpec())),
+        out(dir.File("front")),
+        run(RunTsmTune({spec, "--pareto", "-o", out, "--threads", "2"})) {}
+  TempDir dir;
+  std::string spec, out;
+  RunResult run;
+};
+const SharedFront& FrontOnTwoThreads() {
+  static const SharedFront front;
+  return front;
 }
 
 TEST(Pareto, WritesAVerifiedFrontThatPickFeedsIntoEveryCommand) {
   const TempDir dir;
-  const std::string spec = WriteSpec(dir, SmallParetoSpec());
-  const std::string out = dir.File("front");
-  const RunResult r = RunTsmTune({spec, "--pareto", "-o", out, "--threads", "2"});
-  ASSERT_EQ(r.exit_code, 0) << r;
+  const SharedFront& front = FrontOnTwoThreads();
+  const std::string &spec = front.spec, &out = front.out;
+  ASSERT_EQ(front.run.exit_code, 0) << front.run;
   const nlohmann::json f = nlohmann::json::parse(ReadFile(out + "/front.json"));
   EXPECT_EQ(f["objectives"], nlohmann::json({"peak_torque", "chattering", "q_error_bound"}));
   ASSERT_GE(f["points"].size(), 1u);
@@ -83,20 +99,16 @@ TEST(Pareto, TheMinSampleRateObjectiveIsTheRatesAnswer) {
 
 TEST(Pareto, TheFrontIsByteIdenticalOnOneAndTwoThreads) {
   const TempDir dir;
-  const std::string spec = WriteSpec(dir, SmallParetoSpec());
-  for (const char* threads : {"1", "2"}) {
-    const RunResult r = RunTsmTune(
-        {spec, "--pareto", "-o", dir.File(std::string("t") + threads), "--threads", threads});
-    ASSERT_EQ(r.exit_code, 0) << r;
-  }
-  EXPECT_EQ(ReadFile(dir.File("t1/front.json")), ReadFile(dir.File("t2/front.json")));
+  const SharedFront& two = FrontOnTwoThreads();
+  ASSERT_EQ(two.run.exit_code, 0) << two.run;
+  const RunResult one = RunTsmTune({two.spec, "--pareto", "-o", dir.File("t1"), "--threads", "1"});
+  ASSERT_EQ(one.exit_code, 0) << one;
+  EXPECT_EQ(ReadFile(dir.File("t1/front.json")), ReadFile(two.out + "/front.json"));
 }
 
 TEST(Pareto, PickRefusesBadChoicesWithExitTwo) {
   const TempDir dir;
-  const std::string spec = WriteSpec(dir, SmallParetoSpec());
-  const std::string out = dir.File("front");
-  ASSERT_EQ(RunTsmTune({spec, "-o", out}).exit_code, 0);  // objectives in the spec: no flag needed
+  const std::string& out = FrontOnTwoThreads().out;
   struct Case {
     std::vector<std::string> args;
     const char* says;

@@ -344,20 +344,27 @@ TEST(Merge, ShardFoldersMergeToTheOneRunSummary) {
   ASSERT_EQ(second.exit_code, 0) << second;
   EXPECT_TRUE(Contains(second.out, "shard 2/2"));
   ASSERT_EQ(RunTsmTune({"robust", spec, "-o", one, "--threads", "1"}).exit_code, 0);
-  const RunResult merged = RunTsmTune({"merge", a, b, "-o", c});
+  const RunResult merged = RunTsmTune({"merge", a, b, "-o", c, "--spec", spec});
   ASSERT_EQ(merged.exit_code, 0) << merged;
   EXPECT_TRUE(Contains(merged.out, "merged 12 samples from 2 folder(s)"));
+  EXPECT_TRUE(Contains(merged.out, "8 records chosen at random (seed 4) recomputed and equal"));
   EXPECT_EQ(ReadFile(fs::path(c) / "summary.json"), ReadFile(fs::path(one) / "summary.json"));
   EXPECT_EQ(ReadFile(fs::path(c) / "samples.jsonl"), ReadFile(fs::path(one) / "samples.jsonl"));
   EXPECT_TRUE(fs::exists(fs::path(c) / "report.html"));
 
   const std::string d = dir.File("d");
-  const RunResult missing = RunTsmTune({"merge", a, "-o", d});
+  const RunResult missing = RunTsmTune({"merge", a, "-o", d, "--spec", spec});
   EXPECT_EQ(missing.exit_code, 2) << missing;
   EXPECT_TRUE(Contains(missing.err, "6 of 12 samples"));
   EXPECT_TRUE(Contains(missing.err, "shard"));
   EXPECT_FALSE(fs::exists(fs::path(d) / "summary.json"));
-  const RunResult empty = RunTsmTune({"merge", a, dir.File("nowhere"), "-o", d});
+  // The study merge is given must be the shards' own.
+  const RunResult other = RunTsmTune({"merge", a, b, "-o", d, "--spec", spec, "--seed", "5"});
+  EXPECT_EQ(other.exit_code, 2) << other;
+  EXPECT_TRUE(Contains(other.err, "another study"));
+  EXPECT_TRUE(Contains(other.err, "/robustness/seed"));
+  EXPECT_FALSE(fs::exists(fs::path(d) / "summary.json"));
+  const RunResult empty = RunTsmTune({"merge", a, dir.File("nowhere"), "-o", d, "--spec", spec});
   EXPECT_EQ(empty.exit_code, 2) << empty;
   EXPECT_TRUE(Contains(empty.err, "nowhere"));
 }

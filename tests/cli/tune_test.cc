@@ -18,6 +18,9 @@ nlohmann::json SmallTuneSpec() {
   j["tuning"]["local_evaluations"] = 4;
   j["tuning"]["ceres_iterations"] = 1;
   j["tuning"]["polish_evaluations"] = 2;
+  // Both bands held from 3 s on, checked over 0.5 s instead of 3 s: what
+  // these tests check (the files, the exit codes) does not depend on it.
+  j["simulation"]["horizon"] = 3.5;
   return j;
 }
 

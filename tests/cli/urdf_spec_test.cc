@@ -224,32 +224,41 @@ TEST_P(UrdfSpec, BadMujocoOption) {
 
 TEST(UrdfSpecTest, MujocoEngineFromTheCommandLine) {
   const TempDir dir;
-  nlohmann::json j = PlanarUrdfSpec(fs::absolute(kPlanarUrdf).string());
-  j["simulation"]["horizon"] = 3.0;  // the move ends at 2 s: both joints settle
-  const std::string spec = WriteSpec(dir, j);
-  const RunResult own = RunTsmTune({"simulate", "--json", spec});
-  const RunResult mj = RunTsmTune({"simulate", "--json", "--engine", "mujoco", spec});
+  // The override is echoed, the default is not (a short run shows it).
+  const std::string short_spec =
+      WriteSpec(dir, PlanarUrdfSpec(fs::absolute(kPlanarUrdf).string()), "short.json");
+  const RunResult own = RunTsmTune({"simulate", "--json", short_spec});
+  const RunResult mj = RunTsmTune({"simulate", "--json", "--engine", "mujoco", short_spec});
   ASSERT_EQ(own.exit_code, 0) << own;
   ASSERT_EQ(mj.exit_code, 0) << mj;
   const nlohmann::json a = nlohmann::json::parse(own.out), b = nlohmann::json::parse(mj.out);
-  EXPECT_FALSE(a["resolved_spec"]["plant"].contains("engine"));  // the default is not echoed
+  EXPECT_FALSE(a["resolved_spec"]["plant"].contains("engine"));
   EXPECT_EQ(b["resolved_spec"]["plant"]["engine"], "mujoco");
   EXPECT_EQ(b["status"], "ok");
+  const RunResult table = RunTsmTune({"simulate", "--compare-engines", short_spec});
+  ASSERT_EQ(table.exit_code, 0) << table;
+  EXPECT_TRUE(Contains(table.out, "status tsm ok mujoco ok"));
+  EXPECT_TRUE(Contains(table.out, "| joint | settle q err [s] tsm | settle q err [s] mujoco |"));
+  EXPECT_TRUE(Contains(table.out, "\n| 2 |"));
+
   // Same plant, two integrators: the same settle times to 1 ms. Not to two
   // observation intervals (2e-5 s): MuJoCo holds the continuous law over each
   // step, a zero-order hold at 50 kHz, where the own RK4 evaluates it at its
   // stages and halves the steps that do not resolve it (measured 0.12 and
   // 0.52 ms; the sampled runs of the real arms agree to two intervals,
   // tests/study/engine_cross_check_test.cc).
-  for (int j = 0; j < 2; ++j) {
-    const double ta = a["joints"][j]["settle_time_q"], tb = b["joints"][j]["settle_time_q"];
-    EXPECT_NEAR(ta, tb, 1e-3) << "joint " << j + 1;
-  }
-  const RunResult both = RunTsmTune({"simulate", "--compare-engines", spec});
+  nlohmann::json j = PlanarUrdfSpec(fs::absolute(kPlanarUrdf).string());
+  j["simulation"]["horizon"] = 3.0;  // the move ends at 2 s: both joints settle
+  const RunResult both =
+      RunTsmTune({"simulate", "--compare-engines", "--json", WriteSpec(dir, j, "settle.json")});
   ASSERT_EQ(both.exit_code, 0) << both;
-  EXPECT_TRUE(Contains(both.out, "status tsm ok mujoco ok"));
-  EXPECT_TRUE(Contains(both.out, "| joint | settle q err [s] tsm | settle q err [s] mujoco |"));
-  EXPECT_TRUE(Contains(both.out, "\n| 2 |"));
+  const nlohmann::json runs = nlohmann::json::parse(both.out);
+  ASSERT_EQ(runs["mujoco"]["status"], "ok");
+  for (int k = 0; k < 2; ++k) {
+    const double ta = runs["tsm"]["joints"][k]["settle_time_q"],
+                 tb = runs["mujoco"]["joints"][k]["settle_time_q"];
+    EXPECT_NEAR(ta, tb, 1e-3) << "joint " << k + 1;
+  }
 }
 
 TEST(UrdfSpecTest, RobustStudyComparesEnginesOnTheSameSamples) {

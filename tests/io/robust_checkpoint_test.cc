@@ -1,6 +1,6 @@
 // The robustness checkpoint format (tsm/io/robust_checkpoint.h): envelope
-// quantization, shards, and records built from an outcome equal to records
-// parsed from its line.
+// quantization, shards, records built from an outcome equal to records
+// parsed from its line, and records and headers that are refused.
 #include "tsm/io/robust_checkpoint.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "tsm/common/error.h"
+#include "tsm/spec/spec_error.h"
 
 namespace tsm {
 namespace {
@@ -110,6 +111,85 @@ TEST(RobustCheckpointTest, RecordOfAnOutcomeEqualsTheRecordOfItsLine) {
   // Non-finite values read back as +inf, never NaN.
   EXPECT_EQ(made.variants[0].joints[1].chattering_index, std::numeric_limits<double>::infinity());
   EXPECT_EQ(made.variants[0].max_lumped_disturbance(1), std::numeric_limits<double>::infinity());
+}
+
+/// The header of a study whose records look like AwkwardOutcome's: 2
+/// variants, 2 joints, 4 envelope bins, index 7 of 10 samples.
+nlohmann::json AwkwardHeader() {
+  const nlohmann::json config = {{"dof", 2},
+                                 {"variants", {nlohmann::json::object(), nlohmann::json::object()}},
+                                 {"robustness", {{"samples", 10}, {"trace_bins", 4}}}};
+  return CheckpointHeader(config, Shard{});
+}
+
+/// The message of the SpecError reading `text` throws at `where`.
+std::string Refusal(const std::string& text, const std::string& where) {
+  try {
+    ParseCheckpoint(text, "samples.jsonl");
+    ADD_FAILURE() << "accepted\n" << text;
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.json_path(), where) << e.what();
+    return e.what();
+  }
+  return "";
+}
+
+/// The message of the one line reading `text` rejects (a sample to recompute).
+std::string Rejection(const std::string& text) {
+  const CheckpointContent c = ParseCheckpoint(text, "samples.jsonl");
+  EXPECT_TRUE(c.records.empty()) << "accepted\n" << text;
+  if (c.rejected.size() != 1) {
+    ADD_FAILURE() << c.rejected.size() << " lines rejected\n" << text;
+    return "";
+  }
+  EXPECT_EQ(c.rejected[0].index, 7u);
+  return c.rejected[0].message;
+}
+
+TEST(RobustCheckpointTest, ParsesItsOwnText) {
+  const std::string line = SampleRecordLine(AwkwardOutcome());
+  const CheckpointContent c = ParseCheckpoint(AwkwardHeader().dump() + "\n" + line + "\n", "x");
+  ASSERT_EQ(c.records.size(), 1u);
+  EXPECT_EQ(c.records[0].index, 7u);
+  EXPECT_EQ(c.records[0].line, line);
+}
+
+// A record with a valid checksum that does not fit its header's study (the
+// report indexes its joints and bins by the header's): found by fuzzing. It
+// is rejected like a record that fails its checksum.
+TEST(RobustCheckpointTest, RecordThatDoesNotFitTheHeaderIsRejected) {
+  const std::string line = SampleRecordLine(AwkwardOutcome()) + "\n";
+  struct Case {
+    const char* pointer;
+    nlohmann::json value;
+    const char* why;
+  };
+  const Case cases[] = {
+      {"/config/dof", 3, "a variant with 2 joints, the header has 3"},
+      {"/config/robustness/trace_bins", 5, "an envelope of 4 bins, the header's trace_bins is 5"},
+      {"/config/robustness/samples", 5, "sample 7 is beyond the study's 5 samples"},
+      {"/config/variants", nlohmann::json::array({nlohmann::json::object()}),
+       "wrong variant count"},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json header = AwkwardHeader();
+    header[nlohmann::json::json_pointer(c.pointer)] = c.value;
+    const std::string m = Rejection(header.dump() + "\n" + line);
+    EXPECT_NE(m.find(std::string("samples.jsonl: line 2 (sample 7): ") + c.why), std::string::npos)
+        << m;
+  }
+}
+
+TEST(RobustCheckpointTest, HeaderWithoutItsStudyIsRefused) {
+  nlohmann::json header = AwkwardHeader();
+  header["config"]["dof"] = 1e30;  // no integer cast of it
+  EXPECT_NE(Refusal(header.dump() + "\n", "line 1: /config/dof").find("an integer in [1, 7]"),
+            std::string::npos);
+  header.erase("config");
+  Refusal(header.dump() + "\n", "line 1: /config");
+  header = AwkwardHeader();
+  header["checkpoint"] = 2;  // not a string: no header either
+  Refusal(header.dump() + "\n", "line 1");
 }
 
 }  // namespace

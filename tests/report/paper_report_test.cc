@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/paper_study_once.h"
+
 namespace tsm {
 namespace {
 
@@ -15,7 +17,7 @@ namespace {
 TEST(PaperReportTest, RegeneratesReportWithPaperNumbersAndFigures) {
   std::string dir = (std::filesystem::temp_directory_path() / "tsm_report_XXXXXX").string();
   ASSERT_NE(mkdtemp(dir.data()), nullptr);
-  WritePaperReport(RunPaperStudy(LoadPaperProblems("problems")), dir);
+  WritePaperReport(test::PaperStudyOnce(), dir);
   std::ifstream in(dir + "/README.md");
   std::stringstream md;
   md << in.rdbuf();

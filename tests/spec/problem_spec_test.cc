@@ -543,7 +543,9 @@ TEST_F(SpecFile, EmptyFile) {
 }
 
 TEST_F(SpecFile, MalformedJson) {
-  for (const char* text : {"{\"name\": \"x\",", "{name: 1}", "{} trailing", "[1, 2,]"}) {
+  // The last: a number beyond double, which nlohmann reports as out_of_range (fuzzing).
+  for (const char* text :
+       {"{\"name\": \"x\",", "{name: 1}", "{} trailing", "[1, 2,]", "{\"name\": 1e400}"}) {
     const std::string path = Write("bad.json", text);
     const std::string m = Message(path);
     EXPECT_EQ(m.find(path + ": "), 0u) << m;

@@ -82,6 +82,12 @@ TEST(ReferenceSpec, SumOfSinusoidsErrors) {
   EXPECT_TRUE(RejectsAt(WithReferenceJson(nlohmann::json::parse(
                             R"({"type": "sinusoids", "terms": [{"amplitude": 1}]})")),
                         "/reference/terms/0/omega", {"missing required field \"omega\""}));
+  // Bounded (README): the spec's checks evaluate q_d on a grid of the horizon.
+  nlohmann::json many = {{"type", "sinusoids"}, {"terms", nlohmann::json::array()}};
+  for (int k = 0; k < 65; ++k) many["terms"].push_back({{"amplitude", 0.01}, {"omega", 1.0}});
+  EXPECT_TRUE(RejectsAt(WithReferenceJson(many), "/reference/terms", {"at most 64 terms"}));
+  many["terms"].erase(64);
+  EXPECT_NO_THROW(WithReference(many));
 }
 
 TEST(ReferenceSpec, Setpoint) {

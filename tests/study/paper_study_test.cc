@@ -5,16 +5,16 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "support/paper_study_once.h"
+
 namespace tsm {
 namespace {
 
-// The study of reports/yu2005 runs for seconds: once for every test.
+// The study of reports/yu2005, run once for every test here and the report's
+// (tests/report/paper_report_test.cc, built into the same executable).
 class PaperStudyTest : public ::testing::Test {
  protected:
-  static const PaperStudy& Study() {
-    static const PaperStudy study = RunPaperStudy(LoadPaperProblems("problems"));
-    return study;
-  }
+  static const PaperStudy& Study() { return test::PaperStudyOnce(); }
 };
 
 TEST_F(PaperStudyTest, AnalyticDesignMatchesThePaper) {

@@ -12,10 +12,12 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -100,6 +102,7 @@ struct RunOutcome {
   std::uint64_t resumed = 0, ran = 0;
   bool complete = false;
   nlohmann::json summary;
+  std::vector<RejectedLine> rejected;
 };
 
 RunOutcome RunStudy(const RobustStudy& study, const std::string& dir, int threads = 1,
@@ -109,7 +112,7 @@ RunOutcome RunStudy(const RobustStudy& study, const std::string& dir, int thread
   o.max_new_samples = max_new;
   o.shard = shard;
   const StudyRunResult r = RunRobustStudy(study, dir, o);
-  RunOutcome out{r.resumed, r.ran, r.complete, nullptr};
+  RunOutcome out{r.resumed, r.ran, r.complete, nullptr, r.rejected};
   if (r.complete) out.summary = ToJson(WriteRobustReport(dir, r.content, shard));
   return out;
 }
@@ -150,7 +153,7 @@ TEST_F(RobustStudyTest, OneRunWritesCheckpointSummaryAndReport) {
   const std::vector<std::string> lines = Lines(dir / "samples.jsonl");
   ASSERT_EQ(lines.size(), 25u);  // header + one line per sample
   const nlohmann::json header = nlohmann::json::parse(lines[0]);
-  EXPECT_EQ(header["checkpoint"], "tsm-robust/1");
+  EXPECT_EQ(header["checkpoint"], "tsm-robust/2");
   EXPECT_EQ(header["shard"], "1/1");
   EXPECT_EQ(header["config"], ToJson(study().config));
   const nlohmann::json summary = nlohmann::json::parse(SummaryOf(dir.string()));
@@ -236,6 +239,105 @@ TEST_F(RobustStudyTest, TornLastLineIsDroppedOnResume) {
   EXPECT_EQ(Lines(CheckpointPath(dir)).size(), 25u);
 }
 
+/// The reference run's checkpoint lines, edited by `edit`, in a new folder of `tmp`.
+std::string EditedCopy(const TempDir& tmp, const std::string& name, const std::string& reference,
+                       const std::function<void(std::vector<std::string>&)>& edit) {
+  std::vector<std::string> lines = Lines(CheckpointPath(reference));
+  edit(lines);
+  std::string text;
+  for (const std::string& l : lines) text += l + "\n";
+  const std::string dir = tmp.Sub(name);
+  WriteFile(CheckpointPath(dir), text);
+  return dir;
+}
+
+TEST_F(RobustStudyTest, AnEditedRecordFailsItsChecksumAndIsRunAgain) {
+  const TempDir tmp;
+  const std::string dir = EditedCopy(tmp, "edited", reference_dir(), [](auto& lines) {
+    const size_t at = lines[5].find("\"status\":\"ok\"");
+    ASSERT_NE(at, std::string::npos) << lines[5];
+    lines[5].replace(at, 13, "\"status\":\"diverged\"");
+  });
+  const RunOutcome r = RunStudy(study(), dir, 2);
+  ASSERT_TRUE(r.complete);
+  EXPECT_EQ(r.ran, 1u);
+  EXPECT_EQ(r.resumed, 23u);
+  ASSERT_EQ(r.rejected.size(), 1u);
+  EXPECT_NE(r.rejected[0].message.find("line 6 (sample 4): checksum mismatch"), std::string::npos)
+      << r.rejected[0].message;
+  EXPECT_EQ(r.rejected[0].index, 4u);
+  EXPECT_EQ(SummaryOf(dir), SummaryOf(reference_dir()));
+  EXPECT_EQ(ReadFile(CheckpointPath(dir)).find("diverged"), std::string::npos);
+  // Merge does not trust it either: it names the line and sample, and recomputes the sample.
+  const std::string shard = EditedCopy(tmp, "edited_again", reference_dir(), [](auto& lines) {
+    lines[3].replace(lines[3].find("\"status\":\"ok\""), 13, "\"status\":\"diverged\"");
+  });
+  const MergeResult merged = MergeCheckpoints(study(), {shard});
+  ASSERT_EQ(merged.rejected.size(), 1u);
+  EXPECT_NE(merged.rejected[0].message.find("line 4 (sample 2): checksum mismatch"),
+            std::string::npos)
+      << merged.rejected[0].message;
+  EXPECT_EQ(merged.recomputed, std::vector<std::uint64_t>{2});
+  EXPECT_EQ(CheckpointText(merged.content), ReadFile(CheckpointPath(reference_dir())));
+}
+
+TEST_F(RobustStudyTest, AGarbageLineIsDroppedAndItsSampleRunAgain) {
+  const TempDir tmp;
+  const std::string dir =
+      EditedCopy(tmp, "garbage", reference_dir(), [](auto& lines) { lines[8] = "}{ not json"; });
+  const RunOutcome r = RunStudy(study(), dir, 1);
+  ASSERT_TRUE(r.complete);
+  EXPECT_EQ(r.ran, 1u);
+  ASSERT_EQ(r.rejected.size(), 1u);
+  EXPECT_NE(r.rejected[0].message.find("line 9: malformed sample record"), std::string::npos)
+      << r.rejected[0].message;
+  EXPECT_FALSE(r.rejected[0].index);
+  EXPECT_EQ(SummaryOf(dir), SummaryOf(reference_dir()));
+  EXPECT_EQ(Lines(CheckpointPath(dir)).size(), 25u);
+  // Merge recomputes the sample the line stood for (it names none: the one missing).
+  const std::string shard =
+      EditedCopy(tmp, "garbage_shard", reference_dir(), [](auto& lines) { lines[8] = "{"; });
+  const MergeResult merged = MergeCheckpoints(study(), {shard});
+  ASSERT_EQ(merged.rejected.size(), 1u);
+  EXPECT_EQ(merged.recomputed, std::vector<std::uint64_t>{7});
+  EXPECT_EQ(CheckpointText(merged.content), ReadFile(CheckpointPath(reference_dir())));
+}
+
+TEST_F(RobustStudyTest, MissingDuplicatedAndReorderedRecordsResumeToTheSameSummary) {
+  const TempDir tmp;
+  const std::string dir = EditedCopy(tmp, "shuffled", reference_dir(), [](auto& lines) {
+    lines.erase(lines.begin() + 3);                // sample 2 missing
+    lines.push_back(lines[4]);                     // a record twice
+    std::reverse(lines.begin() + 1, lines.end());  // completion order is any order
+  });
+  const RunOutcome r = RunStudy(study(), dir, 2);
+  ASSERT_TRUE(r.complete);
+  EXPECT_EQ(r.ran, 1u);
+  EXPECT_EQ(r.resumed, 23u);
+  EXPECT_TRUE(r.rejected.empty());
+  EXPECT_EQ(SummaryOf(dir), SummaryOf(reference_dir()));
+  EXPECT_EQ(Lines(CheckpointPath(dir)).size(), 25u) << "the duplicate is dropped";
+}
+
+TEST_F(RobustStudyTest, AnEmptyCheckpointStartsAfreshAndAnOldFormatIsRefused) {
+  const TempDir tmp;
+  const std::string empty = tmp.Sub("empty");
+  WriteFile(CheckpointPath(empty), "");
+  const RunOutcome r = RunStudy(study(), empty, 2);
+  ASSERT_TRUE(r.complete);
+  EXPECT_EQ(r.ran, 24u);
+  EXPECT_EQ(SummaryOf(empty), SummaryOf(reference_dir()));
+  const std::string old = EditedCopy(tmp, "old", reference_dir(), [](auto& lines) {
+    lines[0].replace(lines[0].find("tsm-robust/2"), 12, "tsm-robust/1");
+  });
+  try {
+    RunStudy(study(), old, 1);
+    FAIL() << "resumed a checkpoint of the earlier format";
+  } catch (const SpecError& e) {
+    EXPECT_NE(std::string(e.what()).find("earlier tsm-tune"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(RobustStudyTest, ShardsMergeToTheOneRunReport) {
   const TempDir tmp;
   std::vector<std::string> dirs;
@@ -248,7 +350,11 @@ TEST_F(RobustStudyTest, ShardsMergeToTheOneRunReport) {
     EXPECT_EQ(s["shard"], std::to_string(k) + "/3");
     EXPECT_EQ(s["samples"], 8);
   }
-  const CheckpointContent merged = MergeCheckpoints(dirs);
+  const MergeResult result = MergeCheckpoints(study(), dirs);
+  const CheckpointContent& merged = result.content;
+  EXPECT_TRUE(result.rejected.empty());
+  EXPECT_TRUE(result.recomputed.empty());
+  EXPECT_EQ(result.shards, (std::vector<std::string>{"1/3", "2/3", "3/3"}));
   ASSERT_EQ(merged.records.size(), 24u);
   for (size_t i = 0; i < merged.records.size(); ++i) EXPECT_EQ(merged.records[i].index, i);
   const std::string out = tmp.Sub("merged");
@@ -260,7 +366,71 @@ TEST_F(RobustStudyTest, ShardsMergeToTheOneRunReport) {
   // A single-thread run appends in index order: the merged checkpoint is the one it wrote.
   EXPECT_EQ(CheckpointText(merged), ReadFile(CheckpointPath(reference_dir())));
   // Merging the merged folder with a shard is still the same study.
-  EXPECT_EQ(MergeCheckpoints({out, dirs[1]}).records.size(), 24u);
+  EXPECT_EQ(MergeCheckpoints(study(), {out, dirs[1]}).content.records.size(), 24u);
+  // The records recomputed at random: as many as asked, distinct, and the
+  // same choice every time (seeded by the study's seed).
+  EXPECT_EQ(result.verify_seed, 11u);
+  ASSERT_EQ(result.verified.size(), kDefaultVerifiedRecords);
+  EXPECT_TRUE(std::is_sorted(result.verified.begin(), result.verified.end()));
+  EXPECT_EQ(std::adjacent_find(result.verified.begin(), result.verified.end()),
+            result.verified.end());
+  EXPECT_LT(result.verified.back(), 24u);
+  EXPECT_EQ(MergeCheckpoints(study(), dirs).verified, result.verified);
+  EXPECT_EQ(MergeCheckpoints(study(), dirs, {30, 1}).verified.size(), 24u) << "at most all";
+  EXPECT_TRUE(MergeCheckpoints(study(), dirs, {0, 1}).verified.empty());
+}
+
+TEST_F(RobustStudyTest, MergeRefusesRecordsThatDifferFromTheirRecomputation) {
+  // Records with valid checksums that this study does not give (another
+  // build's, or edited with the checksum redone): those of another seed.
+  const TempDir tmp;
+  const RobustStudy other = MakeStudy(Fig4(0.5, SmallRobustness(24, 12)));
+  const std::string other_dir = tmp.Sub("other");
+  ASSERT_TRUE(RunStudy(other, other_dir, 2).complete);
+  const std::string header = Lines(CheckpointPath(reference_dir())).front();
+  const std::string forged =
+      EditedCopy(tmp, "forged", other_dir, [&](auto& lines) { lines.front() = header; });
+  try {
+    MergeCheckpoints(study(), {forged}, {3, 1});
+    FAIL() << "merged records that differ from their recomputation";
+  } catch (const SpecError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("differs from its recomputation"), std::string::npos) << what;
+    EXPECT_NE(what.find("(sample "), std::string::npos) << what;
+    EXPECT_NE(what.find("forged"), std::string::npos) << what;
+  }
+  // Without verification nothing notices: that is what it is for.
+  EXPECT_EQ(MergeCheckpoints(study(), {forged}, {0, 1}).content.records.size(), 24u);
+}
+
+TEST_F(RobustStudyTest, ARecordOfAnotherShardIsDroppedOnResumeAndMerge) {
+  const TempDir tmp;
+  const std::string a = tmp.Sub("a"), b = tmp.Sub("b");
+  ASSERT_TRUE(RunStudy(study(), a, 1, 0, Shard{1, 2}).complete);
+  ASSERT_TRUE(RunStudy(study(), b, 1, 0, Shard{2, 2}).complete);
+  // Sample 1 belongs to shard 2/2: its (valid) record appended to shard 1/2's folder.
+  const std::string one = Lines(CheckpointPath(reference_dir()))[2];
+  ASSERT_EQ(nlohmann::json::parse(one)["index"], 1);
+  const std::string text = ReadFile(CheckpointPath(a)) + one + "\n";
+  const std::string merged_copy = tmp.Sub("a_for_merge");
+  WriteFile(CheckpointPath(merged_copy), text);
+  const MergeResult merged = MergeCheckpoints(study(), {merged_copy, b});
+  ASSERT_EQ(merged.rejected.size(), 1u);
+  EXPECT_NE(merged.rejected[0].message.find("(sample 1): not a sample of shard 1/2"),
+            std::string::npos)
+      << merged.rejected[0].message;
+  EXPECT_TRUE(merged.recomputed.empty()) << "shard 2/2 holds sample 1";
+  EXPECT_EQ(CheckpointText(merged.content), ReadFile(CheckpointPath(reference_dir())));
+
+  WriteFile(CheckpointPath(a), text);
+  const RunOutcome r = RunStudy(study(), a, 1, 0, Shard{1, 2});
+  ASSERT_TRUE(r.complete);
+  EXPECT_EQ(r.ran, 0u);
+  ASSERT_EQ(r.rejected.size(), 1u);
+  EXPECT_NE(r.rejected[0].message.find("(sample 1): not a sample of this study's shard"),
+            std::string::npos)
+      << r.rejected[0].message;
+  EXPECT_EQ(Lines(CheckpointPath(a)).size(), 13u) << "dropped from the file";
 }
 
 TEST_F(RobustStudyTest, MergeWithAMissingShardNamesTheMissingSamples) {
@@ -269,7 +439,7 @@ TEST_F(RobustStudyTest, MergeWithAMissingShardNamesTheMissingSamples) {
   ASSERT_TRUE(RunStudy(study(), a, 1, 0, Shard{1, 3}).complete);
   ASSERT_TRUE(RunStudy(study(), c, 1, 0, Shard{3, 3}).complete);
   try {
-    MergeCheckpoints({a, c});
+    MergeCheckpoints(study(), {a, c});
     FAIL() << "merged without shard 2/3";
   } catch (const SpecError& e) {
     const std::string what = e.what();
@@ -279,8 +449,8 @@ TEST_F(RobustStudyTest, MergeWithAMissingShardNamesTheMissingSamples) {
     EXPECT_NE(what.find("1/3, 3/3"), std::string::npos) << what;
   }
   // A folder without a checkpoint.
-  EXPECT_THROW(MergeCheckpoints({a, tmp.Sub("empty")}), SpecError);
-  EXPECT_THROW(MergeCheckpoints({}), SpecError);
+  EXPECT_THROW(MergeCheckpoints(study(), {a, tmp.Sub("empty")}), SpecError);
+  EXPECT_THROW(MergeCheckpoints(study(), {}), SpecError);
 }
 
 TEST_F(RobustStudyTest, MergeRefusesShardsOfAnotherStudy) {
@@ -290,7 +460,7 @@ TEST_F(RobustStudyTest, MergeRefusesShardsOfAnotherStudy) {
   const RobustStudy other = MakeStudy(Fig4(0.5, SmallRobustness(24, 12)));
   ASSERT_TRUE(RunStudy(other, b, 1, 0, Shard{2, 2}).complete);
   try {
-    MergeCheckpoints({a, b});
+    MergeCheckpoints(study(), {a, b});
     FAIL() << "merged shards of two studies";
   } catch (const SpecError& e) {
     EXPECT_NE(std::string(e.what()).find("another study"), std::string::npos) << e.what();
@@ -372,6 +542,9 @@ TEST(RobustStudyVariantsTest, LawsTimesImplementationsOnCommonSamples) {
   j["controller"]["k"] = {20, 20};  // gains of law (44)
   j["controller"]["epsilon"] = {0.05, 0.05};
   const RobustStudy study = MakeStudy(j);
+  nlohmann::json twice = j;
+  twice["robustness"]["laws"] = {"boundary_layer_tsm", "boundary_layer_tsm"};
+  EXPECT_THROW(MakeStudy(twice), SpecError) << "a law listed twice";
   std::vector<std::string> labels;
   for (const Variant& v : study.variants) labels.push_back(v.label());
   EXPECT_EQ(labels, (std::vector<std::string>{
@@ -411,6 +584,8 @@ TEST(RobustStudySetupTest, BadSectionIsASpecErrorAtItsPath) {
       {"initial_state", {{"q", {0.1, -0.1}}}, "/robustness/initial_state"},
       {"disturbance", {{"families", {"gaussian"}}}, "/robustness/disturbance/families/0"},
       {"disturbance", {{"max_sinusoids", 0}}, "/robustness/disturbance/max_sinusoids"},
+      // Each once (a repeated "mujoco" compiled the model again each time: fuzzing).
+      {"engines", {"tsm", "tsm"}, "/robustness/engines/1"},
   };
   for (const Case& c : cases) {
     nlohmann::json robustness = SmallRobustness();

@@ -6,6 +6,7 @@
 
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/robustness_spec.h"
+#include "tsm/spec/spec_error.h"
 #include "tsm/study/robust_study.h"
 
 namespace tsm {
@@ -41,10 +42,26 @@ TEST(StudyConfigTest, JsonReadsBackToTheSameConfig) {
   EXPECT_DOUBLE_EQ(back.final_window_start(), config.horizon - config.final_window);
 }
 
-TEST(StudyConfigTest, MissingFieldIsAJsonError) {
+TEST(StudyConfigTest, MissingFieldIsASpecError) {
   nlohmann::json json = ToJson(SmallStudy().config);
   json.erase("horizon");
-  EXPECT_THROW(StudyConfigFromJson(json), nlohmann::json::exception);
+  EXPECT_THROW(StudyConfigFromJson(json), SpecError);
+}
+
+// A checkpoint header is input (tsm-tune merge): a per-joint list of
+// another length or a count out of range is refused, naming the field.
+TEST(StudyConfigTest, InconsistentFieldIsASpecError) {
+  nlohmann::json json = ToJson(SmallStudy().config);
+  json["specs"]["q_error"] = {0.1, 0.1, 0.1};
+  try {
+    StudyConfigFromJson(json, "shard/samples.jsonl", "line 1: /config");
+    FAIL() << "no SpecError";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.json_path(), "line 1: /config/specs/q_error");
+  }
+  json = ToJson(SmallStudy().config);
+  json["robustness"]["trace_bins"] = 1e30;
+  EXPECT_THROW(StudyConfigFromJson(json), SpecError);
 }
 
 }  // namespace

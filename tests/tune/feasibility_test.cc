@@ -38,5 +38,22 @@ TEST(FeasibilityTest, InfeasibleTaskSaysWhichBoundFailsAndByHowMuch) {
   EXPECT_NE(r.failures[0].find("k2 = 20"), std::string::npos) << r.failures[0];
 }
 
+TEST(FeasibilityTest, ASpecBelowTheSimulationsResolutionIsInfeasible) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune.json");
+  spec.q_error(0) = 1e-15;  // below ε × 3 rad × √N for any step
+  const TuningSetup setup = MakeTuningSetup(spec, 1);
+  const FeasibilityReport r =
+      FeasibleBox(setup.problem, setup.options.box, setup.options.verify_fine);
+  ASSERT_FALSE(r.feasible);
+  EXPECT_EQ(r.reason, "the accuracy specs are tighter than the simulation can resolve");
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_NE(r.failures[0].find("specs.q_error[0] = 1e-15 rad"), std::string::npos) << r.failures[0];
+  EXPECT_NE(r.failures[0].find("machine epsilon"), std::string::npos) << r.failures[0];
+  // The committed task is far above it: the analytic check decides.
+  const TuningSetup ok = MakeTuningSetup(LoadProblemSpec("problems/yu2005_fig4_tune.json"), 1);
+  EXPECT_TRUE(UnresolvableSpecs(ok.problem, ok.options.verify_fine).empty());
+  EXPECT_TRUE(FeasibleBox(ok.problem, ok.options.box, ok.options.verify_fine).feasible);
+}
+
 }  // namespace
 }  // namespace tsm

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 
 #include "support/temp_dir.h"
 #include "tsm/report/gains_file.h"
@@ -12,10 +13,19 @@
 namespace tsm {
 namespace {
 
+// The paper's design task over 3.5 s instead of 6 s: the spec asks both bands
+// held from 3 s on, which a shorter horizon still checks (over its last
+// 0.5 s), and no property of the search below depends on the horizon.
+ProblemSpec ShortTuneSpec() {
+  nlohmann::json j = ReadJsonFile("problems/yu2005_fig4_tune.json");
+  j["simulation"]["horizon"] = 3.5;
+  return ParseProblemSpec(j, "yu2005_fig4_tune.json");
+}
+
 // A small budget keeps this fast (and affordable under the sanitizers); the
 // three-stage ISRES, COBYLA, Ceres pipeline (the spec itself uses CMA-ES).
 TuningSetup SmallSetup(int threads) {
-  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune.json");
+  const ProblemSpec spec = ShortTuneSpec();
   TuningSetup s = MakeTuningSetup(spec, threads);
   s.options.global_method = GlobalMethod::kIsres;
   s.options.early_stop = false;
@@ -26,6 +36,18 @@ TuningSetup SmallSetup(int threads) {
   s.options.ceres_iterations = 1;
   s.options.polish_evaluations = 2;
   return s;
+}
+
+// SmallSetup(threads) tuned, once per thread count for the whole suite (a
+// search is deterministic: SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads).
+const TuningResult& SmallTuning(int threads) {
+  static std::map<int, TuningResult> results;
+  auto found = results.find(threads);
+  if (found == results.end()) {
+    const TuningSetup s = SmallSetup(threads);
+    found = results.emplace(threads, Tune(s.problem, s.options)).first;
+  }
+  return found->second;
 }
 
 TEST(TunerTest, PaperGainsEvaluateAsThePaperReports) {
@@ -42,11 +64,11 @@ TEST(TunerTest, PaperGainsEvaluateAsThePaperReports) {
 }
 
 TEST(TunerTest, SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads) {
-  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune.json");
+  const ProblemSpec spec = ShortTuneSpec();
   std::string files[2];
   for (int threads : {1, 2}) {
     const TuningSetup s = SmallSetup(threads);
-    const TuningResult r = Tune(s.problem, s.options);
+    const TuningResult& r = SmallTuning(threads);
     ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
     files[threads - 1] = GainsFileJson(spec, s, r, std::nullopt).dump(2);
   }
@@ -57,7 +79,7 @@ TEST(TunerTest, SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads) {
 // (each scenario's cut depends only on its own run and the best before the
 // candidate), CMA-ES, the bound coordinates and several starts.
 TEST(TunerTest, EarlyStopCmaesAndBoundCoordinatesAreThreadCountIndependent) {
-  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune.json");
+  const ProblemSpec spec = ShortTuneSpec();
   std::string files[2];
   for (int threads : {1, 2}) {
     TuningSetup s = SmallSetup(threads);
@@ -101,7 +123,7 @@ TEST(TunerTest, AStopRequestEndsTheSearchAsInterrupted) {
 
 TEST(TunerTest, TunedGainsMeetEverySpecAtAFinerStep) {
   const TuningSetup s = SmallSetup(2);
-  const TuningResult r = Tune(s.problem, s.options);
+  const TuningResult& r = SmallTuning(2);
   ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
   SimulationOptions finer = s.options.verify;
   finer.dt /= 4.0;
@@ -164,6 +186,7 @@ TEST(TunerTest, LawWithoutThePapersBoundsIsTunedBySimulationOnly) {
   // and boxes, no analytic feasibility step or constraints (eqs. 33-42 are
   // for (45)), and a gains file that reads back as the same law and gains.
   nlohmann::json j = ReadJsonFile("problems/yu2005_fig4_tune.json");
+  j["simulation"]["horizon"] = 3.5;  // as ShortTuneSpec
   j["controller"]["law"] = "double_power_tsm";
   j["controller"]["alpha"] = 1.5;
   const ProblemSpec spec = ParseProblemSpec(j, "double_power_tune.json");

@@ -1,11 +1,13 @@
 // tsm-tune pick DIR (--knee | --index I | --max NAME=VALUE...) -o GAINS.json
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "option_values.h"
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/spec/json_node.h"
@@ -13,25 +15,15 @@
 #include "tsm/spec/spec_error.h"
 
 namespace tsm::cli {
-namespace {
-
-struct Options {
-  std::string dir, output;
-  bool knee = false;
-  std::optional<std::size_t> index;
-  std::vector<std::string> max;
-};
-
-// NAME=VALUE limits on the front's objectives.
-std::vector<std::pair<std::string, double>> Limits(const std::vector<std::string>& args,
-                                                   const nlohmann::json& names) {
+std::vector<std::pair<std::string, double>> ParseLimits(const std::vector<std::string>& args,
+                                                        const nlohmann::json& names) {
   std::vector<std::pair<std::string, double>> out;
   for (const std::string& a : args) {
     const size_t eq = a.find('=');
     const std::string name = a.substr(0, eq);
     char* end = nullptr;
     const double value = eq == std::string::npos ? 0.0 : std::strtod(a.c_str() + eq + 1, &end);
-    if (eq == std::string::npos || end == a.c_str() + eq + 1 || *end != '\0' ||
+    if (eq == std::string::npos || end == a.c_str() + eq + 1 || *end != '\0' || std::isnan(value) ||
         std::find(names.begin(), names.end(), name) == names.end()) {
       throw InvalidArgument("--max", "\"" + a + "\": expected NAME=VALUE with NAME one of " +
                                          names.dump() + " and VALUE a number");
@@ -40,6 +32,15 @@ std::vector<std::pair<std::string, double>> Limits(const std::vector<std::string
   }
   return out;
 }
+
+namespace {
+
+struct Options {
+  std::string dir, output;
+  bool knee = false;
+  std::optional<std::size_t> index;
+  std::vector<std::string> max;
+};
 
 // The point the options choose: the knee, point I, or among the points
 // within every --max limit the one best in the first objective.
@@ -55,7 +56,7 @@ std::size_t Choose(const Options& o, const JsonNode& front) {
     }
     return *o.index;
   }
-  const auto limits = Limits(o.max, front.value().at("objectives"));
+  const auto limits = ParseLimits(o.max, front.value().at("objectives"));
   const std::string first = front.value().at("objectives").at(0).get<std::string>();
   std::optional<std::size_t> best;
   for (std::size_t i = 0; i < n; ++i) {

@@ -5,19 +5,18 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "commands.h"
 #include "exit_codes.h"
 #include "progress.h"
+#include "study_options.h"
 #include "tsm/common/error.h"
+#include "tsm/common/thread_pool.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/replay_figures.h"
 #include "tsm/report/replay_summary.h"
 #include "tsm/report/robust_report.h"
 #include "tsm/report/robust_summary.h"
-#include "tsm/spec/engine_spec.h"
-#include "tsm/spec/gains_spec.h"
 #include "tsm/spec/spec_error.h"
 #include "tsm/study/robust_replay.h"
 #include "tsm/study/robust_run.h"
@@ -26,38 +25,11 @@ namespace tsm::cli {
 namespace {
 
 struct Options {
-  std::string spec, gains, output, shard = "1/1";
-  std::vector<std::string> compare, engines;
-  std::optional<std::uint64_t> samples, seed, replay;
+  StudyOptions study;
+  std::string output, shard = "1/1";
+  std::optional<std::uint64_t> replay;
   int threads = 0;
 };
-
-/// "dir/NAME.gains.json" → "NAME".
-std::string Stem(const std::string& path) {
-  std::string stem = std::filesystem::path(path).stem().string();
-  const std::string suffix = ".gains";
-  if (stem.size() > suffix.size() &&
-      stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    stem.resize(stem.size() - suffix.size());
-  }
-  return stem;
-}
-
-/// The spec's controller (or --gains), then every --compare gains file.
-std::vector<ControllerChoice> Controllers(const ProblemSpec& spec, const Options& o) {
-  std::vector<ControllerChoice> out;
-  out.push_back({o.gains.empty() ? "spec" : Stem(o.gains), spec});
-  if (!o.gains.empty()) ApplyGainsFile(o.gains, out.back().spec);
-  for (const std::string& path : o.compare) {
-    out.push_back({Stem(path), spec});
-    ApplyGainsFile(path, out.back().spec);
-    for (size_t i = 0; i + 1 < out.size(); ++i) {
-      if (out[i].label == out.back().label)
-        out.back().label += " (" + std::to_string(out.size()) + ")";
-    }
-  }
-  return out;
-}
 
 int Replay(const RobustStudy& study, const ProblemSpec& spec, std::uint64_t index,
            const std::string& dir) {
@@ -68,25 +40,13 @@ int Replay(const RobustStudy& study, const ProblemSpec& spec, std::uint64_t inde
 }
 
 int Run(const Options& o) {
-  const ProblemSpec spec = LoadProblemSpec(o.spec);
-  RobustnessSetup setup = MakeRobustnessSetup(spec);
-  if (o.samples) {
-    setup.samples = *o.samples;
-    setup.resolved["samples"] = *o.samples;
-  }
-  if (o.seed) {
-    setup.seed = *o.seed;
-    setup.resolved["seed"] = *o.seed;
-  }
-  if (!o.engines.empty()) {
-    setup.engines = o.engines;
-    setup.resolved["engines"] = o.engines;
-  }
   const Shard shard = ParseShard(o.shard);
-  const RobustStudy study = MakeRobustStudy(Controllers(spec, o), setup);
-  if (o.replay && *o.replay >= setup.samples) {
+  const DefinedStudy defined = DefineStudy(o.study);
+  const ProblemSpec& spec = defined.spec;
+  const RobustStudy& study = defined.study;
+  if (o.replay && *o.replay >= study.setup.samples) {
     throw InvalidArgument("--replay", "expected a sample index in [0, " +
-                                          std::to_string(setup.samples - 1) + "], found " +
+                                          std::to_string(study.setup.samples - 1) + "], found " +
                                           std::to_string(*o.replay));
   }
   const std::string dir = o.output.empty() ? spec.name + ".robust" : o.output;
@@ -94,8 +54,7 @@ int Run(const Options& o) {
   if (o.replay) return Replay(study, spec, *o.replay, dir);
 
   StudyRunOptions run;
-  run.threads = o.threads > 0 ? o.threads
-                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  run.threads = ThreadCount(o.threads);
   run.shard = shard;
   const InterruptGuard interrupt;
   run.stop = &interrupt.flag();
@@ -103,6 +62,8 @@ int Run(const Options& o) {
   run.progress = [&progress](std::uint64_t done, std::uint64_t total) { progress(done, total); };
   const auto start = std::chrono::steady_clock::now();
   const StudyRunResult r = RunRobustStudy(study, dir, run);
+  for (const RejectedLine& line : r.rejected)
+    std::cerr << "tsm-tune: warning: " << line.message << "; the sample was run again\n";
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "ran " << r.ran << " samples in " << seconds << " s on " << run.threads
@@ -124,21 +85,13 @@ int Run(const Options& o) {
 Runner AddRobustCommand(CLI::App& app) {
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = app.add_subcommand("robust", "Monte-Carlo robustness report of a controller");
-  cmd->add_option("spec", opt->spec, "Problem spec (JSON) with an optional robustness section")
+  cmd->add_option("spec", opt->study.spec,
+                  "Problem spec (JSON) with an optional robustness section")
       ->required();
-  cmd->add_option("--gains", opt->gains, "Gains file to study (default: the spec's controller)");
-  cmd->add_option("--compare", opt->compare,
-                  "Further gains files run on the same samples (repeatable)");
-  cmd->add_option("--samples", opt->samples, "Number of samples (overrides robustness.samples)")
-      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{100000000}));
+  AddStudyOptions(*cmd, opt->study);
   cmd->add_option("--threads", opt->threads, "Worker threads (0: all cores)")
       ->check(CLI::Range(0, 256));
-  cmd->add_option("--seed", opt->seed, "Override robustness.seed")
-      ->check(CLI::Range(std::uint64_t{0}, std::uint64_t{1} << 53));
   cmd->add_option("-o,--output", opt->output, "Output folder (default: ./NAME.robust)");
-  cmd->add_option("--engine", opt->engines,
-                  "Plant engine(s) every variant runs on (overrides robustness.engines)")
-      ->check(CLI::IsMember(EngineNames()));
   cmd->add_option("--shard", opt->shard, "Run only shard K of N (samples i with i mod N = K-1)");
   cmd->add_option("--replay", opt->replay, "Run sample INDEX alone and write its trajectories");
   return [cmd, opt]() {

@@ -6,7 +6,10 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "option_values.h"
 #include "progress.h"
+#include "tsm/common/error.h"
+#include "tsm/common/format.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_file.h"
 #include "tsm/report/pareto_report.h"
@@ -15,53 +18,36 @@
 #include "tsm/spec/spec_error.h"
 #include "tsm/spec/tuning_spec.h"
 #include "tsm/study/pareto_file.h"
+#include "tsm/study/spec_tuning.h"
 
 namespace tsm::cli {
 
 std::string DefaultGainsPath(const ProblemSpec& spec) { return spec.name + ".gains.json"; }
 
-namespace {
-
-// Applies "KEY=VALUE" to the spec's tuning section; VALUE is JSON, or a
-// string when it does not parse as JSON (--tuning global_method=cmaes).
 void OverrideTuning(ProblemSpec& spec, const std::string& assignment) {
   const size_t eq = assignment.find('=');
   const std::string key = assignment.substr(0, eq);
   const std::vector<std::string>& keys = TuningKeys();
   if (eq == std::string::npos || std::find(keys.begin(), keys.end(), key) == keys.end()) {
-    std::string allowed;
-    for (const std::string& k : keys) allowed += (allowed.empty() ? "" : ", ") + k;
-    throw InvalidArgument("--tuning",
-                          "\"" + assignment + "\": expected KEY=VALUE with KEY one of " + allowed);
+    throw InvalidArgument(
+        "--tuning",
+        "\"" + assignment + "\": expected KEY=VALUE with KEY one of " + JoinNames(keys));
   }
   const std::string text = assignment.substr(eq + 1);
   nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (value.is_discarded()) value = text;
+  if (value.is_discarded()) {
+    value = text;
+    try {
+      value.dump();  // the resolved section is written out (and quoted in messages)
+    } catch (const nlohmann::json::type_error&) {
+      throw InvalidArgument("--tuning", "the value of " + key + " is not valid UTF-8");
+    }
+  }
   if (!spec.tuning) spec.tuning = nlohmann::json::object();
   (*spec.tuning)[key] = value;
 }
 
-// The sample-rate sweeps of the tuned gains and the spec's own (README,
-// "tsm-tune rates"), for the gains file.
-GainsRates SweepGainsRates(const ProblemSpec& spec, const TuningSetup& setup, const Gains& tuned,
-                           const std::atomic<bool>& stop) {
-  RateSweepOptions options;
-  options.stop = &stop;
-  Progress progress("rates");
-  options.progress = progress.Callback();
-  const RateSweepBase base = MakeRateSweepBase(spec, setup.deployment);
-  GainsRates rates;
-  rates.tuned = SweepRates(setup.problem, tuned, base, options);
-  if (setup.options.start)
-    rates.baseline = SweepRates(setup.problem, *setup.options.start, base, options);
-  return rates;
-}
-
-std::string Join(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
+namespace {
 
 // The multi-objective task: the verified front into `dir` (README, "Trade-offs").
 int TuneParetoFront(const ProblemSpec& spec, TuningSetup& setup, const std::string& output) {
@@ -131,39 +117,30 @@ Runner AddTuneCommand(CLI::App& app) {
     ProblemSpec spec = LoadProblemSpec(opt->spec);
     for (const std::string& assignment : opt->tuning) OverrideTuning(spec, assignment);
     TuningSetup setup = MakeTuningSetup(spec, opt->threads);
-    if (opt->seed) {
-      setup.options.seed = *opt->seed;
-      setup.resolved["seed"] = *opt->seed;
-    }
+    if (opt->seed) SetSeed(*opt->seed, setup);
     if (opt->pareto && !setup.pareto) {
-      throw SpecError(
-          spec.file, "/tuning",
-          "--pareto needs \"objectives\": a list of 2 to 4 of " + Join(ObjectiveMetricNames()));
+      throw SpecError(spec.file, "/tuning",
+                      "--pareto needs \"objectives\": a list of 2 to 4 of " +
+                          JoinNames(ObjectiveMetricNames()));
     }
     if (setup.pareto) return TuneParetoFront(spec, setup, opt->output);
     const std::string out = opt->output.empty() ? DefaultGainsPath(spec) : opt->output;
     CheckWritable(out);  // fail before the search, create nothing
     const InterruptGuard interrupt;
-    Progress progress("candidates");
-    setup.options.stop = &interrupt.flag();
-    setup.options.progress = progress.Callback();
-    const TuningResult result = Tune(setup.problem, setup.options);
-    if (result.status == TuningStatus::kInterrupted) {
-      std::cerr << "tsm-tune: " << result.message << "; nothing written\n";
+    Progress progress("candidates"), rate_progress("rates");
+    const SpecTuning tuning =
+        TuneSpec(spec, setup, {&interrupt.flag(), progress.Callback(), rate_progress.Callback()});
+    if (tuning.interrupted) {
+      std::cerr << "tsm-tune: "
+                << (tuning.result.status == TuningStatus::kInterrupted
+                        ? tuning.result.message
+                        : std::string("interrupted during the sample-rate sweep"))
+                << "; nothing written\n";
       return kExitInterrupted;
     }
-    std::optional<Evaluation> baseline;
-    if (setup.options.start && result.status != TuningStatus::kAnalyticallyInfeasible) {
-      baseline = setup.problem.Evaluate(*setup.options.start, &setup.options.verify);
-    }
-    GainsRates rates;
-    if (result.status == TuningStatus::kOk) {
-      rates = SweepGainsRates(spec, setup, *result.gains, interrupt.flag());
-      if (interrupt.flag().load()) {
-        std::cerr << "tsm-tune: interrupted during the sample-rate sweep; nothing written\n";
-        return kExitInterrupted;
-      }
-    }
+    const TuningResult& result = tuning.result;
+    const std::optional<Evaluation>& baseline = tuning.baseline;
+    const GainsRates& rates = tuning.rates;
     std::cout << TuningSummary(spec, setup, result, baseline, rates);
     if (result.status == TuningStatus::kAnalyticallyInfeasible) return kExitInfeasible;
     if (result.status != TuningStatus::kOk) return kExitNotFound;

@@ -2,6 +2,7 @@
 // Short number formatting for messages and reports.
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace tsm {
 
@@ -18,6 +19,13 @@ inline std::string FormatDigits(double v, int digits) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
+}
+
+/// "a, b, c": the allowed names in a message.
+inline std::string JoinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
 }  // namespace tsm

@@ -1,5 +1,8 @@
 #include "tsm/common/thread_pool.h"
 
+#include <algorithm>
+#include <thread>
+
 namespace tsm {
 namespace {
 
@@ -8,6 +11,11 @@ namespace {
 thread_local const ThreadPool* current_pool = nullptr;
 
 }  // namespace
+
+int ThreadCount(int requested) {
+  return requested > 0 ? requested
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
 
 ThreadPool::ThreadPool(int threads) {
   for (int t = 1; t < threads; ++t) workers_.emplace_back([this] { WorkerLoop(); });

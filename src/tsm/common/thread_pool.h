@@ -17,6 +17,9 @@
 
 namespace tsm {
 
+/// `requested` threads, or one per core when it is 0 (what `--threads 0` means).
+int ThreadCount(int requested);
+
 class ThreadPool {
  public:
   /// `threads` workers in all, the caller's included (<= 1: the caller alone).

@@ -60,8 +60,14 @@ LawParameter OpenRange(std::string name, std::string unit, double lo, double hi,
 
 /// A reaching law r(s) of eq. (24) as the rest of the tool sees it.
 struct LawDescriptor {
-  std::string name;       ///< as in specs: "continuous_tsm"
-  std::string formula;    ///< r(s), e.g. "k1 s + k2 sig(s)^rho"
+  std::string name;     ///< as in specs: "continuous_tsm"
+  std::string formula;  ///< r(s), e.g. "k1 s + k2 sig(s)^rho"
+  /// r_i(s) as a dependency-free C++ expression of `s`, the parameters
+  /// indexed by joint `i` and sig(x, a), sign(x), sat(x) (as in
+  /// common/signed_power.h), with r()'s exact order of operations:
+  /// "k1[i] * s + k2[i] * sig(s, rho[i])". `tsm-tune export --format cpp`
+  /// writes it into a header; empty: the law has none and cannot be exported.
+  std::string cpp_expression;
   std::string equations;  ///< the paper's equations it implements: "(17)/(24)/(45)"
   std::vector<LawParameter> parameters;
   bool paper_bounds_apply = false;  ///< the analytic bounds of eqs. (33)–(42) hold

@@ -2,10 +2,12 @@
 
 #include <fcntl.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -17,13 +19,16 @@
 #include "tsm/common/thread_pool.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/joint_metrics_json.h"
+#include "tsm/spec/json_node.h"
 #include "tsm/spec/json_vec.h"
+#include "tsm/spec/robustness_spec.h"
 #include "tsm/spec/spec_error.h"
 
 namespace tsm {
 namespace {
 
-constexpr const char* kFormat = "tsm-robust/1";
+// Version 2 gave every record a checksum (version 1 folders are refused).
+constexpr const char* kFormat = "tsm-robust/2";
 
 nlohmann::json SampleJson(const Sample& s) {
   return {{"family", ToString(s.family)},
@@ -52,10 +57,24 @@ nlohmann::json VariantJson(const VariantOutcome& v) {
   return {{"status", ToString(v.status)}, {"joints", joints}, {"envelope", envelope}};
 }
 
+/// A quantized envelope value: an integer within the range QuantizeEnvelope
+/// gives (a cast of a larger JSON number to int is undefined).
+int EnvelopeInt(const nlohmann::json& j) {
+  constexpr std::int64_t kLimit = 3000;  // 100·log10(1e30)
+  const bool ok = j.is_number_unsigned()  ? j.get<std::uint64_t>() <= kLimit
+                  : j.is_number_integer() ? std::abs(j.get<std::int64_t>()) <= kLimit
+                                          : false;
+  if (!ok) throw std::runtime_error("bad envelope: expected integers in [-3000, 3000]");
+  return static_cast<int>(j.get<std::int64_t>());
+}
+
 VariantRecord ParseVariant(const nlohmann::json& j) {
   VariantRecord v;
   v.status = j.at("status").get<std::string>();
   const nlohmann::json& joints = j.at("joints");
+  if (!joints.is_array() || joints.size() > static_cast<size_t>(kMaxDof)) {
+    throw std::runtime_error("bad joints: expected a list of 1 to " + std::to_string(kMaxDof));
+  }
   v.max_lumped_disturbance = Vec::Zero(static_cast<Eigen::Index>(joints.size()));
   for (size_t i = 0; i < joints.size(); ++i) {
     v.joints.push_back(JointMetricsFromJson(joints[i]));
@@ -65,12 +84,72 @@ VariantRecord ParseVariant(const nlohmann::json& j) {
   }
   for (const nlohmann::json& signals : j.at("envelope")) {
     std::array<std::vector<int>, kEnvelopeSignals> e;
-    if (signals.size() != kEnvelopeSignals) throw std::runtime_error("bad envelope");
-    for (int k = 0; k < kEnvelopeSignals; ++k) e[k] = signals[k].get<std::vector<int>>();
+    if (!signals.is_array() || signals.size() != kEnvelopeSignals) {
+      throw std::runtime_error("bad envelope");
+    }
+    for (int k = 0; k < kEnvelopeSignals; ++k) {
+      if (!signals[k].is_array()) throw std::runtime_error("bad envelope");
+      for (const nlohmann::json& x : signals[k]) e[k].push_back(EnvelopeInt(x));
+    }
     v.envelope.push_back(std::move(e));
   }
   if (v.envelope.size() != v.joints.size()) throw std::runtime_error("bad envelope");
   return v;
+}
+
+/// What every record of a checkpoint has as its header says: an index below
+/// the study's samples, its variants, joints and envelope bins (the report
+/// indexes them).
+struct RecordShape {
+  std::uint64_t samples = 0;
+  size_t variants = 0;
+  size_t joints = 0;
+  size_t bins = 0;
+};
+
+/// The shape of the records of `header`; SpecError at line 1 when the
+/// header's configuration does not give one.
+RecordShape ShapeOf(const std::string& path, const nlohmann::json& header) {
+  const JsonNode config = JsonNode(header, path, "line 1: ").At("config");
+  return {
+      static_cast<std::uint64_t>(
+          config.At("robustness").At("samples").Integer(1, static_cast<long long>(kMaxSamples))),
+      config.At("variants").ArraySize(), static_cast<size_t>(config.At("dof").Integer(1, kMaxDof)),
+      static_cast<size_t>(config.At("robustness").At("trace_bins").Integer(1, 10000))};
+}
+
+/// Why record `r` does not fit `shape`, or "" when it does.
+std::string Misfit(const SampleRecord& r, const RecordShape& shape) {
+  const auto count = [](size_t n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  if (r.index >= shape.samples) {
+    return "sample " + std::to_string(r.index) + " is beyond the study's " +
+           std::to_string(shape.samples) + " samples";
+  }
+  if (r.variants.size() != shape.variants) {
+    return "wrong variant count: " + count(r.variants.size(), "variant") + ", the header has " +
+           std::to_string(shape.variants);
+  }
+  for (const VariantRecord& v : r.variants) {
+    if (v.joints.size() != shape.joints) {
+      return "a variant with " + count(v.joints.size(), "joint") + ", the header has " +
+             std::to_string(shape.joints);
+    }
+    for (const auto& signals : v.envelope) {
+      for (const std::vector<int>& bins : signals) {
+        if (bins.size() != shape.bins) {
+          return "an envelope of " + count(bins.size(), "bin") + ", the header's trace_bins is " +
+                 std::to_string(shape.bins);
+        }
+      }
+    }
+  }
+  if (r.sample.at("link_factors").size() != shape.joints) {
+    return "sample.link_factors for another joint count than the header's " +
+           count(shape.joints, "joint");
+  }
+  return "";
 }
 
 std::string ReadAll(const std::string& path) {
@@ -90,13 +169,50 @@ std::vector<std::string> CompleteLines(const std::string& text) {
   return lines;
 }
 
+/// "crc32:" and the 8 hex digits of the CRC-32 (zlib) of the record's JSON text.
+std::string Checksum(const nlohmann::json& record) {
+  const std::string text = record.dump();
+  uLong crc = crc32(0L, Z_NULL, 0);
+  crc = crc32(crc, reinterpret_cast<const Bytef*>(text.data()), static_cast<uInt>(text.size()));
+  char hex[16];
+  std::snprintf(hex, sizeof hex, "%08lx", static_cast<unsigned long>(crc));
+  return std::string("crc32:") + hex;
+}
+
+/// The sample index a line names, if it parses far enough to name one.
+std::optional<std::uint64_t> IndexOf(const std::string& line) {
+  const nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+  if (j.is_object() && j.contains("index") && j["index"].is_number_unsigned())
+    return j["index"].get<std::uint64_t>();
+  return std::nullopt;
+}
+
+/// Line i (0-based) of `path` as a rejected line: "PATH: line 17 (sample 15): WHY".
+RejectedLine Rejected(const std::string& path, const std::vector<std::string>& lines, size_t i,
+                      const std::string& why) {
+  RejectedLine r{path + ": line " + std::to_string(i + 1), IndexOf(lines[i])};
+  if (r.index) r.message += " (sample " + std::to_string(*r.index) + ")";
+  r.message += ": " + why;
+  return r;
+}
+
 nlohmann::json ParseHeader(const std::string& path, const std::vector<std::string>& lines) {
   nlohmann::json header;
   try {
     if (!lines.empty()) header = nlohmann::json::parse(lines.front());
   } catch (const nlohmann::json::exception&) {
   }
-  if (!header.is_object() || header.value("checkpoint", "") != kFormat) {
+  const auto format = [&] {  // "" unless a string ("checkpoint": 1 is no header either)
+    return header.is_object() && header.contains("checkpoint") && header["checkpoint"].is_string()
+               ? header["checkpoint"].get<std::string>()
+               : std::string();
+  };
+  if (format() == "tsm-robust/1") {
+    throw SpecError(path, "line 1",
+                    "a checkpoint of an earlier tsm-tune (tsm-robust/1, records without "
+                    "checksums); run the study into a new folder");
+  }
+  if (format() != kFormat) {
     throw SpecError(path, "line 1",
                     std::string("expected a robustness checkpoint header {\"checkpoint\": \"") +
                         kFormat + "\", ...}; not a checkpoint of this tool");
@@ -104,20 +220,24 @@ nlohmann::json ParseHeader(const std::string& path, const std::vector<std::strin
   return header;
 }
 
-/// The record on line i (0-based) of a checkpoint holding `variants` variants;
-/// SpecError naming the file and line when it is malformed.
-SampleRecord ParseLine(const std::string& path, const std::vector<std::string>& lines, size_t i,
-                       size_t variants) {
+/// The record on line i (0-based) of a checkpoint whose records have
+/// `shape`; empty, with the reason in `why`, when it is malformed, fails its
+/// checksum or does not fit the shape.
+std::optional<SampleRecord> TryParseLine(const std::vector<std::string>& lines, size_t i,
+                                         const RecordShape& shape, std::string& why) {
   try {
     SampleRecord r = ParseSampleRecord(lines[i]);
-    if (r.variants.size() != variants) throw std::runtime_error("wrong variant count");
-    return r;
+    r.source_line = i + 1;
+    why = Misfit(r, shape);
+    if (why.empty()) return r;
   } catch (const std::runtime_error& e) {
-    throw SpecError(path, "line " + std::to_string(i + 1), e.what());
+    why = e.what();
   }
+  return std::nullopt;
 }
 
-/// Where two headers first differ, for the message.
+}  // namespace
+
 std::string FirstDifference(const nlohmann::json& a, const nlohmann::json& b) {
   const nlohmann::json patch = nlohmann::json::diff(a, b);
   if (patch.empty()) return "";
@@ -133,8 +253,6 @@ std::string FirstDifference(const nlohmann::json& a, const nlohmann::json& b) {
   }
   return where + " is " + found + " there but " + wanted + " here";
 }
-
-}  // namespace
 
 namespace {
 
@@ -177,7 +295,7 @@ nlohmann::json SampleRecordJson(const SampleOutcome& outcome) {
 }
 
 std::string SampleRecordLine(const SampleOutcome& outcome) {
-  return SampleRecordJson(outcome).dump();
+  return ChecksummedLine(SampleRecordJson(outcome));
 }
 
 SampleRecord MakeSampleRecord(const SampleOutcome& outcome) {
@@ -200,16 +318,32 @@ SampleRecord MakeSampleRecord(const SampleOutcome& outcome) {
     }
     r.variants.push_back(std::move(vr));
   }
-  r.line = j.dump();
+  r.line = ChecksummedLine(j);
   return r;
+}
+
+std::string ChecksummedLine(nlohmann::json record) {
+  record["checksum"] = Checksum(record);
+  return record.dump();
 }
 
 SampleRecord ParseSampleRecord(const std::string& line) {
   try {
-    const nlohmann::json j = nlohmann::json::parse(line);
+    nlohmann::json j = nlohmann::json::parse(line);
+    const std::string stored = j.at("checksum").get<std::string>();
+    j.erase("checksum");
+    if (Checksum(j) != stored) {
+      throw std::runtime_error("checksum mismatch (" + stored + " stored, " + Checksum(j) +
+                               " of the content): the record was changed after it was written");
+    }
     SampleRecord r;
+    // Unsigned integers only: a cast of 1e30 or of -1 is no index.
+    if (!j.at("index").is_number_unsigned()) throw std::runtime_error("bad index");
     r.index = j.at("index").get<std::uint64_t>();
     r.sample = j.at("sample");
+    // What the report shows of a sample (report/robust_report.cc).
+    r.sample.at("family").get<std::string>();
+    r.sample.at("link_factors").get<std::vector<double>>();
     for (const nlohmann::json& v : j.at("variants")) r.variants.push_back(ParseVariant(v));
     r.line = line;
     return r;
@@ -225,7 +359,10 @@ std::string CheckpointText(const CheckpointContent& content) {
 }
 
 CheckpointContent ReadCheckpoint(const std::string& path, int threads) {
-  const std::string text = ReadAll(path);
+  return ParseCheckpoint(ReadAll(path), path, threads);
+}
+
+CheckpointContent ParseCheckpoint(const std::string& text, const std::string& path, int threads) {
   if (text.empty()) {
     throw SpecError(path, "line 1",
                     "no robustness checkpoint here (missing or empty file): expected a folder "
@@ -234,20 +371,32 @@ CheckpointContent ReadCheckpoint(const std::string& path, int threads) {
   const std::vector<std::string> lines = CompleteLines(text);
   CheckpointContent c;
   c.header = ParseHeader(path, lines);
-  const size_t expected_variants = c.header.at("config").at("variants").size();
+  const RecordShape shape = ShapeOf(path, c.header);
   std::vector<std::uint64_t> line_numbers;
   for (std::uint64_t i = 1; i < lines.size(); ++i) line_numbers.push_back(i);
-  std::vector<SampleRecord> parsed(lines.size());
-  const std::function<SampleRecord(std::uint64_t)> parse = [&](std::uint64_t i) {
-    return ParseLine(path, lines, i, expected_variants);
+  struct Parsed {
+    std::optional<SampleRecord> record;
+    std::string why;
   };
-  const std::function<void(std::uint64_t, SampleRecord &&)> keep =
-      [&](std::uint64_t i, SampleRecord&& r) { parsed[i] = std::move(r); };
+  std::vector<Parsed> parsed(lines.size());
+  const std::function<Parsed(std::uint64_t)> parse = [&](std::uint64_t i) {
+    Parsed p;
+    p.record = TryParseLine(lines, i, shape, p.why);
+    return p;
+  };
+  const std::function<void(std::uint64_t, Parsed &&)> keep = [&](std::uint64_t i, Parsed&& p) {
+    parsed[i] = std::move(p);
+  };
   ThreadPool pool(threads);
   ForEachIndex(pool, line_numbers, parse, keep);
   std::map<std::uint64_t, SampleRecord> by_index;
-  for (size_t i = 1; i < parsed.size(); ++i)
-    by_index.emplace(parsed[i].index, std::move(parsed[i]));
+  for (size_t i = 1; i < parsed.size(); ++i) {
+    if (parsed[i].record) {
+      by_index.emplace(parsed[i].record->index, std::move(*parsed[i].record));
+    } else {
+      c.rejected.push_back(Rejected(path, lines, i, parsed[i].why));
+    }
+  }
   for (auto& [index, r] : by_index) c.records.push_back(std::move(r));
   return c;
 }
@@ -256,7 +405,8 @@ nlohmann::json CheckpointHeader(const nlohmann::json& config, const Shard& shard
   return {{"checkpoint", kFormat}, {"config", config}, {"shard", shard.ToString()}};
 }
 
-CheckpointWriter::CheckpointWriter(const std::string& path, const nlohmann::json& header)
+CheckpointWriter::CheckpointWriter(const std::string& path, const nlohmann::json& header,
+                                   const std::function<bool(std::uint64_t)>& owns)
     : path_(path) {
   const std::string text = ReadAll(path);
   if (!text.empty()) {
@@ -269,14 +419,22 @@ CheckpointWriter::CheckpointWriter(const std::string& path, const nlohmann::json
           "this folder holds another study (" + diff + "); use another output folder or remove it");
     }
     const size_t complete = text.rfind('\n') + 1;
-    const size_t variants = found.at("config").at("variants").size();
+    const RecordShape shape = ShapeOf(path, found);
+    std::string kept = lines.front() + "\n";
     for (size_t i = 1; i < lines.size(); ++i) {
-      SampleRecord r = ParseLine(path, lines, i, variants);
-      if (done_.insert(r.index).second) resumed_.push_back(std::move(r));
+      std::string why;
+      std::optional<SampleRecord> r = TryParseLine(lines, i, shape, why);
+      if (r && !owns(r->index)) r.reset(), why = "not a sample of this study's shard";
+      if (!r) {  // a sample is a pure function of (seed, index): it runs again
+        rejected_.push_back(Rejected(path, lines, i, why));
+        continue;
+      }
+      if (!done_.insert(r->index).second) continue;  // a duplicate: the first is kept
+      kept += lines[i] + "\n";
+      resumed_.push_back(std::move(*r));
     }
-    if (complete < text.size() && truncate(path.c_str(), static_cast<off_t>(complete)) != 0) {
-      throw OutputError("cannot cut the torn last line of " + path + ": " + std::strerror(errno));
-    }
+    // Drop what is not kept (a torn last line, rejected records, duplicates) at once.
+    if (complete < text.size() || kept.size() != complete) WriteFileAtomically(path, kept);
   }
   fd_ = open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw OutputError("cannot write " + path + ": " + std::strerror(errno));

@@ -146,4 +146,37 @@ std::string FormatAnalysisTable(const ProblemSpec& spec, const Analysis& analysi
   return out;
 }
 
+nlohmann::json ToJson(const ProblemSpec& spec, const SpecAnalysis& a) {
+  nlohmann::json out = ToJson(a.analysis);
+  if (!a.sampled_data_estimate.empty()) {
+    out["sampled_data_estimate"] = {{"sample_rate_hz", spec.simulation.sample_rate_hz},
+                                    {"joints", ToJson(a.sampled_data_estimate)},
+                                    {"note", kSampledDataEstimateNote}};
+  }
+  out["simulation_resolution"] = {{"q_error", ToJson(a.resolution.q.Values())},
+                                  {"qdot_error", ToJson(a.resolution.qdot.Values())},
+                                  {"not_verifiable", a.unverifiable}};
+  out["spec"] = spec.name;
+  out["d_bar_region"] = DisturbanceRegionJson(spec);
+  out["model_error_on_reference"] = ToJson(a.model_error_on_reference);
+  out["resolved_spec"] = spec.resolved;
+  return out;
+}
+
+std::string FormatSpecAnalysis(const ProblemSpec& spec, const SpecAnalysis& a) {
+  std::string out = FormatAnalysisTable(spec, a.analysis);
+  for (const std::string& line : a.unverifiable) out += "note: " + line + "\n";
+  for (size_t j = 0; j < a.sampled_data_estimate.size(); ++j) {
+    const SampledDataEstimate& e = a.sampled_data_estimate[j];
+    out += "sampled-data estimate at " + FormatShort(spec.simulation.sample_rate_hz) +
+           " Hz, joint " + std::to_string(j + 1) + ": " +
+           (e.converged ? "|s| <= " + FormatShort(e.delta) + ", |q~| <= " + FormatShort(e.q_bound)
+                        : std::string("none (no fixed point: the rate is too low)")) +
+           "\n";
+  }
+  if (!a.sampled_data_estimate.empty())
+    out += std::string("  (") + kSampledDataEstimateNote + ")\n";
+  return out;
+}
+
 }  // namespace tsm

@@ -7,6 +7,7 @@
 #include "tsm/design/analysis.h"
 #include "tsm/design/sampled_data_estimate.h"
 #include "tsm/spec/problem_spec.h"
+#include "tsm/study/spec_analysis.h"
 
 namespace tsm {
 
@@ -23,5 +24,12 @@ nlohmann::json ToJson(const std::vector<SampledDataEstimate>& estimate);
 extern const char* const kSampledDataEstimateNote;
 /// Human-readable table.
 std::string FormatAnalysisTable(const ProblemSpec& spec, const Analysis& analysis);
+
+/// `analyze --json` (the contract of README): the joints, the sampled-data
+/// estimate when there is one, d̄'s region, the model error on the reference
+/// and the resolved spec.
+nlohmann::json ToJson(const ProblemSpec& spec, const SpecAnalysis& a);
+/// `analyze`'s table, then the sampled-data estimate per joint.
+std::string FormatSpecAnalysis(const ProblemSpec& spec, const SpecAnalysis& a);
 
 }  // namespace tsm

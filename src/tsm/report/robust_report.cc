@@ -237,8 +237,8 @@ std::string RobustReportHtml(const RobustSummary& summary, const std::string& di
 
 RobustSummary WriteRobustReport(const std::string& dir, const CheckpointContent& content,
                                 const Shard& shard) {
-  const StudyConfig config = StudyConfigFromJson(content.header.at("config"));
-  const RobustSummary summary = SummarizeStudy(config, content.records, shard);
+  const RobustSummary summary = SummarizeCheckpoint(content, shard);
+  const StudyConfig& config = summary.config;
   WriteFileAtomically((std::filesystem::path(dir) / "summary.json").string(),
                       ToJson(summary).dump(2) + "\n");
   std::vector<std::string> figures;

@@ -15,6 +15,9 @@
 namespace tsm {
 namespace {
 
+// Instants of the joint-limit check of q_d at most (CheckJointLimits).
+constexpr double kLimitCheckInstants = 20000;
+
 // Every value > 0 (or >= 0 when `allow_zero`).
 Vec PositivePerJoint(const JsonNode& node, int n, bool allow_zero = false) {
   const Vec v = node.PerJoint(n);
@@ -112,7 +115,8 @@ void ResolveRegionRadius(ProblemSpec& spec, nlohmann::json& echo) {
 
 // The joint positions the reference asks for stay within the plant's
 // declared joint limits, at the initial state and on a 1 ms grid of the
-// horizon (plus its end).
+// horizon (plus its end), coarser for horizons over 20 s so that loading
+// stays quick (a horizon of 1e6 s would take 1e9 reference evaluations).
 void CheckJointLimits(const JsonNode& root, const ProblemSpec& spec) {
   const std::vector<JointInfo> joints = spec.plant->joints();
   auto check = [&](const Vec& q, const std::string& where, const std::string& path) {
@@ -130,9 +134,10 @@ void CheckJointLimits(const JsonNode& root, const ProblemSpec& spec) {
   };
   check(spec.q0, "the initial position", "/initial_state/q");
   const double horizon = spec.simulation.horizon;
-  const int steps = static_cast<int>(std::ceil(horizon / 1e-3));
+  const double spacing = std::max(1e-3, horizon / kLimitCheckInstants);
+  const int steps = static_cast<int>(std::ceil(horizon / spacing));
   for (int k = 0; k <= steps; ++k) {
-    const double t = std::min(horizon, k * 1e-3);
+    const double t = std::min(horizon, k * spacing);
     check(spec.reference->Evaluate(t).q, "q_d(t = " + FormatValue(t) + " s)", "/reference");
   }
 }
@@ -169,13 +174,16 @@ nlohmann::json ReadJsonFile(const std::string& path) {
   if (!in) throw SpecError(path, "", "cannot open the file (does it exist and is it readable?)");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  return ParseJsonText(buffer.str(), path);
+}
+
+nlohmann::json ParseJsonText(const std::string& text, const std::string& path) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw SpecError(path, "", "expected a JSON object, found an empty file");
   }
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // also a number beyond double (out_of_range)
     throw SpecError(path, "", std::string("malformed JSON: ") + e.what());
   }
 }

@@ -80,6 +80,8 @@ ProblemSpec LoadProblemSpec(const std::string& path);
 ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file);
 /// Reads a JSON file; throws SpecError for a missing, empty or malformed file.
 nlohmann::json ReadJsonFile(const std::string& path);
+/// The same for the file's content (`path` is used in messages).
+nlohmann::json ParseJsonText(const std::string& text, const std::string& path);
 
 /// The reaching law `law` built from the spec's gains; throws SpecError when
 /// the gains for that law are missing or invalid.

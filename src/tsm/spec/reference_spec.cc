@@ -8,6 +8,8 @@
 namespace tsm {
 namespace {
 
+constexpr size_t kMaxReferenceTerms = 64;
+
 SinusoidTerm ParseTerm(const JsonNode& node, int n, nlohmann::json& echo) {
   SinusoidTerm term{node.At("amplitude").PerJoint(n), node.At("omega").PerJoint(n),
                     node.PerJointOr("phase", n, 0.0)};
@@ -36,6 +38,10 @@ std::shared_ptr<const Reference> ParseReference(const JsonNode& node, int n, nlo
     const JsonNode list = node.At("terms");
     echo["terms"] = nlohmann::json::array();
     std::vector<SinusoidTerm> terms;
+    // Bounded: the spec's checks evaluate q_d on a grid of the horizon.
+    if (list.ArraySize() > kMaxReferenceTerms) {
+      list.Expected("at most " + std::to_string(kMaxReferenceTerms) + " terms");
+    }
     for (size_t k = 0; k < list.ArraySize(); ++k) {
       const JsonNode t = list.Element(k);
       t.RequireKeys({"amplitude", "omega", "phase"});

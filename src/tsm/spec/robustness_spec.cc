@@ -1,7 +1,10 @@
 #include "tsm/spec/robustness_spec.h"
 
+#include <algorithm>
 #include <cmath>
 
+#include "tsm/common/error.h"
+#include "tsm/common/format.h"
 #include "tsm/control/law_registry.h"
 #include "tsm/spec/engine_spec.h"
 #include "tsm/spec/json_node.h"
@@ -162,7 +165,12 @@ void ParseEngines(const std::optional<JsonNode>& node, const ProblemSpec& spec,
     if (node->ArraySize() == 0) node->Expected("a non-empty list of engines (tsm | mujoco)");
     for (size_t i = 0; i < node->ArraySize(); ++i) {
       const JsonNode e = node->Element(i);
-      r.engines.push_back(e.Choice(EngineNames()));
+      const std::string name = e.Choice(EngineNames());
+      // Once each (each "mujoco" compiles the model to check it).
+      if (std::find(r.engines.begin(), r.engines.end(), name) != r.engines.end()) {
+        e.Fail("\"" + name + "\" is listed twice");
+      }
+      r.engines.push_back(name);
       ProblemSpec check = spec;  // an engine the plant cannot take fails here, at its path
       try {
         SelectEngine(check, r.engines.back());
@@ -179,6 +187,9 @@ void ParseLaws(const std::optional<JsonNode>& node, const ProblemSpec& spec, Rob
     for (size_t i = 0; i < node->ArraySize(); ++i) {
       const JsonNode law = node->Element(i);
       const std::string name = law.Choice(LawNames());
+      if (std::find(r.laws.begin(), r.laws.end(), name) != r.laws.end()) {
+        law.Fail("\"" + name + "\" is listed twice");
+      }
       try {
         MakeReachingLaw(spec, name);
       } catch (const SpecError& e) {
@@ -200,9 +211,9 @@ RobustnessSetup MakeRobustnessSetup(const ProblemSpec& spec) {
   RobustnessSetup r;
   SamplingConfig& c = r.sampling;
   if (const auto s = node.Find("samples"))
-    r.samples = static_cast<std::uint64_t>(s->Integer(1, 100000000));
+    r.samples = static_cast<std::uint64_t>(s->Integer(1, static_cast<long long>(kMaxSamples)));
   if (const auto s = node.Find("seed"))
-    r.seed = static_cast<std::uint64_t>(s->Integer(0, 1LL << 53));
+    r.seed = static_cast<std::uint64_t>(s->Integer(0, static_cast<long long>(kMaxSeed)));
   if (const auto p = node.Find("link_scale_percent")) {
     c.link_scale = p->Number() / 100.0;
     if (!(c.link_scale >= 0.0 && c.link_scale < 1.0)) p->Expected("a percentage in [0, 100)");
@@ -240,6 +251,39 @@ RobustnessSetup MakeRobustnessSetup(const ProblemSpec& spec) {
   ParseEngines(node.Find("engines"), spec, r);
   ParseLaws(node.Find("laws"), spec, r);
   return r;
+}
+
+void ApplyOverrides(const RobustnessOverrides& o, RobustnessSetup& setup) {
+  if (o.samples) {
+    if (*o.samples < 1 || *o.samples > kMaxSamples) {
+      throw InvalidArgument("samples", "expected 1 to " + std::to_string(kMaxSamples) +
+                                           " samples, found " + std::to_string(*o.samples));
+    }
+    setup.samples = *o.samples;
+    setup.resolved["samples"] = *o.samples;
+  }
+  if (o.seed) {
+    if (*o.seed > kMaxSeed) {
+      throw InvalidArgument("seed",
+                            "expected a seed in [0, 2^53], found " + std::to_string(*o.seed));
+    }
+    setup.seed = *o.seed;
+    setup.resolved["seed"] = *o.seed;
+  }
+  if (o.engines.empty()) return;
+  const std::vector<std::string>& names = EngineNames();
+  for (size_t i = 0; i < o.engines.size(); ++i) {
+    const std::string& e = o.engines[i];
+    if (std::find(names.begin(), names.end(), e) == names.end()) {
+      throw InvalidArgument("engines",
+                            "expected one of " + JoinNames(names) + ", found \"" + e + "\"");
+    }
+    if (std::find(o.engines.begin(), o.engines.begin() + i, e) != o.engines.begin() + i) {
+      throw InvalidArgument("engines", "\"" + e + "\" is given twice");
+    }
+  }
+  setup.engines = o.engines;
+  setup.resolved["engines"] = o.engines;
 }
 
 }  // namespace tsm

@@ -4,6 +4,7 @@
 // "The robustness section".
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,5 +37,18 @@ struct RobustnessSetup {
 /// Throws SpecError naming the JSON path on bad input. Without a section,
 /// every default.
 RobustnessSetup MakeRobustnessSetup(const ProblemSpec& spec);
+
+/// What a caller may override of the robustness section (`robust --samples
+/// --seed --engine`); empty fields keep the spec's.
+/// Limits of the sample count and the seed (a seed is exact as a JSON double).
+inline constexpr std::uint64_t kMaxSamples = 100000000;
+inline constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 53;
+struct RobustnessOverrides {
+  std::optional<std::uint64_t> samples, seed;
+  std::vector<std::string> engines;
+};
+/// Applies `o` to the setup and its resolved section. Throws InvalidArgument
+/// for a sample count of 0 or an unknown engine.
+void ApplyOverrides(const RobustnessOverrides& o, RobustnessSetup& setup);
 
 }  // namespace tsm

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include "tsm/control/law_registry.h"
 #include "tsm/control/sliding_surface.h"
@@ -321,8 +320,7 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   p.scenarios = ParseScenarios(node.Find("scenarios"), spec, echo["scenarios"]);
   p.final_window = spec.final_window;
   p.hf_cutoff_hz = spec.hf_cutoff_hz;
-  p.pool = std::make_shared<ThreadPool>(
-      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  p.pool = std::make_shared<ThreadPool>(ThreadCount(threads));
   o.box = ParseBox(node.Find("box"), spec, *p.law, echo["box"]);
   o.shared_gains = node.Has("shared_gains") ? node.At("shared_gains").Bool() : true;
   o.seed = static_cast<std::uint64_t>(node.Has("seed") ? node.At("seed").Integer(0, 1LL << 53) : 0);
@@ -387,6 +385,11 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   echo["time_budget_s"] = o.time_budget_s;
   echo["search_dt"] = search_dt;
   return t;
+}
+
+void SetSeed(std::uint64_t seed, TuningSetup& setup) {
+  setup.options.seed = seed;
+  setup.resolved["seed"] = seed;
 }
 
 }  // namespace tsm

@@ -26,6 +26,9 @@ struct TuningSetup {
 /// naming the JSON path on bad input.
 TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads);
 
+/// Replaces tuning.seed (`--seed`), in the options and the resolved section.
+void SetSeed(std::uint64_t seed, TuningSetup& setup);
+
 /// The spec's own controller gains as a Gains (for comparison and as the
 /// global search's start point); empty when the spec lacks a parameter of
 /// its law.

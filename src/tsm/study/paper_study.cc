@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tsm/sim/metrics.h"
 #include "tsm/spec/design_spec.h"
 
 namespace tsm {
@@ -64,12 +65,32 @@ std::optional<size_t> BestGamma(const std::vector<GammaRun>& runs) {
   return best;
 }
 
+// Joint 1's |s| against every band of kDecayBands at once: one run serves them all.
+class DecayBands final : public Observer {
+ public:
+  DecayBands() {
+    for (size_t b = 0; b < kDecayBands.size(); ++b) holds_[b] = BandHold(kDecayBands[b]);
+  }
+  void Observe(const StepRecord& r) override {
+    for (BandHold& h : holds_) h.Observe(r.t, r.s(0));
+  }
+  const std::array<BandHold, kDecayBands.size()>& holds() const { return holds_; }
+
+ private:
+  std::array<BandHold, kDecayBands.size()> holds_;
+};
+
 // Joint 1's |s| reach time for each band, at a step fine enough to show the
-// integrator's floor well below the bands.
-std::optional<double> DecayReach(const ProblemSpec& spec, double band) {
-  ProblemSpec s = spec;
-  s.s_band = Vec::Constant(s.dof, band);
-  return Run(s, FixedStep(s, 1e-5), false).joints[0].reach_time_s;
+// integrator's floor well below the bands (as the metrics' reach time: only
+// of a run that completed).
+std::array<std::optional<double>, kDecayBands.size()> DecayReach(const ProblemSpec& spec) {
+  DecayBands bands;
+  const SimulationResult r =
+      Simulate(MakeClosedLoop(spec, spec.controller.law), FixedStep(spec, 1e-5), {&bands});
+  std::array<std::optional<double>, kDecayBands.size()> reach;
+  if (!r.ok()) return reach;
+  for (size_t b = 0; b < reach.size(); ++b) reach[b] = bands.holds()[b].settle_time();
+  return reach;
 }
 
 LawRuns RunLaw(int key, const ProblemSpec& spec) {
@@ -80,9 +101,7 @@ LawRuns RunLaw(int key, const ProblemSpec& spec) {
   runs.rk4_1e4 = Run(spec, FixedStep(spec, 1e-4), false);
   runs.rk4_5e5 = Run(spec, FixedStep(spec, 5e-5), false);
   runs.sampled_1khz = Run(spec, Sampled1kHz(spec), true);
-  for (size_t b = 0; b < kDecayBands.size(); ++b) {
-    runs.decay_reach[b] = DecayReach(spec, kDecayBands[b]);
-  }
+  runs.decay_reach = DecayReach(spec);
   return runs;
 }
 

@@ -11,12 +11,21 @@ std::string CheckpointPath(const std::string& dir) {
   return (std::filesystem::path(dir) / "samples.jsonl").string();
 }
 
+SampleRecord ComputeSampleRecord(const RobustStudy& study, std::uint64_t index) {
+  return MakeSampleRecord(RunSample(study.variants, study.setup.sampling, study.declared_bound,
+                                    study.setup.seed, index, study.setup.trace_bins));
+}
+
 StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
                               const StudyRunOptions& options) {
   const nlohmann::json header = CheckpointHeader(ToJson(study.config), options.shard);
-  CheckpointWriter writer(CheckpointPath(dir), header);
+  const auto owns = [&](std::uint64_t i) {
+    return i < study.setup.samples && options.shard.Owns(i);
+  };
+  CheckpointWriter writer(CheckpointPath(dir), header, owns);
   std::vector<std::uint64_t> todo;
   StudyRunResult result;
+  result.rejected = writer.rejected();
   for (std::uint64_t i = 0; i < study.setup.samples; ++i) {
     if (!options.shard.Owns(i)) continue;
     if (writer.done().count(i)) {
@@ -30,8 +39,7 @@ StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
   // Each record holds what its checkpoint line reads back as, so the report
   // of this run equals that of a resumed one.
   const std::function<SampleRecord(std::uint64_t)> work = [&](std::uint64_t index) {
-    return MakeSampleRecord(RunSample(study.variants, study.setup.sampling, study.declared_bound,
-                                      study.setup.seed, index, study.setup.trace_bins));
+    return ComputeSampleRecord(study, index);
   };
   CheckpointContent& content = result.content;
   content.records = std::move(writer.resumed());

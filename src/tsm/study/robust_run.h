@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "tsm/io/robust_checkpoint.h"
 #include "tsm/study/robust_study.h"
@@ -28,12 +29,18 @@ struct StudyRunOptions {
 struct StudyRunResult {
   std::uint64_t resumed = 0;  ///< samples already in the checkpoint
   std::uint64_t ran = 0;      ///< samples run now
+  /// Checkpoint lines dropped and run again (CheckpointWriter::rejected).
+  std::vector<RejectedLine> rejected;
   bool complete = false;      ///< every sample of the shard is in the checkpoint
   CheckpointContent content;  ///< when complete: the header and every record, by index
 };
 
 /// The checkpoint file of an output folder.
 std::string CheckpointPath(const std::string& dir);
+
+/// Sample `index` of `study` run now, as its checkpoint line reads back (a
+/// pure function of the study's seed and the index).
+SampleRecord ComputeSampleRecord(const RobustStudy& study, std::uint64_t index);
 
 /// Runs (or resumes) `study` in `dir` (which must exist). Throws SpecError
 /// when the folder holds another study, OutputError when it cannot write.

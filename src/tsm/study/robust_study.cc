@@ -1,5 +1,7 @@
 #include "tsm/study/robust_study.h"
 
+#include <filesystem>
+
 #include "tsm/control/law_registry.h"
 #include "tsm/reference/tabulated_reference.h"
 #include "tsm/sim/simulator.h"
@@ -82,6 +84,33 @@ nlohmann::json ControllerJson(const ProblemSpec& spec) {
 }
 
 }  // namespace
+
+std::string GainsLabel(const std::string& path) {
+  std::string stem = std::filesystem::path(path).stem().string();
+  const std::string suffix = ".gains";
+  if (stem.size() > suffix.size() &&
+      stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    stem.resize(stem.size() - suffix.size());
+  }
+  return stem;
+}
+
+std::vector<ControllerChoice> ControllerChoices(const ProblemSpec& spec,
+                                                const std::optional<GainsDocument>& gains,
+                                                const std::vector<GainsDocument>& compare) {
+  std::vector<ControllerChoice> out;
+  out.push_back({gains ? GainsLabel(gains->source) : "spec", spec});
+  if (gains) ApplyGains(*gains, out.back().spec);
+  for (const GainsDocument& doc : compare) {
+    out.push_back({GainsLabel(doc.source), spec});
+    ApplyGains(doc, out.back().spec);
+    for (size_t i = 0; i + 1 < out.size(); ++i) {
+      if (out[i].label == out.back().label)
+        out.back().label += " (" + std::to_string(out.size()) + ")";
+    }
+  }
+  return out;
+}
 
 RobustStudy MakeRobustStudy(const std::vector<ControllerChoice>& controllers,
                             const RobustnessSetup& setup) {

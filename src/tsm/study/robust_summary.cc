@@ -196,4 +196,8 @@ RobustSummary SummarizeStudy(const StudyConfig& config, const std::vector<Sample
   return out;
 }
 
+RobustSummary SummarizeCheckpoint(const CheckpointContent& content, const Shard& shard) {
+  return SummarizeStudy(StudyConfigFromJson(content.header.at("config")), content.records, shard);
+}
+
 }  // namespace tsm

@@ -97,5 +97,7 @@ struct RobustSummary {
 /// The summary of `records` (sorted by index) of a study.
 RobustSummary SummarizeStudy(const StudyConfig& config, const std::vector<SampleRecord>& records,
                              const Shard& shard);
+/// The summary of a checkpoint's records under its header's configuration.
+RobustSummary SummarizeCheckpoint(const CheckpointContent& content, const Shard& shard);
 
 }  // namespace tsm

@@ -1,18 +1,15 @@
 #include "tsm/study/study_config.h"
 
+#include "tsm/spec/json_node.h"
 #include "tsm/spec/json_vec.h"
+#include "tsm/spec/robustness_spec.h"
 
 namespace tsm {
 namespace {
 
-std::optional<double> OptionalNumber(const nlohmann::json& j) {
-  if (j.is_null()) return std::nullopt;
-  return j.get<double>();
-}
-
-Vec VecOf(const nlohmann::json& j) {
-  const std::vector<double> v = j.get<std::vector<double>>();
-  return Eigen::Map<const Vec>(v.data(), static_cast<Eigen::Index>(v.size()));
+std::optional<double> OptionalNumber(const JsonNode& j) {
+  if (j.value().is_null()) return std::nullopt;
+  return j.Number();
 }
 
 nlohmann::json SpecsJson(const AccuracySpecs& s) {
@@ -23,15 +20,15 @@ nlohmann::json SpecsJson(const AccuracySpecs& s) {
           {"chattering_budget", ToJson(s.chattering_budget)}};
 }
 
-AccuracySpecs AccuracySpecsFromJson(const nlohmann::json& s) {
+AccuracySpecs AccuracySpecsFromJson(const JsonNode& s, int n) {
   AccuracySpecs specs;
-  specs.q_error = VecOf(s.at("q_error"));
-  specs.qdot_error = VecOf(s.at("qdot_error"));
-  specs.settle_deadline = OptionalNumber(s.at("settle_deadline"));
-  if (!s.at("peak_torque_limit").is_null()) {
-    specs.peak_torque_limit = VecOf(s.at("peak_torque_limit"));
+  specs.q_error = s.At("q_error").PerJoint(n);
+  specs.qdot_error = s.At("qdot_error").PerJoint(n);
+  specs.settle_deadline = OptionalNumber(s.At("settle_deadline"));
+  if (!s.At("peak_torque_limit").value().is_null()) {
+    specs.peak_torque_limit = s.At("peak_torque_limit").PerJoint(n);
   }
-  specs.chattering_budget = OptionalNumber(s.at("chattering_budget"));
+  specs.chattering_budget = OptionalNumber(s.At("chattering_budget"));
   return specs;
 }
 
@@ -44,9 +41,14 @@ nlohmann::json BoundsJson(const std::optional<VariantBounds>& b) {
           {"settling_estimate", b->settling_estimate}};
 }
 
-std::optional<VariantBounds> BoundsFromJson(const nlohmann::json& j) {
-  if (j.is_null()) return std::nullopt;
-  auto get = [&](const char* key) { return j.at(key).get<std::vector<double>>(); };
+std::optional<VariantBounds> BoundsFromJson(const JsonNode& j, int n) {
+  if (j.value().is_null()) return std::nullopt;
+  auto get = [&](const char* key) {
+    const JsonNode node = j.At(key);
+    const std::vector<double> v = node.Numbers();
+    if (v.size() != static_cast<size_t>(n)) node.Expected(std::to_string(n) + " numbers");
+    return v;
+  };
   return VariantBounds{get("d_bar"), get("delta"), get("q_error_bound"), get("qdot_error_bound"),
                        get("settling_estimate")};
 }
@@ -78,27 +80,37 @@ nlohmann::json ToJson(const StudyConfig& c) {
           {"variants", variants}};
 }
 
-StudyConfig StudyConfigFromJson(const nlohmann::json& j) {
+StudyConfig StudyConfigFromJson(const nlohmann::json& json, const std::string& file,
+                                const std::string& path) {
+  const JsonNode j(json, file, path);
   StudyConfig c;
-  c.format = j.at("format").get<std::string>();
-  c.version = j.at("version").get<std::string>();
-  c.spec = j.at("spec").get<std::string>();
-  c.problem = j.at("problem");
-  c.dof = j.at("dof").get<int>();
-  c.horizon = j.at("horizon").get<double>();
-  c.final_window = j.at("final_window").get<double>();
-  c.robustness = j.at("robustness");
-  c.samples = c.robustness.at("samples").get<std::uint64_t>();
-  c.seed = c.robustness.at("seed").get<std::uint64_t>();
-  c.trace_bins = c.robustness.at("trace_bins").get<int>();
-  c.worst = c.robustness.at("worst").get<int>();
-  c.specs = AccuracySpecsFromJson(j.at("specs"));
-  c.disturbance_level = j.at("disturbance").at("level").get<std::string>();
-  c.declared_bound = VecOf(j.at("disturbance").at("declared_bound"));
-  for (const nlohmann::json& v : j.at("variants")) {
-    c.variants.push_back({v.at("label").get<std::string>(), v.at("controller").get<std::string>(),
-                          v.at("law").get<std::string>(), v.at("implementation").get<std::string>(),
-                          v.at("gains"), VecOf(v.at("s_band")), BoundsFromJson(v.at("analytic"))});
+  c.format = j.At("format").String();
+  c.version = j.At("version").String();
+  c.spec = j.At("spec").String();
+  c.problem = j.At("problem").value();
+  c.dof = static_cast<int>(j.At("dof").Integer(1, kMaxDof));
+  const int n = c.dof;
+  c.horizon = j.At("horizon").Number();
+  if (!(c.horizon > 0.0)) j.At("horizon").Expected("a horizon > 0 s");
+  c.final_window = j.At("final_window").Number();
+  if (!(c.final_window > 0.0 && c.final_window <= c.horizon)) {
+    j.At("final_window").Expected("a window in (0, horizon] s");
+  }
+  const JsonNode robustness = j.At("robustness");
+  c.robustness = robustness.value();
+  c.samples = static_cast<std::uint64_t>(robustness.At("samples").Integer(1, kMaxSamples));
+  c.seed = static_cast<std::uint64_t>(robustness.At("seed").Integer(0, kMaxSeed));
+  c.trace_bins = static_cast<int>(robustness.At("trace_bins").Integer(1, 10000));
+  c.worst = static_cast<int>(robustness.At("worst").Integer(0, 10000));
+  c.specs = AccuracySpecsFromJson(j.At("specs"), n);
+  c.disturbance_level = j.At("disturbance").At("level").String();
+  c.declared_bound = j.At("disturbance").At("declared_bound").PerJoint(n);
+  const JsonNode variants = j.At("variants");
+  for (size_t i = 0; i < variants.ArraySize(); ++i) {
+    const JsonNode v = variants.Element(i);
+    c.variants.push_back({v.At("label").String(), v.At("controller").String(), v.At("law").String(),
+                          v.At("implementation").String(), v.At("gains").value(),
+                          v.At("s_band").PerJoint(n), BoundsFromJson(v.At("analytic"), n)});
   }
   return c;
 }

@@ -51,7 +51,10 @@ struct StudyConfig {
 };
 
 nlohmann::json ToJson(const StudyConfig& config);
-/// Throws nlohmann::json::exception when a field is missing or mistyped.
-StudyConfig StudyConfigFromJson(const nlohmann::json& j);
+/// The configuration `j` (a checkpoint header's "config"). Throws SpecError
+/// naming `file` and the JSON path below `path` when a field is missing,
+/// mistyped, out of range or for another joint count than "dof".
+StudyConfig StudyConfigFromJson(const nlohmann::json& j, const std::string& file = "config",
+                                const std::string& path = "");
 
 }  // namespace tsm

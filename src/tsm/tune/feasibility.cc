@@ -7,6 +7,7 @@
 #include "tsm/common/format.h"
 #include "tsm/design/inverse_design.h"
 #include "tsm/design/robustness_bounds.h"
+#include "tsm/sim/simulation_resolution.h"
 
 namespace tsm {
 namespace {
@@ -81,11 +82,45 @@ FeasibilityReport CheckAnalyticFeasibility(const TuningProblem& p, const SearchB
   return r;
 }
 
-FeasibilityReport FeasibleBox(const TuningProblem& problem, const SearchBox& box) {
-  if (problem.HasAnalyticBounds()) return CheckAnalyticFeasibility(problem, box);
+std::vector<std::string> UnresolvableSpecs(const TuningProblem& p,
+                                           const SimulationOptions& options) {
+  std::vector<std::string> out;
+  if (p.scenarios.empty()) return out;
+  SimulationResolution res;
+  for (size_t i = 0; i < p.scenarios.size(); ++i) {
+    const Scenario& s = p.scenarios[i];
+    const SimulationResolution r = ResolutionOf(*p.reference, s.q0, s.qdot0, options);
+    res = i == 0 ? r : Coarser(res, r);
+  }
+  auto check = [&](const char* name, const Vec& spec, const SignalResolution& r, const char* unit) {
+    for (int j = 0; j < p.dof(); ++j) {
+      if (spec(j) >= r.At(j)) continue;
+      out.push_back("joint " + std::to_string(j + 1) + ": specs." + name + "[" + std::to_string(j) +
+                    "] = " + Fmt(spec(j)) + " " + unit +
+                    " is below what the simulation can resolve, " + r.Explain(j, unit));
+    }
+  };
+  check("q_error", p.specs.q_error, res.q, "rad");
+  check("qdot_error", p.specs.qdot_error, res.qdot, "rad/s");
+  return out;
+}
+
+FeasibilityReport FeasibleBox(const TuningProblem& problem, const SearchBox& box,
+                              const SimulationOptions& verify) {
   FeasibilityReport r;
-  r.feasible = true;
   r.box = box;
+  r.failures = UnresolvableSpecs(problem, verify);
+  if (!r.failures.empty()) {
+    r.reason = "the accuracy specs are tighter than the simulation can resolve";
+    return r;
+  }
+  if (problem.HasAnalyticBounds()) {
+    r = CheckAnalyticFeasibility(problem, box);
+    if (!r.feasible)
+      r.reason = "no point of the search box can meet the accuracy specs analytically";
+    return r;
+  }
+  r.feasible = true;
   return r;
 }
 

@@ -14,7 +14,14 @@ struct FeasibilityReport {
   SearchBox box;                      ///< the shrunk box (== input when nothing shrank)
   std::vector<std::string> shrunk;    ///< one line per shrunk interval, with the reason
   std::vector<std::string> failures;  ///< one line per failing bound (when infeasible)
+  std::string reason;                 ///< when infeasible: what kind of failure
 };
+
+/// The accuracy specs of `problem` below what a simulation under `options`
+/// can resolve on its scenarios (sim/simulation_resolution.h): one line
+/// each, naming the spec, its value and the resolution; empty when none.
+std::vector<std::string> UnresolvableSpecs(const TuningProblem& problem,
+                                           const SimulationOptions& options);
 
 /// For a law whose descriptor has paper_bounds_apply (its box holds k1, k2,
 /// rho, beta, gamma). Uses the most favourable corner of the box for each bound: largest k1,
@@ -22,8 +29,11 @@ struct FeasibilityReport {
 /// there fails everywhere in the box.
 FeasibilityReport CheckAnalyticFeasibility(const TuningProblem& problem, const SearchBox& box);
 
-/// CheckAnalyticFeasibility for a law the paper's bounds cover; for any
-/// other law (tuned by simulation only) `box` as it is, feasible.
-FeasibilityReport FeasibleBox(const TuningProblem& problem, const SearchBox& box);
+/// Infeasible when UnresolvableSpecs(problem, verify) finds any (the finest
+/// verification's options); else CheckAnalyticFeasibility for a law the
+/// paper's bounds cover, and for any other law (tuned by simulation only)
+/// `box` as it is, feasible.
+FeasibilityReport FeasibleBox(const TuningProblem& problem, const SearchBox& box,
+                              const SimulationOptions& verify);
 
 }  // namespace tsm

@@ -132,8 +132,8 @@ std::string ToString(ParetoStatus s) {
 }
 
 std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains& gains,
-                                      const Evaluation& e,
-                                      const ParetoTuningOptions& pareto, double horizon) {
+                                      const Evaluation& e, const ParetoTuningOptions& pareto,
+                                      double horizon) {
   std::vector<JointMetrics> all;
   for (const ScenarioOutcome& s : e.scenarios)
     all.insert(all.end(), s.joints.begin(), s.joints.end());
@@ -144,7 +144,8 @@ std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains&
       continue;
     }
     if (m == ObjectiveMetric::kMinSampleRate) {
-      if (!pareto.min_sample_rate) throw std::logic_error("min_sample_rate needs its RateObjective");
+      if (!pareto.min_sample_rate)
+        throw std::logic_error("min_sample_rate needs its RateObjective");
       out.push_back(pareto.min_sample_rate(problem, gains));
       continue;
     }
@@ -161,10 +162,10 @@ std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains&
 ParetoTuningResult TunePareto(const TuningProblem& problem, const TuningOptions& o,
                               const ParetoTuningOptions& pareto) {
   ParetoTuningResult r;
-  r.feasibility = FeasibleBox(problem, o.box);
+  r.feasibility = FeasibleBox(problem, o.box, o.verify_fine);
   if (!r.feasibility.feasible) {
     r.status = ParetoStatus::kAnalyticallyInfeasible;
-    r.message = "no point of the search box can meet the accuracy specs analytically";
+    r.message = r.feasibility.reason;
     return r;
   }
   const Parameterization param = MakeParameterization(problem, o, r.feasibility.box);

@@ -278,10 +278,10 @@ std::string ToString(TuningStatus status) {
 
 TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
   TuningResult r;
-  r.feasibility = FeasibleBox(problem, o.box);
+  r.feasibility = FeasibleBox(problem, o.box, o.verify_fine);
   if (!r.feasibility.feasible) {
     r.status = TuningStatus::kAnalyticallyInfeasible;
-    r.message = "no point of the search box can meet the accuracy specs analytically";
+    r.message = r.feasibility.reason;
     return r;
   }
   const Parameterization param = MakeParameterization(problem, o, r.feasibility.box);

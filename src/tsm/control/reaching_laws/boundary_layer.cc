@@ -11,6 +11,7 @@ const LawDescriptor& BoundaryLayerReaching::Descriptor() {
   static const LawDescriptor d{
       "boundary_layer_tsm",
       "k sat(s/epsilon)",
+      /*cpp_expression=*/"k[i] * sat(s / epsilon[i])",  // r() below
       "(44)",
       {PositiveGain("k", "rad/s²", {1.0, 100.0}), PositiveGain("epsilon", "rad", {1e-3, 1.0})},
       /*paper_bounds_apply=*/false,

@@ -11,6 +11,7 @@ const LawDescriptor& ContinuousReaching::Descriptor() {
   static const LawDescriptor d{
       "continuous_tsm",
       "k1 s + k2 sig(s)^rho",
+      /*cpp_expression=*/"k1[i] * s + k2[i] * sig(s, rho[i])",  // r() below
       "(17)/(24)/(45)",
       {PositiveGain("k1", "1/s²", {1.05, 60.0}, "eta1"),             // η1 < k1, eq. (29)
        PositiveGain("k2", "rad^(1-rho)/s²", {1.05, 200.0}, "eta2"),  // η2 < k2, eq. (30)

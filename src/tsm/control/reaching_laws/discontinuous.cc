@@ -11,6 +11,7 @@ const LawDescriptor& DiscontinuousReaching::Descriptor() {
   static const LawDescriptor d{
       "discontinuous_tsm",
       "k sign(s)",
+      /*cpp_expression=*/"k[i] * sign(s)",  // r() below
       "(16)/(43)",
       {PositiveGain("k", "rad/s²", {1.0, 100.0})},
       /*paper_bounds_apply=*/false,

@@ -11,6 +11,7 @@ const LawDescriptor& DoublePowerReaching::Descriptor() {
   static const LawDescriptor d{
       "double_power_tsm",
       "k1 sig(s)^alpha + k2 sig(s)^rho",
+      /*cpp_expression=*/"k1[i] * sig(s, alpha[i]) + k2[i] * sig(s, rho[i])",  // r() below
       "(24) with r(s) of Gao & Hung (1993) plus a fast power",
       {PositiveGain("k1", "rad^(1-alpha)/s²", {1.05, 60.0}),
        OpenRange("alpha", "1", 1.0, kInfinity, {1.1, 3.0}),

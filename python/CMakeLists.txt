@@ -1,0 +1,41 @@
+# The Python module tsm_tune (README, "Python API"): importable from the
+# build tree with PYTHONPATH=build/python, installed with cmake --install.
+# Target tsm_python (tsm_tune is the tuner library); the module file is tsm_tune.
+pybind11_add_module(tsm_python MODULE NO_EXTRAS  # no LTO: it only slows the link
+  src/module.cc
+  src/errors.cc
+  src/json_object.cc
+  src/interruptible.cc
+  src/spec_bindings.cc
+  src/analyze_bindings.cc
+  src/simulate_bindings.cc
+  src/tune_bindings.cc
+  src/robust_bindings.cc
+)
+target_link_libraries(tsm_python PRIVATE tsm::app)
+if(TSM_PCH)  # pybind11 and JSON are most of each binding's compile time
+  target_precompile_headers(tsm_python PRIVATE <pybind11/pybind11.h> <pybind11/numpy.h>
+                            <pybind11/stl.h> <nlohmann/json.hpp> <Eigen/Dense>)
+endif()
+set_target_properties(tsm_python PROPERTIES OUTPUT_NAME tsm_tune
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+
+set(TSM_PYTHON_INSTALL_DIR
+    "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where cmake --install puts the module (relative to the prefix)")
+install(TARGETS tsm_python LIBRARY DESTINATION ${TSM_PYTHON_INSTALL_DIR})
+
+if(BUILD_TESTING)
+  set(env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "TSM_TUNE_CLI=$<TARGET_FILE:tsm-tune>"
+          "TSM_BUILD_DIR=${CMAKE_BINARY_DIR}"
+          "MPLBACKEND=Agg")
+  add_test(NAME python_api
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  add_test(NAME python_example_fig4
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/fig4.py
+                   -o ${CMAKE_BINARY_DIR}/python/fig4.png)
+  set_tests_properties(python_api python_example_fig4 PROPERTIES
+                       ENVIRONMENT "${env}" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_api PROPERTIES COST 28)  # seconds: started first (tests/CMakeLists.txt)
+endif()

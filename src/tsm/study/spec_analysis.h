@@ -1,0 +1,31 @@
+#pragma once
+// The analytic design of a problem spec as `analyze` reports it: the bounds
+// of eqs. (29)–(42) with the warnings a control engineer needs next to them,
+// the model error on the reference (eq. 22 at q = q_d) and, for a sampled
+// implementation, the sampled-data estimate.
+#include <string>
+#include <vector>
+
+#include "tsm/design/analysis.h"
+#include "tsm/design/sampled_data_estimate.h"
+#include "tsm/sim/simulation_resolution.h"
+#include "tsm/spec/problem_spec.h"
+
+namespace tsm {
+
+struct SpecAnalysis {
+  Analysis analysis;             ///< with the law and model-error warnings added
+  Vec model_error_on_reference;  ///< |F| per joint [N·m]
+  /// Per joint, at the spec's sample rate; empty for a continuous implementation.
+  std::vector<SampledDataEstimate> sampled_data_estimate;
+  /// What a simulation of the spec can resolve (sim/simulation_resolution.h).
+  SimulationResolution resolution;
+  /// One line per bound of eqs. (33), (41), (42) below that resolution: "not
+  /// verifiable by simulation".
+  std::vector<std::string> unverifiable;
+};
+
+/// Throws SpecError (bad input) as Analyze does.
+SpecAnalysis AnalyzeSpec(const ProblemSpec& spec);
+
+}  // namespace tsm

@@ -1,0 +1,39 @@
+#pragma once
+// The single-objective tuning of a problem spec, as `tsm-tune SPEC.json`
+// runs it: the search (tune/tuner.h), the spec's own controller evaluated
+// the same way, and the sample-rate sweeps of both for the gains file.
+#include <atomic>
+#include <functional>
+#include <optional>
+
+#include "tsm/spec/problem_spec.h"
+#include "tsm/spec/tuning_spec.h"
+#include "tsm/study/gains_file.h"
+
+namespace tsm {
+
+struct SpecTuningOptions {
+  /// When it becomes true the search (or the rate sweep) stops; the result
+  /// is then interrupted.
+  const std::atomic<bool>* stop = nullptr;
+  std::function<void(int, int)> progress;       ///< (candidates done, budget)
+  std::function<void(int, int)> rate_progress;  ///< (rates done, to run)
+};
+
+struct SpecTuning {
+  TuningResult result;
+  std::optional<Evaluation> baseline;  ///< the spec's own gains, when it has them
+  GainsRates rates;                    ///< on success
+  bool interrupted = false;            ///< in the search or the rate sweep
+};
+
+/// The sample-rate sweeps of the tuned gains and the spec's own (README,
+/// "tsm-tune rates").
+GainsRates SweepGainsRates(const ProblemSpec& spec, const TuningSetup& setup, const Gains& tuned,
+                           const std::atomic<bool>* stop,
+                           const std::function<void(int, int)>& progress);
+
+/// Tunes `spec` with `setup` (single-objective: setup.pareto empty).
+SpecTuning TuneSpec(const ProblemSpec& spec, TuningSetup setup, const SpecTuningOptions& options);
+
+}  // namespace tsm
