@@ -12,26 +12,29 @@ option(TSM_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(TSM_WERROR "Treat warnings as errors" OFF)
 option(BUILD_TESTING "Build the tests" ON)
 option(TSM_BENCHMARKS "Build the benchmarks" ON)
+# Unity builds: each library's sources compiled in batches of 8 (the headers
+# they share parsed once per batch, not once per file). Names in anonymous
+# namespaces must then be unique within a library.
+option(TSM_UNITY_BUILD "Compile each library's sources in batches (unity build)" ON)
 option(TSM_PCH "Precompile the heavy third-party headers (JSON, Eigen, CLI11, GoogleTest)" ON)
 # libFuzzer harnesses of the input readers (tests/fuzz/, README "Fuzzing"):
-# clang only; everything is built with ASan + UBSan and coverage
-# instrumentation, so that one build also runs the normal tests sanitized.
+# clang only; everything is built with ASan + UBSan, and the readers also
+# with coverage instrumentation, so that one build also runs the normal tests
+# sanitized.
 option(TSM_FUZZ "Build the libFuzzer harnesses (clang; implies the sanitizers' flags)" OFF)
 
-# The Python module (python/): on when pybind11 is found, off in the
-# sanitizer build, whose runtime an uninstrumented interpreter cannot load.
-if(NOT TSM_SANITIZERS AND NOT TSM_FUZZ)
-  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-    # Debian's python3-numpy, -pytest and -matplotlib belong to the system
-    # interpreter, which may not be the first python3 on PATH.
-    set(Python_EXECUTABLE /usr/bin/python3)
-  endif()
-  set(PYBIND11_FINDPYTHON ON)
-  find_package(pybind11 2.10 CONFIG QUIET)
+# The Python module (python/): on when pybind11 is found. In a sanitizer
+# build its tests preload the sanitizer runtime into the uninstrumented
+# interpreter (python/CMakeLists.txt).
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  # Debian's python3-numpy, -pytest and -matplotlib belong to the system
+  # interpreter, which may not be the first python3 on PATH.
+  set(Python_EXECUTABLE /usr/bin/python3)
 endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.10 CONFIG QUIET)
 include(CMakeDependentOption)
-cmake_dependent_option(TSM_PYTHON "Build the Python module tsm_tune (pybind11)" ON
-                       "pybind11_FOUND;NOT TSM_SANITIZERS;NOT TSM_FUZZ" OFF)
+cmake_dependent_option(TSM_PYTHON "Build the Python module tsm_tune (pybind11)" ON "pybind11_FOUND" OFF)
 if(TSM_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)  # the static libraries go into the module
 endif()
@@ -54,11 +57,27 @@ if(TSM_SANITIZERS OR TSM_FUZZ)
   # aligned on x86-64 glibc and ASan alike).
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
-if(TSM_FUZZ)
-  # Coverage feedback in every library; only the harnesses link libFuzzer
-  # (tests/fuzz/CMakeLists.txt), the other executables keep their main().
-  add_compile_options(-fsanitize=fuzzer-no-link)
-endif()
+# tsm_sanitized_at_O2(TARGET...): the simulation's and the tuner's inner
+# loops (small fixed-size Eigen expressions) stay optimised in a sanitizer
+# build; at -O1 they run several times slower, and the tests with them.
+function(tsm_sanitized_at_O2)
+  if(TSM_SANITIZERS OR TSM_FUZZ)
+    foreach(target IN LISTS ARGN)
+      target_compile_options(${target} PRIVATE -O2)
+    endforeach()
+  endif()
+endfunction()
+# tsm_fuzz_coverage(TARGET...): libFuzzer's coverage feedback (a counter on
+# every edge, a hook on every comparison) in the readers the harnesses drive;
+# elsewhere it would only slow the sanitized tests. Only the harnesses link
+# libFuzzer (tests/fuzz/CMakeLists.txt); the other executables keep main().
+function(tsm_fuzz_coverage)
+  if(TSM_FUZZ)
+    foreach(target IN LISTS ARGN)
+      target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+    endforeach()
+  endif()
+endfunction()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -13,6 +13,7 @@ pybind11_add_module(tsm_python MODULE NO_EXTRAS  # no LTO: it only slows the lin
   src/robust_bindings.cc
 )
 target_link_libraries(tsm_python PRIVATE tsm::app)
+set_target_properties(tsm_python PROPERTIES UNITY_BUILD ${TSM_UNITY_BUILD})
 if(TSM_PCH)  # pybind11 and JSON are most of each binding's compile time
   target_precompile_headers(tsm_python PRIVATE <pybind11/pybind11.h> <pybind11/numpy.h>
                             <pybind11/stl.h> <nlohmann/json.hpp> <Eigen/Dense>)
@@ -29,6 +30,18 @@ if(BUILD_TESTING)
   set(env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "TSM_TUNE_CLI=$<TARGET_FILE:tsm-tune>"
           "TSM_BUILD_DIR=${CMAKE_BINARY_DIR}"
           "MPLBACKEND=Agg")
+  if(TSM_SANITIZERS OR TSM_FUZZ)
+    # The interpreter is not instrumented: the sanitizers' runtime is loaded
+    # first, and the interpreter's own allocations at exit are not leaks of ours.
+    if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      set(runtime libclang_rt.asan-x86_64.so)
+    else()
+      set(runtime libasan.so)
+    endif()
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${runtime}
+                    OUTPUT_VARIABLE runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND env "LD_PRELOAD=${runtime}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
   add_test(NAME python_api
            COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -1,3 +1,5 @@
+set(CMAKE_UNITY_BUILD ${TSM_UNITY_BUILD})  # every library here (CMakeLists.txt)
+
 # The core library: model → control → design → sim (no JSON, no I/O).
 add_library(tsm_core
   tsm/common/error.cc
@@ -165,6 +167,10 @@ if(TSM_PCH)
     target_precompile_headers(${lib} REUSE_FROM tsm_spec)
   endforeach()
 endif()
+# The readers (spec, gains file, checkpoint) and the layers sharing their
+# precompiled header, whose flags must match.
+tsm_fuzz_coverage(tsm_spec tsm_io tsm_study tsm_report)
+tsm_sanitized_at_O2(tsm_core tsm_urdf tsm_mujoco tsm_tune tsm_robust)
 
 # Everything the executables use.
 add_library(tsm_app INTERFACE)

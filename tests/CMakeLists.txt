@@ -35,13 +35,8 @@ function(tsm_add_test name source)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-# The scale-out scripts (GNU parallel, Slurm) test the plumbing around
-# tsm-tune, whose code they run is the CLI and study tests' own: they run in
-# the normal build only (an instrumented tsm-tune makes them minutes long).
-set(tsm_test_modules common model reference control design sim tune robust spec io study report cli fuzz)
-if(NOT TSM_SANITIZERS AND NOT TSM_FUZZ)
-  list(APPEND tsm_test_modules scaleout slurm)
-endif()
+set(tsm_test_modules common model reference control design sim tune robust spec io study report cli fuzz
+    scaleout slurm)
 foreach(module IN LISTS tsm_test_modules)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})

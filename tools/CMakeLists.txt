@@ -16,6 +16,8 @@ add_library(tsm_cli STATIC
 )
 target_link_libraries(tsm_cli PUBLIC tsm::app CLI11::CLI11)
 target_include_directories(tsm_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set_target_properties(tsm_cli PROPERTIES UNITY_BUILD ${TSM_UNITY_BUILD})
+tsm_fuzz_coverage(tsm_cli)  # the option parsers (tests/fuzz/)
 
 add_executable(tsm-tune tsm_tune.cc)
 target_link_libraries(tsm-tune PRIVATE tsm_cli)

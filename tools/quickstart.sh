@@ -2,11 +2,11 @@
 # The two Quick-start commands of README.md:
 #   bash tools/quickstart.sh        install what is missing, build (Release), run the main job
 #                                   (tuning of the paper's design task) and analyze/simulate
-#   bash tools/quickstart.sh test   install what is missing, build, run the whole test suite
-#                                   (Release, then AddressSanitizer + UndefinedBehaviorSanitizer,
-#                                   with clang also the fuzz harnesses for 60 s each)
-# Environment: JOBS (parallel build jobs, default: nproc), TSM_SKIP_SANITIZERS=1 to skip the
-# sanitizer pass.
+#   bash tools/quickstart.sh test   install what is missing, build (build-test/: AddressSanitizer
+#                                   + UndefinedBehaviorSanitizer, with clang also the fuzz
+#                                   harnesses), run the whole test suite, then each harness 60 s
+# Environment: JOBS (parallel build jobs, default: nproc), TSM_SKIP_SANITIZERS=1 to build and
+# test without the sanitizers (Release, in build/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode="${1:-run}"
@@ -50,27 +50,27 @@ case "$mode" in
     report_phases
     ;;
   test)
-    mkdir -p build
-    # Explicit ON: the first command caches BUILD_TESTING=OFF in the same build/.
-    phase "build (Release)" build build -DTSM_WERROR=ON -DBUILD_TESTING=ON -DTSM_BENCHMARKS=ON
-    phase "tests (Release)" ctest --test-dir build --output-on-failure --no-tests=error -j "$JOBS"
-    if [[ "${TSM_SKIP_SANITIZERS:-0}" != 1 ]]; then
-      mkdir -p build-asan
-      # With clang the same sanitized build also holds the fuzz harnesses
-      # (TSM_FUZZ), run for 60 s each after the suite; without it, gcc.
-      fuzz=()
-      if command -v clang++-14 > /dev/null; then
-        export CC=clang-14 CXX=clang++-14
-        fuzz=(-DTSM_FUZZ=ON)
-      fi
-      phase "build (sanitizers)" build build-asan -DTSM_SANITIZERS=ON "${fuzz[@]}" \
-        -DTSM_BENCHMARKS=OFF -DTSM_WERROR=ON
-      ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-        phase "tests (sanitizers)" ctest --test-dir build-asan --output-on-failure --no-tests=error -j "$JOBS"
-      if ((${#fuzz[@]})); then
-        FUZZ_BUILD=build-asan FUZZ_PARALLEL=5 phase "fuzz (5 harnesses, 60 s each, at once)" \
-          bash tools/fuzz.sh 60
-      fi
+    # One build (compiling twice was most of this command's time): the whole
+    # suite sanitized, with ASan + UBSan. With clang the same build also holds
+    # the fuzz harnesses (TSM_FUZZ), run for 60 s each after the suite;
+    # without it, gcc and no fuzzing.
+    dir=build-test
+    options=(-DTSM_SANITIZERS=ON)
+    if [[ "${TSM_SKIP_SANITIZERS:-0}" == 1 ]]; then
+      dir=build
+      options=()
+    elif command -v clang++-14 > /dev/null; then
+      export CC=clang-14 CXX=clang++-14
+      options+=(-DTSM_FUZZ=ON)
+    fi
+    mkdir -p "$dir"
+    # Explicit ON: the first command caches BUILD_TESTING=OFF in build/.
+    phase build build "$dir" "${options[@]}" -DTSM_WERROR=ON -DBUILD_TESTING=ON -DTSM_BENCHMARKS=ON
+    ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+      phase tests ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS"
+    if [[ " ${options[*]} " == *" -DTSM_FUZZ=ON "* ]]; then
+      FUZZ_BUILD="$dir" FUZZ_PARALLEL=5 phase "fuzz (5 harnesses, 60 s each, at once)" \
+        bash tools/fuzz.sh 60
     fi
     report_phases
     ;;

@@ -8,11 +8,14 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 CLI = os.environ.get("TSM_TUNE_CLI", str(ROOT / "build" / "tools" / "tsm-tune"))
+# In a sanitizer build the interpreter has the sanitizer's runtime preloaded;
+# the CLI links its own, and two runtimes in one process refuse to start.
+CLI_ENV = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
 
 
 def run_cli(*args, expect=0):
     """Runs tsm-tune with `args`; asserts its exit code is `expect`."""
-    p = subprocess.run([CLI, *map(str, args)], cwd=ROOT, capture_output=True, text=True)
+    p = subprocess.run([CLI, *map(str, args)], cwd=ROOT, env=CLI_ENV, capture_output=True, text=True)
     assert p.returncode == expect, p.stderr + p.stdout
     return p
 

@@ -11,13 +11,17 @@ import tsm_tune
 from conftest import ROOT, run_cli, write_spec
 
 # A short search of the paper's design task (the committed spec runs 3 starts
-# of 1000 + 260 evaluations); every step of the tuner still runs.
+# of 1000 + 260 evaluations); every step of the tuner still runs. Over 3.5 s
+# instead of 6 s, like the C++ tuner tests: both bands are asked from 3 s on,
+# which is still checked, and what these tests compare does not depend on it.
 QUICK = {"global_evaluations": 40, "starts": 1, "local_evaluations": 10}
+HORIZON = 3.5
 
 
 def quick_spec(tmp_path, **specs):
     d = json.loads((ROOT / "problems" / "yu2005_fig4_tune.json").read_text())
     d["tuning"].update(QUICK)
+    d["simulation"]["horizon"] = HORIZON
     d["specs"].update(specs)
     d["name"] = "quick_tune"
     return write_spec(tmp_path, d, "quick_tune")

@@ -6,6 +6,7 @@
 add_library(tsm_fuzz_support STATIC fuzz_support.cc)
 target_link_libraries(tsm_fuzz_support PUBLIC tsm::spec)
 target_include_directories(tsm_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+tsm_fuzz_coverage(tsm_fuzz_support)
 
 file(STRINGS seeds.list seed_lines REGEX "^[a-z]")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS seeds.list)
@@ -14,6 +15,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS seeds.list)
 function(tsm_add_fuzzer name)
   add_library(fuzz_${name}_harness OBJECT ${name}_fuzzer.cc)
   target_link_libraries(fuzz_${name}_harness PUBLIC tsm_fuzz_support ${ARGN})
+  tsm_fuzz_coverage(fuzz_${name}_harness)
 
   add_executable(fuzz_${name}_replay replay_main.cc $<TARGET_OBJECTS:fuzz_${name}_harness>)
   target_link_libraries(fuzz_${name}_replay PRIVATE tsm_fuzz_support ${ARGN})

@@ -15,11 +15,11 @@
 namespace tsm::cli {
 namespace {
 
-struct Options {
+struct ExportOptions {
   std::string gains, format, output, spec, name;
 };
 
-int Run(const Options& o) {
+int Run(const ExportOptions& o) {
   if (!o.output.empty()) CheckWritable(o.output);
   std::optional<ProblemSpec> spec;
   if (!o.spec.empty()) spec = LoadProblemSpec(o.spec);
@@ -37,7 +37,7 @@ int Run(const Options& o) {
 }  // namespace
 
 Runner AddExportCommand(CLI::App& app) {
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<ExportOptions>();
   CLI::App* cmd = app.add_subcommand(
       "export", "Write a gains file as a ros2_control YAML, a flat JSON or a C++ header");
   cmd->add_option("gains", opt->gains, "Gains file (from tsm-tune SPEC.json or pick)")->required();

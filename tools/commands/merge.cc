@@ -17,7 +17,7 @@
 namespace tsm::cli {
 namespace {
 
-struct Options {
+struct MergeCommandOptions {
   StudyOptions study;
   std::vector<std::string> dirs;
   std::string output;
@@ -33,7 +33,7 @@ std::string Listed(const std::vector<std::uint64_t>& indices) {
   return text;
 }
 
-int Run(Options o) {
+int Run(MergeCommandOptions o) {
   const RobustStudy study = DefineStudy(o.study).study;
   o.merge.threads = ThreadCount(o.threads);
   const MergeResult merged = MergeCheckpoints(study, o.dirs, o.merge);
@@ -58,7 +58,7 @@ int Run(Options o) {
 }  // namespace
 
 Runner AddMergeCommand(CLI::App& app) {
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<MergeCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "merge", "Combine the output folders of robust --shard runs into one report");
   cmd->add_option("dirs", opt->dirs, "Shard output folders")->required();

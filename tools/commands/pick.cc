@@ -35,7 +35,7 @@ std::vector<std::pair<std::string, double>> ParseLimits(const std::vector<std::s
 
 namespace {
 
-struct Options {
+struct PickOptions {
   std::string dir, output;
   bool knee = false;
   std::optional<std::size_t> index;
@@ -44,7 +44,7 @@ struct Options {
 
 // The point the options choose: the knee, point I, or among the points
 // within every --max limit the one best in the first objective.
-std::size_t Choose(const Options& o, const JsonNode& front) {
+std::size_t Choose(const PickOptions& o, const JsonNode& front) {
   const JsonNode points = front.At("points");
   const std::size_t n = points.ArraySize();
   if (n == 0) points.Expected("at least one point");
@@ -75,7 +75,7 @@ std::size_t Choose(const Options& o, const JsonNode& front) {
   return *best;
 }
 
-int Run(const Options& o) {
+int Run(const PickOptions& o) {
   if (static_cast<int>(o.knee) + static_cast<int>(o.index.has_value()) +
           static_cast<int>(!o.max.empty()) !=
       1) {
@@ -110,7 +110,7 @@ int Run(const Options& o) {
 }  // namespace
 
 Runner AddPickCommand(CLI::App& app) {
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<PickOptions>();
   CLI::App* cmd =
       app.add_subcommand("pick", "Write one point of a Pareto front as an ordinary gains file");
   cmd->add_option("dir", opt->dir, "Folder of tsm-tune SPEC.json --pareto (holds front.json)")

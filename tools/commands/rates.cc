@@ -19,14 +19,14 @@
 namespace tsm::cli {
 namespace {
 
-struct Options {
+struct RatesOptions {
   std::string spec, gains, output;
   std::vector<double> rates;
   int threads = 0;
   bool json = false;
 };
 
-int Run(const Options& o) {
+int Run(const RatesOptions& o) {
   ProblemSpec spec = LoadProblemSpec(o.spec);
   if (!o.gains.empty()) ApplyGainsFile(o.gains, spec);
   const TuningSetup setup = MakeTuningSetup(spec, o.threads);
@@ -72,7 +72,7 @@ int Run(const Options& o) {
 }  // namespace
 
 Runner AddRatesCommand(CLI::App& app) {
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<RatesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "rates", "Sweep the sample rate and find the lowest one meeting every spec");
   cmd->add_option("spec", opt->spec, "Problem spec (JSON); its tuning scenarios are run")

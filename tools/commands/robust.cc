@@ -24,7 +24,7 @@
 namespace tsm::cli {
 namespace {
 
-struct Options {
+struct RobustOptions {
   StudyOptions study;
   std::string output, shard = "1/1";
   std::optional<std::uint64_t> replay;
@@ -39,7 +39,7 @@ int Replay(const RobustStudy& study, const ProblemSpec& spec, std::uint64_t inde
   return kExitOk;
 }
 
-int Run(const Options& o) {
+int Run(const RobustOptions& o) {
   const Shard shard = ParseShard(o.shard);
   const DefinedStudy defined = DefineStudy(o.study);
   const ProblemSpec& spec = defined.spec;
@@ -83,7 +83,7 @@ int Run(const Options& o) {
 }  // namespace
 
 Runner AddRobustCommand(CLI::App& app) {
-  auto opt = std::make_shared<Options>();
+  auto opt = std::make_shared<RobustOptions>();
   CLI::App* cmd = app.add_subcommand("robust", "Monte-Carlo robustness report of a controller");
   cmd->add_option("spec", opt->study.spec,
                   "Problem spec (JSON) with an optional robustness section")

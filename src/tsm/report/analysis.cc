@@ -106,34 +106,35 @@ std::string RegionText(const ProblemSpec& spec) {
 
 namespace {
 
-std::string Num(double v) { return FormatNumber(v); }
-std::string Num(const std::optional<double>& v) { return FormatNumber(v, "none"); }
+std::string Cell(double v) { return FormatNumber(v); }
+std::string Cell(const std::optional<double>& v) { return FormatNumber(v, "none"); }
 
 }  // namespace
 
 std::string FormatAnalysisTable(const ProblemSpec& spec, const Analysis& analysis) {
   const std::vector<TableRow<JointAnalysis>> rows = {
-      {"d_bar  |M0^-1(tau_d - F)| bound [rad/s^2]", [](auto& j) { return Num(j.design.d_bar); }},
-      {"Delta1 (eq. 34) [rad]", [](auto& j) { return Num(j.bounds.delta1); }},
-      {"Delta2 (eq. 35) [rad]", [](auto& j) { return Num(j.bounds.delta2); }},
-      {"Delta = min (eq. 33) [rad]", [](auto& j) { return Num(j.bounds.delta); }},
-      {"|qdot err| bound (eq. 41) [rad/s]", [](auto& j) { return Num(j.bounds.qdot_error_bound); }},
-      {"|q err| bound (eq. 42) [rad]", [](auto& j) { return Num(j.bounds.q_error_bound); }},
-      {"Delta_tight (ours) [rad]", [](auto& j) { return Num(j.bounds.delta_tight); }},
+      {"d_bar  |M0^-1(tau_d - F)| bound [rad/s^2]", [](auto& j) { return Cell(j.design.d_bar); }},
+      {"Delta1 (eq. 34) [rad]", [](auto& j) { return Cell(j.bounds.delta1); }},
+      {"Delta2 (eq. 35) [rad]", [](auto& j) { return Cell(j.bounds.delta2); }},
+      {"Delta = min (eq. 33) [rad]", [](auto& j) { return Cell(j.bounds.delta); }},
+      {"|qdot err| bound (eq. 41) [rad/s]",
+       [](auto& j) { return Cell(j.bounds.qdot_error_bound); }},
+      {"|q err| bound (eq. 42) [rad]", [](auto& j) { return Cell(j.bounds.q_error_bound); }},
+      {"Delta_tight (ours) [rad]", [](auto& j) { return Cell(j.bounds.delta_tight); }},
       {"|qdot err| bound, tight [rad/s]",
-       [](auto& j) { return Num(j.bounds.qdot_error_bound_tight); }},
-      {"|q err| bound, tight [rad]", [](auto& j) { return Num(j.bounds.q_error_bound_tight); }},
+       [](auto& j) { return Cell(j.bounds.qdot_error_bound_tight); }},
+      {"|q err| bound, tight [rad]", [](auto& j) { return Cell(j.bounds.q_error_bound_tight); }},
       {"Delta required by q spec (eq. 42) [rad]",
-       [](auto& j) { return Num(j.inverse.delta_required); }},
+       [](auto& j) { return Cell(j.inverse.delta_required); }},
       {"Delta required by qdot spec (eq. 41) [rad]",
-       [](auto& j) { return Num(j.inverse.delta_required_qdot); }},
-      {"gamma_min (eq. 41) [-]", [](auto& j) { return Num(j.inverse.gamma_min); }},
-      {"gamma_max (eq. 41) [-]", [](auto& j) { return Num(j.inverse.gamma_max); }},
-      {"k1_min (eq. 34) [1/s]", [](auto& j) { return Num(j.inverse.k1_min); }},
-      {"k2_min at rho (eq. 35) [rad^(1-rho)/s]", [](auto& j) { return Num(j.inverse.k2_min); }},
-      {"rho_max at k2 (eq. 35) [-]", [](auto& j) { return Num(j.inverse.rho_max); }},
-      {"reach time, eq. (10) [s]", [](auto& j) { return Num(j.reach_time_bound); }},
-      {"sliding time, eq. (8) [s]", [](auto& j) { return Num(j.sliding_time_bound); }},
+       [](auto& j) { return Cell(j.inverse.delta_required_qdot); }},
+      {"gamma_min (eq. 41) [-]", [](auto& j) { return Cell(j.inverse.gamma_min); }},
+      {"gamma_max (eq. 41) [-]", [](auto& j) { return Cell(j.inverse.gamma_max); }},
+      {"k1_min (eq. 34) [1/s]", [](auto& j) { return Cell(j.inverse.k1_min); }},
+      {"k2_min at rho (eq. 35) [rad^(1-rho)/s]", [](auto& j) { return Cell(j.inverse.k2_min); }},
+      {"rho_max at k2 (eq. 35) [-]", [](auto& j) { return Cell(j.inverse.rho_max); }},
+      {"reach time, eq. (10) [s]", [](auto& j) { return Cell(j.reach_time_bound); }},
+      {"sliding time, eq. (8) [s]", [](auto& j) { return Cell(j.sliding_time_bound); }},
       {"q spec met by eq. (42)",
        [](auto& j) { return std::string(j.meets_q_error ? "yes" : "NO"); }},
       {"qdot spec met by eq. (41)",

@@ -7,15 +7,15 @@
 namespace tsm {
 namespace {
 
-constexpr int kDigits = 4;
+constexpr int kSummaryDigits = 4;
 
-std::string Num(double v) { return FormatDigits(v, kDigits); }
+std::string Number(double v) { return FormatDigits(v, kSummaryDigits); }
 
-std::string Time(const std::optional<double>& t) { return t ? Num(*t) + " s" : "not held"; }
+std::string Time(const std::optional<double>& t) { return t ? Number(*t) + " s" : "not held"; }
 
 std::string PerJoint(const std::vector<double>& v) {
   std::string out;
-  for (size_t j = 0; j < v.size(); ++j) out += (j ? " / " : "") + Num(v[j]);
+  for (size_t j = 0; j < v.size(); ++j) out += (j ? " / " : "") + Number(v[j]);
   return out;
 }
 
@@ -34,10 +34,10 @@ std::string FormatReplay(const RobustStudy& study, std::uint64_t index, const Re
     for (size_t j = 0; j < r.joints.size(); ++j) {
       const JointMetrics& m = r.joints[j];
       text += "    joint " + std::to_string(j + 1) + ": settle |q err| " + Time(m.settle_time_q) +
-              ", final |q err| " + Num(m.final_abs_q_error) + " rad, final |qdot err| " +
-              Num(m.final_abs_qdot_error) + " rad/s, peak |tau| " + Num(m.peak_torque) +
-              " N m, chattering " + Num(m.chattering_index) + " N m/s, max lumped d " +
-              Num(r.max_lumped_disturbance(static_cast<int>(j))) + " rad/s^2\n";
+              ", final |q err| " + Number(m.final_abs_q_error) + " rad, final |qdot err| " +
+              Number(m.final_abs_qdot_error) + " rad/s, peak |tau| " + Number(m.peak_torque) +
+              " N m, chattering " + Number(m.chattering_index) + " N m/s, max lumped d " +
+              Number(r.max_lumped_disturbance(static_cast<int>(j))) + " rad/s^2\n";
     }
   }
   return text + "trajectories and figures written to " + out.folder + "\n";

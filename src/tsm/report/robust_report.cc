@@ -25,7 +25,7 @@ using html::Row;
 
 std::string Percent(double x) { return FormatDigits(100.0 * x, kDigits) + "&nbsp;%"; }
 
-std::string Interval(const SuccessRate& s) {
+std::string RateWithInterval(const SuccessRate& s) {
   return Percent(s.rate) + " <small>[" + Percent(s.low) + ", " + Percent(s.high) + "]</small>";
 }
 
@@ -97,7 +97,7 @@ std::string ComparisonTable(const RobustSummary& summary) {
                       [&](const Percentiles& q) { return Num(q.*at); });
     };
     const std::optional<AnalyticCheck>& a = v.analytic_check;
-    out += Row({Escape(v.label), Interval(v.success),
+    out += Row({Escape(v.label), RateWithInterval(v.success),
                 PerJoint(v.joint_success, [](const SuccessRate& s) { return Percent(s.rate); }),
                 p("settle_time_q", &Percentiles::p95), p("peak_torque", &Percentiles::p95),
                 p("chattering_index", &Percentiles::p95), p("final_abs_q_error", &Percentiles::p99),
