@@ -21,7 +21,7 @@ usage="usage: bash tools/fuzz.sh [SECONDS [HARNESS...]]"
 build="${FUZZ_BUILD:-build-fuzz}"
 parallel="${FUZZ_PARALLEL:-2}"
 jobs="${JOBS:-$(nproc)}"
-harnesses=(spec gains checkpoint cli options)
+harnesses=(spec gains checkpoint cli options front)
 if (($# > 1)); then
   for h in "${@:2}"; do
     [[ " ${harnesses[*]} " == *" $h "* ]] || { echo "fuzz: no harness $h; $usage" >&2; exit 2; }
@@ -57,6 +57,7 @@ dict_of() {
   case "$1" in
     checkpoint) echo tests/fuzz/checkpoint.dict ;;
     cli) echo tests/fuzz/cli.dict ;;
+    front) echo tests/fuzz/front.dict ;;
     *) echo tests/fuzz/spec.dict ;;
   esac
 }

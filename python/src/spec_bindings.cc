@@ -11,6 +11,7 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_export.h"
 #include "tsm/spec/json_node.h"
+#include "tsm/spec/json_text.h"
 
 namespace py = pybind11;
 
@@ -86,7 +87,7 @@ void RegisterSpec(py::module_& m) {
       .def(
           "save",
           [](const PyGains& g, const std::string& path) {
-            WriteFileAtomically(path, g.doc.json.dump(2) + "\n");
+            WriteFileAtomically(path, JsonText(g.doc.json, 2) + "\n");
           },
           py::arg("path"), "Writes the gains file (atomically), as the CLI writes it.")
       .def("to_dict", [](const PyGains& g) { return ToPython(g.doc.json); })

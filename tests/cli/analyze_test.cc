@@ -129,5 +129,20 @@ TEST(Analyze, NeedsTheContinuousLawGains) {
   EXPECT_EQ(r.out, "");
 }
 
+// A file name is bytes: one that is not UTF-8 is echoed in the JSON outputs
+// with U+FFFD for its invalid byte, not refused as an internal error (exit 1).
+TEST(Analyze, AndSimulateEchoAGainsFileNameThatIsNotUtf8) {
+  TempDir dir;
+  const std::string gains = dir.File("g\xff.gains.json");
+  fs::copy_file("reports/yu2005_tune/yu2005_fig4_tune.gains.json", gains);
+  const std::string spec = WriteSpec(dir, Fig4Spec());
+  for (const char* command : {"analyze", "simulate"}) {
+    const RunResult r = RunTsmTune({command, spec, "--gains", gains, "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r;
+    EXPECT_TRUE(Contains(r.out, "g\xEF\xBF\xBD.gains.json")) << r.out.substr(0, 2000);
+    EXPECT_NO_THROW(static_cast<void>(nlohmann::json::parse(r.out)));
+  }
+}
+
 }  // namespace
 }  // namespace tsm::cli_test

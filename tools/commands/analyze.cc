@@ -6,6 +6,7 @@
 #include "exit_codes.h"
 #include "tsm/report/analysis.h"
 #include "tsm/spec/gains_spec.h"
+#include "tsm/spec/json_text.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm::cli {
@@ -28,7 +29,7 @@ Runner AddAnalyzeCommand(CLI::App& app) {
     if (!opt->gains.empty()) ApplyGainsFile(opt->gains, spec);
     const SpecAnalysis analysis = AnalyzeSpec(spec);
     if (opt->json) {
-      std::cout << ToJson(spec, analysis).dump(2) << "\n";
+      std::cout << JsonText(ToJson(spec, analysis), 2) << "\n";
     } else {
       std::cout << FormatSpecAnalysis(spec, analysis);
     }

@@ -10,7 +10,9 @@
 #include "option_values.h"
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
+#include "tsm/spec/gains_spec.h"
 #include "tsm/spec/json_node.h"
+#include "tsm/spec/json_text.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/spec_error.h"
 
@@ -102,7 +104,10 @@ int Run(const PickOptions& o) {
   } catch (const nlohmann::json::exception& e) {
     throw SpecError(path, "", std::string("not a front.json of tsm-tune --pareto: ") + e.what());
   }
-  WriteFileAtomically(o.output, gains.dump(2) + "\n");
+  // What is written must read back as a gains file (a point's law and gains
+  // are checked here, not copied blindly).
+  ReadGains(GainsDocument{gains, path + ", point " + std::to_string(i)});
+  WriteFileAtomically(o.output, JsonText(gains, 2) + "\n");
   std::cout << "point " << i << " of " << path << " written to " << o.output << "\n";
   return kExitOk;
 }

@@ -11,6 +11,7 @@
 #include "tsm/report/rate_report.h"
 #include "tsm/spec/design_spec.h"
 #include "tsm/spec/gains_spec.h"
+#include "tsm/spec/json_text.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/spec_error.h"
 #include "tsm/spec/tuning_spec.h"
@@ -61,7 +62,7 @@ int Run(const RatesOptions& o) {
   }
   if (!o.output.empty()) WriteRateReport(o.output, context, sweep);
   if (o.json) {
-    std::cout << ToJson(context, sweep).dump(2) << "\n";
+    std::cout << JsonText(ToJson(context, sweep), 2) << "\n";
   } else {
     std::cout << FormatRateTable(context, sweep);
     if (!o.output.empty()) std::cout << "report written to " << o.output << "/rates.html\n";

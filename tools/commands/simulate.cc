@@ -13,6 +13,7 @@
 #include "tsm/report/simulation_report.h"
 #include "tsm/spec/engine_spec.h"
 #include "tsm/spec/gains_spec.h"
+#include "tsm/spec/json_text.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm::cli {
@@ -27,7 +28,7 @@ int CompareEngines(ProblemSpec spec, const std::string& law, bool json) {
   if (json) {
     nlohmann::json out = nlohmann::json::object();
     for (const EngineRun& r : runs) out[r.engine] = ToJson(spec, r.sim);
-    std::cout << out.dump(2) << "\n";
+    std::cout << JsonText(out, 2) << "\n";
   } else {
     std::cout << FormatEngineComparison(spec, runs);
   }
@@ -69,7 +70,7 @@ Runner AddSimulateCommand(CLI::App& app) {
     if (opt->json) {
       nlohmann::json out = ToJson(spec, sim);
       if (check) out["convergence"] = ToJson(*check);
-      std::cout << out.dump(2) << "\n";
+      std::cout << JsonText(out, 2) << "\n";
     } else {
       std::cout << FormatSimulationTable(spec, sim);
       if (check) std::cout << FormatConvergence(*check);

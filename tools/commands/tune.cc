@@ -13,6 +13,7 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_file.h"
 #include "tsm/report/pareto_report.h"
+#include "tsm/spec/json_text.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/sections.h"
 #include "tsm/spec/spec_error.h"
@@ -144,7 +145,8 @@ Runner AddTuneCommand(CLI::App& app) {
     std::cout << TuningSummary(spec, setup, result, baseline, rates);
     if (result.status == TuningStatus::kAnalyticallyInfeasible) return kExitInfeasible;
     if (result.status != TuningStatus::kOk) return kExitNotFound;
-    WriteFileAtomically(out, GainsFileJson(spec, setup, result, baseline, rates).dump(2) + "\n");
+    WriteFileAtomically(out,
+                        JsonText(GainsFileJson(spec, setup, result, baseline, rates), 2) + "\n");
     std::cout << "gains written to " << out << "\n";
     return kExitOk;
   };

@@ -20,6 +20,7 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/joint_metrics_json.h"
 #include "tsm/spec/json_node.h"
+#include "tsm/spec/json_text.h"
 #include "tsm/spec/json_vec.h"
 #include "tsm/spec/robustness_spec.h"
 #include "tsm/spec/spec_error.h"
@@ -353,7 +354,7 @@ SampleRecord ParseSampleRecord(const std::string& line) {
 }
 
 std::string CheckpointText(const CheckpointContent& content) {
-  std::string text = content.header.dump() + "\n";
+  std::string text = JsonText(content.header) + "\n";
   for (const SampleRecord& r : content.records) text += r.line + "\n";
   return text;
 }
@@ -438,7 +439,7 @@ CheckpointWriter::CheckpointWriter(const std::string& path, const nlohmann::json
   }
   fd_ = open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw OutputError("cannot write " + path + ": " + std::strerror(errno));
-  if (text.empty()) Append(header.dump());
+  if (text.empty()) Append(JsonText(header));
 }
 
 CheckpointWriter::~CheckpointWriter() {

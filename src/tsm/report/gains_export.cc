@@ -11,6 +11,7 @@
 #include "tsm/common/error.h"
 #include "tsm/control/law_registry.h"
 #include "tsm/spec/gains_spec.h"
+#include "tsm/spec/json_text.h"
 
 namespace tsm {
 namespace {
@@ -148,7 +149,7 @@ std::string GainsFlatJson(const GainsExport& e) {
     const Vec& values = e.gains.Get(name);
     out[name] = std::vector<double>(values.data(), values.data() + values.size());
   }
-  return out.dump(2) + "\n";
+  return JsonText(out, 2) + "\n";
 }
 
 std::string GainsCppHeader(const GainsExport& e, const std::string& ns) {

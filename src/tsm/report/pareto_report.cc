@@ -12,6 +12,7 @@
 #include "tsm/report/html.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/gains_spec.h"
+#include "tsm/spec/json_text.h"
 #include "tsm/spec/json_vec.h"
 
 namespace tsm {
@@ -163,7 +164,7 @@ std::string ParetoHtml(const ParetoFile& f, const std::string& svg) {
   page +=
       "<p>Pick a point as a gains file with <code>tsm-tune pick DIR --knee | --index I | "
       "--max NAME=VALUE -o GAINS.json</code>.</p>\n<h2>Tuning section</h2>\n<pre>" +
-      html::Escape(f.tuning.dump(2)) + "</pre>\n</body></html>\n";
+      html::Escape(JsonText(f.tuning, 2)) + "</pre>\n</body></html>\n";
   return page;
 }
 
@@ -239,7 +240,7 @@ std::string FormatParetoSummary(const ParetoFile& f) {
 
 void WriteParetoReport(const std::string& dir, const ParetoFile& f) {
   const std::filesystem::path d(dir);
-  WriteFileAtomically((d / "front.json").string(), ToJson(f).dump(2) + "\n");
+  WriteFileAtomically((d / "front.json").string(), JsonText(ToJson(f), 2) + "\n");
   std::string svg;
   if (GnuplotAvailable() && !f.points.empty()) {
     svg = (d / "front.svg").string();

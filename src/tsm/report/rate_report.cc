@@ -13,6 +13,7 @@
 #include "tsm/report/html.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/gains_spec.h"
+#include "tsm/spec/json_text.h"
 #include "tsm/spec/json_vec.h"
 
 namespace tsm {
@@ -240,7 +241,7 @@ std::string RateHtml(const RateReportContext& c, const RateSweep& s, const std::
             " rates: an empirical fit of these runs, not a bound.</p>\n";
   }
   if (!svg.empty()) page += html::InlineSvg(svg);
-  page += "<h2>Sampled implementation</h2>\n<pre>" + html::Escape(c.sampled.dump(2)) +
+  page += "<h2>Sampled implementation</h2>\n<pre>" + html::Escape(JsonText(c.sampled, 2)) +
           "</pre>\n</body></html>\n";
   return page;
 }
@@ -309,7 +310,7 @@ std::string FormatRateTable(const RateReportContext& c, const RateSweep& s) {
 
 void WriteRateReport(const std::string& dir, const RateReportContext& c, const RateSweep& s) {
   const std::filesystem::path d(dir);
-  WriteFileAtomically((d / "rates.json").string(), ToJson(c, s).dump(2) + "\n");
+  WriteFileAtomically((d / "rates.json").string(), JsonText(ToJson(c, s), 2) + "\n");
   std::string svg;
   const int n = static_cast<int>(c.q_error.size());
   if (GnuplotAvailable() && !ByRate(s).empty()) {

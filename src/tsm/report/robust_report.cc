@@ -12,6 +12,7 @@
 #include "tsm/report/html.h"
 #include "tsm/report/robust_figures.h"
 #include "tsm/report/robust_summary.h"
+#include "tsm/spec/json_text.h"
 
 namespace tsm {
 namespace {
@@ -231,7 +232,7 @@ std::string RobustReportHtml(const RobustSummary& summary, const std::string& di
     html += "<p>Figures were not drawn (gnuplot not found or no samples).</p>\n";
   }
   html += "<h2>Configuration</h2>\n<p>The study as its checkpoint header records it.</p>\n<pre>" +
-          Escape(ToJson(config).dump(2)) + "</pre>\n</body></html>\n";
+          Escape(JsonText(ToJson(config), 2)) + "</pre>\n</body></html>\n";
   return html;
 }
 
@@ -240,7 +241,7 @@ RobustSummary WriteRobustReport(const std::string& dir, const CheckpointContent&
   const RobustSummary summary = SummarizeCheckpoint(content, shard);
   const StudyConfig& config = summary.config;
   WriteFileAtomically((std::filesystem::path(dir) / "summary.json").string(),
-                      ToJson(summary).dump(2) + "\n");
+                      JsonText(ToJson(summary), 2) + "\n");
   std::vector<std::string> figures;
   if (GnuplotAvailable()) figures = RenderRobustFigures(dir, config, content.records);
   WriteFileAtomically((std::filesystem::path(dir) / "report.html").string(),

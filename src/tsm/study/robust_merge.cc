@@ -7,6 +7,7 @@
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
 #include "tsm/common/thread_pool.h"
+#include "tsm/spec/json_text.h"
 #include "tsm/spec/spec_error.h"
 #include "tsm/study/robust_run.h"
 
@@ -153,7 +154,7 @@ MergeResult MergeCheckpoints(const RobustStudy& study, const std::vector<std::st
                              const MergeOptions& options) {
   if (dirs.empty()) throw SpecError("merge", "", "expected at least one shard folder");
   // As a checkpoint file holds it (one run's report is built from that).
-  const nlohmann::json config = nlohmann::json::parse(ToJson(study.config).dump());
+  const nlohmann::json config = nlohmann::json::parse(JsonText(ToJson(study.config)));
   MergeResult result;
   std::map<std::uint64_t, Found> by_index;
   ReadShards(study, dirs, config, options.threads, by_index, result);

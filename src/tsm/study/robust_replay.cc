@@ -7,6 +7,7 @@
 #include "tsm/io/robust_checkpoint.h"
 #include "tsm/io/trajectory_csv.h"
 #include "tsm/sim/trajectory.h"
+#include "tsm/spec/json_text.h"
 
 namespace tsm {
 
@@ -38,7 +39,7 @@ ReplayOutput ReplaySample(const RobustStudy& study, std::uint64_t index, const s
     out.trajectories.push_back(recorders[v]->records());
   }
   WriteFileAtomically((std::filesystem::path(out.folder) / "sample.json").string(),
-                      record.dump(2) + "\n");
+                      JsonText(record, 2) + "\n");
   return out;
 }
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "tsm/common/thread_pool.h"
+#include "tsm/spec/json_text.h"
 
 namespace tsm {
 
@@ -56,7 +57,7 @@ StudyRunResult RunRobustStudy(const RobustStudy& study, const std::string& dir,
   if (result.complete) {
     std::sort(content.records.begin(), content.records.end(),
               [](const SampleRecord& a, const SampleRecord& b) { return a.index < b.index; });
-    content.header = nlohmann::json::parse(header.dump());  // as the file holds it
+    content.header = nlohmann::json::parse(JsonText(header));  // as the file holds it
   } else {
     content.records.clear();
   }
