@@ -140,7 +140,7 @@ TEST(Analyze, AndSimulateEchoAGainsFileNameThatIsNotUtf8) {
     const RunResult r = RunTsmTune({command, spec, "--gains", gains, "--json"});
     ASSERT_EQ(r.exit_code, 0) << r;
     EXPECT_TRUE(Contains(r.out, "g\xEF\xBF\xBD.gains.json")) << r.out.substr(0, 2000);
-    EXPECT_NO_THROW(static_cast<void>(nlohmann::json::parse(r.out)));
+    EXPECT_TRUE(nlohmann::json::accept(r.out));
   }
 }
 
