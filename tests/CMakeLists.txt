@@ -5,6 +5,11 @@
 # and Eigen are most of its compile time.
 include(GoogleTest)
 set(tsm_test_options $<$<CONFIG:Release>:-O1>)
+if(TSM_SANITIZERS OR TSM_FUZZ)
+  # Sanitized, the tests' own code compiles twice as fast at -O0, and the
+  # work they test runs in the libraries (-O1, -O2), not in it.
+  set(tsm_test_options -O0)
+endif()
 if(TSM_PCH)
   add_executable(tsm_test_pch support/pch_main.cc)
   target_link_libraries(tsm_test_pch PRIVATE tsm::app GTest::gtest)

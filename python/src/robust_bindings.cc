@@ -27,6 +27,7 @@ struct Study {
   py::object summary, records, samples;
   std::vector<std::string> variants;
   std::optional<std::string> output;
+  py::list rejected;  ///< checkpoint lines dropped and run again: {"message", "index"}
 };
 
 /// A fresh folder under the system's temporary directory, removed with the object.
@@ -131,8 +132,15 @@ Study Robust(const ProblemSpec& spec, const py::object& gains, std::optional<std
             RecordsArray(result.content.records, spec.dof),
             py::list(),
             {},
-            output};
+            output,
+            py::list()};
   for (const Variant& v : study.variants) out.variants.push_back(v.label());
+  for (const RejectedLine& line : result.rejected) {
+    py::dict d;
+    d["message"] = line.message;
+    d["index"] = line.index ? py::object(py::int_(*line.index)) : py::object(py::none());
+    out.rejected.append(d);
+  }
   py::list drawn;
   for (const SampleRecord& r : result.content.records) drawn.append(ToPython(r.sample));
   out.samples = drawn;
@@ -149,7 +157,11 @@ void RegisterRobust(py::module_& m) {
                     "per joint (NumPy structured array)")
       .def_readonly("samples", &Study::samples, "The drawn parameters of each sample, by index")
       .def_readonly("variants", &Study::variants, "Variant labels, by records['variant']")
-      .def_readonly("output", &Study::output, "The report folder, when one was written");
+      .def_readonly("output", &Study::output, "The report folder, when one was written")
+      .def_readonly("rejected", &Study::rejected,
+                    "Lines of the output folder's checkpoint that were no valid record (torn, "
+                    "edited, failing their checksum) and whose samples were run again: a list of "
+                    "{'message': str, 'index': int or None}");
   m.def("robust", &Robust, py::arg("spec"), py::arg("gains") = py::none(),
         py::arg("samples") = py::none(), py::arg("seed") = py::none(),
         py::arg("threads") = py::none(), py::arg("compare") = std::vector<py::object>{},

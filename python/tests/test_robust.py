@@ -81,6 +81,23 @@ def test_ctrl_c_stops_and_a_rerun_resumes_to_the_same_summary(tmp_path, spec_pat
     assert resumed.summary == study.summary
 
 
+def test_an_edited_record_is_reported_and_run_again(tmp_path, spec_path):
+    spec = tsm_tune.Spec.load(str(spec_path))
+    out = tmp_path / "edited"
+    first = tsm_tune.robust(spec, samples=20, output=str(out))
+    assert first.rejected == []
+    path = out / "samples.jsonl"
+    lines = path.read_text().splitlines(keepends=True)
+    assert '"status":"ok"' in lines[5]  # line 6: a record, whose checksum no longer matches
+    lines[5] = lines[5].replace('"status":"ok"', '"status":"diverged"', 1)
+    path.write_text("".join(lines))
+    again = tsm_tune.robust(spec, samples=20, output=str(out))
+    assert len(again.rejected) == 1
+    assert "line 6" in again.rejected[0]["message"]
+    assert again.rejected[0]["index"] == json.loads(lines[5])["index"]
+    assert again.summary == first.summary
+
+
 def test_bad_arguments_raise_input_error(spec_path):
     spec = tsm_tune.Spec.load(str(spec_path))
     with pytest.raises(tsm_tune.InputError, match="samples"):

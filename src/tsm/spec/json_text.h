@@ -6,11 +6,13 @@
 
 namespace tsm {
 
-/// `j` as text (`indent` < 0: one line). A string that is not UTF-8 — a file
-/// name from the command line — is written with U+FFFD for its invalid bytes
+/// `j` (a nlohmann::json or ordered_json, which keeps its key order) as
+/// text (`indent` < 0: one line). A string that is not UTF-8 — a file name
+/// from the command line — is written with U+FFFD for its invalid bytes
 /// instead of failing the whole output.
-inline std::string JsonText(const nlohmann::json& j, int indent = -1) {
-  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+template <typename Json>
+std::string JsonText(const Json& j, int indent = -1) {
+  return j.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
 }  // namespace tsm
