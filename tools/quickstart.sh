@@ -56,19 +56,21 @@ case "$mode" in
     # without it, gcc and no fuzzing.
     dir=build-test
     options=(-DTSM_SANITIZERS=ON)
+    fuzz=0
     if [[ "${TSM_SKIP_SANITIZERS:-0}" == 1 ]]; then
       dir=build
       options=()
     elif command -v clang++-14 > /dev/null; then
       export CC=clang-14 CXX=clang++-14
       options+=(-DTSM_FUZZ=ON)
+      fuzz=1
     fi
     mkdir -p "$dir"
     # Explicit ON: the first command caches BUILD_TESTING=OFF in build/.
     phase build build "$dir" "${options[@]}" -DTSM_WERROR=ON -DBUILD_TESTING=ON -DTSM_BENCHMARKS=ON
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       phase tests ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS"
-    if [[ " ${options[*]} " == *" -DTSM_FUZZ=ON "* ]]; then
+    if ((fuzz)); then
       FUZZ_BUILD="$dir" FUZZ_PARALLEL=6 phase "fuzz (6 harnesses, 60 s each, at once)" \
         bash tools/fuzz.sh 60
     fi

@@ -5,7 +5,8 @@
 # fuzz_<name> that tools/fuzz.sh runs.
 add_library(tsm_fuzz_support STATIC fuzz_support.cc)
 target_link_libraries(tsm_fuzz_support PUBLIC tsm::spec)
-target_include_directories(tsm_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(tsm_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                           PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # support/temp_dir.h
 tsm_fuzz_coverage(tsm_fuzz_support)
 
 file(STRINGS seeds.list seed_lines REGEX "^[a-z]")

@@ -7,9 +7,7 @@
 // Property: a checkpoint read has its records sorted by unique index, each
 // with the header's variant count, and its summary and report build; after
 // a resume the file reads back with exactly the records the writer kept.
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -28,29 +26,6 @@ namespace {
 
 using namespace tsm;
 namespace fs = std::filesystem;
-
-// A folder of this process for the checkpoint copies, removed at exit.
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string pattern = (fs::temp_directory_path() / "tsm-fuzz-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) fuzz::Violated("cannot create a temporary folder");
-    path_ = pattern;
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
-
-const std::string& Scratch() {
-  static const ScratchDir dir;
-  return dir.path();
-}
 
 // `text` with the checksum of every complete line after the first that is a
 // JSON object recomputed (a torn last line stays as it is).
@@ -108,7 +83,7 @@ const RobustStudy& MergeStudy() {
 }
 
 void Check(const std::string& text, int threads) {
-  const std::string dir = Scratch();
+  const std::string dir = fuzz::ScratchDir().string();
   const std::string path = CheckpointPath(dir);
   fuzz::ReadOrReject([&] { Report(ParseCheckpoint(text, path, threads), dir); });
   Write(path, text);

@@ -2,7 +2,6 @@
 // pick DIR -o OUT` run end to end with --knee, --index 0 and --max.
 // Property: pick rejects the front (exit code 2, with a message) or writes a
 // gains file that the gains reader (`--gains`, `export`) accepts.
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -17,21 +16,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// One folder per process for the front and the picked file.
-const fs::path& WorkDir() {
-  static const fs::path dir = [] {
-    std::string pattern = (fs::temp_directory_path() / "tsm_fuzz_front_XXXXXX").string();
-    if (mkdtemp(pattern.data()) == nullptr) tsm::fuzz::Violated("mkdtemp failed");
-    return fs::path(pattern);
-  }();
-  return dir;
-}
-
 void Pick(const std::vector<std::string>& choice) {
   using namespace tsm;
-  const std::string out = (WorkDir() / "picked.gains.json").string();
+  const std::string out = (tsm::fuzz::ScratchDir() / "picked.gains.json").string();
   fs::remove(out);
-  std::vector<std::string> words = {"tsm-tune", "pick", WorkDir().string(), "-o", out};
+  std::vector<std::string> words = {"tsm-tune", "pick", tsm::fuzz::ScratchDir().string(), "-o",
+                                    out};
   words.insert(words.end(), choice.begin(), choice.end());
   std::vector<const char*> argv;
   for (const std::string& w : words) argv.push_back(w.c_str());
@@ -58,7 +48,8 @@ void Pick(const std::vector<std::string>& choice) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  std::ofstream(WorkDir() / "front.json", std::ios::binary) << tsm::fuzz::Text(data, size);
+  std::ofstream(tsm::fuzz::ScratchDir() / "front.json", std::ios::binary)
+      << tsm::fuzz::Text(data, size);
   Pick({"--knee"});
   Pick({"--index", "0"});
   Pick({"--max", "peak_torque=1e300"});

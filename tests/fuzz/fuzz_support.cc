@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <optional>
 
+#include "support/temp_dir.h"
+
 namespace tsm::fuzz {
 namespace {
 
@@ -72,6 +74,11 @@ std::vector<std::string> Lines(const std::string& text) {
 const ProblemSpec& Fig4Spec() {
   static const ProblemSpec spec = ParseProblemSpec(nlohmann::json::parse(kFig4), "fig4.json");
   return spec;
+}
+
+const std::filesystem::path& ScratchDir() {
+  static const test::TempDir dir;
+  return dir.path();
 }
 
 }  // namespace tsm::fuzz

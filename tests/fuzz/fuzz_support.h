@@ -6,6 +6,7 @@
 // reaches libFuzzer (or the replay) as a crash.
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -53,6 +54,10 @@ inline std::string Text(const std::uint8_t* data, std::size_t size) {
 }
 /// The lines of `text` (split at '\n'; no empty line after a final '\n').
 std::vector<std::string> Lines(const std::string& text);
+
+/// A folder of this process (under the system's temporary folder, removed at
+/// exit) for what a harness writes.
+const std::filesystem::path& ScratchDir();
 
 /// A small valid spec (the paper's Fig. 4 task, 2 joints), read once: what
 /// the gains and option harnesses apply their input to.
