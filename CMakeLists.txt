@@ -92,6 +92,7 @@ find_package(orocos_kdl 1.4 REQUIRED)
 find_package(KdlParser REQUIRED)  # cmake/FindKdlParser.cmake
 find_package(urdfdom REQUIRED)
 find_package(console_bridge REQUIRED)
+find_package(tinyxml2 9 REQUIRED CONFIG)  # what urdfdom does not read of a URDF
 find_package(MuJoCo 2.2 REQUIRED)  # cmake/FindMuJoCo.cmake
 find_package(yaml-cpp 0.7 REQUIRED)  # export --format yaml
 find_package(ZLIB REQUIRED)  # CRC-32 of the robustness checkpoint's records

@@ -44,10 +44,10 @@ add_library(tsm::core ALIAS tsm_core)
 
 # Serial arms from URDF (model layer), dynamics by orocos-kdl. A library of
 # its own: kdl_parser brings ROS's shared libraries, which nothing else needs.
-add_library(tsm_urdf tsm/model/urdf_manipulator.cc)
+add_library(tsm_urdf tsm/model/urdf_document.cc tsm/model/urdf_chain.cc tsm/model/urdf_manipulator.cc)
 target_include_directories(tsm_urdf SYSTEM PUBLIC ${orocos_kdl_INCLUDE_DIRS})
-target_link_libraries(tsm_urdf PUBLIC tsm::core ${orocos_kdl_LIBRARIES} PRIVATE KdlParser::KdlParser
-  urdfdom::urdfdom_model console_bridge::console_bridge)
+target_link_libraries(tsm_urdf PUBLIC tsm::core ${orocos_kdl_LIBRARIES} PRIVATE
+  urdfdom::urdfdom_model console_bridge::console_bridge tinyxml2::tinyxml2)
 add_library(tsm::urdf ALIAS tsm_urdf)
 
 # MuJoCo as the plant engine (sim layer) for URDF arms: a library of its own,

@@ -126,7 +126,7 @@ TEST_P(UrdfSpec, LinkNotInTheUrdf) {
 
 TEST_P(UrdfSpec, PrismaticJoint) {
   ExpectBadUrdf(Edited("name=\"joint2\" type=\"revolute\"", "name=\"joint2\" type=\"prismatic\""),
-                "/plant/file", {"arm.urdf", "joint 'joint2' is prismatic"});
+                "/plant/file", {"arm.urdf", "joint 'joint2' on the chain is prismatic"});
 }
 
 TEST_P(UrdfSpec, FixedJointsOnly) {
@@ -137,7 +137,7 @@ TEST_P(UrdfSpec, FixedJointsOnly) {
 
 TEST_P(UrdfSpec, NegativeMass) {
   ExpectBadUrdf(Edited("<mass value=\"6.0\"/>", "<mass value=\"-6.0\"/>"), "/plant/file",
-                {"arm.urdf", "link 'link2' <inertial>: mass -6 < 0"});
+                {"arm.urdf", "link 'link2' <inertial>: mass -6, expected a number >= 0 kg"});
 }
 
 TEST_P(UrdfSpec, InertiaNotPositiveSemidefinite) {

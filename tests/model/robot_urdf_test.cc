@@ -11,11 +11,13 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <initializer_list>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "tsm/model/urdf_manipulator.h"
@@ -44,14 +46,21 @@ std::unique_ptr<UrdfManipulator> Load(const char* path, const std::string& base,
 }
 
 // Forward kinematics of the model's own KDL chain up to segment `segments`
-// (−1: the whole chain).
+// (one per moving joint; −1: the whole chain and on to the tip link).
 KDL::Frame Fk(const UrdfManipulator& model, const Vec& q, int segments = -1) {
   KDL::ChainFkSolverPos_recursive fk(model.chain());
   KDL::JntArray jq(static_cast<unsigned>(q.size()));
   for (int i = 0; i < q.size(); ++i) jq(i) = q(i);
   KDL::Frame f;
   EXPECT_GE(fk.JntToCart(jq, f, segments), 0);
-  return f;
+  if (segments >= 0) return f;
+  const UrdfChain& chain = model.urdf_chain();
+  KDL::Frame tip;
+  for (int i = 0; i < 3; ++i) {
+    tip.p(i) = chain.tip_translation(i);
+    for (int j = 0; j < 3; ++j) tip.M(i, j) = chain.tip_rotation(i, j);
+  }
+  return f * tip;
 }
 
 double MaxDiff(const Vec& a, const Vec& b) { return (a - b).cwiseAbs().maxCoeff(); }
@@ -99,7 +108,14 @@ class PumaTest : public ::testing::Test {
 
 TEST_F(PumaTest, ChainHasSixJoints) {
   EXPECT_EQ(puma_->dof(), 6);
-  EXPECT_EQ(puma_->chain().getNrOfSegments(), 7u);  // link1..link6 and the fixed tool
+  EXPECT_EQ(puma_->chain().getNrOfSegments(), 6u);  // link1..link6, the fixed tool folded in
+  EXPECT_EQ(puma_->urdf_chain().bodies[5].lumped, std::vector<std::string>{"tool"});
+  // The toolbox's link 1 (m = 0, Izz = 0.35 kg·m²) and link 3 (principal
+  // inertias failing A + B >= C) are taken as given, with a warning each.
+  ASSERT_EQ(puma_->urdf_chain().warnings.size(), 2u);
+  EXPECT_NE(puma_->urdf_chain().warnings[0].find("link 'link1' <inertial> has mass 0"),
+            std::string::npos);
+  EXPECT_NE(puma_->urdf_chain().warnings[1].find("link 'link3' <inertial>"), std::string::npos);
 }
 
 TEST_F(PumaTest, ForwardKinematicsAtZeroIsTheToolboxPose) {
@@ -180,21 +196,41 @@ Vec PandaFciExampleQ() {
   return MakeVec({0.0167305, -0.762614, -0.0207622, -2.34352, -0.0305686, 1.53975, 0.753872});
 }
 
+// robots/panda.urdf with the hand link's <inertial> removed: the bare arm.
+std::string PandaWithoutHand() {
+  std::ifstream in(kPandaUrdf);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  const std::size_t hand = xml.find("<link name=\"panda_hand\">");
+  const std::size_t end = xml.find("</link>", hand);
+  EXPECT_NE(hand, std::string::npos);
+  xml.replace(hand, end + 7 - hand, "<link name=\"panda_hand\"/>");
+  return xml;
+}
+
 class PandaTest : public ::testing::Test {
  protected:
   void SetUp() override {
     arm_ = Load(kPandaUrdf, "panda_link0", "panda_link8");
     with_hand_ = Load(kPandaUrdf, "panda_link0", "panda_hand");
+    without_hand_ = UrdfManipulator::FromString(
+        PandaWithoutHand(), "panda without the hand",
+        UrdfOptions{"panda_link0", "panda_link8", MakeVec({0.0, 0.0, -9.81})});
   }
-  std::unique_ptr<UrdfManipulator> arm_;        ///< to the flange
-  std::unique_ptr<UrdfManipulator> with_hand_;  ///< to the hand's EE frame
+  std::unique_ptr<UrdfManipulator> arm_;           ///< to the flange (the hand lumped in)
+  std::unique_ptr<UrdfManipulator> with_hand_;     ///< to the hand's EE frame
+  std::unique_ptr<UrdfManipulator> without_hand_;  ///< to the flange, no hand
 };
 
 TEST_F(PandaTest, ChainsHaveSevenJoints) {
-  EXPECT_EQ(arm_->dof(), 7);
-  EXPECT_EQ(with_hand_->dof(), 7);
-  EXPECT_EQ(arm_->chain().getNrOfSegments(), 8u);        // link1..link7, the flange
-  EXPECT_EQ(with_hand_->chain().getNrOfSegments(), 9u);  // and the hand
+  for (const UrdfManipulator* m : {arm_.get(), with_hand_.get()}) {
+    EXPECT_EQ(m->dof(), 7);
+    EXPECT_EQ(m->chain().getNrOfSegments(), 7u);  // link1..link7
+    // The flange and the hand, rigidly on link 7, on the path or past the tip.
+    EXPECT_EQ(m->urdf_chain().bodies[6].lumped,
+              (std::vector<std::string>{"panda_link8", "panda_hand"}));
+  }
 }
 
 TEST_F(PandaTest, FlangePoseAtQ1To7) {
@@ -251,14 +287,16 @@ TEST_F(PandaTest, GravityWithTheHandIsNearTheFciMeasuredTorques) {
       MakeVec({-0.00359774, -5.08582, 0.105732, 21.8135, 0.63253, 2.18121, -0.0481953});
   const Vec g = with_hand_->G(PandaFciExampleQ());
   EXPECT_LT(MaxDiff(g, tau_j), 1.0) << g.transpose();
+  // The hand hangs past the flange: lumped in, whichever link ends the chain.
+  EXPECT_EQ(arm_->G(PandaFciExampleQ()), g);
   // Not vacuous: without the 0.73 kg hand, joint 4 is 3.2 N·m off.
-  EXPECT_GT(MaxDiff(arm_->G(PandaFciExampleQ()), tau_j), 3.0);
+  EXPECT_GT(MaxDiff(without_hand_->G(PandaFciExampleQ()), tau_j), 3.0);
 }
 
 TEST_F(PandaTest, ParsedInertialsReproduceGaz19Combinations) {
   // GAZ19 Supplementary Table III, π(p̂) column, from the parsed chain
   // (KDL keeps each link's inertia about its frame origin, i.e. J_i).
-  const KDL::Chain& chain = arm_->chain();
+  const KDL::Chain& chain = without_hand_->chain();
   auto mass = [&](int link) { return chain.getSegment(link - 1).getInertia().getMass(); };
   auto com = [&](int link) { return chain.getSegment(link - 1).getInertia().getCOG(); };
   auto j = [&](int link) { return chain.getSegment(link - 1).getInertia().getRotationalInertia(); };
@@ -287,23 +325,36 @@ TEST_F(PandaTest, HandIsTheFciConfiguredLoad) {
   // FCI getting_started.rst, example robot state: F_T_EE = Tz(0.1034) Rz(−π/4),
   // m_ee = 0.73 kg, F_x_Cee = (−0.01, 0, 0.03) m in the flange frame, I_ee =
   // diag(0.001, 0.0025, 0.0017) kg·m² about the COM. The URDF states the load
-  // in the EE frame; turned back into the flange frame it must be these.
-  const KDL::Segment& hand = with_hand_->chain().getSegment(8);
-  ASSERT_EQ(hand.getName(), "panda_hand");
-  const KDL::Frame f_t_ee = hand.getFrameToTip();
-  EXPECT_LT(MaxDiff(f_t_ee.p, 0.0, 0.0, 0.1034), 1e-15);
+  // in the EE frame; lumped into link 7 and turned into the flange frame
+  // (Tz(0.107) from link 7, same axes) it must be these.
+  const Eigen::Matrix3d rotation = with_hand_->urdf_chain().tip_rotation;
+  const Eigen::Vector3d translation = with_hand_->urdf_chain().tip_translation;
+  EXPECT_LT((translation - Eigen::Vector3d(0.0, 0.0, 0.107 + 0.1034)).cwiseAbs().maxCoeff(),
+            1e-15);
   const double c = std::sqrt(0.5);
-  EXPECT_LT(MaxDiff(f_t_ee.M, {c, c, 0, -c, c, 0, 0, 0, 1}), 1e-15);
-  KDL::RigidBodyInertia in_flange = f_t_ee * hand.getInertia();  // RefPoint is not const
-  EXPECT_NEAR(in_flange.getMass(), 0.73, 1e-15);
-  EXPECT_LT(MaxDiff(in_flange.getCOG(), -0.01, 0.0, 0.03), 1e-15);
-  const KDL::RotationalInertia about_com =
-      in_flange.RefPoint(in_flange.getCOG()).getRotationalInertia();
-  const double expected[9] = {0.001, 0, 0, 0, 0.0025, 0, 0, 0, 0.0017};
-  for (int k = 0; k < 9; ++k) EXPECT_NEAR(about_com.data[k], expected[k], 1e-15) << k;
-  // Without the hand the chain ends at the massless flange.
-  EXPECT_EQ(arm_->chain().getSegment(7).getName(), "panda_link8");
-  EXPECT_EQ(arm_->chain().getSegment(7).getInertia().getMass(), 0.0);
+  Eigen::Matrix3d rz;
+  rz << c, c, 0, -c, c, 0, 0, 0, 1;
+  EXPECT_LT((rotation - rz).cwiseAbs().maxCoeff(), 1e-15);
+  // The hand = link 7 with it − link 7 without it (mass, first moment and
+  // inertia about link 7's origin are additive).
+  const UrdfBody& both = with_hand_->urdf_chain().bodies[6];
+  const UrdfBody& link7 = without_hand_->urdf_chain().bodies[6];
+  auto about_origin = [](const UrdfBody& b) {
+    return Eigen::Matrix3d(b.inertia + b.mass * (b.com.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                                 b.com * b.com.transpose()));
+  };
+  const double m = both.mass - link7.mass;
+  const Eigen::Vector3d com_in_7 = (both.mass * both.com - link7.mass * link7.com) / m;
+  const Eigen::Vector3d com = com_in_7 - Eigen::Vector3d(0.0, 0.0, 0.107);  // flange frame
+  const Eigen::Matrix3d about_com =
+      about_origin(both) - about_origin(link7) -
+      m * (com_in_7.squaredNorm() * Eigen::Matrix3d::Identity() - com_in_7 * com_in_7.transpose());
+  EXPECT_NEAR(m, 0.73, 1e-14);
+  EXPECT_LT((com - Eigen::Vector3d(-0.01, 0.0, 0.03)).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_LT((about_com - Eigen::Vector3d(0.001, 0.0025, 0.0017).asDiagonal().toDenseMatrix())
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-13);
 }
 
 }  // namespace

@@ -134,11 +134,11 @@ TEST(UrdfManipulatorTest, UnsupportedJointTypesAreNamed) {
   ExpectBadUrdf(
       EditedPlanar("name=\"joint2\" type=\"revolute\"", "name=\"joint2\" type=\"prismatic\""),
       "file",
-      "joint 'joint2' is prismatic; only revolute, continuous and fixed joints are "
-      "supported");
+      "joint 'joint2' on the chain is prismatic; only revolute, continuous and fixed joints "
+      "are supported on the chain");
   ExpectBadUrdf(
       EditedPlanar("name=\"joint1\" type=\"revolute\"", "name=\"joint1\" type=\"floating\""),
-      "file", "joint 'joint1' is floating");
+      "file", "joint 'joint1' on the chain is floating");
 }
 
 TEST(UrdfManipulatorTest, AChainOfFixedJointsOnlyIsRefused) {
@@ -152,7 +152,7 @@ TEST(UrdfManipulatorTest, AChainOfFixedJointsOnlyIsRefused) {
 
 TEST(UrdfManipulatorTest, NegativeMassOrIndefiniteInertiaNamesTheLink) {
   ExpectBadUrdf(EditedPlanar("<mass value=\"6.0\"/>", "<mass value=\"-6.0\"/>"), "file",
-                "link 'link2' <inertial>: mass -6 < 0");
+                "link 'link2' <inertial>: mass -6, expected a number >= 0 kg");
   // Eigenvalues of [[0.83, 2, 0], [2, 0.83, 0], [0, 0, 0.83]]: 0.83 ± 2 and 0.83.
   ExpectBadUrdf(EditedPlanar("ixx=\"0.83\" ixy=\"0\"", "ixx=\"0.83\" ixy=\"2\""), "file",
                 "link 'link1' <inertial>: the inertia is not positive semidefinite (smallest "

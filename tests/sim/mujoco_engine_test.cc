@@ -144,13 +144,17 @@ double LargestAccelerationDifference(const UrdfManipulator& model, const MujocoO
   const int n = model.dof();
   Rng rng(2202);
   double largest = 0.0;
+  Vec a = Vec::Zero(n);  // the stage force's acceleration-level part
+  stepper->SetStageForce([&a](double, const Vec&, const Vec&, Vec&, Vec& acc) { acc += a; });
   for (int k = 0; k < 1000; ++k) {
     const Vec q = Uniform(rng, n, -M_PI, M_PI), qdot = Uniform(rng, n, -3.0, 3.0);
-    const Vec tau = Uniform(rng, n, -100.0, 100.0), a = Uniform(rng, n, -5.0, 5.0);
+    const Vec tau = Uniform(rng, n, -100.0, 100.0);
     const Vec expected = model.ForwardDynamics(q, qdot, tau, *data);
     stepper->SetState(q, qdot);
-    largest = std::max(largest, RelativeError(stepper->Load(tau, nullptr), expected));
-    largest = std::max(largest, RelativeError(stepper->Load(tau, &a), expected + a));
+    a.setZero();
+    largest = std::max(largest, RelativeError(stepper->Load(0.0, tau), expected));
+    a = Uniform(rng, n, -5.0, 5.0);
+    largest = std::max(largest, RelativeError(stepper->Load(0.0, tau), expected + a));
   }
   return largest;
 }
@@ -307,21 +311,26 @@ TEST(MujocoClosedLoopTest, ObservedAccelerationIsThePlants) {
 
 // ------------------------------------------------------- (3) bad input
 
-TEST(MujocoBadInputTest, AMovingJointOffTheChainIsRefused) {
+// A side branch through a revolute joint: locked, lumped into link 1, and
+// MuJoCo simulates the same lumped bodies as KDL.
+TEST(MujocoDynamicsOfLumpedBodies, ASideBranchIsLumpedOnBothEngines) {
   std::string xml = ReadFile(kPlanarUrdf);
   const std::string branch = R"(
-  <link name="side"><inertial><mass value="1"/>
+  <link name="side"><inertial><origin xyz="0.1 0.2 0"/><mass value="1"/>
     <inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
   <joint name="side_joint" type="revolute"><parent link="link1"/><child link="side"/>
     <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
 </robot>)";
   xml.replace(xml.rfind("</robot>"), 8, branch);
-  const auto arm = UrdfManipulator::FromString(xml, "branched.urdf", test::PlanarUrdfOptions());
-  ASSERT_EQ(arm->dof(), 2);  // KDL's chain from base to tip leaves the branch out
-  test::ExpectInvalid([&] { MujocoEngine engine(*arm); }, "file",
-                      "file: branched.urdf: MuJoCo makes a moving joint 'side_joint' that is not "
-                      "on the chain from link 'base' to link 'tip' (the engine simulates the "
-                      "chain only)");
+  UrdfOptions o = test::PlanarUrdfOptions();
+  o.locked_positions["side_joint"] = 0.5;
+  const auto arm = UrdfManipulator::FromString(xml, "branched.urdf", o);
+  ASSERT_EQ(arm->dof(), 2);
+  ASSERT_EQ(arm->urdf_chain().locked.size(), 1u);
+  EXPECT_EQ(arm->urdf_chain().locked[0].body, "link1");
+  const double d = LargestAccelerationDifference(*arm, MujocoOptions{});
+  std::printf("planar with a locked side branch: max relative q̈ difference %.3g\n", d);
+  EXPECT_LT(d, 1e-9);
 }
 
 TEST(MujocoBadInputTest, InvalidOptionsAreRefused) {

@@ -48,7 +48,7 @@ double LargestAccelerationDifference(const UrdfManipulator& model, const MujocoO
     }
     const Vec expected = model.ForwardDynamics(q, qdot, tau, *data);
     stepper->SetState(q, qdot);
-    const Vec got = stepper->Load(tau, nullptr);
+    const Vec got = stepper->Load(0.0, tau);
     largest = std::max(
         largest, (got - expected).cwiseAbs().maxCoeff() / (1.0 + expected.cwiseAbs().maxCoeff()));
   }

@@ -1,18 +1,11 @@
 #include "tsm/model/urdf_manipulator.h"
 
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
-
-#include <Eigen/Eigenvalues>
 #include <fstream>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/jntarray.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
-#include <kdl/tree.hpp>
-#include <kdl_parser/kdl_parser.hpp>
-#include <mutex>
 #include <sstream>
 #include <utility>
 
@@ -74,105 +67,54 @@ void Check(int status, const char* what) {
   }
 }
 
-// Collects what urdfdom reports through console_bridge (instead of printing
-// it), so that a parse failure is one error message that quotes the reason.
-class CapturedLog final : public console_bridge::OutputHandler {
- public:
-  CapturedLog() : lock_(Mutex()) {
-    previous_ = console_bridge::getOutputHandler();
-    console_bridge::useOutputHandler(this);
+// One KDL segment per body: a rotation about the body's axis through the
+// joint's origin, then the body's pose at q = 0 (kdl_parser's convention).
+KDL::Chain KdlChain(const UrdfChain& urdf) {
+  KDL::Chain chain;
+  for (const UrdfBody& b : urdf.bodies) {
+    KDL::Rotation r;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) r(i, j) = b.rotation(i, j);
+    const KDL::Vector p(b.translation(0), b.translation(1), b.translation(2));
+    const KDL::Vector axis(b.axis(0), b.axis(1), b.axis(2));
+    const KDL::Joint joint(b.joint, p, r * axis, KDL::Joint::RotAxis);
+    const Eigen::Matrix3d& i = b.inertia;
+    const KDL::RigidBodyInertia inertia(
+        b.mass, KDL::Vector(b.com(0), b.com(1), b.com(2)),
+        KDL::RotationalInertia(i(0, 0), i(1, 1), i(2, 2), i(0, 1), i(0, 2), i(1, 2)));
+    chain.addSegment(KDL::Segment(b.link, joint, KDL::Frame(r, p), inertia));
   }
-  ~CapturedLog() override { console_bridge::useOutputHandler(previous_); }
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && errors_.empty()) errors_ = text;
-  }
-  const std::string& first_error() const { return errors_; }
-
- private:
-  static std::mutex& Mutex() {
-    static std::mutex m;
-    return m;
-  }
-  std::lock_guard<std::mutex> lock_;
-  console_bridge::OutputHandler* previous_ = nullptr;
-  std::string errors_;
-};
-
-[[noreturn]] void Fail(const std::string& field, const std::string& source,
-                       const std::string& what) {
-  throw InvalidArgument(field, source + ": " + what);
+  return chain;
 }
 
-// A link's declared inertia: mass >= 0 and the rotational inertia (about the
-// centre of mass) positive semidefinite, to rounding.
-void CheckInertial(const urdf::Link& link, const std::string& source) {
-  if (!link.inertial) return;
-  const urdf::Inertial& in = *link.inertial;
-  const std::string where = "link '" + link.name + "' <inertial>";
-  if (!(in.mass >= 0.0)) Fail("file", source, where + ": mass " + FormatValue(in.mass) + " < 0");
-  Eigen::Matrix3d i;
-  i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  if (!i.allFinite()) Fail("file", source, where + ": the inertia has a non-finite entry");
-  const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(i).eigenvalues();
-  if (eig(0) < -1e-12 * std::max(1.0, eig(2))) {
-    Fail("file", source,
-         where + ": the inertia is not positive semidefinite (smallest eigenvalue " +
-             FormatValue(eig(0)) + " kg·m²)");
+// The joint inertia of the options, or the file's where asked for.
+Vec JointInertia(const UrdfOptions& options, const UrdfChain& chain) {
+  const int n = static_cast<int>(chain.bodies.size());
+  if (options.joint_inertia_from_file) {
+    if (options.joint_inertia.size() != 0) {
+      throw InvalidArgument("joint_inertia", "give values or take them from the file, not both");
+    }
+    Vec j = Vec::Zero(n);
+    for (int i = 0; i < n; ++i) {
+      if (chain.rotor_inertia[static_cast<size_t>(i)]) j(i) = chain.rotor_inertia[i]->value;
+    }
+    return j;
   }
-}
-
-std::string JointType(int type) {
-  switch (type) {
-    case urdf::Joint::PRISMATIC:
-      return "prismatic";
-    case urdf::Joint::FLOATING:
-      return "floating";
-    case urdf::Joint::PLANAR:
-      return "planar";
-    default:
-      return "unknown";
+  const Vec& armature = options.joint_inertia;
+  if (armature.size() == 0) return Vec::Zero(n);
+  if (armature.size() != n) {
+    throw InvalidArgument("joint_inertia", "expected " + std::to_string(n) +
+                                               " values (one per joint), got " +
+                                               std::to_string(armature.size()));
   }
-}
-
-// Walks the URDF from tip to base: checks every link's inertial and every
-// joint's type, and returns the moving joints from base to tip.
-std::vector<JointInfo> ChainJoints(const urdf::ModelInterface& model, const UrdfOptions& options,
-                                   const std::string& source) {
-  for (const std::string* name : {&options.base_link, &options.tip_link}) {
-    if (!model.getLink(*name)) {
-      Fail(name == &options.base_link ? "base_link" : "tip_link", source,
-           "no link named '" + *name + "' in robot '" + model.getName() + "'");
+  for (int i = 0; i < n; ++i) {
+    if (!(armature(i) >= 0.0) || !std::isfinite(armature(i))) {
+      throw InvalidArgument("joint_inertia", "expected values >= 0 kg·m², found " +
+                                                 FormatValue(armature(i)) + " for joint '" +
+                                                 chain.joints[static_cast<size_t>(i)].name + "'");
     }
   }
-  std::vector<JointInfo> joints;
-  urdf::LinkConstSharedPtr link = model.getLink(options.tip_link);
-  while (link && link->name != options.base_link) {
-    CheckInertial(*link, source);
-    const urdf::JointConstSharedPtr joint = link->parent_joint;
-    if (!joint) {
-      Fail("base_link", source,
-           "link '" + options.base_link + "' is not on the path from the root to link '" +
-               options.tip_link + "'");
-    }
-    if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS) {
-      JointInfo j;
-      j.name = joint->name;
-      if (joint->limits) {
-        if (joint->type == urdf::Joint::REVOLUTE) {
-          j.lower = joint->limits->lower;
-          j.upper = joint->limits->upper;
-        }
-        j.effort = joint->limits->effort;
-      }
-      joints.insert(joints.begin(), j);
-    } else if (joint->type != urdf::Joint::FIXED) {
-      Fail("file", source,
-           "joint '" + joint->name + "' is " + JointType(joint->type) +
-               "; only revolute, continuous and fixed joints are supported");
-    }
-    link = link->getParent();
-  }
-  return joints;
+  return armature;
 }
 
 }  // namespace
@@ -201,48 +143,12 @@ std::unique_ptr<UrdfManipulator> UrdfManipulator::FromString(const std::string& 
     throw InvalidArgument("gravity",
                           "expected 3 values (x, y, z), got " + std::to_string(g.size()));
   }
-  urdf::ModelInterfaceSharedPtr model;
-  {
-    CapturedLog log;
-    model = urdf::parseURDF(xml);
-    if (!model) {
-      Fail("file", source,
-           "not a valid URDF" + (log.first_error().empty() ? "" : " (" + log.first_error() + ")"));
-    }
-  }
-  src->joints = ChainJoints(*model, options, source);
-  KDL::Tree tree;
-  KDL::Chain chain;
-  {
-    CapturedLog log;  // kdl_parser warns about the root link's inertia, which KDL ignores
-    if (!kdl_parser::treeFromUrdfModel(*model, tree) ||
-        !tree.getChain(options.base_link, options.tip_link, chain)) {
-      Fail("file", source,
-           "kdl_parser could not build the chain from link '" + options.base_link + "' to link '" +
-               options.tip_link + "'");
-    }
-  }
+  src->chain = ReadUrdfChain(xml, source,
+                             {options.base_link, options.tip_link, options.locked_positions});
+  src->options.joint_inertia = JointInertia(options, src->chain);
+  src->options.joint_inertia_from_file = false;  // resolved: the values stand for the file's
+  KDL::Chain chain = KdlChain(src->chain);
   const int n = static_cast<int>(chain.getNrOfJoints());
-  if (n < 1 || n > kMaxDof) {
-    Fail("tip_link", source,
-         "the chain from link '" + options.base_link + "' to link '" + options.tip_link + "' has " +
-             std::to_string(n) + " moving joints; 1 to " + std::to_string(kMaxDof) +
-             " are supported");
-  }
-  Vec& armature = src->options.joint_inertia;
-  if (armature.size() == 0) armature = Vec::Zero(n);
-  if (armature.size() != n) {
-    throw InvalidArgument("joint_inertia", "expected " + std::to_string(n) +
-                                               " values (one per joint), got " +
-                                               std::to_string(armature.size()));
-  }
-  for (int i = 0; i < n; ++i) {
-    if (!(armature(i) >= 0.0) || !std::isfinite(armature(i))) {
-      throw InvalidArgument("joint_inertia", "expected values >= 0 kg·m², found " +
-                                                 FormatValue(armature(i)) + " for joint '" +
-                                                 src->joints[i].name + "'");
-    }
-  }
   return std::unique_ptr<UrdfManipulator>(
       new UrdfManipulator(std::move(chain), std::move(src), Vec::Ones(n)));
 }

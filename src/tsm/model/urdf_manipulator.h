@@ -5,16 +5,20 @@
 // (ChainIdSolver_RNE). The KDL solvers keep internal scratch state, so each
 // run owns its own in UrdfData; the model itself is immutable.
 //
-// Joints: revolute and continuous (q in rad); prismatic, floating and planar
-// joints are refused. An optional reflected actuator inertia G²·Jm per joint
-// is added to M's diagonal only (no gyroscopic terms), as the robotics
-// toolboxes model it.
+// The chain is the URDF's path from base_link to tip_link with every body
+// rigidly attached to it lumped in (tsm/model/urdf_chain.h): one KDL segment
+// per moving joint. Joints on the path: revolute and continuous (q in rad)
+// and fixed; prismatic, floating, planar and mimic joints there are refused.
+// An optional reflected actuator inertia G²·Jm per joint is added to M's
+// diagonal only (no gyroscopic terms), as the robotics toolboxes model it.
 #include <kdl/chain.hpp>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "tsm/model/manipulator.h"
+#include "tsm/model/urdf_chain.h"
 
 namespace tsm {
 
@@ -23,6 +27,13 @@ struct UrdfOptions {
   std::string tip_link;       ///< end of the chain
   Vec gravity;                ///< [m/s²] in the base frame, 3 entries (empty: (0, 0, −9.81))
   Vec joint_inertia = Vec();  ///< [kg·m²] per joint, added to M's diagonal (empty: none)
+  /// Take joint_inertia from the file's <transmission> (Drake's
+  /// drake:rotor_inertia, drake:gear_ratio) or <dynamics armature>, 0 where
+  /// it declares none; joint_inertia must then be empty.
+  bool joint_inertia_from_file = false;
+  /// Positions of the moving joints off the chain, which are locked [rad or
+  /// m]; default 0.
+  std::map<std::string, double> locked_positions = {};
 };
 
 class UrdfManipulator final : public Manipulator {
@@ -49,8 +60,11 @@ class UrdfManipulator final : public Manipulator {
 
   const KDL::Chain& chain() const { return chain_; }
   /// Names and limits as the URDF declares them (lower/upper of a continuous
-  /// joint: ±inf).
-  std::vector<JointInfo> joints() const override { return source_->joints; }
+  /// joint or a revolute joint without <limit>: ±inf).
+  std::vector<JointInfo> joints() const override { return source_->chain.joints; }
+  /// The chain as read: bodies, what was lumped and locked, where the joint
+  /// inertia came from.
+  const UrdfChain& urdf_chain() const { return source_->chain; }
   /// The URDF text, where it came from and the options it was built with
   /// (an independent engine loads the same description).
   const std::string& xml() const { return source_->xml; }
@@ -77,7 +91,7 @@ class UrdfManipulator final : public Manipulator {
   struct Source {
     std::string xml, name;
     UrdfOptions options;
-    std::vector<JointInfo> joints;
+    UrdfChain chain;
   };
   UrdfManipulator(KDL::Chain chain, std::shared_ptr<const Source> source, Vec link_scale);
   /// M(q) (with the joint inertia) into data.m, q into the KDL input array.

@@ -1,12 +1,12 @@
 #include "tsm/sim/mujoco_engine.h"
 
 #include <mujoco/mujoco.h>
+#include <tinyxml2.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <mutex>
@@ -17,8 +17,8 @@
 namespace tsm {
 namespace {
 
-// The name the URDF text has in MuJoCo's virtual file system.
-constexpr char kVfsName[] = "tsm_model.urdf";
+// The name the model's text has in MuJoCo's virtual file system.
+constexpr char kVfsName[] = "tsm_model.xml";
 
 struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
@@ -33,67 +33,76 @@ using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
   throw InvalidArgument("file", source + ": " + what);
 }
 
-std::string Number(double value) {
+std::string Numbers(std::initializer_list<double> values) {
   std::ostringstream out;
   out.precision(17);
-  out << value;
+  for (double v : values) out << (out.tellp() > 0 ? " " : "") << v;
   return out.str();
 }
 
-// Where the content of the root element <robot ...> starts: after its start
-// tag, skipping the prolog and comments; npos when the root is not <robot>
-// or has no content.
-std::size_t RobotContentStart(const std::string& xml) {
-  std::size_t i = xml.find('<');
-  while (i != std::string::npos) {
-    if (xml.compare(i, 4, "<!--") == 0) {
-      i = xml.find("-->", i);
-    } else if (xml.compare(i, 2, "<?") == 0 || xml.compare(i, 2, "<!") == 0) {
-      i = xml.find('>', i);  // the XML declaration, a DOCTYPE without an internal subset
-    } else {
-      const std::size_t name_end = i + 6;
-      if (xml.compare(i, 6, "<robot") != 0 || name_end >= xml.size() ||
-          !(std::isspace(static_cast<unsigned char>(xml[name_end])) || xml[name_end] == '>')) {
-        return std::string::npos;
-      }
-      char quote = 0;  // attribute values may hold '>'
-      for (std::size_t j = name_end; j < xml.size(); ++j) {
-        if (quote) {
-          if (xml[j] == quote) quote = 0;
-        } else if (xml[j] == '"' || xml[j] == '\'') {
-          quote = xml[j];
-        } else if (xml[j] == '>') {
-          return xml[j - 1] == '/' ? std::string::npos : j + 1;
-        }
-      }
-      return std::string::npos;
-    }
-    if (i != std::string::npos) i = xml.find('<', i + 1);
-  }
-  return std::string::npos;
+// Principal axes (a rotation) and moments of a body's inertia about its
+// centre of mass, as MuJoCo stores them.
+struct Principal {
+  Eigen::Quaterniond quat;
+  Eigen::Vector3d moments;
+};
+Principal PrincipalAxes(const Eigen::Matrix3d& inertia) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(inertia);
+  Eigen::Matrix3d axes = eig.eigenvectors();
+  if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);  // a rotation
+  return {Eigen::Quaterniond(axes), eig.eigenvalues()};
 }
 
-// The URDF with MuJoCo's compiler settings as its first child element (the
-// importer reads the first <mujoco> element). njmax = nconmax = 0: without
+// MJCF of the model's chain (tsm/model/urdf_chain.h): one body per moving
+// joint, nested, with its pose, hinge and lumped inertial, and nothing else
+// (no geometry, so no mesh is ever opened). njmax = nconmax = 0: without
 // limits and contacts there are no constraints, and the default sizes make
 // mjData megabytes large.
-std::string CompilableUrdf(const UrdfManipulator& model, const MujocoOptions& options) {
-  const std::size_t at = RobotContentStart(model.xml());
-  if (at == std::string::npos) {
-    Fail(model.source(), "no <robot> root element with content for MuJoCo to compile");
+std::string Mjcf(const UrdfManipulator& model, const MujocoOptions& options) {
+  tinyxml2::XMLDocument doc;
+  tinyxml2::XMLElement* root = doc.NewElement("mujoco");
+  doc.InsertEndChild(root);
+  root->SetAttribute("model", model.urdf_chain().robot.c_str());
+  tinyxml2::XMLElement* compiler = root->InsertNewChildElement("compiler");
+  compiler->SetAttribute("angle", "radian");
+  compiler->SetAttribute("inertiafromgeom", "false");
+  compiler->SetAttribute("balanceinertia", options.balance_inertia ? "true" : "false");
+  compiler->SetAttribute("boundmass", Numbers({options.bound_mass}).c_str());
+  compiler->SetAttribute("boundinertia", Numbers({options.bound_inertia}).c_str());
+  tinyxml2::XMLElement* size = root->InsertNewChildElement("size");
+  size->SetAttribute("njmax", 0);
+  size->SetAttribute("nconmax", 0);
+  tinyxml2::XMLElement* parent = root->InsertNewChildElement("worldbody");
+  for (const UrdfBody& b : model.urdf_chain().bodies) {
+    tinyxml2::XMLElement* body = parent->InsertNewChildElement("body");
+    body->SetAttribute("name", b.link.c_str());
+    const Eigen::Quaterniond q(b.rotation);
+    const Eigen::Vector3d& p = b.translation;
+    body->SetAttribute("pos", Numbers({p(0), p(1), p(2)}).c_str());
+    body->SetAttribute("quat", Numbers({q.w(), q.x(), q.y(), q.z()}).c_str());
+    tinyxml2::XMLElement* joint = body->InsertNewChildElement("joint");
+    joint->SetAttribute("name", b.joint.c_str());
+    joint->SetAttribute("type", "hinge");
+    joint->SetAttribute("axis", Numbers({b.axis(0), b.axis(1), b.axis(2)}).c_str());
+    const Principal pa = PrincipalAxes(b.inertia);
+    tinyxml2::XMLElement* inertial = body->InsertNewChildElement("inertial");
+    inertial->SetAttribute("pos", Numbers({b.com(0), b.com(1), b.com(2)}).c_str());
+    inertial->SetAttribute("quat",
+                           Numbers({pa.quat.w(), pa.quat.x(), pa.quat.y(), pa.quat.z()}).c_str());
+    inertial->SetAttribute("mass", Numbers({b.mass}).c_str());
+    inertial->SetAttribute(
+        "diaginertia",
+        Numbers({std::max(0.0, pa.moments(0)), std::max(0.0, pa.moments(1)),
+                 std::max(0.0, pa.moments(2))})
+            .c_str());
+    parent = body;
   }
-  const std::string settings =
-      "<mujoco><compiler discardvisual=\"true\" inertiafromgeom=\"false\" fusestatic=\"true\" "
-      "balanceinertia=\"" +
-      std::string(options.balance_inertia ? "true" : "false") + "\" boundmass=\"" +
-      Number(options.bound_mass) + "\" boundinertia=\"" + Number(options.bound_inertia) +
-      "\"/><size njmax=\"0\" nconmax=\"0\"/></mujoco>";
-  std::string xml = model.xml();
-  xml.insert(at, settings);
-  return xml;
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
 }
 
-// Compiles URDF text from memory. mj_loadXML keeps global parser state, so
+// Compiles MJCF text from memory. mj_loadXML keeps global parser state, so
 // one compilation at a time.
 ModelPtr Compile(const std::string& xml, const std::string& source) {
   static std::mutex mutex;
@@ -101,7 +110,7 @@ ModelPtr Compile(const std::string& xml, const std::string& source) {
   auto vfs = std::make_unique<mjVFS>();  // megabytes: not on the stack
   mj_defaultVFS(vfs.get());
   if (mj_makeEmptyFileVFS(vfs.get(), kVfsName, static_cast<int>(xml.size())) != 0) {
-    Fail(source, "MuJoCo's virtual file system refused the URDF text");
+    Fail(source, "MuJoCo's virtual file system refused the model's text");
   }
   std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), kVfsName)], xml.data(), xml.size());
   std::array<char, 1000> error{};
@@ -170,16 +179,13 @@ void SetBodyInertia(mjModel& m, int b, const KDL::RigidBodyInertia& link) {
   Eigen::Matrix3d ic = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(io.data);
   const Eigen::Vector3d cv(c.x(), c.y(), c.z());
   ic -= mass * (cv.squaredNorm() * Eigen::Matrix3d::Identity() - cv * cv.transpose());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(ic);
-  Eigen::Matrix3d axes = eig.eigenvectors();
-  if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);  // a rotation
-  const Eigen::Quaterniond quat(axes);
+  const Principal pa = PrincipalAxes(ic);
   m.body_mass[b] = mass;
   for (int k = 0; k < 3; ++k) {
     m.body_ipos[3 * b + k] = cv(k);
-    m.body_inertia[3 * b + k] = eig.eigenvalues()(k);
+    m.body_inertia[3 * b + k] = pa.moments(k);
   }
-  const double wxyz[4] = {quat.w(), quat.x(), quat.y(), quat.z()};
+  const double wxyz[4] = {pa.quat.w(), pa.quat.x(), pa.quat.y(), pa.quat.z()};
   std::copy(wxyz, wxyz + 4, m.body_iquat + 4 * b);
 }
 
@@ -229,6 +235,12 @@ void SetInertials(mjModel& m, const UrdfManipulator& model, const MujocoOptions&
   }
 }
 
+class MujocoStepper;
+
+// The stepper whose mj_forward or mj_RungeKutta runs on this thread: the
+// passive-force callback is one global of MuJoCo's, called at every stage.
+thread_local MujocoStepper* active_stepper = nullptr;
+
 class MujocoStepper final : public PlantStepper {
  public:
   MujocoStepper(const MujocoEngine& engine, double step)
@@ -238,10 +250,16 @@ class MujocoStepper final : public PlantStepper {
         n_(engine.dof()),
         q_(Vec::Zero(n_)),
         qdot_(Vec::Zero(n_)),
-        qddot_(Vec::Zero(n_)) {
+        qddot_(Vec::Zero(n_)),
+        stage_torque_(Vec::Zero(n_)),
+        stage_acceleration_(Vec::Zero(n_)) {
     if (!data_) throw std::bad_alloc();
+    static std::once_flag installed;
+    std::call_once(installed, [] { mjcb_passive = &MujocoStepper::Passive; });
     Retime(step);
   }
+
+  void SetStageForce(StageForce force) override { stage_force_ = std::move(force); }
 
   void SetState(const Vec& q, const Vec& qdot) override {
     for (int i = 0; i < n_; ++i) {
@@ -252,29 +270,26 @@ class MujocoStepper final : public PlantStepper {
     qdot_ = qdot;
   }
 
-  const Vec& Load(const Vec& force, const Vec* acceleration) override {
+  const Vec& Load(double t, const Vec& force) override {
     mjtNum* applied = data_->qfrc_applied;
     for (int i = 0; i < n_; ++i) applied[engine_.dof_address(i)] = force(i);
-    if (acceleration) {
-      mj_fwdPosition(model_, data_.get());  // M(q) for mj_mulM
-      std::array<mjtNum, kMaxDof> a{}, ma{};
-      for (int i = 0; i < n_; ++i) a[engine_.dof_address(i)] = (*acceleration)(i);
-      mj_mulM(model_, data_.get(), ma.data(), a.data());
-      for (int v = 0; v < n_; ++v) applied[v] += ma[v];  // nv = n: every dof is a chain joint
-      mj_forwardSkip(model_, data_.get(), mjSTAGE_POS, /*skipsensor=*/1);
-    } else {
-      mj_forwardSkip(model_, data_.get(), mjSTAGE_NONE, /*skipsensor=*/1);
-    }
+    data_->time = t;
+    const Active active(this);
+    mj_forwardSkip(model_, data_.get(), mjSTAGE_NONE, /*skipsensor=*/1);
     for (int i = 0; i < n_; ++i) qddot_(i) = data_->qacc[engine_.dof_address(i)];
     return qddot_;
   }
 
   // mj_step without its checks, which reset the state on a value beyond
   // 1e10 or NaN (the simulator reports those as statuses instead): RK4 from
-  // the qacc of the Load.
+  // the qacc of the Load; its stages call the passive callback at their
+  // time and state.
   void Step(double h) override {
     Retime(h);
-    mj_RungeKutta(model_, data_.get(), 4);
+    {
+      const Active active(this);
+      mj_RungeKutta(model_, data_.get(), 4);
+    }
     for (int i = 0; i < n_; ++i) {
       q_(i) = data_->qpos[engine_.qpos_address(i)];
       qdot_(i) = data_->qvel[engine_.dof_address(i)];
@@ -302,12 +317,47 @@ class MujocoStepper final : public PlantStepper {
     model_ = own_.get();
   }
 
+  // Marks the stepper active on this thread for one MuJoCo call.
+  struct Active {
+    explicit Active(MujocoStepper* s) { active_stepper = s; }
+    ~Active() { active_stepper = nullptr; }
+    Active(const Active&) = delete;
+    Active& operator=(const Active&) = delete;
+  };
+
+  // mjcb_passive: adds the active stepper's stage force at the stage's
+  // (time, qpos, qvel) to qfrc_passive; M(q) (for the acceleration-level
+  // part) is the stage's, computed before the passive forces.
+  static void Passive(const mjModel* m, mjData* d) {
+    MujocoStepper* self = active_stepper;
+    if (!self || self->data_.get() != d || !self->stage_force_) return;
+    const MujocoEngine& e = self->engine_;
+    for (int i = 0; i < self->n_; ++i) {
+      self->stage_q_(i) = d->qpos[e.qpos_address(i)];
+      self->stage_qdot_(i) = d->qvel[e.dof_address(i)];
+    }
+    self->stage_torque_.setZero();
+    self->stage_acceleration_.setZero();
+    self->stage_force_(d->time, self->stage_q_, self->stage_qdot_, self->stage_torque_,
+                       self->stage_acceleration_);
+    std::array<mjtNum, kMaxDof> a{}, ma{};
+    for (int i = 0; i < self->n_; ++i) a[e.dof_address(i)] = self->stage_acceleration_(i);
+    mj_mulM(m, d, ma.data(), a.data());
+    for (int i = 0; i < self->n_; ++i) {
+      const int v = e.dof_address(i);
+      d->qfrc_passive[v] += self->stage_torque_(i) + ma[v];
+    }
+  }
+
   const MujocoEngine& engine_;
   const mjModel* model_;  ///< the shared model, or own_
   ModelPtr own_;
   DataPtr data_;
   const int n_;
   Vec q_, qdot_, qddot_;
+  StageForce stage_force_;
+  Vec stage_q_ = Vec::Zero(n_), stage_qdot_ = Vec::Zero(n_);  ///< the stage's state
+  Vec stage_torque_, stage_acceleration_;                     ///< the stage force's parts
 };
 
 }  // namespace
@@ -321,7 +371,7 @@ void MujocoOptions::Validate() const {
 MujocoEngine::MujocoEngine(const UrdfManipulator& model, const MujocoOptions& options)
     : options_(options) {
   options.Validate();
-  ModelPtr m = Compile(CompilableUrdf(model, options), model.source());
+  ModelPtr m = Compile(Mjcf(model, options), model.source());
   const std::vector<int> chain_index = ChainIndexOfJoints(*m, model);
   SetPhysics(*m, model, options, chain_index);
   SetInertials(*m, model, options, chain_index);

@@ -1,22 +1,21 @@
 #pragma once
-// MuJoCo as the plant engine (library tsm::mujoco): MuJoCo compiles the URDF
-// of a UrdfManipulator itself and integrates the plant with its own RK4 and
-// its own recursive dynamics, while the controller keeps its KDL nominal
-// model. The URDF gives no actuators: the applied torque enters as
-// qfrc_applied.
+// MuJoCo as the plant engine (library tsm::mujoco): MuJoCo compiles the
+// chain of a UrdfManipulator (tsm/model/urdf_chain.h: the bodies the own
+// engine simulates, side branches lumped in, generated as MJCF with no
+// geometry, so a URDF's meshes are never opened) and integrates the plant
+// with its own RK4 and its own recursive dynamics, while the controller
+// keeps its KDL nominal model. The applied torque enters as qfrc_applied,
+// held over a step; the stage force (the disturbance) is added to
+// qfrc_passive by MuJoCo's passive-force callback at every RK4 stage (see
+// tsm/sim/plant_engine.h).
 //
 // The compiled model has MuJoCo's RK4 integrator, the model's gravity, no
 // joint limits, contacts, damping, friction loss or stiffness, and armature
-// = the model's joint_inertia (reflected actuator inertia). Visual geoms are
-// discarded and inertia never comes from geoms. MuJoCo fuses the links after
-// a fixed joint into their parent body (fusestatic), as link_scale groups
-// them. Runs step by the simulator's h; RK4 holds qfrc_applied over a step
-// (see tsm/sim/plant_engine.h). A step is mj_forward + mj_RungeKutta, i.e.
-// mj_step without its checks, which would reset the state at a value beyond
-// 1e10 or NaN where the simulator reports a status.
-//
-// Every moving joint MuJoCo makes of the URDF must be one of the chain's and
-// every chain joint must be there; joints are matched by name.
+// = the model's joint_inertia (reflected actuator inertia). A step is
+// mj_forward + mj_RungeKutta, i.e. mj_step without its checks, which would
+// reset the state at a value beyond 1e10 or NaN where the simulator reports
+// a status. MuJoCo's passive-force callback (mjcb_passive) is set by this
+// engine; it does nothing outside an engine's step.
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,17 +30,13 @@ namespace tsm {
 /// Where the bodies' masses and inertias come from.
 enum class MujocoInertials {
   /// The model's: after compiling, each body gets the mass, centre of mass
-  /// and inertia of its links in the (scaled) KDL chain, so MuJoCo simulates
-  /// exactly the model the URDF describes. The compiler fixes below then only
-  /// get the URDF past MuJoCo's checks, and links off the chain (which the
-  /// chain does not model) weigh nothing.
+  /// and inertia of its lumped links in the (scaled) KDL chain, so MuJoCo
+  /// simulates exactly the model the URDF describes. The compiler fixes
+  /// below then only get the model past MuJoCo's checks.
   kModel,
-  /// MuJoCo's own reading of the URDF's inertials, times link_scale: the
-  /// compiler fixes change them (the mass bound also raises massless fixed
-  /// links such as a tip frame, lumped into their parent: set the bounds to
-  /// 0 unless a link needs them), fixed links off the chain or past the tip
-  /// are lumped in, and the principal axes MuJoCo finds are accurate to
-  /// about 1e-7 (q̈ then agrees with KDL's to a few 1e-8, not to rounding).
+  /// The inertials as MuJoCo's compiler leaves them, times link_scale: the
+  /// compiler fixes change them (balanced principal inertias, the mass and
+  /// inertia bounds raising massless bodies).
   kCompiled,
 };
 
@@ -67,9 +62,9 @@ struct MujocoOptions {
 
 class MujocoEngine final : public PlantEngine {
  public:
-  /// Compiles `model`'s URDF. Throws InvalidArgument naming the URDF's source
-  /// when MuJoCo cannot compile it (quoting MuJoCo) or its moving joints are
-  /// not the chain's, and for invalid options.
+  /// Compiles `model`'s chain. Throws InvalidArgument naming the URDF's
+  /// source when MuJoCo cannot compile it (quoting MuJoCo), and for invalid
+  /// options.
   explicit MujocoEngine(const UrdfManipulator& model, const MujocoOptions& options = {});
   ~MujocoEngine() override;
   MujocoEngine(const MujocoEngine&) = delete;

@@ -213,7 +213,12 @@ class Run {
       x[i] = loop_.q0(i);
       x[n_ + i] = loop_.qdot0(i);
     }
-    if (engine_) engine_->SetState(loop_.q0, loop_.qdot0);
+    if (engine_) {
+      engine_->SetStageForce([this](double t, const Vec&, const Vec&, Vec& torque, Vec& acc) {
+        (loop_.disturbance.level == DisturbanceLevel::kTorque ? torque : acc) += DisturbanceAt(t);
+      });
+      engine_->SetState(loop_.q0, loop_.qdot0);
+    }
     if (opt_.implementation == Implementation::kSampled) {
       RunSampled(x);
     } else if (opt_.method == IntegratorMethod::kDopri5) {
@@ -267,10 +272,7 @@ class Run {
   // Loads the plant engine, for its next step, with τ and the disturbance at
   // t, and leaves dx/dt at (t, x) in `dxdt`.
   void LoadEngine(double t, const State& x, const Vec& tau, State& dxdt) {
-    const Vec& d = DisturbanceAt(t);
-    const Vec& qddot = loop_.disturbance.level == DisturbanceLevel::kTorque
-                           ? engine_->Load(tau + d, nullptr)
-                           : engine_->Load(tau, &d);  // τ + M(q) d
+    const Vec& qddot = engine_->Load(t, tau);
     for (int i = 0; i < n_; ++i) {
       dxdt[i] = x[n_ + i];
       dxdt[n_ + i] = qddot(i);
