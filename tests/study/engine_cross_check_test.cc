@@ -84,13 +84,39 @@ TEST_P(RobotCrossCheck, MujocosOwnReadingOfTheUrdf) {
   EXPECT_LT(d, puma ? 0.1 : 1e-5);
 }
 
+// The largest peak |τ| difference between two runs, relative to the first's.
+double PeakTorqueSpread(const SpecSimulation& a, const SpecSimulation& b) {
+  double worst = 0.0;
+  for (std::size_t j = 0; j < a.joints.size(); ++j) {
+    const double pa = a.joints[j].peak_torque, pb = b.joints[j].peak_torque;
+    worst = std::max(worst, std::abs(pb - pa) / pa);
+  }
+  return worst;
+}
+
+// Both engines integrate the same equations, the disturbance evaluated at
+// every RK4 stage on both: the transient agrees to rounding, the settle
+// times to two intervals, and the final errors to 1 % of the spec's band.
 TEST_P(RobotCrossCheck, ClosedLoopSettlesAlike) {
   SpecSimulation runs[2];
   for (int e = 0; e < 2; ++e) {
     SelectEngine(spec_, e == 0 ? "tsm" : "mujoco");
-    runs[e] = SimulateSpec(spec_, spec_.controller.law, /*record=*/false);
+    runs[e] = SimulateSpec(spec_, spec_.controller.law, /*record=*/true);
     ASSERT_TRUE(runs[e].result.ok()) << runs[e].result.message;
   }
+  // Over the first 0.5 s (before the sliding regime's chattering can
+  // amplify rounding), state and torque within 1e-9 (relative to 1 + the
+  // value): a disturbance held over each step would differ by O(h) there.
+  double state = 0.0, torque = 0.0;
+  for (std::size_t k = 0; k < runs[0].trajectory.size() && runs[0].trajectory[k].t <= 0.5; ++k) {
+    const StepRecord &a = runs[0].trajectory[k], &b = runs[1].trajectory[k];
+    state = std::max(state, (a.q - b.q).cwiseAbs().maxCoeff());
+    torque = std::max(torque, (a.tau - b.tau).cwiseAbs().maxCoeff() / (1.0 + a.tau.norm()));
+  }
+  std::printf("%s: first 0.5 s, max |q| difference %.3g rad, max relative tau difference %.3g\n",
+              GetParam(), state, torque);
+  EXPECT_LT(state, 1e-9);
+  EXPECT_LT(torque, 1e-9);
   const double interval = runs[0].time_resolution;
   for (int j = 0; j < spec_.dof; ++j) {
     for (auto settle : {&JointMetrics::settle_time_q, &JointMetrics::settle_time_qdot}) {
@@ -99,16 +125,21 @@ TEST_P(RobotCrossCheck, ClosedLoopSettlesAlike) {
       ASSERT_TRUE(a && b) << "joint " << j + 1;
       EXPECT_LE(std::abs(*a - *b), 2.0 * interval + 1e-12) << "joint " << j + 1;
     }
-    // Final errors within 1 % of the spec's band (both are ~1 % of it; their
-    // difference, up to 2.2e-6 rad on the PUMA's joint 3, is the chattering
-    // band's). Not the torques: the Panda chatters at 1 kHz
-    // and the chattering amplifies the one modelling difference (MuJoCo holds
-    // the disturbance over each step, the own RK4 evaluates it at its
-    // stages): its RMS torques differ by up to 13 %, its joint-2 peaks are
-    // 45.4 and 50.3 N m.
     EXPECT_NEAR(runs[1].joints[j].final_abs_q_error, runs[0].joints[j].final_abs_q_error,
                 0.01 * spec_.q_error(j));
   }
+  // Peak torques within 2 %, or within what a 1e-13 rad change of q0 alone
+  // moves them on the own engine: the Panda chatters at 1 kHz and its
+  // joint-2 peak is a spike of the sliding regime (measured: 45.37 N·m, and
+  // 49.32 N·m after that change; MuJoCo 47.46 N·m).
+  SelectEngine(spec_, "tsm");
+  spec_.q0(0) += 1e-13;
+  const SpecSimulation nudged = SimulateSpec(spec_, spec_.controller.law, /*record=*/false);
+  const double engines = PeakTorqueSpread(runs[0], runs[1]);
+  const double rounding = PeakTorqueSpread(runs[0], nudged);
+  std::printf("%s: peak |tau| spread, engines %.3g, own engine under a 1e-13 rad nudge %.3g\n",
+              GetParam(), engines, rounding);
+  EXPECT_LE(engines, std::max(0.02, rounding));
 }
 
 INSTANTIATE_TEST_SUITE_P(Arms, RobotCrossCheck,
