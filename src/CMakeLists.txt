@@ -154,6 +154,7 @@ add_library(tsm_report
   tsm/report/replay_summary.cc
   tsm/report/gnuplot.cc
   tsm/report/paper_report.cc
+  tsm/report/model_report.cc
 )
 target_link_libraries(tsm_report PUBLIC tsm::study PRIVATE yaml-cpp)
 add_library(tsm::report ALIAS tsm_report)

@@ -329,8 +329,7 @@ TEST_F(PandaTest, HandIsTheFciConfiguredLoad) {
   // (Tz(0.107) from link 7, same axes) it must be these.
   const Eigen::Matrix3d rotation = with_hand_->urdf_chain().tip_rotation;
   const Eigen::Vector3d translation = with_hand_->urdf_chain().tip_translation;
-  EXPECT_LT((translation - Eigen::Vector3d(0.0, 0.0, 0.107 + 0.1034)).cwiseAbs().maxCoeff(),
-            1e-15);
+  EXPECT_LT((translation - Eigen::Vector3d(0.0, 0.0, 0.107 + 0.1034)).cwiseAbs().maxCoeff(), 1e-15);
   const double c = std::sqrt(0.5);
   Eigen::Matrix3d rz;
   rz << c, c, 0, -c, c, 0, 0, 0, 1;

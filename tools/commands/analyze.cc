@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "load_spec.h"
 #include "tsm/report/analysis.h"
 #include "tsm/spec/gains_spec.h"
 #include "tsm/spec/json_text.h"
@@ -25,7 +26,7 @@ Runner AddAnalyzeCommand(CLI::App& app) {
                   "Use the gains of this gains file (from tsm-tune SPEC.json)");
   return [cmd, opt]() {
     if (!*cmd) return -1;
-    ProblemSpec spec = LoadProblemSpec(opt->spec);
+    ProblemSpec spec = LoadSpec(opt->spec);
     if (!opt->gains.empty()) ApplyGainsFile(opt->gains, spec);
     const SpecAnalysis analysis = AnalyzeSpec(spec);
     if (opt->json) {

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "load_spec.h"
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_export.h"
@@ -22,7 +23,7 @@ struct ExportOptions {
 int Run(const ExportOptions& o) {
   if (!o.output.empty()) CheckWritable(o.output);
   std::optional<ProblemSpec> spec;
-  if (!o.spec.empty()) spec = LoadProblemSpec(o.spec);
+  if (!o.spec.empty()) spec = LoadSpec(o.spec);
   const std::string text =
       ExportGains(LoadGainsDocument(o.gains), o.format, spec ? &*spec : nullptr, o.name, "--name");
   if (o.output.empty()) {

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "load_spec.h"
 #include "progress.h"
 #include "tsm/control/law_registry.h"
 #include "tsm/io/atomic_file.h"
@@ -28,7 +29,7 @@ struct RatesOptions {
 };
 
 int Run(const RatesOptions& o) {
-  ProblemSpec spec = LoadProblemSpec(o.spec);
+  ProblemSpec spec = LoadSpec(o.spec);
   if (!o.gains.empty()) ApplyGainsFile(o.gains, spec);
   const TuningSetup setup = MakeTuningSetup(spec, o.threads);
   const std::optional<Gains> gains = SpecGains(spec);

@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "load_spec.h"
 #include "tsm/control/law_registry.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/trajectory_csv.h"
@@ -58,7 +59,7 @@ Runner AddSimulateCommand(CLI::App& app) {
                 "Run on every engine (tsm, mujoco) and print them side by side");
   return [cmd, opt]() {
     if (!*cmd) return -1;
-    ProblemSpec spec = LoadProblemSpec(opt->spec);
+    ProblemSpec spec = LoadSpec(opt->spec);
     if (!opt->gains.empty()) ApplyGainsFile(opt->gains, spec);
     if (!opt->engine.empty()) SelectEngine(spec, opt->engine);
     if (opt->compare_engines) return CompareEngines(spec, opt->law, opt->json);

@@ -1,5 +1,6 @@
 #include "study_options.h"
 
+#include "load_spec.h"
 #include "tsm/spec/engine_spec.h"
 #include "tsm/spec/gains_spec.h"
 #include "tsm/spec/robustness_spec.h"
@@ -20,7 +21,7 @@ void AddStudyOptions(CLI::App& cmd, StudyOptions& o) {
 }
 
 DefinedStudy DefineStudy(const StudyOptions& o) {
-  ProblemSpec spec = LoadProblemSpec(o.spec);
+  ProblemSpec spec = LoadSpec(o.spec);
   RobustnessSetup setup = MakeRobustnessSetup(spec);
   ApplyOverrides({o.samples, o.seed, o.engines}, setup);
   // The spec's controller (or --gains), then every --compare gains file.

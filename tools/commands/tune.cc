@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "load_spec.h"
 #include "option_values.h"
 #include "progress.h"
 #include "tsm/common/error.h"
@@ -115,7 +116,7 @@ Runner AddTuneCommand(CLI::App& app) {
                  "repeatable), e.g. --tuning global_method=cmaes");
   return [&app, opt]() {
     if (opt->spec.empty() || !app.get_subcommands().empty()) return -1;
-    ProblemSpec spec = LoadProblemSpec(opt->spec);
+    ProblemSpec spec = LoadSpec(opt->spec);
     for (const std::string& assignment : opt->tuning) OverrideTuning(spec, assignment);
     TuningSetup setup = MakeTuningSetup(spec, opt->threads);
     if (opt->seed) SetSeed(*opt->seed, setup);

@@ -180,7 +180,8 @@ class ChainBuilder {
       CheckPathJoint(joint);
       if (Moving(joint)) {
         if (!chain_.bodies.empty()) acc.Into(chain_.bodies.back());
-        chain_.bodies.push_back(NewBody(joint, link, pose * ToIsometry(joint.parent_to_joint_origin_transform)));
+        chain_.bodies.push_back(
+            NewBody(joint, link, pose * ToIsometry(joint.parent_to_joint_origin_transform)));
         acc = Accumulator();
         pose = Isometry3d::Identity();
       } else {
@@ -290,15 +291,17 @@ class ChainBuilder {
       if (Moving(*j)) {
         const auto given = options_.locked_positions.find(j->name);
         if (given != options_.locked_positions.end()) position = given->second;
-        if (position != 0.0 && (j->type == urdf::Joint::FLOATING || j->type == urdf::Joint::PLANAR)) {
+        if (position != 0.0 &&
+            (j->type == urdf::Joint::FLOATING || j->type == urdf::Joint::PLANAR)) {
           Fail("locked_joints", source_,
                "joint '" + j->name + "' is " + TypeName(j->type) + ": it locks at 0 only");
         }
         chain_.locked.push_back({j->name, position, chain_.bodies.back().link});
       }
       chain_.bodies.back().lumped.push_back(child->name);
-      Lump(*child, pose * ToIsometry(j->parent_to_joint_origin_transform) * LockedMotion(*j, position),
-           acc, /*on_path=*/false);
+      Lump(*child,
+           pose * ToIsometry(j->parent_to_joint_origin_transform) * LockedMotion(*j, position), acc,
+           /*on_path=*/false);
     }
   }
 
@@ -313,9 +316,8 @@ class ChainBuilder {
       Fail("locked_joints", source_,
            "joint '" + name + "' " +
                (on_chain ? std::string("is a joint of the chain, which is not locked")
-                         : model_.getJoint(name)
-                               ? std::string("is not a moving joint hanging off the chain")
-                               : "is not in robot '" + model_.getName() + "'"));
+                : model_.getJoint(name) ? std::string("is not a moving joint hanging off the chain")
+                                        : "is not in robot '" + model_.getName() + "'"));
     }
   }
 

@@ -29,9 +29,9 @@ struct UrdfBody {
   /// link's for the first): p_prev = rotation · p + translation.
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit, in the body frame
-  double mass = 0.0;                                ///< [kg], lumped
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();    ///< centre of mass, body frame [m]
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();    ///< unit, in the body frame
+  double mass = 0.0;                                  ///< [kg], lumped
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      ///< centre of mass, body frame [m]
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about the centre of mass [kg·m²]
   std::vector<std::string> lumped;  ///< other links lumped in (fixed on the path, side branches)
 };
@@ -44,8 +44,8 @@ struct LockedJoint {
 };
 
 struct UrdfChain {
-  std::string robot;              ///< <robot name>
-  std::vector<UrdfBody> bodies;   ///< base to tip, one per moving joint
+  std::string robot;             ///< <robot name>
+  std::vector<UrdfBody> bodies;  ///< base to tip, one per moving joint
   /// The tip link's pose in the last body's frame (the fixed joints after
   /// the last moving joint): p_body = tip_rotation · p_tip + tip_translation.
   Eigen::Matrix3d tip_rotation = Eigen::Matrix3d::Identity();

@@ -82,7 +82,8 @@ void ReadJoints(XMLElement& robot, const std::string& source, UrdfDocument& doc)
     const char* name = j->Attribute("name");
     if (!name) continue;  // urdfdom names the problem
     const std::string where = "joint '" + std::string(name) + "'";
-    if (const XMLElement* dyn = j->FirstChildElement("dynamics"); dyn && dyn->Attribute("armature")) {
+    if (const XMLElement* dyn = j->FirstChildElement("dynamics");
+        dyn && dyn->Attribute("armature")) {
       const double a = Number(*dyn, "armature", where + " <dynamics>", source, NonNegative,
                               "a number >= 0 [kg·m²]");
       if (!doc.rotor_inertia.count(name)) {

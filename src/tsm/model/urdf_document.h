@@ -14,7 +14,7 @@ namespace tsm {
 /// A joint's reflected rotor inertia r²·J as the file declares it.
 struct DeclaredRotorInertia {
   double value = 0.0;  ///< [kg·m²]
-  std::string where;   ///< e.g. "<transmission name='t1'>: drake:gear_ratio² · drake:rotor_inertia"
+  std::string where;  ///< e.g. "<transmission name='t1'>: drake:gear_ratio² · drake:rotor_inertia"
 };
 
 struct UrdfDocument {

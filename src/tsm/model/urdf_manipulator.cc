@@ -143,9 +143,10 @@ std::unique_ptr<UrdfManipulator> UrdfManipulator::FromString(const std::string& 
     throw InvalidArgument("gravity",
                           "expected 3 values (x, y, z), got " + std::to_string(g.size()));
   }
-  src->chain = ReadUrdfChain(xml, source,
-                             {options.base_link, options.tip_link, options.locked_positions});
+  src->chain =
+      ReadUrdfChain(xml, source, {options.base_link, options.tip_link, options.locked_positions});
   src->options.joint_inertia = JointInertia(options, src->chain);
+  src->joint_inertia_from_file = options.joint_inertia_from_file;
   src->options.joint_inertia_from_file = false;  // resolved: the values stand for the file's
   KDL::Chain chain = KdlChain(src->chain);
   const int n = static_cast<int>(chain.getNrOfJoints());

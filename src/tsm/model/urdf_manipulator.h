@@ -74,6 +74,8 @@ class UrdfManipulator final : public Manipulator {
   const Vec& link_scale() const { return link_scale_; }
   const Vec& gravity() const { return gravity_; }
   const Vec& joint_inertia() const { return joint_inertia_; }
+  /// Whether joint_inertia() is the file's (UrdfOptions::joint_inertia_from_file).
+  bool joint_inertia_from_file() const { return source_->joint_inertia_from_file; }
 
  protected:
   Mat DoM(const Vec& q, ManipulatorData& data) const override;
@@ -90,8 +92,9 @@ class UrdfManipulator final : public Manipulator {
  private:
   struct Source {
     std::string xml, name;
-    UrdfOptions options;
+    UrdfOptions options;  ///< resolved: joint_inertia filled in, joint_inertia_from_file false
     UrdfChain chain;
+    bool joint_inertia_from_file = false;
   };
   UrdfManipulator(KDL::Chain chain, std::shared_ptr<const Source> source, Vec link_scale);
   /// M(q) (with the joint inertia) into data.m, q into the KDL input array.

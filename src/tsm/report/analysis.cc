@@ -5,6 +5,7 @@
 #include "tsm/common/format.h"
 #include "tsm/design/disturbance_bound.h"
 #include "tsm/design/lumped_disturbance.h"
+#include "tsm/report/model_report.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/design_spec.h"
 #include "tsm/spec/json_vec.h"
@@ -160,12 +161,14 @@ nlohmann::json ToJson(const ProblemSpec& spec, const SpecAnalysis& a) {
   out["spec"] = spec.name;
   out["d_bar_region"] = DisturbanceRegionJson(spec);
   out["model_error_on_reference"] = ToJson(a.model_error_on_reference);
+  out["models"] = ModelReportJson(spec);
   out["resolved_spec"] = spec.resolved;
   return out;
 }
 
 std::string FormatSpecAnalysis(const ProblemSpec& spec, const SpecAnalysis& a) {
   std::string out = FormatAnalysisTable(spec, a.analysis);
+  out += ModelReportText(spec);
   for (const std::string& line : a.unverifiable) out += "note: " + line + "\n";
   for (size_t j = 0; j < a.sampled_data_estimate.size(); ++j) {
     const SampledDataEstimate& e = a.sampled_data_estimate[j];

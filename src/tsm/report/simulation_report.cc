@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "tsm/io/joint_metrics_json.h"
+#include "tsm/report/model_report.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/json_vec.h"
 
@@ -31,6 +32,7 @@ nlohmann::json ToJson(const ProblemSpec& spec, const SpecSimulation& sim) {
         {"hf_cutoff_hz", sim.thresholds.hf_cutoff_hz},
         {"time_resolution", sim.time_resolution}}},
       {"joints", joints},
+      {"models", ModelReportJson(spec)},
       {"resolved_spec", spec.resolved},
   };
 }

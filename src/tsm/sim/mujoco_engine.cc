@@ -90,11 +90,10 @@ std::string Mjcf(const UrdfManipulator& model, const MujocoOptions& options) {
     inertial->SetAttribute("quat",
                            Numbers({pa.quat.w(), pa.quat.x(), pa.quat.y(), pa.quat.z()}).c_str());
     inertial->SetAttribute("mass", Numbers({b.mass}).c_str());
-    inertial->SetAttribute(
-        "diaginertia",
-        Numbers({std::max(0.0, pa.moments(0)), std::max(0.0, pa.moments(1)),
-                 std::max(0.0, pa.moments(2))})
-            .c_str());
+    inertial->SetAttribute("diaginertia",
+                           Numbers({std::max(0.0, pa.moments(0)), std::max(0.0, pa.moments(1)),
+                                    std::max(0.0, pa.moments(2))})
+                               .c_str());
     parent = body;
   }
   tinyxml2::XMLPrinter printer;

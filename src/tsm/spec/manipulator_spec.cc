@@ -1,4 +1,6 @@
+#include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "tsm/common/error.h"
 #include "tsm/model/hong2002_two_link.h"
@@ -35,8 +37,17 @@ std::string ResolveFile(const JsonNode& node) {
   return (std::filesystem::path(node.file()).parent_path() / file).lexically_normal().string();
 }
 
+// "locked_joints": {"name": position, ...} for moving joints off the chain.
+std::map<std::string, double> LockedPositions(const JsonNode& node) {
+  std::map<std::string, double> positions;
+  if (!node.value().is_object()) node.Expected("an object {\"joint name\": position in rad}");
+  for (const auto& item : node.value().items())
+    positions[item.key()] = node.At(item.key()).Number();
+  return positions;
+}
+
 // A serial chain from a URDF: base_link → tip_link, with optional per-joint
-// link scale factors and reflected actuator inertia (README "URDF models").
+// link scale factors and reflected actuator inertia (docs/robots.md).
 std::shared_ptr<const Manipulator> ParseUrdf(const JsonNode& node, nlohmann::json& echo) {
   UrdfOptions options;
   options.base_link = node.At("base_link").String();
@@ -48,12 +59,19 @@ std::shared_ptr<const Manipulator> ParseUrdf(const JsonNode& node, nlohmann::jso
     if (v.size() != 3) g->Expected("3 numbers [x, y, z] in m/s²");
     options.gravity = Eigen::Map<const Vec>(v.data(), 3);
   }
+  if (const auto l = node.Find("locked_joints")) options.locked_positions = LockedPositions(*l);
+  const auto j = node.Find("joint_inertia");
+  if (j && j->value().is_string()) {
+    if (j->Choice({"from_transmissions"}) == "from_transmissions") {
+      options.joint_inertia_from_file = true;
+    }
+  }
   const std::string path = ResolveFile(node.At("file"));
   std::shared_ptr<UrdfManipulator> model = AtNode(node, [&] {
     return std::shared_ptr<UrdfManipulator>(UrdfManipulator::FromFile(path, options));
   });
   const int n = model->dof();
-  if (const auto j = node.Find("joint_inertia")) {
+  if (j && !j->value().is_string()) {
     options.joint_inertia = Positive(*j, n, /*allow_zero=*/true);
     model = AtNode(node, [&] {
       return std::shared_ptr<UrdfManipulator>(
@@ -65,6 +83,11 @@ std::shared_ptr<const Manipulator> ParseUrdf(const JsonNode& node, nlohmann::jso
   echo["tip_link"] = options.tip_link;
   echo["gravity"] = ToJson(options.gravity);
   echo["joint_inertia"] = ToJson(model->joint_inertia());
+  if (!model->urdf_chain().locked.empty()) {
+    nlohmann::json locked = nlohmann::json::object();
+    for (const LockedJoint& l : model->urdf_chain().locked) locked[l.name] = l.position;
+    echo["locked_joints"] = locked;
+  }
   const Vec scale =
       node.Has("link_scale") ? Positive(node.At("link_scale"), n, false) : Vec::Ones(n);
   echo["link_scale"] = ToJson(scale);
@@ -76,6 +99,21 @@ std::shared_ptr<const Manipulator> ParseUrdf(const JsonNode& node, nlohmann::jso
 
 }  // namespace
 
+void AddModelWarnings(const Manipulator& model, std::vector<std::string>& warnings) {
+  const auto* urdf = dynamic_cast<const UrdfManipulator*>(&model);
+  if (!urdf) return;
+  std::vector<std::string> found;
+  const UrdfChain& c = urdf->urdf_chain();
+  for (const std::string& j : c.unlimited) {
+    found.push_back(urdf->source() + ": joint '" + j +
+                    "' is revolute without <limit>: taken as unlimited");
+  }
+  for (const std::string& w : c.warnings) found.push_back(urdf->source() + ": " + w);
+  for (const std::string& w : found) {
+    if (std::find(warnings.begin(), warnings.end(), w) == warnings.end()) warnings.push_back(w);
+  }
+}
+
 std::shared_ptr<const Manipulator> ParseManipulator(const JsonNode& node, bool allow_torque_limit,
                                                     nlohmann::json& echo) {
   const std::string model = node.At("model").Choice({"hong2002_two_link", "planar_2r", "urdf"});
@@ -85,8 +123,8 @@ std::shared_ptr<const Manipulator> ParseManipulator(const JsonNode& node, bool a
   if (allow_torque_limit) keys.insert(keys.end(), {"torque_limit", "engine"});
   if (model == "urdf") {
     if (allow_torque_limit) keys.push_back("mujoco");
-    for (const char* k :
-         {"file", "base_link", "tip_link", "gravity", "link_scale", "joint_inertia"})
+    for (const char* k : {"file", "base_link", "tip_link", "gravity", "link_scale", "joint_inertia",
+                          "locked_joints"})
       keys.push_back(k);
     node.RequireKeys(keys);
     return ParseUrdf(node, echo);

@@ -17,6 +17,7 @@ namespace {
 
 // Instants of the joint-limit check of q_d at most (CheckJointLimits).
 constexpr double kLimitCheckInstants = 20000;
+constexpr double kInertiaCheckInstants = 1000;
 
 // Every value > 0 (or >= 0 when `allow_zero`).
 Vec PositivePerJoint(const JsonNode& node, int n, bool allow_zero = false) {
@@ -142,25 +143,36 @@ void CheckJointLimits(const JsonNode& root, const ProblemSpec& spec) {
   }
 }
 
-// M(q0) must be invertible for the plant and the nominal model: eq. (24)
-// solves with M0 and the plant's forward dynamics with M. Names the joint
-// that carries the null direction.
-void CheckInertiaAtStart(const Manipulator& model, const std::string& which,
-                         const ProblemSpec& spec) {
-  const Mat m = model.M(spec.q0);
-  const Eigen::SelfAdjointEigenSolver<Mat> eig(m);
-  const double largest = eig.eigenvalues().cwiseAbs().maxCoeff();
-  if (m.allFinite() && eig.eigenvalues()(0) > 1e-12 * largest && largest > 0.0) return;
-  int joint = 0;
-  if (m.allFinite()) eig.eigenvectors().col(0).cwiseAbs().maxCoeff(&joint);
-  throw SpecError(spec.file, "/" + which,
-                  "M(q) of the " + which +
-                      " model is singular at the initial state q0 (smallest "
-                      "eigenvalue " +
-                      FormatValue(m.allFinite() ? eig.eigenvalues()(0) : NAN) + " kg·m², largest " +
-                      FormatValue(largest) + "): joint '" +
-                      model.joints()[static_cast<size_t>(joint)].name +
-                      "' moves no mass; give its link a mass or inertia, or a joint_inertia");
+// M(q) must be invertible for the plant and the nominal model, at q0 and
+// along q_d (at kInertiaCheckInstants instants: M is smooth in q): eq. (24)
+// solves with M0 and the plant's forward dynamics with M. Names the instant
+// and the joint that carries the null direction.
+void CheckInertia(const Manipulator& model, const std::string& which, const ProblemSpec& spec) {
+  const std::unique_ptr<ManipulatorData> data = model.CreateData();
+  auto check = [&](const Vec& q, const std::string& where) {
+    const Mat m = model.M(q, *data);
+    const Eigen::SelfAdjointEigenSolver<Mat> eig(m);
+    const double largest = eig.eigenvalues().cwiseAbs().maxCoeff();
+    if (m.allFinite() && eig.eigenvalues()(0) > 1e-12 * largest && largest > 0.0) return;
+    int joint = 0;
+    if (m.allFinite()) eig.eigenvectors().col(0).cwiseAbs().maxCoeff(&joint);
+    throw SpecError(spec.file, "/" + which,
+                    "M(q) of the " + which + " model is singular " + where +
+                        " (smallest "
+                        "eigenvalue " +
+                        FormatValue(m.allFinite() ? eig.eigenvalues()(0) : NAN) +
+                        " kg·m², largest " + FormatValue(largest) + "): joint '" +
+                        model.joints()[static_cast<size_t>(joint)].name +
+                        "' moves no mass; give its link a mass or inertia, or a joint_inertia");
+  };
+  check(spec.q0, "at the initial state q0");
+  const double horizon = spec.simulation.horizon;
+  const double spacing = std::max(1e-3, horizon / kInertiaCheckInstants);
+  const int steps = static_cast<int>(std::ceil(horizon / spacing));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = std::min(horizon, k * spacing);
+    check(spec.reference->Evaluate(t).q, "at q_d(t = " + FormatValue(t) + " s)");
+  }
 }
 
 }  // namespace
@@ -219,6 +231,8 @@ ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file
     echo["nominal"] = echo["plant"];
     for (const char* k : {"torque_limit", "mujoco"}) echo["nominal"].erase(k);
   }
+  AddModelWarnings(*spec.plant, spec.warnings);
+  AddModelWarnings(*spec.nominal, spec.warnings);
   spec.reference = ParseReference(root.At("reference"), spec.dof, echo["reference"]);
   ParseInitialState(root.At("initial_state"), spec, echo["initial_state"]);
   spec.disturbance = ParseDisturbance(root.Find("disturbance"), spec.dof, echo["disturbance"]);
@@ -245,8 +259,8 @@ ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file
   ParseSimulation(root.Find("simulation"), spec.dof, spec, echo["simulation"]);
   SelectEngine(spec, plant.Has("engine") ? plant.At("engine").Choice(EngineNames()) : "tsm");
   CheckJointLimits(root, spec);
-  CheckInertiaAtStart(*spec.plant, "plant", spec);
-  if (spec.nominal != spec.plant) CheckInertiaAtStart(*spec.nominal, "nominal", spec);
+  CheckInertia(*spec.plant, "plant", spec);
+  if (spec.nominal != spec.plant) CheckInertia(*spec.nominal, "nominal", spec);
   return spec;
 }
 

@@ -71,6 +71,9 @@ struct ProblemSpec {
   double hf_cutoff_hz = 50.0;
   double record_interval = 0.001;  ///< CSV row spacing [s]
   nlohmann::json resolved;         ///< the spec with every default filled in
+  /// What was accepted but deserves a look (a URDF joint without limits, a
+  /// link no rigid body has), each naming the file; the CLI prints them.
+  std::vector<std::string> warnings;
 };
 
 /// Reads and validates a spec file. Throws SpecError (bad input) naming the

@@ -14,6 +14,9 @@ namespace tsm {
 /// "plant" / "nominal": a manipulator model and its parameters.
 std::shared_ptr<const Manipulator> ParseManipulator(const JsonNode& node, bool allow_torque_limit,
                                                     nlohmann::json& echo);
+/// Appends what the model accepted but warns of (a URDF model's joints
+/// without limits, links no rigid body has), unless already there.
+void AddModelWarnings(const Manipulator& model, std::vector<std::string>& warnings);
 /// "reference".
 std::shared_ptr<const Reference> ParseReference(const JsonNode& node, int n, nlohmann::json& echo);
 /// "disturbance" (absent: none).

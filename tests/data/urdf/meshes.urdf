@@ -1,0 +1,47 @@
+<?xml version="1.0"?>
+<!-- planar_2r with meshes that do not exist (tests/data/urdf/README.md). -->
+<robot name="planar_2r">
+  <link name="base">
+    <visual><geometry><mesh filename="package://tsm_test_description/meshes/base.stl"/></geometry>
+      <material name="grey"><color rgba="0.5 0.5 0.5 1"/></material></visual>
+    <collision><geometry><mesh filename="package://tsm_test_description/meshes/base_collision.stl"/></geometry></collision>
+  </link>
+  <link name="link1">
+    <inertial>
+      <origin xyz="0.5 0 0" rpy="0 0 0"/>
+      <mass value="10.0"/>
+      <inertia ixx="0.83" ixy="0" ixz="0" iyy="0.83" iyz="0" izz="0.83"/>
+    </inertial>
+    <visual><origin xyz="0.5 0 0"/><geometry><mesh filename="meshes/link1.dae" scale="0.001 0.001 0.001"/></geometry></visual>
+    <collision><geometry><mesh filename="meshes/link1.stl"/></geometry></collision>
+  </link>
+  <link name="link2">
+    <inertial>
+      <origin xyz="0.4 0 0" rpy="0 0 0"/>
+      <mass value="6.0"/>
+      <inertia ixx="0.32" ixy="0" ixz="0" iyy="0.32" iyz="0" izz="0.32"/>
+    </inertial>
+    <visual><geometry><cylinder radius="0.05" length="0.8"/></geometry></visual>
+    <collision><geometry><mesh filename="file:///nonexistent/link2.obj"/></geometry></collision>
+  </link>
+  <link name="tip"/>
+  <joint name="joint1" type="revolute">
+    <parent link="base"/>
+    <child link="link1"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.14159" upper="3.14159" effort="500" velocity="10"/>
+  </joint>
+  <joint name="joint2" type="revolute">
+    <parent link="link1"/>
+    <child link="link2"/>
+    <origin xyz="1.0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.14159" upper="3.14159" effort="500" velocity="10"/>
+  </joint>
+  <joint name="tool" type="fixed">
+    <parent link="link2"/>
+    <child link="tip"/>
+    <origin xyz="0.8 0 0" rpy="0 0 0"/>
+  </joint>
+</robot>

@@ -1,0 +1,41 @@
+<?xml version="1" ?>
+<!-- planar_2r written with odd numbers (tests/data/urdf/README.md). -->
+<robot name="planar_2r">
+  <link name="base"/>
+  <link name="link1">
+    <inertial>
+      <origin xyz="0.5 0 0" rpy="0 0 0"/>
+      <mass value="1.0E+01"/>
+      <inertia ixx="0.83" ixy="0" ixz="0" iyy="0.83" iyz="0" izz="8.3E-01"/>
+    </inertial>
+  </link>
+  <link name="link2">
+    <inertial>
+      <origin xyz="0.4 0 0" rpy="0 0 0"/>
+      <mass value="6."/>
+      <inertia ixx="3.2e-1" ixy="0" ixz="0" iyy="0.32" iyz="0" izz="0.32"/>
+    </inertial>
+  </link>
+  <link name="tip">
+    <inertial><mass value=".0"/><inertia ixx=".0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0E0"/></inertial>
+  </link>
+  <joint name="joint1" type="revolute">
+    <parent link="base"/>
+    <child link="link1"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.14159" upper="3.14159" effort="500" velocity="10"/>
+  </joint>
+  <joint name="joint2" type="revolute">
+    <parent link="link1"/>
+    <child link="link2"/>
+    <origin xyz="1.0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.14159" upper="3.14159" effort="500" velocity="10"/>
+  </joint>
+  <joint name="tool" type="fixed">
+    <parent link="link2"/>
+    <child link="tip"/>
+    <origin xyz="0.8 0 0" rpy="0 0 0"/>
+  </joint>
+</robot>

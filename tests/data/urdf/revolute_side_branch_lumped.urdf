@@ -1,0 +1,41 @@
+<?xml version="1.0"?>
+<!-- revolute_side_branch.urdf lumped by hand with side_pan at pi/2: the side
+     arm's COM at (0.2, 0.1) in link1's frame; mass, COM and inertia about the
+     combined COM by the parallel-axis theorem (tests/data/urdf/README.md). -->
+<robot name="planar_2r">
+  <link name="base"/>
+  <link name="link1">
+    <inertial>
+      <origin xyz="0.46086956521739131 0.013043478260869568 0" rpy="0 0 0"/>
+      <mass value="11.5"/>
+      <inertia ixx="0.86304347826086958" ixy="0.039130434782608692" ixz="0" iyy="0.96739130434782605" iyz="0" izz="0.98043478260869565"/>
+    </inertial>
+  </link>
+  <link name="link2">
+    <inertial>
+      <origin xyz="0.4 0 0" rpy="0 0 0"/>
+      <mass value="6.0"/>
+      <inertia ixx="0.32" ixy="0" ixz="0" iyy="0.32" iyz="0" izz="0.32"/>
+    </inertial>
+  </link>
+  <link name="tip"/>
+  <joint name="joint1" type="revolute">
+    <parent link="base"/>
+    <child link="link1"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.14159" upper="3.14159" effort="500" velocity="10"/>
+  </joint>
+  <joint name="joint2" type="revolute">
+    <parent link="link1"/>
+    <child link="link2"/>
+    <origin xyz="1.0 0 0" rpy="0 0 0"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3.14159" upper="3.14159" effort="500" velocity="10"/>
+  </joint>
+  <joint name="tool" type="fixed">
+    <parent link="link2"/>
+    <child link="tip"/>
+    <origin xyz="0.8 0 0" rpy="0 0 0"/>
+  </joint>
+</robot>
