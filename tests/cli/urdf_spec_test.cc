@@ -5,6 +5,7 @@
 // message naming the spec, the JSON path and the URDF element.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,12 @@
 
 namespace tsm::cli_test {
 namespace {
+
+std::size_t Count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
 
 const char* kPlanarUrdf = "robots/planar_2r.urdf";
 
@@ -183,6 +190,42 @@ TEST_P(UrdfSpec, SingularInertiaAtTheInitialState) {
       {"M(q) of the plant model is singular at the initial state", "joint 'joint2' moves no mass"});
 }
 
+TEST_P(UrdfSpec, SingularInertiaAlongTheReference) {
+  // tests/data/urdf/singular_along_reference.urdf: joint 1 moves no mass
+  // when q2 = π/2, where the quintic q_d from 0 to π is at mid-move (0.25 s).
+  nlohmann::json spec =
+      PlanarUrdfSpec(fs::absolute("tests/data/urdf/singular_along_reference.urdf").string());
+  for (const char* model : {"plant", "nominal"}) spec[model]["gravity"] = {0.0, 0.0, -9.81};
+  spec["nominal"].erase("link_scale");
+  spec["reference"]["q_start"] = {0.0, 0.0};
+  spec["reference"]["q_end"] = {0.5, M_PI};
+  spec["reference"]["duration"] = 0.5;
+  spec["initial_state"]["q"] = {0.0, 0.0};
+  ExpectRejected(
+      spec, "/plant",
+      {"M(q) of the plant model is singular at q_d(t = ", "joint 'joint1' moves no mass"});
+}
+
+TEST_P(UrdfSpec, XacroFile) {
+  nlohmann::json spec = PlanarUrdfSpec(fs::absolute("tests/data/urdf/arm.urdf.xacro").string());
+  ExpectRejected(spec, "/plant/file", {"is a xacro file (macros, not a URDF): expand it first"});
+}
+
+TEST_P(UrdfSpec, MimicJointOnTheChain) {
+  nlohmann::json spec = PlanarUrdfSpec(fs::absolute("tests/data/urdf/mimic.urdf").string());
+  ExpectRejected(spec, "/plant/file", {"joint 'joint2' on the chain mimics joint 'joint1'"});
+}
+
+TEST_P(UrdfSpec, LockedJointOfTheChain) {
+  nlohmann::json spec =
+      PlanarUrdfSpec(fs::absolute("tests/data/urdf/revolute_side_branch.urdf").string());
+  spec["plant"]["locked_joints"] = {{"joint2", 0.1}};
+  ExpectRejected(spec, "/plant/locked_joints",
+                 {"joint 'joint2' is a joint of the chain, which is not locked"});
+  spec["plant"]["locked_joints"] = {{"side_pan", "up"}};
+  ExpectRejected(spec, "/plant/locked_joints/side_pan", {"expected a number, found the string \"up\""});
+}
+
 TEST_P(UrdfSpec, NegativeJointInertia) {
   nlohmann::json spec = PlanarUrdfSpec(fs::absolute(kPlanarUrdf).string());
   spec["plant"]["joint_inertia"] = {0.5, -1.0};
@@ -220,6 +263,66 @@ TEST_P(UrdfSpec, BadMujocoOption) {
   ExpectRejected(spec, "/plant/mujoco/bound_mass", {"bound_mass", "-1"});
   spec["plant"]["mujoco"] = {{"inertials", "geoms"}};
   ExpectRejected(spec, "/plant/mujoco/inertials", {"model", "urdf"});
+}
+
+// A URDF with a revolute joint without <limit>, a locked side branch and the
+// joint inertia from its transmissions: analyze and simulate say what they
+// made of it, on stderr (warnings) and in --json ("models").
+TEST(UrdfSpecTest, WhatWasLumpedLockedAndReadIsReported) {
+  TempDir dir;
+  std::string xml = ReadFile("tests/data/urdf/revolute_side_branch.urdf");
+  const std::string limit =
+      "<limit lower=\"-3.14159\" upper=\"3.14159\" effort=\"500\" velocity=\"10\"/>";
+  xml.replace(xml.find(limit), limit.size(), "");  // joint1 unlimited
+  dir.Write("arm.urdf", xml);
+  nlohmann::json spec = PlanarUrdfSpec("arm.urdf");
+  spec["plant"]["locked_joints"] = {{"side_pan", 0.5}};
+  spec["nominal"]["locked_joints"] = {{"side_pan", 0.5}};
+  const std::string path = WriteSpec(dir, spec);
+  for (const std::string command : {"analyze", "simulate"}) {
+    SCOPED_TRACE(command);
+    const RunResult text = RunTsmTune({command, path});
+    ASSERT_EQ(text.exit_code, 0) << text;
+    EXPECT_EQ(Count(text.err, "tsm-tune: warning: "), 1u) << text.err;  // once, not per model
+    EXPECT_TRUE(Contains(text.err,
+                         "arm.urdf: joint 'joint1' is revolute without <limit>: taken "
+                         "as unlimited"));
+    if (command == "analyze") {
+      EXPECT_TRUE(Contains(text.out, "plant model " +
+                                         (fs::path(path).parent_path() / "arm.urdf").string() +
+                                         ": joint side_pan locked at 0.5 (lumped into link1)"))
+          << text.out;
+    }
+    const RunResult json = RunTsmTune({command, path, "--json"});
+    ASSERT_EQ(json.exit_code, 0) << json;
+    const nlohmann::json models = nlohmann::json::parse(json.out)["models"];
+    EXPECT_EQ(models["plant"]["locked_joints"][0]["joint"], "side_pan");
+    EXPECT_EQ(models["plant"]["locked_joints"][0]["position"], 0.5);
+    EXPECT_EQ(models["plant"]["locked_joints"][0]["lumped_into"], "link1");
+    EXPECT_EQ(models["plant"]["bodies"][0]["lumped"], nlohmann::json::array({"side"}));
+    EXPECT_EQ(models["plant"]["unlimited_joints"], nlohmann::json::array({"joint1"}));
+    EXPECT_EQ(models["nominal"]["bodies"][0]["mass"], 0.9 * 11.5);  // scaled, lumped
+  }
+}
+
+TEST(UrdfSpecTest, JointInertiaFromTransmissions) {
+  nlohmann::json spec =
+      PlanarUrdfSpec(fs::absolute("tests/data/urdf/drake_transmissions.urdf").string());
+  spec["plant"]["joint_inertia"] = "from_transmissions";
+  TempDir dir;
+  const std::string path = WriteSpec(dir, spec);
+  const RunResult r = RunTsmTune({"analyze", path, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const nlohmann::json out = nlohmann::json::parse(r.out);
+  // gear_ratio² · rotor_inertia = 100² · 5e-5 and <dynamics armature="0.3">.
+  EXPECT_EQ(out["resolved_spec"]["plant"]["joint_inertia"], nlohmann::json::array({0.5, 0.3}));
+  const nlohmann::json& j = out["models"]["plant"]["joint_inertia"];
+  EXPECT_TRUE(Contains(j[0]["source"].get<std::string>(), "<transmission name='joint1_tran'>"));
+  EXPECT_TRUE(Contains(j[1]["source"].get<std::string>(), "<dynamics armature>"));
+  spec["plant"]["joint_inertia"] = "from_urdf";
+  const RunResult bad = RunTsmTune({"analyze", WriteSpec(dir, spec)});
+  EXPECT_EQ(bad.exit_code, 2) << bad;
+  EXPECT_TRUE(Contains(bad.err, "/plant/joint_inertia")) << bad;
 }
 
 TEST(UrdfSpecTest, MujocoEngineFromTheCommandLine) {

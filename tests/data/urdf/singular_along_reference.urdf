@@ -12,8 +12,8 @@
   </link>
   <link name="tip"/>
   <joint name="joint1" type="revolute"><parent link="base"/><child link="link1"/>
-    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="100" velocity="1"/></joint>
+    <axis xyz="0 0 1"/><limit lower="-3.5" upper="3.5" effort="100" velocity="1"/></joint>
   <joint name="joint2" type="revolute"><parent link="link1"/><child link="link2"/>
-    <axis xyz="1 0 0"/><limit lower="-3" upper="3" effort="100" velocity="1"/></joint>
+    <axis xyz="1 0 0"/><limit lower="-3.5" upper="3.5" effort="100" velocity="1"/></joint>
   <joint name="tool" type="fixed"><parent link="link2"/><child link="tip"/></joint>
 </robot>
