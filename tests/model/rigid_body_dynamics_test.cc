@@ -29,15 +29,17 @@
 #include "tsm/model/urdf_manipulator.h"
 
 // Heap allocations made by this test executable, to check that the dynamics calls make none.
+// The replacements are not inlined: GCC would otherwise pair an inlined free with a call of
+// operator new and warn of a mismatch.
 static std::atomic<long> g_allocations{0};
 
-void* operator new(std::size_t size) {
+[[gnu::noinline]] void* operator new(std::size_t size) {
   ++g_allocations;
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace tsm {
 namespace {
@@ -441,8 +443,8 @@ TEST(RigidBodyDynamicsTest, JetDerivativesMatchCentralDifferences) {
     MatS<Jet> m;
     Crba(c, Seeded(q), ws, m);
     for (int j = 0; j < 7; ++j) {
-      const Mat dm_dq = CentralDifferences(
-          [&](const Vec& x) { return Vec(Inertia(c, x).col(j)); }, q);
+      const Mat dm_dq =
+          CentralDifferences([&](const Vec& x) { return Vec(Inertia(c, x).col(j)); }, q);
       EXPECT_LE(Rel(Jacobian(VecS<Jet>(m.col(j)), 7), dm_dq), 1e-6);
     }
   }

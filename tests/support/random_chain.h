@@ -2,15 +2,14 @@
 // Serial chains for the rigid-body dynamics test and benchmark
 // (tsm/model/rigid_body_dynamics.h): random chains, two real arms, and the
 // same chain as an orocos-kdl KDL::Chain, the independent reference.
+#include <Eigen/Geometry>
+#include <cmath>
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/joint.hpp>
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/rotationalinertia.hpp>
 #include <kdl/segment.hpp>
-
-#include <Eigen/Geometry>
-#include <cmath>
 #include <string>
 
 #include "tsm/common/random.h"
@@ -19,15 +18,28 @@
 
 namespace tsm::test {
 
+// Draws are made one statement each: the order in which a call's arguments are evaluated is
+// unspecified, and the chains must be the same with every compiler.
+
+/// Three uniform draws on [lo, hi), in order.
+inline Eigen::Vector3d RandomVector(Rng& rng, double lo, double hi) {
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) v(k) = rng.Uniform(lo, hi);
+  return v;
+}
+
 /// A rotation uniform over SO(3): a unit quaternion from four normals.
 inline Eigen::Matrix3d RandomRotation(Rng& rng) {
-  Eigen::Quaterniond u(rng.Normal(), rng.Normal(), rng.Normal(), rng.Normal());
-  return u.normalized().toRotationMatrix();
+  Eigen::Vector4d u;
+  for (int k = 0; k < 4; ++k) u(k) = rng.Normal();
+  return Eigen::Quaterniond(u(0), u(1), u(2), u(3)).normalized().toRotationMatrix();
 }
 
 /// A unit vector uniform over the sphere.
 inline Eigen::Vector3d RandomUnit(Rng& rng) {
-  return Eigen::Vector3d(rng.Normal(), rng.Normal(), rng.Normal()).normalized();
+  Eigen::Vector3d v;
+  for (int k = 0; k < 3; ++k) v(k) = rng.Normal();
+  return v.normalized();
 }
 
 /// A rotational inertia about the centre of mass with products of inertia: principal moments
@@ -43,22 +55,21 @@ inline Eigen::Matrix3d RandomInertia(Rng& rng, double mass) {
 }
 
 /// A random n-joint chain: joint frames turned and shifted at random (translations up to
-/// 0.3 m per axis), unit axes at least 25° away from ±z (so that the joint rotation is not
-/// about a frame axis), masses 0.1–5 kg, centres of mass up to 0.15 m per axis off the joint
-/// frame, inertias of RandomInertia, and rotor inertias 0.01–0.2 kg·m² when `rotor`.
+/// 0.3 m per axis), unit axes with |a_z| <= 0.9 (at least 25° away from ±z, the usual URDF
+/// axis, so that a mix-up of frames cannot hide behind it), masses 0.1–5 kg, centres of mass
+/// up to 0.15 m per axis off the joint frame, inertias of RandomInertia, and rotor inertias
+/// 0.01–0.2 kg·m² when `rotor`.
 inline RigidBodyChain RandomChain(Rng& rng, int n, bool rotor) {
   RigidBodyChain c;
   c.n = n;
   for (int i = 0; i < n; ++i) {
     c.rotation[i] = RandomRotation(rng);
-    c.translation[i] = Eigen::Vector3d(rng.Uniform(-0.3, 0.3), rng.Uniform(-0.3, 0.3),
-                                       rng.Uniform(-0.3, 0.3));
+    c.translation[i] = RandomVector(rng, -0.3, 0.3);
     do {
       c.axis[i] = RandomUnit(rng);
     } while (std::abs(c.axis[i].z()) > 0.9);
     c.mass[i] = rng.Uniform(0.1, 5.0);
-    c.com[i] = Eigen::Vector3d(rng.Uniform(-0.15, 0.15), rng.Uniform(-0.15, 0.15),
-                               rng.Uniform(-0.15, 0.15));
+    c.com[i] = RandomVector(rng, -0.15, 0.15);
     c.inertia_com[i] = RandomInertia(rng, c.mass[i]);
     c.rotor_inertia[i] = rotor ? rng.Uniform(0.01, 0.2) : 0.0;
   }
@@ -91,8 +102,8 @@ inline KDL::Chain ToKdlChain(const RigidBodyChain& c) {
                          origin);
     const Eigen::Matrix3d& in = c.inertia_com[i];
     const KDL::RotationalInertia rot(in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2), in(1, 2));
-    const KDL::RigidBodyInertia inertia(
-        c.mass[i], KDL::Vector(c.com[i].x(), c.com[i].y(), c.com[i].z()), rot);
+    const KDL::RigidBodyInertia inertia(c.mass[i],
+                                        KDL::Vector(c.com[i].x(), c.com[i].y(), c.com[i].z()), rot);
     const std::string name = "joint" + std::to_string(i + 1);
     chain.addSegment(KDL::Segment(
         "link" + std::to_string(i + 1),
