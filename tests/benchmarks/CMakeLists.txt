@@ -9,3 +9,7 @@ add_executable(tsm_bench_mujoco mujoco_bench.cc)
 target_link_libraries(tsm_bench_mujoco PRIVATE tsm::app MuJoCo::MuJoCo benchmark::benchmark)
 target_include_directories(tsm_bench_mujoco PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tsm_bench_mujoco PRIVATE TSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The own rigid-body dynamics (model/rigid_body_dynamics.h) against orocos-kdl's solvers.
+add_executable(tsm_bench_dynamics dynamics_bench.cc)
+target_link_libraries(tsm_bench_dynamics PRIVATE tsm::urdf benchmark::benchmark)
+target_include_directories(tsm_bench_dynamics PRIVATE ${PROJECT_SOURCE_DIR}/tests)
