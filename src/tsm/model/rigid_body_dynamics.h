@@ -218,8 +218,8 @@ struct RigidBodyWorkspace {
   using Vec3 = rbd::Vec3<S>;
   using Mat3 = rbd::Mat3<S>;
   std::array<Mat3, kMaxDof> E;   ///< rotation of ^iX_λ(i) (parent → body coordinates)
-  std::array<Vec3, kMaxDof> n;   ///< RNEA: joint force, moment; ABA: bias force pᴬ, moment
-  std::array<Vec3, kMaxDof> f;   ///< RNEA: joint force, resultant; ABA: pᴬ, resultant
+  std::array<Vec3, kMaxDof> n;   ///< RNEA: body force I a + v ×* I v, moment; ABA: pᴬ, moment
+  std::array<Vec3, kMaxDof> f;   ///< RNEA: the body force, resultant; ABA: pᴬ, resultant
   std::array<Vec3, kMaxDof> cw;  ///< ABA: velocity-product acceleration c_i, angular
   std::array<Vec3, kMaxDof> cv;  ///< ABA: c_i, linear
   std::array<Mat3, kMaxDof> A;   ///< CRBA: composite Ī; ABA: articulated inertia, upper left
