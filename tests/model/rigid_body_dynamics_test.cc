@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
@@ -23,6 +24,7 @@
 #include <kdl/jntspaceinertiamatrix.hpp>
 #include <memory>
 #include <new>
+#include <sstream>
 
 #include "support/random_chain.h"
 #include "tsm/common/random.h"
@@ -476,12 +478,23 @@ TEST(RigidBodyDynamicsTest, CallsDoNotAllocate) {
 
 // The hand-copied arms of the benchmark (tests/support/random_chain.h) are the repository's
 // URDFs: their M, G and τ equal those of UrdfManipulator (orocos-kdl through kdl_parser).
-void ExpectSameAsUrdf(const RigidBodyChain& c, const char* path, const char* base,
-                      const char* tip) {
+// `without` names a link whose <inertial> is dropped first (the Panda's hand,
+// which hangs past panda_link8 and would be lumped in).
+void ExpectSameAsUrdf(const RigidBodyChain& c, const char* path, const char* base, const char* tip,
+                      const std::string& without = "") {
   UrdfOptions options;
   options.base_link = base;
   options.tip_link = tip;
-  const std::unique_ptr<UrdfManipulator> urdf = UrdfManipulator::FromFile(path, options);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string xml = text.str();
+  if (!without.empty()) {
+    const std::size_t at = xml.find("<link name=\"" + without + "\">");
+    ASSERT_NE(at, std::string::npos);
+    xml.replace(at, xml.find("</link>", at) + 7 - at, "<link name=\"" + without + "\"/>");
+  }
+  const std::unique_ptr<UrdfManipulator> urdf = UrdfManipulator::FromString(xml, path, options);
   ASSERT_EQ(urdf->dof(), c.n);
   Rng rng(3);
   for (int s = 0; s < 20; ++s) {
@@ -496,7 +509,8 @@ void ExpectSameAsUrdf(const RigidBodyChain& c, const char* path, const char* bas
 
 TEST(RigidBodyDynamicsTest, BenchmarkArmsAreTheRepositoryUrdfs) {
   ExpectSameAsUrdf(test::Puma560Chain(), "robots/puma560.urdf", "base_link", "tool");
-  ExpectSameAsUrdf(test::PandaChain(), "robots/panda.urdf", "panda_link0", "panda_link8");
+  ExpectSameAsUrdf(test::PandaChain(), "robots/panda.urdf", "panda_link0", "panda_link8",
+                   "panda_hand");
 }
 
 }  // namespace
