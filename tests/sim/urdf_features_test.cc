@@ -38,6 +38,13 @@ std::unique_ptr<UrdfManipulator> Read(const std::string& file,
   return UrdfManipulator::FromFile(Data(file), options);
 }
 
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 Vec Uniform(Rng& rng, int n, double lo, double hi) {
   Vec v(n);
   for (int i = 0; i < n; ++i) v(i) = rng.Uniform(lo, hi);
@@ -224,12 +231,18 @@ TEST(UrdfFeatures, AXacroFileSaysToExpandIt) {
                       "tests/data/urdf/arm.urdf.xacro: is a xacro file (macros, not a URDF): "
                       "expand it first",
                       test::Message::kContains);
+  // xacro's output keeps the namespace declaration: that alone is no xacro file.
+  std::string expanded = ReadText("robots/planar_2r.urdf");
+  expanded.replace(expanded.find("<robot name=\"planar_2r\">"), 24,
+                   "<robot name=\"planar_2r\" xmlns:xacro=\"http://ros.org/wiki/xacro\">");
+  EXPECT_EQ(
+      UrdfManipulator::FromString(expanded, "expanded.urdf", test::PlanarUrdfOptions())->dof(), 2);
   // Recognised by its content too, whatever the file is called.
-  std::ifstream in(Data("arm.urdf.xacro"));
-  std::stringstream text;
-  text << in.rdbuf();
   test::ExpectInvalid(
-      [&] { UrdfManipulator::FromString(text.str(), "arm.urdf", test::PlanarUrdfOptions()); },
+      [&] {
+        UrdfManipulator::FromString(ReadText(Data("arm.urdf.xacro")), "arm.urdf",
+                                    test::PlanarUrdfOptions());
+      },
       "file", "arm.urdf: is a xacro file", test::Message::kContains);
 }
 
@@ -242,6 +255,51 @@ TEST(UrdfFeatures, LockedPositionsNameJointsOffTheChain) {
   o.locked_positions = {{"head_pan", 0.1}};
   test::ExpectInvalid([&] { Read("revolute_side_branch.urdf", o); }, "locked_joints",
                       "joint 'head_pan' is not in robot 'planar_2r'", test::Message::kContains);
+}
+
+// ------------------------------------------------------------ vendor files
+
+// tests/data/urdf/vendor/SOURCE.md: Drake's Panda with its hand.
+TEST(VendorUrdf, DrakesPandaWithItsHand) {
+  UrdfOptions o;
+  o.base_link = "panda_link0";
+  o.tip_link = "panda_hand";
+  o.joint_inertia_from_file = true;
+  const auto arm = Read("vendor/panda_arm_hand.urdf", o);
+  ASSERT_EQ(arm->dof(), 7);
+  // The reflected inertias of the FR3 that the repository's Franka README
+  // tabulates, read as gear_ratio² · rotor_inertia.
+  const double fr3[7] = {0.605721456, 0.605721456, 0.462474144, 0.462474144,
+                         0.205544064, 0.205544064, 0.205544064};
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(arm->joint_inertia()(i), fr3[i], 1e-15) << i;
+  const UrdfChain& c = arm->urdf_chain();
+  EXPECT_EQ(c.bodies[6].lumped,
+            (std::vector<std::string>{"panda_link8", "panda_hand", "panda_leftfinger",
+                                      "panda_rightfinger"}));
+  ASSERT_EQ(c.locked.size(), 2u);  // the prismatic fingers, past the tip
+  EXPECT_EQ(c.locked[0].name, "panda_finger_joint1");
+  EXPECT_TRUE(c.unlimited.empty());
+  EXPECT_LT(LargestMujocoDifference(*arm), 1e-9);
+}
+
+// Kinova's Jaco 2 (7 DOF): continuous joints, three revolute fingers past the
+// tip, a base link with mass.
+TEST(VendorUrdf, DrakesJacoWithItsFingers) {
+  UrdfOptions o;
+  o.base_link = "base";
+  o.tip_link = "j2s7s300_end_effector";
+  o.locked_positions = {{"j2s7s300_joint_finger_1", 0.5}};
+  const auto arm = Read("vendor/j2s7s300.urdf", o);
+  ASSERT_EQ(arm->dof(), 7);
+  for (int i : {0, 2, 4, 6}) {
+    EXPECT_EQ(arm->joints()[static_cast<size_t>(i)].upper, std::numeric_limits<double>::infinity());
+  }
+  EXPECT_TRUE(std::isfinite(arm->joints()[1].upper));  // joint 2 is revolute with limits
+  const UrdfChain& c = arm->urdf_chain();
+  ASSERT_EQ(c.locked.size(), 3u);
+  EXPECT_EQ(c.locked[0].position, 0.5);
+  EXPECT_EQ(c.base_links, std::vector<std::string>{"j2s7s300_link_base"});
+  EXPECT_LT(LargestMujocoDifference(*arm), 1e-9);
 }
 
 // ------------------------------------------------------------ random arms

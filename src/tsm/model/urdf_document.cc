@@ -29,7 +29,8 @@ bool HasXacroElement(const XMLElement& e) {
 }
 
 void RefuseXacro(const XMLElement& robot, const std::string& source) {
-  if (EndsWith(source, ".xacro") || robot.Attribute("xmlns:xacro") || HasXacroElement(robot)) {
+  // Not by the xmlns:xacro declaration: xacro's own output keeps it.
+  if (EndsWith(source, ".xacro") || HasXacroElement(robot)) {
     Fail(source,
          "is a xacro file (macros, not a URDF): expand it first, e.g. `xacro " + source +
              " > robot.urdf` in a ROS installation (Debian 12 packages no xacro), and give the "
