@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "support/random_spd.h"
+#include "support/random_urdf.h"
 #include "tsm/common/random.h"
 #include "tsm/model/hong2002_two_link.h"
 #include "tsm/model/planar_2r.h"
@@ -34,6 +35,15 @@ struct ModelCase {
   std::string name;
   std::function<std::shared_ptr<const Manipulator>()> make;
 };
+
+std::shared_ptr<const Manipulator> RandomArm(int dof, std::uint64_t seed) {
+  Rng rng(seed);
+  const tsm::test::RandomUrdf arm = tsm::test::MakeRandomUrdf(rng, dof);
+  tsm::UrdfOptions o{"base", "tip", Vec()};
+  for (const std::string& j : arm.side_joints) o.locked_positions[j] = rng.Uniform(-1.0, 1.0);
+  return std::shared_ptr<const Manipulator>(
+      tsm::UrdfManipulator::FromString(arm.xml, "random arm", o));
+}
 
 std::vector<ModelCase> Models() {
   tsm::Planar2RParameters heavy_tip;  // a long, heavy second link: strong coupling
@@ -61,6 +71,16 @@ std::vector<ModelCase> Models() {
        [] {
          return std::shared_ptr<const Manipulator>(tsm::UrdfManipulator::FromFile(
              "robots/panda.urdf", tsm::UrdfOptions{"panda_link0", "panda_hand", Vec()}));
+       }},
+      // Random arms (tests/support/random_urdf.h): rotated axes and inertial
+      // frames, fixed links between the joints, side branches locked and lumped.
+      {"urdf_random_5", [] { return RandomArm(5, 1); }},
+      {"urdf_random_7", [] { return RandomArm(7, 2); }},
+      {"urdf_vendor_jaco",
+       [] {
+         tsm::UrdfOptions o{"base", "j2s7s300_end_effector", Vec()};
+         return std::shared_ptr<const Manipulator>(
+             tsm::UrdfManipulator::FromFile("tests/data/urdf/vendor/j2s7s300.urdf", o));
        }},
   };
 }
