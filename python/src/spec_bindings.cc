@@ -74,6 +74,10 @@ void RegisterSpec(py::module_& m) {
       .def_property_readonly("file", [](const ProblemSpec& s) { return s.file; })
       .def_property_readonly("dof", [](const ProblemSpec& s) { return s.dof; })
       .def_property_readonly("law", [](const ProblemSpec& s) { return s.controller.law; })
+      .def_property_readonly(
+          "warnings", [](const ProblemSpec& s) { return s.warnings; },
+          "What the spec's models accepted but warn of (the CLI prints them), each naming the "
+          "file")
       .def("__repr__", [](const ProblemSpec& s) {
         return "<tsm_tune.Spec " + s.name + " (" + std::to_string(s.dof) + " joints, " + s.file +
                ")>";

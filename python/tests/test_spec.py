@@ -15,6 +15,16 @@ def test_load_resolves_the_spec_as_the_cli_does(problems):
     assert spec.to_dict() == resolved
 
 
+def test_warnings_are_the_clis(problems):
+    # robots/puma560.urdf: link 1 (mass 0, an inertia) and link 3 (principal
+    # inertias failing A + B >= C) as the toolbox publishes them.
+    spec = tsm_tune.Spec.load(str(problems / "puma560_track.json"))
+    printed = run_cli("analyze", problems / "puma560_track.json").stderr
+    assert len(spec.warnings) == 2
+    assert printed == "".join("tsm-tune: warning: " + w + "\n" for w in spec.warnings)
+    assert tsm_tune.Spec.load(str(problems / "yu2005_fig4.json")).warnings == []
+
+
 def test_from_dict_equals_load(problems):
     path = problems / "panda_track.json"
     from_file = tsm_tune.Spec.load(str(path))
