@@ -80,7 +80,7 @@ std::vector<ModelCase> Models() {
        [] {
          tsm::UrdfOptions o{"base", "j2s7s300_end_effector", Vec()};
          return std::shared_ptr<const Manipulator>(
-             tsm::UrdfManipulator::FromFile("tests/data/urdf/vendor/j2s7s300.urdf", o));
+             tsm::UrdfManipulator::FromFile("robots/vendor/j2s7s300.urdf", o));
        }},
   };
 }

@@ -259,13 +259,13 @@ TEST(UrdfFeatures, LockedPositionsNameJointsOffTheChain) {
 
 // ------------------------------------------------------------ vendor files
 
-// tests/data/urdf/vendor/SOURCE.md: Drake's Panda with its hand.
+// robots/vendor/SOURCE.md: Drake's Panda with its hand.
 TEST(VendorUrdf, DrakesPandaWithItsHand) {
   UrdfOptions o;
   o.base_link = "panda_link0";
   o.tip_link = "panda_hand";
   o.joint_inertia_from_file = true;
-  const auto arm = Read("vendor/panda_arm_hand.urdf", o);
+  const auto arm = UrdfManipulator::FromFile("robots/vendor/panda_arm_hand.urdf", o);
   ASSERT_EQ(arm->dof(), 7);
   // The reflected inertias of the FR3 that the repository's Franka README
   // tabulates, read as gear_ratio² · rotor_inertia.
@@ -289,7 +289,7 @@ TEST(VendorUrdf, DrakesJacoWithItsFingers) {
   o.base_link = "base";
   o.tip_link = "j2s7s300_end_effector";
   o.locked_positions = {{"j2s7s300_joint_finger_1", 0.5}};
-  const auto arm = Read("vendor/j2s7s300.urdf", o);
+  const auto arm = UrdfManipulator::FromFile("robots/vendor/j2s7s300.urdf", o);
   ASSERT_EQ(arm->dof(), 7);
   for (int i : {0, 2, 4, 6}) {
     EXPECT_EQ(arm->joints()[static_cast<size_t>(i)].upper, std::numeric_limits<double>::infinity());
