@@ -223,7 +223,8 @@ TEST_P(UrdfSpec, LockedJointOfTheChain) {
   ExpectRejected(spec, "/plant/locked_joints",
                  {"joint 'joint2' is a joint of the chain, which is not locked"});
   spec["plant"]["locked_joints"] = {{"side_pan", "up"}};
-  ExpectRejected(spec, "/plant/locked_joints/side_pan", {"expected a number, found the string \"up\""});
+  ExpectRejected(spec, "/plant/locked_joints/side_pan",
+                 {"expected a number, found the string \"up\""});
 }
 
 TEST_P(UrdfSpec, NegativeJointInertia) {
@@ -302,6 +303,24 @@ TEST(UrdfSpecTest, WhatWasLumpedLockedAndReadIsReported) {
     EXPECT_EQ(models["plant"]["bodies"][0]["lumped"], nlohmann::json::array({"side"}));
     EXPECT_EQ(models["plant"]["unlimited_joints"], nlohmann::json::array({"joint1"}));
     EXPECT_EQ(models["nominal"]["bodies"][0]["mass"], 0.9 * 11.5);  // scaled, lumped
+  }
+}
+
+// docs/urdf.md's worked example: Drake's Panda with its hand, as published.
+TEST(UrdfSpecTest, TheVendorExampleOfTheManualRuns) {
+  const RunResult r = RunTsmTune({"analyze", "examples/vendor_panda.json"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_EQ(r.err, "");
+  for (const char* line :
+       {"plant model robots/vendor/panda_arm_hand.urdf: lumped into panda_link7: panda_link8, "
+        "panda_hand, panda_leftfinger, panda_rightfinger\n",
+        "plant model robots/vendor/panda_arm_hand.urdf: joint panda_finger_joint1 locked at 0.02 "
+        "(lumped into panda_link7)\n",
+        "plant model robots/vendor/panda_arm_hand.urdf: fixed to the base, not simulated: "
+        "panda_link0\n",
+        "plant model robots/vendor/panda_arm_hand.urdf: joint inertia of panda_joint1: 0.605721456 "
+        "kg·m² from <transmission name='panda_tran1'>"}) {
+    EXPECT_TRUE(Contains(r.out, line));
   }
 }
 
