@@ -307,7 +307,8 @@ class ChainBuilder {
 
   // Every locked position the options give names a joint that was locked.
   void CheckLockedNames() const {
-    for (const auto& [name, position] : options_.locked_positions) {
+    for (const auto& entry : options_.locked_positions) {
+      const std::string& name = entry.first;  // a named variable: lambdas cannot capture bindings
       const bool locked = std::any_of(chain_.locked.begin(), chain_.locked.end(),
                                       [&](const LockedJoint& l) { return l.name == name; });
       if (locked) continue;
