@@ -81,7 +81,8 @@ void BM_RawMjStep6000(benchmark::State& state) {
              static_cast<int>(Sampled1kHz().horizon / kStep + 0.5));
 }
 
-// problems/puma560_track.json on `engine`.
+// problems/puma560_track.json on `engine` ("kdl": the own RK4, with the
+// plant's and the nominal model's dynamics by orocos-kdl).
 const tsm::ProblemSpec& Puma(const std::string& engine) {
   static const tsm::ProblemSpec own =
       tsm::LoadProblemSpec(TSM_SOURCE_DIR "/problems/puma560_track.json");
@@ -90,7 +91,12 @@ const tsm::ProblemSpec& Puma(const std::string& engine) {
     tsm::SelectEngine(s, "mujoco");
     return s;
   }();
-  return engine == "mujoco" ? mujoco : own;
+  static const tsm::ProblemSpec kdl = [] {
+    nlohmann::json j = tsm::ReadJsonFile(TSM_SOURCE_DIR "/problems/puma560_track.json");
+    for (const char* model : {"plant", "nominal"}) j[model]["dynamics"] = "kdl";
+    return tsm::ParseProblemSpec(j, TSM_SOURCE_DIR "/problems/puma560_track.json");
+  }();
+  return engine == "mujoco" ? mujoco : engine == "kdl" ? kdl : own;
 }
 
 void RunPuma(benchmark::State& state, const std::string& engine) {
@@ -102,6 +108,7 @@ void RunPuma(benchmark::State& state, const std::string& engine) {
 
 void BM_Puma560TrackMujoco(benchmark::State& state) { RunPuma(state, "mujoco"); }
 void BM_Puma560TrackOwn(benchmark::State& state) { RunPuma(state, "tsm"); }
+void BM_Puma560TrackOwnKdl(benchmark::State& state) { RunPuma(state, "kdl"); }
 
 void BM_Puma560RawMjSteps(benchmark::State& state) {
   const tsm::ProblemSpec& spec = Puma("mujoco");
@@ -116,6 +123,7 @@ BENCHMARK(BM_OwnLoopSampled1kHz)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Puma560TrackMujoco)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Puma560RawMjSteps)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Puma560TrackOwn)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Puma560TrackOwnKdl)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

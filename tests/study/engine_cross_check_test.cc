@@ -84,16 +84,6 @@ TEST_P(RobotCrossCheck, MujocosOwnReadingOfTheUrdf) {
   EXPECT_LT(d, puma ? 0.1 : 1e-5);
 }
 
-// The largest peak |τ| difference between two runs, relative to the first's.
-double PeakTorqueSpread(const SpecSimulation& a, const SpecSimulation& b) {
-  double worst = 0.0;
-  for (std::size_t j = 0; j < a.joints.size(); ++j) {
-    const double pa = a.joints[j].peak_torque, pb = b.joints[j].peak_torque;
-    worst = std::max(worst, std::abs(pb - pa) / pa);
-  }
-  return worst;
-}
-
 // Both engines integrate the same equations, the disturbance evaluated at
 // every RK4 stage on both: the transient agrees to rounding, the settle
 // times to two intervals, and the final errors to 1 % of the spec's band.
@@ -128,18 +118,24 @@ TEST_P(RobotCrossCheck, ClosedLoopSettlesAlike) {
     EXPECT_NEAR(runs[1].joints[j].final_abs_q_error, runs[0].joints[j].final_abs_q_error,
                 0.01 * spec_.q_error(j));
   }
-  // Peak torques within 2 %, or within what a 1e-13 rad change of q0 alone
-  // moves them on the own engine: the Panda chatters at 1 kHz and its
-  // joint-2 peak is a spike of the sliding regime (measured: 45.37 N·m, and
-  // 49.32 N·m after that change; MuJoCo 47.46 N·m).
-  SelectEngine(spec_, "tsm");
-  spec_.q0(0) += 1e-13;
-  const SpecSimulation nudged = SimulateSpec(spec_, spec_.controller.law, /*record=*/false);
-  const double engines = PeakTorqueSpread(runs[0], runs[1]);
-  const double rounding = PeakTorqueSpread(runs[0], nudged);
-  std::printf("%s: peak |tau| spread, engines %.3g, own engine under a 1e-13 rad nudge %.3g\n",
-              GetParam(), engines, rounding);
-  EXPECT_LE(engines, std::max(0.02, rounding));
+  // Peak torques within 2 %: over the whole run on the PUMA; on the Panda
+  // over the first second, its transient. After it the Panda's law at 1 kHz
+  // chatters in a regime that rounding alone reshuffles: a 1e-9 rad change of
+  // q0 moves joint 1's RMS torque over [1, 6] s from 18.4 to 22.4 N·m on the
+  // own engine, and it is 10.5 to 28.8 N·m over such runs on either engine
+  // (README, MuJoCo as the plant engine), so its spikes' peaks are no engine
+  // property.
+  const bool panda = std::string(GetParam()).find("panda") != std::string::npos;
+  const double window = panda ? 1.0 : 1e300;
+  for (int j = 0; j < spec_.dof; ++j) {
+    double peak[2] = {0.0, 0.0};
+    for (int e = 0; e < 2; ++e) {
+      for (const StepRecord& r : runs[e].trajectory) {
+        if (r.t <= window) peak[e] = std::max(peak[e], std::abs(r.tau(j)));
+      }
+    }
+    EXPECT_NEAR(peak[1], peak[0], 0.02 * peak[0]) << "joint " << j + 1;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Arms, RobotCrossCheck,

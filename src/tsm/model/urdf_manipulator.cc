@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "tsm/common/error.h"
+#include "tsm/model/rigid_body_dynamics.h"
 
 namespace tsm {
 namespace {
@@ -55,7 +56,9 @@ struct UrdfData final : ManipulatorData {
   KDL::JntSpaceInertiaMatrix h;
   KDL::JntArray q, qdot, qddot;  ///< the call's inputs
   KDL::JntArray out;
-  KDL::Wrenches wrenches;  ///< no external wrenches
+  KDL::Wrenches wrenches;         ///< no external wrenches
+  RigidBodyWorkspace<double> ws;  ///< the own algorithms'
+  Vec zero = Vec::Zero(h.rows()), result = Vec::Zero(h.rows());
 };
 
 UrdfData& Data(ManipulatorData& data) { return static_cast<UrdfData&>(data); }
@@ -85,6 +88,25 @@ KDL::Chain KdlChain(const UrdfChain& urdf) {
     chain.addSegment(KDL::Segment(b.link, joint, KDL::Frame(r, p), inertia));
   }
   return chain;
+}
+
+// The chain as the own algorithms' plain data.
+RigidBodyChain RigidBodyChainOf(const UrdfChain& urdf, const Vec& joint_inertia,
+                                const Vec& gravity) {
+  RigidBodyChain c;
+  c.n = static_cast<int>(urdf.bodies.size());
+  for (int i = 0; i < c.n; ++i) {
+    const UrdfBody& b = urdf.bodies[static_cast<size_t>(i)];
+    c.rotation[i] = b.rotation;
+    c.translation[i] = b.translation;
+    c.axis[i] = b.axis;
+    c.mass[i] = b.mass;
+    c.com[i] = b.com;
+    c.inertia_com[i] = b.inertia;
+    c.rotor_inertia[i] = joint_inertia(i);
+  }
+  c.gravity = Eigen::Vector3d(gravity(0), gravity(1), gravity(2));
+  return c;
 }
 
 // The joint inertia of the options, or the file's where asked for.
@@ -119,9 +141,10 @@ Vec JointInertia(const UrdfOptions& options, const UrdfChain& chain) {
 
 }  // namespace
 
-UrdfManipulator::UrdfManipulator(KDL::Chain chain, std::shared_ptr<const Source> source,
-                                 Vec link_scale)
+UrdfManipulator::UrdfManipulator(KDL::Chain chain, RigidBodyChain rbc,
+                                 std::shared_ptr<const Source> source, Vec link_scale)
     : chain_(std::move(chain)),
+      rbc_(rbc),
       source_(std::move(source)),
       gravity_(source_->options.gravity),
       joint_inertia_(source_->options.joint_inertia),
@@ -149,9 +172,11 @@ std::unique_ptr<UrdfManipulator> UrdfManipulator::FromString(const std::string& 
   src->joint_inertia_from_file = options.joint_inertia_from_file;
   src->options.joint_inertia_from_file = false;  // resolved: the values stand for the file's
   KDL::Chain chain = KdlChain(src->chain);
+  const RigidBodyChain rbc =
+      RigidBodyChainOf(src->chain, src->options.joint_inertia, src->options.gravity);
   const int n = static_cast<int>(chain.getNrOfJoints());
   return std::unique_ptr<UrdfManipulator>(
-      new UrdfManipulator(std::move(chain), std::move(src), Vec::Ones(n)));
+      new UrdfManipulator(std::move(chain), rbc, std::move(src), Vec::Ones(n)));
 }
 
 std::unique_ptr<UrdfManipulator> UrdfManipulator::FromFile(const std::string& path,
@@ -175,26 +200,44 @@ void UrdfManipulator::MassIntoData(const Vec& q, ManipulatorData& data) const {
 }
 
 Mat UrdfManipulator::DoM(const Vec& q, ManipulatorData& data) const {
+  if (!kdl()) {
+    Crba(rbc_, q, Data(data).ws, data.m);
+    return data.m;
+  }
   MassIntoData(q, data);
   return data.m;
 }
 
 Vec UrdfManipulator::DoG(const Vec& q, ManipulatorData& data) const {
   UrdfData& d = Data(data);
+  if (!kdl()) {
+    Rnea(rbc_, q, d.zero, d.zero, d.ws, d.result);
+    return d.result;
+  }
   Check(d.dyn.JntToGravity(Fill(d.q, q), d.out), "JntToGravity");
   return FromJnt(d.out);
 }
 
 Vec UrdfManipulator::DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const {
   UrdfData& d = Data(data);
+  if (!kdl()) {
+    Rnea(rbc_, q, qdot, d.zero, d.ws, d.result);  // C q̇ + G
+    const Vec cg = d.result;
+    Rnea(rbc_, q, d.zero, d.zero, d.ws, d.result);
+    return cg - d.result;
+  }
   Check(d.dyn.JntToCoriolis(Fill(d.q, q), Fill(d.qdot, qdot), d.out), "JntToCoriolis");
   return FromJnt(d.out);
 }
 
 Vec UrdfManipulator::DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
                                        ManipulatorData& data) const {
-  MassIntoData(q, data);  // also fills d.q
   UrdfData& d = Data(data);
+  if (!kdl()) {
+    Aba(rbc_, q, qdot, tau, d.ws, d.result);
+    return d.result;
+  }
+  MassIntoData(q, data);  // also fills d.q
   data.llt.compute(data.m);
   d.qddot.data.setZero();
   Check(d.rne.CartToJnt(d.q, Fill(d.qdot, qdot), d.qddot, d.wrenches, d.out), "CartToJnt");
@@ -204,6 +247,10 @@ Vec UrdfManipulator::DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec&
 Vec UrdfManipulator::DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,
                                        ManipulatorData& data) const {
   UrdfData& d = Data(data);
+  if (!kdl()) {
+    Rnea(rbc_, q, qdot, qddot, d.ws, d.result);
+    return d.result;
+  }
   Check(d.rne.CartToJnt(Fill(d.q, q), Fill(d.qdot, qdot), Fill(d.qddot, qddot), d.wrenches, d.out),
         "CartToJnt");
   return FromJnt(d.out) + joint_inertia_.cwiseProduct(qddot);
@@ -233,6 +280,11 @@ std::unique_ptr<Manipulator> UrdfManipulator::WithScaledLinks(const Vec& factors
   for (int i = 0; i < dof(); ++i) {
     RequireGreater("factors[" + std::to_string(i) + "]", factors(i), 0.0);
   }
+  RigidBodyChain rbc = rbc_;
+  for (int i = 0; i < dof(); ++i) {
+    rbc.mass[i] *= factors(i);
+    rbc.inertia_com[i] *= factors(i);
+  }
   KDL::Chain scaled;
   int joint = -1;  // the moving joint whose link a segment belongs to
   for (unsigned s = 0; s < chain_.getNrOfSegments(); ++s) {
@@ -243,7 +295,7 @@ std::unique_ptr<Manipulator> UrdfManipulator::WithScaledLinks(const Vec& factors
                                    factor * seg.getInertia()));
   }
   return std::unique_ptr<Manipulator>(
-      new UrdfManipulator(std::move(scaled), source_, link_scale_.cwiseProduct(factors)));
+      new UrdfManipulator(std::move(scaled), rbc, source_, link_scale_.cwiseProduct(factors)));
 }
 
 }  // namespace tsm

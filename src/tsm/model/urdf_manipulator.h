@@ -1,8 +1,10 @@
 #pragma once
-// A serial arm described in URDF, with its dynamics from orocos-kdl:
-// M(q) (ChainDynParam::JntToMass), C(q, q̇) q̇ (JntToCoriolis), G(q)
-// (JntToGravity) and τ = M q̈ + C q̇ + G by recursive Newton–Euler
-// (ChainIdSolver_RNE). The KDL solvers keep internal scratch state, so each
+// A serial arm described in URDF. Its dynamics come from the own recursive
+// algorithms (tsm/model/rigid_body_dynamics.h: Newton–Euler for τ, C q̇ + G
+// and G, the composite-rigid-body algorithm for M, the articulated-body
+// algorithm for q̈), or, with UrdfDynamics::kKdl, from orocos-kdl: M(q)
+// (ChainDynParam::JntToMass), C(q, q̇) q̇ (JntToCoriolis), G(q)
+// (JntToGravity), τ by ChainIdSolver_RNE. Both keep scratch state, so each
 // run owns its own in UrdfData; the model itself is immutable.
 //
 // The chain is the URDF's path from base_link to tip_link with every body
@@ -18,9 +20,16 @@
 #include <vector>
 
 #include "tsm/model/manipulator.h"
+#include "tsm/model/rigid_body_chain.h"
 #include "tsm/model/urdf_chain.h"
 
 namespace tsm {
+
+/// Which implementation computes the dynamics (the other is the cross-check).
+enum class UrdfDynamics {
+  kTsm,  ///< the own recursive algorithms (default)
+  kKdl,  ///< orocos-kdl's solvers
+};
 
 struct UrdfOptions {
   std::string base_link;      ///< root of the chain
@@ -34,6 +43,7 @@ struct UrdfOptions {
   /// Positions of the moving joints off the chain, which are locked [rad or
   /// m]; default 0.
   std::map<std::string, double> locked_positions = {};
+  UrdfDynamics dynamics = UrdfDynamics::kTsm;
 };
 
 class UrdfManipulator final : public Manipulator {
@@ -59,6 +69,10 @@ class UrdfManipulator final : public Manipulator {
   std::unique_ptr<Manipulator> WithScaledLinks(const Vec& factors) const override;
 
   const KDL::Chain& chain() const { return chain_; }
+  /// The same chain as the own algorithms' plain data: scaled links, the
+  /// joint inertia as rotor inertia, the gravity.
+  const RigidBodyChain& rigid_body_chain() const { return rbc_; }
+  UrdfDynamics dynamics() const { return source_->options.dynamics; }
   /// Names and limits as the URDF declares them (lower/upper of a continuous
   /// joint or a revolute joint without <limit>: ±inf).
   std::vector<JointInfo> joints() const override { return source_->chain.joints; }
@@ -96,11 +110,14 @@ class UrdfManipulator final : public Manipulator {
     UrdfChain chain;
     bool joint_inertia_from_file = false;
   };
-  UrdfManipulator(KDL::Chain chain, std::shared_ptr<const Source> source, Vec link_scale);
+  UrdfManipulator(KDL::Chain chain, RigidBodyChain rbc, std::shared_ptr<const Source> source,
+                  Vec link_scale);
+  bool kdl() const { return source_->options.dynamics == UrdfDynamics::kKdl; }
   /// M(q) (with the joint inertia) into data.m, q into the KDL input array.
   void MassIntoData(const Vec& q, ManipulatorData& data) const;
 
   KDL::Chain chain_;
+  RigidBodyChain rbc_;
   std::shared_ptr<const Source> source_;
   Vec gravity_, joint_inertia_, link_scale_;
 };

@@ -60,6 +60,9 @@ std::shared_ptr<const Manipulator> ParseUrdf(const JsonNode& node, nlohmann::jso
     options.gravity = Eigen::Map<const Vec>(v.data(), 3);
   }
   if (const auto l = node.Find("locked_joints")) options.locked_positions = LockedPositions(*l);
+  if (const auto d = node.Find("dynamics")) {
+    if (d->Choice({"tsm", "kdl"}) == "kdl") options.dynamics = UrdfDynamics::kKdl;
+  }
   const auto j = node.Find("joint_inertia");
   if (j && j->value().is_string()) {
     if (j->Choice({"from_transmissions"}) == "from_transmissions") {
@@ -83,6 +86,9 @@ std::shared_ptr<const Manipulator> ParseUrdf(const JsonNode& node, nlohmann::jso
   echo["tip_link"] = options.tip_link;
   echo["gravity"] = ToJson(options.gravity);
   echo["joint_inertia"] = ToJson(model->joint_inertia());
+  // Echoed only when not the default, so that the identity of studies made
+  // before the own algorithms is unchanged.
+  if (options.dynamics == UrdfDynamics::kKdl) echo["dynamics"] = "kdl";
   if (!model->urdf_chain().locked.empty()) {
     nlohmann::json locked = nlohmann::json::object();
     for (const LockedJoint& l : model->urdf_chain().locked) locked[l.name] = l.position;
@@ -124,7 +130,7 @@ std::shared_ptr<const Manipulator> ParseManipulator(const JsonNode& node, bool a
   if (model == "urdf") {
     if (allow_torque_limit) keys.push_back("mujoco");
     for (const char* k : {"file", "base_link", "tip_link", "gravity", "link_scale", "joint_inertia",
-                          "locked_joints"})
+                          "locked_joints", "dynamics"})
       keys.push_back(k);
     node.RequireKeys(keys);
     return ParseUrdf(node, echo);
