@@ -117,6 +117,24 @@ void BM_Puma560RawMjSteps(benchmark::State& state) {
              static_cast<int>(spec.simulation.horizon / spec.simulation.dt + 0.5));
 }
 
+// A robustness sample's engine: ForPlant of a plant with scaled links (a copy
+// of the compiled model), against compiling the same plant anew.
+void BM_PumaSampleEngineByCopy(benchmark::State& state) {
+  const tsm::ProblemSpec& spec = Puma("mujoco");
+  const auto scaled = spec.plant->WithScaledLinks(tsm::Vec::Constant(spec.dof, 1.05));
+  for (auto _ : state) benchmark::DoNotOptimize(spec.plant_engine->ForPlant(*scaled));
+}
+void BM_PumaSampleEngineCompiled(benchmark::State& state) {
+  const tsm::ProblemSpec& spec = Puma("mujoco");
+  const auto scaled = spec.plant->WithScaledLinks(tsm::Vec::Constant(spec.dof, 1.05));
+  for (auto _ : state) {
+    const tsm::MujocoEngine engine(dynamic_cast<const tsm::UrdfManipulator&>(*scaled));
+    benchmark::DoNotOptimize(&engine);
+  }
+}
+
+BENCHMARK(BM_PumaSampleEngineByCopy)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PumaSampleEngineCompiled)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MujocoLoopSampled1kHz)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RawMjStep6000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_OwnLoopSampled1kHz)->Unit(benchmark::kMillisecond);

@@ -365,6 +365,40 @@ TEST(MujocoBadInputTest, AnEngineOfAnotherArmIsRefused) {
                       "engine: the mujoco engine has 3 joints, the plant 2");
 }
 
+// A robustness sample's plant (scaled links, the same chain) gets a copy of
+// the compiled model with its own inertials: the same q̈, bit for bit, as an
+// engine compiled for it; another chain is compiled anew.
+TEST(MujocoForPlantTest, AScaledPlantEqualsItsOwnCompilation) {
+  UrdfOptions o = SpatialOptions();
+  o.joint_inertia = Vec::Constant(3, 0.05);
+  const auto arm = UrdfManipulator::FromString(ValidSpatialUrdf(), "spatial_3r", o);
+  const std::unique_ptr<Manipulator> scaled = arm->WithScaledLinks(Vec::LinSpaced(3, 0.8, 1.3));
+  for (const MujocoInertials inertials : {MujocoInertials::kModel, MujocoInertials::kCompiled}) {
+    MujocoOptions options;
+    options.inertials = inertials;
+    const MujocoEngine base(*arm, options);
+    const std::shared_ptr<const PlantEngine> copied = base.ForPlant(*scaled);
+    const MujocoEngine compiled(AsUrdf(*scaled), options);
+    const auto a = copied->CreateStepper(1e-3), b = compiled.CreateStepper(1e-3);
+    Rng rng(7);
+    for (int k = 0; k < 100; ++k) {
+      const Vec q = Uniform(rng, 3, -M_PI, M_PI), qdot = Uniform(rng, 3, -3.0, 3.0);
+      const Vec tau = Uniform(rng, 3, -20.0, 20.0);
+      a->SetState(q, qdot);
+      b->SetState(q, qdot);
+      ASSERT_EQ(a->Load(0.0, tau), b->Load(0.0, tau)) << "q = " << q.transpose();
+    }
+    // Not vacuous: the base engine's arm is another.
+    const auto c = base.CreateStepper(1e-3);
+    c->SetState(Vec::Zero(3), Vec::Zero(3));
+    a->SetState(Vec::Zero(3), Vec::Zero(3));
+    EXPECT_NE(c->Load(0.0, Vec::Zero(3)), a->Load(0.0, Vec::Zero(3)));
+  }
+  const auto planar = UrdfManipulator::FromFile(kPlanarUrdf, test::PlanarUrdfOptions());
+  const MujocoEngine spatial(*arm);
+  EXPECT_EQ(spatial.ForPlant(*planar)->dof(), 2);
+}
+
 // ----------------------------------------------------- (4) thread safety
 
 TEST(MujocoThreadTest, ConcurrentRunsOnOneEngineMatchSerial) {

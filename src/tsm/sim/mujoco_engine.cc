@@ -367,11 +367,34 @@ void MujocoOptions::Validate() const {
   RequireAtLeast("bound_inertia", bound_inertia, 0.0);
 }
 
+struct MujocoEngine::Compiled {
+  Compiled() = default;
+  Compiled(const Compiled&) = delete;
+  Compiled& operator=(const Compiled&) = delete;
+  ~Compiled() { mj_deleteModel(model); }
+  std::string mjcf;
+  mjModel* model = nullptr;      ///< owned
+  std::vector<int> chain_index;  ///< chain joint of each MuJoCo joint
+};
+
 MujocoEngine::MujocoEngine(const UrdfManipulator& model, const MujocoOptions& options)
-    : options_(options) {
-  options.Validate();
-  ModelPtr m = Compile(Mjcf(model, options), model.source());
-  const std::vector<int> chain_index = ChainIndexOfJoints(*m, model);
+    : MujocoEngine(
+          [&] {
+            options.Validate();
+            auto c = std::make_shared<Compiled>();
+            c->mjcf = Mjcf(model, options);
+            c->model = Compile(c->mjcf, model.source()).release();
+            c->chain_index = ChainIndexOfJoints(*c->model, model);
+            return std::shared_ptr<const Compiled>(std::move(c));
+          }(),
+          model, options) {}
+
+MujocoEngine::MujocoEngine(std::shared_ptr<const Compiled> compiled, const UrdfManipulator& model,
+                           const MujocoOptions& options)
+    : compiled_(std::move(compiled)), options_(options) {
+  ModelPtr m(mj_copyModel(nullptr, compiled_->model));
+  if (!m) throw std::bad_alloc();
+  const std::vector<int>& chain_index = compiled_->chain_index;
   SetPhysics(*m, model, options, chain_index);
   SetInertials(*m, model, options, chain_index);
   {
@@ -399,6 +422,11 @@ std::shared_ptr<const PlantEngine> MujocoEngine::ForPlant(const Manipulator& pla
   if (!urdf) {
     throw InvalidArgument(
         "engine", "the mujoco engine needs a \"urdf\" plant model, not \"" + plant.name() + "\"");
+  }
+  // The MJCF holds the chain's structure and unscaled inertials: equal text,
+  // the same compiled model (SetInertials then puts in the plant's own).
+  if (Mjcf(*urdf, options_) == compiled_->mjcf) {
+    return std::shared_ptr<const MujocoEngine>(new MujocoEngine(compiled_, *urdf, options_));
   }
   return std::make_shared<const MujocoEngine>(*urdf, options_);
 }

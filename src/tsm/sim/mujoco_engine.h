@@ -74,7 +74,9 @@ class MujocoEngine final : public PlantEngine {
   std::string name() const override { return "mujoco"; }
   std::unique_ptr<PlantStepper> CreateStepper(double step) const override;
   /// A MuJoCo engine with the same options for `plant`, which must be a
-  /// UrdfManipulator.
+  /// UrdfManipulator. A plant of the same chain (a robustness sample's, with
+  /// scaled links) gets a copy of this engine's compiled model with its own
+  /// inertials and armature: no second compilation.
   std::shared_ptr<const PlantEngine> ForPlant(const Manipulator& plant) const override;
   const MujocoOptions& options() const { return options_; }
 
@@ -85,6 +87,11 @@ class MujocoEngine final : public PlantEngine {
   int dof_address(int joint) const { return dof_address_[joint]; }
 
  private:
+  struct Compiled;  // the MJCF text and its compiled model, before any inertial is set
+  MujocoEngine(std::shared_ptr<const Compiled> compiled, const UrdfManipulator& model,
+               const MujocoOptions& options);
+
+  std::shared_ptr<const Compiled> compiled_;  ///< shared with the engines ForPlant makes
   mjModel* model_ = nullptr;
   MujocoOptions options_;
   std::vector<int> qpos_address_, dof_address_;
