@@ -13,3 +13,4 @@ target_compile_definitions(tsm_bench_mujoco PRIVATE TSM_SOURCE_DIR="${PROJECT_SO
 add_executable(tsm_bench_dynamics dynamics_bench.cc)
 target_link_libraries(tsm_bench_dynamics PRIVATE tsm::urdf benchmark::benchmark)
 target_include_directories(tsm_bench_dynamics PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(tsm_bench_dynamics PRIVATE TSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -18,7 +18,9 @@
 
 #include "support/random_chain.h"
 #include "tsm/common/random.h"
+#include "tsm/model/planar_2r.h"
 #include "tsm/model/rigid_body_dynamics.h"
+#include "tsm/model/urdf_manipulator.h"
 
 namespace {
 
@@ -173,6 +175,48 @@ BENCHMARK_CAPTURE(BM_Crba, panda, Arm::kPanda);
 BENCHMARK_CAPTURE(BM_KdlMass, panda, Arm::kPanda);
 BENCHMARK_CAPTURE(BM_Aba, panda, Arm::kPanda);
 BENCHMARK_CAPTURE(BM_KdlForward, panda, Arm::kPanda);
+
+// The 2-joint arm: the closed form (tsm::Planar2R, 2 × 2 solve) against the
+// URDF model of the same arm on the own algorithms, through the Manipulator
+// interface the simulator calls.
+void PlanarForward(benchmark::State& state, const tsm::Manipulator& model) {
+  const std::vector<State> states = RandomStates(2);
+  const auto data = model.CreateData();
+  int k = 0;
+  for (auto _ : state) {
+    const State& s = states[k++ % kStates];
+    benchmark::DoNotOptimize(model.ForwardDynamics(s.q, s.qd, s.tau, *data));
+  }
+}
+void PlanarInverse(benchmark::State& state, const tsm::Manipulator& model) {
+  const std::vector<State> states = RandomStates(2);
+  const auto data = model.CreateData();
+  int k = 0;
+  for (auto _ : state) {
+    const State& s = states[k++ % kStates];
+    benchmark::DoNotOptimize(model.InverseDynamics(s.q, s.qd, s.qdd, *data));
+  }
+}
+const tsm::Planar2R& ClosedForm() {
+  static const tsm::Planar2R model{tsm::Planar2RParameters{}};
+  return model;
+}
+const tsm::UrdfManipulator& PlanarUrdf() {
+  static const auto model = [] {
+    tsm::UrdfOptions o{"base", "tip", Vec::Zero(3)};
+    o.gravity(1) = -9.81;
+    return tsm::UrdfManipulator::FromFile(TSM_SOURCE_DIR "/robots/planar_2r.urdf", o);
+  }();
+  return *model;
+}
+void BM_Planar2RClosedFormForward(benchmark::State& s) { PlanarForward(s, ClosedForm()); }
+void BM_Planar2RUrdfForward(benchmark::State& s) { PlanarForward(s, PlanarUrdf()); }
+void BM_Planar2RClosedFormInverse(benchmark::State& s) { PlanarInverse(s, ClosedForm()); }
+void BM_Planar2RUrdfInverse(benchmark::State& s) { PlanarInverse(s, PlanarUrdf()); }
+BENCHMARK(BM_Planar2RClosedFormForward);
+BENCHMARK(BM_Planar2RUrdfForward);
+BENCHMARK(BM_Planar2RClosedFormInverse);
+BENCHMARK(BM_Planar2RUrdfInverse);
 
 }  // namespace
 
