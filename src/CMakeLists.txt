@@ -37,6 +37,8 @@ add_library(tsm_core
   tsm/sim/metrics.cc
   tsm/sim/accuracy_specs.cc
   tsm/sim/trajectory.cc
+  tsm/model/friction.cc
+  tsm/model/frictional_manipulator.cc
 )
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)

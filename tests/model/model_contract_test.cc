@@ -7,7 +7,8 @@
 //   - inverse ∘ forward dynamics = identity, both ways;
 //   - a reused workspace gives the one-off results bit for bit;
 //   - WithScaledLinks(1) is the model;
-//   - a free run (τ = 0) conserves T + V (where the model has V).
+//   - a free run (τ = 0) conserves T + V (where the model has V), or, with
+//     viscous and Coulomb friction, loses it and never gains any.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -20,6 +21,7 @@
 #include "support/random_spd.h"
 #include "support/random_urdf.h"
 #include "tsm/common/random.h"
+#include "tsm/model/frictional_manipulator.h"
 #include "tsm/model/hong2002_two_link.h"
 #include "tsm/model/planar_2r.h"
 #include "tsm/model/urdf_manipulator.h"
@@ -76,6 +78,23 @@ std::vector<ModelCase> Models() {
       // frames, fixed links between the joints, side branches locked and lumped.
       {"urdf_random_5", [] { return RandomArm(5, 1); }},
       {"urdf_random_7", [] { return RandomArm(7, 2); }},
+      // Viscous and smoothed Coulomb friction (no offset: a constant torque is
+      // no dissipation) on a closed form and on a URDF arm.
+      {"planar_2r_with_friction",
+       [] {
+         return std::make_shared<const tsm::FrictionalManipulator>(
+             std::make_shared<const tsm::Planar2R>(tsm::Planar2RParameters{}),
+             tsm::Friction{Vec::Constant(2, 0.8), Vec::Constant(2, 1.5), Vec::Zero(2),
+                           Vec::Constant(2, 0.05)});
+       }},
+      {"urdf_panda_with_friction",
+       [] {
+         return std::make_shared<const tsm::FrictionalManipulator>(
+             std::shared_ptr<const Manipulator>(tsm::UrdfManipulator::FromFile(
+                 "robots/panda.urdf", tsm::UrdfOptions{"panda_link0", "panda_hand", Vec()})),
+             tsm::Friction{Vec::Constant(7, 0.3), Vec::Constant(7, 0.5), Vec::Zero(7),
+                           Vec::Constant(7, 0.02)});
+       }},
       {"urdf_vendor_jaco",
        [] {
          tsm::UrdfOptions o{"base", "j2s7s300_end_effector", Vec()};
@@ -177,7 +196,9 @@ TEST_P(ModelContractTest, InverseAndForwardDynamicsAreInverses) {
 TEST_P(ModelContractTest, InverseDynamicsIsMQddotPlusCoriolisPlusGravity) {
   for (int k = 0; k < 200; ++k) {
     const Vec q = RandomQ(), qdot = RandomQdot(), a = Uniform(-50.0, 50.0);
-    const Vec expected = model_->M(q) * a + model_->CoriolisTorque(q, qdot) + model_->G(q);
+    // + τ_f(q̇) for a model with friction (zero for the others).
+    const Vec expected = model_->M(q) * a + model_->CoriolisTorque(q, qdot) + model_->G(q) +
+                         tsm::FrictionTorque(*model_, qdot);
     EXPECT_LT((model_->InverseDynamics(q, qdot, a) - expected).cwiseAbs().maxCoeff(),
               1e-12 * (1.0 + expected.cwiseAbs().maxCoeff()));
   }
@@ -212,8 +233,11 @@ TEST_P(ModelContractTest, LinksScaledByOneAreTheModel) {
 }
 
 TEST_P(ModelContractTest, FreeRunConservesEnergy) {
-  // τ = 0, no friction: E = T + V is constant. Own RK4 at dt = 1e-4 over 2 s.
+  // τ = 0: E = T + V is constant without friction; with viscous and Coulomb
+  // friction, dE/dt = −q̇ᵀ τ_f(q̇) <= 0: it decays and never grows. Own RK4
+  // at dt = 1e-4 over 2 s.
   if (!model_->PotentialEnergy(RandomQ())) GTEST_SKIP() << "no potential energy";
+  const bool friction = dynamic_cast<const tsm::FrictionalManipulator*>(model_.get()) != nullptr;
   const int n = model_->dof();
   const Vec zero = Vec::Zero(n);
   const Vec q0 = Uniform(-1.0, 1.0);
@@ -228,7 +252,7 @@ TEST_P(ModelContractTest, FreeRunConservesEnergy) {
   const double e0 = energy(q, qdot);
   const double scale = std::fabs(e0) + model_->KineticEnergy(q, qdot);
   const double dt = 1e-4;
-  double max_drift = 0.0;
+  double max_drift = 0.0, max_growth = 0.0, previous = e0;
   for (int step = 0; step < 20000; ++step) {
     const Vec a1 = accel(q, qdot);
     const Vec q2 = q + 0.5 * dt * qdot, v2 = qdot + 0.5 * dt * a1;
@@ -239,9 +263,17 @@ TEST_P(ModelContractTest, FreeRunConservesEnergy) {
     const Vec a4 = accel(q4, v4);
     q += dt / 6.0 * (qdot + 2.0 * v2 + 2.0 * v3 + v4);
     qdot += dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4);
-    max_drift = std::max(max_drift, std::fabs(energy(q, qdot) - e0) / scale);
+    const double e = energy(q, qdot);
+    max_drift = std::max(max_drift, std::fabs(e - e0) / scale);
+    max_growth = std::max(max_growth, (e - previous) / scale);
+    previous = e;
   }
-  EXPECT_LT(max_drift, 1e-6);
+  if (friction) {
+    EXPECT_LT(max_growth, 1e-9);           // never grows, to the integrator's error
+    EXPECT_LT(previous, e0 - 1e-3 * scale);  // and decays
+  } else {
+    EXPECT_LT(max_drift, 1e-6);
+  }
   EXPECT_GT((q - q0).norm(), 0.1);  // the arm really moved: the check is not vacuous
 }
 

@@ -1,13 +1,14 @@
 #include "tsm/report/model_report.h"
 
 #include "tsm/common/error.h"
+#include "tsm/model/frictional_manipulator.h"
 #include "tsm/model/urdf_manipulator.h"
 
 namespace tsm {
 namespace {
 
 const UrdfManipulator* AsUrdfModel(const std::shared_ptr<const Manipulator>& m) {
-  return dynamic_cast<const UrdfManipulator*>(m.get());
+  return dynamic_cast<const UrdfManipulator*>(&RigidPart(*m));
 }
 
 nlohmann::json UrdfModelJson(const UrdfManipulator& m) {

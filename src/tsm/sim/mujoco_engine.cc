@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "tsm/common/error.h"
+#include "tsm/model/frictional_manipulator.h"
 
 namespace tsm {
 namespace {
@@ -418,7 +419,8 @@ std::unique_ptr<PlantStepper> MujocoEngine::CreateStepper(double step) const {
 }
 
 std::shared_ptr<const PlantEngine> MujocoEngine::ForPlant(const Manipulator& plant) const {
-  const auto* urdf = dynamic_cast<const UrdfManipulator*>(&plant);
+  // The rigid part: a plant's friction is the simulator's stage force.
+  const auto* urdf = dynamic_cast<const UrdfManipulator*>(&RigidPart(plant));
   if (!urdf) {
     throw InvalidArgument(
         "engine", "the mujoco engine needs a \"urdf\" plant model, not \"" + plant.name() + "\"");

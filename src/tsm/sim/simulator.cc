@@ -10,6 +10,7 @@
 
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
+#include "tsm/model/frictional_manipulator.h"
 #include "tsm/sim/stage_resolution.h"
 
 namespace tsm {
@@ -214,9 +215,14 @@ class Run {
       x[n_ + i] = loop_.qdot0(i);
     }
     if (engine_) {
-      engine_->SetStageForce([this](double t, const Vec&, const Vec&, Vec& torque, Vec& acc) {
-        (loop_.disturbance.level == DisturbanceLevel::kTorque ? torque : acc) += DisturbanceAt(t);
-      });
+      // The engine integrates the rigid plant: its friction is a stage force.
+      const auto* friction = dynamic_cast<const FrictionalManipulator*>(loop_.plant.get());
+      engine_->SetStageForce(
+          [this, friction](double t, const Vec&, const Vec& qdot, Vec& torque, Vec& acc) {
+            (loop_.disturbance.level == DisturbanceLevel::kTorque ? torque : acc) +=
+                DisturbanceAt(t);
+            if (friction) torque -= friction->friction().Torque(qdot);
+          });
       engine_->SetState(loop_.q0, loop_.qdot0);
     }
     if (opt_.implementation == Implementation::kSampled) {

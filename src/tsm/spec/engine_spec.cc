@@ -2,6 +2,7 @@
 
 #include "tsm/common/error.h"
 #include "tsm/model/urdf_manipulator.h"
+#include "tsm/model/frictional_manipulator.h"
 #include "tsm/sim/mujoco_engine.h"
 #include "tsm/spec/json_node.h"
 #include "tsm/spec/spec_error.h"
@@ -49,7 +50,7 @@ void SelectEngine(ProblemSpec& spec, const std::string& name) {
     return;
   }
   spec.resolved["plant"]["engine"] = name;
-  const auto* urdf = dynamic_cast<const UrdfManipulator*>(spec.plant.get());
+  const auto* urdf = dynamic_cast<const UrdfManipulator*>(&RigidPart(*spec.plant));
   if (!urdf) {
     throw SpecError(spec.file, "/plant/engine",
                     "engine \"mujoco\" needs a \"urdf\" plant model (MuJoCo compiles the URDF); "

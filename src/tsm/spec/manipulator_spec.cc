@@ -3,6 +3,7 @@
 #include <map>
 
 #include "tsm/common/error.h"
+#include "tsm/model/frictional_manipulator.h"
 #include "tsm/model/hong2002_two_link.h"
 #include "tsm/model/planar_2r.h"
 #include "tsm/model/urdf_manipulator.h"
@@ -27,6 +28,12 @@ Vec Positive(const JsonNode& node, int n, bool allow_zero) {
     }
   }
   return v;
+}
+
+// `key` of `node` by Positive, or n zeros when absent.
+Vec Positive(const JsonNode& node, int n, bool allow_zero, const char* key) {
+  const auto v = node.Find(key);
+  return v ? Positive(*v, n, allow_zero) : Vec::Zero(n);
 }
 
 // "file" is relative to the folder of the spec that names it.
@@ -106,7 +113,7 @@ std::shared_ptr<const Manipulator> ParseUrdf(const JsonNode& node, nlohmann::jso
 }  // namespace
 
 void AddModelWarnings(const Manipulator& model, std::vector<std::string>& warnings) {
-  const auto* urdf = dynamic_cast<const UrdfManipulator*>(&model);
+  const auto* urdf = dynamic_cast<const UrdfManipulator*>(&RigidPart(model));
   if (!urdf) return;
   std::vector<std::string> found;
   const UrdfChain& c = urdf->urdf_chain();
@@ -120,12 +127,39 @@ void AddModelWarnings(const Manipulator& model, std::vector<std::string>& warnin
   }
 }
 
-std::shared_ptr<const Manipulator> ParseManipulator(const JsonNode& node, bool allow_torque_limit,
-                                                    nlohmann::json& echo) {
+namespace {
+
+// "friction": {"viscous", "coulomb", "offset", "coulomb_velocity"}, each per
+// joint (default 0), around the rigid model; echoed only when given, so
+// that the resolved spec of a model without it is what it was before.
+std::shared_ptr<const Manipulator> WithFriction(const JsonNode& node,
+                                                std::shared_ptr<const Manipulator> rigid,
+                                                nlohmann::json& echo) {
+  const auto f = node.Find("friction");
+  if (!f) return rigid;
+  f->RequireKeys({"viscous", "coulomb", "offset", "coulomb_velocity"});
+  const int n = rigid->dof();
+  Friction friction;
+  friction.viscous = Positive(*f, n, /*allow_zero=*/true, "viscous");
+  friction.coulomb = Positive(*f, n, /*allow_zero=*/true, "coulomb");
+  friction.offset = f->PerJointOr("offset", n, 0.0);
+  friction.coulomb_velocity = Positive(*f, n, /*allow_zero=*/true, "coulomb_velocity");
+  echo["friction"] = {{"viscous", ToJson(friction.viscous)},
+                      {"coulomb", ToJson(friction.coulomb)},
+                      {"offset", ToJson(friction.offset)},
+                      {"coulomb_velocity", ToJson(friction.coulomb_velocity)}};
+  return AtNode(node, [&] {
+    return std::shared_ptr<const Manipulator>(
+        std::make_shared<const FrictionalManipulator>(std::move(rigid), friction));
+  });
+}
+
+std::shared_ptr<const Manipulator> ParseRigid(const JsonNode& node, bool allow_torque_limit,
+                                              nlohmann::json& echo) {
   const std::string model = node.At("model").Choice({"hong2002_two_link", "planar_2r", "urdf"});
   echo = nlohmann::json::object();
   echo["model"] = model;
-  std::vector<std::string> keys = {"model"};
+  std::vector<std::string> keys = {"model", "friction"};
   if (allow_torque_limit) keys.insert(keys.end(), {"torque_limit", "engine"});
   if (model == "urdf") {
     if (allow_torque_limit) keys.push_back("mujoco");
@@ -157,6 +191,13 @@ std::shared_ptr<const Manipulator> ParseManipulator(const JsonNode& node, bool a
   Field(node, "I2", p.I2, echo);
   Field(node, "g", p.g, echo);
   return AtNode(node, [&] { return std::make_shared<const Planar2R>(p); });
+}
+
+}  // namespace
+
+std::shared_ptr<const Manipulator> ParseManipulator(const JsonNode& node, bool allow_torque_limit,
+                                                    nlohmann::json& echo) {
+  return WithFriction(node, ParseRigid(node, allow_torque_limit, echo), echo);
 }
 
 }  // namespace tsm
