@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "cli_test_util.h"
@@ -321,6 +322,36 @@ TEST(UrdfSpecTest, TheVendorExampleOfTheManualRuns) {
         "plant model robots/vendor/panda_arm_hand.urdf: joint inertia of panda_joint1: 0.605721456 "
         "kg·m² from <transmission name='panda_tran1'>"}) {
     EXPECT_TRUE(Contains(r.out, line));
+  }
+}
+
+// "friction" on any model type (here the paper's two-link plant and the
+// nominal model): resolved with its defaults, refused with the JSON path.
+TEST(UrdfSpecTest, FrictionInTheModels) {
+  TempDir dir;
+  nlohmann::json spec = Fig4Spec();
+  spec["plant"]["friction"] = {{"viscous", {1.0, 0.5}}, {"coulomb", {2.0, 1.0}}};
+  spec["nominal"] = spec["plant"];
+  spec["nominal"]["friction"]["coulomb_velocity"] = {0.01, 0.01};
+  const RunResult r = RunTsmTune({"simulate", WriteSpec(dir, spec), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const nlohmann::json out = nlohmann::json::parse(r.out);
+  EXPECT_EQ(out["status"], "ok");
+  const nlohmann::json& f = out["resolved_spec"]["plant"]["friction"];
+  EXPECT_EQ(f["offset"], nlohmann::json::array({0.0, 0.0}));
+  EXPECT_EQ(f["coulomb_velocity"], nlohmann::json::array({0.0, 0.0}));
+  EXPECT_EQ(out["resolved_spec"]["nominal"]["friction"]["coulomb_velocity"],
+            nlohmann::json::array({0.01, 0.01}));
+  for (const auto& [key, value, path] :
+       std::vector<std::tuple<std::string, nlohmann::json, std::string>>{
+           {"coulomb", {-1.0, 0.0}, "/plant/friction/coulomb"},
+           {"viscous", {1.0}, "/plant/friction/viscous"},
+           {"stiction", {1.0, 1.0}, "/plant/friction/stiction"}}) {
+    nlohmann::json bad = Fig4Spec();
+    bad["plant"]["friction"] = {{key, value}};
+    const RunResult e = RunTsmTune({"analyze", WriteSpec(dir, bad)});
+    EXPECT_EQ(e.exit_code, 2) << e;
+    EXPECT_TRUE(Contains(e.err, path + ": ")) << e;
   }
 }
 

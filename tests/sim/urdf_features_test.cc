@@ -23,8 +23,11 @@
 #include "support/planar_urdf_loop.h"
 #include "support/random_urdf.h"
 #include "tsm/common/random.h"
+#include "tsm/model/frictional_manipulator.h"
 #include "tsm/model/planar_2r.h"
 #include "tsm/sim/mujoco_engine.h"
+#include "tsm/sim/simulator.h"
+#include "tsm/sim/trajectory.h"
 
 namespace tsm {
 namespace {
@@ -255,6 +258,36 @@ TEST(UrdfFeatures, LockedPositionsNameJointsOffTheChain) {
   o.locked_positions = {{"head_pan", 0.1}};
   test::ExpectInvalid([&] { Read("revolute_side_branch.urdf", o); }, "locked_joints",
                       "joint 'head_pan' is not in robot 'planar_2r'", test::Message::kContains);
+}
+
+// Joint friction of the plant on both engines: the own RK4 through the
+// model's forward dynamics, MuJoCo as a stage force at every RK4 stage.
+TEST(UrdfFeatures, PlantFrictionIsTheSameOnBothEngines) {
+  const test::PlanarUrdfLoop planar;
+  ClosedLoop own = planar.loop;
+  own.plant = std::make_shared<const FrictionalManipulator>(
+      planar.plant, Friction{V2(2.0, 1.0), V2(5.0, 3.0), V2(0.5, -0.5), V2(0.05, 0.05)});
+  ClosedLoop mujoco = own;
+  mujoco.engine = std::make_shared<MujocoEngine>(*planar.plant);
+  ClosedLoop frictionless = mujoco;
+  frictionless.plant = planar.plant;
+  auto run = [](const ClosedLoop& loop) {
+    TrajectoryRecorder rec;
+    SimulationOptions o = test::SampledOptions();
+    o.horizon = 0.5;
+    EXPECT_TRUE(Simulate(loop, o, {&rec}).ok());
+    return rec.records();
+  };
+  const std::vector<StepRecord> a = run(own), b = run(mujoco), c = run(frictionless);
+  ASSERT_EQ(a.size(), b.size());
+  double same = 0.0, without = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    same = std::max(same, (a[k].q - b[k].q).cwiseAbs().maxCoeff());
+    without = std::max(without, (a[k].q - c[k].q).cwiseAbs().maxCoeff());
+  }
+  std::printf("friction: own vs MuJoCo %.3g rad, vs MuJoCo without it %.3g rad\n", same, without);
+  EXPECT_LT(same, 1e-9);
+  EXPECT_GT(without, 1e-4);  // the friction matters
 }
 
 // ------------------------------------------------------------ vendor files
