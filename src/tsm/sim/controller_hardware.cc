@@ -89,7 +89,7 @@ ControllerHardware::ControllerHardware(const ControllerHardwareOptions& options,
   double whole = std::floor(delay);
   if (delay - whole > 1.0 - kWholeSampleTolerance) whole += 1.0;
   if (delay - whole > kWholeSampleTolerance) switch_offset_ = (delay - whole) * period;
-  for (int k = 0; k < static_cast<int>(whole); ++k) pending_.push_back(Vec::Zero(n));
+  pending_.assign(static_cast<std::size_t>(whole) + 1, Vec::Zero(n));
 }
 
 void ControllerHardware::Quantize(Vec& q) const {
@@ -142,9 +142,13 @@ void ControllerHardware::Measure(Vec& q, Vec& qdot) {
 }
 
 const Vec& ControllerHardware::Actuate(const Vec& tau_cmd, const TorqueLimit& saturation) {
-  pending_.push_back(tau_cmd);
-  Vec next = pending_.front();
-  pending_.pop_front();
+  // The newest command goes behind the delayed ones; the oldest comes out
+  // (with no delay, the one just put in).
+  const std::size_t slots = pending_.size();
+  Vec& newest = pending_[(head_ + slots - 1) % slots];
+  for (int i = 0; i < tau_cmd.size(); ++i) newest(i) = tau_cmd(i);
+  Vec& next = pending_[head_];
+  head_ = (head_ + 1) % slots;
   for (int i = 0; i < o_.torque_rate_limit.size(); ++i) {
     const double step = o_.torque_rate_limit(i) * period_;
     next(i) = applied_(i) + std::clamp(next(i) - applied_(i), -step, step);

@@ -5,8 +5,8 @@
 // computation delay (whole and fractional samples), and the actuator's
 // torque-rate limit.
 // ControllerHardware is per run (it has state); its options are immutable.
-#include <deque>
 #include <string>
+#include <vector>
 
 #include "tsm/common/types.h"
 #include "tsm/model/torque_limit.h"
@@ -70,7 +70,10 @@ class ControllerHardware {
   double switch_offset_ = 0.0;
   bool first_ = true;
   Vec q_prev_, v_, z0_, z1_;  ///< estimator state
-  std::deque<Vec> pending_;   ///< commands computed but not yet applied
+  /// Commands computed but not yet applied, a ring of (whole samples of
+  /// delay + 1) slots from head_, sized once: a sample allocates nothing.
+  std::vector<Vec> pending_;
+  std::size_t head_ = 0;
   Vec applied_;
 };
 
