@@ -54,45 +54,37 @@ std::vector<State> RandomStates(int n) {
   return states;
 }
 
-void BM_Rnea(benchmark::State& state, Arm arm) {
+// Times `call(state, workspace, output)` cycling through the arm's random states.
+template <class Output, class Call>
+void Cycle(benchmark::State& state, Arm arm, Call call) {
   const RigidBodyChain chain = Chain(arm);
   const std::vector<State> states = RandomStates(chain.n);
   tsm::RigidBodyWorkspace<double> ws;
-  Vec tau;
+  Output out;
   int k = 0;
   for (auto _ : state) {
-    const State& s = states[k++ % kStates];
-    tsm::Rnea(chain, s.q, s.qd, s.qdd, ws, tau);
-    benchmark::DoNotOptimize(tau.data());
+    call(chain, states[k++ % kStates], ws, out);
+    benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
+}
+
+void BM_Rnea(benchmark::State& state, Arm arm) {
+  Cycle<Vec>(state, arm, [](const RigidBodyChain& c, const State& s, auto& ws, Vec& tau) {
+    tsm::Rnea(c, s.q, s.qd, s.qdd, ws, tau);
+  });
 }
 
 void BM_Crba(benchmark::State& state, Arm arm) {
-  const RigidBodyChain chain = Chain(arm);
-  const std::vector<State> states = RandomStates(chain.n);
-  tsm::RigidBodyWorkspace<double> ws;
-  Mat m;
-  int k = 0;
-  for (auto _ : state) {
-    tsm::Crba(chain, states[k++ % kStates].q, ws, m);
-    benchmark::DoNotOptimize(m.data());
-    benchmark::ClobberMemory();
-  }
+  Cycle<Mat>(state, arm, [](const RigidBodyChain& c, const State& s, auto& ws, Mat& m) {
+    tsm::Crba(c, s.q, ws, m);
+  });
 }
 
 void BM_Aba(benchmark::State& state, Arm arm) {
-  const RigidBodyChain chain = Chain(arm);
-  const std::vector<State> states = RandomStates(chain.n);
-  tsm::RigidBodyWorkspace<double> ws;
-  Vec qdd;
-  int k = 0;
-  for (auto _ : state) {
-    const State& s = states[k++ % kStates];
-    tsm::Aba(chain, s.q, s.qd, s.tau, ws, qdd);
-    benchmark::DoNotOptimize(qdd.data());
-    benchmark::ClobberMemory();
-  }
+  Cycle<Vec>(state, arm, [](const RigidBodyChain& c, const State& s, auto& ws, Vec& qdd) {
+    tsm::Aba(c, s.q, s.qd, s.tau, ws, qdd);
+  });
 }
 
 // The same states as KDL arrays, and KDL's solvers and outputs, all built before the timed
@@ -179,23 +171,18 @@ BENCHMARK_CAPTURE(BM_KdlForward, panda, Arm::kPanda);
 // The 2-joint arm: the closed form (tsm::Planar2R, 2 × 2 solve) against the
 // URDF model of the same arm on the own algorithms, through the Manipulator
 // interface the simulator calls.
-void PlanarForward(benchmark::State& state, const tsm::Manipulator& model) {
+template <class Call>
+void Planar(benchmark::State& state, const tsm::Manipulator& model, Call call) {
   const std::vector<State> states = RandomStates(2);
   const auto data = model.CreateData();
   int k = 0;
-  for (auto _ : state) {
-    const State& s = states[k++ % kStates];
-    benchmark::DoNotOptimize(model.ForwardDynamics(s.q, s.qd, s.tau, *data));
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(call(model, states[k++ % kStates], *data));
 }
-void PlanarInverse(benchmark::State& state, const tsm::Manipulator& model) {
-  const std::vector<State> states = RandomStates(2);
-  const auto data = model.CreateData();
-  int k = 0;
-  for (auto _ : state) {
-    const State& s = states[k++ % kStates];
-    benchmark::DoNotOptimize(model.InverseDynamics(s.q, s.qd, s.qdd, *data));
-  }
+Vec Forward(const tsm::Manipulator& m, const State& s, tsm::ManipulatorData& d) {
+  return m.ForwardDynamics(s.q, s.qd, s.tau, d);
+}
+Vec Inverse(const tsm::Manipulator& m, const State& s, tsm::ManipulatorData& d) {
+  return m.InverseDynamics(s.q, s.qd, s.qdd, d);
 }
 const tsm::Planar2R& ClosedForm() {
   static const tsm::Planar2R model{tsm::Planar2RParameters{}};
@@ -209,10 +196,10 @@ const tsm::UrdfManipulator& PlanarUrdf() {
   }();
   return *model;
 }
-void BM_Planar2RClosedFormForward(benchmark::State& s) { PlanarForward(s, ClosedForm()); }
-void BM_Planar2RUrdfForward(benchmark::State& s) { PlanarForward(s, PlanarUrdf()); }
-void BM_Planar2RClosedFormInverse(benchmark::State& s) { PlanarInverse(s, ClosedForm()); }
-void BM_Planar2RUrdfInverse(benchmark::State& s) { PlanarInverse(s, PlanarUrdf()); }
+void BM_Planar2RClosedFormForward(benchmark::State& s) { Planar(s, ClosedForm(), Forward); }
+void BM_Planar2RUrdfForward(benchmark::State& s) { Planar(s, PlanarUrdf(), Forward); }
+void BM_Planar2RClosedFormInverse(benchmark::State& s) { Planar(s, ClosedForm(), Inverse); }
+void BM_Planar2RUrdfInverse(benchmark::State& s) { Planar(s, PlanarUrdf(), Inverse); }
 BENCHMARK(BM_Planar2RClosedFormForward);
 BENCHMARK(BM_Planar2RUrdfForward);
 BENCHMARK(BM_Planar2RClosedFormInverse);
