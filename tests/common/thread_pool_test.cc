@@ -91,13 +91,13 @@ TEST(ForEachIndexTest, WorkerExceptionIsRethrownAfterJoining) {
   for (int threads : {1, 4}) {
     std::atomic<int> sunk{0};
     std::atomic<int> started{0};
-    // Each other sample takes 0.2 ms, so that the workers that did not fail
+    // Each other sample takes 2 ms, so that the workers that did not fail
     // cannot run through all 1,000 before the failure is seen, however the
     // machine schedules them (instant samples made this check a race).
     const std::function<int(std::uint64_t)> work = [&](std::uint64_t i) {
       ++started;
       if (i == 40) throw std::runtime_error("sample 40 failed");
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
       return static_cast<int>(i);
     };
     const std::function<void(std::uint64_t, int&&)> sink = [&](std::uint64_t, int&&) { ++sunk; };
@@ -130,7 +130,7 @@ TEST(ForEachIndexTest, StopFlagEndsTheRunEarly) {
     std::atomic<bool> stop{false};
     int sunk = 0;
     const std::function<int(std::uint64_t)> work = [](std::uint64_t i) {
-      std::this_thread::sleep_for(std::chrono::microseconds(200));
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
       return static_cast<int>(i);
     };
     const std::function<void(std::uint64_t, int&&)> sink = [&](std::uint64_t, int&&) {
