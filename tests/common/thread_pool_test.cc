@@ -185,9 +185,10 @@ TEST(ThreadPoolTest, WorkerExceptionReachesTheCaller) {
     ThreadPool pool(threads);
     std::atomic<int> started{0};
     try {
-      pool.ForEach(1000, [&](std::size_t k) {
+      pool.ForEach(1000, [&](std::size_t k) {  // 2 ms a job: no race (see above)
         ++started;
         if (k == 5) throw std::invalid_argument("job 5 failed");
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
       });
       FAIL() << "no exception with " << threads << " threads";
     } catch (const std::invalid_argument& e) {
