@@ -207,6 +207,15 @@ TEST_P(UrdfSpec, SingularInertiaAlongTheReference) {
       {"M(q) of the plant model is singular at q_d(t = ", "joint 'joint1' moves no mass"});
 }
 
+// URDF requires effort and velocity in <limit>: refused, naming the joint
+// (every error urdfdom reports is quoted, not only its first).
+TEST_P(UrdfSpec, LimitWithoutEffort) {
+  ExpectBadUrdf(
+      Edited("<limit lower=\"-3.14159\" upper=\"3.14159\" effort=\"500\" velocity=\"10\"/>",
+             "<limit lower=\"-3.14159\" upper=\"3.14159\"/>"),
+      "/plant/file", {"joint limit: no effort", "joint [joint1]"});
+}
+
 TEST_P(UrdfSpec, XacroFile) {
   nlohmann::json spec = PlanarUrdfSpec(fs::absolute("tests/data/urdf/arm.urdf.xacro").string());
   ExpectRejected(spec, "/plant/file", {"is a xacro file (macros, not a URDF): expand it first"});

@@ -24,7 +24,7 @@ using Eigen::Vector3d;
 }
 
 // Collects what urdfdom reports through console_bridge (instead of printing
-// it), so that a parse failure is one error message that quotes the reason.
+// it), so that a parse failure is one error message that quotes the reasons.
 class CapturedLog final : public console_bridge::OutputHandler {
  public:
   CapturedLog() : lock_(Mutex()) {
@@ -34,10 +34,13 @@ class CapturedLog final : public console_bridge::OutputHandler {
   ~CapturedLog() override { console_bridge::useOutputHandler(previous_); }
   CapturedLog(const CapturedLog&) = delete;
   CapturedLog& operator=(const CapturedLog&) = delete;
+  // Every error, in order: urdfdom says what is wrong first and where (the
+  // joint or link) in the lines after it.
   void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && error_.empty()) error_ = text;
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    error_ += (error_.empty() ? "" : "; ") + text;
   }
-  const std::string& first_error() const { return error_; }
+  const std::string& errors() const { return error_; }
 
  private:
   static std::mutex& Mutex() {
@@ -341,7 +344,7 @@ UrdfChain ReadUrdfChain(const std::string& xml, const std::string& source,
     model = urdf::parseURDF(doc.text);
     if (!model) {
       Fail("file", source,
-           "not a valid URDF" + (log.first_error().empty() ? "" : " (" + log.first_error() + ")"));
+           "not a valid URDF" + (log.errors().empty() ? "" : " (" + log.errors() + ")"));
     }
   }
   return ChainBuilder(*model, doc, source, options).Build();
