@@ -25,6 +25,9 @@ set(TSM_PYTHON_INSTALL_DIR
     "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where cmake --install puts the module (relative to the prefix)")
 install(TARGETS tsm_python LIBRARY DESTINATION ${TSM_PYTHON_INSTALL_DIR})
+# The type stubs beside the module, in the build tree and where it installs.
+configure_file(tsm_tune.pyi ${CMAKE_BINARY_DIR}/python/tsm_tune.pyi COPYONLY)
+install(FILES tsm_tune.pyi DESTINATION ${TSM_PYTHON_INSTALL_DIR})
 
 if(BUILD_TESTING)
   set(env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "TSM_TUNE_CLI=$<TARGET_FILE:tsm-tune>"

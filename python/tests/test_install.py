@@ -16,6 +16,7 @@ def test_the_installed_module_imports(tmp_path):
     site = tmp_path / f"lib/python{sys.version_info.major}.{sys.version_info.minor}/dist-packages"
     modules = list(site.glob("tsm_tune*.so"))
     assert len(modules) == 1
+    assert (site / "tsm_tune.pyi").exists()  # the type stubs beside it
     env = dict(os.environ, PYTHONPATH=str(site))
     assert (tmp_path / "bin" / "tsm-tune").exists()
     out = subprocess.run([sys.executable, "-c", "import tsm_tune; print(tsm_tune.__file__, "
