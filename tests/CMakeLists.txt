@@ -50,3 +50,10 @@ endforeach()
 
 # The include graph of src/tsm follows the layers (README.md, "Layout").
 tsm_add_test(layering_test layering_test.cc)
+
+# The manual's command lines name commands, options and files the tool has.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME docs_commands_test
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_commands_test.py
+                   $<TARGET_FILE:tsm-tune> ${PROJECT_SOURCE_DIR})
+endif()
