@@ -1,5 +1,5 @@
 #pragma once
-// Search coordinates that straighten the analytic constraints (issue 14).
+// Search coordinates that straighten the analytic constraints.
 // For a law the paper's bounds cover, the tuner's ρ coordinate is a
 // fraction of the ρ range meeting eq. (42) at the candidate's k1, k2, β
 // (eqs. 33–35 inverted for ρ), and its γ coordinate a fraction of the γ

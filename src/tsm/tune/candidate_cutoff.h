@@ -1,5 +1,5 @@
 #pragma once
-// Early termination of a candidate's run (issue 14): an observer that ends
+// Early termination of a candidate's run: an observer that ends
 // the run as soon as the candidate can no longer be accepted or win. Every
 // value it acts on is a lower bound on the completed run's (peak |τ|,
 // ∫τ² dt over the horizon, settle times), so a cut-off candidate is one the

@@ -1,5 +1,5 @@
 #pragma once
-// Analytic feasibility first (issue 3, method step 1): shrink the search box
+// Analytic feasibility first: shrink the search box
 // to where the bounds of eqs. (33)–(42) can meet the accuracy specs, or say
 // which bound fails everywhere in the box and by how much.
 #include <string>

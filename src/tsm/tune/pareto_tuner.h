@@ -1,5 +1,5 @@
 #pragma once
-// Multi-objective tuning (issue: trade-offs, not one answer): the tuning
+// Multi-objective tuning: the tuning
 // problem's constraints as they are, 2 to 4 objectives each maximised over
 // scenarios and joints, searched by NSGA-II (tune/pareto_search.h) after the
 // analytic feasibility check; every point of the final front is verified as

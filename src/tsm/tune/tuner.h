@@ -1,5 +1,5 @@
 #pragma once
-// The whole tuning method (issue 3): analytic feasibility, NLopt global
+// The whole tuning method: analytic feasibility, NLopt global
 // search, NLopt local polish, Ceres refinement, final verification at the
 // search step and at a finer step.
 #include <atomic>
