@@ -3,6 +3,7 @@ foreach(bench simulation tuning robust)
   add_executable(tsm_bench_${bench} ${bench}_bench.cc)
   target_link_libraries(tsm_bench_${bench} PRIVATE tsm::app benchmark::benchmark)
   target_compile_definitions(tsm_bench_${bench} PRIVATE TSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(tsm_bench_${bench} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()
 # The MuJoCo plant engine against raw mj_step calls.
 add_executable(tsm_bench_mujoco mujoco_bench.cc)

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <string>
 
+#include "support/temp_dir.h"
 #include "thread_sweep.h"
 #include "tsm/report/robust_report.h"
 #include "tsm/spec/robustness_spec.h"
@@ -27,8 +28,8 @@ void RunTenThousand(benchmark::State& state, const tsm::ProblemSpec& spec) {
       tsm::MakeRobustStudy({{"spec", spec}}, tsm::MakeRobustnessSetup(spec));
   tsm::StudyRunOptions options;
   options.threads = static_cast<int>(state.range(0));
-  std::string dir = (std::filesystem::temp_directory_path() / "tsm_bench_robust_XXXXXX").string();
-  if (mkdtemp(dir.data()) == nullptr) state.SkipWithError("mkdtemp failed");
+  const tsm::test::TempDir temp;  // removed when the benchmark ends
+  const std::string dir = temp.path().string();
   for (auto _ : state) {
     std::filesystem::remove(tsm::CheckpointPath(dir));
     const tsm::StudyRunResult r = tsm::RunRobustStudy(study, dir, options);
@@ -37,7 +38,6 @@ void RunTenThousand(benchmark::State& state, const tsm::ProblemSpec& spec) {
   }
   state.counters["samples_per_s"] = benchmark::Counter(
       10000.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
-  std::filesystem::remove_all(dir);
 }
 
 tsm::ProblemSpec TenThousandSamples(const char* file, const nlohmann::json& implementations) {

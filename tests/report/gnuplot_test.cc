@@ -8,17 +8,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/temp_dir.h"
+
 namespace tsm {
 namespace {
 
-std::string TempDir() {
-  std::string path = (std::filesystem::temp_directory_path() / "tsm_gnuplot_XXXXXX").string();
-  return mkdtemp(path.data());
-}
-
 TEST(GnuplotTest, RendersSvgAndCleansUp) {
   ASSERT_TRUE(GnuplotAvailable()) << "gnuplot-nox is a dependency (tools/install_deps.sh)";
-  const std::string dir = TempDir();
+  const test::TempDir temp;
+  const std::string dir = temp.path().string();
   DataTable data;
   for (int k = 0; k <= 100; ++k) data.push_back({0.01 * k, std::sin(0.1 * k), std::exp(-0.1 * k)});
   Figure fig;
@@ -50,12 +48,12 @@ TEST(GnuplotTest, RendersSvgAndCleansUp) {
     ++files;
   }
   EXPECT_EQ(files, 1);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(GnuplotTest, FailureThrowsAndLeavesNoFile) {
   // Without gnuplot on PATH the render must fail loudly and leave nothing.
-  const std::string dir = TempDir();
+  const test::TempDir temp;
+  const std::string dir = temp.path().string();
   const std::string path = getenv("PATH");
   setenv("PATH", "/nonexistent", 1);
   Figure fig;
@@ -68,7 +66,6 @@ TEST(GnuplotTest, FailureThrowsAndLeavesNoFile) {
   for (const auto& e : std::filesystem::directory_iterator(dir)) {
     ADD_FAILURE() << "left behind: " << e.path();
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "support/paper_study_once.h"
+#include "support/temp_dir.h"
 
 namespace tsm {
 namespace {
@@ -15,8 +16,8 @@ namespace {
 // Regenerates the paper report into a temporary folder (as README's command
 // does into reports/yu2005) and checks its headline rows and figures.
 TEST(PaperReportTest, RegeneratesReportWithPaperNumbersAndFigures) {
-  std::string dir = (std::filesystem::temp_directory_path() / "tsm_report_XXXXXX").string();
-  ASSERT_NE(mkdtemp(dir.data()), nullptr);
+  const test::TempDir temp;
+  const std::string dir = temp.path().string();
   WritePaperReport(test::PaperStudyOnce(), dir);
   std::ifstream in(dir + "/README.md");
   std::stringstream md;
@@ -39,7 +40,6 @@ TEST(PaperReportTest, RegeneratesReportWithPaperNumbersAndFigures) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/" + svg)) << svg;
     EXPECT_NE(text.find(std::string("(") + svg + ")"), std::string::npos) << svg;
   }
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "spec_test_util.h"
+#include "support/temp_dir.h"
 #include "tsm/control/reaching_laws/boundary_layer.h"
 #include "tsm/control/reaching_laws/continuous.h"
 #include "tsm/control/reaching_laws/discontinuous.h"
@@ -501,13 +502,7 @@ TEST(ProblemSpecErrors, NonFiniteNumbersAreRejected) {
 
 class SpecFile : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("tsm_spec_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
+  void SetUp() override { dir_ = temp_.path(); }
   std::string Write(const std::string& name, const std::string& text) {
     const std::string path = (dir_ / name).string();
     std::ofstream(path, std::ios::binary) << text;
@@ -523,6 +518,7 @@ class SpecFile : public ::testing::Test {
     ADD_FAILURE() << "accepted " << path;
     return "";
   }
+  test::TempDir temp_;  ///< removed with the fixture
   std::filesystem::path dir_;
 };
 
