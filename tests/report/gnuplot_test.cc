@@ -1,7 +1,6 @@
 #include "tsm/report/gnuplot.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>

@@ -1,7 +1,6 @@
 #include "tsm/report/paper_report.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
