@@ -74,6 +74,7 @@ add_library(tsm_tune
   tsm/tune/pareto_tuner.cc
   tsm/tune/pareto_front.cc
   tsm/tune/tuner.cc
+  tsm/tune/tuning_status.cc
 )
 target_link_libraries(tsm_tune PUBLIC tsm::core PRIVATE NLopt::nlopt Ceres::ceres Pagmo::pagmo Threads::Threads)
 add_library(tsm::tune ALIAS tsm_tune)

@@ -55,7 +55,7 @@ void BM_ParetoFig4(benchmark::State& state) {
   int evaluations = 0, points = 0;
   for (auto _ : state) {
     const tsm::ParetoTuningResult r = tsm::TunePareto(setup.problem, setup.options, *setup.pareto);
-    if (r.status != tsm::ParetoStatus::kOk) state.SkipWithError(r.message.c_str());
+    if (r.status != tsm::TuningStatus::kOk) state.SkipWithError(r.message.c_str());
     evaluations = r.evaluations;
     points = static_cast<int>(r.front.size());
   }

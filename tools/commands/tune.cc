@@ -64,17 +64,17 @@ int TuneParetoFront(const ProblemSpec& spec, TuningSetup& setup, const std::stri
     return LowestSampleRate(p, g, base);
   };
   const ParetoTuningResult r = TunePareto(setup.problem, setup.options, *setup.pareto);
-  if (r.status == ParetoStatus::kInterrupted) {
+  if (r.status == TuningStatus::kInterrupted) {
     std::cerr << "tsm-tune: " << r.message << "; nothing written\n";
     return kExitInterrupted;
   }
-  if (r.status == ParetoStatus::kAnalyticallyInfeasible) {
+  if (r.status == TuningStatus::kAnalyticallyInfeasible) {
     std::cout << "Pareto tuning of " << spec.name << ": " << ToString(r.status) << "\n  "
               << r.message << "\n";
     for (const std::string& f : r.feasibility.failures) std::cout << "  infeasible: " << f << "\n";
     return kExitInfeasible;
   }
-  if (r.status != ParetoStatus::kOk) {
+  if (r.status != TuningStatus::kOk) {
     std::cout << "Pareto tuning of " << spec.name << ": " << ToString(r.status) << "\n  "
               << r.message << "\n";
     return kExitNotFound;

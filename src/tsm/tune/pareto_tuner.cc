@@ -117,20 +117,6 @@ std::vector<std::string> ObjectiveMetricNames() {
   return out;
 }
 
-std::string ToString(ParetoStatus s) {
-  switch (s) {
-    case ParetoStatus::kOk:
-      return "ok";
-    case ParetoStatus::kAnalyticallyInfeasible:
-      return "analytically_infeasible";
-    case ParetoStatus::kNoFeasibleCandidate:
-      return "no_feasible_candidate";
-    case ParetoStatus::kInterrupted:
-      return "interrupted";
-  }
-  return "unknown";
-}
-
 std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains& gains,
                                       const Evaluation& e, const ParetoTuningOptions& pareto,
                                       double horizon) {
@@ -164,7 +150,7 @@ ParetoTuningResult TunePareto(const TuningProblem& problem, const TuningOptions&
   ParetoTuningResult r;
   r.feasibility = FeasibleBox(problem, o.box, o.verify_fine);
   if (!r.feasibility.feasible) {
-    r.status = ParetoStatus::kAnalyticallyInfeasible;
+    r.status = TuningStatus::kAnalyticallyInfeasible;
     r.message = r.feasibility.reason;
     return r;
   }
@@ -185,12 +171,12 @@ ParetoTuningResult TunePareto(const TuningProblem& problem, const TuningOptions&
   r.generations = found.generations;
   r.found = static_cast<int>(found.front.size());
   if (found.interrupted) {
-    r.status = ParetoStatus::kInterrupted;
+    r.status = TuningStatus::kInterrupted;
     r.message = "interrupted after " + std::to_string(found.generations) + " generations";
     return r;
   }
   VerifyFront(problem, o, pareto, param, found, r);
-  r.status = r.front.empty() ? ParetoStatus::kNoFeasibleCandidate : ParetoStatus::kOk;
+  r.status = r.front.empty() ? TuningStatus::kNoFeasibleCandidate : TuningStatus::kOk;
   if (r.front.empty()) {
     r.message = "no point of the final front meets every constraint at both verification steps (" +
                 std::to_string(r.found) + " found, " + std::to_string(r.failed_verification) +

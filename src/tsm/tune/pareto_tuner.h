@@ -13,6 +13,7 @@
 #include "tsm/tune/feasibility.h"
 #include "tsm/tune/pareto_search.h"
 #include "tsm/tune/tuner.h"
+#include "tsm/tune/tuning_status.h"
 
 namespace tsm {
 
@@ -63,11 +64,8 @@ struct FrontPoint {
   std::vector<Verification> verification;  ///< at the spec's step and half of it
 };
 
-enum class ParetoStatus { kOk, kAnalyticallyInfeasible, kNoFeasibleCandidate, kInterrupted };
-std::string ToString(ParetoStatus s);
-
 struct ParetoTuningResult {
-  ParetoStatus status = ParetoStatus::kNoFeasibleCandidate;
+  TuningStatus status = TuningStatus::kNoFeasibleCandidate;
   std::string message;
   FeasibilityReport feasibility;
   std::vector<FrontPoint> front;  ///< verified and non-dominated, sorted by the first objective

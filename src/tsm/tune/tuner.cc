@@ -260,22 +260,6 @@ std::vector<std::string> GlobalMethodNames() {
   return names;
 }
 
-std::string ToString(TuningStatus status) {
-  switch (status) {
-    case TuningStatus::kOk:
-      return "ok";
-    case TuningStatus::kAnalyticallyInfeasible:
-      return "analytically_infeasible";
-    case TuningStatus::kNoFeasibleCandidate:
-      return "no_feasible_candidate";
-    case TuningStatus::kVerificationFailed:
-      return "verification_failed";
-    case TuningStatus::kInterrupted:
-      return "interrupted";
-  }
-  return "unknown";
-}
-
 TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
   TuningResult r;
   r.feasibility = FeasibleBox(problem, o.box, o.verify_fine);

@@ -13,6 +13,7 @@
 #include "tsm/tune/parameterization.h"
 #include "tsm/tune/stage_report.h"
 #include "tsm/tune/tuning_problem.h"
+#include "tsm/tune/tuning_status.h"
 
 namespace tsm {
 
@@ -62,14 +63,6 @@ struct TuningOptions {
   std::function<void(int, int)> progress;
 };
 
-enum class TuningStatus {
-  kOk,                      ///< gains found and verified
-  kAnalyticallyInfeasible,  ///< no point of the box meets eqs. (41)/(42)
-  kNoFeasibleCandidate,     ///< the search found no candidate meeting every constraint
-  kVerificationFailed,      ///< feasible at the search step, not at the verification steps
-  kInterrupted,             ///< stopped by TuningOptions::stop before the search ended
-};
-
 struct Verification {
   SimulationOptions options;
   Evaluation evaluation;
@@ -91,7 +84,5 @@ struct TuningResult {
 };
 
 TuningResult Tune(const TuningProblem& problem, const TuningOptions& options);
-
-std::string ToString(TuningStatus status);
 
 }  // namespace tsm
