@@ -20,6 +20,7 @@
 
 #include "paper_example.h"
 #include "support/expect_invalid.h"
+#include "support/mujoco_difference.h"
 #include "support/planar_urdf_loop.h"
 #include "support/random_urdf.h"
 #include "tsm/common/random.h"
@@ -72,24 +73,7 @@ double LargestDynamicsDifference(const Manipulator& model, const Manipulator& re
   return worst;
 }
 
-// max over 200 random states and torques of |q̈_MuJoCo − q̈_own| / (1 + |q̈_own|).
-double LargestMujocoDifference(const UrdfManipulator& model) {
-  const MujocoEngine engine(model);
-  const std::unique_ptr<PlantStepper> stepper = engine.CreateStepper(1e-3);
-  Rng rng(26);
-  double worst = 0.0;
-  const int n = model.dof();
-  for (int k = 0; k < 200; ++k) {
-    const Vec q = Uniform(rng, n, -3.0, 3.0), qdot = Uniform(rng, n, -2.0, 2.0);
-    const Vec tau = Uniform(rng, n, -50.0, 50.0);
-    const Vec expected = model.ForwardDynamics(q, qdot, tau);
-    stepper->SetState(q, qdot);
-    const Vec got = stepper->Load(0.0, tau);
-    worst = std::max(
-        worst, (got - expected).cwiseAbs().maxCoeff() / (1.0 + expected.cwiseAbs().maxCoeff()));
-  }
-  return worst;
-}
+using test::LargestMujocoDifference;  // 200 random states (tests/support/mujoco_difference.h)
 
 // The planar loop of tests/support/planar_urdf_loop.h on `file`, sampled at
 // 1 kHz, on both engines: settle times within two observation intervals and

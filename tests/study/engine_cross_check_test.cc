@@ -15,7 +15,7 @@
 #include <memory>
 #include <string>
 
-#include "tsm/common/random.h"
+#include "support/mujoco_difference.h"
 #include "tsm/model/urdf_manipulator.h"
 #include "tsm/sim/mujoco_engine.h"
 #include "tsm/spec/engine_spec.h"
@@ -30,29 +30,9 @@ const UrdfManipulator& Plant(const ProblemSpec& spec) {
   return dynamic_cast<const UrdfManipulator&>(*spec.plant);
 }
 
-// max over 1,000 random states of |q̈_mujoco − q̈_kdl| / (1 + |q̈_kdl|), under
-// random torques.
+// Over 1,000 random states (tests/support/mujoco_difference.h).
 double LargestAccelerationDifference(const UrdfManipulator& model, const MujocoOptions& o) {
-  const MujocoEngine engine(model, o);
-  const auto stepper = engine.CreateStepper(o.timestep);
-  const auto data = model.CreateData();
-  Rng rng(560);
-  double largest = 0.0;
-  const int n = model.dof();
-  for (int k = 0; k < 1000; ++k) {
-    Vec q(n), qdot(n), tau(n);
-    for (int i = 0; i < n; ++i) {
-      q(i) = rng.Uniform(-M_PI, M_PI);
-      qdot(i) = rng.Uniform(-2.0, 2.0);
-      tau(i) = rng.Uniform(-20.0, 20.0);
-    }
-    const Vec expected = model.ForwardDynamics(q, qdot, tau, *data);
-    stepper->SetState(q, qdot);
-    const Vec got = stepper->Load(0.0, tau);
-    largest = std::max(
-        largest, (got - expected).cwiseAbs().maxCoeff() / (1.0 + expected.cwiseAbs().maxCoeff()));
-  }
-  return largest;
+  return test::LargestMujocoDifference(model, o, 1000);
 }
 
 class RobotCrossCheck : public ::testing::TestWithParam<const char*> {
@@ -79,9 +59,10 @@ TEST_P(RobotCrossCheck, MujocosOwnReadingOfTheUrdf) {
   // The PUMA's link 3 is balanced (its principal inertias fail the triangle
   // inequality and are replaced by their mean) and its massless link 1 gets
   // 1e-6 kg: a real change of the arm, measured 4.7e-2. The Panda's links
-  // compile unchanged up to the principal axes MuJoCo finds: 1.2e-6.
+  // compile unchanged (the generated model gives MuJoCo their principal
+  // axes): measured 1.4e-14.
   const bool puma = std::string(GetParam()).find("puma") != std::string::npos;
-  EXPECT_LT(d, puma ? 0.1 : 1e-5);
+  EXPECT_LT(d, puma ? 0.1 : 1e-9);
 }
 
 // Both engines integrate the same equations, the disturbance evaluated at

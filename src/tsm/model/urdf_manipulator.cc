@@ -6,6 +6,7 @@
 #include <kdl/chainidsolver_recursive_newton_euler.hpp>
 #include <kdl/jntarray.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -38,10 +39,9 @@ Vec FromJnt(const KDL::JntArray& a) {
 // The per-run KDL solvers (they keep mutable internal state), on the run's
 // own copy of the chain: a KDL::Joint about an arbitrary axis caches its
 // last rotation in mutable members, so a chain shared between threads races.
-struct UrdfData final : ManipulatorData {
-  UrdfData(const KDL::Chain& shared, const KDL::Vector& g, int n)
-      : ManipulatorData(n),
-        chain(shared),
+struct KdlSolvers {
+  KdlSolvers(const KDL::Chain& shared, const KDL::Vector& g, int n)
+      : chain(shared),
         dyn(chain, g),
         rne(chain, g),
         h(n),
@@ -56,9 +56,19 @@ struct UrdfData final : ManipulatorData {
   KDL::JntSpaceInertiaMatrix h;
   KDL::JntArray q, qdot, qddot;  ///< the call's inputs
   KDL::JntArray out;
-  KDL::Wrenches wrenches;         ///< no external wrenches
-  RigidBodyWorkspace<double> ws;  ///< the own algorithms'
-  Vec zero = Vec::Zero(h.rows()), result = Vec::Zero(h.rows());
+  KDL::Wrenches wrenches;  ///< no external wrenches
+};
+
+// A run's workspace: the own algorithms', and KDL's solvers only for a
+// model on UrdfDynamics::kKdl (copying the chain per run costs the others).
+struct UrdfData final : ManipulatorData {
+  UrdfData(const KDL::Chain* kdl_chain, const KDL::Vector& g, int n)
+      : ManipulatorData(n), zero(Vec::Zero(n)), result(Vec::Zero(n)) {
+    if (kdl_chain) kdl.emplace(*kdl_chain, g, n);
+  }
+  std::optional<KdlSolvers> kdl;
+  RigidBodyWorkspace<double> ws;
+  Vec zero, result;
 };
 
 UrdfData& Data(ManipulatorData& data) { return static_cast<UrdfData&>(data); }
@@ -189,13 +199,13 @@ std::unique_ptr<UrdfManipulator> UrdfManipulator::FromFile(const std::string& pa
 }
 
 std::unique_ptr<ManipulatorData> UrdfManipulator::CreateData() const {
-  return std::make_unique<UrdfData>(chain_, ToKdl(gravity_), dof());
+  return std::make_unique<UrdfData>(kdl() ? &chain_ : nullptr, ToKdl(gravity_), dof());
 }
 
 void UrdfManipulator::MassIntoData(const Vec& q, ManipulatorData& data) const {
-  UrdfData& d = Data(data);
-  Check(d.dyn.JntToMass(Fill(d.q, q), d.h), "JntToMass");
-  data.m = d.h.data;  // sized once: no allocation
+  KdlSolvers& k = *Data(data).kdl;
+  Check(k.dyn.JntToMass(Fill(k.q, q), k.h), "JntToMass");
+  data.m = k.h.data;  // sized once: no allocation
   data.m.diagonal() += joint_inertia_;
 }
 
@@ -214,8 +224,9 @@ Vec UrdfManipulator::DoG(const Vec& q, ManipulatorData& data) const {
     Rnea(rbc_, q, d.zero, d.zero, d.ws, d.result);
     return d.result;
   }
-  Check(d.dyn.JntToGravity(Fill(d.q, q), d.out), "JntToGravity");
-  return FromJnt(d.out);
+  KdlSolvers& k = *d.kdl;
+  Check(k.dyn.JntToGravity(Fill(k.q, q), k.out), "JntToGravity");
+  return FromJnt(k.out);
 }
 
 Vec UrdfManipulator::DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const {
@@ -226,8 +237,9 @@ Vec UrdfManipulator::DoCoriolisTorque(const Vec& q, const Vec& qdot, Manipulator
     Rnea(rbc_, q, d.zero, d.zero, d.ws, d.result);
     return cg - d.result;
   }
-  Check(d.dyn.JntToCoriolis(Fill(d.q, q), Fill(d.qdot, qdot), d.out), "JntToCoriolis");
-  return FromJnt(d.out);
+  KdlSolvers& k = *d.kdl;
+  Check(k.dyn.JntToCoriolis(Fill(k.q, q), Fill(k.qdot, qdot), k.out), "JntToCoriolis");
+  return FromJnt(k.out);
 }
 
 Vec UrdfManipulator::DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
@@ -237,11 +249,12 @@ Vec UrdfManipulator::DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec&
     Aba(rbc_, q, qdot, tau, d.ws, d.result);
     return d.result;
   }
-  MassIntoData(q, data);  // also fills d.q
+  MassIntoData(q, data);  // also fills the KDL input q
+  KdlSolvers& k = *d.kdl;
   data.llt.compute(data.m);
-  d.qddot.data.setZero();
-  Check(d.rne.CartToJnt(d.q, Fill(d.qdot, qdot), d.qddot, d.wrenches, d.out), "CartToJnt");
-  return data.llt.solve(tau - d.out.data);
+  k.qddot.data.setZero();
+  Check(k.rne.CartToJnt(k.q, Fill(k.qdot, qdot), k.qddot, k.wrenches, k.out), "CartToJnt");
+  return data.llt.solve(tau - k.out.data);
 }
 
 Vec UrdfManipulator::DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,
@@ -251,9 +264,10 @@ Vec UrdfManipulator::DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec&
     Rnea(rbc_, q, qdot, qddot, d.ws, d.result);
     return d.result;
   }
-  Check(d.rne.CartToJnt(Fill(d.q, q), Fill(d.qdot, qdot), Fill(d.qddot, qddot), d.wrenches, d.out),
+  KdlSolvers& k = *d.kdl;
+  Check(k.rne.CartToJnt(Fill(k.q, q), Fill(k.qdot, qdot), Fill(k.qddot, qddot), k.wrenches, k.out),
         "CartToJnt");
-  return FromJnt(d.out) + joint_inertia_.cwiseProduct(qddot);
+  return FromJnt(k.out) + joint_inertia_.cwiseProduct(qddot);
 }
 
 std::optional<double> UrdfManipulator::PotentialEnergy(const Vec& q) const {
