@@ -151,25 +151,6 @@ std::vector<int> ChainIndexOfJoints(const mjModel& m, const UrdfManipulator& mod
   return index;
 }
 
-// Mass, centre of mass and inertia of each moving joint's links in the
-// chain (its child link and the fixed links after it), in the child link's
-// frame, which is the frame of the body MuJoCo fuses them into.
-std::vector<KDL::RigidBodyInertia> LinkInertias(const KDL::Chain& chain) {
-  std::vector<KDL::RigidBodyInertia> links;
-  KDL::Frame to_segment;  // from the joint's child link to the current segment's tip
-  for (unsigned s = 0; s < chain.getNrOfSegments(); ++s) {
-    const KDL::Segment& seg = chain.getSegment(s);
-    if (seg.getJoint().getType() != KDL::Joint::Fixed) {
-      links.push_back(seg.getInertia());
-      to_segment = KDL::Frame::Identity();
-    } else if (!links.empty()) {  // fixed links before the first joint belong to the base
-      to_segment = to_segment * seg.pose(0.0);
-      links.back() = links.back() + to_segment * seg.getInertia();
-    }
-  }
-  return links;
-}
-
 // Gives body b the mass m, centre of mass c and inertia about c of `link`,
 // by its principal axes as MuJoCo stores them.
 void SetBodyInertia(mjModel& m, int b, const KDL::RigidBodyInertia& link) {
@@ -189,14 +170,6 @@ void SetBodyInertia(mjModel& m, int b, const KDL::RigidBodyInertia& link) {
   std::copy(wxyz, wxyz + 4, m.body_iquat + 4 * b);
 }
 
-void ZeroBodyInertia(mjModel& m, int b) {
-  m.body_mass[b] = 0.0;
-  std::fill(m.body_ipos + 3 * b, m.body_ipos + 3 * b + 3, 0.0);
-  std::fill(m.body_inertia + 3 * b, m.body_inertia + 3 * b + 3, 0.0);
-  const double identity[4] = {1.0, 0.0, 0.0, 0.0};
-  std::copy(identity, identity + 4, m.body_iquat + 4 * b);
-}
-
 // The options MuJoCo takes from the URDF or its defaults that the model does
 // not have.
 void SetPhysics(mjModel& m, const UrdfManipulator& model, const MujocoOptions& options,
@@ -214,20 +187,15 @@ void SetPhysics(mjModel& m, const UrdfManipulator& model, const MujocoOptions& o
   }
 }
 
+// Each body of the generated model is one chain joint's: its KDL segment
+// holds the (scaled) lumped inertia in the body's frame.
 void SetInertials(mjModel& m, const UrdfManipulator& model, const MujocoOptions& options,
                   const std::vector<int>& chain_index) {
-  std::vector<int> joint_of_body(m.nbody, -1);
-  for (int j = 0; j < m.njnt; ++j) joint_of_body[m.jnt_bodyid[j]] = chain_index[j];
-  const std::vector<KDL::RigidBodyInertia> links = LinkInertias(model.chain());
-  for (int b = 1; b < m.nbody; ++b) {  // body 0 is the world
-    const int i = joint_of_body[b];
+  for (int j = 0; j < m.njnt; ++j) {
+    const int b = m.jnt_bodyid[j], i = chain_index[j];
     if (options.inertials == MujocoInertials::kModel) {
-      if (i >= 0) {
-        SetBodyInertia(m, b, links[i]);
-      } else {
-        ZeroBodyInertia(m, b);
-      }
-    } else if (i >= 0) {
+      SetBodyInertia(m, b, model.chain().getSegment(static_cast<unsigned>(i)).getInertia());
+    } else {
       const double factor = model.link_scale()(i);
       m.body_mass[b] *= factor;
       for (int k = 0; k < 3; ++k) m.body_inertia[3 * b + k] *= factor;
