@@ -7,9 +7,7 @@
 
 namespace tsm {
 
-Friction Friction::None(int n) {
-  return {Vec::Zero(n), Vec::Zero(n), Vec::Zero(n), Vec::Zero(n)};
-}
+Friction Friction::None(int n) { return {Vec::Zero(n), Vec::Zero(n), Vec::Zero(n), Vec::Zero(n)}; }
 
 Vec Friction::Torque(const Vec& qdot) const {
   Vec tau(qdot.size());
@@ -33,8 +31,8 @@ void Friction::Validate(int n) const {
   for (const auto& f : fields) {
     const std::string name = std::string("friction.") + f.name;
     if (f.v.size() != n) {
-      throw InvalidArgument(name, "expected " + std::to_string(n) + " values (one per joint), got " +
-                                      std::to_string(f.v.size()));
+      throw InvalidArgument(name, "expected " + std::to_string(n) +
+                                      " values (one per joint), got " + std::to_string(f.v.size()));
     }
     for (int i = 0; i < n; ++i) {
       if (!std::isfinite(f.v(i)) || (f.non_negative && f.v(i) < 0.0)) {

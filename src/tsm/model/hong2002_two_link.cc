@@ -13,7 +13,6 @@ Hong2002TwoLink::Hong2002TwoLink(const Hong2002Parameters& p) : p_(p) {
   m_ = Mat::Zero(2, 2);
   m_(0, 0) = p_.m1 + p_.m2;
   m_(1, 1) = p_.m2;
-  small_spd::Factor2(m_, factor_);  // positive definite: m1, m2 > 0
 }
 
 Mat Hong2002TwoLink::DoM(const Vec& /*q*/, ManipulatorData& /*data*/) const { return m_; }
@@ -30,9 +29,10 @@ Vec Hong2002TwoLink::DoG(const Vec& q, ManipulatorData& /*data*/) const {
 
 Vec Hong2002TwoLink::DoForwardDynamics(const Vec& q, const Vec& /*qdot*/, const Vec& tau,
                                        ManipulatorData& /*data*/) const {
-  // τ − C q̇ − G entry by entry: τ − 0 is τ exactly, and G(0) = 0.
-  Vec x;
-  small_spd::Substitute2(factor_, tau(0) - 0.0 - 0.0, tau(1) - 0.0 - p_.g * p_.m2 * q(1), x);
+  // M is diagonal and constant (eq. 10): q̈ = (τ − G) / diag(M), C = 0.
+  Vec x(2);
+  x(0) = tau(0) / m_(0, 0);
+  x(1) = (tau(1) - p_.g * p_.m2 * q(1)) / m_(1, 1);
   return x;
 }
 

@@ -2,7 +2,6 @@
 // The two-link plant of the paper's Section 5 (after Hong et al., 2002):
 // M = diag(m1 + m2, m2), C = 0, G = g [0, m2 q2]ᵀ.
 #include "tsm/model/manipulator.h"
-#include "tsm/model/small_spd_solve.h"
 
 namespace tsm {
 
@@ -29,8 +28,8 @@ class Hong2002TwoLink final : public Manipulator {
   Mat DoM(const Vec& q, ManipulatorData& data) const override;
   Vec DoG(const Vec& q, ManipulatorData& data) const override;
   Vec DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const override;
-  /// Bit for bit the generic M⁻¹(τ − C q̇ − G), with the Cholesky factor of
-  /// the constant M formed once, and without forming C q̇ (zero).
+  /// (τ − G) / diag(M): the generic M⁻¹(τ − C q̇ − G) up to rounding, with
+  /// neither a factorisation of the diagonal M nor C q̇ (zero).
   Vec DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
                         ManipulatorData& data) const override;
   /// M q̈ + G without forming M and C q̇ (equal to the generic formula up to
@@ -40,8 +39,7 @@ class Hong2002TwoLink final : public Manipulator {
 
  private:
   Hong2002Parameters p_;
-  Mat m_;                          ///< M, formed once
-  small_spd::SmallFactor factor_;  ///< its Cholesky factor
+  Mat m_;  ///< M, formed once
 };
 
 }  // namespace tsm

@@ -24,7 +24,8 @@ SinusoidReference::SinusoidReference(Vec offset, std::vector<SinusoidTerm> terms
 
 ReferenceSample SinusoidReference::Evaluate(double t) const {
   const int n = dof();
-  ReferenceSample r{offset_, Vec::Zero(n), Vec::Zero(n)};
+  ReferenceSample r{Vec(n), Vec::Zero(n), Vec::Zero(n)};
+  for (int i = 0; i < n; ++i) r.q(i) = offset_(i);  // not a copy of runtime length (a memcpy call)
   for (const SinusoidTerm& term : terms_) {
     for (int i = 0; i < n; ++i) {
       const double a = term.amplitude(i), w = term.omega(i);

@@ -153,7 +153,8 @@ const Vec& ControllerHardware::Actuate(const Vec& tau_cmd, const TorqueLimit& sa
     const double step = o_.torque_rate_limit(i) * period_;
     next(i) = applied_(i) + std::clamp(next(i) - applied_(i), -step, step);
   }
-  applied_ = saturation.Apply(next);
+  for (int i = 0; i < next.size(); ++i) applied_(i) = next(i);
+  saturation.ApplyTo(applied_);
   return applied_;
 }
 

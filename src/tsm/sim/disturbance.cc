@@ -78,6 +78,7 @@ Vec BandLimitedNoise::Evaluate(double t) const {
 }
 
 Vec Disturbance::Evaluate(double t, int n) const {
+  if (signals.size() == 1) return signals.front()->Evaluate(t);  // the usual case, without a sum
   Vec out = Vec::Zero(n);
   for (const auto& signal : signals) out += signal->Evaluate(t);
   return out;

@@ -217,12 +217,11 @@ class Run {
     if (engine_) {
       // The engine integrates the rigid plant: its friction is a stage force.
       const auto* friction = dynamic_cast<const FrictionalManipulator*>(loop_.plant.get());
-      engine_->SetStageForce(
-          [this, friction](double t, const Vec&, const Vec& qdot, Vec& torque, Vec& acc) {
-            (loop_.disturbance.level == DisturbanceLevel::kTorque ? torque : acc) +=
-                DisturbanceAt(t);
-            if (friction) torque -= friction->friction().Torque(qdot);
-          });
+      engine_->SetStageForce([this, friction](double t, const Vec&, const Vec& qdot, Vec& torque,
+                                              Vec& acc) {
+        (loop_.disturbance.level == DisturbanceLevel::kTorque ? torque : acc) += DisturbanceAt(t);
+        if (friction) torque -= friction->friction().Torque(qdot);
+      });
       engine_->SetState(loop_.q0, loop_.qdot0);
     }
     if (opt_.implementation == Implementation::kSampled) {
@@ -338,12 +337,28 @@ class Run {
   // own s when it saw the true state).
   bool Observe(double t, const State& x, const State& dxdt, const Vec& tau_cmd, const Vec& tau,
                const Vec* s = nullptr) {
+    for (int i = 0; i < n_; ++i) {
+      if (!std::isfinite(tau_cmd(i)))
+        return Fail(SimulationStatus::kNonFinite, t, "non-finite torque");
+    }
+    result_.t_end = t;
+    if (observers_.empty()) return true;  // nobody reads the record
+    FillRecord(t, x, dxdt, tau_cmd, tau, s);
+    bool done = false;
+    for (Observer* o : observers_) {
+      o->Observe(record_);
+      done = done || o->Done();
+    }
+    return !done || Fail(SimulationStatus::kStopped, t, "stopped by an observer");
+  }
+
+  void FillRecord(double t, const State& x, const State& dxdt, const Vec& tau_cmd, const Vec& tau,
+                  const Vec* s) {
     StepRecord& r = record_;  // sized once; filled joint by joint
     const ReferenceSample& ref = ReferenceAt(t);
     const Vec& d = DisturbanceAt(t);
     const SlidingSurface& surface = loop_.controller->surface();
     r.t = t;
-    bool finite = true;
     for (int i = 0; i < n_; ++i) {
       r.q(i) = x[i];
       r.qdot(i) = x[n_ + i];
@@ -357,16 +372,7 @@ class Run {
       r.tau(i) = tau(i);
       r.disturbance(i) = d(i);
       r.qddot(i) = dxdt[n_ + i];
-      finite = finite && std::isfinite(tau_cmd(i));
     }
-    if (!finite) return Fail(SimulationStatus::kNonFinite, t, "non-finite torque");
-    bool done = false;
-    for (Observer* o : observers_) {
-      o->Observe(r);
-      done = done || o->Done();
-    }
-    result_.t_end = t;
-    return !done || Fail(SimulationStatus::kStopped, t, "stopped by an observer");
   }
 
   // The law at (t, x), where it sees the true state: its output, the
