@@ -15,6 +15,7 @@
 #include <string>
 
 #include "support/planar_urdf_loop.h"
+#include "tsm/sim/metrics.h"
 #include "tsm/sim/simulator.h"
 #include "tsm/spec/engine_spec.h"
 #include "tsm/spec/problem_spec.h"
@@ -106,6 +107,20 @@ void RunPuma(benchmark::State& state, const std::string& engine) {
   }
 }
 
+// The run alone, as the raw mj_step calls are: the closed loop, its metrics
+// and the thresholds (the analysis behind the reach band, d̄ of eq. 28 over
+// 1,001 instants x 15 points) built once, outside the timing.
+void BM_Puma560TrackOwnRunOnly(benchmark::State& state) {
+  const tsm::ProblemSpec& spec = Puma("tsm");
+  const tsm::ClosedLoop loop = tsm::MakeClosedLoop(spec, spec.controller.law);
+  const tsm::MetricThresholds thresholds = tsm::SpecThresholds(spec);
+  for (auto _ : state) {
+    tsm::MetricsAccumulator metrics(thresholds, spec.torque_limit, spec.simulation.horizon);
+    const tsm::SimulationResult result = tsm::Simulate(loop, spec.simulation, {&metrics});
+    benchmark::DoNotOptimize(metrics.Finish(result.ok()));
+  }
+}
+
 void BM_Puma560TrackMujoco(benchmark::State& state) { RunPuma(state, "mujoco"); }
 void BM_Puma560TrackOwn(benchmark::State& state) { RunPuma(state, "tsm"); }
 void BM_Puma560TrackOwnKdl(benchmark::State& state) { RunPuma(state, "kdl"); }
@@ -141,6 +156,7 @@ BENCHMARK(BM_OwnLoopSampled1kHz)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Puma560TrackMujoco)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Puma560RawMjSteps)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Puma560TrackOwn)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Puma560TrackOwnRunOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Puma560TrackOwnKdl)->Unit(benchmark::kMillisecond);
 
 }  // namespace

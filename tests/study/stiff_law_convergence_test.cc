@@ -14,11 +14,10 @@
 // the accepted points. Implicit Euler is L-stable, so it follows the quasi-
 // static equilibrium of the sliding variable instead of chattering around
 // it; its RMS torques at h = 2e-5, 1e-5 and 1e-6 agree to 0.2 %
-// (docs/simulation.md), a tenth of the tolerance held here. Explicit RK4
-// with the torque sampled at each step's start is not a reference: the
-// stiffness exceeds its stability bound wherever s crosses 0, and the
-// samples at the step starts of the resulting period-two chatter stay 13 %
-// below the mean torque even at h = 1e-6 (docs/simulation.md).
+// (README, "Checked against an implicit reference"), a fifth of the tolerance held here. Explicit
+// RK4 with the torque sampled at each step's start is not a reference: the stiffness exceeds its
+// stability bound wherever s crosses 0, and the samples at the step starts of the resulting
+// period-two chatter stay 13 % below the mean torque even at h = 1e-6 (same section).
 #include <gtest/gtest.h>
 
 #include <algorithm>
