@@ -96,6 +96,8 @@ find_package(tinyxml2 9 REQUIRED CONFIG)  # what urdfdom does not read of a URDF
 find_package(MuJoCo 2.2 REQUIRED)  # cmake/FindMuJoCo.cmake
 find_package(yaml-cpp 0.7 REQUIRED)  # export --format yaml
 find_package(ZLIB REQUIRED)  # CRC-32 of the robustness checkpoint's records
+find_package(Liquid REQUIRED)  # cmake/FindLiquid.cmake: Butterworth design of the log filter
+find_package(Csv REQUIRED)  # cmake/FindCsv.cmake: robot logs
 
 add_compile_definitions(TSM_VERSION="${PROJECT_VERSION}")
 

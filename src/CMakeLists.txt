@@ -88,6 +88,18 @@ add_library(tsm_robust
 target_link_libraries(tsm_robust PUBLIC tsm::core Threads::Threads)
 add_library(tsm::robust ALIAS tsm_robust)
 
+# Identification from robot logs: zero-phase filtering and differentiation,
+# the inverse-dynamics regressor, the estimate (Ceres refinement).
+add_library(tsm_identify
+  tsm/identify/zero_phase_filter.cc
+  tsm/identify/inertial_parameters.cc
+  tsm/identify/regressor.cc
+  tsm/identify/compressed_least_squares.cc
+  tsm/identify/identification.cc
+)
+target_link_libraries(tsm_identify PUBLIC tsm::core PRIVATE Liquid::Liquid Ceres::ceres)
+add_library(tsm::identify ALIAS tsm_identify)
+
 # Problem specs: JSON → library objects (the tuning and robustness sections
 # resolve into the tuner's and the study's inputs).
 add_library(tsm_spec
@@ -113,8 +125,9 @@ add_library(tsm_io
   tsm/io/trajectory_csv.cc
   tsm/io/joint_metrics_json.cc
   tsm/io/robust_checkpoint.cc
+  tsm/io/log_csv.cc
 )
-target_link_libraries(tsm_io PUBLIC tsm::spec PRIVATE ZLIB::ZLIB)
+target_link_libraries(tsm_io PUBLIC tsm::spec PRIVATE ZLIB::ZLIB Csv::Csv)
 add_library(tsm::io ALIAS tsm_io)
 
 # Studies: simulate a spec, step-halving check, robustness studies (run,

@@ -40,8 +40,8 @@ function(tsm_add_test name source)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-set(tsm_test_modules common model reference control design sim tune robust spec io study report cli fuzz
-    scaleout slurm)
+set(tsm_test_modules common model reference control design sim tune robust identify spec io study report
+    cli fuzz scaleout slurm)
 foreach(module IN LISTS tsm_test_modules)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})

@@ -1,0 +1,351 @@
+#include "tsm/identify/identification.h"
+
+#include <ceres/ceres.h>
+#include <ceres/jet.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "tsm/common/error.h"
+#include "tsm/identify/compressed_least_squares.h"
+#include "tsm/identify/inertial_parameters.h"
+#include "tsm/model/rigid_body_dynamics.h"
+
+namespace tsm {
+namespace {
+
+// Relative norm below which a regressor column counts as zero.
+constexpr double kZeroColumn = 1e-9;
+
+// The per-joint factors of the column-scaled regressor, A_j = R_j S⁻¹.
+struct ScaledSystem {
+  std::vector<Eigen::MatrixXd> a;  ///< per joint, p × p
+  std::vector<Eigen::VectorXd> z;  ///< per joint
+  std::vector<double> rss;         ///< per joint: the part no φ explains
+  Eigen::VectorXd scale;           ///< S: column norms (1 for a zero column)
+  long samples = 0;
+};
+
+ScaledSystem Compress(const RigidBodyChain& chain, const RegressorLayout& layout,
+                      const MotionSamples& s) {
+  const int n = layout.n, p = layout.Columns();
+  std::vector<CompressedLeastSquares> joints(n, CompressedLeastSquares(p));
+  Eigen::MatrixXd y(n, p);
+  for (long k = 0; k < s.size(); ++k) {
+    InverseDynamicsRegressor(chain, layout, s.q.row(k).transpose(), s.qdot.row(k).transpose(),
+                             s.qddot.row(k).transpose(), y);
+    for (int j = 0; j < n; ++j) {
+      joints[j].AddRow(y.row(j), s.tau(k, j));
+    }
+  }
+  ScaledSystem out;
+  out.samples = s.size();
+  out.scale = Eigen::VectorXd::Zero(p);
+  for (int j = 0; j < n; ++j) out.scale += joints[j].r().colwise().squaredNorm().transpose();
+  out.scale = out.scale.cwiseSqrt();
+  // A column that only rounding fills (e.g. the first body's mass) is a zero
+  // column: unit scale, so that dividing by its norm does not amplify noise.
+  const double largest = out.scale.maxCoeff();
+  for (int c = 0; c < p; ++c) {
+    if (!(out.scale(c) > kZeroColumn * largest)) out.scale(c) = 1.0;
+  }
+  for (int j = 0; j < n; ++j) {
+    out.a.push_back(joints[j].r() * out.scale.cwiseInverse().asDiagonal());
+    out.z.push_back(joints[j].z());
+    out.rss.push_back(joints[j].rss());
+  }
+  return out;
+}
+
+// min Σ_j w_j² ‖A_j x − z_j‖² + λ ‖x − x0‖², by the normal equations (p is small).
+struct LinearSolution {
+  Eigen::VectorXd x;
+  Eigen::MatrixXd normal_inverse;  ///< (Σ w² AᵀA + λ)⁻¹
+};
+LinearSolution SolveRegularised(const ScaledSystem& s, const Eigen::VectorXd& w, double lambda,
+                                const Eigen::VectorXd& x0) {
+  const int p = static_cast<int>(x0.size());
+  Eigen::MatrixXd normal = lambda * Eigen::MatrixXd::Identity(p, p);
+  Eigen::VectorXd rhs = lambda * x0;
+  for (size_t j = 0; j < s.a.size(); ++j) {
+    normal += w(j) * w(j) * s.a[j].transpose() * s.a[j];
+    rhs += w(j) * w(j) * s.a[j].transpose() * s.z[j];
+  }
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
+  return {ldlt.solve(rhs), ldlt.solve(Eigen::MatrixXd::Identity(p, p))};
+}
+
+double JointSquaredResidual(const ScaledSystem& s, int j, const Eigen::VectorXd& x) {
+  return (s.a[j] * x - s.z[j]).squaredNorm() + s.rss[j];
+}
+
+// The nearest rigid body's π with a margin: the pseudo-inertia's eigenvalues
+// raised to at least 10⁻⁶ of the largest (a URDF may carry a massless body,
+// a linear estimate an inconsistent one), so that its Cholesky factor exists.
+BodyParameters NearestConsistent(const BodyParameters& pi) {
+  Eigen::Matrix4d j = Eigen::Matrix4d::Zero();
+  const Eigen::Matrix3d inertia =
+      (Eigen::Matrix3d() << pi(4), pi(5), pi(6), pi(5), pi(7), pi(8), pi(6), pi(8), pi(9))
+          .finished();
+  j.topLeftCorner<3, 3>() = 0.5 * inertia.trace() * Eigen::Matrix3d::Identity() - inertia;
+  j.topRightCorner<3, 1>() = pi.segment<3>(1);
+  j.bottomLeftCorner<1, 3>() = pi.segment<3>(1).transpose();
+  j(3, 3) = pi(0);
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(j);
+  const double floor = 1e-6 * std::max(eig.eigenvalues().maxCoeff(), 1e-6);
+  if (eig.eigenvalues().minCoeff() >= floor) return pi;
+  const Eigen::Matrix4d fixed = eig.eigenvectors() *
+                                eig.eigenvalues().cwiseMax(floor).asDiagonal() *
+                                eig.eigenvectors().transpose();
+  const Eigen::Matrix3d sigma = fixed.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d ibar = sigma.trace() * Eigen::Matrix3d::Identity() - sigma;
+  BodyParameters out;
+  out << fixed(3, 3), fixed(0, 3), fixed(1, 3), fixed(2, 3), ibar(0, 0), ibar(0, 1), ibar(0, 2),
+      ibar(1, 1), ibar(1, 2), ibar(2, 2);
+  return out;
+}
+
+// The refinement's residuals: [w_j (A_j x(θ) − z_j)]_j and √λ (x(θ) − x0), x = S φ(θ).
+// Parameter blocks: θ of each body (10), then the remaining columns of φ
+// (rotor inertias, friction) as one block.
+class RefineCost : public ceres::CostFunction {
+ public:
+  RefineCost(const ScaledSystem& s, const Eigen::VectorXd& w, double lambda,
+             const Eigen::VectorXd& x0, int bodies)
+      : s_(s), w_(w), sqrt_lambda_(std::sqrt(lambda)), x0_(x0), bodies_(bodies) {
+    const int p = static_cast<int>(x0.size());
+    set_num_residuals(static_cast<int>(s.a.size() + 1) * p);
+    for (int i = 0; i < bodies; ++i) mutable_parameter_block_sizes()->push_back(kBodyParameters);
+    if (p > bodies * kBodyParameters) {
+      mutable_parameter_block_sizes()->push_back(p - bodies * kBodyParameters);
+    }
+  }
+
+  bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
+    using Jet = ceres::Jet<double, kBodyParameters>;
+    const int p = static_cast<int>(x0_.size()), rest = p - bodies_ * kBodyParameters;
+    Eigen::VectorXd x(p);
+    // dx/dθ per body (10 x 10), scaled by S.
+    std::vector<Eigen::Matrix<double, kBodyParameters, kBodyParameters>> dx(bodies_);
+    for (int i = 0; i < bodies_; ++i) {
+      Jet theta[kBodyParameters];
+      for (int k = 0; k < kBodyParameters; ++k) theta[k] = Jet(params[i][k], k);
+      const auto pi = BodyParametersFromLogCholesky(theta);
+      for (int k = 0; k < kBodyParameters; ++k) {
+        const int c = i * kBodyParameters + k;
+        x(c) = s_.scale(c) * pi[k].a;
+        dx[i].row(k) = s_.scale(c) * pi[k].v.transpose();
+      }
+    }
+    for (int k = 0; k < rest; ++k) {
+      const int c = bodies_ * kBodyParameters + k;
+      x(c) = s_.scale(c) * params[bodies_][k];
+    }
+    Eigen::Map<Eigen::VectorXd> r(residuals, num_residuals());
+    const int joints = static_cast<int>(s_.a.size());
+    for (int j = 0; j < joints; ++j) r.segment(j * p, p) = w_(j) * (s_.a[j] * x - s_.z[j]);
+    r.segment(joints * p, p) = sqrt_lambda_ * (x - x0_);
+    if (!jacobians) return true;
+    // d r / d x, then through dx/dθ (bodies) or S (the rest).
+    Eigen::MatrixXd drdx(num_residuals(), p);
+    for (int j = 0; j < joints; ++j) drdx.middleRows(j * p, p) = w_(j) * s_.a[j];
+    drdx.bottomRows(p) = sqrt_lambda_ * Eigen::MatrixXd::Identity(p, p);
+    for (int i = 0; i < bodies_; ++i) {
+      if (!jacobians[i]) continue;
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kBodyParameters, Eigen::RowMajor>> jac(
+          jacobians[i], num_residuals(), kBodyParameters);
+      jac = drdx.middleCols(i * kBodyParameters, kBodyParameters) * dx[i];
+    }
+    if (rest > 0 && jacobians[bodies_]) {
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jac(
+          jacobians[bodies_], num_residuals(), rest);
+      jac = drdx.rightCols(rest) * s_.scale.tail(rest).asDiagonal();
+    }
+    return true;
+  }
+
+ private:
+  const ScaledSystem& s_;
+  const Eigen::VectorXd w_;
+  const double sqrt_lambda_;
+  const Eigen::VectorXd x0_;
+  const int bodies_;
+};
+
+struct Refined {
+  Eigen::VectorXd phi;
+  bool converged = false;
+  std::string summary;
+};
+
+// The refinement from the linear estimate φ (each body moved to the nearest rigid body first).
+Refined Refine(const ScaledSystem& s, const RegressorLayout& layout, const Eigen::VectorXd& w,
+               double lambda, const Eigen::VectorXd& x0, const Eigen::VectorXd& phi_start,
+               int iterations) {
+  const int n = layout.n, p = layout.Columns(), rest = p - n * kBodyParameters;
+  std::vector<BodyParameters> theta(n);
+  for (int i = 0; i < n; ++i) {
+    theta[i] =
+        LogCholeskyOf(NearestConsistent(phi_start.segment<kBodyParameters>(i * kBodyParameters)));
+  }
+  Eigen::VectorXd others = phi_start.tail(rest);
+  ceres::Problem problem;
+  std::vector<double*> blocks;
+  for (int i = 0; i < n; ++i) blocks.push_back(theta[i].data());
+  if (rest > 0) blocks.push_back(others.data());
+  problem.AddResidualBlock(new RefineCost(s, w, lambda, x0, n), nullptr, blocks);
+  if (rest > 0) {
+    for (int k = 0; k < rest; ++k) {
+      const std::string name = layout.ColumnName(n * kBodyParameters + k);
+      if (name.find("offset") != std::string::npos) continue;  // either sign
+      others(k) = std::max(others(k), 0.0);
+      problem.SetParameterLowerBound(others.data(), k, 0.0);
+    }
+  }
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.max_num_iterations = iterations;
+  options.num_threads = 1;  // deterministic whatever the machine
+  options.function_tolerance = 1e-10;
+  options.gradient_tolerance = 1e-10;
+  options.parameter_tolerance = 1e-10;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  Refined out;
+  out.phi = phi_start;
+  for (int i = 0; i < n; ++i) {
+    const auto pi = BodyParametersFromLogCholesky(theta[i].data());
+    for (int k = 0; k < kBodyParameters; ++k) out.phi(i * kBodyParameters + k) = pi[k];
+  }
+  out.phi.tail(rest) = others;
+  out.converged = summary.IsSolutionUsable();
+  out.summary = summary.BriefReport();
+  return out;
+}
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw InvalidArgument("samples", what);
+}
+
+}  // namespace
+
+IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior_friction,
+                              const MotionSamples& samples, const IdentificationOptions& options) {
+  const int n = prior.n;
+  const RegressorLayout layout{n, options.rotor_inertia, options.friction,
+                               options.coulomb_velocity};
+  const int p = layout.Columns();
+  Require(samples.q.cols() == n && samples.qdot.cols() == n && samples.qddot.cols() == n &&
+              samples.tau.cols() == n,
+          "every signal needs " + std::to_string(n) + " joints");
+  Require(samples.size() * n >= p, std::to_string(samples.size()) + " samples of " +
+                                       std::to_string(n) + " joints cannot determine " +
+                                       std::to_string(p) + " parameters");
+  const Friction f0 = prior_friction.viscous.size() ? prior_friction : Friction::None(n);
+  const Eigen::VectorXd phi0 = ParametersOf(prior, layout, f0.viscous, f0.coulomb, f0.offset);
+  const ScaledSystem s = Compress(prior, layout, samples);
+  const Eigen::VectorXd x0 = s.scale.cwiseProduct(phi0);
+
+  IdentificationResult out;
+  // Base parameters: QR with column pivoting of the stacked, scaled factors.
+  Eigen::MatrixXd stacked(n * p, p);
+  for (int j = 0; j < n; ++j) stacked.middleRows(j * p, p) = s.a[j];
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(stacked);
+  qr.setThreshold(options.rank_tolerance);
+  out.rank = static_cast<int>(qr.rank());
+  std::vector<bool> base(p, false);
+  for (int k = 0; k < out.rank; ++k) base[qr.colsPermutation().indices()(k)] = true;
+  for (int c = 0; c < p; ++c) {
+    if (!base[c]) out.unidentifiable.push_back(layout.ColumnName(c));
+  }
+  const Eigen::MatrixXd r11 =
+      qr.matrixQR().topLeftCorner(out.rank, out.rank).triangularView<Eigen::Upper>();
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(r11).singularValues();
+  out.condition_number = sv.size() ? sv(0) / sv(sv.size() - 1) : 0.0;
+
+  // Ordinary, then joint-weighted least squares, regularised toward the prior.
+  const double dof = std::max<double>(1.0, static_cast<double>(samples.size()) - double(p) / n);
+  const double mean_energy = stacked.squaredNorm() / p;  // 1 per column, by the scaling
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
+  const LinearSolution ols = SolveRegularised(s, ones, options.prior_weight * mean_energy, x0);
+  Eigen::VectorXd w(n);
+  for (int j = 0; j < n; ++j) {
+    w(j) = 1.0 / std::max(std::sqrt(JointSquaredResidual(s, j, ols.x) / dof), 1e-9);
+  }
+  double weighted_energy = 0.0;
+  for (int j = 0; j < n; ++j) weighted_energy += w(j) * w(j) * s.a[j].squaredNorm();
+  const double lambda = options.prior_weight * weighted_energy / p;
+  const LinearSolution wls = SolveRegularised(s, w, lambda, x0);
+  double weighted_ssr = 0.0;
+  for (int j = 0; j < n; ++j) weighted_ssr += w(j) * w(j) * JointSquaredResidual(s, j, wls.x);
+  const double variance = weighted_ssr / std::max(1.0, double(samples.size()) * n - out.rank);
+  out.sigma_linear = std::sqrt(weighted_ssr / (double(samples.size()) * n)) / w.mean();
+
+  Eigen::VectorXd phi = wls.x.cwiseQuotient(s.scale);
+  if (options.refine) {
+    const Refined refined = Refine(s, layout, w, lambda, x0, phi, options.refine_iterations);
+    phi = refined.phi;
+    out.refined = refined.converged;
+    out.refine_summary = refined.summary;
+  }
+
+  out.chain = prior;
+  for (int i = 0; i < n; ++i) {
+    const BodyParameters pi = phi.segment<kBodyParameters>(i * kBodyParameters);
+    if (pi(0) > 0.0) SetBodyParameters(out.chain, i, pi);
+    if (options.rotor_inertia) out.chain.rotor_inertia[i] = phi(layout.RotorColumn(i));
+  }
+  out.friction = Friction::None(n);
+  if (layout.FrictionPerJoint() > 0) {
+    if (options.coulomb_velocity.size()) out.friction.coulomb_velocity = options.coulomb_velocity;
+    for (int j = 0; j < n; ++j) {
+      out.friction.viscous(j) = phi(layout.FrictionColumn(j, 0));
+      out.friction.coulomb(j) = phi(layout.FrictionColumn(j, 1));
+      if (layout.FrictionPerJoint() == 3) out.friction.offset(j) = phi(layout.FrictionColumn(j, 2));
+    }
+  }
+  for (int c = 0; c < p; ++c) {
+    out.parameters.push_back({layout.ColumnName(c), layout.ColumnUnit(c), phi0(c), phi(c),
+                              std::sqrt(variance * wls.normal_inverse(c, c)) / s.scale(c),
+                              base[c]});
+  }
+  return out;
+}
+
+ResidualStatistics TorqueResidual(const RigidBodyChain& chain, const Friction& friction,
+                                  const MotionSamples& samples) {
+  const int n = chain.n;
+  const long m = samples.size();
+  Eigen::MatrixXd residual(m, n);
+  RigidBodyWorkspace<double> ws;
+  Vec tau;
+  const bool has_friction = friction.viscous.size() == n;
+  for (long k = 0; k < m; ++k) {
+    const Vec q = samples.q.row(k).transpose(), qd = samples.qdot.row(k).transpose();
+    const Vec qdd = samples.qddot.row(k).transpose();
+    Rnea(chain, q, qd, qdd, ws, tau);
+    if (has_friction) tau += friction.Torque(qd);
+    residual.row(k) = samples.tau.row(k) - tau.transpose();
+  }
+  ResidualStatistics out{Vec(n), Vec(n), Vec(n), Vec(n)};
+  for (int j = 0; j < n; ++j) {
+    std::vector<double> a(m);
+    for (long k = 0; k < m; ++k) a[k] = std::fabs(residual(k, j));
+    std::sort(a.begin(), a.end());
+    const auto quantile = [&](double q) {
+      return a[std::min<long>(m - 1, std::lround(q * (m - 1)))];
+    };
+    out.rms(j) = std::sqrt(residual.col(j).squaredNorm() / m);
+    out.p99(j) = quantile(0.99);
+    out.p999(j) = quantile(0.999);
+    out.max(j) = a.back();
+  }
+  return out;
+}
+
+}  // namespace tsm

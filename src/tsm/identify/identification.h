@@ -1,0 +1,77 @@
+#pragma once
+// Identification of a serial arm's inertial parameters, rotor inertias and
+// joint friction from measured (q, q̇, q̈, τ) (docs/identification.md):
+//  1. the regressor rows of every sample (tsm/identify/regressor.h), with
+//     columns scaled to unit norm, folded per joint into R factors;
+//  2. the base parameters: QR with column pivoting of the stacked factor,
+//     its numerical rank, the columns the data cannot tell apart, and the
+//     condition number of the base regressor (the excitation's quality);
+//  3. a weighted linear estimate (each joint weighted by the inverse of its
+//     ordinary-least-squares residual, Gautier & Poignet 2001), regularised
+//     toward the prior (the URDF's values) by prior_weight;
+//  4. a Ceres refinement of the same cost over the log-Cholesky parameters
+//     of every body (physically consistent by construction, Rucker & Wensing
+//     2022), rotor inertias and friction coefficients bounded below by 0;
+//  5. standard deviations from the covariance σ² (Wᵀ W + λ)⁻¹.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "tsm/common/types.h"
+#include "tsm/identify/regressor.h"
+#include "tsm/model/friction.h"
+#include "tsm/model/rigid_body_chain.h"
+
+namespace tsm {
+
+/// Measured samples: rows = samples, columns = joints.
+struct MotionSamples {
+  Eigen::MatrixXd q, qdot, qddot, tau;
+  long size() const { return q.rows(); }
+};
+
+struct IdentificationOptions {
+  bool rotor_inertia = false;
+  FrictionColumns friction = FrictionColumns::kViscousCoulomb;
+  Vec coulomb_velocity;        ///< sign smoothing per joint [rad/s]; empty = exact sign
+  double prior_weight = 1e-4;  ///< pull toward the prior, relative to unit-norm columns
+  bool refine = true;          ///< the Ceres stage (physical consistency)
+  int refine_iterations = 200;
+  /// A column whose pivot is below this fraction of the largest is not identifiable.
+  double rank_tolerance = 1e-6;
+};
+
+/// One estimated parameter.
+struct ParameterEstimate {
+  std::string name, unit;
+  double prior = 0.0;  ///< the URDF's value (0 for friction)
+  double estimate = 0.0;
+  double std_dev = 0.0;      ///< from the linear estimate's covariance
+  bool identifiable = true;  ///< among the base parameters' pivots
+};
+
+struct IdentificationResult {
+  RigidBodyChain chain;  ///< the identified kinematics-preserving chain
+  Friction friction;     ///< the identified friction (zero columns = not estimated)
+  std::vector<ParameterEstimate> parameters;
+  int rank = 0;                             ///< base parameters
+  double condition_number = 0;              ///< of the column-scaled base regressor
+  std::vector<std::string> unidentifiable;  ///< columns outside the base set
+  bool refined = false;                     ///< the Ceres stage ran and its solution is usable
+  std::string refine_summary;               ///< Ceres' one-line report
+  double sigma_linear = 0.0;                ///< weighted RMS residual of the linear estimate [N·m]
+};
+
+/// Estimates from `samples` with `prior` as the starting point and regulariser.
+IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior_friction,
+                              const MotionSamples& samples, const IdentificationOptions& options);
+
+/// Per-joint statistics of the torque residual τ_measured − τ_model.
+struct ResidualStatistics {
+  Vec rms, p99, p999, max;  ///< [N·m]
+};
+/// The residual of the model (chain + friction) on the samples.
+ResidualStatistics TorqueResidual(const RigidBodyChain& chain, const Friction& friction,
+                                  const MotionSamples& samples);
+
+}  // namespace tsm
