@@ -115,8 +115,9 @@ add_library(tsm_spec
   tsm/spec/robustness_spec.cc
   tsm/spec/design_spec.cc
   tsm/spec/gains_spec.cc
+  tsm/spec/identification_spec.cc
 )
-target_link_libraries(tsm_spec PUBLIC tsm::core tsm::urdf tsm::mujoco tsm::tune tsm::robust nlohmann_json::nlohmann_json)
+target_link_libraries(tsm_spec PUBLIC tsm::core tsm::urdf tsm::mujoco tsm::tune tsm::robust tsm::identify nlohmann_json::nlohmann_json)
 add_library(tsm::spec ALIAS tsm_spec)
 
 # File formats: atomic writes, trajectory CSV, metrics JSON, the study checkpoint.
@@ -147,6 +148,7 @@ add_library(tsm_study
   tsm/study/robust_summary.cc
   tsm/study/gains_file.cc
   tsm/study/paper_study.cc
+  tsm/study/identification_study.cc
 )
 target_link_libraries(tsm_study PUBLIC tsm::spec tsm::io)
 add_library(tsm::study ALIAS tsm_study)
@@ -171,6 +173,8 @@ add_library(tsm_report
   tsm/report/gnuplot.cc
   tsm/report/paper_report.cc
   tsm/report/model_report.cc
+  tsm/report/identified_urdf.cc
+  tsm/report/identification_report.cc
 )
 target_link_libraries(tsm_report PUBLIC tsm::study PRIVATE yaml-cpp)
 add_library(tsm::report ALIAS tsm_report)

@@ -11,6 +11,7 @@ add_library(tsm_cli STATIC
   commands/study_options.cc
   commands/rates.cc
   commands/pick.cc
+  commands/identify.cc
   commands/export.cc
   commands/command_hint.cc
   commands/load_spec.cc

@@ -15,6 +15,7 @@ Runner AddMergeCommand(CLI::App& app);
 Runner AddRatesCommand(CLI::App& app);
 Runner AddPickCommand(CLI::App& app);
 Runner AddExportCommand(CLI::App& app);
+Runner AddIdentifyCommand(CLI::App& app);
 /// The main job, `tsm-tune SPEC.json`: registers its options on the app itself.
 Runner AddTuneCommand(CLI::App& app);
 

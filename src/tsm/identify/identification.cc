@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 #include <ceres/jet.h>
+#include <glog/logging.h>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -146,6 +147,7 @@ class RefineCost : public ceres::CostFunction {
       const int c = bodies_ * kBodyParameters + k;
       x(c) = s_.scale(c) * params[bodies_][k];
     }
+    if (!x.allFinite()) return false;  // θ far out (e^θ overflows): Ceres rejects the step
     Eigen::Map<Eigen::VectorXd> r(residuals, num_residuals());
     const int joints = static_cast<int>(s_.a.size());
     for (int j = 0; j < joints; ++j) r.segment(j * p, p) = w_(j) * (s_.a[j] * x - s_.z[j]);
@@ -207,7 +209,10 @@ Refined Refine(const ScaledSystem& s, const RegressorLayout& layout, const Eigen
       problem.SetParameterLowerBound(others.data(), k, 0.0);
     }
   }
+  // Ceres reports through glog; its outcome is in the summary, so keep glog quiet below FATAL.
+  FLAGS_minloglevel = google::GLOG_FATAL;
   ceres::Solver::Options options;
+  options.logging_type = ceres::SILENT;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = iterations;
   options.num_threads = 1;  // deterministic whatever the machine
@@ -273,10 +278,12 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   const double mean_energy = stacked.squaredNorm() / p;  // 1 per column, by the scaling
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
   const LinearSolution ols = SolveRegularised(s, ones, options.prior_weight * mean_energy, x0);
-  Eigen::VectorXd w(n);
-  for (int j = 0; j < n; ++j) {
-    w(j) = 1.0 / std::max(std::sqrt(JointSquaredResidual(s, j, ols.x) / dof), 1e-9);
-  }
+  // Joint weights 1/σ_j; σ_j floored at 10⁻⁶ of the largest, so that a joint the
+  // model fits exactly (noise-free data) does not take all the weight.
+  Eigen::VectorXd sigma(n), w(n);
+  for (int j = 0; j < n; ++j) sigma(j) = std::sqrt(JointSquaredResidual(s, j, ols.x) / dof);
+  const double sigma_floor = std::max(1e-6 * sigma.maxCoeff(), 1e-12);
+  for (int j = 0; j < n; ++j) w(j) = 1.0 / std::max(sigma(j), sigma_floor);
   double weighted_energy = 0.0;
   for (int j = 0; j < n; ++j) weighted_energy += w(j) * w(j) * s.a[j].squaredNorm();
   const double lambda = options.prior_weight * weighted_energy / p;

@@ -1,0 +1,46 @@
+#pragma once
+// `tsm-tune identify`'s flow: read the logs, filter them and take the
+// derivatives they lack, identify, and measure the torque residual of the
+// URDF as given and of the identified model on the identification and the
+// validation logs. Typed results; the files are written by
+// tsm/report/identification_report.h.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "tsm/identify/identification.h"
+#include "tsm/spec/identification_spec.h"
+
+namespace tsm {
+
+/// A log after filtering and differentiation, ready for the regressor.
+struct PreparedLog {
+  std::string file;
+  Eigen::VectorXd t;        ///< [s]
+  MotionSamples samples;    ///< filtered q, q̇, q̈, τ
+  double sample_rate_hz = 0.0;  ///< from the median sample interval
+};
+
+/// One model's residual on one set of logs.
+struct ModelResidual {
+  std::string model;  ///< "urdf" or "identified"
+  std::string logs;   ///< "identify" or "validate"
+  ResidualStatistics stats;
+};
+
+struct IdentificationStudy {
+  std::vector<PreparedLog> identify, validate;
+  IdentificationResult result;
+  std::vector<ModelResidual> residuals;
+};
+
+/// Reads and prepares one log: the spec's filter on q, τ (and q̇, q̈ when
+/// logged); central differences for what is missing; the two samples at each
+/// end, where a difference is one-sided, dropped.
+PreparedLog PrepareLog(const LogSpec& log, int joints, const FilterSpec& filter);
+
+/// The whole flow. `progress` (optional) is told the step being done.
+IdentificationStudy RunIdentification(const IdentificationSpec& spec,
+                                      const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace tsm
