@@ -170,7 +170,8 @@ TEST(IdentifyCommandTest, RecoversThePerturbedPumaAndWritesItsFiles) {
   const nlohmann::json fragment = nlohmann::json::parse(ReadFile(dir / "disturbance.json"));
   EXPECT_EQ(fragment.at("nominal").at("file"), "identified.urdf");
   EXPECT_EQ(fragment.at("disturbance").at("level"), "torque");
-  for (int j = 0; j < 6; ++j) EXPECT_GT(fragment.at("disturbance").at("bound").at(j).get<double>(), 0.0);
+  for (int j = 0; j < 6; ++j)
+    EXPECT_GT(fragment.at("disturbance").at("bound").at(j).get<double>(), 0.0);
   EXPECT_TRUE(LacksTemporaryFiles(out));
 }
 

@@ -294,6 +294,8 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   out.sigma_linear = std::sqrt(weighted_ssr / (double(samples.size()) * n)) / w.mean();
 
   Eigen::VectorXd phi = wls.x.cwiseQuotient(s.scale);
+  out.layout = layout;
+  out.linear_estimate = phi;
   if (options.refine) {
     const Refined refined = Refine(s, layout, w, lambda, x0, phi, options.refine_iterations);
     phi = refined.phi;
@@ -324,21 +326,12 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   return out;
 }
 
-ResidualStatistics TorqueResidual(const RigidBodyChain& chain, const Friction& friction,
-                                  const MotionSamples& samples) {
-  const int n = chain.n;
-  const long m = samples.size();
-  Eigen::MatrixXd residual(m, n);
-  RigidBodyWorkspace<double> ws;
-  Vec tau;
-  const bool has_friction = friction.viscous.size() == n;
-  for (long k = 0; k < m; ++k) {
-    const Vec q = samples.q.row(k).transpose(), qd = samples.qdot.row(k).transpose();
-    const Vec qdd = samples.qddot.row(k).transpose();
-    Rnea(chain, q, qd, qdd, ws, tau);
-    if (has_friction) tau += friction.Torque(qd);
-    residual.row(k) = samples.tau.row(k) - tau.transpose();
-  }
+namespace {
+
+// Per-joint statistics of the rows of `residual` (samples x joints).
+ResidualStatistics Statistics(const Eigen::MatrixXd& residual) {
+  const long m = residual.rows();
+  const int n = static_cast<int>(residual.cols());
   ResidualStatistics out{Vec(n), Vec(n), Vec(n), Vec(n)};
   for (int j = 0; j < n; ++j) {
     std::vector<double> a(m);
@@ -353,6 +346,37 @@ ResidualStatistics TorqueResidual(const RigidBodyChain& chain, const Friction& f
     out.max(j) = a.back();
   }
   return out;
+}
+
+}  // namespace
+
+ResidualStatistics TorqueResidual(const RigidBodyChain& chain, const Friction& friction,
+                                  const MotionSamples& samples) {
+  const int n = chain.n;
+  Eigen::MatrixXd residual(samples.size(), n);
+  RigidBodyWorkspace<double> ws;
+  Vec tau;
+  const bool has_friction = friction.viscous.size() == n;
+  for (long k = 0; k < samples.size(); ++k) {
+    const Vec q = samples.q.row(k).transpose(), qd = samples.qdot.row(k).transpose();
+    const Vec qdd = samples.qddot.row(k).transpose();
+    Rnea(chain, q, qd, qdd, ws, tau);
+    if (has_friction) tau += friction.Torque(qd);
+    residual.row(k) = samples.tau.row(k) - tau.transpose();
+  }
+  return Statistics(residual);
+}
+
+ResidualStatistics RegressorResidual(const RigidBodyChain& chain, const RegressorLayout& layout,
+                                     const Eigen::VectorXd& phi, const MotionSamples& samples) {
+  const int n = chain.n;
+  Eigen::MatrixXd residual(samples.size(), n), y(n, layout.Columns());
+  for (long k = 0; k < samples.size(); ++k) {
+    InverseDynamicsRegressor(chain, layout, samples.q.row(k).transpose(),
+                             samples.qdot.row(k).transpose(), samples.qddot.row(k).transpose(), y);
+    residual.row(k) = samples.tau.row(k) - (y * phi).transpose();
+  }
+  return Statistics(residual);
 }
 
 }  // namespace tsm

@@ -59,6 +59,8 @@ struct IdentificationResult {
   std::vector<std::string> unidentifiable;  ///< columns outside the base set
   bool refined = false;                     ///< the Ceres stage ran and its solution is usable
   std::string refine_summary;               ///< Ceres' one-line report
+  RegressorLayout layout;                   ///< the columns of φ
+  Eigen::VectorXd linear_estimate;          ///< φ of the linear estimate, before the refinement
   double sigma_linear = 0.0;                ///< weighted RMS residual of the linear estimate [N·m]
 };
 
@@ -73,5 +75,8 @@ struct ResidualStatistics {
 /// The residual of the model (chain + friction) on the samples.
 ResidualStatistics TorqueResidual(const RigidBodyChain& chain, const Friction& friction,
                                   const MotionSamples& samples);
+/// The residual of τ = Y φ on the samples, for any φ (a rigid body's or not).
+ResidualStatistics RegressorResidual(const RigidBodyChain& chain, const RegressorLayout& layout,
+                                     const Eigen::VectorXd& phi, const MotionSamples& samples);
 
 }  // namespace tsm

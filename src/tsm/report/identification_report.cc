@@ -11,14 +11,15 @@ namespace tsm {
 namespace {
 
 nlohmann::json StatsJson(const ResidualStatistics& s) {
-  return {{"rms", ToJson(s.rms)}, {"p99", ToJson(s.p99)}, {"p999", ToJson(s.p999)},
+  return {{"rms", ToJson(s.rms)},
+          {"p99", ToJson(s.p99)},
+          {"p999", ToJson(s.p999)},
           {"max", ToJson(s.max)}};
 }
 
 nlohmann::json FrictionJson(const Friction& f) {
-  nlohmann::json j = {{"viscous", ToJson(f.viscous)},
-                      {"coulomb", ToJson(f.coulomb)},
-                      {"offset", ToJson(f.offset)}};
+  nlohmann::json j = {
+      {"viscous", ToJson(f.viscous)}, {"coulomb", ToJson(f.coulomb)}, {"offset", ToJson(f.offset)}};
   if (f.coulomb_velocity.size()) j["coulomb_velocity"] = ToJson(f.coulomb_velocity);
   return j;
 }
@@ -36,7 +37,8 @@ const ModelResidual& BoundSource(const IdentificationStudy& study) {
 
 }  // namespace
 
-nlohmann::json IdentificationJson(const IdentificationSpec& spec, const IdentificationStudy& study) {
+nlohmann::json IdentificationJson(const IdentificationSpec& spec,
+                                  const IdentificationStudy& study) {
   const IdentificationResult& r = study.result;
   nlohmann::json parameters = nlohmann::json::array();
   for (const ParameterEstimate& p : r.parameters) {
@@ -49,7 +51,8 @@ nlohmann::json IdentificationJson(const IdentificationSpec& spec, const Identifi
   }
   nlohmann::json residuals = nlohmann::json::array();
   for (const ModelResidual& m : study.residuals) {
-    residuals.push_back({{"model", m.model}, {"logs", m.logs}, {"torque_residual", StatsJson(m.stats)}});
+    residuals.push_back(
+        {{"model", m.model}, {"logs", m.logs}, {"torque_residual", StatsJson(m.stats)}});
   }
   nlohmann::json logs = nlohmann::json::array();
   for (const auto* set : {&study.identify, &study.validate}) {
@@ -86,29 +89,31 @@ nlohmann::json DisturbanceFragment(const IdentificationSpec& spec, const Identif
     for (int i = 0; i < r.chain.n; ++i) j.push_back(r.chain.rotor_inertia[i]);
     nominal["joint_inertia"] = j;
   }
-  if (spec.options.friction != FrictionColumns::kNone) nominal["friction"] = FrictionJson(r.friction);
+  if (spec.options.friction != FrictionColumns::kNone)
+    nominal["friction"] = FrictionJson(r.friction);
   const ModelResidual& source = BoundSource(study);
-  return {{"nominal", nominal},
-          {"disturbance",
-           {{"level", "torque"},
-            {"bound", ToJson(kDisturbanceMargin * source.stats.max)},
-            {"model_error_bound", ToJson(Vec::Zero(r.chain.n))}}},
-          {"note", "bound = " + std::to_string(kDisturbanceMargin).substr(0, 3) +
-                       " x the largest torque residual of the identified model on the " +
-                       source.logs +
-                       " logs; model_error_bound = 0 because that residual already holds the "
-                       "identified model's error"}};
+  return {
+      {"nominal", nominal},
+      {"disturbance",
+       {{"level", "torque"},
+        {"bound", ToJson(kDisturbanceMargin * source.stats.max)},
+        {"model_error_bound", ToJson(Vec::Zero(r.chain.n))}}},
+      {"note", "bound = " + std::to_string(kDisturbanceMargin).substr(0, 3) +
+                   " x the largest torque residual of the identified model on the " + source.logs +
+                   " logs; model_error_bound = 0 because that residual already holds the "
+                   "identified model's error"}};
 }
 
 std::string FormatIdentificationSummary(const IdentificationStudy& study) {
   const IdentificationResult& r = study.result;
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line, "base parameters: %d of %zu; condition number %.1f; refinement %s\n",
-                r.rank, r.parameters.size(), r.condition_number, r.refined ? "usable" : "not used");
+  std::snprintf(line, sizeof line,
+                "base parameters: %d of %zu; condition number %.1f; refinement %s\n", r.rank,
+                r.parameters.size(), r.condition_number, r.refined ? "usable" : "not used");
   out += line;
   if (!r.unidentifiable.empty()) {
-    out += "not identifiable from these logs (kept near the URDF's values):";
+    out += "not identifiable from these logs (set by the prior and physical consistency):";
     for (size_t i = 0; i < r.unidentifiable.size(); ++i) {
       out += (i ? ", " : " ") + r.unidentifiable[i];
     }
@@ -130,9 +135,11 @@ std::string FormatIdentificationSummary(const IdentificationStudy& study) {
 void WriteIdentificationReport(const std::string& dir, const IdentificationSpec& spec,
                                const IdentificationStudy& study) {
   MakeOutputFolder(dir);
-  const std::string urdf = IdentifiedUrdf(spec.urdf->xml(), spec.urdf->urdf_chain(), study.result.chain);
+  const std::string urdf =
+      IdentifiedUrdf(spec.urdf->xml(), spec.urdf->urdf_chain(), study.result.chain);
   WriteFileAtomically(dir + "/identified.urdf", urdf);
-  WriteFileAtomically(dir + "/identification.json", JsonText(IdentificationJson(spec, study), 2) + "\n");
+  WriteFileAtomically(dir + "/identification.json",
+                      JsonText(IdentificationJson(spec, study), 2) + "\n");
   WriteFileAtomically(dir + "/disturbance.json",
                       JsonText(DisturbanceFragment(spec, study, "identified.urdf"), 2) + "\n");
 }

@@ -87,7 +87,8 @@ void SetInertial(std::string& xml, const std::string& link_name, const std::stri
     xml.replace(span.begin, span.end - span.begin, inertial);
   } else if (insert) {
     if (link.self_closing) {
-      const std::string tag = xml.substr(link.start_tag.begin, link.start_tag.end - 2 - link.start_tag.begin);
+      const std::string tag =
+          xml.substr(link.start_tag.begin, link.start_tag.end - 2 - link.start_tag.begin);
       xml.replace(link.start_tag.begin, link.start_tag.end - link.start_tag.begin,
                   tag + ">\n    " + inertial + "\n  </link>");
     } else {

@@ -66,8 +66,8 @@ LogSpec ParseLog(const JsonNode& node, int n) {
     if (r->ArraySize() != 2) r->Expected("[first, last] (0-based data rows, inclusive)");
     const long first = r->Element(0).Integer(0, 1'000'000'000);
     const long last = r->Element(1).Integer(0, 1'000'000'000);
-    if (first > last) r->Fail("first row " + std::to_string(first) + " is after last row " +
-                              std::to_string(last));
+    if (first > last)
+      r->Fail("first row " + std::to_string(first) + " is after last row " + std::to_string(last));
     log.format.rows = std::make_pair(first, last);
   }
   if (const auto h = node.Find("header")) log.format.header = h->Bool();
@@ -94,7 +94,8 @@ void ParseEstimate(const std::optional<JsonNode>& node, int n, IdentificationOpt
     if (const auto v = node->Find("coulomb_velocity")) {
       o.coulomb_velocity = v->PerJoint(n);
       for (int j = 0; j < n; ++j) {
-        if (!(o.coulomb_velocity(j) >= 0.0)) v->Fail("expected values >= 0 rad/s (0: the exact sign)");
+        if (!(o.coulomb_velocity(j) >= 0.0))
+          v->Fail("expected values >= 0 rad/s (0: the exact sign)");
       }
     }
     if (const auto r = node->Find("refine")) o.refine = r->Bool();

@@ -22,7 +22,8 @@ double MedianInterval(const Eigen::VectorXd& t) {
 
 Eigen::MatrixXd FilterColumns(const Eigen::MatrixXd& x, double fs, const FilterSpec& f) {
   Eigen::MatrixXd out(x.rows(), x.cols());
-  for (int j = 0; j < x.cols(); ++j) out.col(j) = ZeroPhaseLowPass(x.col(j), fs, f.cutoff_hz, f.order);
+  for (int j = 0; j < x.cols(); ++j)
+    out.col(j) = ZeroPhaseLowPass(x.col(j), fs, f.cutoff_hz, f.order);
   return out;
 }
 
@@ -54,8 +55,7 @@ MotionSamples Concatenate(const std::vector<PreparedLog>& logs, int n) {
 PreparedLog PrepareLog(const LogSpec& log, int joints, const FilterSpec& filter) {
   const JointLog raw = ReadJointLog(log.file, log.format, joints);
   if (raw.t.size() < 2 * kEndSamples + 3) {
-    throw InvalidArgument(log.file, std::to_string(raw.t.size()) +
-                                        " rows; a log needs at least " +
+    throw InvalidArgument(log.file, std::to_string(raw.t.size()) + " rows; a log needs at least " +
                                         std::to_string(2 * kEndSamples + 3));
   }
   PreparedLog out;
@@ -97,6 +97,11 @@ IdentificationStudy RunIdentification(const IdentificationSpec& spec,
   const auto add = [&](const std::string& logs, const MotionSamples& s) {
     out.residuals.push_back(
         {"urdf", logs, TorqueResidual(spec.urdf->rigid_body_chain(), spec.friction, s)});
+    if (spec.options.refine) {
+      out.residuals.push_back({"linear", logs,
+                               RegressorResidual(spec.urdf->rigid_body_chain(), out.result.layout,
+                                                 out.result.linear_estimate, s)});
+    }
     out.residuals.push_back(
         {"identified", logs, TorqueResidual(out.result.chain, out.result.friction, s)});
   };

@@ -16,15 +16,17 @@ namespace tsm {
 /// A log after filtering and differentiation, ready for the regressor.
 struct PreparedLog {
   std::string file;
-  Eigen::VectorXd t;        ///< [s]
-  MotionSamples samples;    ///< filtered q, q̇, q̈, τ
+  Eigen::VectorXd t;            ///< [s]
+  MotionSamples samples;        ///< filtered q, q̇, q̈, τ
   double sample_rate_hz = 0.0;  ///< from the median sample interval
 };
 
 /// One model's residual on one set of logs.
 struct ModelResidual {
-  std::string model;  ///< "urdf" or "identified"
-  std::string logs;   ///< "identify" or "validate"
+  /// "urdf" (as given), "linear" (the least-squares estimate before the
+  /// refinement: the best fit, not necessarily rigid bodies) or "identified".
+  std::string model;
+  std::string logs;  ///< "identify" or "validate"
   ResidualStatistics stats;
 };
 
