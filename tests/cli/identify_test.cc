@@ -136,7 +136,7 @@ TEST(IdentifyCommandTest, RecoversThePerturbedPumaAndWritesItsFiles) {
         // left is mostly the Coulomb step at velocity reversals, which the filter smooths
         // in τ but not in sgn(q̇) of the model.
         EXPECT_LT(rms, 2.0 * kNoise) << "joint " << j + 1;
-      } else {
+      } else if (m.at("model") == "urdf") {
         EXPECT_GT(rms, 0.3) << "the URDF as given fits too well: the test would prove nothing";
       }
     }
