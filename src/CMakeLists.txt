@@ -96,8 +96,9 @@ add_library(tsm_identify
   tsm/identify/regressor.cc
   tsm/identify/compressed_least_squares.cc
   tsm/identify/identification.cc
+  tsm/identify/excitation.cc
 )
-target_link_libraries(tsm_identify PUBLIC tsm::core PRIVATE Liquid::Liquid Ceres::ceres)
+target_link_libraries(tsm_identify PUBLIC tsm::core PRIVATE Liquid::Liquid Ceres::ceres NLopt::nlopt)
 add_library(tsm::identify ALIAS tsm_identify)
 
 # Problem specs: JSON → library objects (the tuning and robustness sections
@@ -116,6 +117,7 @@ add_library(tsm_spec
   tsm/spec/design_spec.cc
   tsm/spec/gains_spec.cc
   tsm/spec/identification_spec.cc
+  tsm/spec/excitation_spec.cc
 )
 target_link_libraries(tsm_spec PUBLIC tsm::core tsm::urdf tsm::mujoco tsm::tune tsm::robust tsm::identify nlohmann_json::nlohmann_json)
 add_library(tsm::spec ALIAS tsm_spec)
@@ -175,6 +177,7 @@ add_library(tsm_report
   tsm/report/model_report.cc
   tsm/report/identified_urdf.cc
   tsm/report/identification_report.cc
+  tsm/report/excitation_report.cc
 )
 target_link_libraries(tsm_report PUBLIC tsm::study PRIVATE yaml-cpp)
 add_library(tsm::report ALIAS tsm_report)

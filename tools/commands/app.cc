@@ -14,7 +14,8 @@ std::unique_ptr<TsmTuneApp> BuildApp() {
   app.require_subcommand(0, 1);
   a->runners = {AddAnalyzeCommand(app), AddSimulateCommand(app), AddRobustCommand(app),
                 AddMergeCommand(app),   AddRatesCommand(app),    AddPickCommand(app),
-                AddExportCommand(app),  AddIdentifyCommand(app), AddTuneCommand(app)};
+                AddExportCommand(app),  AddIdentifyCommand(app), AddExciteCommand(app),
+                AddTuneCommand(app)};
   return a;
 }
 

@@ -16,6 +16,7 @@ Runner AddRatesCommand(CLI::App& app);
 Runner AddPickCommand(CLI::App& app);
 Runner AddExportCommand(CLI::App& app);
 Runner AddIdentifyCommand(CLI::App& app);
+Runner AddExciteCommand(CLI::App& app);
 /// The main job, `tsm-tune SPEC.json`: registers its options on the app itself.
 Runner AddTuneCommand(CLI::App& app);
 

@@ -116,10 +116,19 @@ double ExcitationConditionNumber(const RigidBodyChain& chain, const RegressorLay
                                  const FourierTrajectory& trajectory, int points,
                                  const std::vector<int>& base);
 
-/// Designs the excitation (see the top of this file). Throws InvalidArgument
-/// naming the option or limit when the sizes disagree or a value is out of range
-/// (limits ≤ 0, a position range narrower than twice the margin, q0 outside
-/// it, design_points ≤ 4 L, …).
+/// Throws InvalidArgument naming the option or limit ("velocity_limit[2]",
+/// "q0[0]", "position_margin", "design_points", …) when the sizes disagree or a
+/// value is out of range: limits ≤ 0, a position range narrower than twice the
+/// margin, a given q0 outside the range less the margin and the sampling
+/// allowance, design_points < 4 L, ….
+void CheckExcitationInputs(const RigidBodyChain& chain, const ExcitationLimits& limits,
+                           const ExcitationOptions& options);
+
+/// Designs the excitation (see the top of this file): a random start with the
+/// limits reached, the base-parameter set fixed on it, ISRES on
+/// options.global_share of the evaluations, then COBYLA from the best point;
+/// the result is the best point that met every constraint. Checks its inputs
+/// with CheckExcitationInputs first.
 ExcitationResult DesignExcitation(const RigidBodyChain& chain, const ExcitationLimits& limits,
                                   const ExcitationOptions& options);
 

@@ -350,10 +350,10 @@ ResidualStatistics Statistics(const Eigen::MatrixXd& residual) {
 
 }  // namespace
 
-ResidualStatistics TorqueResidual(const RigidBodyChain& chain, const Friction& friction,
-                                  const MotionSamples& samples) {
+Eigen::MatrixXd PredictedTorque(const RigidBodyChain& chain, const Friction& friction,
+                                const MotionSamples& samples) {
   const int n = chain.n;
-  Eigen::MatrixXd residual(samples.size(), n);
+  Eigen::MatrixXd out(samples.size(), n);
   RigidBodyWorkspace<double> ws;
   Vec tau;
   const bool has_friction = friction.viscous.size() == n;
@@ -362,9 +362,14 @@ ResidualStatistics TorqueResidual(const RigidBodyChain& chain, const Friction& f
     const Vec qdd = samples.qddot.row(k).transpose();
     Rnea(chain, q, qd, qdd, ws, tau);
     if (has_friction) tau += friction.Torque(qd);
-    residual.row(k) = samples.tau.row(k) - tau.transpose();
+    out.row(k) = tau.transpose();
   }
-  return Statistics(residual);
+  return out;
+}
+
+ResidualStatistics TorqueResidual(const RigidBodyChain& chain, const Friction& friction,
+                                  const MotionSamples& samples) {
+  return Statistics(samples.tau - PredictedTorque(chain, friction, samples));
 }
 
 ResidualStatistics RegressorResidual(const RigidBodyChain& chain, const RegressorLayout& layout,

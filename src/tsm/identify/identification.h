@@ -72,6 +72,9 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
 struct ResidualStatistics {
   Vec rms, p99, p999, max;  ///< [N·m]
 };
+/// τ of the model (chain + friction) at each sample: samples x joints [N·m].
+Eigen::MatrixXd PredictedTorque(const RigidBodyChain& chain, const Friction& friction,
+                                const MotionSamples& samples);
 /// The residual of the model (chain + friction) on the samples.
 ResidualStatistics TorqueResidual(const RigidBodyChain& chain, const Friction& friction,
                                   const MotionSamples& samples);

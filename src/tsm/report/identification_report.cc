@@ -1,8 +1,13 @@
 #include "tsm/report/identification_report.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "tsm/io/atomic_file.h"
+#include "tsm/report/gnuplot.h"
+#include "tsm/report/html.h"
 #include "tsm/report/identified_urdf.h"
 #include "tsm/spec/json_text.h"
 #include "tsm/spec/json_vec.h"
@@ -33,6 +38,151 @@ const ModelResidual& BoundSource(const IdentificationStudy& study) {
     if (!found || r.logs == "validate") found = &r;
   }
   return *found;
+}
+
+// Bins of the residual histograms.
+constexpr int kBins = 41;
+
+int Cols(int n) { return n > 3 ? 2 : 1; }
+int Rows(int n) { return (n + Cols(n) - 1) / Cols(n); }
+
+// Measured, URDF and identified torque per joint over the trace.
+Figure TorqueFigure(const TorqueTrace& trace) {
+  const int n = static_cast<int>(trace.measured.cols());
+  Figure f{"Joint torque along " + std::filesystem::path(trace.file).filename().string() +
+               ": measured and predicted",
+           Rows(n),
+           Cols(n),
+           1100,
+           260 * Rows(n),
+           {}};
+  for (int j = 0; j < n; ++j) {
+    PlotPanel p;
+    p.title = "joint " + std::to_string(j + 1);
+    p.xlabel = "t [s]";
+    p.ylabel = "τ [N·m]";
+    p.series = {{1 + 3 * j, "measured"}, {2 + 3 * j, "URDF as given"}, {3 + 3 * j, "identified"}};
+    f.panels.push_back(p);
+  }
+  return f;
+}
+
+DataTable TorqueData(const TorqueTrace& trace) {
+  DataTable d;
+  for (long k = 0; k < trace.t.size(); ++k) {
+    std::vector<double> row = {trace.t(k)};
+    for (int j = 0; j < trace.measured.cols(); ++j) {
+      row.insert(row.end(), {trace.measured(k, j), trace.urdf(k, j), trace.identified(k, j)});
+    }
+    d.push_back(row);
+  }
+  return d;
+}
+
+// Per joint a histogram (fraction of samples per bin) of both models' residuals.
+std::vector<DataTable> HistogramData(const IdentificationStudy& s) {
+  std::vector<DataTable> tables;
+  for (int j = 0; j < s.urdf_residual.cols(); ++j) {
+    const double span = std::max({s.urdf_residual.col(j).cwiseAbs().maxCoeff(),
+                                  s.identified_residual.col(j).cwiseAbs().maxCoeff(), 1e-9});
+    const double width = 2.0 * span / kBins;
+    std::vector<double> urdf(kBins, 0.0), identified(kBins, 0.0);
+    const auto bin = [&](double r) {
+      return std::clamp(static_cast<int>(std::floor((r + span) / width)), 0, kBins - 1);
+    };
+    const long m = s.urdf_residual.rows();
+    for (long k = 0; k < m; ++k) {
+      urdf[bin(s.urdf_residual(k, j))] += 1.0 / m;
+      identified[bin(s.identified_residual(k, j))] += 1.0 / m;
+    }
+    DataTable t;
+    for (int b = 0; b < kBins; ++b)
+      t.push_back({-span + (b + 0.5) * width, urdf[b], identified[b]});
+    tables.push_back(t);
+  }
+  return tables;
+}
+
+Figure HistogramFigure(int n, const std::string& logs) {
+  Figure f{"Torque residual τ_measured − τ_model on the " + logs + " logs",
+           Rows(n),
+           Cols(n),
+           1100,
+           240 * Rows(n),
+           {}};
+  for (int j = 0; j < n; ++j) {
+    PlotPanel p;
+    p.title = "joint " + std::to_string(j + 1);
+    p.xlabel = "residual [N·m]";
+    p.ylabel = "fraction of samples";
+    p.steps = true;
+    p.table = j;
+    p.series = {{1, "URDF as given"}, {2, "identified"}};
+    f.panels.push_back(p);
+  }
+  return f;
+}
+
+std::string ResidualTable(const IdentificationStudy& s) {
+  const int n = s.result.chain.n;
+  std::vector<std::string> head = {"model", "logs", "statistic"};
+  for (int j = 0; j < n; ++j) head.push_back("joint " + std::to_string(j + 1));
+  std::string out = "<table>\n" + html::Row(head, "th");
+  for (const ModelResidual& m : s.residuals) {
+    const std::pair<const char*, const Vec*> stats[] = {
+        {"RMS", &m.stats.rms}, {"99th percentile", &m.stats.p99}, {"max", &m.stats.max}};
+    for (const auto& [name, v] : stats) {
+      std::vector<std::string> row = {m.model, m.logs, name};
+      for (int j = 0; j < n; ++j) row.push_back(html::Num((*v)(j)));
+      out += html::Row(row);
+    }
+  }
+  return out + "</table>\n";
+}
+
+std::string ParameterTable(const IdentificationResult& r) {
+  std::string out = "<table>\n" + html::Row({"parameter", "unit", "URDF", "identified",
+                                             "std. dev. (linear estimate)", "identifiable"},
+                                            "th");
+  for (const ParameterEstimate& p : r.parameters) {
+    out += html::Row({html::Escape(p.name), html::Escape(p.unit), html::Num(p.prior),
+                      html::Num(p.estimate), html::Num(p.std_dev), p.identifiable ? "yes" : "no"});
+  }
+  return out + "</table>\n";
+}
+
+std::string IdentificationHtml(const IdentificationSpec& spec, const IdentificationStudy& s,
+                               const std::string& torque_svg, const std::string& histogram_svg) {
+  const IdentificationResult& r = s.result;
+  std::string page = html::Head("Identification of " + spec.name);
+  page += "<h1>Identification of " + html::Escape(spec.name) + "</h1>\n";
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "<p>%d base parameters of %zu estimated; condition number of the scaled base "
+                "regressor %s (the excitation's quality: lower is better). Refinement to "
+                "physically consistent bodies: %s.</p>\n",
+                r.rank, r.parameters.size(), html::Num(r.condition_number).c_str(),
+                r.refined ? "done" : "not done or not usable");
+  page += line;
+  if (!r.unidentifiable.empty()) {
+    page +=
+        "<p>Not identifiable from these logs (their values come from the URDF through the "
+        "prior and from physical consistency): ";
+    for (size_t i = 0; i < r.unidentifiable.size(); ++i) {
+      page += (i ? ", " : "") + html::Escape(r.unidentifiable[i]);
+    }
+    page += ".</p>\n";
+  }
+  page +=
+      "<h2>Torque residual [N·m]</h2>\n<p><em>linear</em> is the least-squares estimate "
+      "before the refinement (the best fit, not necessarily rigid bodies); "
+      "<em>identified</em> is the model written to identified.urdf.</p>\n" +
+      ResidualTable(s);
+  if (!torque_svg.empty()) page += html::InlineSvg(torque_svg);
+  if (!histogram_svg.empty()) page += html::InlineSvg(histogram_svg);
+  page += "<h2>Parameters</h2>\n" + ParameterTable(r);
+  page += "</body></html>\n";
+  return page;
 }
 
 }  // namespace
@@ -142,6 +292,17 @@ void WriteIdentificationReport(const std::string& dir, const IdentificationSpec&
                       JsonText(IdentificationJson(spec, study), 2) + "\n");
   WriteFileAtomically(dir + "/disturbance.json",
                       JsonText(DisturbanceFragment(spec, study, "identified.urdf"), 2) + "\n");
+  std::string torque_svg, histogram_svg;
+  if (GnuplotAvailable()) {
+    torque_svg = dir + "/torque.svg";
+    RenderSvg(TorqueFigure(study.trace), TorqueData(study.trace), torque_svg);
+    histogram_svg = dir + "/residuals.svg";
+    RenderSvg(HistogramFigure(study.result.chain.n,
+                              study.validate.empty() ? "identification" : "validation"),
+              HistogramData(study), histogram_svg);
+  }
+  WriteFileAtomically(dir + "/report.html",
+                      IdentificationHtml(spec, study, torque_svg, histogram_svg));
 }
 
 }  // namespace tsm

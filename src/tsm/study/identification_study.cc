@@ -50,6 +50,38 @@ MotionSamples Concatenate(const std::vector<PreparedLog>& logs, int n) {
   return out;
 }
 
+// At most this many points of a log in a figure.
+constexpr long kTracePoints = 3000;
+
+// τ_measured − τ_model per sample.
+Eigen::MatrixXd Residuals(const RigidBodyChain& chain, const Friction& friction,
+                          const MotionSamples& s) {
+  return s.tau - PredictedTorque(chain, friction, s);
+}
+
+TorqueTrace Trace(const PreparedLog& log, const RigidBodyChain& urdf, const Friction& urdf_friction,
+                  const IdentificationResult& r) {
+  const long m = log.samples.size(), stride = std::max<long>(1, m / kTracePoints);
+  const long k = (m + stride - 1) / stride;
+  MotionSamples s{
+      Eigen::MatrixXd(k, log.samples.q.cols()), Eigen::MatrixXd(k, log.samples.q.cols()),
+      Eigen::MatrixXd(k, log.samples.q.cols()), Eigen::MatrixXd(k, log.samples.q.cols())};
+  TorqueTrace out;
+  out.file = log.file;
+  out.t.resize(k);
+  for (long i = 0; i < k; ++i) {
+    out.t(i) = log.t(i * stride);
+    s.q.row(i) = log.samples.q.row(i * stride);
+    s.qdot.row(i) = log.samples.qdot.row(i * stride);
+    s.qddot.row(i) = log.samples.qddot.row(i * stride);
+    s.tau.row(i) = log.samples.tau.row(i * stride);
+  }
+  out.measured = s.tau;
+  out.urdf = PredictedTorque(urdf, urdf_friction, s);
+  out.identified = PredictedTorque(r.chain, r.friction, s);
+  return out;
+}
+
 }  // namespace
 
 PreparedLog PrepareLog(const LogSpec& log, int joints, const FilterSpec& filter) {
@@ -106,7 +138,13 @@ IdentificationStudy RunIdentification(const IdentificationSpec& spec,
         {"identified", logs, TorqueResidual(out.result.chain, out.result.friction, s)});
   };
   add("identify", identify);
-  if (!out.validate.empty()) add("validate", Concatenate(out.validate, n));
+  const MotionSamples validate = out.validate.empty() ? identify : Concatenate(out.validate, n);
+  if (!out.validate.empty()) add("validate", validate);
+  const RigidBodyChain& urdf = spec.urdf->rigid_body_chain();
+  out.urdf_residual = Residuals(urdf, spec.friction, validate);
+  out.identified_residual = Residuals(out.result.chain, out.result.friction, validate);
+  out.trace = Trace(out.validate.empty() ? out.identify.front() : out.validate.front(), urdf,
+                    spec.friction, out.result);
   return out;
 }
 

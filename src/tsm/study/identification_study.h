@@ -30,10 +30,21 @@ struct ModelResidual {
   ResidualStatistics stats;
 };
 
+/// Measured and predicted torques along one log (every `stride`-th sample), for figures.
+struct TorqueTrace {
+  std::string file;
+  Eigen::VectorXd t;                           ///< [s]
+  Eigen::MatrixXd measured, urdf, identified;  ///< [N·m], samples x joints
+};
+
 struct IdentificationStudy {
   std::vector<PreparedLog> identify, validate;
   IdentificationResult result;
   std::vector<ModelResidual> residuals;
+  /// Residuals of the URDF and of the identified model on the validation logs
+  /// (the identification logs without), per sample: samples x joints [N·m].
+  Eigen::MatrixXd urdf_residual, identified_residual;
+  TorqueTrace trace;  ///< the first validation log (else identification log)
 };
 
 /// Reads and prepares one log: the spec's filter on q, τ (and q̇, q̈ when
