@@ -15,3 +15,7 @@ add_executable(tsm_bench_dynamics dynamics_bench.cc)
 target_link_libraries(tsm_bench_dynamics PRIVATE tsm::urdf benchmark::benchmark)
 target_include_directories(tsm_bench_dynamics PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(tsm_bench_dynamics PRIVATE TSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Identification of a 7-joint arm (identify/identification.h).
+add_executable(tsm_bench_identify identify_bench.cc)
+target_link_libraries(tsm_bench_identify PRIVATE tsm::identify tsm::urdf benchmark::benchmark)
+target_include_directories(tsm_bench_identify PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -81,9 +81,9 @@ struct Robot {
 // <limit velocity>, accelerations 10 rad/s².
 Robot Puma() {
   Robot r{"PUMA 560", test::Puma560Chain(), {}};
-  r.limits.lower = (Vec(6) << -2.792526803, -0.785398163, -3.926990817, -1.919862177,
-                    -1.745329252, -4.64257581)
-                       .finished();
+  r.limits.lower =
+      (Vec(6) << -2.792526803, -0.785398163, -3.926990817, -1.919862177, -1.745329252, -4.64257581)
+          .finished();
   r.limits.upper =
       (Vec(6) << 2.792526803, 3.926990817, 0.785398163, 2.967059728, 1.745329252, 4.64257581)
           .finished();
@@ -98,8 +98,7 @@ Robot Panda() {
   Robot r{"Panda", test::PandaChain(), {}};
   r.limits.lower =
       (Vec(7) << -2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973).finished();
-  r.limits.upper =
-      (Vec(7) << 2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973).finished();
+  r.limits.upper = (Vec(7) << 2.8973, 1.7628, 2.8973, -0.0698, 2.8973, 3.7525, 2.8973).finished();
   r.limits.velocity = (Vec(7) << 2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61).finished();
   r.limits.acceleration = (Vec(7) << 15, 7.5, 10, 12.5, 15, 20, 20).finished();
   return r;
@@ -137,8 +136,7 @@ void ExpectWithinLimits(const Robot& r, const ExcitationOptions& o, const Fourie
 void ExpectGoodDesign(const Robot& r, const ExcitationOptions& o) {
   const ExcitationResult res = DesignExcitation(r.chain, r.limits, o);
   std::printf("%s: condition number %.1f (random start %.1f), %d base parameters, %d evaluations\n",
-              r.name, res.condition_number, res.start_condition_number, res.rank,
-              res.evaluations);
+              r.name, res.condition_number, res.start_condition_number, res.rank, res.evaluations);
   EXPECT_FALSE(res.interrupted);
   EXPECT_EQ(res.evaluations, o.evaluations);
   EXPECT_LT(res.condition_number, res.start_condition_number) << r.name;
@@ -154,8 +152,9 @@ void ExpectGoodDesign(const Robot& r, const ExcitationOptions& o) {
     }
   }
   ASSERT_EQ(static_cast<int>(base.size()), res.rank);
-  EXPECT_DOUBLE_EQ(ExcitationConditionNumber(r.chain, layout, res.trajectory, o.design_points, base),
-                   res.condition_number);
+  EXPECT_DOUBLE_EQ(
+      ExcitationConditionNumber(r.chain, layout, res.trajectory, o.design_points, base),
+      res.condition_number);
   // Fewer base parameters than columns: some never show in the joint torques.
   EXPECT_LT(res.rank, layout.Columns());
   EXPECT_GT(res.rank, 0);

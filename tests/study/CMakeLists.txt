@@ -7,3 +7,4 @@ tsm_add_test(study_engine_cross_check_test engine_cross_check_test.cc tsm::study
 tsm_add_test(study_rate_sweep_test rate_sweep_test.cc tsm::study)
 tsm_add_test(study_spec_analysis_test spec_analysis_test.cc tsm::study)
 tsm_add_test(study_stiff_law_convergence_test stiff_law_convergence_test.cc tsm::study)
+tsm_add_test(study_identification_from_simulation_test identification_from_simulation_test.cc tsm::study)

@@ -28,9 +28,7 @@ constexpr int kPeakRefinement = 10;
 // (Ehlich & Zeller, "Schwankung von Polynomen zwischen Gitterpunkten",
 // Math. Z. 86, 1964). A bound B enforced as cos(π L / M) B on the samples
 // therefore holds on the whole period: q − centre, q̇ and q̈ are each such a T.
-double SampledBoundFactor(int harmonics, int points) {
-  return std::cos(M_PI * harmonics / points);
-}
+double SampledBoundFactor(int harmonics, int points) { return std::cos(M_PI * harmonics / points); }
 
 // sin(ω l t_k) and cos(ω l t_k) of every sample instant (rows) and harmonic (columns).
 struct HarmonicTable {
@@ -160,8 +158,8 @@ class ExcitationSearch {
         bound_(j, l) = std::min({velocity_(j), acceleration_(j) / wl, room * wl});
       }
     }
-    instants_ = ExcitationInstants(Decode(Eigen::VectorXd::Zero(Variables())),
-                                   options.design_points);
+    instants_ =
+        ExcitationInstants(Decode(Eigen::VectorXd::Zero(Variables())), options.design_points);
     table_ = MakeHarmonicTable(omega_, harmonics_, instants_);
   }
 
@@ -395,7 +393,7 @@ std::vector<SinusoidTerm> FourierTrajectory::SinusoidTerms() const {
 }
 
 void CheckExcitationInputs(const RigidBodyChain& chain, const ExcitationLimits& limits,
-                 const ExcitationOptions& o) {
+                           const ExcitationOptions& o) {
   const int n = chain.n;
   RequireExcitation(n >= 1, "chain", "expected at least one joint");
   const auto sized = [&](const Vec& v, const char* name) {
@@ -447,10 +445,11 @@ void CheckExcitationInputs(const RigidBodyChain& chain, const ExcitationLimits& 
     if (o.q0.size()) {
       const double centre = 0.5 * (limits.lower(j) + limits.upper(j));
       RequireExcitation(std::abs(o.q0(j) - centre) < half * keep, JointField("q0", j),
-                        "expected an offset inside (" + FormatValue(centre - half * keep) + ", " +
+                        "expected joint " + std::to_string(j + 1) + "'s offset inside (" +
+                            FormatValue(centre - half * keep) + ", " +
                             FormatValue(centre + half * keep) +
-                            ") rad (the joint's range less the margin and the sampling "
-                            "allowance), found " +
+                            ") rad (its range less the margin and the sampling allowance), "
+                            "found " +
                             FormatValue(o.q0(j)));
     }
   }
@@ -464,9 +463,9 @@ std::vector<double> ExcitationInstants(const FourierTrajectory& trajectory, int 
 }
 
 ExcitationPeaks PeaksOf(const FourierTrajectory& trajectory, int points) {
-  const SampledMotion s = SampleMotion(
-      trajectory, MakeHarmonicTable(trajectory.omega, trajectory.harmonics(),
-                                    ExcitationInstants(trajectory, points)));
+  const SampledMotion s =
+      SampleMotion(trajectory, MakeHarmonicTable(trajectory.omega, trajectory.harmonics(),
+                                                 ExcitationInstants(trajectory, points)));
   return {s.q.colwise().minCoeff().transpose(), s.q.colwise().maxCoeff().transpose(),
           s.qdot.cwiseAbs().colwise().maxCoeff().transpose(),
           s.qddot.cwiseAbs().colwise().maxCoeff().transpose()};
@@ -475,9 +474,9 @@ ExcitationPeaks PeaksOf(const FourierTrajectory& trajectory, int points) {
 std::vector<int> ExcitationBaseColumns(const RigidBodyChain& chain, const RegressorLayout& layout,
                                        const FourierTrajectory& trajectory, int points,
                                        double tolerance) {
-  const SampledMotion s = SampleMotion(
-      trajectory, MakeHarmonicTable(trajectory.omega, trajectory.harmonics(),
-                                    ExcitationInstants(trajectory, points)));
+  const SampledMotion s =
+      SampleMotion(trajectory, MakeHarmonicTable(trajectory.omega, trajectory.harmonics(),
+                                                 ExcitationInstants(trajectory, points)));
   Eigen::MatrixXd w = StackedColumns(chain, layout, s, AllColumns(layout));
   // Unit-norm columns, a column only rounding fills left unscaled (as Identify's).
   const Eigen::VectorXd norms = w.colwise().norm().transpose();
@@ -496,9 +495,9 @@ std::vector<int> ExcitationBaseColumns(const RigidBodyChain& chain, const Regres
 double ExcitationConditionNumber(const RigidBodyChain& chain, const RegressorLayout& layout,
                                  const FourierTrajectory& trajectory, int points,
                                  const std::vector<int>& base) {
-  const SampledMotion s = SampleMotion(
-      trajectory, MakeHarmonicTable(trajectory.omega, trajectory.harmonics(),
-                                    ExcitationInstants(trajectory, points)));
+  const SampledMotion s =
+      SampleMotion(trajectory, MakeHarmonicTable(trajectory.omega, trajectory.harmonics(),
+                                                 ExcitationInstants(trajectory, points)));
   return ScaledConditionNumber(StackedColumns(chain, layout, s, base));
 }
 
@@ -522,8 +521,9 @@ ExcitationResult DesignExcitation(const RigidBodyChain& chain, const ExcitationL
   } catch (const nlopt::forced_stop&) {
   }
   const int global = static_cast<int>(std::lround(options.global_share * options.evaluations));
-  out.global_termination = RunStage(search, nlopt::GN_ISRES, start, std::min(
-      global, options.evaluations - search.evaluations()), options.seed);
+  out.global_termination =
+      RunStage(search, nlopt::GN_ISRES, start,
+               std::min(global, options.evaluations - search.evaluations()), options.seed);
   if (search.interrupted()) {
     out.local_termination = "skipped (interrupted)";
   } else {

@@ -49,9 +49,9 @@ struct FourierTrajectory {
 /// What the trajectory must respect. Position limits are the URDF's; the
 /// velocity and acceleration limits are the user's.
 struct ExcitationLimits {
-  Vec lower, upper;   ///< joint position limits [rad]; −inf / +inf: unlimited joint
-  Vec velocity;       ///< bound on |q̇| per joint [rad/s], > 0
-  Vec acceleration;   ///< bound on |q̈| per joint [rad/s²], > 0
+  Vec lower, upper;               ///< joint position limits [rad]; −inf / +inf: unlimited joint
+  Vec velocity;                   ///< bound on |q̇| per joint [rad/s], > 0
+  Vec acceleration;               ///< bound on |q̈| per joint [rad/s²], > 0
   double position_margin = 0.05;  ///< kept inside [lower, upper] [rad]
 };
 
@@ -61,11 +61,11 @@ struct ExcitationOptions {
   int design_points = 100;  ///< sample instants per period of the objective and constraints
   /// Offsets per joint [rad]; empty: optimised with the coefficients, within the limits.
   Vec q0;
-  bool rotor_inertia = false;                          ///< the regressor's rotor columns
+  bool rotor_inertia = false;                                   ///< the regressor's rotor columns
   FrictionColumns friction = FrictionColumns::kViscousCoulomb;  ///< its friction columns
-  int evaluations = 3000;     ///< objective evaluations in all (start, global, local)
-  double global_share = 0.3;  ///< share of the evaluations given to the global stage
-  std::uint64_t seed = 1;     ///< the random start and ISRES
+  int evaluations = 3000;        ///< objective evaluations in all (start, global, local)
+  double global_share = 0.3;     ///< share of the evaluations given to the global stage
+  std::uint64_t seed = 1;        ///< the random start and ISRES
   double rank_tolerance = 1e-6;  ///< pivot ratio of the base-parameter QR (as Identify's)
   /// Polled at every evaluation: true stops the search (the result is then `interrupted`).
   const std::atomic<bool>* stop = nullptr;
@@ -81,11 +81,11 @@ struct ExcitationPeaks {
 };
 
 struct ExcitationResult {
-  FourierTrajectory trajectory;      ///< the design
-  FourierTrajectory start;           ///< the random starting trajectory
-  double condition_number = 0.0;     ///< of the design's scaled base regressor
-  double start_condition_number = 0.0;  ///< of the start's
-  int rank = 0;                      ///< base parameters
+  FourierTrajectory trajectory;              ///< the design
+  FourierTrajectory start;                   ///< the random starting trajectory
+  double condition_number = 0.0;             ///< of the design's scaled base regressor
+  double start_condition_number = 0.0;       ///< of the start's
+  int rank = 0;                              ///< base parameters
   std::vector<std::string> base_parameters;  ///< their regressor column names
   /// The design's extremes on 10× the design points.
   ExcitationPeaks peaks;

@@ -126,9 +126,8 @@ std::string FormatExcitationSummary(const ExcitationSpec& spec, const Excitation
   std::snprintf(line, sizeof line,
                 "condition number %.1f (random start %.1f); base parameters: %d; %d harmonics, "
                 "period %g s; %d evaluations, seed %llu\n",
-                result.condition_number, result.start_condition_number, result.rank,
-                f.harmonics(), f.period(), result.evaluations,
-                static_cast<unsigned long long>(result.seed));
+                result.condition_number, result.start_condition_number, result.rank, f.harmonics(),
+                f.period(), result.evaluations, static_cast<unsigned long long>(result.seed));
   out += line;
   out += "joint      q range [rad]         |qdot| / limit [rad/s]   |qddot| / limit [rad/s^2]\n";
   for (int j = 0; j < f.joints(); ++j) {

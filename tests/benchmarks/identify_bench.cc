@@ -1,0 +1,76 @@
+// Identification of a 7-joint arm from 20,000 samples: the Panda's chain
+// (tests/support/random_chain.h) with rotor inertia, viscous and Coulomb
+// friction, torques from the recursive Newton–Euler algorithm plus noise along
+// a Fourier-series motion; the whole estimate (regressor, compression, base
+// parameters, weighted least squares, Ceres refinement) against the same
+// without the refinement, in the same run. Run:
+// build/tests/benchmarks/tsm_bench_identify --benchmark_repetitions=3
+//   --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "support/random_chain.h"
+#include "tsm/common/random.h"
+#include "tsm/identify/identification.h"
+#include "tsm/model/rigid_body_dynamics.h"
+
+namespace {
+
+constexpr long kSamples = 20'000;
+
+tsm::MotionSamples PandaSamples() {
+  tsm::Rng rng(5);
+  const tsm::RigidBodyChain chain = tsm::test::PandaChain();
+  const int n = chain.n, harmonics = 5;
+  std::vector<double> a(n * harmonics), b(n * harmonics);
+  for (double& v : a) v = rng.Uniform(-0.4, 0.4);
+  for (double& v : b) v = rng.Uniform(-0.4, 0.4);
+  tsm::MotionSamples s{Eigen::MatrixXd(kSamples, n), Eigen::MatrixXd(kSamples, n),
+                       Eigen::MatrixXd(kSamples, n), Eigen::MatrixXd(kSamples, n)};
+  tsm::RigidBodyWorkspace<double> ws;
+  tsm::Vec tau;
+  for (long k = 0; k < kSamples; ++k) {
+    const double t = k * 1e-3, omega = 2.0 * M_PI * 0.1;
+    tsm::Vec q = tsm::Vec::Zero(n), qd = tsm::Vec::Zero(n), qdd = tsm::Vec::Zero(n);
+    for (int j = 0; j < n; ++j) {
+      for (int l = 0; l < harmonics; ++l) {
+        const double w = (l + 1) * omega, sn = std::sin(w * t), cs = std::cos(w * t);
+        const double aa = a[j * harmonics + l] / (l + 1), bb = b[j * harmonics + l] / (l + 1);
+        q(j) += aa * sn + bb * cs;
+        qd(j) += w * (aa * cs - bb * sn);
+        qdd(j) -= w * w * (aa * sn + bb * cs);
+      }
+    }
+    tsm::Rnea(chain, q, qd, qdd, ws, tau);
+    for (int j = 0; j < n; ++j) {
+      s.q(k, j) = q(j);
+      s.qdot(k, j) = qd(j);
+      s.qddot(k, j) = qdd(j);
+      s.tau(k, j) = tau(j) + 1.0 * qd(j) + 0.5 * std::copysign(1.0, qd(j)) + 0.05 * rng.Normal();
+    }
+  }
+  return s;
+}
+
+void RunIdentify(benchmark::State& state, bool refine) {
+  const tsm::MotionSamples samples = PandaSamples();
+  const tsm::RigidBodyChain prior = tsm::test::PandaChain();
+  tsm::IdentificationOptions options;
+  options.rotor_inertia = true;
+  options.friction = tsm::FrictionColumns::kViscousCoulomb;
+  options.refine = refine;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(tsm::Identify(prior, tsm::Friction::None(prior.n), samples, options));
+  }
+}
+
+void BM_IdentifyPanda20kSamples(benchmark::State& state) { RunIdentify(state, true); }
+void BM_IdentifyPanda20kSamplesLinearOnly(benchmark::State& state) { RunIdentify(state, false); }
+
+BENCHMARK(BM_IdentifyPanda20kSamples)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IdentifyPanda20kSamplesLinearOnly)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
