@@ -9,8 +9,9 @@
 // condition number of the column-scaled base regressor stacked over the
 // period (Gautier & Khalil, IJRR 11(4), 1992: the excitation criterion that
 // Identify() reports, docs/identification.md) subject to the joint position,
-// velocity and acceleration limits on the sample instants. NLopt searches:
-// ISRES (global, its own constraint handling) then COBYLA (local).
+// velocity and acceleration limits on the sample instants, tightened by a
+// sampling allowance so that they hold between the instants too. NLopt
+// searches: ISRES (global, its own constraint handling) then COBYLA (local).
 #include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
@@ -55,11 +56,13 @@ struct ExcitationLimits {
   double position_margin = 0.05;  ///< kept inside [lower, upper] [rad]
 };
 
+/// The series' shape, the regressor's columns and the search's budget.
 struct ExcitationOptions {
   double period = 10.0;     ///< one period of the trajectory [s]
   int harmonics = 5;        ///< L
   int design_points = 100;  ///< sample instants per period of the objective and constraints
-  /// Offsets per joint [rad]; empty: optimised with the coefficients, within the limits.
+  /// Offsets per joint [rad]; empty: optimised with the coefficients, within the limits
+  /// (an unlimited joint's within [−π, π]).
   Vec q0;
   bool rotor_inertia = false;                                   ///< the regressor's rotor columns
   FrictionColumns friction = FrictionColumns::kViscousCoulomb;  ///< its friction columns
@@ -80,6 +83,7 @@ struct ExcitationPeaks {
   Vec qddot;         ///< max |q̈| [rad/s²]
 };
 
+/// What DesignExcitation found.
 struct ExcitationResult {
   FourierTrajectory trajectory;              ///< the design
   FourierTrajectory start;                   ///< the random starting trajectory

@@ -8,7 +8,7 @@
 //
 //   {"name": "...", "description": "...",
 //    "model": {"model": "urdf", "file": ..., "base_link": ..., "tip_link": ...},
-//    "period": 10, "harmonics": 5, "rate_hz": 1000, "design_points": 100,
+//    "period": 10, "harmonics": 5, "rate_hz": 1000, "design_points": max(100, 8 L),
 //    "velocity_limit": [...], "acceleration_limit": [...], "position_margin": 0.05,
 //    "q0": [...] or "optimise",
 //    "estimate": {"rotor_inertia": false, "friction": "viscous_coulomb"},
@@ -25,6 +25,7 @@
 
 namespace tsm {
 
+/// A parsed excitation spec, ready for DesignExcitation.
 struct ExcitationSpec {
   std::string file;  ///< the spec's own path
   std::string name;
