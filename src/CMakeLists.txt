@@ -97,6 +97,7 @@ add_library(tsm_identify
   tsm/identify/compressed_least_squares.cc
   tsm/identify/identification.cc
   tsm/identify/excitation.cc
+  tsm/identify/parameter_map.cc
 )
 target_link_libraries(tsm_identify PUBLIC tsm::core PRIVATE Liquid::Liquid Ceres::ceres NLopt::nlopt)
 add_library(tsm::identify ALIAS tsm_identify)

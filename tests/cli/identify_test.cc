@@ -216,6 +216,8 @@ TEST(IdentifyCommandTest, BadLogsAreNamedWithTheirRowAndColumn) {
   ExpectBadLog(Rows(8), {}, {"samples", "parameters"});
   ExpectBadLog(Rows(200), {{"filter", {{"cutoff_hz", 400.0}}}}, {"cutoff_hz", "Nyquist"});
   ExpectBadLog(Rows(200), {{"estimate", {{"friction", "stribeck"}}}}, {"/estimate/friction"});
+  ExpectBadLog(Rows(200), {{"estimate", {{"parameters", "links"}}}},
+               {"/estimate/parameters", "link_scale"});
   ExpectBadLog(Rows(200), {{"logs", {{"identify", {{{"file", "missing.csv"}}}}}}}, {"columns"});
 }
 

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 
@@ -17,6 +18,7 @@
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
 #include "tsm/identify/inertial_parameters.h"
+#include "tsm/identify/parameter_map.h"
 #include "tsm/model/rigid_body_dynamics.h"
 
 namespace tsm {
@@ -123,6 +125,92 @@ void CheckRecovers(const RigidBodyChain& prior, std::uint64_t seed) {
 TEST(IdentificationTest, RecoversAPerturbedPuma560) { CheckRecovers(test::Puma560Chain(), 1); }
 
 TEST(IdentificationTest, RecoversAPerturbedPanda) { CheckRecovers(test::PandaChain(), 2); }
+
+// Torques of `truth` plus viscous friction along a Fourier motion, with noise.
+MotionSamples Logged(const RigidBodyChain& truth, const Friction& friction, Rng& rng,
+                     double duration, int harmonics) {
+  MotionSamples s = FourierMotion(rng, truth.n, duration, 200.0, harmonics);
+  SetTorques(truth, friction, 0.05, rng, s);
+  return s;
+}
+
+Friction ViscousOnly(int n) {
+  Friction f = Friction::None(n);
+  for (int j = 0; j < n; ++j) f.viscous(j) = 1.0 + 0.1 * j;
+  return f;
+}
+
+TEST(IdentificationTest, LinkScalesOfTheUrdfAreRecovered) {
+  Rng rng(6);
+  const RigidBodyChain prior = test::PandaChain();
+  RigidBodyChain truth = prior;
+  const double scales[] = {1.2, 0.85, 1.1, 0.9, 1.15, 0.8, 1.05};
+  for (int i = 0; i < truth.n; ++i) {  // as WithScaledLinks: m and I_c scaled, c kept
+    truth.mass[i] *= scales[i];
+    truth.inertia_com[i] *= scales[i];
+  }
+  const Friction friction = ViscousOnly(truth.n);
+  const MotionSamples identify = Logged(truth, friction, rng, 30.0, 5);
+  IdentificationOptions options;
+  options.parameters = EstimatedParameters::kLinkScale;
+  const IdentificationResult r = Identify(prior, Friction::None(prior.n), identify, options);
+  ASSERT_EQ(r.parameters.size(), 7u + 14u);
+  for (int i = 1; i < truth.n; ++i) {  // body 1's only identifiable effect is its tiny Izz
+    EXPECT_EQ(r.parameters[i].name, "body " + std::to_string(i + 1) + " scale");
+    EXPECT_NEAR(r.parameters[i].estimate, scales[i], 0.02) << r.parameters[i].name;
+  }
+  const ResidualStatistics after =
+      TorqueResidual(r.chain, r.friction, Logged(truth, friction, rng, 20.0, 4));
+  for (int j = 0; j < truth.n; ++j) EXPECT_LT(after.rms(j), 1.5 * 0.05) << "joint " << j + 1;
+}
+
+TEST(IdentificationTest, APayloadAtTheTipIsRecovered) {
+  // A 2.5 kg body at the tip, centre of mass off the flange, with its own inertia; the tip
+  // link's frame is the last body's moved by (R, t).
+  Rng rng(9);
+  const RigidBodyChain prior = test::Puma560Chain();
+  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Vector3d t(0.01, -0.02, 0.05);
+  RigidBodyChain payload_body = prior;
+  payload_body.mass[0] = 2.5;
+  payload_body.com[0] = Eigen::Vector3d(0.02, 0.01, 0.08);
+  payload_body.inertia_com[0] = test::RandomInertia(rng, 2.5) * 0.01;
+  const BodyParameters payload = BodyParametersOf(payload_body, 0);  // in the tip frame
+  RigidBodyChain truth = prior;
+  const int last = prior.n - 1;
+  SetBodyParameters(truth, last,
+                    BodyParametersOf(prior, last) + TransformBodyParameters(payload, r, t));
+  const Friction friction = ViscousOnly(truth.n);
+  const MotionSamples identify = Logged(truth, friction, rng, 30.0, 5);
+  IdentificationOptions options;
+  options.parameters = EstimatedParameters::kPayload;
+  options.tip_rotation = r;
+  options.tip_translation = t;
+  const IdentificationResult res = Identify(prior, Friction::None(prior.n), identify, options);
+  EXPECT_EQ(res.parameters[0].name, "payload m");
+  EXPECT_NEAR(res.parameters[0].estimate, 2.5, 0.05);
+  for (int k = 1; k < 4; ++k) {  // the first moments m c in the tip frame [kg·m]
+    EXPECT_NEAR(res.parameters[k].estimate, payload(k), 0.01) << res.parameters[k].name;
+  }
+  const ResidualStatistics after =
+      TorqueResidual(res.chain, res.friction, Logged(truth, friction, rng, 20.0, 4));
+  for (int j = 0; j < truth.n; ++j) EXPECT_LT(after.rms(j), 1.5 * 0.05) << "joint " << j + 1;
+}
+
+TEST(InertialParametersTest, TransformMatchesTheBodyExpressedInTheNewFrame) {
+  // π in F moved to E (p_E = R p_F + t) against π built from the centre of mass and the
+  // inertia expressed in E directly: c_E = R c + t, I_c,E = R I_c Rᵀ.
+  Rng rng(12);
+  for (int k = 0; k < 20; ++k) {
+    RigidBodyChain c = test::RandomChain(rng, 1, false), e = c;
+    const Eigen::Matrix3d r = test::RandomRotation(rng);
+    const Eigen::Vector3d t = test::RandomVector(rng, -0.5, 0.5);
+    e.com[0] = r * c.com[0] + t;
+    e.inertia_com[0] = r * c.inertia_com[0] * r.transpose();
+    const BodyParameters moved = TransformBodyParameters(BodyParametersOf(c, 0), r, t);
+    EXPECT_TRUE(moved.isApprox(BodyParametersOf(e, 0), 1e-12)) << moved.transpose();
+  }
+}
 
 TEST(IdentificationTest, TooFewSamplesIsAnError) {
   Rng rng(4);

@@ -15,6 +15,7 @@
 #include "tsm/common/error.h"
 #include "tsm/identify/compressed_least_squares.h"
 #include "tsm/identify/inertial_parameters.h"
+#include "tsm/identify/parameter_map.h"
 #include "tsm/model/rigid_body_dynamics.h"
 
 namespace tsm {
@@ -23,41 +24,44 @@ namespace {
 // Relative norm below which a regressor column counts as zero.
 constexpr double kZeroColumn = 1e-9;
 
-// The per-joint factors of the column-scaled regressor, A_j = R_j S⁻¹.
+// The per-joint factors of the column-scaled regressor in the estimated
+// parameters ψ (φ = B ψ + c): A_j = R_j B S⁻¹, z_j − R_j c.
 struct ScaledSystem {
-  std::vector<Eigen::MatrixXd> a;  ///< per joint, p × p
+  std::vector<Eigen::MatrixXd> a;  ///< per joint, p × q
   std::vector<Eigen::VectorXd> z;  ///< per joint
   std::vector<double> rss;         ///< per joint: the part no φ explains
-  Eigen::VectorXd scale;           ///< S: column norms (1 for a zero column)
+  Eigen::VectorXd scale;           ///< S: column norms of R B (1 for a zero column)
   long samples = 0;
 };
 
 ScaledSystem Compress(const RigidBodyChain& chain, const RegressorLayout& layout,
-                      const MotionSamples& s) {
-  const int n = layout.n, p = layout.Columns();
+                      const ParameterMap& map, const MotionSamples& s) {
+  const int n = layout.n, p = layout.Columns(), q = map.size();
   std::vector<CompressedLeastSquares> joints(n, CompressedLeastSquares(p));
   Eigen::MatrixXd y(n, p);
   for (long k = 0; k < s.size(); ++k) {
     InverseDynamicsRegressor(chain, layout, s.q.row(k).transpose(), s.qdot.row(k).transpose(),
                              s.qddot.row(k).transpose(), y);
-    for (int j = 0; j < n; ++j) {
-      joints[j].AddRow(y.row(j), s.tau(k, j));
-    }
+    for (int j = 0; j < n; ++j) joints[j].AddRow(y.row(j), s.tau(k, j));
   }
   ScaledSystem out;
   out.samples = s.size();
-  out.scale = Eigen::VectorXd::Zero(p);
-  for (int j = 0; j < n; ++j) out.scale += joints[j].r().colwise().squaredNorm().transpose();
+  std::vector<Eigen::MatrixXd> rb;
+  out.scale = Eigen::VectorXd::Zero(q);
+  for (int j = 0; j < n; ++j) {
+    rb.push_back(joints[j].r() * map.b);
+    out.scale += rb.back().colwise().squaredNorm().transpose();
+  }
   out.scale = out.scale.cwiseSqrt();
   // A column that only rounding fills (e.g. the first body's mass) is a zero
   // column: unit scale, so that dividing by its norm does not amplify noise.
   const double largest = out.scale.maxCoeff();
-  for (int c = 0; c < p; ++c) {
+  for (int c = 0; c < q; ++c) {
     if (!(out.scale(c) > kZeroColumn * largest)) out.scale(c) = 1.0;
   }
   for (int j = 0; j < n; ++j) {
-    out.a.push_back(joints[j].r() * out.scale.cwiseInverse().asDiagonal());
-    out.z.push_back(joints[j].z());
+    out.a.push_back(rb[j] * out.scale.cwiseInverse().asDiagonal());
+    out.z.push_back(joints[j].z() - joints[j].r() * map.c);
     out.rss.push_back(joints[j].rss());
   }
   return out;
@@ -111,62 +115,70 @@ BodyParameters NearestConsistent(const BodyParameters& pi) {
   return out;
 }
 
-// The refinement's residuals: [w_j (A_j x(θ) − z_j)]_j and √λ (x(θ) − x0), x = S φ(θ).
-// Parameter blocks: θ of each body (10), then the remaining columns of φ
-// (rotor inertias, friction) as one block.
+// The refinement's residuals: [w_j (A_j x(θ) − z_j)]_j and √λ (x(θ) − x0),
+// x = S ψ(θ). Parameter blocks: θ of each rigid body of ψ (10 entries from
+// map.bodies[i]), then the other entries of ψ as one block.
 class RefineCost : public ceres::CostFunction {
  public:
   RefineCost(const ScaledSystem& s, const Eigen::VectorXd& w, double lambda,
-             const Eigen::VectorXd& x0, int bodies)
-      : s_(s), w_(w), sqrt_lambda_(std::sqrt(lambda)), x0_(x0), bodies_(bodies) {
-    const int p = static_cast<int>(x0.size());
-    set_num_residuals(static_cast<int>(s.a.size() + 1) * p);
-    for (int i = 0; i < bodies; ++i) mutable_parameter_block_sizes()->push_back(kBodyParameters);
-    if (p > bodies * kBodyParameters) {
-      mutable_parameter_block_sizes()->push_back(p - bodies * kBodyParameters);
+             const Eigen::VectorXd& x0, const std::vector<int>& bodies,
+             const std::vector<int>& others)
+      : s_(s),
+        w_(w),
+        sqrt_lambda_(std::sqrt(lambda)),
+        x0_(x0),
+        bodies_(bodies),
+        others_(others),
+        rows_(static_cast<int>(s.a.front().rows())) {
+    const int q = static_cast<int>(x0.size());
+    set_num_residuals(static_cast<int>(s.a.size()) * rows_ + q);
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      mutable_parameter_block_sizes()->push_back(kBodyParameters);
     }
+    if (!others.empty()) mutable_parameter_block_sizes()->push_back(static_cast<int>(others.size()));
   }
 
   bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
     using Jet = ceres::Jet<double, kBodyParameters>;
-    const int p = static_cast<int>(x0_.size()), rest = p - bodies_ * kBodyParameters;
-    Eigen::VectorXd x(p);
+    const int q = static_cast<int>(x0_.size()), nb = static_cast<int>(bodies_.size());
+    Eigen::VectorXd x(q);
     // dx/dθ per body (10 x 10), scaled by S.
-    std::vector<Eigen::Matrix<double, kBodyParameters, kBodyParameters>> dx(bodies_);
-    for (int i = 0; i < bodies_; ++i) {
+    std::vector<Eigen::Matrix<double, kBodyParameters, kBodyParameters>> dx(nb);
+    for (int i = 0; i < nb; ++i) {
       Jet theta[kBodyParameters];
       for (int k = 0; k < kBodyParameters; ++k) theta[k] = Jet(params[i][k], k);
       const auto pi = BodyParametersFromLogCholesky(theta);
       for (int k = 0; k < kBodyParameters; ++k) {
-        const int c = i * kBodyParameters + k;
+        const int c = bodies_[i] + k;
         x(c) = s_.scale(c) * pi[k].a;
         dx[i].row(k) = s_.scale(c) * pi[k].v.transpose();
       }
     }
-    for (int k = 0; k < rest; ++k) {
-      const int c = bodies_ * kBodyParameters + k;
-      x(c) = s_.scale(c) * params[bodies_][k];
+    for (size_t k = 0; k < others_.size(); ++k) {
+      x(others_[k]) = s_.scale(others_[k]) * params[nb][k];
     }
     if (!x.allFinite()) return false;  // θ far out (e^θ overflows): Ceres rejects the step
     Eigen::Map<Eigen::VectorXd> r(residuals, num_residuals());
     const int joints = static_cast<int>(s_.a.size());
-    for (int j = 0; j < joints; ++j) r.segment(j * p, p) = w_(j) * (s_.a[j] * x - s_.z[j]);
-    r.segment(joints * p, p) = sqrt_lambda_ * (x - x0_);
+    for (int j = 0; j < joints; ++j) r.segment(j * rows_, rows_) = w_(j) * (s_.a[j] * x - s_.z[j]);
+    r.tail(q) = sqrt_lambda_ * (x - x0_);
     if (!jacobians) return true;
-    // d r / d x, then through dx/dθ (bodies) or S (the rest).
-    Eigen::MatrixXd drdx(num_residuals(), p);
-    for (int j = 0; j < joints; ++j) drdx.middleRows(j * p, p) = w_(j) * s_.a[j];
-    drdx.bottomRows(p) = sqrt_lambda_ * Eigen::MatrixXd::Identity(p, p);
-    for (int i = 0; i < bodies_; ++i) {
+    // d r / d x, then through dx/dθ (bodies) or S (the others).
+    Eigen::MatrixXd drdx(num_residuals(), q);
+    for (int j = 0; j < joints; ++j) drdx.middleRows(j * rows_, rows_) = w_(j) * s_.a[j];
+    drdx.bottomRows(q) = sqrt_lambda_ * Eigen::MatrixXd::Identity(q, q);
+    for (int i = 0; i < nb; ++i) {
       if (!jacobians[i]) continue;
       Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, kBodyParameters, Eigen::RowMajor>> jac(
           jacobians[i], num_residuals(), kBodyParameters);
-      jac = drdx.middleCols(i * kBodyParameters, kBodyParameters) * dx[i];
+      jac = drdx.middleCols(bodies_[i], kBodyParameters) * dx[i];
     }
-    if (rest > 0 && jacobians[bodies_]) {
+    if (!others_.empty() && jacobians[nb]) {
       Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> jac(
-          jacobians[bodies_], num_residuals(), rest);
-      jac = drdx.rightCols(rest) * s_.scale.tail(rest).asDiagonal();
+          jacobians[nb], num_residuals(), static_cast<long>(others_.size()));
+      for (size_t k = 0; k < others_.size(); ++k) {
+        jac.col(static_cast<long>(k)) = drdx.col(others_[k]) * s_.scale(others_[k]);
+      }
     }
     return true;
   }
@@ -176,38 +188,44 @@ class RefineCost : public ceres::CostFunction {
   const Eigen::VectorXd w_;
   const double sqrt_lambda_;
   const Eigen::VectorXd x0_;
-  const int bodies_;
+  const std::vector<int> bodies_, others_;
+  const int rows_;  ///< rows of each joint's factor (the regressor's columns)
 };
 
 struct Refined {
-  Eigen::VectorXd phi;
+  Eigen::VectorXd psi;
   bool converged = false;
   std::string summary;
 };
 
-// The refinement from the linear estimate φ (each body moved to the nearest rigid body first).
-Refined Refine(const ScaledSystem& s, const RegressorLayout& layout, const Eigen::VectorXd& w,
-               double lambda, const Eigen::VectorXd& x0, const Eigen::VectorXd& phi_start,
+// The refinement from the linear estimate ψ (each rigid body moved to the nearest one first).
+Refined Refine(const ScaledSystem& s, const ParameterMap& map, const Eigen::VectorXd& w,
+               double lambda, const Eigen::VectorXd& x0, const Eigen::VectorXd& psi_start,
                int iterations) {
-  const int n = layout.n, p = layout.Columns(), rest = p - n * kBodyParameters;
-  std::vector<BodyParameters> theta(n);
-  for (int i = 0; i < n; ++i) {
-    theta[i] =
-        LogCholeskyOf(NearestConsistent(phi_start.segment<kBodyParameters>(i * kBodyParameters)));
+  const int q = map.size();
+  std::vector<bool> in_body(q, false);
+  std::vector<BodyParameters> theta;
+  for (int first : map.bodies) {
+    for (int k = 0; k < kBodyParameters; ++k) in_body[first + k] = true;
+    theta.push_back(
+        LogCholeskyOf(NearestConsistent(psi_start.segment<kBodyParameters>(first))));
   }
-  Eigen::VectorXd others = phi_start.tail(rest);
+  std::vector<int> others;
+  for (int k = 0; k < q; ++k) {
+    if (!in_body[k]) others.push_back(k);
+  }
+  Eigen::VectorXd rest(others.size());
+  for (size_t k = 0; k < others.size(); ++k) {
+    rest(k) = psi_start(others[k]);
+    if (map.nonnegative[others[k]]) rest(k) = std::max(rest(k), 0.0);
+  }
   ceres::Problem problem;
   std::vector<double*> blocks;
-  for (int i = 0; i < n; ++i) blocks.push_back(theta[i].data());
-  if (rest > 0) blocks.push_back(others.data());
-  problem.AddResidualBlock(new RefineCost(s, w, lambda, x0, n), nullptr, blocks);
-  if (rest > 0) {
-    for (int k = 0; k < rest; ++k) {
-      const std::string name = layout.ColumnName(n * kBodyParameters + k);
-      if (name.find("offset") != std::string::npos) continue;  // either sign
-      others(k) = std::max(others(k), 0.0);
-      problem.SetParameterLowerBound(others.data(), k, 0.0);
-    }
+  for (BodyParameters& t : theta) blocks.push_back(t.data());
+  if (!others.empty()) blocks.push_back(rest.data());
+  problem.AddResidualBlock(new RefineCost(s, w, lambda, x0, map.bodies, others), nullptr, blocks);
+  for (size_t k = 0; k < others.size(); ++k) {
+    if (map.nonnegative[others[k]]) problem.SetParameterLowerBound(rest.data(), static_cast<int>(k), 0.0);
   }
   // Ceres reports through glog; its outcome is in the summary, so keep glog quiet below FATAL.
   FLAGS_minloglevel = google::GLOG_FATAL;
@@ -222,12 +240,12 @@ Refined Refine(const ScaledSystem& s, const RegressorLayout& layout, const Eigen
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   Refined out;
-  out.phi = phi_start;
-  for (int i = 0; i < n; ++i) {
+  out.psi = psi_start;
+  for (size_t i = 0; i < map.bodies.size(); ++i) {
     const auto pi = BodyParametersFromLogCholesky(theta[i].data());
-    for (int k = 0; k < kBodyParameters; ++k) out.phi(i * kBodyParameters + k) = pi[k];
+    for (int k = 0; k < kBodyParameters; ++k) out.psi(map.bodies[i] + k) = pi[k];
   }
-  out.phi.tail(rest) = others;
+  for (size_t k = 0; k < others.size(); ++k) out.psi(others[k]) = rest(k);
   out.converged = summary.IsSolutionUsable();
   out.summary = summary.BriefReport();
   return out;
@@ -244,29 +262,32 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   const int n = prior.n;
   const RegressorLayout layout{n, options.rotor_inertia, options.friction,
                                options.coulomb_velocity};
-  const int p = layout.Columns();
   Require(samples.q.cols() == n && samples.qdot.cols() == n && samples.qddot.cols() == n &&
               samples.tau.cols() == n,
           "every signal needs " + std::to_string(n) + " joints");
-  Require(samples.size() * n >= p, std::to_string(samples.size()) + " samples of " +
-                                       std::to_string(n) + " joints cannot determine " +
-                                       std::to_string(p) + " parameters");
   const Friction f0 = prior_friction.viscous.size() ? prior_friction : Friction::None(n);
   const Eigen::VectorXd phi0 = ParametersOf(prior, layout, f0.viscous, f0.coulomb, f0.offset);
-  const ScaledSystem s = Compress(prior, layout, samples);
-  const Eigen::VectorXd x0 = s.scale.cwiseProduct(phi0);
+  const ParameterMap map = MakeParameterMap(options.parameters, layout, phi0, options.tip_rotation,
+                                            options.tip_translation);
+  const int q = map.size();
+  Require(samples.size() * n >= q, std::to_string(samples.size()) + " samples of " +
+                                       std::to_string(n) + " joints cannot determine " +
+                                       std::to_string(q) + " parameters");
+  const ScaledSystem s = Compress(prior, layout, map, samples);
+  const Eigen::VectorXd x0 = s.scale.cwiseProduct(map.psi0);
 
   IdentificationResult out;
+  out.layout = layout;
   // Base parameters: QR with column pivoting of the stacked, scaled factors.
-  Eigen::MatrixXd stacked(n * p, p);
-  for (int j = 0; j < n; ++j) stacked.middleRows(j * p, p) = s.a[j];
+  Eigen::MatrixXd stacked(n * s.a[0].rows(), q);
+  for (int j = 0; j < n; ++j) stacked.middleRows(j * s.a[0].rows(), s.a[0].rows()) = s.a[j];
   Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(stacked);
   qr.setThreshold(options.rank_tolerance);
   out.rank = static_cast<int>(qr.rank());
-  std::vector<bool> base(p, false);
+  std::vector<bool> base(q, false);
   for (int k = 0; k < out.rank; ++k) base[qr.colsPermutation().indices()(k)] = true;
-  for (int c = 0; c < p; ++c) {
-    if (!base[c]) out.unidentifiable.push_back(layout.ColumnName(c));
+  for (int c = 0; c < q; ++c) {
+    if (!base[c]) out.unidentifiable.push_back(map.names[c]);
   }
   const Eigen::MatrixXd r11 =
       qr.matrixQR().topLeftCorner(out.rank, out.rank).triangularView<Eigen::Upper>();
@@ -274,8 +295,8 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   out.condition_number = sv.size() ? sv(0) / sv(sv.size() - 1) : 0.0;
 
   // Ordinary, then joint-weighted least squares, regularised toward the prior.
-  const double dof = std::max<double>(1.0, static_cast<double>(samples.size()) - double(p) / n);
-  const double mean_energy = stacked.squaredNorm() / p;  // 1 per column, by the scaling
+  const double dof = std::max<double>(1.0, static_cast<double>(samples.size()) - double(q) / n);
+  const double mean_energy = stacked.squaredNorm() / q;  // 1 per column, by the scaling
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
   const LinearSolution ols = SolveRegularised(s, ones, options.prior_weight * mean_energy, x0);
   // Joint weights 1/σ_j; σ_j floored at 10⁻⁶ of the largest, so that a joint the
@@ -286,22 +307,22 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   for (int j = 0; j < n; ++j) w(j) = 1.0 / std::max(sigma(j), sigma_floor);
   double weighted_energy = 0.0;
   for (int j = 0; j < n; ++j) weighted_energy += w(j) * w(j) * s.a[j].squaredNorm();
-  const double lambda = options.prior_weight * weighted_energy / p;
+  const double lambda = options.prior_weight * weighted_energy / q;
   const LinearSolution wls = SolveRegularised(s, w, lambda, x0);
   double weighted_ssr = 0.0;
   for (int j = 0; j < n; ++j) weighted_ssr += w(j) * w(j) * JointSquaredResidual(s, j, wls.x);
   const double variance = weighted_ssr / std::max(1.0, double(samples.size()) * n - out.rank);
   out.sigma_linear = std::sqrt(weighted_ssr / (double(samples.size()) * n)) / w.mean();
 
-  Eigen::VectorXd phi = wls.x.cwiseQuotient(s.scale);
-  out.layout = layout;
-  out.linear_estimate = phi;
+  Eigen::VectorXd psi = wls.x.cwiseQuotient(s.scale);
+  out.linear_estimate = map.Phi(psi);
   if (options.refine) {
-    const Refined refined = Refine(s, layout, w, lambda, x0, phi, options.refine_iterations);
-    phi = refined.phi;
+    const Refined refined = Refine(s, map, w, lambda, x0, psi, options.refine_iterations);
+    psi = refined.psi;
     out.refined = refined.converged;
     out.refine_summary = refined.summary;
   }
+  const Eigen::VectorXd phi = map.Phi(psi);
 
   out.chain = prior;
   for (int i = 0; i < n; ++i) {
@@ -318,8 +339,8 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
       if (layout.FrictionPerJoint() == 3) out.friction.offset(j) = phi(layout.FrictionColumn(j, 2));
     }
   }
-  for (int c = 0; c < p; ++c) {
-    out.parameters.push_back({layout.ColumnName(c), layout.ColumnUnit(c), phi0(c), phi(c),
+  for (int c = 0; c < q; ++c) {
+    out.parameters.push_back({map.names[c], map.units[c], map.psi0(c), psi(c),
                               std::sqrt(variance * wls.normal_inverse(c, c)) / s.scale(c),
                               base[c]});
   }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "tsm/common/types.h"
+#include "tsm/identify/parameter_map.h"
 #include "tsm/identify/regressor.h"
 #include "tsm/model/friction.h"
 #include "tsm/model/rigid_body_chain.h"
@@ -31,6 +32,11 @@ struct MotionSamples {
 };
 
 struct IdentificationOptions {
+  /// What is estimated of the bodies (tsm/identify/parameter_map.h).
+  EstimatedParameters parameters = EstimatedParameters::kInertial;
+  /// For a payload: the tip link's pose in the last body's frame (p_body = R p_tip + t).
+  Eigen::Matrix3d tip_rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d tip_translation = Eigen::Vector3d::Zero();
   bool rotor_inertia = false;
   FrictionColumns friction = FrictionColumns::kViscousCoulomb;
   Vec coulomb_velocity;        ///< sign smoothing per joint [rad/s]; empty = exact sign

@@ -86,7 +86,9 @@ void ParseEstimate(const std::optional<JsonNode>& node, int n, IdentificationOpt
   std::string parameters = "inertial", friction = "viscous_coulomb";
   if (node) {
     node->RequireKeys({"parameters", "rotor_inertia", "friction", "coulomb_velocity", "refine"});
-    if (const auto p = node->Find("parameters")) parameters = p->Choice({"inertial"});
+    if (const auto p = node->Find("parameters")) {
+      parameters = p->Choice({"inertial", "link_scale", "payload"});
+    }
     if (const auto r = node->Find("rotor_inertia")) o.rotor_inertia = r->Bool();
     if (const auto f = node->Find("friction")) {
       friction = f->Choice({"none", "viscous_coulomb", "viscous_coulomb_offset"});
@@ -100,6 +102,9 @@ void ParseEstimate(const std::optional<JsonNode>& node, int n, IdentificationOpt
     }
     if (const auto r = node->Find("refine")) o.refine = r->Bool();
   }
+  o.parameters = parameters == "inertial"     ? EstimatedParameters::kInertial
+                 : parameters == "link_scale" ? EstimatedParameters::kLinkScale
+                                              : EstimatedParameters::kPayload;
   o.friction = friction == "none"              ? FrictionColumns::kNone
                : friction == "viscous_coulomb" ? FrictionColumns::kViscousCoulomb
                                                : FrictionColumns::kViscousCoulombOffset;
@@ -134,6 +139,8 @@ IdentificationSpec ParseIdentificationSpec(const nlohmann::json& json, const std
   spec.urdf = dynamic_cast<const UrdfManipulator*>(&RigidPart(*spec.model));
   const int n = spec.model->dof();
   AddModelWarnings(*spec.model, spec.warnings);
+  spec.options.tip_rotation = spec.urdf->urdf_chain().tip_rotation;  // a payload's frame
+  spec.options.tip_translation = spec.urdf->urdf_chain().tip_translation;
   const auto* frictional = dynamic_cast<const FrictionalManipulator*>(spec.model.get());
   spec.friction = frictional ? frictional->friction() : Friction::None(n);
 
