@@ -169,7 +169,8 @@ TEST(IdentificationTest, APayloadAtTheTipIsRecovered) {
   // link's frame is the last body's moved by (R, t).
   Rng rng(9);
   const RigidBodyChain prior = test::Puma560Chain();
-  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d r =
+      Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Vector3d t(0.01, -0.02, 0.05);
   RigidBodyChain payload_body = prior;
   payload_body.mass[0] = 2.5;
@@ -195,6 +196,33 @@ TEST(IdentificationTest, APayloadAtTheTipIsRecovered) {
   const ResidualStatistics after =
       TorqueResidual(res.chain, res.friction, Logged(truth, friction, rng, 20.0, 4));
   for (int j = 0; j < truth.n; ++j) EXPECT_LT(after.rms(j), 1.5 * 0.05) << "joint " << j + 1;
+}
+
+TEST(IdentificationTest, HuberLossResistsOutlierSamples) {
+  // 2 % of the samples carry a 30 N·m spike on one joint (a sensor glitch); the
+  // validation log is clean. Plain least squares is pulled by the spikes, Huber's
+  // loss (c = 1.345) is not.
+  Rng rng(14);
+  const RigidBodyChain prior = test::PandaChain();
+  const RigidBodyChain truth = Perturbed(rng, prior);
+  const Friction friction = ViscousOnly(truth.n);
+  MotionSamples identify = Logged(truth, friction, rng, 30.0, 5);
+  for (long k = 0; k < identify.size(); ++k) {
+    if (rng.Uniform() < 0.02) identify.tau(k, k % truth.n) += rng.Uniform() < 0.5 ? 30.0 : -30.0;
+  }
+  const MotionSamples validate = Logged(truth, friction, rng, 20.0, 4);
+  IdentificationOptions options;
+  options.rotor_inertia = true;
+  const IdentificationResult plain = Identify(prior, Friction::None(prior.n), identify, options);
+  options.huber_threshold = 1.345;
+  const IdentificationResult robust = Identify(prior, Friction::None(prior.n), identify, options);
+  const ResidualStatistics p = TorqueResidual(plain.chain, plain.friction, validate);
+  const ResidualStatistics h = TorqueResidual(robust.chain, robust.friction, validate);
+  std::printf("validation RMS, least squares / Huber [N·m]:");
+  for (int j = 0; j < truth.n; ++j) std::printf(" %.3f/%.3f", p.rms(j), h.rms(j));
+  std::printf("\n");
+  EXPECT_GT(p.rms.maxCoeff(), 2.0 * 0.05);  // the spikes do bias least squares
+  for (int j = 0; j < truth.n; ++j) EXPECT_LT(h.rms(j), 1.5 * 0.05) << "joint " << j + 1;
 }
 
 TEST(InertialParametersTest, TransformMatchesTheBodyExpressedInTheNewFrame) {

@@ -35,14 +35,19 @@ struct ScaledSystem {
 };
 
 ScaledSystem Compress(const RigidBodyChain& chain, const RegressorLayout& layout,
-                      const ParameterMap& map, const MotionSamples& s) {
+                      const ParameterMap& map, const MotionSamples& s,
+                      const Eigen::MatrixXd* sample_weights = nullptr,
+                      const Eigen::VectorXd* scale = nullptr) {
   const int n = layout.n, p = layout.Columns(), q = map.size();
   std::vector<CompressedLeastSquares> joints(n, CompressedLeastSquares(p));
   Eigen::MatrixXd y(n, p);
   for (long k = 0; k < s.size(); ++k) {
     InverseDynamicsRegressor(chain, layout, s.q.row(k).transpose(), s.qdot.row(k).transpose(),
                              s.qddot.row(k).transpose(), y);
-    for (int j = 0; j < n; ++j) joints[j].AddRow(y.row(j), s.tau(k, j));
+    for (int j = 0; j < n; ++j) {
+      const double root = sample_weights ? std::sqrt((*sample_weights)(k, j)) : 1.0;
+      joints[j].AddRow(root * y.row(j), root * s.tau(k, j));
+    }
   }
   ScaledSystem out;
   out.samples = s.size();
@@ -59,6 +64,7 @@ ScaledSystem Compress(const RigidBodyChain& chain, const RegressorLayout& layout
   for (int c = 0; c < q; ++c) {
     if (!(out.scale(c) > kZeroColumn * largest)) out.scale(c) = 1.0;
   }
+  if (scale) out.scale = *scale;  // a reweighted system keeps the first one's units
   for (int j = 0; j < n; ++j) {
     out.a.push_back(rb[j] * out.scale.cwiseInverse().asDiagonal());
     out.z.push_back(joints[j].z() - joints[j].r() * map.c);
@@ -135,7 +141,8 @@ class RefineCost : public ceres::CostFunction {
     for (size_t i = 0; i < bodies.size(); ++i) {
       mutable_parameter_block_sizes()->push_back(kBodyParameters);
     }
-    if (!others.empty()) mutable_parameter_block_sizes()->push_back(static_cast<int>(others.size()));
+    if (!others.empty())
+      mutable_parameter_block_sizes()->push_back(static_cast<int>(others.size()));
   }
 
   bool Evaluate(double const* const* params, double* residuals, double** jacobians) const override {
@@ -207,8 +214,7 @@ Refined Refine(const ScaledSystem& s, const ParameterMap& map, const Eigen::Vect
   std::vector<BodyParameters> theta;
   for (int first : map.bodies) {
     for (int k = 0; k < kBodyParameters; ++k) in_body[first + k] = true;
-    theta.push_back(
-        LogCholeskyOf(NearestConsistent(psi_start.segment<kBodyParameters>(first))));
+    theta.push_back(LogCholeskyOf(NearestConsistent(psi_start.segment<kBodyParameters>(first))));
   }
   std::vector<int> others;
   for (int k = 0; k < q; ++k) {
@@ -225,7 +231,8 @@ Refined Refine(const ScaledSystem& s, const ParameterMap& map, const Eigen::Vect
   if (!others.empty()) blocks.push_back(rest.data());
   problem.AddResidualBlock(new RefineCost(s, w, lambda, x0, map.bodies, others), nullptr, blocks);
   for (size_t k = 0; k < others.size(); ++k) {
-    if (map.nonnegative[others[k]]) problem.SetParameterLowerBound(rest.data(), static_cast<int>(k), 0.0);
+    if (map.nonnegative[others[k]])
+      problem.SetParameterLowerBound(rest.data(), static_cast<int>(k), 0.0);
   }
   // Ceres reports through glog; its outcome is in the summary, so keep glog quiet below FATAL.
   FLAGS_minloglevel = google::GLOG_FATAL;
@@ -251,6 +258,38 @@ Refined Refine(const ScaledSystem& s, const ParameterMap& map, const Eigen::Vect
   return out;
 }
 
+// Reweighting passes of the Huber estimate.
+constexpr int kHuberIterations = 3;
+
+// τ − Y φ per sample (samples × joints) [N·m].
+Eigen::MatrixXd SampleResiduals(const RigidBodyChain& chain, const RegressorLayout& layout,
+                                const Eigen::VectorXd& phi, const MotionSamples& samples) {
+  const int n = chain.n;
+  Eigen::MatrixXd residual(samples.size(), n), y(n, layout.Columns());
+  for (long k = 0; k < samples.size(); ++k) {
+    InverseDynamicsRegressor(chain, layout, samples.q.row(k).transpose(),
+                             samples.qdot.row(k).transpose(), samples.qddot.row(k).transpose(), y);
+    residual.row(k) = samples.tau.row(k) - (y * phi).transpose();
+  }
+  return residual;
+}
+
+// Huber's weights min(1, c σ̂_j / |r|) per sample and joint, σ̂_j = 1.4826 × the
+// median |r| of joint j (a scale that outliers do not inflate).
+Eigen::MatrixXd HuberWeights(const Eigen::MatrixXd& r, double c) {
+  Eigen::MatrixXd omega(r.rows(), r.cols());
+  for (int j = 0; j < r.cols(); ++j) {
+    std::vector<double> a(r.rows());
+    for (long k = 0; k < r.rows(); ++k) a[k] = std::fabs(r(k, j));
+    std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+    const double limit = c * std::max(1.4826 * a[a.size() / 2], 1e-12);
+    for (long k = 0; k < r.rows(); ++k) {
+      omega(k, j) = std::fabs(r(k, j)) > limit ? limit / std::fabs(r(k, j)) : 1.0;
+    }
+  }
+  return omega;
+}
+
 void Require(bool ok, const std::string& what) {
   if (!ok) throw InvalidArgument("samples", what);
 }
@@ -273,7 +312,7 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   Require(samples.size() * n >= q, std::to_string(samples.size()) + " samples of " +
                                        std::to_string(n) + " joints cannot determine " +
                                        std::to_string(q) + " parameters");
-  const ScaledSystem s = Compress(prior, layout, map, samples);
+  ScaledSystem s = Compress(prior, layout, map, samples);
   const Eigen::VectorXd x0 = s.scale.cwiseProduct(map.psi0);
 
   IdentificationResult out;
@@ -308,7 +347,18 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   double weighted_energy = 0.0;
   for (int j = 0; j < n; ++j) weighted_energy += w(j) * w(j) * s.a[j].squaredNorm();
   const double lambda = options.prior_weight * weighted_energy / q;
-  const LinearSolution wls = SolveRegularised(s, w, lambda, x0);
+  LinearSolution wls = SolveRegularised(s, w, lambda, x0);
+  if (options.huber_threshold > 0.0) {
+    // Iteratively reweighted least squares (Huber 1981): each sample weighted by
+    // min(1, c σ̂_j / |r|), σ̂_j the residual's median absolute deviation × 1.4826.
+    for (int it = 0; it < kHuberIterations; ++it) {
+      const Eigen::MatrixXd r =
+          SampleResiduals(prior, layout, map.Phi(wls.x.cwiseQuotient(s.scale)), samples);
+      const Eigen::MatrixXd omega = HuberWeights(r, options.huber_threshold);
+      s = Compress(prior, layout, map, samples, &omega, &s.scale);
+      wls = SolveRegularised(s, w, lambda, x0);
+    }
+  }
   double weighted_ssr = 0.0;
   for (int j = 0; j < n; ++j) weighted_ssr += w(j) * w(j) * JointSquaredResidual(s, j, wls.x);
   const double variance = weighted_ssr / std::max(1.0, double(samples.size()) * n - out.rank);
@@ -395,14 +445,7 @@ ResidualStatistics TorqueResidual(const RigidBodyChain& chain, const Friction& f
 
 ResidualStatistics RegressorResidual(const RigidBodyChain& chain, const RegressorLayout& layout,
                                      const Eigen::VectorXd& phi, const MotionSamples& samples) {
-  const int n = chain.n;
-  Eigen::MatrixXd residual(samples.size(), n), y(n, layout.Columns());
-  for (long k = 0; k < samples.size(); ++k) {
-    InverseDynamicsRegressor(chain, layout, samples.q.row(k).transpose(),
-                             samples.qdot.row(k).transpose(), samples.qddot.row(k).transpose(), y);
-    residual.row(k) = samples.tau.row(k) - (y * phi).transpose();
-  }
-  return Statistics(residual);
+  return Statistics(SampleResiduals(chain, layout, phi, samples));
 }
 
 }  // namespace tsm

@@ -12,7 +12,9 @@
 //  4. a Ceres refinement of the same cost over the log-Cholesky parameters
 //     of every body (physically consistent by construction, Rucker & Wensing
 //     2022), rotor inertias and friction coefficients bounded below by 0;
-//  5. standard deviations from the covariance σ² (Wᵀ W + λ)⁻¹.
+//  5. standard deviations from the covariance σ² (Wᵀ W + λ)⁻¹;
+//  optionally, between 3 and 4, Huber's robust loss by iteratively reweighted
+//  least squares, against outlier samples.
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -41,7 +43,10 @@ struct IdentificationOptions {
   FrictionColumns friction = FrictionColumns::kViscousCoulomb;
   Vec coulomb_velocity;        ///< sign smoothing per joint [rad/s]; empty = exact sign
   double prior_weight = 1e-4;  ///< pull toward the prior, relative to unit-norm columns
-  bool refine = true;          ///< the Ceres stage (physical consistency)
+  /// Huber's threshold c in robust standard deviations (1.345: 95 % efficiency on
+  /// Gaussian noise); 0 = plain least squares.
+  double huber_threshold = 0.0;
+  bool refine = true;  ///< the Ceres stage (physical consistency)
   int refine_iterations = 200;
   /// A column whose pivot is below this fraction of the largest is not identifiable.
   double rank_tolerance = 1e-6;

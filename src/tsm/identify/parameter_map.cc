@@ -43,8 +43,8 @@ BodyParameters TransformBodyParameters(const BodyParameters& pi, const Eigen::Ma
   Eigen::Matrix3d inertia;
   inertia << pi(4), pi(5), pi(6), pi(5), pi(7), pi(8), pi(6), pi(8), pi(9);
   // Σ m_k (|t + R r_k|² 1 − (t + R r_k)(t + R r_k)ᵀ) = R Ī Rᵀ − t× h× − h× t× − m t× t×.
-  const Eigen::Matrix3d moved = r * inertia * r.transpose() - Skew(t) * Skew(h) -
-                                Skew(h) * Skew(t) - m * Skew(t) * Skew(t);
+  const Eigen::Matrix3d moved =
+      r * inertia * r.transpose() - Skew(t) * Skew(h) - Skew(h) * Skew(t) - m * Skew(t) * Skew(t);
   BodyParameters out;
   const Eigen::Vector3d h_moved = h + m * t;
   out << m, h_moved.x(), h_moved.y(), h_moved.z(), moved(0, 0), moved(0, 1), moved(0, 2),

@@ -19,9 +19,9 @@ namespace tsm {
 enum class EstimatedParameters { kInertial, kLinkScale, kPayload };
 
 struct ParameterMap {
-  Eigen::MatrixXd b;     ///< p × q
-  Eigen::VectorXd c;     ///< p
-  Eigen::VectorXd psi0;  ///< the prior's ψ
+  Eigen::MatrixXd b;                      ///< p × q
+  Eigen::VectorXd c;                      ///< p
+  Eigen::VectorXd psi0;                   ///< the prior's ψ
   std::vector<std::string> names, units;  ///< per ψ entry
   /// First ψ index of each block of ten that is a rigid body's π (kept
   /// consistent by the log-Cholesky refinement).

@@ -11,6 +11,9 @@
 namespace tsm {
 namespace {
 
+// Huber's threshold for 95 % efficiency on Gaussian noise (Huber 1981).
+constexpr double kHuberThreshold = 1.345;
+
 std::string RelativeToSpec(const JsonNode& node) {
   const std::filesystem::path file = node.String();
   if (file.empty()) node.Expected("a file name");
@@ -83,9 +86,11 @@ std::vector<LogSpec> ParseLogList(const JsonNode& node, int n, bool required) {
 
 void ParseEstimate(const std::optional<JsonNode>& node, int n, IdentificationOptions& o,
                    nlohmann::json& echo) {
-  std::string parameters = "inertial", friction = "viscous_coulomb";
+  std::string parameters = "inertial", friction = "viscous_coulomb", loss = "least_squares";
+  double huber = kHuberThreshold;
   if (node) {
-    node->RequireKeys({"parameters", "rotor_inertia", "friction", "coulomb_velocity", "refine"});
+    node->RequireKeys({"parameters", "rotor_inertia", "friction", "coulomb_velocity", "refine",
+                       "loss", "huber_threshold"});
     if (const auto p = node->Find("parameters")) {
       parameters = p->Choice({"inertial", "link_scale", "payload"});
     }
@@ -101,7 +106,14 @@ void ParseEstimate(const std::optional<JsonNode>& node, int n, IdentificationOpt
       }
     }
     if (const auto r = node->Find("refine")) o.refine = r->Bool();
+    if (const auto l = node->Find("loss")) loss = l->Choice({"least_squares", "huber"});
+    if (const auto c = node->Find("huber_threshold")) {
+      if (loss != "huber") c->Fail("huber_threshold needs \"loss\": \"huber\"");
+      huber = c->Number();
+      if (!(huber > 0.0)) c->Fail("expected a threshold > 0 (in robust standard deviations)");
+    }
   }
+  o.huber_threshold = loss == "huber" ? huber : 0.0;
   o.parameters = parameters == "inertial"     ? EstimatedParameters::kInertial
                  : parameters == "link_scale" ? EstimatedParameters::kLinkScale
                                               : EstimatedParameters::kPayload;
@@ -111,7 +123,9 @@ void ParseEstimate(const std::optional<JsonNode>& node, int n, IdentificationOpt
   echo = {{"parameters", parameters},
           {"rotor_inertia", o.rotor_inertia},
           {"friction", friction},
-          {"refine", o.refine}};
+          {"refine", o.refine},
+          {"loss", loss}};
+  if (loss == "huber") echo["huber_threshold"] = huber;
   if (o.coulomb_velocity.size()) echo["coulomb_velocity"] = ToJson(o.coulomb_velocity);
 }
 
