@@ -172,6 +172,8 @@ TEST(IdentifyCommandTest, RecoversThePerturbedPumaAndWritesItsFiles) {
   EXPECT_EQ(fragment.at("disturbance").at("level"), "torque");
   for (int j = 0; j < 6; ++j)
     EXPECT_GT(fragment.at("disturbance").at("bound").at(j).get<double>(), 0.0);
+  const std::string report = ReadFile(dir / "report.html");
+  EXPECT_TRUE(Contains(report, "Torque residual")) << "report.html missing or empty";
   EXPECT_TRUE(LacksTemporaryFiles(out));
 }
 
@@ -213,7 +215,8 @@ TEST(IdentifyCommandTest, BadLogsAreNamedWithTheirRowAndColumn) {
   ExpectBadLog(nan, {}, {"log.csv", "line"});
   ExpectBadLog(Header() + Row(0.0, 0.1) + Row(0.002, 0.1) + Row(0.001, 0.1) + Row(0.003, 0.1), {},
                {"log.csv", "increas"});
-  ExpectBadLog(Rows(8), {}, {"samples", "parameters"});
+  ExpectBadLog(Rows(8), {}, {"log.csv", "8 rows", "at least"});  // shorter than the filter's edges
+  ExpectBadLog(Rows(60), {}, {"samples", "cannot determine", "parameters"});
   ExpectBadLog(Rows(200), {{"filter", {{"cutoff_hz", 400.0}}}}, {"cutoff_hz", "Nyquist"});
   ExpectBadLog(Rows(200), {{"estimate", {{"friction", "stribeck"}}}}, {"/estimate/friction"});
   ExpectBadLog(Rows(200), {{"estimate", {{"parameters", "links"}}}},

@@ -8,6 +8,7 @@
 #include <nlopt.hpp>
 
 #include "tsm/common/error.h"
+#include "tsm/common/nlopt_result.h"
 #include "tsm/common/random.h"
 
 namespace tsm {
@@ -304,24 +305,7 @@ void SearchConstraints(unsigned /*m*/, double* result, unsigned n, const double*
   search.EvaluateConstraints(search.Decode(Eigen::Map<const Eigen::VectorXd>(x, n)), result);
 }
 
-std::string TerminationName(nlopt::result r) {
-  switch (r) {
-    case nlopt::SUCCESS:
-      return "success";
-    case nlopt::STOPVAL_REACHED:
-      return "stopval reached";
-    case nlopt::FTOL_REACHED:
-      return "ftol reached";
-    case nlopt::XTOL_REACHED:
-      return "xtol reached";
-    case nlopt::MAXEVAL_REACHED:
-      return "evaluation budget reached";
-    case nlopt::MAXTIME_REACHED:
-      return "time budget reached";
-    default:
-      return "nlopt result " + std::to_string(static_cast<int>(r));
-  }
-}
+std::string TerminationName(nlopt::result r) { return NloptResultName(static_cast<int>(r)); }
 
 // One NLopt stage from `start` with at most `budget` evaluations; returns its outcome.
 std::string RunStage(ExcitationSearch& search, nlopt::algorithm algorithm,

@@ -371,6 +371,12 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
     psi = refined.psi;
     out.refined = refined.converged;
     out.refine_summary = refined.summary;
+    // The optimum may lie on the boundary of the rigid bodies (a second moment 0,
+    // the triangle inequality an equality); step inside by 10⁻⁶ of the
+    // pseudo-inertia's scale so that the written model is a rigid body after rounding.
+    for (int first : map.bodies) {
+      psi.segment<kBodyParameters>(first) = NearestConsistent(psi.segment<kBodyParameters>(first));
+    }
   }
   const Eigen::VectorXd phi = map.Phi(psi);
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
@@ -242,16 +243,22 @@ nlohmann::json DisturbanceFragment(const IdentificationSpec& spec, const Identif
   if (spec.options.friction != FrictionColumns::kNone)
     nominal["friction"] = FrictionJson(r.friction);
   const ModelResidual& source = BoundSource(study);
-  return {
-      {"nominal", nominal},
-      {"disturbance",
-       {{"level", "torque"},
-        {"bound", ToJson(kDisturbanceMargin * source.stats.max)},
-        {"model_error_bound", ToJson(Vec::Zero(r.chain.n))}}},
-      {"note", "bound = " + std::to_string(kDisturbanceMargin).substr(0, 3) +
-                   " x the largest torque residual of the identified model on the " + source.logs +
-                   " logs; model_error_bound = 0 because that residual already holds the "
-                   "identified model's error"}};
+  const std::string& statistic = spec.bound.statistic;
+  const Vec& value = statistic == "max"    ? source.stats.max
+                     : statistic == "p999" ? source.stats.p999
+                                           : source.stats.p99;
+  const char* what = statistic == "max"    ? "the largest torque residual"
+                     : statistic == "p999" ? "the 99.9th percentile of the torque residual"
+                                           : "the 99th percentile of the torque residual";
+  return {{"nominal", nominal},
+          {"disturbance",
+           {{"level", "torque"},
+            {"bound", ToJson(spec.bound.margin * value)},
+            {"model_error_bound", ToJson(Vec::Zero(r.chain.n))}}},
+          {"note", "bound = " + FormatValue(spec.bound.margin) + " x " + what +
+                       " of the identified model on the " + source.logs +
+                       " logs; model_error_bound = 0 because that residual already holds the "
+                       "identified model's error"}};
 }
 
 std::string FormatIdentificationSummary(const IdentificationStudy& study) {

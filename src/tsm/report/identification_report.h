@@ -15,12 +15,10 @@ nlohmann::json IdentificationJson(const IdentificationSpec& spec, const Identifi
 
 /// The problem-spec fragment: "nominal" (the identified model, file
 /// `urdf_name` in DIR) and "disturbance" (a torque-level bound from the
-/// validation residual, or the identification residual without validation logs).
+/// validation residual, or the identification residual without validation logs, by
+/// spec.bound: a statistic of |r| per joint times a margin).
 nlohmann::json DisturbanceFragment(const IdentificationSpec& spec, const IdentificationStudy& study,
                                    const std::string& urdf_name);
-
-/// The margin on the largest residual seen that the disturbance bound carries.
-inline constexpr double kDisturbanceMargin = 1.2;
 
 /// A summary for the terminal: rank, condition number, residuals per joint.
 std::string FormatIdentificationSummary(const IdentificationStudy& study);

@@ -1,8 +1,8 @@
 #include "tsm/spec/engine_spec.h"
 
 #include "tsm/common/error.h"
-#include "tsm/model/urdf_manipulator.h"
 #include "tsm/model/frictional_manipulator.h"
+#include "tsm/model/urdf_manipulator.h"
 #include "tsm/sim/mujoco_engine.h"
 #include "tsm/spec/json_node.h"
 #include "tsm/spec/spec_error.h"

@@ -62,14 +62,11 @@ ExcitationSpec ParseExcitationSpec(const nlohmann::json& json, const std::string
   echo["name"] = spec.name;
   if (const auto d = root.Find("description")) echo["description"] = d->String();
 
-  const JsonNode model = root.At("model");
-  if (model.At("model").String() != "urdf") {
-    model.At("model").Fail("an excitation needs a URDF model (\"model\": \"urdf\")");
-  }
-  spec.model = ParseManipulator(model, /*allow_torque_limit=*/false, echo["model"]);
-  spec.urdf = dynamic_cast<const UrdfManipulator*>(&RigidPart(*spec.model));
+  const UrdfModelSection urdf =
+      ParseUrdfModelSection(root.At("model"), "an excitation", echo["model"], spec.warnings);
+  spec.model = urdf.model;
+  spec.urdf = urdf.urdf;
   const int n = spec.model->dof();
-  AddModelWarnings(*spec.model, spec.warnings);
 
   ExcitationOptions& o = spec.options;
   if (const auto p = root.Find("period")) {

@@ -137,7 +137,8 @@ IdentificationSpec LoadIdentificationSpec(const std::string& path) {
 
 IdentificationSpec ParseIdentificationSpec(const nlohmann::json& json, const std::string& file) {
   const JsonNode root(json, file);
-  root.RequireKeys({"name", "description", "model", "logs", "estimate", "filter", "prior_weight"});
+  root.RequireKeys({"name", "description", "model", "logs", "estimate", "filter", "prior_weight",
+                    "disturbance_bound"});
   IdentificationSpec spec;
   spec.file = file;
   nlohmann::json& echo = spec.resolved;
@@ -145,14 +146,11 @@ IdentificationSpec ParseIdentificationSpec(const nlohmann::json& json, const std
   echo["name"] = spec.name;
   if (const auto d = root.Find("description")) echo["description"] = d->String();
 
-  const JsonNode model = root.At("model");
-  if (model.At("model").String() != "urdf") {
-    model.At("model").Fail("identification needs a URDF model (\"model\": \"urdf\")");
-  }
-  spec.model = ParseManipulator(model, /*allow_torque_limit=*/false, echo["model"]);
-  spec.urdf = dynamic_cast<const UrdfManipulator*>(&RigidPart(*spec.model));
+  const UrdfModelSection urdf =
+      ParseUrdfModelSection(root.At("model"), "identification", echo["model"], spec.warnings);
+  spec.model = urdf.model;
+  spec.urdf = urdf.urdf;
   const int n = spec.model->dof();
-  AddModelWarnings(*spec.model, spec.warnings);
   spec.options.tip_rotation = spec.urdf->urdf_chain().tip_rotation;  // a payload's frame
   spec.options.tip_translation = spec.urdf->urdf_chain().tip_translation;
   const auto* frictional = dynamic_cast<const FrictionalManipulator*>(spec.model.get());
@@ -177,6 +175,16 @@ IdentificationSpec ParseIdentificationSpec(const nlohmann::json& json, const std
     if (!(spec.options.prior_weight > 0.0)) w->Fail("expected a weight > 0");
   }
   echo["prior_weight"] = spec.options.prior_weight;
+  if (const auto b = root.Find("disturbance_bound")) {
+    b->RequireKeys({"statistic", "margin"});
+    if (const auto st = b->Find("statistic"))
+      spec.bound.statistic = st->Choice({"max", "p999", "p99"});
+    if (const auto m = b->Find("margin")) {
+      spec.bound.margin = m->Number();
+      if (!(spec.bound.margin >= 1.0)) m->Fail("expected a margin >= 1 (a factor on the residual)");
+    }
+  }
+  echo["disturbance_bound"] = {{"statistic", spec.bound.statistic}, {"margin", spec.bound.margin}};
   return spec;
 }
 

@@ -28,6 +28,12 @@ struct FilterSpec {
   int order = 4;
 };
 
+/// Which statistic of the validation residual the disturbance bound takes, and its margin.
+struct BoundRule {
+  std::string statistic = "max";  ///< "max", "p999" or "p99" of |τ_measured − τ_model|
+  double margin = 1.2;            ///< factor on it
+};
+
 struct IdentificationSpec {
   std::string file;  ///< the spec's own path
   std::string name;
@@ -37,6 +43,7 @@ struct IdentificationSpec {
   std::vector<LogSpec> identify, validate;
   IdentificationOptions options;
   FilterSpec filter;
+  BoundRule bound;
   nlohmann::json resolved;  ///< the spec with defaults filled in
   std::vector<std::string> warnings;
 };

@@ -200,4 +200,16 @@ std::shared_ptr<const Manipulator> ParseManipulator(const JsonNode& node, bool a
   return WithFriction(node, ParseRigid(node, allow_torque_limit, echo), echo);
 }
 
+UrdfModelSection ParseUrdfModelSection(const JsonNode& node, const std::string& purpose,
+                                       nlohmann::json& echo, std::vector<std::string>& warnings) {
+  if (node.At("model").String() != "urdf") {
+    node.At("model").Fail(purpose + " needs a URDF model (\"model\": \"urdf\")");
+  }
+  UrdfModelSection out;
+  out.model = ParseManipulator(node, /*allow_torque_limit=*/false, echo);
+  out.urdf = dynamic_cast<const UrdfManipulator*>(&RigidPart(*out.model));
+  AddModelWarnings(*out.model, warnings);
+  return out;
+}
+
 }  // namespace tsm

@@ -11,9 +11,20 @@
 
 namespace tsm {
 
+class UrdfManipulator;
+
 /// "plant" / "nominal": a manipulator model and its parameters.
 std::shared_ptr<const Manipulator> ParseManipulator(const JsonNode& node, bool allow_torque_limit,
                                                     nlohmann::json& echo);
+/// The "model" of a spec that needs a URDF arm (identification, excitation):
+/// the model as parsed (with its friction) and its rigid URDF part. `purpose`
+/// names the spec kind in the error ("identification needs a URDF model").
+struct UrdfModelSection {
+  std::shared_ptr<const Manipulator> model;
+  const UrdfManipulator* urdf = nullptr;
+};
+UrdfModelSection ParseUrdfModelSection(const JsonNode& node, const std::string& purpose,
+                                       nlohmann::json& echo, std::vector<std::string>& warnings);
 /// Appends what the model accepted but warns of (a URDF model's joints
 /// without limits, links no rigid body has), unless already there.
 void AddModelWarnings(const Manipulator& model, std::vector<std::string>& warnings);

@@ -9,9 +9,13 @@
 namespace tsm {
 namespace {
 
-// Samples dropped at each end of a log: a central difference is one-sided
-// there, and q̈ is a difference of a difference.
-constexpr long kEndSamples = 2;
+// Samples dropped at each end of a log: at least two (a central difference
+// is one-sided there, and q̈ is a difference of a difference), and one period
+// of the filter's cutoff, over which its edge transient (from whatever the
+// log starts or stops with, e.g. a controller's first torque) dies out.
+long EndSamples(double sample_rate_hz, const FilterSpec& filter) {
+  return std::max<long>(2, std::lround(sample_rate_hz / filter.cutoff_hz));
+}
 
 double MedianInterval(const Eigen::VectorXd& t) {
   std::vector<double> dt(t.size() - 1);
@@ -86,13 +90,16 @@ TorqueTrace Trace(const PreparedLog& log, const RigidBodyChain& urdf, const Fric
 
 PreparedLog PrepareLog(const LogSpec& log, int joints, const FilterSpec& filter) {
   const JointLog raw = ReadJointLog(log.file, log.format, joints);
-  if (raw.t.size() < 2 * kEndSamples + 3) {
-    throw InvalidArgument(log.file, std::to_string(raw.t.size()) + " rows; a log needs at least " +
-                                        std::to_string(2 * kEndSamples + 3));
-  }
   PreparedLog out;
   out.file = log.file;
   out.sample_rate_hz = 1.0 / MedianInterval(raw.t);
+  const long end = EndSamples(out.sample_rate_hz, filter);
+  if (raw.t.size() < 2 * end + 3) {
+    throw InvalidArgument(
+        log.file, std::to_string(raw.t.size()) + " rows; with the filter's edges dropped (" +
+                      std::to_string(end) + " rows at each end) a log needs at least " +
+                      std::to_string(2 * end + 3));
+  }
   const Eigen::MatrixXd q = FilterColumns(raw.q, out.sample_rate_hz, filter);
   const Eigen::MatrixXd tau = FilterColumns(raw.tau, out.sample_rate_hz, filter);
   const Eigen::MatrixXd qdot = raw.qdot.size() ? FilterColumns(raw.qdot, out.sample_rate_hz, filter)
@@ -100,10 +107,10 @@ PreparedLog PrepareLog(const LogSpec& log, int joints, const FilterSpec& filter)
   const Eigen::MatrixXd qddot = raw.qddot.size()
                                     ? FilterColumns(raw.qddot, out.sample_rate_hz, filter)
                                     : Differentiate(raw.t, qdot);
-  const long keep = raw.t.size() - 2 * kEndSamples;
-  out.t = raw.t.segment(kEndSamples, keep);
-  out.samples = {q.middleRows(kEndSamples, keep), qdot.middleRows(kEndSamples, keep),
-                 qddot.middleRows(kEndSamples, keep), tau.middleRows(kEndSamples, keep)};
+  const long keep = raw.t.size() - 2 * end;
+  out.t = raw.t.segment(end, keep);
+  out.samples = MotionSamples{q.middleRows(end, keep), qdot.middleRows(end, keep),
+                              qddot.middleRows(end, keep), tau.middleRows(end, keep)};
   return out;
 }
 

@@ -48,8 +48,8 @@ struct IdentificationStudy {
 };
 
 /// Reads and prepares one log: the spec's filter on q, τ (and q̇, q̈ when
-/// logged); central differences for what is missing; the two samples at each
-/// end, where a difference is one-sided, dropped.
+/// logged); central differences for what is missing; at each end max(2,
+/// f_s / f_c) samples dropped (one-sided differences, the filter's edge transient).
 PreparedLog PrepareLog(const LogSpec& log, int joints, const FilterSpec& filter);
 
 /// The whole flow. `progress` (optional) is told the step being done.

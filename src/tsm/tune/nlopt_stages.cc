@@ -5,6 +5,8 @@
 #include <cmath>
 #include <nlopt.hpp>
 
+#include "tsm/common/nlopt_result.h"
+
 namespace tsm {
 namespace {
 
@@ -56,24 +58,7 @@ void EpigraphConstraints(unsigned m, double* result, unsigned n, const double* x
   }
 }
 
-std::string ResultName(nlopt::result r) {
-  switch (r) {
-    case nlopt::SUCCESS:
-      return "success";
-    case nlopt::STOPVAL_REACHED:
-      return "stopval reached";
-    case nlopt::FTOL_REACHED:
-      return "ftol reached";
-    case nlopt::XTOL_REACHED:
-      return "xtol reached";
-    case nlopt::MAXEVAL_REACHED:
-      return "evaluation budget reached";
-    case nlopt::MAXTIME_REACHED:
-      return "time budget reached";
-    default:
-      return "nlopt result " + std::to_string(static_cast<int>(r));
-  }
-}
+std::string ResultName(nlopt::result r) { return NloptResultName(static_cast<int>(r)); }
 
 // Epigraph form for a local method when the objective is a maximum of parts
 // and `x` is feasible: COBYLA then models each part linearly instead of
