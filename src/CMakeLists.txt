@@ -195,7 +195,7 @@ endif()
 # The readers (spec, gains file, checkpoint) and the layers sharing their
 # precompiled header, whose flags must match.
 tsm_fuzz_coverage(tsm_spec tsm_io tsm_study tsm_report)
-tsm_sanitized_at_O2(tsm_core tsm_urdf tsm_mujoco tsm_tune tsm_robust)
+tsm_sanitized_at_O2(tsm_core tsm_urdf tsm_mujoco tsm_tune tsm_robust tsm_identify)
 
 # Everything the executables use.
 add_library(tsm_app INTERFACE)

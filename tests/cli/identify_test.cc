@@ -207,6 +207,33 @@ std::string Rows(int m) {
   return s;
 }
 
+TEST(IdentifyCommandTest, ALogThatMovesOneJointNamesWhatItCannotIdentify) {
+  // Only joint 1 moves: most parameters are not excited. Not an error: the
+  // command names them, keeps them at the prior, and writes no NaN.
+  TempDir dir;
+  std::string csv = Header();
+  for (int k = 0; k < 2000; ++k) {
+    const double t = 0.002 * k;
+    csv += std::to_string(t) + "," + std::to_string(0.5 * std::sin(t));
+    for (int j = 1; j < 6; ++j) csv += ",0";
+    csv += "," + std::to_string(0.35 * -0.5 * std::sin(t) + 0.3 * std::cos(t));
+    for (int j = 1; j < 6; ++j) csv += "," + std::to_string(j);
+    csv += "\n";
+  }
+  WriteFile(dir.path() / "log.csv", csv);
+  nlohmann::json spec = IdSpec(dir.path() / "log.csv", dir.path() / "log.csv");
+  spec["logs"]["validate"] = nlohmann::json::array();
+  const fs::path out = dir.path() / "out";
+  const RunResult r = RunTsmTune({"identify", WriteSpec(dir, spec), "-o", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(Contains(r.out, "not identifiable from these logs")) << r;
+  EXPECT_TRUE(Contains(r.out, "body 3 m")) << r;
+  for (const char* f : {"identification.json", "disturbance.json", "identified.urdf"}) {
+    const std::string text = ReadFile(out / f);
+    EXPECT_FALSE(Contains(text, "nan") || Contains(text, "NaN") || Contains(text, "inf")) << f;
+  }
+}
+
 TEST(IdentifyCommandTest, BadLogsAreNamedWithTheirRowAndColumn) {
   ExpectBadLog("t,q1,q2,q3,q4,q5,tau1,tau2,tau3,tau4,tau5,tau6\n0,0,0,0,0,0,0,0,0,0,0,0\n", {},
                {"log.csv", "q6"});
@@ -219,6 +246,13 @@ TEST(IdentifyCommandTest, BadLogsAreNamedWithTheirRowAndColumn) {
   ExpectBadLog(Rows(60), {}, {"samples", "cannot determine", "parameters"});
   ExpectBadLog(Rows(200), {{"filter", {{"cutoff_hz", 400.0}}}}, {"cutoff_hz", "Nyquist"});
   ExpectBadLog(Rows(200), {{"estimate", {{"friction", "stribeck"}}}}, {"/estimate/friction"});
+  ExpectBadLog(Rows(200),
+               {{"logs",
+                 {{"identify",
+                   {{{"file", "log.csv"},
+                     {"columns",
+                      {{"t", "t"}, {"q", {"q1", "q2", "q3", "q4", "q5"}}, {"tau", {"tau1"}}}}}}}}}},
+               {"/logs/identify/0/columns/q", "expected 6 columns"});
   ExpectBadLog(Rows(200), {{"estimate", {{"parameters", "links"}}}},
                {"/estimate/parameters", "link_scale"});
   ExpectBadLog(Rows(200), {{"logs", {{"identify", {{{"file", "missing.csv"}}}}}}}, {"columns"});

@@ -1,17 +1,21 @@
 // Identification with a known truth, the logs made by this tool's own
-// simulator: the Panda of robots/panda.urdf with its links scaled (masses and
-// inertias ±10–20 %, `link_scale`) and joint friction, tracking multi-sine
-// references at 1 kHz under the TSM law on the unperturbed model; the run's
-// CSV (q and the applied τ only, with measurement noise added) is identified
-// from the unperturbed URDF and validated on a second run with other
-// frequencies.
+// simulator: the PUMA 560 and the Panda of robots/ with their links scaled
+// (masses and inertias ±10–20 %, `link_scale`) and joint friction, tracking
+// an excitation designed by the excitation search (a Fourier series within
+// the joint, velocity and acceleration limits) at 1 kHz under the TSM law on
+// the unperturbed model; the run's CSV (q and the applied τ only, with
+// measurement noise added) is identified from the unperturbed URDF and
+// validated on a second run along a multi-sine.
 #include <gtest/gtest.h>
 
 #include <fstream>
 
 #include "support/temp_dir.h"
 #include "tsm/common/random.h"
+#include "tsm/identify/excitation.h"
 #include "tsm/io/trajectory_csv.h"
+#include "tsm/report/excitation_report.h"
+#include "tsm/spec/excitation_spec.h"
 #include "tsm/spec/identification_spec.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/study/identification_study.h"
@@ -22,49 +26,99 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kJoints = 7;
-const std::vector<double> kLinkScale = {1.15, 0.85, 1.1, 0.9, 1.2, 0.8, 1.1};
-const std::vector<double> kViscous = {0.6, 0.5, 0.4, 0.5, 0.2, 0.2, 0.1};
-const std::vector<double> kCoulomb = {0.8, 0.6, 0.6, 0.7, 0.3, 0.3, 0.2};
-const std::vector<double> kSmoothing(kJoints, 0.02);  // [rad/s]
+// Measurement noise of the logs: encoder-like on q, sensor-like on τ (one σ).
+constexpr double kNoiseQ = 2e-5;    // [rad]
+constexpr double kNoiseTau = 0.05;  // [N·m]
 
-// A multi-sine reference about the Panda's ready pose, q(0) and q̇(0) on it.
-nlohmann::json PandaRun(double base_omega) {
-  nlohmann::json spec = ReadJsonFile("problems/panda_track.json");
-  spec["plant"]["link_scale"] = kLinkScale;
-  spec["plant"]["friction"] = {
-      {"viscous", kViscous}, {"coulomb", kCoulomb}, {"coulomb_velocity", kSmoothing}};
-  spec.erase("disturbance");
-  spec.erase("robustness");
-  const std::vector<double> offset = {0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785};
+struct Arm {
+  std::string problem, urdf, base_link, tip_link;
+  std::vector<double> link_scale, viscous, coulomb, velocity_limit, acceleration_limit, offset;
+};
+
+Arm Panda() {
+  return {"problems/panda_track.json",
+          "robots/panda.urdf",
+          "panda_link0",
+          "panda_hand",
+          {1.15, 0.85, 1.1, 0.9, 1.2, 0.8, 1.1},
+          {0.6, 0.5, 0.4, 0.5, 0.2, 0.2, 0.1},
+          {0.8, 0.6, 0.6, 0.7, 0.3, 0.3, 0.2},
+          {2.175, 2.175, 2.175, 2.175, 2.61, 2.61, 2.61},
+          {7.5, 3.75, 5.0, 6.25, 7.5, 10.0, 10.0},
+          {0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785}};
+}
+
+Arm Puma() {
+  return {"problems/puma560_track.json",
+          "robots/puma560.urdf",
+          "base_link",
+          "tool",
+          {1.1, 0.9, 1.15, 0.85, 1.2, 0.8},
+          {1.5, 2.0, 1.0, 0.3, 0.2, 0.2},
+          {2.0, 3.0, 1.5, 0.4, 0.3, 0.3},
+          {2.0, 2.0, 2.0, 3.0, 3.0, 3.0},
+          {5.0, 5.0, 5.0, 10.0, 10.0, 10.0},
+          {0.0, 0.5, -1.0, 0.0, 0.3, 0.0}};  // inside the URDF's limits with the multi-sine
+}
+
+nlohmann::json Model(const Arm& arm) {
+  return {{"model", "urdf"},
+          {"file", fs::absolute(arm.urdf).string()},
+          {"base_link", arm.base_link},
+          {"tip_link", arm.tip_link}};
+}
+
+// The designed excitation as a problem-spec reference, and its state at t = 0.
+std::pair<nlohmann::json, nlohmann::json> Excitation(const Arm& arm) {
+  const nlohmann::json exc = {{"name", "excite"},
+                              {"model", Model(arm)},
+                              {"harmonics", 4},
+                              {"velocity_limit", arm.velocity_limit},
+                              {"acceleration_limit", arm.acceleration_limit},
+                              {"evaluations", 400}};
+  const ExcitationSpec spec = ParseExcitationSpec(exc, "excite.json");
+  const ExcitationResult r =
+      DesignExcitation(spec.urdf->rigid_body_chain(), spec.limits, spec.options);
+  return {ExcitationReference(r.trajectory), ExcitationJson(spec, r).at("initial_state")};
+}
+
+// A multi-sine about `offset`, q(0) and q̇(0) on it.
+std::pair<nlohmann::json, nlohmann::json> MultiSine(const Arm& arm) {
+  const size_t n = arm.offset.size();
   nlohmann::json terms = nlohmann::json::array();
-  std::vector<double> qdot0(kJoints, 0.0);
+  std::vector<double> qdot0(n, 0.0);
   for (int l = 1; l <= 3; ++l) {
-    std::vector<double> amplitude(kJoints), omega(kJoints);
-    for (int j = 0; j < kJoints; ++j) {
+    std::vector<double> amplitude(n), omega(n);
+    for (size_t j = 0; j < n; ++j) {
       amplitude[j] = 0.25 / l;
-      omega[j] = base_omega * l * (1.0 + 0.13 * j);
+      omega[j] = 0.6 * l * (1.0 + 0.13 * j);
       qdot0[j] += amplitude[j] * omega[j];  // phase 0: q̇(0) = Σ a ω
     }
     terms.push_back({{"amplitude", amplitude}, {"omega", omega}, {"phase", 0.0}});
   }
-  spec["reference"] = {{"type", "sinusoids"}, {"offset", offset}, {"terms", terms}};
-  spec["initial_state"] = {{"q", offset}, {"qdot", qdot0}};
-  spec["simulation"]["horizon"] = 20.0;
-  return spec;
+  return {{{"type", "sinusoids"}, {"offset", arm.offset}, {"terms", terms}},
+          {{"q", arm.offset}, {"qdot", qdot0}}};
 }
 
-// Measurement noise of the log: encoder-like on q, sensor-like on τ (one σ).
-constexpr double kNoiseQ = 2e-5;    // [rad]
-constexpr double kNoiseTau = 0.05;  // [N·m]
-
-void WriteRunCsv(const nlohmann::json& run, const fs::path& csv, std::uint64_t seed) {
-  const ProblemSpec spec = ParseProblemSpec(run, "problems/panda_track.json");
+// Simulates the perturbed arm along `motion` and writes its noisy log.
+void WriteLog(const Arm& arm, const std::pair<nlohmann::json, nlohmann::json>& motion,
+              const fs::path& csv, std::uint64_t seed) {
+  nlohmann::json run = ReadJsonFile(arm.problem);
+  run["plant"]["link_scale"] = arm.link_scale;
+  run["plant"]["friction"] = {
+      {"viscous", arm.viscous}, {"coulomb", arm.coulomb}, {"coulomb_velocity", 0.02}};
+  run.erase("disturbance");
+  run.erase("robustness");
+  run["controller"]["rho"] = 0.6;  // ρ = 0.3 chatters at 1 kHz, which no identification fits
+  run["reference"] = motion.first;
+  run["initial_state"] = motion.second;
+  run["simulation"]["horizon"] = 20.0;
+  const ProblemSpec spec = ParseProblemSpec(run, arm.problem);
   SpecSimulation sim = SimulateSpec(spec, "", /*record=*/true);
   ASSERT_TRUE(sim.result.ok()) << sim.result.message;
   Rng rng(seed);
   for (StepRecord& r : sim.trajectory) {
-    for (int j = 0; j < kJoints; ++j) {
+    for (int j = 0; j < spec.dof; ++j) {
       r.q(j) += kNoiseQ * rng.Normal();
       r.tau(j) += kNoiseTau * rng.Normal();
     }
@@ -72,29 +126,27 @@ void WriteRunCsv(const nlohmann::json& run, const fs::path& csv, std::uint64_t s
   std::ofstream(csv) << TrajectoryCsv(sim.trajectory);
 }
 
-nlohmann::json LogEntry(const fs::path& csv) {
+nlohmann::json LogEntry(const fs::path& csv, size_t n) {
   nlohmann::json q = nlohmann::json::array(), tau = nlohmann::json::array();
-  for (int j = 1; j <= kJoints; ++j) {
+  for (size_t j = 1; j <= n; ++j) {
     q.push_back("q_" + std::to_string(j));
     tau.push_back("tau_" + std::to_string(j));
   }
   return {{"file", csv.string()}, {"columns", {{"t", "t"}, {"q", q}, {"tau", tau}}}};
 }
 
-TEST(IdentificationFromSimulation, RecoversTheScaledPandaAndItsFriction) {
+void CheckRecovers(const Arm& arm) {
   test::TempDir dir;
   const fs::path identify = dir.path() / "identify.csv", validate = dir.path() / "validate.csv";
-  WriteRunCsv(PandaRun(0.9), identify, 1);
-  WriteRunCsv(PandaRun(0.6), validate, 2);
+  WriteLog(arm, Excitation(arm), identify, 1);
+  WriteLog(arm, MultiSine(arm), validate, 2);
+  const size_t n = arm.offset.size();
   const nlohmann::json id = {
-      {"name", "panda_from_simulation"},
-      {"model",
-       {{"model", "urdf"},
-        {"file", fs::absolute("robots/panda.urdf").string()},
-        {"base_link", "panda_link0"},
-        {"tip_link", "panda_hand"}}},
-      {"logs", {{"identify", {LogEntry(identify)}}, {"validate", {LogEntry(validate)}}}},
-      {"estimate", {{"friction", "viscous_coulomb"}, {"coulomb_velocity", kSmoothing}}}};
+      {"name", "from_simulation"},
+      {"model", Model(arm)},
+      {"logs", {{"identify", {LogEntry(identify, n)}}, {"validate", {LogEntry(validate, n)}}}},
+      {"estimate",
+       {{"rotor_inertia", true}, {"friction", "viscous_coulomb"}, {"coulomb_velocity", 0.02}}}};
   const IdentificationSpec spec = ParseIdentificationSpec(id, (dir.path() / "id.json").string());
   const IdentificationStudy study = RunIdentification(spec);
   const ResidualStatistics* urdf = nullptr;
@@ -105,14 +157,26 @@ TEST(IdentificationFromSimulation, RecoversTheScaledPandaAndItsFriction) {
     if (r.model == "identified") identified = &r.stats;
   }
   ASSERT_TRUE(urdf && identified);
-  for (int j = 0; j < kJoints; ++j) {
+  std::printf("%s: condition number %.1f\n", arm.urdf.c_str(), study.result.condition_number);
+  for (size_t j = 0; j < n; ++j) {
     SCOPED_TRACE("joint " + std::to_string(j + 1));
-    std::printf("joint %d: validation RMS residual %.4f N·m (URDF as given %.4f)\n", j + 1,
+    std::printf("joint %zu: validation RMS residual %.4f N·m (URDF as given %.4f)\n", j + 1,
                 identified->rms(j), urdf->rms(j));
-    EXPECT_LT(identified->rms(j), 0.2 * urdf->rms(j));
-    EXPECT_NEAR(study.result.friction.viscous(j), kViscous[j], 0.25 * kViscous[j] + 0.05);
-    EXPECT_NEAR(study.result.friction.coulomb(j), kCoulomb[j], 0.25 * kCoulomb[j] + 0.05);
+    // Near the noise level and far below the URDF's. The Panda's joints and the PUMA's
+    // joints 3-6 come out under σ_τ (the filter takes most of the noise out of τ); the
+    // PUMA's heavy joints 1 and 2 keep 2-3 σ_τ (0.10, 0.14 N·m against 2.0, 3.1 for the
+    // URDF), a part of the simulated log the model does not explain yet.
+    EXPECT_LT(identified->rms(j), 3.0 * kNoiseTau);
+    EXPECT_LT(identified->rms(j), 0.1 * urdf->rms(j));
+    EXPECT_NEAR(study.result.friction.viscous(j), arm.viscous[j], 0.15 * arm.viscous[j] + 0.05);
+    EXPECT_NEAR(study.result.friction.coulomb(j), arm.coulomb[j], 0.15 * arm.coulomb[j] + 0.05);
   }
+}
+
+TEST(IdentificationFromSimulation, RecoversTheScaledPandaAndItsFriction) { CheckRecovers(Panda()); }
+
+TEST(IdentificationFromSimulation, RecoversTheScaledPuma560AndItsFriction) {
+  CheckRecovers(Puma());
 }
 
 }  // namespace

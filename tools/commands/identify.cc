@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "exit_codes.h"
+#include "progress.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/identification_report.h"
 #include "tsm/spec/identification_spec.h"
@@ -22,8 +23,14 @@ int Run(const IdentifyOptions& o) {
   const IdentificationSpec spec = LoadIdentificationSpec(o.spec);
   for (const std::string& w : spec.warnings) std::cerr << "tsm-tune: warning: " << w << "\n";
   MakeOutputFolder(o.output);  // fail before the work
+  const InterruptGuard interrupt;
   const IdentificationStudy study = RunIdentification(
-      spec, [](const std::string& step) { std::cerr << "identify: " << step << "\n"; });
+      spec, [](const std::string& step) { std::cerr << "identify: " << step << "\n"; },
+      &interrupt.flag());
+  if (study.interrupted || interrupt.flag().load()) {
+    std::cerr << "tsm-tune: interrupted; nothing written\n";
+    return kExitInterrupted;
+  }
   WriteIdentificationReport(o.output, spec, study);
   if (o.json) {
     std::cout << JsonText(IdentificationJson(spec, study), 2) << "\n";

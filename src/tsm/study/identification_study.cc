@@ -115,24 +115,31 @@ PreparedLog PrepareLog(const LogSpec& log, int joints, const FilterSpec& filter)
 }
 
 IdentificationStudy RunIdentification(const IdentificationSpec& spec,
-                                      const std::function<void(const std::string&)>& progress) {
-  const auto say = [&](const std::string& what) {
+                                      const std::function<void(const std::string&)>& progress,
+                                      const std::atomic<bool>* stop) {
+  IdentificationStudy out;
+  // Tells the step, or false (and `interrupted`) when the flag asks to stop.
+  const auto step = [&](const std::string& what) {
+    if (stop && stop->load()) {
+      out.interrupted = true;
+      return false;
+    }
     if (progress) progress(what);
+    return true;
   };
   const int n = spec.model->dof();
-  IdentificationStudy out;
   for (const LogSpec& log : spec.identify) {
-    say("reading " + log.file);
+    if (!step("reading " + log.file)) return out;
     out.identify.push_back(PrepareLog(log, n, spec.filter));
   }
   for (const LogSpec& log : spec.validate) {
-    say("reading " + log.file);
+    if (!step("reading " + log.file)) return out;
     out.validate.push_back(PrepareLog(log, n, spec.filter));
   }
   const MotionSamples identify = Concatenate(out.identify, n);
-  say("identifying from " + std::to_string(identify.size()) + " samples");
+  if (!step("identifying from " + std::to_string(identify.size()) + " samples")) return out;
   out.result = Identify(spec.urdf->rigid_body_chain(), spec.friction, identify, spec.options);
-  say("measuring the residuals");
+  if (!step("measuring the residuals")) return out;
   const auto add = [&](const std::string& logs, const MotionSamples& s) {
     out.residuals.push_back(
         {"urdf", logs, TorqueResidual(spec.urdf->rigid_body_chain(), spec.friction, s)});

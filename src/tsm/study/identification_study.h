@@ -4,6 +4,7 @@
 // URDF as given and of the identified model on the identification and the
 // validation logs. Typed results; the files are written by
 // tsm/report/identification_report.h.
+#include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
@@ -44,7 +45,8 @@ struct IdentificationStudy {
   /// Residuals of the URDF and of the identified model on the validation logs
   /// (the identification logs without), per sample: samples x joints [N·m].
   Eigen::MatrixXd urdf_residual, identified_residual;
-  TorqueTrace trace;  ///< the first validation log (else identification log)
+  TorqueTrace trace;         ///< the first validation log (else identification log)
+  bool interrupted = false;  ///< stopped by the flag: the rest is incomplete
 };
 
 /// Reads and prepares one log: the spec's filter on q, τ (and q̇, q̈ when
@@ -52,8 +54,10 @@ struct IdentificationStudy {
 /// f_s / f_c) samples dropped (one-sided differences, the filter's edge transient).
 PreparedLog PrepareLog(const LogSpec& log, int joints, const FilterSpec& filter);
 
-/// The whole flow. `progress` (optional) is told the step being done.
+/// The whole flow. `progress` (optional) is told the step being done; `stop`
+/// (optional) set ends it before the next step, with `interrupted` set.
 IdentificationStudy RunIdentification(const IdentificationSpec& spec,
-                                      const std::function<void(const std::string&)>& progress = {});
+                                      const std::function<void(const std::string&)>& progress = {},
+                                      const std::atomic<bool>* stop = nullptr);
 
 }  // namespace tsm
