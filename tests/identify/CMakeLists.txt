@@ -3,5 +3,3 @@ tsm_add_test(identify_zero_phase_filter_test zero_phase_filter_test.cc tsm::iden
 tsm_add_test(identify_regressor_test regressor_test.cc tsm::identify tsm::urdf)
 tsm_add_test(identify_identification_test identification_test.cc tsm::identify tsm::urdf)
 tsm_add_test(identify_excitation_test excitation_test.cc tsm::identify tsm::urdf)
-# Their loops (an implicit integrator, identifications) would take minutes at -O1 under the sanitizers.
-tsm_sanitized_at_O2(identify_identification_test identify_excitation_test)

@@ -8,5 +8,3 @@ tsm_add_test(study_rate_sweep_test rate_sweep_test.cc tsm::study)
 tsm_add_test(study_spec_analysis_test spec_analysis_test.cc tsm::study)
 tsm_add_test(study_stiff_law_convergence_test stiff_law_convergence_test.cc tsm::study)
 tsm_add_test(study_identification_from_simulation_test identification_from_simulation_test.cc tsm::report)
-# Their loops (an implicit integrator, identifications) would take minutes at -O1 under the sanitizers.
-tsm_sanitized_at_O2(study_stiff_law_convergence_test study_identification_from_simulation_test)

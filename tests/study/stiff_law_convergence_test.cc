@@ -11,7 +11,7 @@
 // here (the planar arm's M, C, G in the Christoffel form, e.g. Spong,
 // Hutchinson & Vidyasagar, Robot Modeling and Control, 2006, §7.4; the law of
 // eqs. (13), (24), (45)), Newton's method on each step, torque evaluated at
-// the accepted points. Implicit Euler is L-stable, so it follows the quasi-
+// the accepted points, h = 2e-5. Implicit Euler is L-stable, so it follows the quasi-
 // static equilibrium of the sliding variable instead of chattering around
 // it; its RMS torques at h = 2e-5, 1e-5 and 1e-6 agree to 0.2 %
 // (README, "Checked against an implicit reference"), a fifth of the tolerance held here. Explicit
@@ -213,15 +213,15 @@ TEST(StiffLawConvergence, ContinuousRunMatchesImplicitReferenceWithinOnePercent)
   const SpecSimulation run = SimulateSpec(spec, "", false);
   ASSERT_TRUE(run.result.ok()) << run.result.message;
 
-  const TorqueFigures ref = ImplicitReference(1e-5);
+  const TorqueFigures ref = ImplicitReference(2e-5);
   for (int i = 0; i < kJoints; ++i) {
     SCOPED_TRACE("joint " + std::to_string(i + 1));
     EXPECT_NEAR(run.joints[i].rms_torque, ref.rms[i], 0.01 * ref.rms[i]);
     EXPECT_NEAR(run.joints[i].peak_torque, ref.peak[i], 0.01 * ref.peak[i]);
   }
-  std::printf("rms torque: run %.3f / %.3f, implicit Euler h=1e-5 %.3f / %.3f N·m\n",
+  std::printf("rms torque: run %.3f / %.3f, implicit Euler h=2e-5 %.3f / %.3f N·m\n",
               run.joints[0].rms_torque, run.joints[1].rms_torque, ref.rms[0], ref.rms[1]);
-  std::printf("peak torque: run %.3f / %.3f, implicit Euler h=1e-5 %.3f / %.3f N·m\n",
+  std::printf("peak torque: run %.3f / %.3f, implicit Euler h=2e-5 %.3f / %.3f N·m\n",
               run.joints[0].peak_torque, run.joints[1].peak_torque, ref.peak[0], ref.peak[1]);
 }
 
