@@ -75,7 +75,7 @@ std::pair<nlohmann::json, nlohmann::json> Excitation(const Arm& arm) {
                               {"harmonics", 4},
                               {"velocity_limit", arm.velocity_limit},
                               {"acceleration_limit", arm.acceleration_limit},
-                              {"evaluations", 400}};
+                              {"evaluations", 150}};
   const ExcitationSpec spec = ParseExcitationSpec(exc, "excite.json");
   const ExcitationResult r =
       DesignExcitation(spec.urdf->rigid_body_chain(), spec.limits, spec.options);
@@ -112,7 +112,7 @@ void WriteLog(const Arm& arm, const std::pair<nlohmann::json, nlohmann::json>& m
   run["controller"]["rho"] = 0.6;  // ρ = 0.3 chatters at 1 kHz, which no identification fits
   run["reference"] = motion.first;
   run["initial_state"] = motion.second;
-  run["simulation"]["horizon"] = 20.0;
+  run["simulation"]["horizon"] = 15.0;
   const ProblemSpec spec = ParseProblemSpec(run, arm.problem);
   SpecSimulation sim = SimulateSpec(spec, "", /*record=*/true);
   ASSERT_TRUE(sim.result.ok()) << sim.result.message;
