@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "support/fourier_motion.h"
 #include "support/random_chain.h"
 #include "tsm/common/random.h"
 #include "tsm/identify/identification.h"
@@ -22,31 +23,14 @@ constexpr long kSamples = 20'000;
 tsm::MotionSamples PandaSamples() {
   tsm::Rng rng(5);
   const tsm::RigidBodyChain chain = tsm::test::PandaChain();
-  const int n = chain.n, harmonics = 5;
-  std::vector<double> a(n * harmonics), b(n * harmonics);
-  for (double& v : a) v = rng.Uniform(-0.4, 0.4);
-  for (double& v : b) v = rng.Uniform(-0.4, 0.4);
-  tsm::MotionSamples s{Eigen::MatrixXd(kSamples, n), Eigen::MatrixXd(kSamples, n),
-                       Eigen::MatrixXd(kSamples, n), Eigen::MatrixXd(kSamples, n)};
+  tsm::MotionSamples s = tsm::test::FourierMotion(rng, chain.n, kSamples * 1e-3, 1000.0, 5, 0.4);
   tsm::RigidBodyWorkspace<double> ws;
   tsm::Vec tau;
   for (long k = 0; k < kSamples; ++k) {
-    const double t = k * 1e-3, omega = 2.0 * M_PI * 0.1;
-    tsm::Vec q = tsm::Vec::Zero(n), qd = tsm::Vec::Zero(n), qdd = tsm::Vec::Zero(n);
-    for (int j = 0; j < n; ++j) {
-      for (int l = 0; l < harmonics; ++l) {
-        const double w = (l + 1) * omega, sn = std::sin(w * t), cs = std::cos(w * t);
-        const double aa = a[j * harmonics + l] / (l + 1), bb = b[j * harmonics + l] / (l + 1);
-        q(j) += aa * sn + bb * cs;
-        qd(j) += w * (aa * cs - bb * sn);
-        qdd(j) -= w * w * (aa * sn + bb * cs);
-      }
-    }
-    tsm::Rnea(chain, q, qd, qdd, ws, tau);
-    for (int j = 0; j < n; ++j) {
-      s.q(k, j) = q(j);
-      s.qdot(k, j) = qd(j);
-      s.qddot(k, j) = qdd(j);
+    const tsm::Vec qd = s.qdot.row(k).transpose();
+    tsm::Rnea(chain, tsm::Vec(s.q.row(k).transpose()), qd, tsm::Vec(s.qddot.row(k).transpose()), ws,
+              tau);
+    for (int j = 0; j < chain.n; ++j) {
       s.tau(k, j) = tau(j) + 1.0 * qd(j) + 0.5 * std::copysign(1.0, qd(j)) + 0.05 * rng.Normal();
     }
   }

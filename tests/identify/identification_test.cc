@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "support/fourier_motion.h"
 #include "support/random_chain.h"
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
@@ -24,37 +25,7 @@
 namespace tsm {
 namespace {
 
-// q_j(t) = Σ_l a_jl sin(l ω t) + b_jl cos(l ω t) (Swevers et al. 1997's finite
-// Fourier series), random coefficients; analytic q̇, q̈.
-MotionSamples FourierMotion(Rng& rng, int n, double duration, double rate, int harmonics) {
-  const double omega = 2.0 * M_PI * 0.1;
-  Eigen::MatrixXd a(n, harmonics), b(n, harmonics);
-  for (int j = 0; j < n; ++j) {
-    for (int l = 0; l < harmonics; ++l) {
-      a(j, l) = rng.Uniform(-0.5, 0.5) / (l + 1);
-      b(j, l) = rng.Uniform(-0.5, 0.5) / (l + 1);
-    }
-  }
-  const long m = std::lround(duration * rate);
-  MotionSamples s{Eigen::MatrixXd(m, n), Eigen::MatrixXd(m, n), Eigen::MatrixXd(m, n),
-                  Eigen::MatrixXd::Zero(m, n)};
-  for (long k = 0; k < m; ++k) {
-    const double t = k / rate;
-    for (int j = 0; j < n; ++j) {
-      double q = 0.0, qd = 0.0, qdd = 0.0;
-      for (int l = 0; l < harmonics; ++l) {
-        const double w = (l + 1) * omega, sn = std::sin(w * t), cs = std::cos(w * t);
-        q += a(j, l) * sn + b(j, l) * cs;
-        qd += w * (a(j, l) * cs - b(j, l) * sn);
-        qdd -= w * w * (a(j, l) * sn + b(j, l) * cs);
-      }
-      s.q(k, j) = q;
-      s.qdot(k, j) = qd;
-      s.qddot(k, j) = qdd;
-    }
-  }
-  return s;
-}
+using test::FourierMotion;
 
 // The truth: every body perturbed, still a rigid body.
 RigidBodyChain Perturbed(Rng& rng, RigidBodyChain c) {

@@ -95,32 +95,6 @@ double JointSquaredResidual(const ScaledSystem& s, int j, const Eigen::VectorXd&
   return (s.a[j] * x - s.z[j]).squaredNorm() + s.rss[j];
 }
 
-// The nearest rigid body's π with a margin: the pseudo-inertia's eigenvalues
-// raised to at least 10⁻⁶ of the largest (a URDF may carry a massless body,
-// a linear estimate an inconsistent one), so that its Cholesky factor exists.
-BodyParameters NearestConsistent(const BodyParameters& pi) {
-  Eigen::Matrix4d j = Eigen::Matrix4d::Zero();
-  const Eigen::Matrix3d inertia =
-      (Eigen::Matrix3d() << pi(4), pi(5), pi(6), pi(5), pi(7), pi(8), pi(6), pi(8), pi(9))
-          .finished();
-  j.topLeftCorner<3, 3>() = 0.5 * inertia.trace() * Eigen::Matrix3d::Identity() - inertia;
-  j.topRightCorner<3, 1>() = pi.segment<3>(1);
-  j.bottomLeftCorner<1, 3>() = pi.segment<3>(1).transpose();
-  j(3, 3) = pi(0);
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(j);
-  const double floor = 1e-6 * std::max(eig.eigenvalues().maxCoeff(), 1e-6);
-  if (eig.eigenvalues().minCoeff() >= floor) return pi;
-  const Eigen::Matrix4d fixed = eig.eigenvectors() *
-                                eig.eigenvalues().cwiseMax(floor).asDiagonal() *
-                                eig.eigenvectors().transpose();
-  const Eigen::Matrix3d sigma = fixed.topLeftCorner<3, 3>();
-  const Eigen::Matrix3d ibar = sigma.trace() * Eigen::Matrix3d::Identity() - sigma;
-  BodyParameters out;
-  out << fixed(3, 3), fixed(0, 3), fixed(1, 3), fixed(2, 3), ibar(0, 0), ibar(0, 1), ibar(0, 2),
-      ibar(1, 1), ibar(1, 2), ibar(2, 2);
-  return out;
-}
-
 // The refinement's residuals: [w_j (A_j x(θ) − z_j)]_j and √λ (x(θ) − x0),
 // x = S ψ(θ). Parameter blocks: θ of each rigid body of ψ (10 entries from
 // map.bodies[i]), then the other entries of ψ as one block.

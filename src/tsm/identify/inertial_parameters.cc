@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 
 #include "tsm/common/error.h"
 
@@ -68,6 +69,21 @@ void SetBodyParameters(RigidBodyChain& chain, int i, const BodyParameters& pi) {
 double PseudoInertiaMinEigenvalue(const BodyParameters& pi) {
   return Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(PseudoInertia(pi), Eigen::EigenvaluesOnly)
       .eigenvalues()(0);
+}
+
+BodyParameters NearestConsistent(const BodyParameters& pi) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig(PseudoInertia(pi));
+  const double floor = 1e-6 * std::max(eig.eigenvalues().maxCoeff(), 1e-6);
+  if (eig.eigenvalues().minCoeff() >= floor) return pi;
+  const Eigen::Matrix4d j = eig.eigenvectors() * eig.eigenvalues().cwiseMax(floor).asDiagonal() *
+                            eig.eigenvectors().transpose();
+  // J read back as (m, h, Ī): Ī = tr(Σ) 1 − Σ, Σ its upper-left block.
+  const Eigen::Matrix3d sigma = j.topLeftCorner<3, 3>();
+  const Eigen::Matrix3d ibar = sigma.trace() * Eigen::Matrix3d::Identity() - sigma;
+  BodyParameters out;
+  out << j(3, 3), j(0, 3), j(1, 3), j(2, 3), ibar(0, 0), ibar(0, 1), ibar(0, 2), ibar(1, 1),
+      ibar(1, 2), ibar(2, 2);
+  return out;
 }
 
 BodyParameters LogCholeskyOf(const BodyParameters& pi) {

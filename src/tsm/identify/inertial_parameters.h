@@ -40,6 +40,11 @@ void SetBodyParameters(RigidBodyChain& chain, int i, const BodyParameters& pi);
 /// The smallest eigenvalue of the pseudo-inertia J(π) [kg·m²]: > 0 iff π is a rigid body's.
 double PseudoInertiaMinEigenvalue(const BodyParameters& pi);
 
+/// The nearest rigid body's π with a margin: the pseudo-inertia's eigenvalues raised to at
+/// least 10⁻⁶ of the largest (a URDF may carry a massless body, a linear estimate an
+/// inconsistent one), so that its Cholesky factor exists; `pi` itself when it has the margin.
+BodyParameters NearestConsistent(const BodyParameters& pi);
+
 /// θ of the log-Cholesky parameterisation whose π is `pi` (requires a consistent π).
 BodyParameters LogCholeskyOf(const BodyParameters& pi);
 
