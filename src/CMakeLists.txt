@@ -39,6 +39,10 @@ add_library(tsm_core
   tsm/sim/trajectory.cc
   tsm/model/friction.cc
   tsm/model/frictional_manipulator.cc
+  tsm/design/interval.cc
+  tsm/design/sampled_error_map.cc
+  tsm/design/invariant_paving.cc
+  tsm/design/sampled_certificate.cc
 )
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)

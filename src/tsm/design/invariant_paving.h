@@ -1,0 +1,55 @@
+#pragma once
+// A robust positively invariant set of a map of the plane, as a union of the
+// cells of a uniform grid on a domain box (docs/sampled_certificate.md, "The
+// set"): starting from the cells at a seed point, every cell the interval
+// image of a marked cell touches is marked, until nothing new is touched.
+// The marked union S then satisfies f(S) ⊆ S (each cell's image is covered by
+// marked cells); it is the least such union of cells that holds the seed.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "tsm/design/interval.h"
+
+namespace tsm {
+
+class Paving {
+ public:
+  Paving(const Box2& domain, int cells_e, int cells_edot);
+
+  const Box2& domain() const { return domain_; }
+  int cells_e() const { return n_e_; }
+  int cells_edot() const { return n_v_; }
+  /// Cell (i, j): the i-th interval of q̃ and the j-th of q̃̇.
+  Box2 Cell(int i, int j) const;
+  bool Marked(int i, int j) const { return marked_[Index(i, j)] != 0; }
+  /// Whether (e, ė) lies in a marked cell (closed cells).
+  bool Contains(double e, double edot) const;
+  /// Marked cells.
+  int count() const { return count_; }
+  /// Whether some image left the domain (then S is not invariant).
+  bool escaped() const { return escaped_; }
+  /// The interval hull of the marked cells.
+  Box2 Hull() const;
+  /// max |g(cell)| over marked cells, g an interval function of a cell.
+  double MaxAbs(const std::function<Enclosure(const Box2&)>& g) const;
+
+  /// Marks the cells at `seed`, then closes the set under `image`; stops as
+  /// soon as an image leaves the domain (escaped()).
+  void Close(double seed_e, double seed_edot, const std::function<Box2(const Box2&)>& image);
+
+ private:
+  int Index(int i, int j) const { return i * n_v_ + j; }
+  // The cell range [first, last] of grid axis `axis` (0: q̃) that covers
+  // [lo, hi]; false when [lo, hi] is not inside the domain.
+  bool Range(int axis, double lo, double hi, int& first, int& last) const;
+  double Edge(int axis, int k) const;
+
+  Box2 domain_;
+  int n_e_, n_v_;
+  std::vector<std::uint8_t> marked_;
+  int count_ = 0;
+  bool escaped_ = false;
+};
+
+}  // namespace tsm

@@ -1,0 +1,66 @@
+#pragma once
+// The certified ultimate bound of one joint under the sampled law
+// (docs/sampled_certificate.md): a union of grid cells S of the (q̃, q̃̇)
+// plane with Image(S) ⊆ S for the one-sample map (design/sampled_error_map.h),
+// on a domain box whose own extent bounds what the measurement errors and
+// the command can be while the state stays in it. Found by closing the set
+// from the origin (design/invariant_paving.h), doubling the domain while the
+// closure escapes it, then shrinking the domain around the set found (finer
+// cells, smaller error bounds) while the result improves.
+#include <memory>
+#include <string>
+
+#include "tsm/design/invariant_paving.h"
+#include "tsm/design/sampled_error_map.h"
+
+namespace tsm {
+
+/// How the law's input differs from the state at the sample (per joint).
+struct SampledMeasurement {
+  double e_error = 0.0;     ///< fixed bound on |q̃^m − q̃| (encoder, noise) [rad]
+  double edot_error = 0.0;  ///< fixed bound on |q̃̇^m − q̃̇| (noise, estimate noise) [rad/s]
+  /// How old the law's input may be at the sample [s]: the whole samples of
+  /// delay, rounded up (a fractional delay applies the previous command first).
+  double age = 0.0;
+  /// The q̇ estimate's lag [s]: its error is at most lag · sup|q̈| (plus
+  /// edot_error); 0 for a measured q̇.
+  double velocity_lag = 0.0;
+  double qddot_ref = 0.0;  ///< sup |q̈_d| [rad/s²], for the lag term
+};
+
+struct CertificateOptions {
+  int cells_e = 256, cells_edot = 256;  ///< the grid of each paving
+  int max_rounds = 40;                  ///< pavings per joint, all attempts
+  double max_half_width_e = 1e3;        ///< [rad]: beyond it there is no certificate
+  double max_half_width_edot = 1e4;     ///< [rad/s]
+  double improvement = 0.01;            ///< stop shrinking when the bound improves less
+};
+
+struct JointCertificate {
+  bool certified = false;
+  std::string reason;        ///< why not, when not certified
+  double q_error = 0.0;      ///< sup |q̃| over S [rad]
+  double qdot_error = 0.0;   ///< sup |q̃̇| over S [rad/s]
+  double s = 0.0;            ///< sup |s| over S [rad]
+  double command = 0.0;      ///< sup |u| of the law over the domain [rad/s²]
+  double accel = 0.0;        ///< sup |ë| = command + w̄ [rad/s²]
+  MeasurementError measurement;  ///< the input errors used (domain included)
+  Box2 domain{Enclosure(0.0), Enclosure(0.0)};
+  int rounds = 0;  ///< pavings computed
+  int cells = 0;   ///< cells of S
+  std::shared_ptr<const Paving> set;  ///< S (null when not certified)
+};
+
+/// The input errors and the command bound on the domain box ±(e_half,
+/// edot_half): the fixed point of sup|u| over inputs within the errors,
+/// whose age and lag terms grow with sup|ë| = sup|u| + w̄. False when that
+/// does not settle (the errors grow with the command without bound).
+bool DomainBounds(const SampledErrorMap& map, const SampledMeasurement& meas, double e_half,
+                  double edot_half, MeasurementError& error, double& command);
+
+/// The certificate of one joint, starting from the domain ±(e_half, edot_half).
+JointCertificate CertifyJoint(const SampledErrorMap& map, const SampledMeasurement& meas,
+                              double e_half, double edot_half,
+                              const CertificateOptions& options = {});
+
+}  // namespace tsm
