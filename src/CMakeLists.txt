@@ -43,6 +43,7 @@ add_library(tsm_core
   tsm/design/sampled_error_map.cc
   tsm/design/invariant_paving.cc
   tsm/design/sampled_certificate.cc
+  tsm/design/inverse_dynamics_drift.cc
 )
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
@@ -156,6 +157,7 @@ add_library(tsm_study
   tsm/study/gains_file.cc
   tsm/study/paper_study.cc
   tsm/study/identification_study.cc
+  tsm/study/spec_certificate.cc
 )
 target_link_libraries(tsm_study PUBLIC tsm::spec tsm::io)
 add_library(tsm::study ALIAS tsm_study)
@@ -183,6 +185,7 @@ add_library(tsm_report
   tsm/report/identified_urdf.cc
   tsm/report/identification_report.cc
   tsm/report/excitation_report.cc
+  tsm/report/certificate_report.cc
 )
 target_link_libraries(tsm_report PUBLIC tsm::study PRIVATE yaml-cpp)
 add_library(tsm::report ALIAS tsm_report)

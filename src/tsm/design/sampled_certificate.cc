@@ -75,6 +75,9 @@ JointCertificate CertifyJoint(const SampledErrorMap& map, const SampledMeasureme
     c.q_error = set->MaxAbs([](const Box2& b) { return b.e; });
     c.qdot_error = set->MaxAbs([](const Box2& b) { return b.edot; });
     c.s = set->MaxAbs([&](const Box2& b) { return SlidingVariable(b, map.beta(), map.gamma()); });
+    c.command_on_set = set->MaxAbs([&](const Box2& b) {
+      return map.Command(SampledErrorMap::Measured(b, c.measurement));
+    });
     c.set = set;
     const bool improved =
         !best.certified || c.q_error < (1.0 - options.improvement) * best.q_error ||

@@ -43,7 +43,8 @@ struct JointCertificate {
   double qdot_error = 0.0;   ///< sup |q̃̇| over S [rad/s]
   double s = 0.0;            ///< sup |s| over S [rad]
   double command = 0.0;      ///< sup |u| of the law over the domain [rad/s²]
-  double accel = 0.0;        ///< sup |ë| = command + w̄ [rad/s²]
+  double accel = 0.0;        ///< sup |ë| = command + w̄ over the domain [rad/s²]
+  double command_on_set = 0.0;  ///< sup |u| over S (what the state uses once in S)
   MeasurementError measurement;  ///< the input errors used (domain included)
   Box2 domain{Enclosure(0.0), Enclosure(0.0)};
   int rounds = 0;  ///< pavings computed

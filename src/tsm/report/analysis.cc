@@ -5,6 +5,7 @@
 #include "tsm/common/format.h"
 #include "tsm/design/disturbance_bound.h"
 #include "tsm/design/lumped_disturbance.h"
+#include "tsm/report/certificate_report.h"
 #include "tsm/report/model_report.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/design_spec.h"
@@ -141,7 +142,8 @@ std::string FormatAnalysisTable(const ProblemSpec& spec, const Analysis& analysi
       {"qdot spec met by eq. (41)",
        [](auto& j) { return std::string(j.meets_qdot_error ? "yes" : "NO"); }},
   };
-  std::string out = "analysis of " + spec.name + " (" + spec.file + ")\n";
+  std::string out = "analysis of " + spec.name + " (" + spec.file +
+                    "): the paper's bounds of the continuous-time law\n";
   out += FormatJointTable(rows, analysis.joints, 46);
   out += RegionText(spec);
   for (const std::string& w : analysis.warnings) out += "warning: " + w + "\n";
@@ -150,11 +152,7 @@ std::string FormatAnalysisTable(const ProblemSpec& spec, const Analysis& analysi
 
 nlohmann::json ToJson(const ProblemSpec& spec, const SpecAnalysis& a) {
   nlohmann::json out = ToJson(a.analysis);
-  if (!a.sampled_data_estimate.empty()) {
-    out["sampled_data_estimate"] = {{"sample_rate_hz", spec.simulation.sample_rate_hz},
-                                    {"joints", ToJson(a.sampled_data_estimate)},
-                                    {"note", kSampledDataEstimateNote}};
-  }
+  if (a.certificate) out["certified"] = ToJson(spec, *a.certificate);
   out["simulation_resolution"] = {{"q_error", ToJson(a.resolution.q.Values())},
                                   {"qdot_error", ToJson(a.resolution.qdot.Values())},
                                   {"not_verifiable", a.unverifiable}};
@@ -170,16 +168,7 @@ std::string FormatSpecAnalysis(const ProblemSpec& spec, const SpecAnalysis& a) {
   std::string out = FormatAnalysisTable(spec, a.analysis);
   out += ModelReportText(spec);
   for (const std::string& line : a.unverifiable) out += "note: " + line + "\n";
-  for (size_t j = 0; j < a.sampled_data_estimate.size(); ++j) {
-    const SampledDataEstimate& e = a.sampled_data_estimate[j];
-    out += "sampled-data estimate at " + FormatShort(spec.simulation.sample_rate_hz) +
-           " Hz, joint " + std::to_string(j + 1) + ": " +
-           (e.converged ? "|s| <= " + FormatShort(e.delta) + ", |q~| <= " + FormatShort(e.q_bound)
-                        : std::string("none (no fixed point: the rate is too low)")) +
-           "\n";
-  }
-  if (!a.sampled_data_estimate.empty())
-    out += std::string("  (") + kSampledDataEstimateNote + ")\n";
+  if (a.certificate) out += FormatCertificate(spec, *a.certificate);
   return out;
 }
 

@@ -5,7 +5,6 @@
 #include "tsm/common/error.h"
 #include "tsm/control/law_registry.h"
 #include "tsm/spec/design_spec.h"
-#include "tsm/study/rate_sweep.h"
 
 namespace tsm {
 namespace {
@@ -60,7 +59,7 @@ SpecAnalysis AnalyzeSpec(const ProblemSpec& spec) {
   }
   out.unverifiable = UnverifiableBounds(analysis, out.resolution);
   if (spec.simulation.implementation == Implementation::kSampled) {
-    out.sampled_data_estimate = SampledDataEstimates(spec, analysis, spec.simulation);
+    out.certificate = CertifySampled(spec, analysis, spec.simulation);
   }
   return out;
 }

@@ -2,22 +2,24 @@
 // The analytic design of a problem spec as `analyze` reports it: the bounds
 // of eqs. (29)–(42) with the warnings a control engineer needs next to them,
 // the model error on the reference (eq. 22 at q = q_d) and, for a sampled
-// implementation, the sampled-data estimate.
+// implementation, the certified bound of the sampled law.
 #include <string>
 #include <vector>
 
 #include "tsm/design/analysis.h"
-#include "tsm/design/sampled_data_estimate.h"
+#include <optional>
+
 #include "tsm/sim/simulation_resolution.h"
 #include "tsm/spec/problem_spec.h"
+#include "tsm/study/spec_certificate.h"
 
 namespace tsm {
 
 struct SpecAnalysis {
   Analysis analysis;             ///< with the law and model-error warnings added
   Vec model_error_on_reference;  ///< |F| per joint [N·m]
-  /// Per joint, at the spec's sample rate; empty for a continuous implementation.
-  std::vector<SampledDataEstimate> sampled_data_estimate;
+  /// At the spec's sample rate; none for a continuous implementation.
+  std::optional<SpecCertificate> certificate;
   /// What a simulation of the spec can resolve (sim/simulation_resolution.h).
   SimulationResolution resolution;
   /// One line per bound of eqs. (33), (41), (42) below that resolution: "not

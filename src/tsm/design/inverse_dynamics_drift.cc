@@ -1,0 +1,74 @@
+#include "tsm/design/inverse_dynamics_drift.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/LU>
+
+namespace tsm {
+namespace {
+
+constexpr double kStep = 1e-6;      // central-difference step [rad], [rad/s]
+constexpr double kJerkGrid = 1e-3;  // [s]
+
+}  // namespace
+
+InverseDynamicsDrift::InverseDynamicsDrift(const Manipulator& nominal, const Reference& reference,
+                                           double horizon, int instants)
+    : n_(nominal.dof()) {
+  const auto data = nominal.CreateData();
+  const int n = n_;
+  for (int k = 0; k <= instants; ++k) {
+    const ReferenceSample r = reference.Evaluate(horizon * k / instants);
+    Instant in;
+    in.minv = nominal.M(r.q, *data).inverse().cwiseAbs();
+    in.dtau_dq.resize(n, n);
+    in.dtau_dv.resize(n, n);
+    in.dm_dq.resize(n, n * n);
+    for (int l = 0; l < n; ++l) {
+      Vec qp = r.q, qm = r.q, vp = r.qdot, vm = r.qdot;
+      qp(l) += kStep;
+      qm(l) -= kStep;
+      vp(l) += kStep;
+      vm(l) -= kStep;
+      const double h2 = 2.0 * kStep;
+      in.dtau_dq.col(l) = ((nominal.InverseDynamics(qp, r.qdot, r.qddot, *data) -
+                            nominal.InverseDynamics(qm, r.qdot, r.qddot, *data)) /
+                           h2)
+                              .cwiseAbs();
+      in.dtau_dv.col(l) = ((nominal.InverseDynamics(r.q, vp, r.qddot, *data) -
+                            nominal.InverseDynamics(r.q, vm, r.qddot, *data)) /
+                           h2)
+                              .cwiseAbs();
+      const Mat dm = ((nominal.M(qp, *data) - nominal.M(qm, *data)) / h2).cwiseAbs();
+      for (int m = 0; m < n; ++m) in.dm_dq.col(l * n + m) = dm.col(m);
+    }
+    instants_.push_back(std::move(in));
+  }
+  jerk_ = qdot_max_ = qddot_max_ = Vec::Zero(n);
+  const int steps = std::max(1, static_cast<int>(std::ceil(horizon / kJerkGrid)));
+  ReferenceSample prev = reference.Evaluate(0.0);
+  for (int k = 1; k <= steps; ++k) {
+    const double h = horizon / steps;
+    const ReferenceSample r = reference.Evaluate(h * k);
+    jerk_ = jerk_.cwiseMax((r.qddot - prev.qddot).cwiseAbs() / h);
+    qdot_max_ = qdot_max_.cwiseMax(r.qdot.cwiseAbs()).cwiseMax(prev.qdot.cwiseAbs());
+    qddot_max_ = qddot_max_.cwiseMax(r.qddot.cwiseAbs()).cwiseMax(prev.qddot.cwiseAbs());
+    prev = r;
+  }
+}
+
+Vec InverseDynamicsDrift::Bound(const Vec& dq, const Vec& dqdot, const Vec& command) const {
+  const int n = n_;
+  Vec out = Vec::Zero(n);
+  for (const Instant& in : instants_) {
+    Vec torque = in.dtau_dq * dq + in.dtau_dv * dqdot;
+    for (int l = 0; l < n; ++l) {
+      torque += (in.dm_dq.middleCols(l * n, n) * command * dq(l)).eval();
+    }
+    out = out.cwiseMax(in.minv * torque);
+  }
+  return out;
+}
+
+}  // namespace tsm

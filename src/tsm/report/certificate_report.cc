@@ -1,0 +1,76 @@
+#include "tsm/report/certificate_report.h"
+
+#include <vector>
+
+#include "tsm/report/text_table.h"
+
+namespace tsm {
+namespace {
+
+// One joint's column of the table.
+struct Column {
+  const JointCertificate& c;
+  double w_bar, d_bar, drift, reference_term, q_spec, qdot_spec;
+};
+
+std::vector<Column> Columns(const ProblemSpec& spec, const SpecCertificate& c) {
+  std::vector<Column> out;
+  for (size_t i = 0; i < c.joints.size(); ++i) {
+    const int j = static_cast<int>(i);
+    out.push_back({c.joints[i], c.w_bar(j), c.d_bar(j), c.drift(j), c.reference_term(j),
+                   spec.q_error(j), spec.qdot_error(j)});
+  }
+  return out;
+}
+
+std::string YesNo(bool b) { return b ? "yes" : "NO"; }
+
+}  // namespace
+
+std::string FormatCertificate(const ProblemSpec& spec, const SpecCertificate& c) {
+  std::string out = "certified bound of the sampled law at " + FormatShort(c.sample_rate_hz) +
+                    " Hz (docs/sampled_certificate.md)";
+  if (!c.certified()) return out + ": none, " + c.reason + "\n";
+  out += ":\n";
+  const std::vector<TableRow<Column>> rows = {
+      {"|q err| bound [rad]", [](auto& j) { return FormatNumber(j.c.q_error); }},
+      {"|qdot err| bound [rad/s]", [](auto& j) { return FormatNumber(j.c.qdot_error); }},
+      {"|s| bound [rad]", [](auto& j) { return FormatNumber(j.c.s); }},
+      {"w_bar = d_bar + drift + q_d term [rad/s^2]",
+       [](auto& j) { return FormatNumber(j.w_bar); }},
+      {"  drift of the held torque [rad/s^2]", [](auto& j) { return FormatNumber(j.drift); }},
+      {"  change of q_d'' in a sample [rad/s^2]",
+       [](auto& j) { return FormatNumber(j.reference_term); }},
+      {"q spec met (certified)", [](auto& j) { return YesNo(j.c.q_error <= j.q_spec); }},
+      {"qdot spec met (certified)", [](auto& j) { return YesNo(j.c.qdot_error <= j.qdot_spec); }},
+  };
+  out += FormatJointTable(rows, Columns(spec, c), 46);
+  out += "  it rests on:\n";
+  for (const std::string& a : c.assumptions) out += "  - " + a + "\n";
+  return out;
+}
+
+nlohmann::json ToJson(const ProblemSpec& spec, const SpecCertificate& c) {
+  nlohmann::json joints = nlohmann::json::array();
+  if (c.certified()) {
+    for (const Column& j : Columns(spec, c)) {
+      joints.push_back({{"q_error", j.c.q_error},
+                        {"qdot_error", j.c.qdot_error},
+                        {"s", j.c.s},
+                        {"w_bar", j.w_bar},
+                        {"d_bar", j.d_bar},
+                        {"drift", j.drift},
+                        {"reference_term", j.reference_term},
+                        {"command", j.c.command},
+                        {"meets_q_error", j.c.q_error <= j.q_spec},
+                        {"meets_qdot_error", j.c.qdot_error <= j.qdot_spec}});
+    }
+  }
+  return {{"sample_rate_hz", c.sample_rate_hz},
+          {"certified", c.certified()},
+          {"reason", c.reason},
+          {"joints", joints},
+          {"assumptions", c.assumptions}};
+}
+
+}  // namespace tsm
