@@ -9,7 +9,7 @@ TEST(SpecAnalysisTest, ThePapersBoundsAreVerifiableBySimulation) {
   const SpecAnalysis a = AnalyzeSpec(LoadProblemSpec("problems/yu2005_fig4.json"));
   EXPECT_TRUE(a.unverifiable.empty());
   EXPECT_GT(a.analysis.joints[0].bounds.delta, 1e6 * a.resolution.q.At(0));
-  EXPECT_TRUE(a.sampled_data_estimate.empty());  // continuous implementation
+  EXPECT_FALSE(a.certificate.has_value());  // continuous implementation
 }
 
 TEST(SpecAnalysisTest, BoundsBelowTheResolutionAreMarkedNotVerifiable) {
@@ -26,9 +26,11 @@ TEST(SpecAnalysisTest, BoundsBelowTheResolutionAreMarkedNotVerifiable) {
   EXPECT_NE(a.unverifiable[0].find("Delta (eq. 33)"), std::string::npos);
 }
 
-TEST(SpecAnalysisTest, ASampledSpecGetsTheSampledDataEstimate) {
+TEST(SpecAnalysisTest, ASampledSpecGetsTheCertifiedBound) {
   const SpecAnalysis a = AnalyzeSpec(LoadProblemSpec("problems/yu2005_fig4_1khz.json"));
-  EXPECT_EQ(a.sampled_data_estimate.size(), 2u);
+  ASSERT_TRUE(a.certificate.has_value());
+  ASSERT_TRUE(a.certificate->certified()) << a.certificate->reason;
+  EXPECT_EQ(a.certificate->joints.size(), 2u);
 }
 
 }  // namespace

@@ -7,15 +7,15 @@
 
 namespace tsm {
 
-double WidenDown(double x, int ulps) {
-  for (int k = 0; k < ulps; ++k) x = std::nextafter(x, -std::numeric_limits<double>::infinity());
-  return x;
+// (ulps + 1) ε |x|: the extra ulp covers the rounding of the widening itself.
+double Slack(double x, int ulps) {
+  return std::fabs(x) * ((ulps + 1) * std::numeric_limits<double>::epsilon()) +
+         std::numeric_limits<double>::denorm_min();
 }
 
-double WidenUp(double x, int ulps) {
-  for (int k = 0; k < ulps; ++k) x = std::nextafter(x, std::numeric_limits<double>::infinity());
-  return x;
-}
+double WidenDown(double x, int ulps) { return x - Slack(x, ulps); }
+
+double WidenUp(double x, int ulps) { return x + Slack(x, ulps); }
 
 Enclosure SigPow(const Enclosure& x, double a) {
   return MonotoneImage(x, [a](double v) { return sig(v, a); }, 2);

@@ -1,19 +1,33 @@
 #pragma once
-// Enclosure arithmetic for the sampled-data certificate (docs/sampled_certificate.md):
-// Boost.Enclosure with outward rounding of + − × ÷, and monotone (natural)
-// extensions of the paper's sig(x)^a and of a reaching law, whose endpoints
-// come from libm and are widened outward by a few ulp.
+// Interval arithmetic for the sampled-data certificate (docs/sampled_certificate.md):
+// Boost.Interval in the default (round-to-nearest) mode, and monotone
+// (natural) extensions of the paper's sig(x)^a and of a reaching law, whose
+// endpoints come from libm and are widened outward by a few ulp. Boost's
+// directed rounding switches the FPU mode at every operation, which took
+// 40 % of a certificate's time; instead each enclosure the map returns is
+// widened once by Slack() of its terms (sampled_error_map.cc).
 #include <boost/numeric/interval.hpp>
 
 namespace tsm {
 
-using Enclosure = boost::numeric::interval<double>;
+using Enclosure = boost::numeric::interval<
+    double, boost::numeric::interval_lib::policies<
+                boost::numeric::interval_lib::rounded_arith_exact<double>,
+                boost::numeric::interval_lib::checking_base<double>>>;
+
+/// At least `ulps` units in the last place of x, plus the smallest
+/// subnormal (so that zero moves too).
+double Slack(double x, int ulps);
 
 /// [−a, a] for a >= 0.
 inline Enclosure Symmetric(double a) { return Enclosure(-a, a); }
 
-/// x moved outward by `ulps` units in the last place (and by the smallest
-/// subnormal, so that zero moves too): a bound on a libm result's error.
+/// x widened on both sides by `slack` >= 0.
+inline Enclosure Widen(const Enclosure& x, double slack) {
+  return Enclosure(x.lower() - slack, x.upper() + slack);
+}
+
+/// x moved outward by Slack(x, ulps): room for a libm result's error.
 double WidenDown(double x, int ulps);
 double WidenUp(double x, int ulps);
 

@@ -62,7 +62,8 @@ JointCertificate CertifyJoint(const SampledErrorMap& map, const SampledMeasureme
     }
     c.accel = c.command + map.w_bar();
     c.domain = {Symmetric(e_half), Symmetric(edot_half)};
-    auto set = std::make_shared<Paving>(c.domain, options.cells_e, options.cells_edot);
+    auto set = std::make_shared<Paving>(c.domain, options.cells_e, options.cells_edot, 0.0,
+                                        options.grading_edot);
     set->Close(0.0, 0.0, [&](const Box2& x) { return map.Image(x, c.measurement); });
     if (set->escaped()) {
       if (best.certified) break;  // shrunk too far: keep the last set that held
@@ -72,9 +73,11 @@ JointCertificate CertifyJoint(const SampledErrorMap& map, const SampledMeasureme
     }
     c.certified = true;
     c.cells = set->count();
-    c.q_error = set->MaxAbs([](const Box2& b) { return b.e; });
-    c.qdot_error = set->MaxAbs([](const Box2& b) { return b.edot; });
-    c.s = set->MaxAbs([&](const Box2& b) { return SlidingVariable(b, map.beta(), map.gamma()); });
+    auto between = [&](const Box2& b) { return map.Between(b, c.measurement); };
+    c.q_error = set->MaxAbs([&](const Box2& b) { return between(b).e; });
+    c.qdot_error = set->MaxAbs([&](const Box2& b) { return between(b).edot; });
+    c.s = set->MaxAbs(
+        [&](const Box2& b) { return SlidingVariable(between(b), map.beta(), map.gamma()); });
     c.command_on_set = set->MaxAbs([&](const Box2& b) {
       return map.Command(SampledErrorMap::Measured(b, c.measurement));
     });

@@ -30,6 +30,7 @@ struct SampledMeasurement {
 
 struct CertificateOptions {
   int cells_e = 256, cells_edot = 256;  ///< the grid of each paving
+  double grading_edot = 0.0;            ///< Paving's grading of the q̃̇ axis
   int max_rounds = 40;                  ///< pavings per joint, all attempts
   double max_half_width_e = 1e3;        ///< [rad]: beyond it there is no certificate
   double max_half_width_edot = 1e4;     ///< [rad/s]
@@ -39,9 +40,10 @@ struct CertificateOptions {
 struct JointCertificate {
   bool certified = false;
   std::string reason;        ///< why not, when not certified
-  double q_error = 0.0;      ///< sup |q̃| over S [rad]
-  double qdot_error = 0.0;   ///< sup |q̃̇| over S [rad/s]
-  double s = 0.0;            ///< sup |s| over S [rad]
+  /// sup |q̃|, |q̃̇| and |s| from a sample in S on, between samples too
+  double q_error = 0.0;     ///< [rad]
+  double qdot_error = 0.0;  ///< [rad/s]
+  double s = 0.0;           ///< [rad]
   double command = 0.0;      ///< sup |u| of the law over the domain [rad/s²]
   double accel = 0.0;        ///< sup |ë| = command + w̄ over the domain [rad/s²]
   double command_on_set = 0.0;  ///< sup |u| over S (what the state uses once in S)
