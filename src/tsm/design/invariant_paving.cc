@@ -106,14 +106,12 @@ Box2 Paving::Hull() const {
   return h;
 }
 
-double Paving::MaxAbs(const std::function<Enclosure(const Box2&)>& g) const {
-  double out = 0.0;
+void Paving::ForEachMarked(const std::function<void(const Box2&)>& f) const {
   for (int i = 0; i < n_e_; ++i) {
     for (int j = 0; j < n_v_; ++j) {
-      if (Marked(i, j)) out = std::max(out, norm(g(Cell(i, j))));
+      if (Marked(i, j)) f(Cell(i, j));
     }
   }
-  return out;
 }
 
 }  // namespace tsm

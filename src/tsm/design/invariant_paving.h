@@ -35,8 +35,8 @@ class Paving {
   bool escaped() const { return escaped_; }
   /// The interval hull of the marked cells.
   Box2 Hull() const;
-  /// max |g(cell)| over marked cells, g an interval function of a cell.
-  double MaxAbs(const std::function<Enclosure(const Box2&)>& g) const;
+  /// Calls f(cell) for every marked cell.
+  void ForEachMarked(const std::function<void(const Box2&)>& f) const;
 
   /// Marks the cells at `seed`, then closes the set under `image`; stops as
   /// soon as an image leaves the domain (escaped()).

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tsm/common/error.h"
+
 namespace tsm {
 namespace {
 
@@ -17,6 +19,21 @@ MeasurementError ErrorAt(const SampledMeasurement& m, double period, double edot
   // from the state by at most age times the rate of each coordinate.
   return {m.e_error + m.age * (edot_half + period * accel),
           m.edot_error + m.age * accel + m.velocity_lag * (accel + m.qddot_ref)};
+}
+
+// F^steps(x), and in `reach` the hull of every state on the way (between
+// samples too).
+Box2 Steps(const SampledErrorMap& map, const Box2& x, const MeasurementError& m, int steps,
+           Box2* reach) {
+  Box2 b = x;
+  for (int k = 0; k < steps; ++k) {
+    if (reach) {
+      const Box2 between = map.Between(b, m);
+      *reach = k == 0 ? between : Box2{hull(reach->e, between.e), hull(reach->edot, between.edot)};
+    }
+    b = map.Image(b, m);
+  }
+  return b;
 }
 
 double CommandBound(const SampledErrorMap& map, const Box2& domain, const MeasurementError& e) {
@@ -44,27 +61,32 @@ bool DomainBounds(const SampledErrorMap& map, const SampledMeasurement& meas, do
   return false;
 }
 
-JointCertificate CertifyJoint(const SampledErrorMap& map, const SampledMeasurement& meas,
-                              double e_half, double edot_half, const CertificateOptions& options) {
+namespace {
+
+// The certificate with closure steps of `steps` samples.
+JointCertificate CertifyWithSteps(const SampledErrorMap& map, const SampledMeasurement& meas,
+                                  double e_half, double edot_half, int steps,
+                                  const CertificateOptions& options) {
   JointCertificate best;
-  best.reason = "no invariant set within |q~| <= " + std::to_string(options.max_half_width_e) +
-                " rad, |q~dot| <= " + std::to_string(options.max_half_width_edot) + " rad/s";
+  best.steps = steps;
+  best.reason = "no invariant set within |q~| <= " + FormatValue(options.max_half_width_e) +
+                " rad, |q~dot| <= " + FormatValue(options.max_half_width_edot) + " rad/s";
   for (int round = 0; round < options.max_rounds; ++round) {
     if (!(e_half <= options.max_half_width_e && edot_half <= options.max_half_width_edot)) break;
     JointCertificate c;
+    c.steps = steps;
     c.rounds = best.rounds + 1;
     best.rounds = c.rounds;
     if (!DomainBounds(map, meas, e_half, edot_half, c.measurement, c.command)) {
-      if (best.certified) break;
-      e_half *= 2.0;  // a larger domain cannot help; report why
-      best.reason = "the law's input errors grow with its command without bound";
+      if (!best.certified) best.reason = "the law's input errors grow with its command without bound";
       break;
     }
     c.accel = c.command + map.w_bar();
     c.domain = {Symmetric(e_half), Symmetric(edot_half)};
     auto set = std::make_shared<Paving>(c.domain, options.cells_e, options.cells_edot, 0.0,
                                         options.grading_edot);
-    set->Close(0.0, 0.0, [&](const Box2& x) { return map.Image(x, c.measurement); });
+    set->Close(0.0, 0.0,
+               [&](const Box2& x) { return Steps(map, x, c.measurement, steps, nullptr); });
     if (set->escaped()) {
       if (best.certified) break;  // shrunk too far: keep the last set that held
       e_half *= 2.0;
@@ -73,13 +95,14 @@ JointCertificate CertifyJoint(const SampledErrorMap& map, const SampledMeasureme
     }
     c.certified = true;
     c.cells = set->count();
-    auto between = [&](const Box2& b) { return map.Between(b, c.measurement); };
-    c.q_error = set->MaxAbs([&](const Box2& b) { return between(b).e; });
-    c.qdot_error = set->MaxAbs([&](const Box2& b) { return between(b).edot; });
-    c.s = set->MaxAbs(
-        [&](const Box2& b) { return SlidingVariable(between(b), map.beta(), map.gamma()); });
-    c.command_on_set = set->MaxAbs([&](const Box2& b) {
-      return map.Command(SampledErrorMap::Measured(b, c.measurement));
+    set->ForEachMarked([&](const Box2& cell) {
+      Box2 reach = cell;
+      Steps(map, cell, c.measurement, steps, &reach);
+      c.q_error = std::max(c.q_error, norm(reach.e));
+      c.qdot_error = std::max(c.qdot_error, norm(reach.edot));
+      c.s = std::max(c.s, norm(SlidingVariable(reach, map.beta(), map.gamma())));
+      c.command_on_set = std::max(
+          c.command_on_set, norm(map.Command(SampledErrorMap::Measured(reach, c.measurement))));
     });
     c.set = set;
     const bool improved =
@@ -92,6 +115,18 @@ JointCertificate CertifyJoint(const SampledErrorMap& map, const SampledMeasureme
     edot_half = kShrinkMargin * norm(h.edot) + 2.0 * width(c.domain.edot) / options.cells_edot;
   }
   return best;
+}
+
+}  // namespace
+
+JointCertificate CertifyJoint(const SampledErrorMap& map, const SampledMeasurement& meas,
+                              double e_half, double edot_half, const CertificateOptions& options) {
+  JointCertificate out;
+  for (int k = 0, steps = options.steps; k < 3; ++k, steps *= 4) {
+    out = CertifyWithSteps(map, meas, e_half, edot_half, steps, options);
+    if (out.certified) break;
+  }
+  return out;
 }
 
 }  // namespace tsm

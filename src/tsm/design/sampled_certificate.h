@@ -1,7 +1,9 @@
 #pragma once
 // The certified ultimate bound of one joint under the sampled law
 // (docs/sampled_certificate.md): a union of grid cells S of the (q̃, q̃̇)
-// plane with Image(S) ⊆ S for the one-sample map (design/sampled_error_map.h),
+// plane with F^m(S) ⊆ S for the one-sample map F (design/sampled_error_map.h)
+// taken m times (m = `steps`: a cell then moves far enough for the grid to
+// see it turn back; the states in between lie in F^j(S), j < m),
 // on a domain box whose own extent bounds what the measurement errors and
 // the command can be while the state stays in it. Found by closing the set
 // from the origin (design/invariant_paving.h), doubling the domain while the
@@ -31,6 +33,10 @@ struct SampledMeasurement {
 struct CertificateOptions {
   int cells_e = 256, cells_edot = 256;  ///< the grid of each paving
   double grading_edot = 0.0;            ///< Paving's grading of the q̃̇ axis
+  /// Samples per closure step m: the first that certifies of m, 4m, 16m
+  /// (one step is tightest where the law is steep; more steps certify slow
+  /// laws whose cells turn back only after several samples).
+  int steps = 1;
   int max_rounds = 40;                  ///< pavings per joint, all attempts
   double max_half_width_e = 1e3;        ///< [rad]: beyond it there is no certificate
   double max_half_width_edot = 1e4;     ///< [rad/s]
@@ -50,6 +56,7 @@ struct JointCertificate {
   MeasurementError measurement;  ///< the input errors used (domain included)
   Box2 domain{Enclosure(0.0), Enclosure(0.0)};
   int rounds = 0;  ///< pavings computed
+  int steps = 1;   ///< m of the closure
   int cells = 0;   ///< cells of S
   std::shared_ptr<const Paving> set;  ///< S (null when not certified)
 };
