@@ -21,7 +21,10 @@ InverseDynamicsDrift::InverseDynamicsDrift(const Manipulator& nominal, const Ref
   for (int k = 0; k <= instants; ++k) {
     const ReferenceSample r = reference.Evaluate(horizon * k / instants);
     Instant in;
-    in.minv = nominal.M(r.q, *data).inverse().cwiseAbs();
+    const Mat m = nominal.M(r.q, *data);
+    in.tau = nominal.InverseDynamics(r.q, r.qdot, r.qddot, *data).cwiseAbs();
+    in.m = m.cwiseAbs();
+    in.minv = m.inverse().cwiseAbs();
     in.dtau_dq.resize(n, n);
     in.dtau_dv.resize(n, n);
     in.dm_dq.resize(n, n * n);
@@ -58,15 +61,27 @@ InverseDynamicsDrift::InverseDynamicsDrift(const Manipulator& nominal, const Ref
   }
 }
 
+Vec InverseDynamicsDrift::TorqueChange(const Instant& in, const Vec& dq, const Vec& dqdot,
+                                       const Vec& command) const {
+  Vec torque = in.dtau_dq * dq + in.dtau_dv * dqdot;
+  for (int l = 0; l < n_; ++l) torque += (in.dm_dq.middleCols(l * n_, n_) * command * dq(l)).eval();
+  return torque;
+}
+
 Vec InverseDynamicsDrift::Bound(const Vec& dq, const Vec& dqdot, const Vec& command) const {
-  const int n = n_;
-  Vec out = Vec::Zero(n);
+  Vec out = Vec::Zero(n_);
   for (const Instant& in : instants_) {
-    Vec torque = in.dtau_dq * dq + in.dtau_dv * dqdot;
-    for (int l = 0; l < n; ++l) {
-      torque += (in.dm_dq.middleCols(l * n, n) * command * dq(l)).eval();
-    }
-    out = out.cwiseMax(in.minv * torque);
+    out = out.cwiseMax(in.minv * TorqueChange(in, dq, dqdot, command));
+  }
+  return out;
+}
+
+Vec InverseDynamicsDrift::ClippedBound(const Vec& reach_q, const Vec& reach_qdot,
+                                       const Vec& command, const Vec& limit) const {
+  Vec out = Vec::Zero(n_);
+  for (const Instant& in : instants_) {
+    const Vec most = in.tau + in.m * command + TorqueChange(in, reach_q, reach_qdot, command);
+    out = out.cwiseMax(in.minv * (most - limit).cwiseMax(0.0));
   }
   return out;
 }

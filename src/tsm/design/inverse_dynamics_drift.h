@@ -6,8 +6,10 @@
 // lumped disturbance of eq. (28),
 //   δ = M0(q)⁻¹ [τ(q^m, q̇^m, v) − τ(q, q̇, v)],   τ = M0 v + C0 q̇ + G0,
 // and the reference's acceleration q̈_d moves away from the value the law
-// used. Both are bounded here from first derivatives of τ and M0 along
-// q_d(t), sampled on a grid of the horizon as d̄ is (design/lumped_disturbance.h).
+// used; where the actuator clips the command, the clipped part acts as one
+// more disturbance. All are bounded here from τ, M0 and their first
+// derivatives along q_d(t), sampled on a grid of the horizon as d̄ is
+// (design/lumped_disturbance.h).
 #include <vector>
 
 #include "tsm/common/types.h"
@@ -28,6 +30,15 @@ class InverseDynamicsDrift {
   ///                        + Σ_l |∂τ_j/∂q̇_l| dqdot_l).
   Vec Bound(const Vec& dq, const Vec& dqdot, const Vec& command) const;
 
+  /// The acceleration [rad/s²] per joint of the torque the actuator clips
+  /// off a command beyond `limit` [N·m], when the law's input lies within
+  /// `reach_q`, `reach_qdot` of q_d, q̇_d and its command departs from q̈_d by
+  /// at most `command`: max_t Σ_j |M0⁻¹|_ij max(0, τ̄_j − limit_j) with
+  ///   τ̄ = |τ(q_d, q̇_d, q̈_d)| + |M0| command + (|∂τ/∂q| + |∂M0/∂q| command) reach_q
+  ///       + |∂τ/∂q̇| reach_qdot.
+  Vec ClippedBound(const Vec& reach_q, const Vec& reach_qdot, const Vec& command,
+                   const Vec& limit) const;
+
   /// sup |q̈_d(t') − q̈_d(t)| / |t' − t| on a 1 ms grid [rad/s³].
   const Vec& reference_jerk() const { return jerk_; }
   /// sup |q̇_d| [rad/s] and sup |q̈_d| [rad/s²] on the same grid.
@@ -36,12 +47,17 @@ class InverseDynamicsDrift {
 
  private:
   struct Instant {
+    Vec tau;       ///< |τ(q_d, q̇_d, q̈_d)|
+    Mat m;         ///< |M0|
     Mat minv;      ///< |M0⁻¹|
     Mat dtau_dq;   ///< |∂τ/∂q| at v = q̈_d
     Mat dtau_dv;   ///< |∂τ/∂q̇|
     /// |∂M0_jm/∂q_l| at row j, column l·n + m (wider than a Mat holds).
     Eigen::MatrixXd dm_dq;
   };
+  // |∂τ/∂q| dq + Σ_l |∂M0/∂q_l| command dq_l + |∂τ/∂q̇| dqdot at one instant [N·m].
+  Vec TorqueChange(const Instant& in, const Vec& dq, const Vec& dqdot, const Vec& command) const;
+
   int n_;
   std::vector<Instant> instants_;
   Vec jerk_, qdot_max_, qddot_max_;

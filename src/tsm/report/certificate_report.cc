@@ -10,14 +10,15 @@ namespace {
 // One joint's column of the table.
 struct Column {
   const JointCertificate& c;
-  double w_bar, d_bar, drift, reference_term, q_spec, qdot_spec;
+  double w_bar, d_bar, drift, clipped, reference_term, q_spec, qdot_spec;
 };
 
 std::vector<Column> Columns(const ProblemSpec& spec, const SpecCertificate& c) {
   std::vector<Column> out;
   for (size_t i = 0; i < c.joints.size(); ++i) {
     const int j = static_cast<int>(i);
-    out.push_back({c.joints[i], c.w_bar(j), c.d_bar(j), c.drift(j), c.reference_term(j),
+    out.push_back({c.joints[i], c.w_bar(j), c.d_bar(j), c.drift(j), c.clipped(j),
+                   c.reference_term(j),
                    spec.q_error(j), spec.qdot_error(j)});
   }
   return out;
@@ -36,9 +37,9 @@ std::string FormatCertificate(const ProblemSpec& spec, const SpecCertificate& c)
       {"|q err| bound [rad]", [](auto& j) { return FormatNumber(j.c.q_error); }},
       {"|qdot err| bound [rad/s]", [](auto& j) { return FormatNumber(j.c.qdot_error); }},
       {"|s| bound [rad]", [](auto& j) { return FormatNumber(j.c.s); }},
-      {"w_bar = d_bar + drift + q_d term [rad/s^2]",
-       [](auto& j) { return FormatNumber(j.w_bar); }},
+      {"w_bar = d_bar + the three below [rad/s^2]", [](auto& j) { return FormatNumber(j.w_bar); }},
       {"  drift of the held torque [rad/s^2]", [](auto& j) { return FormatNumber(j.drift); }},
+      {"  torque clipped at the limit [rad/s^2]", [](auto& j) { return FormatNumber(j.clipped); }},
       {"  change of q_d'' in a sample [rad/s^2]",
        [](auto& j) { return FormatNumber(j.reference_term); }},
       {"q spec met (certified)", [](auto& j) { return YesNo(j.c.q_error <= j.q_spec); }},
@@ -60,6 +61,7 @@ nlohmann::json ToJson(const ProblemSpec& spec, const SpecCertificate& c) {
                         {"w_bar", j.w_bar},
                         {"d_bar", j.d_bar},
                         {"drift", j.drift},
+                        {"clipped", j.clipped},
                         {"reference_term", j.reference_term},
                         {"command", j.c.command},
                         {"meets_q_error", j.c.q_error <= j.q_spec},

@@ -14,7 +14,7 @@ namespace tsm {
 std::string FormatCertificate(const ProblemSpec& spec, const SpecCertificate& c);
 
 /// {sample_rate_hz, certified, reason, joints: [{q_error, qdot_error, s,
-/// w_bar, d_bar, drift, reference_term, command, meets_q_error,
+/// w_bar, d_bar, drift, clipped, reference_term, command, meets_q_error,
 /// meets_qdot_error}], assumptions}; the joints' bounds are null when not
 /// certified.
 nlohmann::json ToJson(const ProblemSpec& spec, const SpecCertificate& c);

@@ -16,7 +16,6 @@ namespace {
 constexpr int kDriftRounds = 8;
 constexpr double kDriftGrowth = 1.05;  // a δ̄ that was too small is raised past the new value
 constexpr double kDriftSettled = 0.02;
-constexpr int kTorqueInstants = 500;
 
 struct Setup {
   double period = 0.0, age = 0.0;
@@ -64,12 +63,18 @@ std::string MeasurementOf(const ProblemSpec& spec, const SimulationOptions& samp
   return "";
 }
 
-// δ̄ from the joints' sets: how far q and q̇ move from the law's input while
-// its torque is held (an input `age` old acts until the end of the sample).
-Vec DriftOf(const InverseDynamicsDrift& drift, const Setup& s,
-            const std::vector<JointCertificate>& joints) {
+// What the joints' sets add to d̄: the drift δ̄ of the held torque (q and
+// q̇ move away from the law's input, an input `age` old acting until the end
+// of the sample) and the acceleration of the torque the actuator clips.
+struct Extra {
+  Vec drift, clipped;
+  Vec Total() const { return drift + clipped; }
+};
+
+Extra ExtraOf(const ProblemSpec& spec, const InverseDynamicsDrift& drift, const Setup& s,
+              const std::vector<JointCertificate>& joints) {
   const int n = static_cast<int>(joints.size());
-  Vec dq(n), dqdot(n), command(n);
+  Vec dq(n), dqdot(n), command(n), reach_q(n), reach_qdot(n);
   const double span = s.age + s.period;
   for (int i = 0; i < n; ++i) {
     const JointCertificate& c = joints[i];
@@ -81,29 +86,21 @@ Vec DriftOf(const InverseDynamicsDrift& drift, const Setup& s,
     dqdot(i) = m.edot_error + m.velocity_lag * (accel + m.qddot_ref) +
                span * (drift.reference_acceleration()(i) + accel);
     command(i) = c.command_on_set;
+    reach_q(i) = c.q_error + dq(i);
+    reach_qdot(i) = c.qdot_error + dqdot(i);
   }
-  return drift.Bound(dq, dqdot, command);
+  Extra out{drift.Bound(dq, dqdot, command), Vec::Zero(n)};
+  if (spec.torque_limit.active()) {
+    out.clipped = drift.ClippedBound(reach_q, reach_qdot, command, spec.torque_limit.limit());
+  }
+  return out;
 }
 
-// The first joint whose set needs more torque than the plant's limit.
-std::string CheckSaturation(const ProblemSpec& spec, const SpecCertificate& c, double horizon) {
-  if (!spec.torque_limit.active()) return "";
-  const auto data = spec.nominal->CreateData();
-  Vec command(spec.dof);
-  for (int i = 0; i < spec.dof; ++i) command(i) = c.joints[i].command_on_set;
-  for (int k = 0; k <= kTorqueInstants; ++k) {
-    const ReferenceSample r = spec.reference->Evaluate(horizon * k / kTorqueInstants);
-    const Vec tau = spec.nominal->InverseDynamics(r.q, r.qdot, r.qddot, *data).cwiseAbs() +
-                    spec.nominal->M(r.q, *data).cwiseAbs() * command;
-    for (int i = 0; i < spec.dof; ++i) {
-      if (!spec.torque_limit.Saturates(i, tau(i))) continue;
-      return "joint " + std::to_string(i + 1) + ": the set may need " + FormatValue(tau(i)) +
-             " N m, beyond the torque limit " + FormatValue(spec.torque_limit.limit()(i)) +
-             " N m (the certificate takes every command as applied)";
-    }
-  }
-  return "";
-}
+// Why the sets did not settle when the torque limit clips the command.
+constexpr const char* kClippedReason =
+    "the torque limit may clip the law's command inside the set, and the clipped torque, taken "
+    "as a disturbance, grows the sets without bound (the bound on the command aligns every "
+    "joint's worst case)";
 
 std::vector<std::string> Assumptions(const ProblemSpec& spec) {
   std::vector<std::string> out = {
@@ -111,7 +108,7 @@ std::vector<std::string> Assumptions(const ProblemSpec& spec) {
       "derivatives of the nominal dynamics and of q_d are taken on a grid along q_d(t), as "
       "d_bar is",
       "measurement noise stays within " + FormatValue(kNoiseSigmas) + " standard deviations",
-      "the torque is applied as commanded (no saturation inside the set)"};
+      "the actuator applies the command, clipped at the plant's torque limit"};
   if (spec.disturbance.region_radius.size())
     out.push_back("d_bar holds on |q - q_d| <= region_radius: the set is checked to lie inside");
   return out;
@@ -134,7 +131,7 @@ SpecCertificate CertifySampled(const ProblemSpec& spec, const Analysis& analysis
   out.d_bar.resize(n);
   for (int i = 0; i < n; ++i) out.d_bar(i) = analysis.joints[i].design.d_bar;
   out.reference_term = (setup.age + setup.period) * drift.reference_jerk();
-  Vec drift_used = Vec::Zero(n);
+  Vec extra_used = Vec::Zero(n), clipped = Vec::Zero(n);
   bool valid = false;
   for (int round = 0; round < kDriftRounds; ++round) {
     std::vector<JointCertificate> joints;
@@ -142,7 +139,7 @@ SpecCertificate CertifySampled(const ProblemSpec& spec, const Analysis& analysis
       const RobustnessBounds& b = analysis.joints[i].bounds;
       const SampledMeasurement& m = setup.measurement[i];
       const SampledErrorMap map(setup.period, spec.controller.beta(i), spec.controller.gamma(i),
-                                law, i, out.d_bar(i) + drift_used(i) + out.reference_term(i));
+                                law, i, out.d_bar(i) + extra_used(i) + out.reference_term(i));
       joints.push_back(CertifyJoint(map, m, 2.0 * b.q_error_bound_tight + 10.0 * m.e_error + 1e-9,
                                     2.0 * b.qdot_error_bound_tight + 10.0 * m.edot_error + 1e-9,
                                     options));
@@ -150,29 +147,34 @@ SpecCertificate CertifySampled(const ProblemSpec& spec, const Analysis& analysis
       if (!valid) {
         out.joints = joints;
         out.reason = "joint " + std::to_string(i + 1) + ": " + joints.back().reason;
+        if (clipped.maxCoeff() > 0.0) out.reason = kClippedReason;
       }
-      return out;
+      break;
     }
-    const Vec needed = DriftOf(drift, setup, joints);
-    if ((needed.array() <= drift_used.array()).all()) {  // the sets hold with the δ̄ they used
-      const bool settled = valid && (drift_used - needed).maxCoeff() <=
-                                        kDriftSettled * (out.d_bar + drift_used).minCoeff();
+    if (joints.size() < static_cast<size_t>(n)) break;  // a joint failed: keep the last valid
+    const Extra extra = ExtraOf(spec, drift, setup, joints);
+    clipped = extra.clipped;
+    const Vec needed = extra.Total();
+    if ((needed.array() <= extra_used.array()).all()) {  // the sets hold with what they used
+      const bool settled = valid && (extra_used - needed).maxCoeff() <=
+                                        kDriftSettled * (out.d_bar + extra_used).minCoeff();
       out.joints = joints;
-      out.drift = drift_used;
+      // The sets were computed with extra_used >= needed: the excess is drift.
+      out.drift = extra.drift + (extra_used - needed);
+      out.clipped = extra.clipped;
       valid = true;
       if (settled) break;
-      drift_used = needed;
+      extra_used = needed;
     } else {
-      drift_used = drift_used.cwiseMax(kDriftGrowth * needed);
+      extra_used = extra_used.cwiseMax(kDriftGrowth * needed);
     }
   }
   if (!valid) {
-    out.reason = "the drift of the held torque inside a sample did not settle";
+    if (out.reason.empty()) out.reason = "the drift of the held torque inside a sample did not settle";
     return out;
   }
-  out.w_bar = out.d_bar + out.drift + out.reference_term;
-  out.reason = CheckSaturation(spec, out, sampled.horizon);
-  if (!out.reason.empty()) return out;
+  out.reason.clear();
+  out.w_bar = out.d_bar + out.drift + out.clipped + out.reference_term;
   const Vec& radius = spec.disturbance.region_radius;
   for (int i = 0; i < radius.size(); ++i) {
     if (out.joints[i].q_error <= radius(i)) continue;

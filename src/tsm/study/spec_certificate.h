@@ -5,7 +5,7 @@
 // map bounded from the spec: d̄ of eq. (28), the drift of the held torque and
 // of q̈_d inside a sample (design/inverse_dynamics_drift.h), the encoder,
 // the measurement noise (taken as bounded at kNoiseSigmas standard
-// deviations), the q̇ estimate and the delay.
+// deviations), the q̇ estimate, the delay and the torque limit.
 #include <string>
 #include <vector>
 
@@ -26,8 +26,9 @@ struct SpecCertificate {
   std::vector<JointCertificate> joints;
   Vec d_bar;           ///< eq. (28) [rad/s²]
   Vec drift;           ///< δ̄ of the held torque [rad/s²]
+  Vec clipped;         ///< what the actuator's torque limit clips off, as acceleration [rad/s²]
   Vec reference_term;  ///< (age + T) sup|d q̈_d/dt| [rad/s²]
-  Vec w_bar;           ///< d̄ + δ̄ + reference term: w̄ of the map [rad/s²]
+  Vec w_bar;           ///< d̄ + δ̄ + clipped + reference term: w̄ of the map [rad/s²]
   /// What the bound rests on, one sentence each.
   std::vector<std::string> assumptions;
 
