@@ -1,0 +1,105 @@
+// The certified bound of a spec's sampled law (src/tsm/study/spec_certificate.h)
+// against simulations of the spec itself: the paper's Fig. 4 task at 1 kHz
+// (acceleration-level disturbance, measurement noise) and the PUMA 560 track
+// (torque-level disturbance, a nominal model 10 % light), each driven by
+// disturbances at the declared bound that a random study rarely draws:
+// constants of either sign and square waves switching every 1 to 250
+// samples. After the run has entered the set, no recorded state (at and
+// between samples) exceeds the certified bounds; and the worst of them comes
+// within a small factor of the bound (it is tight).
+#include "tsm/study/spec_certificate.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "tsm/spec/design_spec.h"
+#include "tsm/study/spec_simulation.h"
+
+namespace tsm {
+namespace {
+
+// a sign(sin(π t / half_period)) per joint, or the constant a when half_period = 0.
+class SquareWave final : public DisturbanceSignal {
+ public:
+  SquareWave(Vec amplitude, double half_period)
+      : amplitude_(std::move(amplitude)), half_period_(half_period) {}
+  int dof() const override { return static_cast<int>(amplitude_.size()); }
+  Vec Evaluate(double t) const override {
+    if (half_period_ == 0.0) return amplitude_;
+    return (static_cast<long>(std::floor(t / half_period_)) % 2 ? -1.0 : 1.0) * amplitude_;
+  }
+  Vec Bound() const override { return amplitude_.cwiseAbs(); }
+
+ private:
+  Vec amplitude_;
+  double half_period_;
+};
+
+// The largest |q̃_i| / bound_i and |q̃̇_i| / bound_i from `from` on, over
+// every run.
+struct Ratio {
+  double q = 0.0, qdot = 0.0;
+};
+
+Ratio WorstOverRuns(const ProblemSpec& base, const SpecCertificate& c, double from) {
+  const double t = 1.0 / base.simulation.sample_rate_hz;
+  Ratio worst;
+  for (double sign : {1.0, -1.0}) {
+    for (double half_period : {0.0, t, 3 * t, 10 * t, 37 * t, 250 * t}) {
+      if (sign < 0 && half_period > 0) continue;  // a square wave has both signs
+      ProblemSpec spec = base;
+      spec.record_interval = t / 2;  // at and between samples
+      spec.disturbance.disturbance.signals = {
+          std::make_shared<SquareWave>(sign * spec.disturbance.bound, half_period)};
+      const SpecSimulation run = SimulateSpec(spec, "", true);
+      EXPECT_TRUE(run.result.ok()) << run.result.message;
+      for (const StepRecord& r : run.trajectory) {
+        if (r.t < from) continue;
+        for (int i = 0; i < spec.dof; ++i) {
+          worst.q = std::max(worst.q, std::fabs(r.e(i)) / c.joints[i].q_error);
+          worst.qdot = std::max(worst.qdot, std::fabs(r.edot(i)) / c.joints[i].qdot_error);
+        }
+      }
+    }
+  }
+  return worst;
+}
+
+TEST(SpecCertificateTest, NoRunOfThePapersTaskAt1kHzLeavesTheCertifiedBounds) {
+  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
+  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
+  ASSERT_TRUE(c.certified()) << c.reason;
+  const Ratio worst = WorstOverRuns(spec, c, 3.0);  // entered by 1.5 s in every run
+  RecordProperty("worst_q_over_bound", std::to_string(worst.q));
+  EXPECT_LE(worst.q, 1.0);
+  EXPECT_LE(worst.qdot, 1.0);
+  // Measured: a constant +d̄ holds q̃ at r⁻¹(d̄) = 2.3e-4 rad against 3.7e-4.
+  EXPECT_GT(worst.q, 0.5);
+  EXPECT_GT(worst.qdot, 0.5);
+}
+
+TEST(SpecCertificateTest, NoRunOfThePuma560TrackLeavesTheCertifiedBounds) {
+  const ProblemSpec spec = LoadProblemSpec("problems/puma560_track.json");
+  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
+  ASSERT_TRUE(c.certified()) << c.reason;
+  const Ratio worst = WorstOverRuns(spec, c, 1.0);
+  RecordProperty("worst_q_over_bound", std::to_string(worst.q));
+  EXPECT_LE(worst.q, 1.0);
+  EXPECT_LE(worst.qdot, 1.0);
+  // d̄ of eq. (28) covers the declared model error, which these runs use
+  // only in part: within 10× is the goal.
+  EXPECT_GT(worst.q, 0.1);
+}
+
+TEST(SpecCertificateTest, ALevantEstimateHasNoCertificateAndSaysWhy) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
+  spec.simulation.hardware.velocity_estimate = VelocityEstimate::kLevant;
+  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
+  EXPECT_FALSE(c.certified());
+  EXPECT_NE(c.reason.find("levant"), std::string::npos) << c.reason;
+}
+
+}  // namespace
+}  // namespace tsm
