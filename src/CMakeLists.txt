@@ -44,6 +44,8 @@ add_library(tsm_core
   tsm/design/invariant_paving.cc
   tsm/design/sampled_certificate.cc
   tsm/design/inverse_dynamics_drift.cc
+  tsm/design/arm_certificate.cc
+  tsm/sim/measurement_bounds.cc
 )
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)

@@ -1,0 +1,144 @@
+#include "tsm/design/arm_certificate.h"
+
+#include <algorithm>
+#include <string>
+
+#include "tsm/common/error.h"
+#include "tsm/design/inverse_dynamics_drift.h"
+
+namespace tsm {
+namespace {
+
+// Rounds of the fixed point between the joints' sets and the w̄ they need.
+constexpr int kRounds = 8;
+constexpr double kGrowth = 1.05;   // a w̄ that was too small is raised past what was needed
+constexpr double kSettled = 0.02;  // of the smallest d̄ + extra: stop refining
+constexpr double kFirstHalfWidthE = 1e-3, kFirstHalfWidthEdot = 1e-2;
+
+constexpr const char* kClippedReason =
+    "the torque limit may clip the law's command inside the set, and the clipped torque, taken "
+    "as a disturbance, grows the sets without bound (the bound on the command aligns every "
+    "joint's worst case)";
+
+// What the joints' sets add to d̄: the drift of the held torque (q and q̇
+// move away from the law's input, an input `age` old acting until the end of
+// the sample) and the acceleration of the torque the actuator clips.
+struct Extra {
+  Vec drift, clipped;
+  Vec Total() const { return drift + clipped; }
+};
+
+Extra ExtraOf(const ArmCertificateInput& in, const InverseDynamicsDrift& drift,
+              const std::vector<JointCertificate>& joints) {
+  const int n = static_cast<int>(joints.size());
+  Vec dq(n), dqdot(n), command(n), reach_q(n), reach_qdot(n);
+  for (int i = 0; i < n; ++i) {
+    const JointCertificate& c = joints[i];
+    const SampledMeasurement& m = in.measurement[i];
+    const double span = m.age + in.period;
+    // once in S: |q̃̇| <= its bound (plus a sample's change), |ë| <= sup|u| on S + w̄
+    const double accel = c.command_on_set + c.accel - c.command;
+    const double edot = c.qdot_error + in.period * accel;
+    dq(i) = m.e_error + span * (drift.reference_velocity()(i) + edot);
+    dqdot(i) = m.edot_error + m.velocity_lag * (accel + m.qddot_ref) +
+               span * (drift.reference_acceleration()(i) + accel);
+    command(i) = c.command_on_set;
+    reach_q(i) = c.q_error + dq(i);
+    reach_qdot(i) = c.qdot_error + dqdot(i);
+  }
+  Extra out{drift.Bound(dq, dqdot, command), Vec::Zero(n)};
+  if (in.torque_limit.size()) {
+    out.clipped = drift.ClippedBound(reach_q, reach_qdot, command, in.torque_limit);
+  }
+  return out;
+}
+
+void Validate(const ArmCertificateInput& in) {
+  if (!in.nominal || !in.reference || !in.law)
+    throw InvalidArgument("certificate", "needs a nominal model, a reference and a law");
+  const int n = in.nominal->dof();
+  RequireGreater("sample period", in.period, 0.0);
+  auto size = [n](const char* name, long s, bool optional) {
+    if (s == n || (optional && s == 0))
+      return;
+    throw InvalidArgument(name, std::to_string(s) + " entries for " + std::to_string(n) +
+                                    " joints");
+  };
+  size("beta", in.beta.size(), false);
+  size("gamma", in.gamma.size(), false);
+  size("d_bar", in.d_bar.size(), false);
+  size("measurement", static_cast<long>(in.measurement.size()), false);
+  size("torque_limit", in.torque_limit.size(), true);
+  size("region_radius", in.region_radius.size(), true);
+  size("e_half", in.e_half.size(), true);
+  size("edot_half", in.edot_half.size(), true);
+}
+
+}  // namespace
+
+ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOptions& options) {
+  Validate(given);
+  ArmCertificateInput in = given;
+  const int n = in.nominal->dof();
+  const InverseDynamicsDrift drift(*in.nominal, *in.reference, in.horizon);
+  ArmCertificate out;
+  out.d_bar = in.d_bar;
+  out.reference_term.resize(n);
+  for (int i = 0; i < n; ++i) {
+    in.measurement[i].qddot_ref = drift.reference_acceleration()(i);
+    out.reference_term(i) = (in.measurement[i].age + in.period) * drift.reference_jerk()(i);
+  }
+  Vec extra_used = Vec::Zero(n), clipped = Vec::Zero(n);
+  bool valid = false;
+  for (int round = 0; round < kRounds; ++round) {
+    std::vector<JointCertificate> joints;
+    for (int i = 0; i < n; ++i) {
+      const SampledErrorMap map(in.period, in.beta(i), in.gamma(i), in.law, i,
+                                in.d_bar(i) + extra_used(i) + out.reference_term(i));
+      const double e_half = in.e_half.size() ? in.e_half(i) : kFirstHalfWidthE;
+      const double edot_half = in.edot_half.size() ? in.edot_half(i) : kFirstHalfWidthEdot;
+      joints.push_back(CertifyJoint(map, in.measurement[i], e_half, edot_half, options));
+      if (joints.back().certified) continue;
+      if (!valid) {
+        out.joints = joints;
+        out.reason = clipped.maxCoeff() > 0.0
+                         ? kClippedReason
+                         : "joint " + std::to_string(i + 1) + ": " + joints.back().reason;
+      }
+      break;
+    }
+    if (joints.size() < static_cast<size_t>(n)) break;  // a joint failed: keep the last valid
+    const Extra extra = ExtraOf(in, drift, joints);
+    clipped = extra.clipped;
+    const Vec needed = extra.Total();
+    if ((needed.array() <= extra_used.array()).all()) {  // the sets hold with what they used
+      const bool settled = valid && (extra_used - needed).maxCoeff() <=
+                                        kSettled * (out.d_bar + extra_used).minCoeff();
+      out.joints = joints;
+      // The sets were computed with extra_used >= needed: the excess counts as drift.
+      out.drift = extra.drift + (extra_used - needed);
+      out.clipped = extra.clipped;
+      valid = true;
+      if (settled) break;
+      extra_used = needed;
+    } else {
+      extra_used = extra_used.cwiseMax(kGrowth * needed);
+    }
+  }
+  if (!valid) {
+    if (out.reason.empty()) out.reason = "the drift of the held torque inside a sample did not settle";
+    return out;
+  }
+  out.reason.clear();
+  out.w_bar = out.d_bar + out.drift + out.clipped + out.reference_term;
+  for (int i = 0; i < in.region_radius.size(); ++i) {
+    if (out.joints[i].q_error <= in.region_radius(i)) continue;
+    out.reason = "joint " + std::to_string(i + 1) + ": the set reaches |q~| = " +
+                 FormatValue(out.joints[i].q_error) + " rad, beyond region_radius " +
+                 FormatValue(in.region_radius(i)) + " rad, where d_bar was computed";
+    break;
+  }
+  return out;
+}
+
+}  // namespace tsm

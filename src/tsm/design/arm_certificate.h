@@ -1,0 +1,54 @@
+#pragma once
+// The certified ultimate bound of an arm's sampled law (docs/sampled_certificate.md):
+// per joint, the invariant set of the one-sample error map
+// (design/sampled_certificate.h), with the map's disturbance w̄ made of d̄
+// of eq. (28), the drift of the held torque and of q̈_d inside a sample and
+// the torque the actuator clips (design/inverse_dynamics_drift.h). The drift
+// and the clipped torque grow with every joint's set, so the sets and w̄ are
+// found together: a round's sets hold when the w̄ they used covers what
+// they need.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tsm/control/reaching_law.h"
+#include "tsm/design/sampled_certificate.h"
+#include "tsm/model/manipulator.h"
+#include "tsm/reference/reference.h"
+
+namespace tsm {
+
+struct ArmCertificateInput {
+  std::shared_ptr<const Manipulator> nominal;  ///< M0, C0, G0 of eq. (24)
+  std::shared_ptr<const Reference> reference;
+  double horizon = 0.0;  ///< [s] over which q_d and the dynamics are sampled
+  std::shared_ptr<const ReachingLaw> law;
+  Vec beta, gamma;  ///< sliding surface, eq. (13)
+  Vec d_bar;        ///< eq. (28) per joint [rad/s²]
+  Vec torque_limit;   ///< per joint [N·m]; empty: none
+  Vec region_radius;  ///< |q − q_d| <= r where d̄ holds [rad]; empty: everywhere
+  double period = 0.0;  ///< T [s]
+  /// Per joint: the law's input errors (qddot_ref is filled in here).
+  std::vector<SampledMeasurement> measurement;
+  /// Per joint, the half-widths [rad, rad/s] of the first domain tried
+  /// (e.g. twice the continuous-time bounds); empty: 1e-3 and 1e-2.
+  Vec e_half, edot_half;
+};
+
+struct ArmCertificate {
+  /// Empty when every joint is certified; else why not.
+  std::string reason;
+  std::vector<JointCertificate> joints;
+  Vec d_bar;           ///< eq. (28) [rad/s²]
+  Vec drift;           ///< δ̄ of the held torque [rad/s²]
+  Vec clipped;         ///< what the torque limit clips off, as acceleration [rad/s²]
+  Vec reference_term;  ///< (age + T) sup|d q̈_d/dt| [rad/s²]
+  Vec w_bar;           ///< d̄ + drift + clipped + reference term [rad/s²]
+
+  bool certified() const { return reason.empty(); }
+};
+
+/// Throws InvalidArgument when the sizes differ or T <= 0.
+ArmCertificate CertifyArm(const ArmCertificateInput& in, const CertificateOptions& options = {});
+
+}  // namespace tsm

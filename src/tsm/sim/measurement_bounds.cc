@@ -1,0 +1,55 @@
+#include "tsm/sim/measurement_bounds.h"
+
+#include <cmath>
+
+namespace tsm {
+namespace {
+
+double At(const Vec& v, int i) { return v.size() ? v(i) : 0.0; }
+
+}  // namespace
+
+SampledErrorBounds ErrorBoundsOf(const SimulationOptions& sampled, int n) {
+  const ControllerHardwareOptions& hw = sampled.hardware;
+  SampledErrorBounds out;
+  const double t = 1.0 / sampled.sample_rate_hz;
+  out.period = t;
+  if (hw.velocity_estimate == VelocityEstimate::kLevant) {
+    out.reason = "the levant velocity estimate has no error bound the certificate can use";
+    return out;
+  }
+  if (hw.torque_rate_limit.size() != 0) {
+    out.reason = "a torque-rate limit is not covered: the certificate takes every command as "
+                 "applied";
+    return out;
+  }
+  // A fractional delay applies the previous command first: the input is up
+  // to the whole samples, rounded up, old.
+  const double age = std::ceil(hw.DelayIn(t) - 1e-9) * t;
+  for (int i = 0; i < n; ++i) {
+    SampledMeasurement m;
+    m.e_error = 0.5 * At(hw.quantization, i) + kNoiseSigmas * At(sampled.noise_sigma_q, i);
+    m.age = age;
+    switch (hw.velocity_estimate) {
+      case VelocityEstimate::kMeasured:
+        m.edot_error = kNoiseSigmas * At(sampled.noise_sigma_qdot, i);
+        break;
+      case VelocityEstimate::kBackwardDifference:  // (q_k − q_(k−1))/T lags q̇_k by ≤ T/2 · sup|q̈|
+        m.edot_error = 2.0 * m.e_error / t;
+        m.velocity_lag = 0.5 * t;
+        break;
+      case VelocityEstimate::kFirstOrder: {  // weights α(1−α)^j on differences j samples old
+        const double alpha = 1.0 - std::exp(-2.0 * M_PI * hw.cutoff_hz * t);
+        m.edot_error = 2.0 * m.e_error / t;
+        m.velocity_lag = t * ((1.0 - alpha) / alpha + 0.5);
+        break;
+      }
+      case VelocityEstimate::kLevant:
+        break;
+    }
+    out.measurement.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace tsm
