@@ -27,7 +27,6 @@ add_library(tsm_core
   tsm/design/disturbance_bound.cc
   tsm/design/lumped_disturbance.cc
   tsm/design/analysis.cc
-  tsm/design/sampled_data_estimate.cc
   tsm/sim/disturbance.cc
   tsm/sim/closed_loop.cc
   tsm/sim/controller_hardware.cc
@@ -82,6 +81,7 @@ add_library(tsm_tune
   tsm/tune/pareto_front.cc
   tsm/tune/tuner.cc
   tsm/tune/tuning_status.cc
+  tsm/tune/candidate_certificate.cc
 )
 target_link_libraries(tsm_tune PUBLIC tsm::core PRIVATE NLopt::nlopt Ceres::ceres Pagmo::pagmo Threads::Threads)
 add_library(tsm::tune ALIAS tsm_tune)

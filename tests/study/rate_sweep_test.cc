@@ -71,26 +71,32 @@ TEST(RateSweepTest, TheBisectionEndsOnAPassingRateWithin2PercentOfAFailingOne) {
   }
 }
 
-// The sampled-data estimate (design/sampled_data_estimate.h) is above the
-// simulated final |s| of every scenario at five rates of the Fig. 4 task.
-TEST(RateSweepTest, TheSampledDataEstimateBoundsTheSimulatedFinalS) {
+// At four rates of the Fig. 4 task the certified bound (design/arm_certificate.h)
+// is above the simulated final |q̃| and |q̃̇| of every scenario; the lowest
+// certified rate lies between 1 and 2 kHz (at 1 kHz the |q̃̇| bound, 0.0135
+// rad/s, misses the 0.01 spec: analyze).
+TEST(RateSweepTest, TheCertifiedBoundCoversTheSimulatedFinalErrors) {
   const Task t = Load(kTask);
   RateSweepOptions o;
-  o.rates_hz = {250.0, 500.0, 1000.0, 2000.0, 5000.0};
+  o.rates_hz = {250.0, 500.0, 1000.0, 2000.0};
   const RateSweep s = SweepRates(t.setup.problem, t.gains, MakeRateSweepBase(t.spec, {}), o);
-  ASSERT_EQ(s.rates.size(), 5u);
-  EXPECT_TRUE(s.continuous.estimate.empty());
+  ASSERT_EQ(s.rates.size(), 4u);
+  EXPECT_FALSE(s.continuous.certificate);
   for (const RatePoint& p : s.rates) {
-    ASSERT_EQ(p.estimate.size(), 2u);
+    ASSERT_TRUE(p.certificate && p.certificate->certified()) << *p.rate_hz;
     for (int j = 0; j < 2; ++j) {
-      ASSERT_TRUE(p.estimate[j].converged) << *p.rate_hz;
+      const JointCertificate& c = p.certificate->joints[j];
       for (const ScenarioOutcome& sc : p.evaluation.scenarios) {
         ASSERT_TRUE(sc.ok);
-        EXPECT_GE(p.estimate[j].delta, sc.joints[j].final_abs_s)
+        EXPECT_GE(c.q_error, sc.joints[j].final_abs_q_error) << *p.rate_hz << " " << sc.scenario;
+        EXPECT_GE(c.qdot_error, sc.joints[j].final_abs_qdot_error)
             << *p.rate_hz << " " << sc.scenario;
       }
     }
   }
+  ASSERT_TRUE(s.min_certified_rate_hz) << s.certified_reason;
+  EXPECT_GT(*s.min_certified_rate_hz, 1000.0);
+  EXPECT_LE(*s.min_certified_rate_hz, 2000.0);
 }
 
 TEST(RateSweepTest, ADesignFailingInContinuousTimeHasNoRate) {

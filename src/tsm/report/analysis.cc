@@ -13,29 +13,6 @@
 
 namespace tsm {
 
-const char* const kSampledDataEstimateNote =
-    "an estimate, not a guarantee: eq. (33) with d-bar raised by the error of a law input one "
-    "sample (plus the delay) old, assuming the state is already in the set it describes; it "
-    "ignores the velocity estimate's error (README, Sample rates and the real controller)";
-
-nlohmann::json ToJson(const std::vector<SampledDataEstimate>& estimate) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const SampledDataEstimate& e : estimate) {
-    if (!e.converged) {
-      out.push_back({{"delta", nullptr},
-                     {"e_bar", nullptr},
-                     {"q_error_bound", nullptr},
-                     {"qdot_error_bound", nullptr}});
-      continue;
-    }
-    out.push_back({{"delta", e.delta},
-                   {"e_bar", e.e_bar},
-                   {"q_error_bound", e.q_bound},
-                   {"qdot_error_bound", e.qdot_bound}});
-  }
-  return out;
-}
-
 nlohmann::json ToJson(const Analysis& analysis) {
   nlohmann::json joints = nlohmann::json::array();
   for (const JointAnalysis& j : analysis.joints) {

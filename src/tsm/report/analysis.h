@@ -5,7 +5,6 @@
 #include <string>
 
 #include "tsm/design/analysis.h"
-#include "tsm/design/sampled_data_estimate.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/study/spec_analysis.h"
 
@@ -17,11 +16,6 @@ nlohmann::json ToJson(const Analysis& analysis);
 /// maximised over the tube around q_d (torque level) — `analyze --json`'s
 /// "d_bar_region".
 nlohmann::json DisturbanceRegionJson(const ProblemSpec& spec);
-/// The sampled-data estimate per joint (design/sampled_data_estimate.h):
-/// delta, e_bar and the q̃, q̃̇ bounds at it, or nulls where it has no fixed point.
-nlohmann::json ToJson(const std::vector<SampledDataEstimate>& estimate);
-/// What the estimate is, for every output that shows one.
-extern const char* const kSampledDataEstimateNote;
 /// Human-readable table.
 std::string FormatAnalysisTable(const ProblemSpec& spec, const Analysis& analysis);
 

@@ -1,5 +1,6 @@
 #include "tsm/report/certificate_report.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "tsm/report/text_table.h"
@@ -13,13 +14,13 @@ struct Column {
   double w_bar, d_bar, drift, clipped, reference_term, q_spec, qdot_spec;
 };
 
-std::vector<Column> Columns(const ProblemSpec& spec, const SpecCertificate& c) {
+std::vector<Column> Columns(const ArmCertificate& c, const Vec& q_error, const Vec& qdot_error) {
   std::vector<Column> out;
+  if (!c.certified()) return out;
   for (size_t i = 0; i < c.joints.size(); ++i) {
     const int j = static_cast<int>(i);
     out.push_back({c.joints[i], c.w_bar(j), c.d_bar(j), c.drift(j), c.clipped(j),
-                   c.reference_term(j),
-                   spec.q_error(j), spec.qdot_error(j)});
+                   c.reference_term(j), q_error(j), qdot_error(j)});
   }
   return out;
 }
@@ -45,34 +46,43 @@ std::string FormatCertificate(const ProblemSpec& spec, const SpecCertificate& c)
       {"q spec met (certified)", [](auto& j) { return YesNo(j.c.q_error <= j.q_spec); }},
       {"qdot spec met (certified)", [](auto& j) { return YesNo(j.c.qdot_error <= j.qdot_spec); }},
   };
-  out += FormatJointTable(rows, Columns(spec, c), 46);
+  out += FormatJointTable(rows, Columns(c, spec.q_error, spec.qdot_error), 46);
   out += "  it rests on:\n";
   for (const std::string& a : c.assumptions) out += "  - " + a + "\n";
   return out;
 }
 
-nlohmann::json ToJson(const ProblemSpec& spec, const SpecCertificate& c) {
+nlohmann::json ToJson(const ArmCertificate& c, const Vec& q_error, const Vec& qdot_error) {
   nlohmann::json joints = nlohmann::json::array();
-  if (c.certified()) {
-    for (const Column& j : Columns(spec, c)) {
-      joints.push_back({{"q_error", j.c.q_error},
-                        {"qdot_error", j.c.qdot_error},
-                        {"s", j.c.s},
-                        {"w_bar", j.w_bar},
-                        {"d_bar", j.d_bar},
-                        {"drift", j.drift},
-                        {"clipped", j.clipped},
-                        {"reference_term", j.reference_term},
-                        {"command", j.c.command},
-                        {"meets_q_error", j.c.q_error <= j.q_spec},
-                        {"meets_qdot_error", j.c.qdot_error <= j.qdot_spec}});
-    }
+  for (const Column& j : Columns(c, q_error, qdot_error)) {
+    joints.push_back({{"q_error", j.c.q_error},
+                      {"qdot_error", j.c.qdot_error},
+                      {"s", j.c.s},
+                      {"w_bar", j.w_bar},
+                      {"d_bar", j.d_bar},
+                      {"drift", j.drift},
+                      {"clipped", j.clipped},
+                      {"reference_term", j.reference_term},
+                      {"command", j.c.command_on_set},
+                      {"meets_q_error", j.c.q_error <= j.q_spec},
+                      {"meets_qdot_error", j.c.qdot_error <= j.qdot_spec}});
   }
-  return {{"sample_rate_hz", c.sample_rate_hz},
-          {"certified", c.certified()},
-          {"reason", c.reason},
-          {"joints", joints},
-          {"assumptions", c.assumptions}};
+  return {{"certified", c.certified()}, {"reason", c.reason}, {"joints", joints}};
+}
+
+nlohmann::json ToJson(const ProblemSpec& spec, const SpecCertificate& c) {
+  nlohmann::json out = ToJson(static_cast<const ArmCertificate&>(c), spec.q_error, spec.qdot_error);
+  out["sample_rate_hz"] = c.sample_rate_hz;
+  out["assumptions"] = c.assumptions;
+  return out;
+}
+
+std::optional<double> CertifiedQRatio(const ArmCertificate& c, const Vec& q_error) {
+  if (!c.certified()) return std::nullopt;
+  double worst = 0.0;
+  for (size_t j = 0; j < c.joints.size(); ++j)
+    worst = std::max(worst, c.joints[j].q_error / q_error(static_cast<int>(j)));
+  return worst;
 }
 
 }  // namespace tsm

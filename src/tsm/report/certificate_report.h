@@ -1,6 +1,7 @@
 #pragma once
-// The certified bound of the sampled law (study/spec_certificate.h) as a
-// table, as text lines and as JSON (the `certified` key of analyze --json).
+// The certified bound of the sampled law (design/arm_certificate.h,
+// study/spec_certificate.h) as a table, and as JSON (the `certified` key of
+// analyze --json, and of each rate of `rates`).
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -13,10 +14,15 @@ namespace tsm {
 /// whether the specs are met; then the assumptions.
 std::string FormatCertificate(const ProblemSpec& spec, const SpecCertificate& c);
 
-/// {sample_rate_hz, certified, reason, joints: [{q_error, qdot_error, s,
-/// w_bar, d_bar, drift, clipped, reference_term, command, meets_q_error,
-/// meets_qdot_error}], assumptions}; the joints' bounds are null when not
-/// certified.
+/// {certified, reason, joints: [{q_error, qdot_error, s, w_bar, d_bar,
+/// drift, clipped, reference_term, command, meets_q_error,
+/// meets_qdot_error}]} against the specs; joints is empty when not certified.
+nlohmann::json ToJson(const ArmCertificate& c, const Vec& q_error, const Vec& qdot_error);
+
+/// The same with sample_rate_hz and assumptions.
 nlohmann::json ToJson(const ProblemSpec& spec, const SpecCertificate& c);
+
+/// max_i |q~_i| bound / q_error_i, or nullopt when not certified.
+std::optional<double> CertifiedQRatio(const ArmCertificate& c, const Vec& q_error);
 
 }  // namespace tsm

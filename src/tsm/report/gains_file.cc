@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "tsm/report/analysis.h"
+#include "tsm/report/certificate_report.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/gains_spec.h"
 #include "tsm/spec/json_node.h"
@@ -89,9 +90,9 @@ nlohmann::json ToJson(const GainsFile& f) {
       {"version", f.version},
   };
   if (f.bounds) out["bounds"] = {{"joints", ToJson(*f.bounds)["joints"]}};
-  if (!f.sampled_data_estimate.empty()) {
-    out["sampled_data_estimate"] = {{"joints", ToJson(f.sampled_data_estimate)},
-                                    {"note", kSampledDataEstimateNote}};
+  if (f.certificate) {
+    out["certified"] = ToJson(*f.certificate, f.q_error, f.qdot_error);
+    out["certified"]["sample_rate_hz"] = f.certificate_rate_hz;
   }
   if (f.min_sample_rate) {
     out["min_sample_rate_hz"] = RateJson(f.min_sample_rate);

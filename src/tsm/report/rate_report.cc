@@ -9,6 +9,7 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/joint_metrics_json.h"
 #include "tsm/report/analysis.h"
+#include "tsm/report/certificate_report.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
 #include "tsm/report/text_table.h"
@@ -77,7 +78,7 @@ std::vector<double> Ratio(const std::vector<double>& a, const std::vector<double
 }
 
 nlohmann::json PointJson(const RatePoint& p, const std::optional<Bounds>& bounds,
-                         const char* from) {
+                         const char* from, const Vec& q_error, const Vec& qdot_error) {
   nlohmann::json scenarios = nlohmann::json::array();
   for (const ScenarioOutcome& s : p.evaluation.scenarios) {
     nlohmann::json joints = nlohmann::json::array();
@@ -104,7 +105,7 @@ nlohmann::json PointJson(const RatePoint& p, const std::optional<Bounds>& bounds
                         {"violated", p.violated},
                         {"worst", worst},
                         {"scenarios", scenarios}};
-  if (!p.estimate.empty()) out["sampled_data_estimate"] = ToJson(p.estimate);
+  if (p.certificate) out["certified"] = ToJson(*p.certificate, q_error, qdot_error);
   if (from) out["from"] = from;
   return out;
 }
@@ -124,16 +125,24 @@ double Max(const std::vector<double>& v) {
   return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
 }
 
+// The certified |q̃| over its spec, worst joint, of a sampled point.
+std::string CertifiedCell(const RatePoint& p, const Vec& q_error) {
+  if (!p.certificate) return "—";
+  const std::optional<double> r = CertifiedQRatio(*p.certificate, q_error);
+  return r ? FormatNumber(*r) : "none";
+}
+
 std::string TableLine(const std::string& label, const RatePoint& p,
-                      const std::optional<Bounds>& b) {
+                      const std::optional<Bounds>& b, const Vec& q_error) {
   const Worst w = WorstOf(p);
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-12s %-5s %11s %11s %11s %11s %11s %11s\n", label.c_str(),
+  std::snprintf(buf, sizeof buf, "%-12s %-5s %11s %11s %11s %11s %11s %11s %11s\n", label.c_str(),
                 p.meets_specs() ? "yes" : "no", FormatNumber(Max(w.settle)).c_str(),
                 FormatNumber(b ? Max(Ratio(w.q, b->q)) : Max(w.q)).c_str(),
                 FormatNumber(b ? Max(Ratio(w.qdot, b->qdot)) : Max(w.qdot)).c_str(),
                 FormatNumber(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)).c_str(),
-                FormatNumber(Max(w.peak)).c_str(), FormatNumber(Max(w.chattering)).c_str());
+                FormatNumber(Max(w.peak)).c_str(), FormatNumber(Max(w.chattering)).c_str(),
+                CertifiedCell(p, q_error).c_str());
   return buf;
 }
 
@@ -145,7 +154,10 @@ std::string Answer(const RateSweep& s) {
   return "lowest sample rate meeting every spec on every scenario: " +
          (s.min_sample_rate_hz ? FormatNumber(*s.min_sample_rate_hz) + " Hz"
                                : std::string("none")) +
-         "\n  " + s.reason + "\n";
+         "\n  " + s.reason + "\nlowest sample rate whose certified bound meets the specs: " +
+         (s.min_certified_rate_hz ? FormatNumber(*s.min_certified_rate_hz) + " Hz"
+                                  : std::string("none")) +
+         "\n  " + s.certified_reason + "\n";
 }
 
 // Columns: rate, then per joint chattering, |q̃|, |q̃̇|, |s| (worst scenario).
@@ -187,27 +199,25 @@ Figure RateFigure(const RateReportContext& c, const std::optional<Bounds>& b, in
   return f;
 }
 
-std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b) {
+std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b, const Vec& q_error) {
   using html::Num;
   using html::Row;
   std::string out = "<table>\n" + Row({"sample rate [Hz]", "specs met", "settle time [s]",
                                        b ? "final |q̃| / eq. (42)" : "final |q̃| [rad]",
                                        b ? "final |q̃̇| / eq. (41)" : "final |q̃̇| [rad/s]",
                                        b ? "final |s| / Δ (33)" : "final |s|",
-                                       "sampled-data estimate of |s| (est.)", "peak |τ| [N·m]",
+                                       "certified |q̃| / spec", "peak |τ| [N·m]",
                                        "chattering [N·m/s]", "violated"},
                                       "th");
   auto line = [&](const RatePoint& p, const std::string& label) {
     const Worst w = WorstOf(p);
-    std::string violated, estimate = p.estimate.empty() ? "—" : "";
+    std::string violated;
     for (const std::string& v : p.violated) violated += (violated.empty() ? "" : ", ") + v;
-    for (size_t j = 0; j < p.estimate.size(); ++j) {
-      estimate += (j ? " / " : "") + (p.estimate[j].converged ? Num(p.estimate[j].delta) : "none");
-    }
     out += Row({label, p.meets_specs() ? "yes" : "<span class=\"flag\">no</span>",
                 Num(Max(w.settle)), Num(b ? Max(Ratio(w.q, b->q)) : Max(w.q)),
                 Num(b ? Max(Ratio(w.qdot, b->qdot)) : Max(w.qdot)),
-                Num(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)), estimate, Num(Max(w.peak)),
+                Num(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)), CertifiedCell(p, q_error),
+                Num(Max(w.peak)),
                 Num(Max(w.chattering)), html::Escape(violated)});
   };
   line(s.continuous, "continuous");
@@ -229,8 +239,11 @@ std::string RateHtml(const RateReportContext& c, const RateSweep& s, const std::
           "continuous-time bounds, which a sampled law need not meet.</p>\n";
   for (const std::string& note : s.notes)
     page += "<p class=\"flag\">" + html::Escape(note) + "</p>\n";
-  page += HtmlTable(s, b);
-  page += "<p>est.: per joint, " + html::Escape(kSampledDataEstimateNote) + ".</p>\n";
+  page += HtmlTable(s, b, c.q_error);
+  page += "<p>certified: the largest over the joints of the certified bound on |q̃| "
+          "(docs/sampled_certificate.md) over its spec; at most 1 meets it, whatever the "
+          "disturbance within its bound. " +
+          html::Escape(s.certified_reason) + ".</p>\n";
   for (size_t j = 0; j < s.s_fit.size(); ++j) {
     if (!s.s_fit[j].rates_used) continue;
     page += "<p>Joint " + std::to_string(j + 1) +
@@ -251,7 +264,8 @@ std::string RateHtml(const RateReportContext& c, const RateSweep& s, const std::
 nlohmann::json ToJson(const RateReportContext& c, const RateSweep& s) {
   const std::optional<Bounds> b = BoundsOf(c);
   nlohmann::json rates = nlohmann::json::array();
-  for (const auto& [p, from] : ByRate(s)) rates.push_back(PointJson(*p, b, from));
+  for (const auto& [p, from] : ByRate(s))
+    rates.push_back(PointJson(*p, b, from, c.q_error, c.qdot_error));
   nlohmann::json out = {
       {"spec", c.spec},
       {"gains", c.gains},
@@ -262,7 +276,10 @@ nlohmann::json ToJson(const RateReportContext& c, const RateSweep& s) {
       {"notes", s.notes},
       {"tolerance", c.tolerance},
       {"sampled_implementation", c.sampled},
-      {"continuous", PointJson(s.continuous, b, nullptr)},
+      {"min_certified_rate_hz", s.min_certified_rate_hz ? nlohmann::json(*s.min_certified_rate_hz)
+                                                        : nlohmann::json(nullptr)},
+      {"certified_reason", s.certified_reason},
+      {"continuous", PointJson(s.continuous, b, nullptr, c.q_error, c.qdot_error)},
       {"rates", rates}};
   nlohmann::json fit = nlohmann::json::array();
   for (const SFit& f : s.s_fit) {
@@ -275,7 +292,6 @@ nlohmann::json ToJson(const RateReportContext& c, const RateSweep& s) {
       {"note",
        "empirical: final |s| above the continuous law's ~ c T^p (T = 1/rate [s]) over the "
        "rates with an excess of at least 10 %; an estimate from these runs, not a bound"}};
-  out["sampled_data_estimate_note"] = kSampledDataEstimateNote;
   if (b) {
     out["continuous_time_bounds"] = {{"delta", Numbers(b->delta)},
                                      {"qdot_error_bound", Numbers(b->qdot)},
@@ -288,14 +304,16 @@ nlohmann::json ToJson(const RateReportContext& c, const RateSweep& s) {
 std::string FormatRateTable(const RateReportContext& c, const RateSweep& s) {
   const std::optional<Bounds> b = BoundsOf(c);
   char head[256];
-  std::snprintf(head, sizeof head, "%-12s %-5s %11s %11s %11s %11s %11s %11s\n", "rate [Hz]",
-                "specs", "settle [s]", b ? "|q~|/(42)" : "|q~| [rad]",
-                b ? "|q~dot|/(41)" : "|q~dot|", b ? "|s|/Delta" : "|s|", "peak tau", "chattering");
+  std::snprintf(head, sizeof head, "%-12s %-5s %11s %11s %11s %11s %11s %11s %11s\n",
+                "rate [Hz]", "specs", "settle [s]", b ? "|q~|/(42)" : "|q~| [rad]",
+                b ? "|q~dot|/(41)" : "|q~dot|", b ? "|s|/Delta" : "|s|", "peak tau", "chattering",
+                "cert/spec");
   std::string out = "sample rates of " + c.spec + " (gains: " + c.gains +
                     "; worst scenario and joint, final window)\n" + head;
-  out += TableLine("continuous", s.continuous, b);
+  out += TableLine("continuous", s.continuous, b, c.q_error);
   for (const auto& [p, from] : ByRate(s)) {
-    out += TableLine(RateLabel(*p) + (std::string(from) == "bisection" ? "*" : ""), *p, b);
+    out += TableLine(RateLabel(*p) + (std::string(from) == "bisection" ? "*" : ""), *p, b,
+                     c.q_error);
   }
   out += "(* added by the bisection)\n";
   for (size_t j = 0; j < s.s_fit.size(); ++j) {

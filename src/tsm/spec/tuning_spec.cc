@@ -311,6 +311,7 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   p.reference = spec.reference;
   p.torque_limit = spec.torque_limit;
   p.d_bar = LumpedDisturbanceBound(spec);
+  p.region_radius = spec.disturbance.region_radius;
   p.eta1 = spec.eta1;
   p.eta2 = spec.eta2;
   p.eta3 = spec.eta3;

@@ -2,6 +2,7 @@
 
 #include "tsm/control/law_registry.h"
 #include "tsm/spec/design_spec.h"
+#include "tsm/tune/candidate_certificate.h"
 
 namespace tsm {
 
@@ -19,8 +20,11 @@ GainsFile MakeGainsFile(const ProblemSpec& spec, const TuningSetup& setup, const
   f.eta2 = spec.eta2;
   f.eta3 = spec.eta3;
   if (FindLaw(f.law)->paper_bounds_apply) f.bounds = Analyze(spec, f.gains);
-  if (f.bounds && setup.deployment) {
-    f.sampled_data_estimate = SampledDataEstimates(spec, *f.bounds, *setup.deployment);
+  if (setup.deployment) {
+    f.certificate = CertifyCandidate(setup.problem, f.gains, *setup.deployment);
+    f.certificate_rate_hz = setup.deployment->sample_rate_hz;
+    f.q_error = spec.q_error;
+    f.qdot_error = spec.qdot_error;
   }
   for (const Verification& v : r.verification) {
     for (const ScenarioOutcome& s : v.evaluation.scenarios)

@@ -60,9 +60,11 @@ struct GainsFile {
   std::optional<GainsBaseline> baseline;
   /// The rate sweep of the tuned gains, when it was run.
   std::optional<SampleRateAnswer> min_sample_rate;
-  /// With tuning.deployment and the paper's bounds: the sampled-data
-  /// estimate at the deployment (design/sampled_data_estimate.h), per joint.
-  std::vector<SampledDataEstimate> sampled_data_estimate;
+  /// With a sampled tuning.deployment: the certified bound there
+  /// (design/arm_certificate.h), against the specs q_error, qdot_error.
+  std::optional<ArmCertificate> certificate;
+  double certificate_rate_hz = 0.0;
+  Vec q_error, qdot_error;
 };
 
 /// The sample-rate answers of the tuned gains and the spec's own, when swept.

@@ -6,6 +6,7 @@
 
 #include "tsm/common/error.h"
 #include "tsm/common/format.h"
+#include "tsm/tune/candidate_certificate.h"
 
 namespace tsm {
 namespace {
@@ -20,23 +21,11 @@ constexpr double kFitExcess = 0.1;
 // A reason names at most this many violated constraints.
 constexpr size_t kReasonConstraints = 3;
 
-// Per joint, the sampled-data estimate of `options` (empty: not covered).
-std::vector<SampledDataEstimate> Estimates(const TuningProblem& problem, const Gains& g,
-                                           const SimulationOptions& options, const Vec& rate) {
-  if (!problem.HasAnalyticBounds() || options.implementation != Implementation::kSampled) return {};
-  std::vector<JointDesign> joints;
-  for (int j = 0; j < problem.dof(); ++j) {
-    joints.push_back({problem.d_bar(j), g.Get("k1")(j), g.Get("k2")(j), g.Get("rho")(j), g.beta(j),
-                      g.gamma(j), problem.eta1(j), problem.eta2(j), problem.eta3(j)});
-  }
-  return SampledDataEstimates(joints, options, rate);
-}
-
 // The inputs every point of a sweep shares.
 struct SweepInputs {
   const TuningProblem& problem;
   const Gains& gains;
-  Vec feedforward_rate;  ///< ṁ of the sampled-data estimate
+  bool certify = true;
 };
 
 RatePoint Run(const SweepInputs& in, const SimulationOptions& options,
@@ -45,7 +34,7 @@ RatePoint Run(const SweepInputs& in, const SimulationOptions& options,
   const Gains& gains = in.gains;
   RatePoint p;
   p.rate_hz = rate_hz;
-  p.estimate = Estimates(problem, gains, options, in.feedforward_rate);
+  if (in.certify) p.certificate = CertifyCandidate(problem, gains, options);
   p.evaluation = problem.Evaluate(gains, &options);
   const Evaluation& e = p.evaluation;
   for (size_t i = 0; i < e.constraints.size(); ++i) {
@@ -147,6 +136,43 @@ void FindMinimum(Bisection& search, const RateSweepOptions& o, RateSweep& out) {
                FormatValue(100.0 * o.tolerance) + " %)";
 }
 
+bool Certified(const TuningProblem& problem, const std::optional<ArmCertificate>& c) {
+  return c && MeetsSpecs(*c, problem.specs);
+}
+
+// The lowest rate whose certificate meets the specs: the first of the list,
+// then a bisection on the certificate alone down from it.
+void FindMinimumCertified(const SweepInputs& in, const RateSweepBase& base,
+                          const RateSweepOptions& o, RateSweep& out) {
+  const std::vector<RatePoint>& rs = out.rates;
+  const auto first = std::find_if(rs.begin(), rs.end(), [&](const RatePoint& p) {
+    return Certified(in.problem, p.certificate);
+  });
+  if (first == rs.end()) {
+    const std::optional<ArmCertificate>& last = rs.back().certificate;
+    out.certified_reason = "the certified bound meets the specs at no rate swept, up to " +
+                           Hz(*rs.back().rate_hz) +
+                           (last && !last->certified() ? " (" + last->reason + ")" : "");
+    return;
+  }
+  double pass = *first->rate_hz;
+  if (first == rs.begin()) {
+    out.min_certified_rate_hz = pass;
+    out.certified_reason = "the certified bound meets the specs at every rate from " + Hz(pass);
+    return;
+  }
+  double fail = *std::prev(first)->rate_hz;
+  while (pass / fail - 1.0 > o.tolerance && !(o.stop && o.stop->load())) {
+    const double mid = std::sqrt(fail * pass);
+    const bool ok =
+        Certified(in.problem, CertifyCandidate(in.problem, in.gains, AtRate(base.sampled, mid)));
+    (ok ? pass : fail) = mid;
+  }
+  out.min_certified_rate_hz = pass;
+  out.certified_reason = "the certified bound meets the specs at " + Hz(pass) + " and not at " +
+                         Hz(fail) + " (bisection to " + FormatValue(100.0 * o.tolerance) + " %)";
+}
+
 // Worst final |s| of joint j over the scenarios of a point.
 double FinalS(const RatePoint& p, int j) {
   double worst = 0.0;
@@ -190,31 +216,6 @@ SFit FitExcess(const RateSweep& out, int j) {
 
 }  // namespace
 
-std::vector<SampledDataEstimate> SampledDataEstimates(const std::vector<JointDesign>& joints,
-                                                      const SimulationOptions& sampled,
-                                                      const Vec& feedforward_rate) {
-  const double period = 1.0 / sampled.sample_rate_hz;
-  const ControllerHardwareOptions& hw = sampled.hardware;
-  std::vector<SampledDataEstimate> out;
-  for (size_t j = 0; j < joints.size(); ++j) {
-    SampledDataInput in;
-    in.input_age = (1.0 + hw.DelayIn(period)) * period;
-    in.feedforward_rate = feedforward_rate(static_cast<int>(j));
-    in.quantization = hw.quantization.size() ? hw.quantization(static_cast<int>(j)) : 0.0;
-    out.push_back(EstimateSampledData(joints[j], in));
-  }
-  return out;
-}
-
-std::vector<SampledDataEstimate> SampledDataEstimates(const ProblemSpec& spec,
-                                                      const Analysis& analysis,
-                                                      const SimulationOptions& sampled) {
-  std::vector<JointDesign> designs;
-  for (const JointAnalysis& j : analysis.joints) designs.push_back(j.design);
-  return SampledDataEstimates(designs, sampled,
-                              FeedforwardRate(*spec.nominal, *spec.reference, sampled.horizon));
-}
-
 std::vector<double> DefaultRates() {
   std::vector<double> rates;
   const int n =
@@ -253,11 +254,7 @@ RateSweep SweepRates(const TuningProblem& problem, const Gains& gains, const Rat
   rates.erase(std::unique(rates.begin(), rates.end()), rates.end());
 
   RateSweep out;
-  SweepInputs in{problem, gains, Vec()};
-  if (problem.HasAnalyticBounds()) {
-    in.feedforward_rate =
-        FeedforwardRate(*problem.nominal, *problem.reference, base.sampled.horizon);
-  }
+  SweepInputs in{problem, gains, options.certify};
   Bisection search(in, base, options, out);
   double widest = 2.0;  // the bracket the bisection will likely narrow
   for (size_t k = 1; k < rates.size(); ++k) widest = std::max(widest, rates[k] / rates[k - 1]);
@@ -269,7 +266,10 @@ RateSweep SweepRates(const TuningProblem& problem, const Gains& gains, const Rat
     out.rates.push_back(Run(in, AtRate(base.sampled, r), r));
     if (options.progress) options.progress(++search.done_, search.planned_);
   }
-  if (out.rates.size() == rates.size()) FindMinimum(search, options, out);
+  if (out.rates.size() == rates.size()) {
+    FindMinimum(search, options, out);
+    if (options.certify) FindMinimumCertified(in, base, options, out);
+  }
   out.interrupted = search.Stopped();
   for (int j = 0; j < problem.dof() && !out.interrupted; ++j)
     out.s_fit.push_back(FitExcess(out, j));
@@ -279,6 +279,8 @@ RateSweep SweepRates(const TuningProblem& problem, const Gains& gains, const Rat
   if (out.interrupted) {
     out.min_sample_rate_hz.reset();
     out.reason = "interrupted";
+    out.min_certified_rate_hz.reset();
+    out.certified_reason = "interrupted";
   }
   return out;
 }
@@ -287,6 +289,7 @@ double LowestSampleRate(const TuningProblem& problem, const Gains& gains,
                         const RateSweepBase& base) {
   RateSweepOptions o;
   o.rates_hz = {kFirstDefaultHz, kLastDefaultHz};
+  o.certify = false;
   return SweepRates(problem, gains, base, o).min_sample_rate_hz.value_or(kNoSampleRateHz);
 }
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "tsm/design/analysis.h"
-#include "tsm/design/sampled_data_estimate.h"
+#include "tsm/design/arm_certificate.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/tune/pareto_tuner.h"
 #include "tsm/tune/tuning_problem.h"
@@ -25,10 +25,9 @@ struct RatePoint {
   std::optional<double> rate_hz;  ///< empty: the continuous law
   Evaluation evaluation;
   std::vector<std::string> violated;  ///< the constraints not met (their names)
-  /// Per joint, the sampled-data estimate of |s| (design/sampled_data_estimate.h)
-  /// at this rate; empty for the continuous law and for laws the paper's
-  /// bounds do not cover.
-  std::vector<SampledDataEstimate> estimate;
+  /// The certified bound of the sampled law at this rate
+  /// (design/arm_certificate.h); none for the continuous law.
+  std::optional<ArmCertificate> certificate;
   bool meets_specs() const { return evaluation.feasible; }
 };
 
@@ -40,6 +39,9 @@ struct RateSweepOptions {
   /// When the lowest rate of the list passes, the search halves it until it
   /// fails or falls below this [Hz].
   double lowest_hz = 1.0;
+  /// Certify the sampled law at each rate (RatePoint::certificate) and find
+  /// the lowest certified rate.
+  bool certify = true;
   /// When set, the sweep ends at the next rate (RateSweep::interrupted).
   const std::atomic<bool>* stop = nullptr;
   /// Called after each rate with (rates done, rates planned).
@@ -63,6 +65,10 @@ struct RateSweep {
   /// the highest failing one); empty when there is none, `reason` says why.
   std::optional<double> min_sample_rate_hz;
   std::string reason;              ///< why min_sample_rate_hz is what it is
+  /// The lowest rate whose certified bound meets the specs (the list's
+  /// rates and a bisection on the certificate alone); empty when none.
+  std::optional<double> min_certified_rate_hz;
+  std::string certified_reason;  ///< why min_certified_rate_hz is what it is
   std::vector<SFit> s_fit;         ///< per joint, over the list and the bisection
   std::vector<std::string> notes;  ///< e.g. a passing rate below a failing one
   bool interrupted = false;
@@ -86,19 +92,6 @@ RateSweepBase MakeRateSweepBase(const ProblemSpec& spec,
 /// `base.sampled` at `rate_hz`: the sample rate replaced, the step kept
 /// (each period integrated in ⌈T/dt⌉ substeps).
 SimulationOptions AtRate(const SimulationOptions& sampled, double rate_hz);
-
-/// Per joint, the sampled-data estimate (design/sampled_data_estimate.h) of
-/// the law sampled as `sampled` says: input age (1 + delay) T, its encoder;
-/// `feedforward_rate` is FeedforwardRate() of the spec.
-std::vector<SampledDataEstimate> SampledDataEstimates(const std::vector<JointDesign>& joints,
-                                                      const SimulationOptions& sampled,
-                                                      const Vec& feedforward_rate);
-
-/// The same for the joints of `analysis` on `spec`'s nominal model and
-/// reference (FeedforwardRate over the horizon of `sampled`).
-std::vector<SampledDataEstimate> SampledDataEstimates(const ProblemSpec& spec,
-                                                      const Analysis& analysis,
-                                                      const SimulationOptions& sampled);
 
 /// Runs the sweep of `gains` on `problem`'s scenarios. Throws
 /// InvalidArgument for a rate that is not finite and positive.

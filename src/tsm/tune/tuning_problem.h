@@ -101,6 +101,8 @@ struct TuningProblem {
   std::shared_ptr<const Reference> reference;
   TorqueLimit torque_limit = TorqueLimit::None(0);
   Vec d_bar;             ///< lumped acceleration-level bound per joint
+  /// |q − q_d| <= r where d̄ holds [rad] (torque-level bounds); empty: everywhere
+  Vec region_radius;
   Vec eta1, eta2, eta3;  ///< margins
   TuningSpecs specs;
   ObjectiveWeights weights;

@@ -1,0 +1,69 @@
+#include "tsm/tune/candidate_certificate.h"
+
+#include <limits>
+
+#include "tsm/design/robustness_bounds.h"
+#include "tsm/sim/measurement_bounds.h"
+
+namespace tsm {
+
+std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, const Gains& gains,
+                                               const SimulationOptions& implementation) {
+  if (implementation.implementation != Implementation::kSampled) return std::nullopt;
+  const int n = problem.dof();
+  const SampledErrorBounds errors = ErrorBoundsOf(implementation, n);
+  if (!errors.reason.empty()) {
+    ArmCertificate none;
+    none.reason = errors.reason;
+    return none;
+  }
+  ArmCertificateInput in;
+  in.nominal = problem.nominal;
+  in.reference = problem.reference;
+  in.horizon = implementation.horizon;
+  in.law = problem.law->factory(gains.law_gains);
+  in.beta = gains.beta;
+  in.gamma = gains.gamma;
+  in.d_bar = problem.d_bar;
+  in.region_radius = problem.region_radius;
+  if (problem.torque_limit.active()) in.torque_limit = problem.torque_limit.limit();
+  in.period = errors.period;
+  in.measurement = errors.measurement;
+  if (problem.HasAnalyticBounds()) {  // start from twice the continuous-time bounds
+    in.e_half.resize(n);
+    in.edot_half.resize(n);
+    for (int j = 0; j < n; ++j) {
+      const RobustnessBounds b = ComputeRobustnessBounds(
+          {problem.d_bar(j), gains.Get("k1")(j), gains.Get("k2")(j), gains.Get("rho")(j),
+           gains.beta(j), gains.gamma(j), problem.eta1(j), problem.eta2(j), problem.eta3(j)});
+      const SampledMeasurement& m = in.measurement[j];
+      in.e_half(j) = 2.0 * b.q_error_bound_tight + 10.0 * m.e_error + 1e-9;
+      in.edot_half(j) = 2.0 * b.qdot_error_bound_tight + 10.0 * m.edot_error + 1e-9;
+    }
+  }
+  return CertifyArm(in);
+}
+
+std::vector<double> CertifiedConstraints(const ArmCertificate& c, const AccuracySpecs& specs,
+                                         int dof) {
+  std::vector<double> out;
+  for (int j = 0; j < dof; ++j) {
+    if (!c.certified()) {
+      out.insert(out.end(), 2, std::numeric_limits<double>::infinity());
+      continue;
+    }
+    out.push_back(c.joints[j].q_error / specs.q_error(j) - 1.0);
+    out.push_back(c.joints[j].qdot_error / specs.qdot_error(j) - 1.0);
+  }
+  return out;
+}
+
+bool MeetsSpecs(const ArmCertificate& c, const AccuracySpecs& specs) {
+  if (!c.certified()) return false;
+  for (double v : CertifiedConstraints(c, specs, static_cast<int>(c.joints.size()))) {
+    if (!(v <= 0.0)) return false;
+  }
+  return true;
+}
+
+}  // namespace tsm
