@@ -8,9 +8,8 @@
 
 namespace tsm {
 
-Paving::Paving(const Box2& domain, int cells_e, int cells_edot, double grading_e,
-               double grading_edot)
-    : domain_(domain), n_e_(cells_e), n_v_(cells_edot), grading_{grading_e, grading_edot} {
+Paving::Paving(const Box2& domain, int cells_e, int cells_edot)
+    : domain_(domain), n_e_(cells_e), n_v_(cells_edot) {
   if (cells_e < 2 || cells_edot < 2) throw InvalidArgument("cells", "a paving needs at least 2 x 2 cells");
   if (!(width(domain.e) > 0.0) || !(width(domain.edot) > 0.0))
     throw InvalidArgument("domain", "a paving's domain must have positive width");
@@ -22,16 +21,7 @@ double Paving::Edge(int axis, int k) const {
   const int n = axis == 0 ? n_e_ : n_v_;
   if (k <= 0) return d.lower();
   if (k >= n) return d.upper();
-  const double xi = static_cast<double>(k) / n, c = grading_[axis];
-  const double unit = c > 0.0 ? 0.5 * (1.0 + std::sinh(c * (2.0 * xi - 1.0)) / std::sinh(c)) : xi;
-  return d.lower() + (d.upper() - d.lower()) * unit;
-}
-
-double Paving::Coordinate(int axis, double x) const {
-  const Enclosure& d = axis == 0 ? domain_.e : domain_.edot;
-  const double unit = (x - d.lower()) / (d.upper() - d.lower()), c = grading_[axis];
-  if (!(c > 0.0)) return unit;
-  return 0.5 * (1.0 + std::asinh((2.0 * unit - 1.0) * std::sinh(c)) / c);
+  return d.lower() + (d.upper() - d.lower()) * (static_cast<double>(k) / n);
 }
 
 Box2 Paving::Cell(int i, int j) const {
@@ -42,8 +32,9 @@ bool Paving::Range(int axis, double lo, double hi, int& first, int& last) const 
   const Enclosure& d = axis == 0 ? domain_.e : domain_.edot;
   const int n = axis == 0 ? n_e_ : n_v_;
   if (!(lo >= d.lower() && hi <= d.upper())) return false;  // also false for NaN
-  first = std::clamp(static_cast<int>(std::floor(Coordinate(axis, lo) * n)), 0, n - 1);
-  last = std::clamp(static_cast<int>(std::floor(Coordinate(axis, hi) * n)), 0, n - 1);
+  const double scale = n / (d.upper() - d.lower());
+  first = std::clamp(static_cast<int>(std::floor((lo - d.lower()) * scale)), 0, n - 1);
+  last = std::clamp(static_cast<int>(std::floor((hi - d.lower()) * scale)), 0, n - 1);
   // The floors may be off by one at an edge: move outward until the cells
   // computed the way Cell() computes them cover [lo, hi].
   while (first > 0 && Edge(axis, first) > lo) --first;

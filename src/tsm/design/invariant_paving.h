@@ -15,11 +15,7 @@ namespace tsm {
 
 class Paving {
  public:
-  /// `grading_*` > 0 makes the cells of that axis finer towards the
-  /// domain's middle: edges at lo + (hi − lo)(1 + sinh(c(2k/n − 1))/sinh(c))/2
-  /// (c = grading; 0: uniform).
-  Paving(const Box2& domain, int cells_e, int cells_edot, double grading_e = 0.0,
-         double grading_edot = 0.0);
+  Paving(const Box2& domain, int cells_e, int cells_edot);
 
   const Box2& domain() const { return domain_; }
   int cells_e() const { return n_e_; }
@@ -48,12 +44,9 @@ class Paving {
   // [lo, hi]; false when [lo, hi] is not inside the domain.
   bool Range(int axis, double lo, double hi, int& first, int& last) const;
   double Edge(int axis, int k) const;
-  // The grid coordinate k/n (in [0, 1]) of x on `axis`.
-  double Coordinate(int axis, double x) const;
 
   Box2 domain_;
   int n_e_, n_v_;
-  double grading_[2];
   std::vector<std::uint8_t> marked_;
   int count_ = 0;
   bool escaped_ = false;

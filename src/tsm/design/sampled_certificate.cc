@@ -12,6 +12,9 @@ constexpr int kFixedPointIterations = 200;
 constexpr double kFixedPointTolerance = 1e-9;
 // The domain around a set found: its hull this much wider, plus two cells.
 constexpr double kShrinkMargin = 1.25;
+// The grid per axis: kCells at kCellsPeriod and above, finer as √ of a shorter period.
+constexpr int kCells = 256, kMaxCells = 768;
+constexpr double kCellsPeriod = 1e-3;
 
 MeasurementError ErrorAt(const SampledMeasurement& m, double period, double edot_half,
                          double accel) {
@@ -19,6 +22,11 @@ MeasurementError ErrorAt(const SampledMeasurement& m, double period, double edot
   // from the state by at most age times the rate of each coordinate.
   return {m.e_error + m.age * (edot_half + period * accel),
           m.edot_error + m.age * accel + m.velocity_lag * (accel + m.qddot_ref)};
+}
+
+int CellsFor(double period) {
+  return std::clamp(static_cast<int>(std::lround(kCells * std::sqrt(kCellsPeriod / period))),
+                    kCells, kMaxCells);
 }
 
 // F^steps(x), and in `reach` the hull of every state on the way (between
@@ -67,6 +75,7 @@ namespace {
 JointCertificate CertifyWithSteps(const SampledErrorMap& map, const SampledMeasurement& meas,
                                   double e_half, double edot_half, int steps,
                                   const CertificateOptions& options) {
+  const int cells = options.cells > 0 ? options.cells : CellsFor(map.period());
   JointCertificate best;
   best.steps = steps;
   best.reason = "no invariant set within |q~| <= " + FormatValue(options.max_half_width_e) +
@@ -83,8 +92,7 @@ JointCertificate CertifyWithSteps(const SampledErrorMap& map, const SampledMeasu
     }
     c.accel = c.command + map.w_bar();
     c.domain = {Symmetric(e_half), Symmetric(edot_half)};
-    auto set = std::make_shared<Paving>(c.domain, options.cells_e, options.cells_edot, 0.0,
-                                        options.grading_edot);
+    auto set = std::make_shared<Paving>(c.domain, cells, cells);
     set->Close(0.0, 0.0,
                [&](const Box2& x) { return Steps(map, x, c.measurement, steps, nullptr); });
     if (set->escaped()) {
@@ -111,8 +119,8 @@ JointCertificate CertifyWithSteps(const SampledErrorMap& map, const SampledMeasu
     if (!best.certified || c.q_error <= best.q_error) best = c;
     if (!improved) break;
     const Box2 h = set->Hull();
-    e_half = kShrinkMargin * norm(h.e) + 2.0 * width(c.domain.e) / options.cells_e;
-    edot_half = kShrinkMargin * norm(h.edot) + 2.0 * width(c.domain.edot) / options.cells_edot;
+    e_half = kShrinkMargin * norm(h.e) + 2.0 * width(c.domain.e) / cells;
+    edot_half = kShrinkMargin * norm(h.edot) + 2.0 * width(c.domain.edot) / cells;
   }
   return best;
 }

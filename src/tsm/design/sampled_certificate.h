@@ -31,8 +31,10 @@ struct SampledMeasurement {
 };
 
 struct CertificateOptions {
-  int cells_e = 256, cells_edot = 256;  ///< the grid of each paving
-  double grading_edot = 0.0;            ///< Paving's grading of the q̃̇ axis
+  /// The grid of each paving per axis; 0: 256 √(1 ms / T), within [256,
+  /// 768]. The closure's excess over the true set grows as the cell over the
+  /// motion in one sample, so a shorter period needs finer cells.
+  int cells = 0;
   /// Samples per closure step m: the first that certifies of m, 4m, 16m
   /// (one step is tightest where the law is steep; more steps certify slow
   /// laws whose cells turn back only after several samples).

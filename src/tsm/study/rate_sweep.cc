@@ -152,7 +152,7 @@ void FindMinimumCertified(const SweepInputs& in, const RateSweepBase& base,
     const std::optional<ArmCertificate>& last = rs.back().certificate;
     out.certified_reason = "the certified bound meets the specs at no rate swept, up to " +
                            Hz(*rs.back().rate_hz) +
-                           (last && !last->certified() ? " (" + last->reason + ")" : "");
+                           (last ? " (" + Shortfall(*last, in.problem.specs) + ")" : "");
     return;
   }
   double pass = *first->rate_hz;

@@ -1,6 +1,9 @@
 #include "tsm/tune/candidate_certificate.h"
 
 #include <limits>
+#include <string>
+
+#include "tsm/common/error.h"
 
 #include "tsm/design/robustness_bounds.h"
 #include "tsm/sim/measurement_bounds.h"
@@ -59,11 +62,22 @@ std::vector<double> CertifiedConstraints(const ArmCertificate& c, const Accuracy
 }
 
 bool MeetsSpecs(const ArmCertificate& c, const AccuracySpecs& specs) {
-  if (!c.certified()) return false;
-  for (double v : CertifiedConstraints(c, specs, static_cast<int>(c.joints.size()))) {
-    if (!(v <= 0.0)) return false;
+  return Shortfall(c, specs).empty();
+}
+
+std::string Shortfall(const ArmCertificate& c, const AccuracySpecs& specs) {
+  if (!c.certified()) return c.reason;
+  for (size_t j = 0; j < c.joints.size(); ++j) {
+    const int i = static_cast<int>(j);
+    const std::string joint = "joint " + std::to_string(i + 1) + ": the certified ";
+    if (!(c.joints[j].q_error <= specs.q_error(i)))
+      return joint + "|q~| bound " + FormatValue(c.joints[j].q_error) + " rad is above the spec " +
+             FormatValue(specs.q_error(i));
+    if (!(c.joints[j].qdot_error <= specs.qdot_error(i)))
+      return joint + "|q~dot| bound " + FormatValue(c.joints[j].qdot_error) +
+             " rad/s is above the spec " + FormatValue(specs.qdot_error(i));
   }
-  return true;
+  return "";
 }
 
 }  // namespace tsm

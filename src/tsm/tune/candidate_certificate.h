@@ -17,6 +17,9 @@ std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, con
 
 /// Whether the certificate holds and its |q̃| and |q̃̇| bounds meet the specs.
 bool MeetsSpecs(const ArmCertificate& c, const AccuracySpecs& specs);
+/// Empty when MeetsSpecs; else why not: the certificate's reason, or the
+/// first joint and bound above its spec.
+std::string Shortfall(const ArmCertificate& c, const AccuracySpecs& specs);
 
 /// max_i of the certified |q̃_i| over its spec − 1 and the same for |q̃̇_i|:
 /// <= 0 when met; +inf without a certificate. Per joint, q first.
