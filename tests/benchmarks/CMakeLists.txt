@@ -19,3 +19,7 @@ target_compile_definitions(tsm_bench_dynamics PRIVATE TSM_SOURCE_DIR="${PROJECT_
 add_executable(tsm_bench_identify identify_bench.cc)
 target_link_libraries(tsm_bench_identify PRIVATE tsm::identify tsm::urdf benchmark::benchmark)
 target_include_directories(tsm_bench_identify PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# The certified bound of the sampled law (study/spec_certificate.h).
+add_executable(tsm_bench_certificate certificate_bench.cc)
+target_link_libraries(tsm_bench_certificate PRIVATE tsm::app benchmark::benchmark)
+target_compile_definitions(tsm_bench_certificate PRIVATE TSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -36,7 +36,15 @@ TEST(RobustReportTest, ProseHasNoRawJson) {
 }
 
 TEST(RobustReportTest, EveryColumnHeaderHasAUnit) {
-  const std::string prose = Prose(RobustReportHtml(test::HandMadeSummary(), ".", {}));
+  RobustSummary s = test::HandMadeSummary();
+  CertifiedCheck c{1000.0, true, "", {3.0}, {3.7e-4}, {0.02}, {true}, 2, 1, {}, {}, {}};
+  c.violations = {{4, 0, 4e-4, 3.7e-4, 0.01, 0.02}};  // its table too
+  s.variants[0].certified_check = c;
+  const std::string html = RobustReportHtml(s, ".", {});
+  EXPECT_NE(html.find("certified bound (sampled law at 1000 Hz): 1 of 2 samples within d_bar "
+                      "violate it"),
+            std::string::npos);
+  const std::string prose = Prose(html);
   // Identifiers (variant, metric name, joint, sample, status, disturbance) need none.
   // (Searched without std::regex, in which GCC 12 warns under the sanitizers.)
   int headers = 0;

@@ -31,5 +31,32 @@ TEST(RobustSummaryReportTest, JsonWritesInfinityAsNull) {
   EXPECT_THROW(PercentilesOf(test::HandMadeSummary().variants[0], "final_abs_s"), std::logic_error);
 }
 
+TEST(RobustSummaryReportTest, CertifiedCheckReadsAsOneLine) {
+  RobustSummary s = test::HandMadeSummary();
+  CertifiedCheck c;
+  c.sample_rate_hz = 1000.0;
+  c.reason = "a torque-rate limit is not covered";
+  s.variants[0].certified_check = c;
+  EXPECT_NE(FormatRobustSummary(s).find(
+                "    certified bound (sampled law at 1000 Hz): none: a torque-rate limit"),
+            std::string::npos)
+      << FormatRobustSummary(s);
+  c = {1000.0, true, "", {3.0}, {3.7e-4}, {0.02}, {true}, 828, 0, {}, {}, {}};
+  c.q_error_over_bound = {{false, 0.1, 0.2, 0.5, 0.6, 0.6312345}};
+  c.qdot_error_over_bound = c.q_error_over_bound;
+  s.variants[0].certified_check = c;
+  EXPECT_NE(FormatRobustSummary(s).find("certified bound (sampled law at 1000 Hz): 0 of 828 "
+                                        "samples within d_bar violate it; worst final "
+                                        "|q~|/bound 0.6312\n"),
+            std::string::npos)
+      << FormatRobustSummary(s);
+  const nlohmann::json j = ToJson(s)["variants"][0]["certified_check"];
+  EXPECT_EQ(j["within_bound"], 828);
+  EXPECT_EQ(j["q_error_bound"], (nlohmann::json{3.7e-4}));
+  EXPECT_DOUBLE_EQ(j["tightness"][0]["final_abs_q_error_over_bound"]["max"].get<double>(),
+                   0.6312345);
+  EXPECT_TRUE(ToJson(test::HandMadeSummary())["variants"][0]["certified_check"].is_null());
+}
+
 }  // namespace
 }  // namespace tsm

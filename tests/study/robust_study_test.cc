@@ -4,8 +4,10 @@
 // sharding and merging; a replayed sample equals its checkpoint record; a
 // folder of another study (or of an edited problem) is refused; variants are
 // laws × implementations; bad robustness sections fail at their JSON path;
-// success counts match the records; and on the paper's Fig. 4 gains the
-// analytic guarantee |s| <= Δ of eq. (33) holds on every sample.
+// success counts match the records; on the paper's Fig. 4 gains the
+// analytic guarantee |s| <= Δ of eq. (33) holds on every sample, and at
+// 1 kHz the certified bound of the sampled law does (a continuous variant has
+// none; an implementation the certificate does not cover says why).
 #include "tsm/study/robust_study.h"
 
 #include <gtest/gtest.h>
@@ -780,6 +782,88 @@ TEST(RobustStudyDivergenceTest, DivergedSamplesAreCountedNotFatal) {
   EXPECT_LE(v["success"]["overall"]["successes"].get<int>(), 6 - diverged);
   EXPECT_TRUE(v["percentiles"]["peak_torque"][0]["max"].is_null());
   EXPECT_TRUE(std::filesystem::exists(tmp.File("diverging/report.html")));
+}
+
+/// The printed summary of the checkpoint in `dir`.
+std::string PrintedSummary(const std::string& dir) {
+  return FormatRobustSummary(SummarizeCheckpoint(ReadCheckpoint(CheckpointPath(dir)), Shard{}));
+}
+
+TEST(RobustStudyCertifiedTest, NoSampleWithinDBarLeavesTheCertifiedBoundOfTheSampledLaw) {
+  // The paper's Fig. 4 gains at 1 kHz with the measurement noise of
+  // yu2005_fig4_robust and the plant equal to the nominal model (the lumped
+  // disturbance is the drawn one, within d̄): on the samples the analytic check
+  // takes, the final window stays within the certified bound of the sampled law.
+  const nlohmann::json robustness = {
+      {"samples", 6},
+      {"seed", 2005},
+      {"link_scale_percent", 0},
+      {"disturbance",
+       {{"families", {"constant", "sinusoids", "step"}}, {"amplitude_fraction", {0.5, 1.0}}}},
+      {"measurement_noise", {{"q", {0.0, 1e-5}}, {"qdot", {0.0, 1e-4}}}},
+      {"implementations", {1000}}};
+  const RobustStudy study = MakeStudy(Fig4(4.0, robustness));  // settled by 2.9 s, window from 3 s
+  const std::optional<VariantCertificate>& certificate = study.config.variants[0].certificate;
+  ASSERT_TRUE(certificate.has_value());
+  ASSERT_TRUE(certificate->certified()) << certificate->reason;
+  const TempDir tmp;
+  const std::string dir = tmp.Sub("certified");
+  const RunOutcome r = RunStudy(study, dir, 2);
+  ASSERT_TRUE(r.complete);
+  const nlohmann::json& v = r.summary["variants"][0];
+  const nlohmann::json& check = v["certified_check"];
+  ASSERT_FALSE(check.is_null());
+  EXPECT_TRUE(check["certified"].get<bool>()) << check["reason"];
+  EXPECT_EQ(check["sample_rate_hz"], 1000.0);
+  EXPECT_EQ(check["within_bound"], 6) << check.dump(2);
+  EXPECT_EQ(check["within_bound"], v["analytic_check"]["within_bound"]);
+  EXPECT_EQ(check["bound_checked"], v["analytic_check"]["q_bound_checked"]);
+  EXPECT_EQ(check["bound_checked"], (nlohmann::json{true, true}));
+  EXPECT_EQ(check["violation_count"], 0) << check["violations"].dump(2);
+  for (int j = 0; j < 2; ++j) {
+    EXPECT_LE(check["tightness"][j]["final_abs_q_error_over_bound"]["max"].get<double>(), 1.0);
+    EXPECT_LE(check["tightness"][j]["final_abs_qdot_error_over_bound"]["max"].get<double>(), 1.0);
+  }
+  const std::string sentence = "certified bound (sampled law at 1000 Hz): 0 of 6 samples within "
+                               "d_bar violate it; worst final |q~|/bound ";
+  EXPECT_NE(PrintedSummary(dir).find(sentence), std::string::npos) << PrintedSummary(dir);
+  EXPECT_NE(ReadFile(fs::path(dir) / "report.html").find(sentence), std::string::npos);
+}
+
+TEST(RobustStudyCertifiedTest, AContinuousVariantHasNoCertifiedCheck) {
+  nlohmann::json robustness = SmallRobustness(2);
+  robustness["implementations"] = {"continuous"};
+  const RobustStudy study = MakeStudy(Fig4(0.2, robustness));
+  EXPECT_FALSE(study.config.variants[0].certificate.has_value());
+  const TempDir tmp;
+  const std::string dir = tmp.Sub("continuous");
+  const RunOutcome r = RunStudy(study, dir, 1);
+  ASSERT_TRUE(r.complete);
+  EXPECT_FALSE(r.summary["variants"][0]["analytic_check"].is_null());
+  EXPECT_TRUE(r.summary["variants"][0]["certified_check"].is_null());
+  EXPECT_EQ(PrintedSummary(dir).find("certified bound"), std::string::npos);
+}
+
+TEST(RobustStudyCertifiedTest, AnImplementationWithoutACertificateSaysWhy) {
+  // A torque-rate limit is outside the certificate: the check says so and counts nothing.
+  nlohmann::json j = Fig4(0.2, SmallRobustness(2));
+  j["robustness"].erase("implementations");  // the spec's own
+  j["simulation"].update({{"implementation", "sampled"},
+                          {"sample_rate_hz", 1000},
+                          {"torque_rate_limit", {1e6, 1e6}}});
+  const TempDir tmp;
+  const std::string dir = tmp.Sub("uncertified");
+  const RunOutcome r = RunStudy(MakeStudy(j), dir, 1);
+  ASSERT_TRUE(r.complete);
+  const nlohmann::json& check = r.summary["variants"][0]["certified_check"];
+  ASSERT_FALSE(check.is_null());
+  EXPECT_FALSE(check["certified"].get<bool>());
+  EXPECT_NE(check["reason"].get<std::string>().find("torque-rate limit"), std::string::npos);
+  EXPECT_EQ(check["within_bound"], 0);
+  EXPECT_NE(PrintedSummary(dir).find("certified bound (sampled law at 1000 Hz): none: a "
+                                     "torque-rate limit"),
+            std::string::npos)
+      << PrintedSummary(dir);
 }
 
 }  // namespace

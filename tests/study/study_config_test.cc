@@ -39,6 +39,9 @@ TEST(StudyConfigTest, JsonReadsBackToTheSameConfig) {
   EXPECT_EQ(back.variants[1].label, "spec / 1000 Hz");
   ASSERT_TRUE(back.variants[0].analytic.has_value());  // Fig. 4 runs law (45)
   EXPECT_EQ(back.variants[0].analytic->delta, config.variants[0].analytic->delta);
+  EXPECT_FALSE(back.variants[0].certificate.has_value());  // continuous
+  ASSERT_TRUE(back.variants[1].certificate.has_value());
+  EXPECT_EQ(back.variants[1].certificate->q_error, config.variants[1].certificate->q_error);
   EXPECT_DOUBLE_EQ(back.final_window_start(), config.horizon - config.final_window);
 }
 
@@ -51,7 +54,8 @@ TEST(StudyConfigTest, MissingFieldIsASpecError) {
 // A checkpoint header is input (tsm-tune merge): a per-joint list of
 // another length or a count out of range is refused, naming the field.
 TEST(StudyConfigTest, InconsistentFieldIsASpecError) {
-  nlohmann::json json = ToJson(SmallStudy().config);
+  const nlohmann::json original = ToJson(SmallStudy().config);
+  nlohmann::json json = original;
   json["specs"]["q_error"] = {0.1, 0.1, 0.1};
   try {
     StudyConfigFromJson(json, "shard/samples.jsonl", "line 1: /config");
@@ -59,9 +63,18 @@ TEST(StudyConfigTest, InconsistentFieldIsASpecError) {
   } catch (const SpecError& e) {
     EXPECT_EQ(e.json_path(), "line 1: /config/specs/q_error");
   }
-  json = ToJson(SmallStudy().config);
+  json = original;
   json["robustness"]["trace_bins"] = 1e30;
   EXPECT_THROW(StudyConfigFromJson(json), SpecError);
+  // The summary indexes a certified bound by joint.
+  json = original;
+  json["variants"][1]["certificate"]["q_error"] = {1e-3};
+  try {
+    StudyConfigFromJson(json, "shard/samples.jsonl", "line 1: /config");
+    FAIL() << "no SpecError";
+  } catch (const SpecError& e) {
+    EXPECT_EQ(e.json_path(), "line 1: /config/variants/1/certificate/q_error");
+  }
 }
 
 }  // namespace

@@ -89,25 +89,38 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
     out.reference_term(i) = (in.measurement[i].age + in.period) * drift.reference_jerk()(i);
   }
   Vec extra_used = Vec::Zero(n), clipped = Vec::Zero(n);
+  if (!in.e_half.size()) in.e_half = Vec::Constant(n, kFirstHalfWidthE);
+  if (!in.edot_half.size()) in.edot_half = Vec::Constant(n, kFirstHalfWidthEdot);
   bool valid = false;
   for (int round = 0; round < kRounds; ++round) {
-    std::vector<JointCertificate> joints;
-    for (int i = 0; i < n; ++i) {
+    std::vector<JointCertificate> joints(n);
+    auto certify = [&](std::size_t k) {
+      const int i = static_cast<int>(k);
       const SampledErrorMap map(in.period, in.beta(i), in.gamma(i), in.law, i,
                                 in.d_bar(i) + extra_used(i) + out.reference_term(i));
-      const double e_half = in.e_half.size() ? in.e_half(i) : kFirstHalfWidthE;
-      const double edot_half = in.edot_half.size() ? in.edot_half(i) : kFirstHalfWidthEdot;
-      joints.push_back(CertifyJoint(map, in.measurement[i], e_half, edot_half, options));
-      if (joints.back().certified) continue;
+      joints[k] = CertifyJoint(map, in.measurement[i], in.e_half(i), in.edot_half(i), options);
+    };
+    if (options.pool) {
+      options.pool->ForEach(n, certify);
+    } else {
+      for (int i = 0; i < n; ++i) certify(i);
+    }
+    const auto failed = std::find_if(joints.begin(), joints.end(),
+                                     [](const JointCertificate& c) { return !c.certified; });
+    if (failed != joints.end()) {  // keep the last valid round, if any
       if (!valid) {
         out.joints = joints;
-        out.reason = clipped.maxCoeff() > 0.0
-                         ? kClippedReason
-                         : "joint " + std::to_string(i + 1) + ": " + joints.back().reason;
+        out.reason = clipped.maxCoeff() > 0.0 ? kClippedReason
+                                              : "joint " +
+                                                    std::to_string(failed - joints.begin() + 1) +
+                                                    ": " + failed->reason;
       }
       break;
     }
-    if (joints.size() < static_cast<size_t>(n)) break;  // a joint failed: keep the last valid
+    for (int i = 0; i < n; ++i) {  // the next round's w̄ differs little: start from these domains
+      in.e_half(i) = upper(joints[i].domain.e);
+      in.edot_half(i) = upper(joints[i].domain.edot);
+    }
     const Extra extra = ExtraOf(in, drift, joints);
     clipped = extra.clipped;
     const Vec needed = extra.Total();

@@ -12,6 +12,7 @@
 #include <memory>
 #include <string>
 
+#include "tsm/common/thread_pool.h"
 #include "tsm/design/invariant_paving.h"
 #include "tsm/design/sampled_error_map.h"
 
@@ -43,6 +44,8 @@ struct CertificateOptions {
   double max_half_width_e = 1e3;        ///< [rad]: beyond it there is no certificate
   double max_half_width_edot = 1e4;     ///< [rad/s]
   double improvement = 0.01;            ///< stop shrinking when the bound improves less
+  /// Certifies an arm's joints in parallel (CertifyArm); null: one after another.
+  ThreadPool* pool = nullptr;
 };
 
 struct JointCertificate {

@@ -24,6 +24,8 @@ using html::kDigits;
 using html::Num;
 using html::Row;
 
+constexpr size_t kFlaggedRows = 50;  // rows of a table of flagged samples
+
 std::string Percent(double x) { return FormatDigits(100.0 * x, kDigits) + "&nbsp;%"; }
 
 std::string RateWithInterval(const SuccessRate& s) {
@@ -86,11 +88,22 @@ std::string Statuses(const std::map<std::string, std::int64_t>& statuses) {
   return out.empty() ? "none" : out;
 }
 
+/// "3 of 828": samples with a violation of those checked.
+std::string ViolationsOf(std::int64_t violations, std::int64_t checked) {
+  return std::to_string(violations) + " of " + std::to_string(checked);
+}
+
+std::string CertifiedCell(const std::optional<CertifiedCheck>& c) {
+  if (!c) return "n/a (continuous)";
+  return c->certified ? ViolationsOf(c->violation_count, c->within_bound) : "none (no certificate)";
+}
+
 std::string ComparisonTable(const RobustSummary& summary) {
   std::string out =
       "<table>\n" + Row({"variant", "meets the specs [%, 95 % Wilson]", "per joint [%]",
                          "p95 settle |q err| [s]", "p95 peak |tau| [N m]", "p95 chattering [N m/s]",
-                         "p99 final |q err| [rad]", "analytic violations [samples]"},
+                         "p99 final |q err| [rad]", "analytic violations [samples]",
+                         "certified violations [samples]"},
                         "th");
   for (const VariantSummary& v : summary.variants) {
     auto p = [&](const char* metric, double Percentiles::*at) {
@@ -102,8 +115,9 @@ std::string ComparisonTable(const RobustSummary& summary) {
                 PerJoint(v.joint_success, [](const SuccessRate& s) { return Percent(s.rate); }),
                 p("settle_time_q", &Percentiles::p95), p("peak_torque", &Percentiles::p95),
                 p("chattering_index", &Percentiles::p95), p("final_abs_q_error", &Percentiles::p99),
-                a ? std::to_string(a->violation_count) + " of " + std::to_string(a->within_bound)
-                  : "n/a (no bound for this law)"});
+                a ? ViolationsOf(a->violation_count, a->within_bound)
+                  : "n/a (no bound for this law)",
+                CertifiedCell(v.certified_check)});
   }
   return out + "</table>\n";
 }
@@ -169,7 +183,7 @@ std::string AnalyticSection(const std::optional<AnalyticCheck>& check) {
         Row({"sample", "joint", "final |s| [rad]", "&Delta; [rad]", "final |q err| [rad]",
              "q bound [rad]", "max lumped d [rad/s&sup2;]"},
             "th");
-    for (size_t i = 0; i < a.violations.size() && i < 50; ++i) {
+    for (size_t i = 0; i < a.violations.size() && i < kFlaggedRows; ++i) {
       const BoundViolation& v = a.violations[i];
       out += Row({std::to_string(v.index), std::to_string(v.joint + 1), Num(v.final_abs_s),
                   Num(v.delta), Num(v.final_abs_q_error), Num(v.q_error_bound),
@@ -178,6 +192,31 @@ std::string AnalyticSection(const std::optional<AnalyticCheck>& check) {
     out += "</table>\n";
   }
   return out;
+}
+
+/// The check of the certified bound of a sampled law, after the analytic one
+/// (whose samples and joints it takes); nothing for a continuous variant.
+std::string CertifiedSection(const std::optional<CertifiedCheck>& check) {
+  if (!check) return "";
+  const CertifiedCheck& c = *check;
+  std::string out = "<p><b>" + Escape(CertifiedCheckSentence(c)) + "</b>.";
+  if (!c.certified) return out + "</p>\n";
+  out += " The ultimate bound of the sampled law, certified for the noisiest measurement the "
+         "study draws: |q&#771;| &le; " +
+         Values(c.q_error_bound) + " rad and |q&#771;&#775;| &le; " + Values(c.qdot_error_bound) +
+         " rad/s, checked on the final window of the samples within d&#772; = " +
+         Values(c.d_bar) + " rad/s&sup2;, on " + JointList(c.bound_checked) + ".</p>\n";
+  if (c.violations.empty()) return out;
+  out += "<p class=\"flag\">Samples outside the certified bound:</p>\n<table>\n" +
+         Row({"sample", "joint", "final |q err| [rad]", "q bound [rad]", "final |qdot err| [rad/s]",
+              "qdot bound [rad/s]"},
+             "th");
+  for (size_t i = 0; i < c.violations.size() && i < kFlaggedRows; ++i) {
+    const CertifiedViolation& v = c.violations[i];
+    out += Row({std::to_string(v.index), std::to_string(v.joint + 1), Num(v.final_abs_q_error),
+                Num(v.q_error_bound), Num(v.final_abs_qdot_error), Num(v.qdot_error_bound)});
+  }
+  return out + "</table>\n";
 }
 
 /// The link factors of a drawn sample, "0.93 / 1.05".
@@ -222,7 +261,8 @@ std::string RobustReportHtml(const RobustSummary& summary, const std::string& di
       html += InlineSvg((std::filesystem::path(dir) / envelope).string());
     }
     html += "<h3>Percentiles</h3>\n" + PercentileTable(s);
-    html += "<h3>Analytic guarantee</h3>\n" + AnalyticSection(s.analytic_check);
+    html += "<h3>Analytic guarantee</h3>\n" + AnalyticSection(s.analytic_check) +
+            CertifiedSection(s.certified_check);
     html += "<h3>Worst samples</h3>\n" + WorstTable(s.worst);
   }
   if (std::find(figures.begin(), figures.end(), "ecdf.svg") != figures.end()) {

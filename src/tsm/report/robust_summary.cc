@@ -1,8 +1,10 @@
 #include "tsm/report/robust_summary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "tsm/common/error.h"
 #include "tsm/common/format.h"
 
 namespace tsm {
@@ -53,6 +55,41 @@ nlohmann::json ToJson(const AnalyticCheck& a) {
           {"tightness", tightness}};
 }
 
+// A sampled variant's "certified_check" (null for a continuous one):
+// sample_rate_hz; certified, and reason when not (then nothing is checked and
+// the rest is empty or 0); per joint d_bar [rad/s^2], q_error_bound [rad],
+// qdot_error_bound [rad/s] (the certificate's) and bound_checked; within_bound
+// (samples within d_bar) and violation_count (of them, samples with a
+// violation); violations: index, joint (0-based), final_abs_q_error,
+// q_error_bound, final_abs_qdot_error, qdot_error_bound; tightness per joint:
+// percentiles of final_abs_q_error_over_bound, final_abs_qdot_error_over_bound.
+nlohmann::json ToJson(const CertifiedCheck& c) {
+  nlohmann::json violations = nlohmann::json::array(), tightness = nlohmann::json::array();
+  for (const CertifiedViolation& v : c.violations) {
+    violations.push_back({{"index", v.index},
+                          {"joint", v.joint},
+                          {"final_abs_q_error", v.final_abs_q_error},
+                          {"q_error_bound", v.q_error_bound},
+                          {"final_abs_qdot_error", v.final_abs_qdot_error},
+                          {"qdot_error_bound", v.qdot_error_bound}});
+  }
+  for (size_t j = 0; j < c.q_error_over_bound.size(); ++j) {
+    tightness.push_back({{"final_abs_q_error_over_bound", ToJson(c.q_error_over_bound[j])},
+                         {"final_abs_qdot_error_over_bound", ToJson(c.qdot_error_over_bound[j])}});
+  }
+  return {{"sample_rate_hz", c.sample_rate_hz},
+          {"certified", c.certified},
+          {"reason", c.reason},
+          {"d_bar", c.d_bar},
+          {"q_error_bound", c.q_error_bound},
+          {"qdot_error_bound", c.qdot_error_bound},
+          {"bound_checked", c.bound_checked},
+          {"within_bound", c.within_bound},
+          {"violation_count", c.violation_count},
+          {"violations", violations},
+          {"tightness", tightness}};
+}
+
 nlohmann::json ToJson(const VariantSummary& v) {
   nlohmann::json joints = nlohmann::json::array(), worst = nlohmann::json::array();
   for (const SuccessRate& s : v.joint_success) joints.push_back(ToJson(s));
@@ -74,6 +111,7 @@ nlohmann::json ToJson(const VariantSummary& v) {
           {"success", {{"overall", ToJson(v.success)}, {"joints", joints}}},
           {"percentiles", percentiles},
           {"analytic_check", v.analytic_check ? ToJson(*v.analytic_check) : nullptr},
+          {"certified_check", v.certified_check ? ToJson(*v.certified_check) : nullptr},
           {"worst", worst}};
 }
 
@@ -92,6 +130,20 @@ nlohmann::json ToJson(const RobustSummary& summary) {
                         {"seed", summary.config.seed},      {"samples", summary.samples},
                         {"config", ToJson(summary.config)}, {"variants", variants}};
   if (summary.shard.n > 1) out["shard"] = summary.shard.ToString();
+  return out;
+}
+
+std::string CertifiedCheckSentence(const CertifiedCheck& c) {
+  const std::string head = "certified bound (sampled law at " + FormatValue(c.sample_rate_hz) +
+                           " Hz): ";
+  if (!c.certified) return head + "none: " + c.reason;
+  std::string out = head + std::to_string(c.violation_count) + " of " +
+                    std::to_string(c.within_bound) + " samples within d_bar violate it";
+  double worst = -1.0;  // none when no joint was checked on any sample
+  for (const Percentiles& p : c.q_error_over_bound) {
+    if (!p.empty) worst = std::max(worst, p.max);
+  }
+  if (worst >= 0.0) out += "; worst final |q~|/bound " + Show(worst);
   return out;
 }
 
@@ -122,6 +174,7 @@ std::string FormatRobustSummary(const RobustSummary& summary) {
              " samples within d_bar: " + std::to_string(a->violation_count) +
              " sample(s) violate it\n";
     }
+    if (v.certified_check) out += "    " + CertifiedCheckSentence(*v.certified_check) + "\n";
   }
   return out;
 }

@@ -14,8 +14,12 @@ namespace tsm {
 nlohmann::json ToJson(const RobustSummary& summary);
 
 /// A few lines per variant: success rate and interval, p95 of the main
-/// metrics, analytic-check findings.
+/// metrics, analytic-check and certified-check findings.
 std::string FormatRobustSummary(const RobustSummary& summary);
+
+/// "certified bound (sampled law at 1000 Hz): 0 of 828 samples within d_bar
+/// violate it; worst final |q~|/bound 0.63", or "...: none: <reason>".
+std::string CertifiedCheckSentence(const CertifiedCheck& check);
 
 /// The percentiles of `metric` in a variant's summary (every metric of
 /// study/robust_summary.cc is there).

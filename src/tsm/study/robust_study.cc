@@ -8,6 +8,7 @@
 #include "tsm/spec/design_spec.h"
 #include "tsm/spec/engine_spec.h"
 #include "tsm/spec/spec_error.h"
+#include "tsm/study/spec_certificate.h"
 #include "tsm/study/spec_simulation.h"
 
 namespace tsm {
@@ -52,6 +53,33 @@ std::optional<VariantBounds> AnalyticBounds(const ProblemSpec& spec, const std::
   } catch (const SpecError&) {
     return std::nullopt;
   }
+}
+
+/// The certified bound of `law` on `spec` implemented as `impl` (none when continuous), at the
+/// noisiest σ a sample draws (ApplySample): a bound that covers every sample.
+std::optional<VariantCertificate> SampledCertificate(const ProblemSpec& spec, const std::string& law,
+                                                     const ImplementationChoice& impl,
+                                                     const SamplingConfig& sampling) {
+  if (impl.options.implementation != Implementation::kSampled) return std::nullopt;
+  ProblemSpec run = spec;
+  run.controller.law = law;
+  SimulationOptions options = impl.options;
+  options.noise_sigma_q = sampling.noise_q_max;
+  options.noise_sigma_qdot = sampling.noise_qdot_max;
+  VariantCertificate out{options.sample_rate_hz, "", {}, {}, {}};
+  try {
+    const SpecCertificate c = CertifySampled(run, Analyze(run), options);
+    out.reason = c.reason;
+    if (!c.certified()) return out;
+    for (int j = 0; j < spec.dof; ++j) {
+      out.d_bar.push_back(c.d_bar(j));
+      out.q_error.push_back(c.joints[j].q_error);
+      out.qdot_error.push_back(c.joints[j].qdot_error);
+    }
+  } catch (const SpecError& e) {  // the margins or the law admit no design (d̄, first domain)
+    out.reason = e.what();
+  }
+  return out;
 }
 
 Variant MakeVariant(const ProblemSpec& spec, const std::string& controller, const std::string& law,
@@ -120,22 +148,26 @@ RobustStudy MakeRobustStudy(const std::vector<ControllerChoice>& controllers,
   study.declared_bound = spec.disturbance.bound;
   StudyConfig& config = study.config;
   auto add_variant = [&](const ProblemSpec& vspec, const std::string& label, const std::string& law,
-                         const ImplementationChoice& impl) {
+                         const ImplementationChoice& impl,
+                         const std::optional<VariantCertificate>& certificate) {
     study.variants.push_back(MakeVariant(vspec, label, law, impl));
     const Variant& v = study.variants.back();
     config.variants.push_back({v.label(), v.controller, law, v.implementation,
                                ControllerJson(vspec), v.thresholds.s_band,
-                               AnalyticBounds(vspec, law, setup.sampling)});
+                               AnalyticBounds(vspec, law, setup.sampling), certificate});
   };
   const bool name_engines = setup.engines.size() > 1 || setup.engines.front() != "tsm";
   auto add = [&](const ControllerChoice& c, const std::string& law) {
     for (const ImplementationChoice& base : setup.implementations) {
+      // Of the nominal model, not the plant: the same on every engine.
+      const std::optional<VariantCertificate> certificate =
+          SampledCertificate(c.spec, law, base, setup.sampling);
       for (const std::string& engine : setup.engines) {
         ProblemSpec on_engine = c.spec;
         if (engine != on_engine.engine) SelectEngine(on_engine, engine);
         ImplementationChoice impl = base;
         if (name_engines) impl.label += ", " + engine;
-        add_variant(on_engine, c.label, law, impl);
+        add_variant(on_engine, c.label, law, impl, certificate);
       }
     }
   };

@@ -99,11 +99,33 @@ std::vector<WorstSample> Worst(const std::vector<SampleRecord>& records, size_t 
   return out;
 }
 
+/// Whether a bound that assumes d̄ applies to the run: it completed and its
+/// realized lumped disturbance stayed within d̄ on every joint.
+bool WithinDBar(const VariantRecord& vr, const std::vector<double>& d_bar) {
+  if (!Completed(vr)) return false;
+  for (size_t j = 0; j < d_bar.size(); ++j) {
+    if (vr.max_lumped_disturbance(static_cast<int>(j)) > d_bar[j] * (1.0 + kBoundTolerance))
+      return false;
+  }
+  return true;
+}
+
+/// The joints on which an ultimate bound (one that holds once the error has
+/// slid in) is checked over the final window: those whose settling estimate
+/// of eqs. (10) + (8) ends before it starts; every joint without an estimate.
+std::vector<bool> SettledJoints(const StudyConfig& config,
+                                const std::optional<VariantBounds>& bounds) {
+  std::vector<bool> out(config.dof, true);
+  if (!bounds) return out;
+  for (int j = 0; j < config.dof; ++j)
+    out[j] = config.final_window_start() >= bounds->settling_estimate[j];
+  return out;
+}
+
 /// The analytic guarantee checked on every completed sample whose realized
 /// lumped disturbance stayed within the bound d̄ used by it: |s| <= Δ
-/// (eq. 33) over the final window, and |q̃| <= the eq. (42) bound when the
-/// final window starts after the settling estimate of eqs. (10) + (8) (the
-/// q̃ bound is ultimate: it holds once the error has slid in).
+/// (eq. 33) over the final window, and |q̃| <= the eq. (42) bound on the
+/// settled joints.
 std::optional<AnalyticCheck> Check(const StudyConfig& config,
                                    const std::vector<SampleRecord>& records, size_t v) {
   const std::optional<VariantBounds>& bounds = config.variants[v].analytic;
@@ -113,16 +135,11 @@ std::optional<AnalyticCheck> Check(const StudyConfig& config,
   a.d_bar = bounds->d_bar;
   a.settling_estimate = bounds->settling_estimate;
   a.final_window_start = config.final_window_start();
-  for (int j = 0; j < dof; ++j)
-    a.q_bound_checked.push_back(a.final_window_start >= a.settling_estimate[j]);
+  a.q_bound_checked = SettledJoints(config, bounds);
   std::vector<std::vector<double>> s_ratio(dof), q_ratio(dof);
   for (const SampleRecord& r : records) {
     const VariantRecord& vr = r.variants[v];
-    bool inside = Completed(vr);
-    for (int j = 0; j < dof && inside; ++j) {
-      inside = vr.max_lumped_disturbance(j) <= a.d_bar[j] * (1.0 + kBoundTolerance);
-    }
-    if (!inside) continue;
+    if (!WithinDBar(vr, a.d_bar)) continue;
     ++a.within_bound;
     const size_t before = a.violations.size();
     for (int j = 0; j < dof; ++j) {
@@ -143,6 +160,49 @@ std::optional<AnalyticCheck> Check(const StudyConfig& config,
         {PercentilesOf(std::move(s_ratio[j])), PercentilesOf(std::move(q_ratio[j]))});
   }
   return a;
+}
+
+/// The certified bound of the sampled law checked as the analytic one, on
+/// every completed sample within d̄ (eq. 28, the analytic check's too). Its
+/// |q̃| and |q̃̇| bounds hold once the state is in the set, which the
+/// certificate gives no time for: the settling estimate stands in for it.
+std::optional<CertifiedCheck> CheckCertified(const StudyConfig& config,
+                                             const std::vector<SampleRecord>& records, size_t v) {
+  const std::optional<VariantCertificate>& cert = config.variants[v].certificate;
+  if (!cert) return std::nullopt;
+  CertifiedCheck c;
+  c.sample_rate_hz = cert->sample_rate_hz;
+  c.certified = cert->certified();
+  c.reason = cert->reason;
+  if (!c.certified) return c;
+  const int dof = config.dof;
+  c.d_bar = cert->d_bar;
+  c.q_error_bound = cert->q_error;
+  c.qdot_error_bound = cert->qdot_error;
+  c.bound_checked = SettledJoints(config, config.variants[v].analytic);
+  std::vector<std::vector<double>> q_ratio(dof), qdot_ratio(dof);
+  for (const SampleRecord& r : records) {
+    const VariantRecord& vr = r.variants[v];
+    if (!WithinDBar(vr, c.d_bar)) continue;
+    ++c.within_bound;
+    const size_t before = c.violations.size();
+    for (int j = 0; j < dof; ++j) {
+      if (!c.bound_checked[j]) continue;
+      const JointMetrics& m = vr.joints[j];
+      q_ratio[j].push_back(m.final_abs_q_error / c.q_error_bound[j]);
+      qdot_ratio[j].push_back(m.final_abs_qdot_error / c.qdot_error_bound[j]);
+      if (std::max(q_ratio[j].back(), qdot_ratio[j].back()) > 1.0 + kBoundTolerance) {
+        c.violations.push_back({r.index, j, m.final_abs_q_error, c.q_error_bound[j],
+                                m.final_abs_qdot_error, c.qdot_error_bound[j]});
+      }
+    }
+    c.violation_count += c.violations.size() > before;
+  }
+  for (int j = 0; j < dof; ++j) {
+    c.q_error_over_bound.push_back(PercentilesOf(std::move(q_ratio[j])));
+    c.qdot_error_over_bound.push_back(PercentilesOf(std::move(qdot_ratio[j])));
+  }
+  return c;
 }
 
 VariantSummary Summarize(const StudyConfig& config, const std::vector<SampleRecord>& records,
@@ -176,6 +236,7 @@ VariantSummary Summarize(const StudyConfig& config, const std::vector<SampleReco
     s.percentiles.push_back(std::move(p));
   }
   s.analytic_check = Check(config, records, v);
+  s.certified_check = CheckCertified(config, records, v);
   s.worst = Worst(records, v, config.specs, config.worst);
   return s;
 }

@@ -8,7 +8,8 @@
 // percentiles (p5, p50, p95, p99, max; a settle time not held or a run that
 // did not complete counts as +∞) of settle times, peak torque, chattering
 // index, final |q̃|, |q̃̇|, |s| and the realized lumped disturbance; the
-// analytic check; the worst samples.
+// analytic check; the check of the certified bound of a sampled law; the
+// worst samples.
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -70,6 +71,31 @@ struct AnalyticCheck {
   std::vector<BoundTightness> tightness;  ///< per joint
 };
 
+/// A (sample, joint) whose final window exceeds the certified bound of the sampled law.
+struct CertifiedViolation {
+  std::uint64_t index = 0;
+  int joint = 0;  ///< 0-based
+  double final_abs_q_error = 0.0, q_error_bound = 0.0;
+  double final_abs_qdot_error = 0.0, qdot_error_bound = 0.0;
+};
+
+/// The certified ultimate bound of the sampled law (study/spec_certificate.h) checked, like the
+/// analytic one, on every completed sample whose realized lumped disturbance stayed within d̄
+/// (on the joints whose settling estimate ends before the final window starts; on every joint
+/// of a law without the estimate).
+struct CertifiedCheck {
+  double sample_rate_hz = 0.0;
+  bool certified = false;
+  std::string reason;  ///< why there is no certificate (then nothing is checked)
+  std::vector<double> d_bar, q_error_bound, qdot_error_bound;
+  std::vector<bool> bound_checked;  ///< per joint
+  std::int64_t within_bound = 0;    ///< samples within d̄ on every joint
+  std::int64_t violation_count = 0;  ///< of them, samples with a violation
+  std::vector<CertifiedViolation> violations;
+  /// Per joint, final |q̃|/bound and |q̃̇|/bound over the samples checked.
+  std::vector<Percentiles> q_error_over_bound, qdot_error_over_bound;
+};
+
 struct WorstSample {
   std::uint64_t index = 0;
   double spec_ratio = 0.0;  ///< max over joints of final |q̃|/spec, |q̃̇|/spec; +∞ if incomplete
@@ -84,6 +110,7 @@ struct VariantSummary {
   std::vector<SuccessRate> joint_success;
   std::vector<MetricPercentiles> percentiles;
   std::optional<AnalyticCheck> analytic_check;  ///< law (45) only
+  std::optional<CertifiedCheck> certified_check;  ///< sampled implementations only
   std::vector<WorstSample> worst;               ///< largest spec ratio first
 };
 

@@ -53,7 +53,10 @@ SpecCertificate CertifySampled(const ProblemSpec& spec, const Analysis& analysis
     in.e_half(i) = 2.0 * j.bounds.q_error_bound_tight + 10.0 * m.e_error + 1e-9;
     in.edot_half(i) = 2.0 * j.bounds.qdot_error_bound_tight + 10.0 * m.edot_error + 1e-9;
   }
-  static_cast<ArmCertificate&>(out) = CertifyArm(in, options);
+  ThreadPool pool(ThreadCount(0));
+  CertificateOptions parallel = options;
+  if (!parallel.pool) parallel.pool = &pool;
+  static_cast<ArmCertificate&>(out) = CertifyArm(in, parallel);
   return out;
 }
 

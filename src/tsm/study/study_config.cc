@@ -41,16 +41,38 @@ nlohmann::json BoundsJson(const std::optional<VariantBounds>& b) {
           {"settling_estimate", b->settling_estimate}};
 }
 
+/// The member `key` of `j`: a list of n numbers.
+std::vector<double> JointNumbers(const JsonNode& j, const char* key, int n) {
+  const JsonNode node = j.At(key);
+  const std::vector<double> v = node.Numbers();
+  if (v.size() != static_cast<size_t>(n)) node.Expected(std::to_string(n) + " numbers");
+  return v;
+}
+
 std::optional<VariantBounds> BoundsFromJson(const JsonNode& j, int n) {
   if (j.value().is_null()) return std::nullopt;
-  auto get = [&](const char* key) {
-    const JsonNode node = j.At(key);
-    const std::vector<double> v = node.Numbers();
-    if (v.size() != static_cast<size_t>(n)) node.Expected(std::to_string(n) + " numbers");
-    return v;
-  };
+  auto get = [&](const char* key) { return JointNumbers(j, key, n); };
   return VariantBounds{get("d_bar"), get("delta"), get("q_error_bound"), get("qdot_error_bound"),
                        get("settling_estimate")};
+}
+
+nlohmann::json CertificateJson(const std::optional<VariantCertificate>& c) {
+  if (!c) return nullptr;
+  return {{"sample_rate_hz", c->sample_rate_hz},
+          {"reason", c->reason},
+          {"d_bar", c->d_bar},
+          {"q_error", c->q_error},
+          {"qdot_error", c->qdot_error}};
+}
+
+std::optional<VariantCertificate> CertificateFromJson(const JsonNode& j, int n) {
+  if (j.value().is_null()) return std::nullopt;
+  VariantCertificate c{j.At("sample_rate_hz").Number(), j.At("reason").String(), {}, {}, {}};
+  if (!c.certified()) return c;  // no bounds: the summary reads none
+  c.d_bar = JointNumbers(j, "d_bar", n);
+  c.q_error = JointNumbers(j, "q_error", n);
+  c.qdot_error = JointNumbers(j, "qdot_error", n);
+  return c;
 }
 
 }  // namespace
@@ -64,7 +86,8 @@ nlohmann::json ToJson(const StudyConfig& c) {
                         {"implementation", v.implementation},
                         {"gains", v.gains},
                         {"s_band", ToJson(v.s_band)},
-                        {"analytic", BoundsJson(v.analytic)}});
+                        {"analytic", BoundsJson(v.analytic)},
+                        {"certificate", CertificateJson(v.certificate)}});
   }
   return {{"format", c.format},
           {"version", c.version},
@@ -110,7 +133,8 @@ StudyConfig StudyConfigFromJson(const nlohmann::json& json, const std::string& f
     const JsonNode v = variants.Element(i);
     c.variants.push_back({v.At("label").String(), v.At("controller").String(), v.At("law").String(),
                           v.At("implementation").String(), v.At("gains").value(),
-                          v.At("s_band").PerJoint(n), BoundsFromJson(v.At("analytic"), n)});
+                          v.At("s_band").PerJoint(n), BoundsFromJson(v.At("analytic"), n),
+                          CertificateFromJson(v.At("certificate"), n)});
   }
   return c;
 }

@@ -21,6 +21,16 @@ struct VariantBounds {
   std::vector<double> d_bar, delta, q_error_bound, qdot_error_bound, settling_estimate;
 };
 
+/// The certified ultimate bound of a variant's sampled law (study/spec_certificate.h), per
+/// joint, at the noisiest measurement the study draws.
+struct VariantCertificate {
+  double sample_rate_hz = 0.0;
+  std::string reason;  ///< empty when certified; else why there is no certificate
+  std::vector<double> d_bar, q_error, qdot_error;  ///< empty when not certified
+
+  bool certified() const { return reason.empty(); }
+};
+
 struct VariantConfig {
   std::string label;  ///< "controller / implementation"
   std::string controller, law, implementation;
@@ -28,6 +38,7 @@ struct VariantConfig {
   Vec s_band;            ///< the |s| band of the reach times, per joint
   /// Empty for other laws than (45) or when the margins do not admit the bounds.
   std::optional<VariantBounds> analytic;
+  std::optional<VariantCertificate> certificate;  ///< sampled implementations only
 };
 
 struct StudyConfig {

@@ -44,7 +44,9 @@ std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, con
       in.edot_half(j) = 2.0 * b.qdot_error_bound_tight + 10.0 * m.edot_error + 1e-9;
     }
   }
-  return CertifyArm(in);
+  CertificateOptions options;
+  options.pool = problem.pool.get();  // from inside one of its jobs this runs on the caller
+  return CertifyArm(in, options);
 }
 
 std::vector<double> CertifiedConstraints(const ArmCertificate& c, const AccuracySpecs& specs,
