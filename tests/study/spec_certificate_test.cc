@@ -14,6 +14,7 @@
 #include <cmath>
 #include <memory>
 
+#include "tsm/control/law_registry.h"
 #include "tsm/spec/design_spec.h"
 #include "tsm/study/spec_simulation.h"
 
@@ -91,6 +92,38 @@ TEST(SpecCertificateTest, NoRunOfThePuma560TrackLeavesTheCertifiedBounds) {
   // d̄ of eq. (28) covers the declared model error, which these runs use
   // only in part: within 10× is the goal.
   EXPECT_GT(worst.q, 0.1);
+}
+
+// A constant lumped disturbance d̄ is admissible and holds the error at the
+// root of r(q̃) = d̄ with q̃̇ = 0 (eq. 25 at rest): no sound bound lies below it.
+double RestingError(const ReachingLaw& law, int joint, double d_bar) {
+  double lo = 0.0, hi = 1.0;
+  for (int k = 0; k < 200; ++k) (law.r(joint, 0.5 * (lo + hi)) < d_bar ? lo : hi) = 0.5 * (lo + hi);
+  return hi;
+}
+
+// Per joint, certified |q̃| bound / that resting error: >= 1, and at most `most`.
+void ExpectTightAgainstTheRestingError(const ProblemSpec& spec, double most) {
+  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
+  ASSERT_TRUE(c.certified()) << c.reason;
+  const auto law = FindLaw(spec.controller.law)->factory(spec.controller.gains);
+  for (int i = 0; i < spec.dof; ++i) {
+    const double rest = RestingError(*law, i, c.d_bar(i));
+    EXPECT_GE(c.joints[i].q_error, rest) << "joint " << i + 1;
+    EXPECT_LE(c.joints[i].q_error, most * rest) << "joint " << i + 1;
+  }
+}
+
+// Measured: 1.60-1.65x (Fig. 4 at 1 kHz), 1.3-5.4x (PUMA 560: the small d̄
+// of joints 4-6 leaves the band of the sampling itself), 1.8-9.8x (Panda,
+// whose k2 up to 260 chatters at 1 kHz; its torque limits lifted, with which
+// it has no certificate).
+TEST(SpecCertificateTest, TheBoundIsWithinAFewTimesTheWorstRestingError) {
+  ExpectTightAgainstTheRestingError(LoadProblemSpec("problems/yu2005_fig4_1khz.json"), 2.0);
+  ExpectTightAgainstTheRestingError(LoadProblemSpec("problems/puma560_track.json"), 6.0);
+  ProblemSpec panda = LoadProblemSpec("problems/panda_track.json");
+  panda.torque_limit = TorqueLimit::None(panda.dof);
+  ExpectTightAgainstTheRestingError(panda, 12.0);
 }
 
 TEST(SpecCertificateTest, ALevantEstimateHasNoCertificateAndSaysWhy) {
