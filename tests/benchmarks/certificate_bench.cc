@@ -1,5 +1,6 @@
 // The certified bound of the sampled law (study/spec_certificate.h) of the
-// 7-joint Panda track and of the 6-joint PUMA 560 track at 1 kHz, against
+// paper's 2-joint task, the 7-joint Panda track and the 6-joint PUMA 560
+// track at 1 kHz, against
 // one 6 s simulation of the same spec in the same run. The Panda's torque
 // limits are lifted: with them its certificate does not exist (README,
 // "The certified bound"), and the benchmark measures the computation that
@@ -38,6 +39,8 @@ void Simulate(benchmark::State& state, const char* name, bool lift_limits) {
   for (auto _ : state) benchmark::DoNotOptimize(tsm::SimulateSpec(spec, "", false).joints.data());
 }
 
+BENCHMARK_CAPTURE(Certify, Fig4, "yu2005_fig4_1khz.json", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Simulate, Fig4, "yu2005_fig4_1khz.json", false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Certify, Panda7, "panda_track.json", true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Simulate, Panda7, "panda_track.json", true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Certify, Puma560, "puma560_track.json", false)->Unit(benchmark::kMillisecond);
