@@ -44,8 +44,7 @@ BENCHMARK_CAPTURE(Simulate, Fig4, "yu2005_fig4_1khz.json", false)->Unit(benchmar
 BENCHMARK_CAPTURE(Certify, Panda7, "panda_track.json", true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Simulate, Panda7, "panda_track.json", true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Certify, Puma560, "puma560_track.json", false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(Simulate, Puma560, "puma560_track.json", false)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Simulate, Puma560, "puma560_track.json", false)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -195,7 +195,9 @@ TEST(SampledCertificateTest, NoAdversaryLeavesTheFig4JointsSetAndTheBoundIsTight
 TEST(SampledCertificateTest, NoAdversaryLeavesTheSetOfRandomisedJoints) {
   const std::uint64_t seed = 20261224;
   std::mt19937_64 rng(seed);
-  auto in = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  auto in = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
   int certified = 0;
   for (int trial = 0; trial < 10; ++trial) {
     const double k1 = in(1, 40), k2 = in(5, 100), rho = in(0.1, 0.9), beta = in(0.1, 2);
@@ -224,8 +226,8 @@ TEST(SampledCertificateTest, TheBoundScalesWithThePeriodAsTheLiteratureSays) {
   const auto sign = std::make_shared<DiscontinuousReaching>(k);
   const auto cont = Continuous(16, 16, 0.2);
   auto bound = [](std::shared_ptr<const ReachingLaw> law, double w, double t) {
-    const JointCertificate c = CertifyJoint(SampledErrorMap(t, kBeta, kGamma, law, 0, w), {},
-                                            1e-3, 1e-2);
+    const JointCertificate c =
+        CertifyJoint(SampledErrorMap(t, kBeta, kGamma, law, 0, w), {}, 1e-3, 1e-2);
     EXPECT_TRUE(c.certified) << c.reason;
     return c;
   };

@@ -824,8 +824,9 @@ TEST(RobustStudyCertifiedTest, NoSampleWithinDBarLeavesTheCertifiedBoundOfTheSam
     EXPECT_LE(check["tightness"][j]["final_abs_q_error_over_bound"]["max"].get<double>(), 1.0);
     EXPECT_LE(check["tightness"][j]["final_abs_qdot_error_over_bound"]["max"].get<double>(), 1.0);
   }
-  const std::string sentence = "certified bound (sampled law at 1000 Hz): 0 of 6 samples within "
-                               "d_bar violate it; worst final |q~|/bound ";
+  const std::string sentence =
+      "certified bound (sampled law at 1000 Hz): 0 of 6 samples within "
+      "d_bar violate it; worst final |q~|/bound ";
   EXPECT_NE(PrintedSummary(dir).find(sentence), std::string::npos) << PrintedSummary(dir);
   EXPECT_NE(ReadFile(fs::path(dir) / "report.html").find(sentence), std::string::npos);
 }
@@ -848,9 +849,8 @@ TEST(RobustStudyCertifiedTest, AnImplementationWithoutACertificateSaysWhy) {
   // A torque-rate limit is outside the certificate: the check says so and counts nothing.
   nlohmann::json j = Fig4(0.2, SmallRobustness(2));
   j["robustness"].erase("implementations");  // the spec's own
-  j["simulation"].update({{"implementation", "sampled"},
-                          {"sample_rate_hz", 1000},
-                          {"torque_rate_limit", {1e6, 1e6}}});
+  j["simulation"].update(
+      {{"implementation", "sampled"}, {"sample_rate_hz", 1000}, {"torque_rate_limit", {1e6, 1e6}}});
   const TempDir tmp;
   const std::string dir = tmp.Sub("uncertified");
   const RunOutcome r = RunStudy(MakeStudy(j), dir, 1);

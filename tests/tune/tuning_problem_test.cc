@@ -10,6 +10,7 @@
 
 #include "tsm/spec/spec_error.h"
 #include "tsm/spec/tuning_spec.h"
+#include "tsm/tune/candidate_certificate.h"
 #include "tsm/tune/candidate_cutoff.h"
 
 namespace tsm {
@@ -75,6 +76,34 @@ TEST(TuningProblemTest, ADeploymentIsWhatTheSearchAndTheVerificationSimulate) {
   EXPECT_EQ(s.resolved["deployment"]["delay"]["samples"], 1.0);
 }
 
+// tuning.deployment.certified: two constraints per joint, the certified
+// bound at the deployment over its spec (tune/candidate_certificate.h), at
+// the end of each joint's block. The paper's gains in this 1 kHz deployment
+// (one sample of delay, a 17-bit encoder) do not meet the |q~dot| spec.
+TEST(TuningProblemTest, ACertifiedDeploymentAddsTheCertifiedBoundsAsConstraints) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune_deploy.json");
+  (*spec.tuning)["deployment"]["certified"] = true;
+  const TuningSetup s = MakeTuningSetup(spec, 1);
+  ASSERT_TRUE(s.problem.require_certificate);
+  EXPECT_EQ(s.resolved["deployment"]["certified"], true);
+  const Gains gains = *SpecGains(spec);
+  const Evaluation e = s.problem.Evaluate(gains);
+  ASSERT_EQ(static_cast<int>(e.constraints.size()), s.problem.NumConstraints());
+  const auto c = CertifyCandidate(s.problem, gains, s.problem.simulation, 128);
+  ASSERT_TRUE(c);
+  const std::vector<double> expected = CertifiedConstraints(*c, s.problem.specs, 2);
+  const int per_joint = s.problem.NumConstraints() / 2;
+  for (int j = 0; j < 2; ++j) {
+    const std::string idx = "[" + std::to_string(j) + "]";
+    EXPECT_EQ(e.constraint_names[per_joint * j + per_joint - 2], "certified_q_error" + idx);
+    EXPECT_EQ(e.constraint_names[per_joint * j + per_joint - 1], "certified_qdot_error" + idx);
+    EXPECT_EQ(e.constraints[per_joint * j + per_joint - 2], expected[2 * j]);
+    EXPECT_EQ(e.constraints[per_joint * j + per_joint - 1], expected[2 * j + 1]);
+  }
+  EXPECT_FALSE(e.feasible);
+  EXPECT_GT(expected[1], 0.0);
+}
+
 TEST(TuningProblemTest, BadDeploymentsAreNamedAtTheirJsonPath) {
   const ProblemSpec base = LoadProblemSpec("problems/yu2005_fig4_tune_deploy.json");
   struct Case {
@@ -87,6 +116,7 @@ TEST(TuningProblemTest, BadDeploymentsAreNamedAtTheirJsonPath) {
       {"delay", {{"samples", -2}}, "/tuning/deployment/delay/samples"},
       {"quantization", {1e-4, 1e-4, 1e-4}, "/tuning/deployment/quantization"},
       {"velocity_estimate", "psychic", "/tuning/deployment/velocity_estimate"},
+      {"certified", "yes", "/tuning/deployment/certified"},
       {"sensor", 1, "/tuning/deployment/sensor"},
   };
   for (const Case& c : cases) {

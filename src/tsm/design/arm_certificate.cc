@@ -59,10 +59,9 @@ void Validate(const ArmCertificateInput& in) {
   const int n = in.nominal->dof();
   RequireGreater("sample period", in.period, 0.0);
   auto size = [n](const char* name, long s, bool optional) {
-    if (s == n || (optional && s == 0))
-      return;
-    throw InvalidArgument(name, std::to_string(s) + " entries for " + std::to_string(n) +
-                                    " joints");
+    if (s == n || (optional && s == 0)) return;
+    throw InvalidArgument(name,
+                          std::to_string(s) + " entries for " + std::to_string(n) + " joints");
   };
   size("beta", in.beta.size(), false);
   size("gamma", in.gamma.size(), false);
@@ -110,10 +109,10 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
     if (failed != joints.end()) {  // keep the last valid round, if any
       if (!valid) {
         out.joints = joints;
-        out.reason = clipped.maxCoeff() > 0.0 ? kClippedReason
-                                              : "joint " +
-                                                    std::to_string(failed - joints.begin() + 1) +
-                                                    ": " + failed->reason;
+        out.reason =
+            clipped.maxCoeff() > 0.0
+                ? kClippedReason
+                : "joint " + std::to_string(failed - joints.begin() + 1) + ": " + failed->reason;
       }
       break;
     }
@@ -139,16 +138,18 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
     }
   }
   if (!valid) {
-    if (out.reason.empty()) out.reason = "the drift of the held torque inside a sample did not settle";
+    if (out.reason.empty())
+      out.reason = "the drift of the held torque inside a sample did not settle";
     return out;
   }
   out.reason.clear();
   out.w_bar = out.d_bar + out.drift + out.clipped + out.reference_term;
   for (int i = 0; i < in.region_radius.size(); ++i) {
     if (out.joints[i].q_error <= in.region_radius(i)) continue;
-    out.reason = "joint " + std::to_string(i + 1) + ": the set reaches |q~| = " +
-                 FormatValue(out.joints[i].q_error) + " rad, beyond region_radius " +
-                 FormatValue(in.region_radius(i)) + " rad, where d_bar was computed";
+    out.reason = "joint " + std::to_string(i + 1) +
+                 ": the set reaches |q~| = " + FormatValue(out.joints[i].q_error) +
+                 " rad, beyond region_radius " + FormatValue(in.region_radius(i)) +
+                 " rad, where d_bar was computed";
     break;
   }
   return out;

@@ -23,10 +23,10 @@ struct ArmCertificateInput {
   std::shared_ptr<const Reference> reference;
   double horizon = 0.0;  ///< [s] over which q_d and the dynamics are sampled
   std::shared_ptr<const ReachingLaw> law;
-  Vec beta, gamma;  ///< sliding surface, eq. (13)
-  Vec d_bar;        ///< eq. (28) per joint [rad/s²]
-  Vec torque_limit;   ///< per joint [N·m]; empty: none
-  Vec region_radius;  ///< |q − q_d| <= r where d̄ holds [rad]; empty: everywhere
+  Vec beta, gamma;      ///< sliding surface, eq. (13)
+  Vec d_bar;            ///< eq. (28) per joint [rad/s²]
+  Vec torque_limit;     ///< per joint [N·m]; empty: none
+  Vec region_radius;    ///< |q − q_d| <= r where d̄ holds [rad]; empty: everywhere
   double period = 0.0;  ///< T [s]
   /// Per joint: the law's input errors (qddot_ref is filled in here).
   std::vector<SampledMeasurement> measurement;

@@ -18,7 +18,8 @@ double WidenDown(double x, int ulps) { return x - Slack(x, ulps); }
 double WidenUp(double x, int ulps) { return x + Slack(x, ulps); }
 
 Enclosure SigPow(const Enclosure& x, double a) {
-  return MonotoneImage(x, [a](double v) { return sig(v, a); }, 2);
+  return MonotoneImage(
+      x, [a](double v) { return sig(v, a); }, 2);
 }
 
 }  // namespace tsm

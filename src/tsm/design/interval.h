@@ -10,10 +10,10 @@
 
 namespace tsm {
 
-using Enclosure = boost::numeric::interval<
-    double, boost::numeric::interval_lib::policies<
-                boost::numeric::interval_lib::rounded_arith_exact<double>,
-                boost::numeric::interval_lib::checking_base<double>>>;
+using Enclosure =
+    boost::numeric::interval<double, boost::numeric::interval_lib::policies<
+                                         boost::numeric::interval_lib::rounded_arith_exact<double>,
+                                         boost::numeric::interval_lib::checking_base<double>>>;
 
 /// At least `ulps` units in the last place of x, plus the smallest
 /// subnormal (so that zero moves too).

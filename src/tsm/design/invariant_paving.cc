@@ -10,7 +10,8 @@ namespace tsm {
 
 Paving::Paving(const Box2& domain, int cells_e, int cells_edot)
     : domain_(domain), n_e_(cells_e), n_v_(cells_edot) {
-  if (cells_e < 2 || cells_edot < 2) throw InvalidArgument("cells", "a paving needs at least 2 x 2 cells");
+  if (cells_e < 2 || cells_edot < 2)
+    throw InvalidArgument("cells", "a paving needs at least 2 x 2 cells");
   if (!(width(domain.e) > 0.0) || !(width(domain.edot) > 0.0))
     throw InvalidArgument("domain", "a paving's domain must have positive width");
   marked_.assign(static_cast<std::size_t>(n_e_) * n_v_, 0);
@@ -55,8 +56,7 @@ bool Paving::Contains(double e, double edot) const {
   return false;
 }
 
-void Paving::Close(double seed_e, double seed_edot,
-                   const std::function<Box2(const Box2&)>& image) {
+void Paving::Close(double seed_e, double seed_edot, const std::function<Box2(const Box2&)>& image) {
   std::vector<std::pair<int, int>> todo;
   auto mark_box = [&](const Box2& b) {
     int i0, i1, j0, j1;

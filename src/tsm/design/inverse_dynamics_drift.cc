@@ -1,9 +1,8 @@
 #include "tsm/design/inverse_dynamics_drift.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
-
-#include <Eigen/LU>
 
 namespace tsm {
 namespace {

@@ -47,11 +47,11 @@ class InverseDynamicsDrift {
 
  private:
   struct Instant {
-    Vec tau;       ///< |τ(q_d, q̇_d, q̈_d)|
-    Mat m;         ///< |M0|
-    Mat minv;      ///< |M0⁻¹|
-    Mat dtau_dq;   ///< |∂τ/∂q| at v = q̈_d
-    Mat dtau_dv;   ///< |∂τ/∂q̇|
+    Vec tau;      ///< |τ(q_d, q̇_d, q̈_d)|
+    Mat m;        ///< |M0|
+    Mat minv;     ///< |M0⁻¹|
+    Mat dtau_dq;  ///< |∂τ/∂q| at v = q̈_d
+    Mat dtau_dv;  ///< |∂τ/∂q̇|
     /// |∂M0_jm/∂q_l| at row j, column l·n + m (wider than a Mat holds).
     Eigen::MatrixXd dm_dq;
   };

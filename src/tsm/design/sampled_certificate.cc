@@ -87,7 +87,8 @@ JointCertificate CertifyWithSteps(const SampledErrorMap& map, const SampledMeasu
     c.rounds = best.rounds + 1;
     best.rounds = c.rounds;
     if (!DomainBounds(map, meas, e_half, edot_half, c.measurement, c.command)) {
-      if (!best.certified) best.reason = "the law's input errors grow with its command without bound";
+      if (!best.certified)
+        best.reason = "the law's input errors grow with its command without bound";
       break;
     }
     c.accel = c.command + map.w_bar();
@@ -113,9 +114,9 @@ JointCertificate CertifyWithSteps(const SampledErrorMap& map, const SampledMeasu
           c.command_on_set, norm(map.Command(SampledErrorMap::Measured(reach, c.measurement))));
     });
     c.set = set;
-    const bool improved =
-        !best.certified || c.q_error < (1.0 - options.improvement) * best.q_error ||
-        c.qdot_error < (1.0 - options.improvement) * best.qdot_error;
+    const bool improved = !best.certified ||
+                          c.q_error < (1.0 - options.improvement) * best.q_error ||
+                          c.qdot_error < (1.0 - options.improvement) * best.qdot_error;
     if (!best.certified || c.q_error <= best.q_error) best = c;
     if (!improved) break;
     const Box2 h = set->Hull();

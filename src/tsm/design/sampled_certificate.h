@@ -40,29 +40,29 @@ struct CertificateOptions {
   /// (one step is tightest where the law is steep; more steps certify slow
   /// laws whose cells turn back only after several samples).
   int steps = 1;
-  int max_rounds = 40;                  ///< pavings per joint, all attempts
-  double max_half_width_e = 1e3;        ///< [rad]: beyond it there is no certificate
-  double max_half_width_edot = 1e4;     ///< [rad/s]
-  double improvement = 0.01;            ///< stop shrinking when the bound improves less
+  int max_rounds = 40;               ///< pavings per joint, all attempts
+  double max_half_width_e = 1e3;     ///< [rad]: beyond it there is no certificate
+  double max_half_width_edot = 1e4;  ///< [rad/s]
+  double improvement = 0.01;         ///< stop shrinking when the bound improves less
   /// Certifies an arm's joints in parallel (CertifyArm); null: one after another.
   ThreadPool* pool = nullptr;
 };
 
 struct JointCertificate {
   bool certified = false;
-  std::string reason;        ///< why not, when not certified
+  std::string reason;  ///< why not, when not certified
   /// sup |q̃|, |q̃̇| and |s| from a sample in S on, between samples too
-  double q_error = 0.0;     ///< [rad]
-  double qdot_error = 0.0;  ///< [rad/s]
-  double s = 0.0;           ///< [rad]
-  double command = 0.0;      ///< sup |u| of the law over the domain [rad/s²]
-  double accel = 0.0;        ///< sup |ë| = command + w̄ over the domain [rad/s²]
-  double command_on_set = 0.0;  ///< sup |u| over S (what the state uses once in S)
+  double q_error = 0.0;          ///< [rad]
+  double qdot_error = 0.0;       ///< [rad/s]
+  double s = 0.0;                ///< [rad]
+  double command = 0.0;          ///< sup |u| of the law over the domain [rad/s²]
+  double accel = 0.0;            ///< sup |ë| = command + w̄ over the domain [rad/s²]
+  double command_on_set = 0.0;   ///< sup |u| over S (what the state uses once in S)
   MeasurementError measurement;  ///< the input errors used (domain included)
   Box2 domain{Enclosure(0.0), Enclosure(0.0)};
-  int rounds = 0;  ///< pavings computed
-  int steps = 1;   ///< m of the closure
-  int cells = 0;   ///< cells of S
+  int rounds = 0;                     ///< pavings computed
+  int steps = 1;                      ///< m of the closure
+  int cells = 0;                      ///< cells of S
   std::shared_ptr<const Paving> set;  ///< S (null when not certified)
 };
 

@@ -47,7 +47,8 @@ Box2 SampledErrorMap::Measured(const Box2& x, const MeasurementError& m) {
 
 Enclosure SampledErrorMap::Command(const Box2& measured) const {
   const Enclosure s = SlidingVariable(measured, beta_, gamma_);
-  const Enclosure r = MonotoneImage(s, [this](double v) { return law_->r(joint_, v); }, 8);
+  const Enclosure r = MonotoneImage(
+      s, [this](double v) { return law_->r(joint_, v); }, 8);
   // eq. (24) with the signed power of docs/paper.md misprint 1
   const Enclosure phi = SigPow(measured.edot, 2.0 - gamma_) / (beta_ * gamma_);
   return Rounded(-r - phi, std::max(norm(r), norm(phi)));
@@ -57,7 +58,7 @@ Box2 SampledErrorMap::Image(const Box2& x, const MeasurementError& m) const {
   const double t = period_;
   const Enclosure accel = Command(Measured(x, m)) + Symmetric(w_bar_);
   return {Rounded(x.e + t * x.edot + (0.5 * t * t) * accel,
-                 std::max({norm(x.e), t * norm(x.edot), t * t * norm(accel)})),
+                  std::max({norm(x.e), t * norm(x.edot), t * t * norm(accel)})),
           Rounded(x.edot + t * accel, std::max(norm(x.edot), t * norm(accel)))};
 }
 
@@ -65,7 +66,7 @@ Box2 SampledErrorMap::Between(const Box2& x, const MeasurementError& m) const {
   const Enclosure tau(0.0, period_);
   const Enclosure accel = Command(Measured(x, m)) + Symmetric(w_bar_);
   return {Rounded(x.e + tau * x.edot + (0.5 * square(tau)) * accel,
-                 std::max({norm(x.e), period_ * norm(x.edot), period_ * period_ * norm(accel)})),
+                  std::max({norm(x.e), period_ * norm(x.edot), period_ * period_ * norm(accel)})),
           Rounded(x.edot + tau * accel, std::max(norm(x.edot), period_ * norm(accel)))};
 }
 

@@ -26,8 +26,8 @@ class SampledErrorMap {
  public:
   /// Joint `joint` of `law`; r must be nondecreasing in s (every registered
   /// law is). Throws InvalidArgument unless T, β > 0, 1 < γ < 2, w̄ >= 0.
-  SampledErrorMap(double period, double beta, double gamma,
-                  std::shared_ptr<const ReachingLaw> law, int joint, double w_bar);
+  SampledErrorMap(double period, double beta, double gamma, std::shared_ptr<const ReachingLaw> law,
+                  int joint, double w_bar);
 
   /// The law's output u over measured inputs in `measured` [rad/s²].
   Enclosure Command(const Box2& measured) const;

@@ -77,8 +77,8 @@ std::vector<double> Ratio(const std::vector<double>& a, const std::vector<double
   return r;
 }
 
-nlohmann::json PointJson(const RatePoint& p, const std::optional<Bounds>& bounds,
-                         const char* from, const Vec& q_error, const Vec& qdot_error) {
+nlohmann::json PointJson(const RatePoint& p, const std::optional<Bounds>& bounds, const char* from,
+                         const Vec& q_error, const Vec& qdot_error) {
   nlohmann::json scenarios = nlohmann::json::array();
   for (const ScenarioOutcome& s : p.evaluation.scenarios) {
     nlohmann::json joints = nlohmann::json::array();
@@ -132,8 +132,8 @@ std::string CertifiedCell(const RatePoint& p, const Vec& q_error) {
   return r ? FormatNumber(*r) : "none";
 }
 
-std::string TableLine(const std::string& label, const RatePoint& p,
-                      const std::optional<Bounds>& b, const Vec& q_error) {
+std::string TableLine(const std::string& label, const RatePoint& p, const std::optional<Bounds>& b,
+                      const Vec& q_error) {
   const Worst w = WorstOf(p);
   char buf[256];
   std::snprintf(buf, sizeof buf, "%-12s %-5s %11s %11s %11s %11s %11s %11s %11s\n", label.c_str(),
@@ -202,13 +202,13 @@ Figure RateFigure(const RateReportContext& c, const std::optional<Bounds>& b, in
 std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b, const Vec& q_error) {
   using html::Num;
   using html::Row;
-  std::string out = "<table>\n" + Row({"sample rate [Hz]", "specs met", "settle time [s]",
-                                       b ? "final |q̃| / eq. (42)" : "final |q̃| [rad]",
-                                       b ? "final |q̃̇| / eq. (41)" : "final |q̃̇| [rad/s]",
-                                       b ? "final |s| / Δ (33)" : "final |s|",
-                                       "certified |q̃| / spec", "peak |τ| [N·m]",
-                                       "chattering [N·m/s]", "violated"},
-                                      "th");
+  std::string out =
+      "<table>\n" +
+      Row({"sample rate [Hz]", "specs met", "settle time [s]",
+           b ? "final |q̃| / eq. (42)" : "final |q̃| [rad]",
+           b ? "final |q̃̇| / eq. (41)" : "final |q̃̇| [rad/s]", b ? "final |s| / Δ (33)" : "final |s|",
+           "certified |q̃| / spec", "peak |τ| [N·m]", "chattering [N·m/s]", "violated"},
+          "th");
   auto line = [&](const RatePoint& p, const std::string& label) {
     const Worst w = WorstOf(p);
     std::string violated;
@@ -217,8 +217,7 @@ std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b, const 
                 Num(Max(w.settle)), Num(b ? Max(Ratio(w.q, b->q)) : Max(w.q)),
                 Num(b ? Max(Ratio(w.qdot, b->qdot)) : Max(w.qdot)),
                 Num(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)), CertifiedCell(p, q_error),
-                Num(Max(w.peak)),
-                Num(Max(w.chattering)), html::Escape(violated)});
+                Num(Max(w.peak)), Num(Max(w.chattering)), html::Escape(violated)});
   };
   line(s.continuous, "continuous");
   for (const auto& [p, from] : ByRate(s)) {
@@ -240,10 +239,11 @@ std::string RateHtml(const RateReportContext& c, const RateSweep& s, const std::
   for (const std::string& note : s.notes)
     page += "<p class=\"flag\">" + html::Escape(note) + "</p>\n";
   page += HtmlTable(s, b, c.q_error);
-  page += "<p>certified: the largest over the joints of the certified bound on |q̃| "
-          "(docs/sampled_certificate.md) over its spec; at most 1 meets it, whatever the "
-          "disturbance within its bound. " +
-          html::Escape(s.certified_reason) + ".</p>\n";
+  page +=
+      "<p>certified: the largest over the joints of the certified bound on |q̃| "
+      "(docs/sampled_certificate.md) over its spec; at most 1 meets it, whatever the "
+      "disturbance within its bound. " +
+      html::Escape(s.certified_reason) + ".</p>\n";
   for (size_t j = 0; j < s.s_fit.size(); ++j) {
     if (!s.s_fit[j].rates_used) continue;
     page += "<p>Joint " + std::to_string(j + 1) +
@@ -304,16 +304,16 @@ nlohmann::json ToJson(const RateReportContext& c, const RateSweep& s) {
 std::string FormatRateTable(const RateReportContext& c, const RateSweep& s) {
   const std::optional<Bounds> b = BoundsOf(c);
   char head[256];
-  std::snprintf(head, sizeof head, "%-12s %-5s %11s %11s %11s %11s %11s %11s %11s\n",
-                "rate [Hz]", "specs", "settle [s]", b ? "|q~|/(42)" : "|q~| [rad]",
+  std::snprintf(head, sizeof head, "%-12s %-5s %11s %11s %11s %11s %11s %11s %11s\n", "rate [Hz]",
+                "specs", "settle [s]", b ? "|q~|/(42)" : "|q~| [rad]",
                 b ? "|q~dot|/(41)" : "|q~dot|", b ? "|s|/Delta" : "|s|", "peak tau", "chattering",
                 "cert/spec");
   std::string out = "sample rates of " + c.spec + " (gains: " + c.gains +
                     "; worst scenario and joint, final window)\n" + head;
   out += TableLine("continuous", s.continuous, b, c.q_error);
   for (const auto& [p, from] : ByRate(s)) {
-    out += TableLine(RateLabel(*p) + (std::string(from) == "bisection" ? "*" : ""), *p, b,
-                     c.q_error);
+    out +=
+        TableLine(RateLabel(*p) + (std::string(from) == "bisection" ? "*" : ""), *p, b, c.q_error);
   }
   out += "(* added by the bisection)\n";
   for (size_t j = 0; j < s.s_fit.size(); ++j) {

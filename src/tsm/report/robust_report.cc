@@ -100,24 +100,24 @@ std::string CertifiedCell(const std::optional<CertifiedCheck>& c) {
 
 std::string ComparisonTable(const RobustSummary& summary) {
   std::string out =
-      "<table>\n" + Row({"variant", "meets the specs [%, 95 % Wilson]", "per joint [%]",
-                         "p95 settle |q err| [s]", "p95 peak |tau| [N m]", "p95 chattering [N m/s]",
-                         "p99 final |q err| [rad]", "analytic violations [samples]",
-                         "certified violations [samples]"},
-                        "th");
+      "<table>\n" +
+      Row({"variant", "meets the specs [%, 95 % Wilson]", "per joint [%]", "p95 settle |q err| [s]",
+           "p95 peak |tau| [N m]", "p95 chattering [N m/s]", "p99 final |q err| [rad]",
+           "analytic violations [samples]", "certified violations [samples]"},
+          "th");
   for (const VariantSummary& v : summary.variants) {
     auto p = [&](const char* metric, double Percentiles::*at) {
       return PerJoint(PercentilesOf(v, metric).joints,
                       [&](const Percentiles& q) { return Num(q.*at); });
     };
     const std::optional<AnalyticCheck>& a = v.analytic_check;
-    out += Row({Escape(v.label), RateWithInterval(v.success),
-                PerJoint(v.joint_success, [](const SuccessRate& s) { return Percent(s.rate); }),
-                p("settle_time_q", &Percentiles::p95), p("peak_torque", &Percentiles::p95),
-                p("chattering_index", &Percentiles::p95), p("final_abs_q_error", &Percentiles::p99),
-                a ? ViolationsOf(a->violation_count, a->within_bound)
-                  : "n/a (no bound for this law)",
-                CertifiedCell(v.certified_check)});
+    out +=
+        Row({Escape(v.label), RateWithInterval(v.success),
+             PerJoint(v.joint_success, [](const SuccessRate& s) { return Percent(s.rate); }),
+             p("settle_time_q", &Percentiles::p95), p("peak_torque", &Percentiles::p95),
+             p("chattering_index", &Percentiles::p95), p("final_abs_q_error", &Percentiles::p99),
+             a ? ViolationsOf(a->violation_count, a->within_bound) : "n/a (no bound for this law)",
+             CertifiedCell(v.certified_check)});
   }
   return out + "</table>\n";
 }
@@ -201,11 +201,12 @@ std::string CertifiedSection(const std::optional<CertifiedCheck>& check) {
   const CertifiedCheck& c = *check;
   std::string out = "<p><b>" + Escape(CertifiedCheckSentence(c)) + "</b>.";
   if (!c.certified) return out + "</p>\n";
-  out += " The ultimate bound of the sampled law, certified for the noisiest measurement the "
-         "study draws: |q&#771;| &le; " +
-         Values(c.q_error_bound) + " rad and |q&#771;&#775;| &le; " + Values(c.qdot_error_bound) +
-         " rad/s, checked on the final window of the samples within d&#772; = " +
-         Values(c.d_bar) + " rad/s&sup2;, on " + JointList(c.bound_checked) + ".</p>\n";
+  out +=
+      " The ultimate bound of the sampled law, certified for the noisiest measurement the "
+      "study draws: |q&#771;| &le; " +
+      Values(c.q_error_bound) + " rad and |q&#771;&#775;| &le; " + Values(c.qdot_error_bound) +
+      " rad/s, checked on the final window of the samples within d&#772; = " + Values(c.d_bar) +
+      " rad/s&sup2;, on " + JointList(c.bound_checked) + ".</p>\n";
   if (c.violations.empty()) return out;
   out += "<p class=\"flag\">Samples outside the certified bound:</p>\n<table>\n" +
          Row({"sample", "joint", "final |q err| [rad]", "q bound [rad]", "final |qdot err| [rad/s]",

@@ -134,8 +134,8 @@ nlohmann::json ToJson(const RobustSummary& summary) {
 }
 
 std::string CertifiedCheckSentence(const CertifiedCheck& c) {
-  const std::string head = "certified bound (sampled law at " + FormatValue(c.sample_rate_hz) +
-                           " Hz): ";
+  const std::string head =
+      "certified bound (sampled law at " + FormatValue(c.sample_rate_hz) + " Hz): ";
   if (!c.certified) return head + "none: " + c.reason;
   std::string out = head + std::to_string(c.violation_count) + " of " +
                     std::to_string(c.within_bound) + " samples within d_bar violate it";

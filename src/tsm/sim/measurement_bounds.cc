@@ -19,8 +19,9 @@ SampledErrorBounds ErrorBoundsOf(const SimulationOptions& sampled, int n) {
     return out;
   }
   if (hw.torque_rate_limit.size() != 0) {
-    out.reason = "a torque-rate limit is not covered: the certificate takes every command as "
-                 "applied";
+    out.reason =
+        "a torque-rate limit is not covered: the certificate takes every command as "
+        "applied";
     return out;
   }
   // A fractional delay applies the previous command first: the input is up

@@ -17,7 +17,7 @@ namespace tsm {
 inline constexpr double kNoiseSigmas = 5.0;
 
 struct SampledErrorBounds {
-  double period = 0.0;                        ///< T [s]
+  double period = 0.0;                          ///< T [s]
   std::vector<SampledMeasurement> measurement;  ///< per joint (qddot_ref left 0)
   std::string reason;  ///< non-empty: the implementation has no bound the certificate can use
 };

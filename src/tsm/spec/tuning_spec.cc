@@ -202,8 +202,8 @@ std::vector<Scenario> ParseScenarios(const std::optional<JsonNode>& node, const 
 std::optional<SimulationOptions> ParseDeployment(const std::optional<JsonNode>& node,
                                                  const ProblemSpec& spec, nlohmann::json& echo) {
   if (!node) return std::nullopt;
-  node->RequireKeys(
-      {"sample_rate_hz", "delay", "quantization", "velocity_estimate", "torque_rate_limit"});
+  node->RequireKeys({"sample_rate_hz", "delay", "quantization", "velocity_estimate",
+                     "torque_rate_limit", "certified"});
   SimulationOptions o = spec.simulation;
   o.implementation = Implementation::kSampled;
   o.method = IntegratorMethod::kRk4;
@@ -357,6 +357,11 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   // Search at a coarser step in the continuous implementation; verify at the
   // spec's own step and at half of it, in the deployment when there is one.
   t.deployment = ParseDeployment(node.Find("deployment"), spec, echo["deployment"]);
+  if (t.deployment) {
+    const std::optional<JsonNode> certified = node.At("deployment").Find("certified");
+    p.require_certificate = certified && certified->Bool();
+    echo["deployment"]["certified"] = p.require_certificate;
+  }
   t.pareto = ParsePareto(node, *p.law, echo);
   if (!t.deployment) echo.erase("deployment");
   const SimulationOptions& simulated = t.deployment ? *t.deployment : spec.simulation;

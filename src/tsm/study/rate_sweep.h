@@ -64,11 +64,11 @@ struct RateSweep {
   /// The lowest rate found at which every spec holds (within `tolerance` of
   /// the highest failing one); empty when there is none, `reason` says why.
   std::optional<double> min_sample_rate_hz;
-  std::string reason;              ///< why min_sample_rate_hz is what it is
+  std::string reason;  ///< why min_sample_rate_hz is what it is
   /// The lowest rate whose certified bound meets the specs (the list's
   /// rates and a bisection on the certificate alone); empty when none.
   std::optional<double> min_certified_rate_hz;
-  std::string certified_reason;  ///< why min_certified_rate_hz is what it is
+  std::string certified_reason;    ///< why min_certified_rate_hz is what it is
   std::vector<SFit> s_fit;         ///< per joint, over the list and the bisection
   std::vector<std::string> notes;  ///< e.g. a passing rate below a failing one
   bool interrupted = false;

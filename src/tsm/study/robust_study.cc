@@ -57,7 +57,8 @@ std::optional<VariantBounds> AnalyticBounds(const ProblemSpec& spec, const std::
 
 /// The certified bound of `law` on `spec` implemented as `impl` (none when continuous), at the
 /// noisiest σ a sample draws (ApplySample): a bound that covers every sample.
-std::optional<VariantCertificate> SampledCertificate(const ProblemSpec& spec, const std::string& law,
+std::optional<VariantCertificate> SampledCertificate(const ProblemSpec& spec,
+                                                     const std::string& law,
                                                      const ImplementationChoice& impl,
                                                      const SamplingConfig& sampling) {
   if (impl.options.implementation != Implementation::kSampled) return std::nullopt;

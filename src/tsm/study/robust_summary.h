@@ -88,8 +88,8 @@ struct CertifiedCheck {
   bool certified = false;
   std::string reason;  ///< why there is no certificate (then nothing is checked)
   std::vector<double> d_bar, q_error_bound, qdot_error_bound;
-  std::vector<bool> bound_checked;  ///< per joint
-  std::int64_t within_bound = 0;    ///< samples within d̄ on every joint
+  std::vector<bool> bound_checked;   ///< per joint
+  std::int64_t within_bound = 0;     ///< samples within d̄ on every joint
   std::int64_t violation_count = 0;  ///< of them, samples with a violation
   std::vector<CertifiedViolation> violations;
   /// Per joint, final |q̃|/bound and |q̃̇|/bound over the samples checked.
@@ -109,9 +109,9 @@ struct VariantSummary {
   SuccessRate success;
   std::vector<SuccessRate> joint_success;
   std::vector<MetricPercentiles> percentiles;
-  std::optional<AnalyticCheck> analytic_check;  ///< law (45) only
+  std::optional<AnalyticCheck> analytic_check;    ///< law (45) only
   std::optional<CertifiedCheck> certified_check;  ///< sampled implementations only
-  std::vector<WorstSample> worst;               ///< largest spec ratio first
+  std::vector<WorstSample> worst;                 ///< largest spec ratio first
 };
 
 struct RobustSummary {

@@ -3,12 +3,11 @@
 // of eqs. (29)–(42) with the warnings a control engineer needs next to them,
 // the model error on the reference (eq. 22 at q = q_d) and, for a sampled
 // implementation, the certified bound of the sampled law.
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "tsm/design/analysis.h"
-#include <optional>
-
 #include "tsm/sim/simulation_resolution.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/study/spec_certificate.h"

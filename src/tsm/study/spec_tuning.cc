@@ -8,7 +8,8 @@ GainsRates SweepGainsRates(const ProblemSpec& spec, const TuningSetup& setup, co
   RateSweepOptions options;
   options.stop = stop;
   options.progress = progress;
-  options.certify = false;  // the gains file records the simulated answer (and the certificate at the deployment)
+  options.certify =
+      false;  // the gains file records the simulated answer (and the certificate at the deployment)
   const RateSweepBase base = MakeRateSweepBase(spec, setup.deployment);
   GainsRates rates;
   rates.tuned = SweepRates(setup.problem, tuned, base, options);

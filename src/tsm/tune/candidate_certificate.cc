@@ -4,14 +4,13 @@
 #include <string>
 
 #include "tsm/common/error.h"
-
 #include "tsm/design/robustness_bounds.h"
 #include "tsm/sim/measurement_bounds.h"
 
 namespace tsm {
 
 std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, const Gains& gains,
-                                               const SimulationOptions& implementation) {
+                                               const SimulationOptions& implementation, int cells) {
   if (implementation.implementation != Implementation::kSampled) return std::nullopt;
   const int n = problem.dof();
   const SampledErrorBounds errors = ErrorBoundsOf(implementation, n);
@@ -45,6 +44,7 @@ std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, con
     }
   }
   CertificateOptions options;
+  options.cells = cells;
   options.pool = problem.pool.get();  // from inside one of its jobs this runs on the caller
   return CertifyArm(in, options);
 }

@@ -11,9 +11,11 @@
 namespace tsm {
 
 /// None for a continuous implementation; else the certificate (its reason
-/// says why there is none, e.g. for a velocity estimate without a bound).
+/// says why there is none, e.g. for a velocity estimate without a bound), on
+/// grids of `cells` per axis (0: CertificateOptions's default).
 std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, const Gains& gains,
-                                               const SimulationOptions& implementation);
+                                               const SimulationOptions& implementation,
+                                               int cells = 0);
 
 /// Whether the certificate holds and its |q̃| and |q̃̇| bounds meet the specs.
 bool MeetsSpecs(const ArmCertificate& c, const AccuracySpecs& specs);

@@ -10,6 +10,7 @@
 #include "tsm/design/robustness_bounds.h"
 #include "tsm/sim/closed_loop.h"
 #include "tsm/sim/simulator.h"
+#include "tsm/tune/candidate_certificate.h"
 #include "tsm/tune/candidate_cutoff.h"
 
 namespace tsm {
@@ -93,6 +94,7 @@ int TuningProblem::NumConstraints() const {
   int per_joint = HasAnalyticBounds() ? 4 : 2;  // eq. (42), eq. (41), settle q, settle qdot
   if (specs.peak_torque_limit) ++per_joint;
   if (specs.chattering_budget) ++per_joint;
+  if (require_certificate) per_joint += 2;  // the certified |q~| and |q~dot| bounds
   return per_joint * dof();
 }
 
@@ -158,8 +160,15 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
   }
   e.simulated = true;
 
-  // Constraints, joint by joint, worst scenario.
+  // Constraints, joint by joint, worst scenario. The certificate is not
+  // computed for a candidate whose runs were cut off (it cannot be feasible).
   const int n = dof();
+  std::vector<double> certified(2 * n, -1.0);
+  if (require_certificate && !std::any_of(e.scenarios.begin(), e.scenarios.end(),
+                                          [](const ScenarioOutcome& s) { return s.stopped; })) {
+    if (const auto c = CertifyCandidate(*this, gains, opt, certificate_cells))
+      certified = CertifiedConstraints(*c, specs, n);
+  }
   const double deadline = specs.settle_deadline.value_or(0.0);
   for (int j = 0; j < n; ++j) {
     double c_q = -1.0, c_qd = -1.0, c_peak = -1.0, c_chat = -1.0;
@@ -200,6 +209,12 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
     if (specs.chattering_budget) {
       e.constraints.push_back(c_chat);
       e.constraint_names.push_back("chattering_index" + idx);
+    }
+    if (require_certificate) {
+      e.constraints.push_back(certified[2 * j]);
+      e.constraint_names.push_back("certified_q_error" + idx);
+      e.constraints.push_back(certified[2 * j + 1]);
+      e.constraint_names.push_back("certified_qdot_error" + idx);
     }
   }
   std::vector<JointMetrics> all;

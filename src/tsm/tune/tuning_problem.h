@@ -100,9 +100,14 @@ struct TuningProblem {
   std::shared_ptr<const Manipulator> nominal;
   std::shared_ptr<const Reference> reference;
   TorqueLimit torque_limit = TorqueLimit::None(0);
-  Vec d_bar;             ///< lumped acceleration-level bound per joint
+  Vec d_bar;  ///< lumped acceleration-level bound per joint
   /// |q − q_d| <= r where d̄ holds [rad] (torque-level bounds); empty: everywhere
   Vec region_radius;
+  /// tuning.deployment.certified: the certified bound of the sampled law
+  /// (tune/candidate_certificate.h) must meet q_error and qdot_error; its
+  /// grid per axis (a coarser grid is cheaper and still sound, a little looser).
+  bool require_certificate = false;
+  int certificate_cells = 128;
   Vec eta1, eta2, eta3;  ///< margins
   TuningSpecs specs;
   ObjectiveWeights weights;
