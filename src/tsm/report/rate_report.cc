@@ -126,10 +126,11 @@ double Max(const std::vector<double>& v) {
 }
 
 // The certified |q̃| over its spec, worst joint, of a sampled point.
-std::string CertifiedCell(const RatePoint& p, const Vec& q_error) {
+std::string CertifiedCell(const RatePoint& p, const Vec& q_error,
+                          std::string (*format)(double) = FormatNumber) {
   if (!p.certificate) return "—";
   const std::optional<double> r = CertifiedQRatio(*p.certificate, q_error);
-  return r ? FormatNumber(*r) : "none";
+  return r ? format(*r) : "none";
 }
 
 std::string TableLine(const std::string& label, const RatePoint& p, const std::optional<Bounds>& b,
@@ -158,6 +159,14 @@ std::string Answer(const RateSweep& s) {
          (s.min_certified_rate_hz ? FormatNumber(*s.min_certified_rate_hz) + " Hz"
                                   : std::string("none")) +
          "\n  " + s.certified_reason + "\n";
+}
+
+// The answer with its line breaks kept.
+std::string AnswerHtml(const RateSweep& s) {
+  std::string out;
+  for (char ch : html::Escape(Answer(s)))
+    out += ch == '\n' ? std::string("<br>\n") : std::string(1, ch);
+  return out;
 }
 
 // Columns: rate, then per joint chattering, |q̃|, |q̃̇|, |s| (worst scenario).
@@ -216,7 +225,7 @@ std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b, const 
     out += Row({label, p.meets_specs() ? "yes" : "<span class=\"flag\">no</span>",
                 Num(Max(w.settle)), Num(b ? Max(Ratio(w.q, b->q)) : Max(w.q)),
                 Num(b ? Max(Ratio(w.qdot, b->qdot)) : Max(w.qdot)),
-                Num(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)), CertifiedCell(p, q_error),
+                Num(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)), CertifiedCell(p, q_error, Num),
                 Num(Max(w.peak)), Num(Max(w.chattering)), html::Escape(violated)});
   };
   line(s.continuous, "continuous");
@@ -231,7 +240,7 @@ std::string RateHtml(const RateReportContext& c, const RateSweep& s, const std::
   const std::optional<Bounds> b = BoundsOf(c);
   std::string page = html::Head("Sample rates of " + c.spec);
   page += "<h1>Sample rates of " + html::Escape(c.spec) +
-          "</h1>\n<p>Gains: " + html::Escape(c.gains) + ". " + html::Escape(Answer(s)) +
+          "</h1>\n<p>Gains: " + html::Escape(c.gains) + ".<br>\n" + AnswerHtml(s) +
           "</p>\n<p>Each rate runs the law sampled (zero-order hold) with the controller below on "
           "every tuning scenario, and checks every constraint the tuner's verification checks. "
           "Columns show the worst scenario and joint; the ratios compare with the "

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "tsm/common/error.h"
+#include "tsm/common/format.h"
 #include "tsm/design/robustness_bounds.h"
 #include "tsm/sim/measurement_bounds.h"
 
@@ -73,11 +74,11 @@ std::string Shortfall(const ArmCertificate& c, const AccuracySpecs& specs) {
     const int i = static_cast<int>(j);
     const std::string joint = "joint " + std::to_string(i + 1) + ": the certified ";
     if (!(c.joints[j].q_error <= specs.q_error(i)))
-      return joint + "|q~| bound " + FormatValue(c.joints[j].q_error) + " rad is above the spec " +
-             FormatValue(specs.q_error(i));
+      return joint + "|q~| bound " + FormatShort(c.joints[j].q_error) + " rad is above the spec " +
+             FormatShort(specs.q_error(i));
     if (!(c.joints[j].qdot_error <= specs.qdot_error(i)))
-      return joint + "|q~dot| bound " + FormatValue(c.joints[j].qdot_error) +
-             " rad/s is above the spec " + FormatValue(specs.qdot_error(i));
+      return joint + "|q~dot| bound " + FormatShort(c.joints[j].qdot_error) +
+             " rad/s is above the spec " + FormatShort(specs.qdot_error(i));
   }
   return "";
 }
