@@ -79,7 +79,7 @@ TEST(Rates, WritesTheReportFolder) {
 
 TEST(Rates, TheGainsFilesRateIsTheSweepsAnswer) {
   const std::string gains = "reports/yu2005_tune/yu2005_fig4_tune.gains.json";
-  const RunResult r = RunTsmTune({"rates", kTask, "--gains", gains, "--json"});
+  const RunResult r = RunTsmTune({"rates", kTask, "--gains", gains, "--no-certificate", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r;
   const nlohmann::json file = nlohmann::json::parse(ReadFile(gains));
   EXPECT_EQ(nlohmann::json::parse(r.out)["min_sample_rate_hz"], file["min_sample_rate_hz"]);

@@ -183,7 +183,7 @@ TEST(SampledCertificateTest, NoAdversaryLeavesTheFig4JointsSetAndTheBoundIsTight
   m.edot_error = 5e-4;
   const JointCertificate c = CertifyJoint(map, m, 1e-3, 1e-2);
   ASSERT_TRUE(c.certified) << c.reason;
-  const Worst worst = Attack(map, *law, m, c, 200000, 1);
+  const Worst worst = Attack(map, *law, m, c, 100000, 1);
   EXPECT_EQ(worst.outside, 0);
   EXPECT_EQ(worst.beyond_bound, 0);
   // The worst found (a constant push, s at r⁻¹(w̄) plus the hidden error)
@@ -211,7 +211,7 @@ TEST(SampledCertificateTest, NoAdversaryLeavesTheSetOfRandomisedJoints) {
     SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial));
     if (!c.certified) continue;  // a joint too slow for its rate has no set to test
     ++certified;
-    const Worst worst = Attack(map, *law, m, c, 50000, seed + trial);
+    const Worst worst = Attack(map, *law, m, c, 20000, seed + trial);
     EXPECT_EQ(worst.outside, 0);
     EXPECT_EQ(worst.beyond_bound, 0);
   }

@@ -1,4 +1,5 @@
-// tsm-tune rates SPEC.json [--gains G] [--rates 100,200,...] [-o DIR] [--json] [--threads N]
+// tsm-tune rates SPEC.json [--gains G] [--rates 100,200,...] [--no-certificate] [-o DIR] [--json]
+//   [--threads N]
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -26,6 +27,7 @@ struct RatesOptions {
   std::vector<double> rates;
   int threads = 0;
   bool json = false;
+  bool no_certificate = false;
 };
 
 int Run(const RatesOptions& o) {
@@ -50,6 +52,7 @@ int Run(const RatesOptions& o) {
 
   RateSweepOptions options;
   options.rates_hz = o.rates;
+  options.certify = !o.no_certificate;
   context.tolerance = options.tolerance;
   const InterruptGuard interrupt;
   Progress progress("rates");
@@ -95,6 +98,8 @@ Runner AddRatesCommand(CLI::App& app) {
           },
           "RATE"));
   cmd->add_option("-o,--output", opt->output, "Write rates.json, rates.svg and rates.html here");
+  cmd->add_flag("--no-certificate", opt->no_certificate,
+                "Simulate only: skip the certified bound at each rate (most of the run time)");
   cmd->add_flag("--json", opt->json, "Print JSON instead of a table");
   cmd->add_option("--threads", opt->threads, "Threads for the scenarios of a rate (0: all cores)")
       ->check(CLI::Range(0, 256));

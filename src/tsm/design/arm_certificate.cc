@@ -13,6 +13,9 @@ namespace {
 constexpr int kRounds = 8;
 constexpr double kGrowth = 1.05;   // a w̄ that was too small is raised past what was needed
 constexpr double kSettled = 0.02;  // of the smallest d̄ + extra: stop refining
+// The first round's drift and clipped torque, a fraction of d̄: typically
+// above what the sets need (a round that holds at once), rarely far above.
+constexpr double kFirstExtra = 0.02;
 constexpr double kFirstHalfWidthE = 1e-3, kFirstHalfWidthEdot = 1e-2;
 
 constexpr const char* kClippedReason =
@@ -87,7 +90,7 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
     in.measurement[i].qddot_ref = drift.reference_acceleration()(i);
     out.reference_term(i) = (in.measurement[i].age + in.period) * drift.reference_jerk()(i);
   }
-  Vec extra_used = Vec::Zero(n), clipped = Vec::Zero(n);
+  Vec extra_used = kFirstExtra * in.d_bar, clipped = Vec::Zero(n);
   if (!in.e_half.size()) in.e_half = Vec::Constant(n, kFirstHalfWidthE);
   if (!in.edot_half.size()) in.edot_half = Vec::Constant(n, kFirstHalfWidthEdot);
   bool valid = false;
