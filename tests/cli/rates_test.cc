@@ -22,6 +22,10 @@ TEST(Rates, JsonHasEveryRateAndTheAnswer) {
   EXPECT_LE(min, 1000.0);
   EXPECT_TRUE(j["continuous"]["rate_hz"].is_null());
   EXPECT_TRUE(j["continuous"]["meets_specs"].get<bool>());
+  EXPECT_FALSE(j["continuous"].contains("certified"));
+  EXPECT_TRUE(j.contains("min_certified_rate_hz"));
+  EXPECT_FALSE(j["certified_reason"].get<std::string>().empty());
+  for (const nlohmann::json& p : j["rates"]) EXPECT_TRUE(p["certified"]["certified"].is_boolean());
   ASSERT_GE(j["rates"].size(), 3u);  // 100, 1000 and the bisection's
   double previous = 0.0;
   bool at_min = false;
@@ -64,7 +68,8 @@ TEST(Rates, ADesignFailingInContinuousTimeAnswersNullWithTheReason) {
 TEST(Rates, WritesTheReportFolder) {
   const TempDir dir;
   const std::string out = dir.File("rates");
-  const RunResult r = RunTsmTune({"rates", kTask, "--rates", "300,1000", "-o", out});
+  const RunResult r =
+      RunTsmTune({"rates", kTask, "--rates", "300,1000", "--no-certificate", "-o", out});
   ASSERT_EQ(r.exit_code, 0) << r;
   EXPECT_TRUE(Contains(r.out, "lowest sample rate meeting every spec on every scenario"));
   const nlohmann::json j = nlohmann::json::parse(ReadFile(out + "/rates.json"));

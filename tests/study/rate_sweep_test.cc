@@ -49,6 +49,7 @@ TEST(RateSweepTest, TheBisectionEndsOnAPassingRateWithin2PercentOfAFailingOne) {
   const Task t = Load(kTask);
   RateSweepOptions o;
   o.rates_hz = {100.0, 400.0, 1000.0};
+  o.certify = false;  // the simulated answer only (the certified one: below)
   const RateSweep s = SweepRates(t.setup.problem, t.gains, MakeRateSweepBase(t.spec, {}), o);
   ASSERT_TRUE(s.continuous.meets_specs());
   ASSERT_EQ(s.rates.size(), 3u);
@@ -104,6 +105,7 @@ TEST(RateSweepTest, ADesignFailingInContinuousTimeHasNoRate) {
   Task t = Load(kTask, 2.0, 1.0);
   RateSweepOptions o;
   o.rates_hz = {1000.0};
+  o.certify = false;
   const RateSweep s = SweepRates(t.setup.problem, t.gains, MakeRateSweepBase(t.spec, {}), o);
   EXPECT_FALSE(s.continuous.meets_specs());
   EXPECT_FALSE(s.min_sample_rate_hz);
