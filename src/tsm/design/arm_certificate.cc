@@ -78,6 +78,18 @@ void Validate(const ArmCertificateInput& in) {
 
 }  // namespace
 
+void StartFromContinuousBounds(const std::vector<RobustnessBounds>& bounds,
+                               ArmCertificateInput& in) {
+  const int n = static_cast<int>(bounds.size());
+  in.e_half.resize(n);
+  in.edot_half.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const SampledMeasurement& m = in.measurement.at(i);
+    in.e_half(i) = 2.0 * bounds[i].q_error_bound_tight + 10.0 * m.e_error + 1e-9;
+    in.edot_half(i) = 2.0 * bounds[i].qdot_error_bound_tight + 10.0 * m.edot_error + 1e-9;
+  }
+}
+
 ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOptions& options) {
   Validate(given);
   ArmCertificateInput in = given;

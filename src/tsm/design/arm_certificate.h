@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tsm/control/reaching_law.h"
+#include "tsm/design/robustness_bounds.h"
 #include "tsm/design/sampled_certificate.h"
 #include "tsm/model/manipulator.h"
 #include "tsm/reference/reference.h"
@@ -47,6 +48,12 @@ struct ArmCertificate {
 
   bool certified() const { return reason.empty(); }
 };
+
+/// Sets in.e_half, in.edot_half from each joint's continuous-time bounds
+/// (eqs. 41, 42 at Δ_tight; `bounds` per joint): twice them plus ten times
+/// the measurement errors, where a sampled set usually lies.
+void StartFromContinuousBounds(const std::vector<RobustnessBounds>& bounds,
+                               ArmCertificateInput& in);
 
 /// Throws InvalidArgument when the sizes differ or T <= 0.
 ArmCertificate CertifyArm(const ArmCertificateInput& in, const CertificateOptions& options = {});

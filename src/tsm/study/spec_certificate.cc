@@ -44,15 +44,12 @@ SpecCertificate CertifySampled(const ProblemSpec& spec, const Analysis& analysis
   in.region_radius = spec.disturbance.region_radius;
   if (spec.torque_limit.active()) in.torque_limit = spec.torque_limit.limit();
   in.d_bar.resize(spec.dof);
-  in.e_half.resize(spec.dof);
-  in.edot_half.resize(spec.dof);
+  std::vector<RobustnessBounds> bounds;
   for (int i = 0; i < spec.dof; ++i) {
-    const JointAnalysis& j = analysis.joints[i];
-    const SampledMeasurement& m = in.measurement[i];
-    in.d_bar(i) = j.design.d_bar;
-    in.e_half(i) = 2.0 * j.bounds.q_error_bound_tight + 10.0 * m.e_error + 1e-9;
-    in.edot_half(i) = 2.0 * j.bounds.qdot_error_bound_tight + 10.0 * m.edot_error + 1e-9;
+    in.d_bar(i) = analysis.joints[i].design.d_bar;
+    bounds.push_back(analysis.joints[i].bounds);
   }
+  StartFromContinuousBounds(bounds, in);
   ThreadPool pool(ThreadCount(0));
   CertificateOptions parallel = options;
   if (!parallel.pool) parallel.pool = &pool;

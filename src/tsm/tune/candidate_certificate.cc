@@ -32,17 +32,14 @@ std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, con
   if (problem.torque_limit.active()) in.torque_limit = problem.torque_limit.limit();
   in.period = errors.period;
   in.measurement = errors.measurement;
-  if (problem.HasAnalyticBounds()) {  // start from twice the continuous-time bounds
-    in.e_half.resize(n);
-    in.edot_half.resize(n);
+  if (problem.HasAnalyticBounds()) {
+    std::vector<RobustnessBounds> bounds;
     for (int j = 0; j < n; ++j) {
-      const RobustnessBounds b = ComputeRobustnessBounds(
+      bounds.push_back(ComputeRobustnessBounds(
           {problem.d_bar(j), gains.Get("k1")(j), gains.Get("k2")(j), gains.Get("rho")(j),
-           gains.beta(j), gains.gamma(j), problem.eta1(j), problem.eta2(j), problem.eta3(j)});
-      const SampledMeasurement& m = in.measurement[j];
-      in.e_half(j) = 2.0 * b.q_error_bound_tight + 10.0 * m.e_error + 1e-9;
-      in.edot_half(j) = 2.0 * b.qdot_error_bound_tight + 10.0 * m.edot_error + 1e-9;
+           gains.beta(j), gains.gamma(j), problem.eta1(j), problem.eta2(j), problem.eta3(j)}));
     }
+    StartFromContinuousBounds(bounds, in);
   }
   CertificateOptions options;
   options.cells = cells;
