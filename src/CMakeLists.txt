@@ -82,6 +82,7 @@ add_library(tsm_tune
   tsm/tune/tuner.cc
   tsm/tune/tuning_status.cc
   tsm/tune/candidate_certificate.cc
+  tsm/tune/batch_cmaes.cc
 )
 target_link_libraries(tsm_tune PUBLIC tsm::core PRIVATE NLopt::nlopt Ceres::ceres Pagmo::pagmo Threads::Threads)
 add_library(tsm::tune ALIAS tsm_tune)
@@ -91,6 +92,7 @@ add_library(tsm_robust
   tsm/robust/sampling.cc
   tsm/robust/sample_run.cc
   tsm/robust/statistics.cc
+  tsm/robust/realisation.cc
 )
 target_link_libraries(tsm_robust PUBLIC tsm::core Threads::Threads)
 add_library(tsm::robust ALIAS tsm_robust)
@@ -137,6 +139,7 @@ add_library(tsm_io
   tsm/io/joint_metrics_json.cc
   tsm/io/robust_checkpoint.cc
   tsm/io/log_csv.cc
+  tsm/io/scenario_json.cc
 )
 target_link_libraries(tsm_io PUBLIC tsm::spec PRIVATE ZLIB::ZLIB Csv::Csv)
 add_library(tsm::io ALIAS tsm_io)
@@ -160,6 +163,9 @@ add_library(tsm_study
   tsm/study/paper_study.cc
   tsm/study/identification_study.cc
   tsm/study/spec_certificate.cc
+  tsm/study/spec_margin.cc
+  tsm/study/falsify_space.cc
+  tsm/study/falsifier.cc
 )
 target_link_libraries(tsm_study PUBLIC tsm::spec tsm::io)
 add_library(tsm::study ALIAS tsm_study)
@@ -188,6 +194,7 @@ add_library(tsm_report
   tsm/report/identification_report.cc
   tsm/report/excitation_report.cc
   tsm/report/certificate_report.cc
+  tsm/report/falsify_report.cc
 )
 target_link_libraries(tsm_report PUBLIC tsm::study PRIVATE yaml-cpp)
 add_library(tsm::report ALIAS tsm_report)

@@ -16,6 +16,7 @@ add_library(tsm_cli STATIC
   commands/command_hint.cc
   commands/load_spec.cc
   commands/excite.cc
+  commands/falsify.cc
 )
 target_link_libraries(tsm_cli PUBLIC tsm::app CLI11::CLI11)
 target_include_directories(tsm_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

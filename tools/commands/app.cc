@@ -15,7 +15,7 @@ std::unique_ptr<TsmTuneApp> BuildApp() {
   a->runners = {AddAnalyzeCommand(app), AddSimulateCommand(app), AddRobustCommand(app),
                 AddMergeCommand(app),   AddRatesCommand(app),    AddPickCommand(app),
                 AddExportCommand(app),  AddIdentifyCommand(app), AddExciteCommand(app),
-                AddTuneCommand(app)};
+                AddFalsifyCommand(app), AddTuneCommand(app)};
   return a;
 }
 

@@ -17,6 +17,7 @@ Runner AddPickCommand(CLI::App& app);
 Runner AddExportCommand(CLI::App& app);
 Runner AddIdentifyCommand(CLI::App& app);
 Runner AddExciteCommand(CLI::App& app);
+Runner AddFalsifyCommand(CLI::App& app);
 /// The main job, `tsm-tune SPEC.json`: registers its options on the app itself.
 Runner AddTuneCommand(CLI::App& app);
 

@@ -1,5 +1,5 @@
 // tsm-tune simulate SPEC.json [--law LAW] [--engine E] [--csv FILE] [--json]
-//                   [--check-convergence] [--compare-engines]
+//                   [--check-convergence] [--compare-engines] [--scenario FILE]
 #include <iostream>
 #include <memory>
 
@@ -8,6 +8,7 @@
 #include "load_spec.h"
 #include "tsm/control/law_registry.h"
 #include "tsm/io/atomic_file.h"
+#include "tsm/io/scenario_json.h"
 #include "tsm/io/trajectory_csv.h"
 #include "tsm/report/convergence_report.h"
 #include "tsm/report/engine_comparison.h"
@@ -40,7 +41,7 @@ int CompareEngines(ProblemSpec spec, const std::string& law, bool json) {
 
 Runner AddSimulateCommand(CLI::App& app) {
   struct Options {
-    std::string spec, law, csv, gains, engine;
+    std::string spec, law, csv, gains, engine, scenario;
     bool json = false, check_convergence = false, compare_engines = false;
   };
   auto opt = std::make_shared<Options>();
@@ -57,6 +58,12 @@ Runner AddSimulateCommand(CLI::App& app) {
       ->check(CLI::IsMember(EngineNames()));
   cmd->add_flag("--compare-engines", opt->compare_engines,
                 "Run on every engine (tsm, mujoco) and print them side by side");
+  cmd->add_option("--scenario", opt->scenario,
+                  "Run under this scenario (a falsifier's worst.json): plant, disturbance, "
+                  "initial state and noise")
+      ->excludes("--law")
+      ->excludes("--compare-engines")
+      ->excludes("--check-convergence");
   return [cmd, opt]() {
     if (!*cmd) return -1;
     ProblemSpec spec = LoadSpec(opt->spec);
@@ -64,7 +71,11 @@ Runner AddSimulateCommand(CLI::App& app) {
     if (!opt->engine.empty()) SelectEngine(spec, opt->engine);
     if (opt->compare_engines) return CompareEngines(spec, opt->law, opt->json);
     if (!opt->csv.empty()) CheckWritable(opt->csv);  // fail before the run, create nothing
-    const SpecSimulation sim = SimulateSpec(spec, opt->law, /*record=*/!opt->csv.empty());
+    const bool record = !opt->csv.empty();
+    const SpecSimulation sim =
+        opt->scenario.empty()
+            ? SimulateSpec(spec, opt->law, record)
+            : SimulateSample(spec, ToSample(ReadScenarioFile(opt->scenario, spec.dof)), record);
     if (!opt->csv.empty()) WriteFileAtomically(opt->csv, TrajectoryCsv(sim.trajectory));
     std::optional<ConvergenceCheck> check;
     if (opt->check_convergence) check = CheckConvergence(spec, sim);

@@ -1,6 +1,8 @@
 #include "tsm/sim/disturbance.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "tsm/common/bit_equal.h"
 #include "tsm/common/error.h"
@@ -75,6 +77,52 @@ Vec BandLimitedNoise::Evaluate(double t) const {
     out(i) = amplitude_(i) * sum / components_;
   }
   return out;
+}
+
+PiecewiseConstantDisturbance::PiecewiseConstantDisturbance(std::vector<std::vector<double>> times,
+                                                           std::vector<std::vector<double>> values)
+    : times_(std::move(times)), values_(std::move(values)) {
+  if (times_.size() != values_.size())
+    throw std::invalid_argument("piecewise-constant disturbance: one list of times per joint");
+  for (size_t i = 0; i < times_.size(); ++i) {
+    if (values_[i].size() != times_[i].size() + 1 ||
+        !std::is_sorted(times_[i].begin(), times_[i].end()))
+      throw std::invalid_argument(
+          "piecewise-constant disturbance: increasing times and one value more");
+  }
+}
+
+Vec PiecewiseConstantDisturbance::Evaluate(double t) const {
+  Vec v(dof());
+  for (int i = 0; i < v.size(); ++i) {
+    const std::vector<double>& ti = times_[i];
+    v(i) = values_[i][std::upper_bound(ti.begin(), ti.end(), t) - ti.begin()];
+  }
+  return v;
+}
+
+Vec PiecewiseConstantDisturbance::Bound() const {
+  Vec b = Vec::Zero(dof());
+  for (int i = 0; i < b.size(); ++i) {
+    for (double v : values_[i]) b(i) = std::max(b(i), std::abs(v));
+  }
+  return b;
+}
+
+bool PiecewiseConstantDisturbance::SameAs(const DisturbanceSignal& other) const {
+  const auto* o = dynamic_cast<const PiecewiseConstantDisturbance*>(&other);
+  auto same = [](const std::vector<std::vector<double>>& a,
+                 const std::vector<std::vector<double>>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i) {
+      if (a[i].size() != b[i].size()) return false;
+      for (size_t k = 0; k < a[i].size(); ++k) {
+        if (!BitEqual(a[i][k], b[i][k])) return false;
+      }
+    }
+    return true;
+  };
+  return o && same(times_, o->times_) && same(values_, o->values_);
 }
 
 Vec Disturbance::Evaluate(double t, int n) const {

@@ -73,6 +73,25 @@ class StepDisturbance final : public DisturbanceSignal {
   double time_;
 };
 
+/// Per joint, a staircase: values[i][k] on [times[i][k-1], times[i][k]) (the
+/// first from −∞, the last to +∞); times increasing. The falsifier's
+/// adversarial family (piecewise constant and bang-bang at ±bound).
+class PiecewiseConstantDisturbance final : public DisturbanceSignal {
+ public:
+  /// values[i].size() == times[i].size() + 1 for every joint i.
+  PiecewiseConstantDisturbance(std::vector<std::vector<double>> times,
+                               std::vector<std::vector<double>> values);
+  int dof() const override { return static_cast<int>(values_.size()); }
+  Vec Evaluate(double t) const override;
+  Vec Bound() const override;
+  bool SameAs(const DisturbanceSignal& other) const override;
+  const std::vector<std::vector<double>>& times() const { return times_; }
+  const std::vector<std::vector<double>>& values() const { return values_; }
+
+ private:
+  std::vector<std::vector<double>> times_, values_;
+};
+
 /// Seeded band-limited noise: per joint, a sum of `components` sinusoids of
 /// amplitude A/components with frequencies drawn uniformly in
 /// [f_low, f_high] Hz and uniform phases. Smooth, bounded by A, and a pure

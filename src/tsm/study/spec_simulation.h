@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "tsm/robust/sampling.h"
 #include "tsm/sim/metrics.h"
 #include "tsm/sim/simulator.h"
 #include "tsm/spec/problem_spec.h"
@@ -31,5 +32,13 @@ MetricThresholds SpecThresholds(const ProblemSpec& spec);
 /// trajectory at spec.record_interval.
 SpecSimulation SimulateSpec(const ProblemSpec& spec, const std::string& law, bool record,
                             const SimulationOptions* override_options = nullptr);
+
+/// SimulateSpec with its own law under a drawn realisation of the uncertainty: the
+/// plant's links scaled, the spec's disturbance replaced by the scenario's,
+/// its initial offsets and (sampled) noise, as a robustness study applies a
+/// sample. `extra` observers see the run too.
+/// A scenario (robust/scenario.h) runs as ToSample(scenario).
+SpecSimulation SimulateSample(const ProblemSpec& spec, const Sample& sample, bool record,
+                              const std::vector<Observer*>& extra = {});
 
 }  // namespace tsm
