@@ -35,7 +35,7 @@ PyGains TuneBinding(const ProblemSpec& spec, std::optional<std::uint64_t> seed,
     throw Infeasible(message);
   }
   if (r.status != TuningStatus::kOk) throw NotFound(r.message);
-  return PyGains{{GainsFileJson(spec, setup, r, t.baseline, t.rates), spec.name + ".gains.json"}};
+  return PyGains{{GainsFileJson(spec, t.setup, r, t.baseline, t.rates, t.falsify_rounds), spec.name + ".gains.json"}};
 }
 
 }  // namespace

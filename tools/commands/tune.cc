@@ -141,13 +141,14 @@ Runner AddTuneCommand(CLI::App& app) {
       return kExitInterrupted;
     }
     const TuningResult& result = tuning.result;
+    const TuningSetup& tuned = tuning.setup;  // with the scenarios falsification added
     const std::optional<Evaluation>& baseline = tuning.baseline;
     const GainsRates& rates = tuning.rates;
-    std::cout << TuningSummary(spec, setup, result, baseline, rates);
+    std::cout << TuningSummary(spec, tuned, result, baseline, rates);
     if (result.status == TuningStatus::kAnalyticallyInfeasible) return kExitInfeasible;
     if (result.status != TuningStatus::kOk) return kExitNotFound;
     WriteFileAtomically(out,
-                        JsonText(GainsFileJson(spec, setup, result, baseline, rates), 2) + "\n");
+                        JsonText(GainsFileJson(spec, tuned, result, baseline, rates, tuning.falsify_rounds), 2) + "\n");
     std::cout << "gains written to " << out << "\n";
     return kExitOk;
   };

@@ -4,7 +4,9 @@
 #include <cstdio>
 
 #include "tsm/report/analysis.h"
+#include "tsm/io/scenario_json.h"
 #include "tsm/report/certificate_report.h"
+#include "tsm/report/falsify_report.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/gains_spec.h"
 #include "tsm/spec/json_node.h"
@@ -41,6 +43,19 @@ nlohmann::json ScenarioJson(const ScenarioOutcome& s, double step) {
 }
 
 namespace {
+
+// tuning.falsify: per round, what the falsifier found and the scenario it became.
+nlohmann::json FalsifyRoundsJson(const std::vector<FalsifyRound>& rounds) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const FalsifyRound& r : rounds) {
+    out.push_back({{"evaluations", r.evaluations},
+                   {"margin", ToJson(r.margin)},
+                   {"scenario_added", r.added.empty() ? nlohmann::json() : nlohmann::json(r.added)},
+                   {"scenario", ToJson(r.scenario)}});
+  }
+  return out;
+}
+
 
 nlohmann::json RateJson(const std::optional<SampleRateAnswer>& a) {
   if (!a || !a->min_hz) return nullptr;
@@ -98,6 +113,7 @@ nlohmann::json ToJson(const GainsFile& f) {
     out["min_sample_rate_hz"] = RateJson(f.min_sample_rate);
     out["min_sample_rate_reason"] = f.min_sample_rate->reason;
   }
+  if (!f.falsify_rounds.empty()) out["falsify"] = FalsifyRoundsJson(f.falsify_rounds);
   if (f.baseline) {
     out["baseline"] = {
         {"gains", GainsJson(f.baseline->gains)},
@@ -112,8 +128,9 @@ nlohmann::json ToJson(const GainsFile& f) {
 
 nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
                              const TuningResult& r, const std::optional<Evaluation>& baseline,
-                             const GainsRates& rates) {
-  return ToJson(MakeGainsFile(spec, setup, r, baseline, rates));
+                             const GainsRates& rates,
+                             const std::vector<FalsifyRound>& falsify_rounds) {
+  return ToJson(MakeGainsFile(spec, setup, r, baseline, rates, falsify_rounds));
 }
 
 std::string TuningSummary(const ProblemSpec& spec, const TuningSetup& setup, const TuningResult& r,

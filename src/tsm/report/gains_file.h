@@ -24,7 +24,8 @@ nlohmann::json ToJson(const GainsFile& file);
 /// tuning (status kOk).
 nlohmann::json GainsFileJson(const ProblemSpec& spec, const TuningSetup& setup,
                              const TuningResult& result, const std::optional<Evaluation>& baseline,
-                             const GainsRates& rates = {});
+                             const GainsRates& rates = {},
+                             const std::vector<FalsifyRound>& falsify_rounds = {});
 
 /// Human summary: stages (with timings), the tuned gains next to the spec's
 /// own, objective and per-scenario verification, margins left.

@@ -3,11 +3,21 @@
 // fields) resolved into a TuningProblem and TuningOptions.
 #include <nlohmann/json.hpp>
 
+#include "tsm/robust/falsify_space.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/tune/pareto_tuner.h"
 #include "tsm/tune/tuner.h"
 
 namespace tsm {
+
+/// tuning.falsify: tune, falsify the answer, add the worst case found to
+/// the scenarios, tune again from the last answer (study/spec_tuning.h).
+struct FalsifyRounds {
+  int rounds = 3;     ///< tunings at most
+  int budget = 1000;  ///< simulations of each falsification
+  FalsifyFamily family = FalsifyFamily::kPiecewiseConstant;
+  int segments = 8;
+};
 
 struct TuningSetup {
   TuningProblem problem;
@@ -18,6 +28,7 @@ struct TuningSetup {
   /// tuning.objectives (and tuning.pareto): the multi-objective task; empty:
   /// the single weighted objective.
   std::optional<ParetoTuningOptions> pareto;
+  std::optional<FalsifyRounds> falsify;
   nlohmann::json resolved;  ///< the tuning section with every default filled in
 };
 

@@ -1,7 +1,7 @@
 #pragma once
 // `tsm-tune falsify`: the search for the run of a spec that violates its
 // specs most, over the uncertainty its robustness section declares
-// (study/falsify_space.h), by CMA-ES with IPOP restarts warm-started from a
+// (robust/falsify_space.h), by CMA-ES with IPOP restarts warm-started from a
 // uniform sample (tune/batch_cmaes.h); every evaluation is a full
 // simulation on the spec's implementation and engine, scored by the signed
 // margin of study/spec_margin.h. Beside it, the spec's own Monte-Carlo
@@ -17,7 +17,7 @@
 #include "tsm/common/thread_pool.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/robustness_spec.h"
-#include "tsm/study/falsify_space.h"
+#include "tsm/robust/falsify_space.h"
 #include "tsm/study/spec_margin.h"
 #include "tsm/study/spec_simulation.h"
 
@@ -60,6 +60,15 @@ struct FalsifyResult {
 
   int evaluations() const { return static_cast<int>(margins.size()); }
   int violations() const;  ///< evaluations with a margin < 0
+};
+
+/// One round of falsification-guided tuning (study/spec_tuning.h): what the
+/// falsifier found for that round's answer.
+struct FalsifyRound {
+  int evaluations = 0;
+  RunMargin margin;      ///< the least margin found
+  Realisation scenario;  ///< where
+  std::string added;     ///< the tuning scenario it became; empty: none
 };
 
 /// Throws SpecError for a spec without specs to falsify.

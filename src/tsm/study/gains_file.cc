@@ -11,8 +11,10 @@ SampleRateAnswer AnswerOf(const RateSweep& sweep) {
 }
 
 GainsFile MakeGainsFile(const ProblemSpec& spec, const TuningSetup& setup, const TuningResult& r,
-                        const std::optional<Evaluation>& baseline, const GainsRates& rates) {
+                        const std::optional<Evaluation>& baseline, const GainsRates& rates,
+                        const std::vector<FalsifyRound>& falsify_rounds) {
   GainsFile f;
+  f.falsify_rounds = falsify_rounds;
   f.spec = spec.name;
   f.gains = *r.gains;
   f.law = f.gains.law;

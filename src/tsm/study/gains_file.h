@@ -12,6 +12,7 @@
 #include "tsm/design/analysis.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/tuning_spec.h"
+#include "tsm/study/falsifier.h"
 #include "tsm/study/rate_sweep.h"
 
 namespace tsm {
@@ -65,6 +66,7 @@ struct GainsFile {
   std::optional<ArmCertificate> certificate;
   double certificate_rate_hz = 0.0;
   Vec q_error, qdot_error;
+  std::vector<FalsifyRound> falsify_rounds;  ///< tuning.falsify, in order
 };
 
 /// The sample-rate answers of the tuned gains and the spec's own, when swept.
@@ -76,6 +78,7 @@ struct GainsRates {
 /// spec's own controller evaluated the same way, when it has one.
 GainsFile MakeGainsFile(const ProblemSpec& spec, const TuningSetup& setup,
                         const TuningResult& result, const std::optional<Evaluation>& baseline,
-                        const GainsRates& rates = {});
+                        const GainsRates& rates = {},
+                        const std::vector<FalsifyRound>& falsify_rounds = {});
 
 }  // namespace tsm

@@ -8,6 +8,7 @@
 
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/tuning_spec.h"
+#include "tsm/study/falsifier.h"
 #include "tsm/study/gains_file.h"
 
 namespace tsm {
@@ -21,10 +22,14 @@ struct SpecTuningOptions {
 };
 
 struct SpecTuning {
+  /// The setup of the last tuning: the spec's, with the scenarios the
+  /// falsification rounds added (tuning.falsify).
+  TuningSetup setup;
   TuningResult result;
   std::optional<Evaluation> baseline;  ///< the spec's own gains, when it has them
   GainsRates rates;                    ///< on success
   bool interrupted = false;            ///< in the search or the rate sweep
+  std::vector<FalsifyRound> falsify_rounds;
 };
 
 /// The sample-rate sweeps of the tuned gains and the spec's own (README,
@@ -33,7 +38,12 @@ GainsRates SweepGainsRates(const ProblemSpec& spec, const TuningSetup& setup, co
                            const std::atomic<bool>* stop,
                            const std::function<void(int, int)>& progress);
 
-/// Tunes `spec` with `setup` (single-objective: setup.pareto empty).
+/// Tunes `spec` with `setup` (single-objective: setup.pareto empty). With
+/// setup.falsify, each answer is falsified (on the deployment when there is
+/// one, with the spec's robustness section) and the worst case found becomes
+/// a tuning scenario ("falsified_R") for the next round, which starts from
+/// that answer; the rounds end when the falsifier finds no violation or
+/// after setup.falsify->rounds tunings.
 SpecTuning TuneSpec(const ProblemSpec& spec, TuningSetup setup, const SpecTuningOptions& options);
 
 }  // namespace tsm

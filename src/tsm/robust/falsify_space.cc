@@ -1,4 +1,4 @@
-#include "tsm/study/falsify_space.h"
+#include "tsm/robust/falsify_space.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 namespace tsm {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
+constexpr double kFullTurn = 6.283185307179586;  // 2π
 
 struct FamilyName {
   FalsifyFamily family;
@@ -104,9 +104,9 @@ void FalsifySpace::DecodeDisturbance(const std::vector<double>& x, int k, Realis
       const double fraction = config_.amplitude_min + (a - config_.amplitude_min) * Clamp01(x[k++]);
       s.sine_amplitude(i) = fraction * bound_(i);
       s.sine_omega(i) =
-          kTwoPi * (config_.frequency_min_hz +
+          kFullTurn * (config_.frequency_min_hz +
                     (config_.frequency_max_hz - config_.frequency_min_hz) * Clamp01(x[k++]));
-      s.sine_phase(i) = kTwoPi * Clamp01(x[k++]);
+      s.sine_phase(i) = kFullTurn * Clamp01(x[k++]);
     }
     return;
   }
