@@ -4,7 +4,7 @@ Installed next to the module, so that editors complete and type checkers check c
 python/tests/test_stubs.py checks that every public name of the module is here and every name
 here is the module's.
 """
-from typing import Any, Callable, Dict, List, Optional, Sequence
+from typing import Any, Callable, Dict, List, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -113,6 +113,19 @@ class Study:
     @property
     def rejected(self) -> List[Dict[str, Any]]: ...
 
+class Falsification:
+    """The worst case a falsification found."""
+    @property
+    def margin(self) -> float: ...
+    @property
+    def worst(self) -> Dict[str, Any]: ...
+    @property
+    def summary(self) -> Dict[str, Any]: ...
+    @property
+    def history(self) -> List[float]: ...
+    @property
+    def output(self) -> Optional[str]: ...
+
 def analyze(spec: Spec, gains: Optional[Gains] = None) -> Dict[str, Any]: ...
 def simulate(
     spec: Spec,
@@ -120,6 +133,7 @@ def simulate(
     law: Optional[str] = None,
     engine: Optional[str] = None,
     check_convergence: bool = False,
+    scenario: Union[str, Dict[str, Any], None] = None,
 ) -> Result: ...
 def tune(
     spec: Spec,
@@ -138,3 +152,15 @@ def robust(
     output: Optional[str] = None,
     progress: Optional[Progress] = None,
 ) -> Study: ...
+def falsify(
+    spec: Spec,
+    gains: Optional[Gains] = None,
+    budget: int = 1000,
+    seed: int = 1,
+    family: str = "piecewise_constant",
+    segments: int = 8,
+    compare_random: bool = True,
+    threads: Optional[int] = None,
+    output: Optional[str] = None,
+    progress: Optional[Progress] = None,
+) -> Falsification: ...

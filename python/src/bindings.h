@@ -10,5 +10,6 @@ void RegisterAnalyze(pybind11::module_& m);   ///< analyze
 void RegisterSimulate(pybind11::module_& m);  ///< simulate, Result
 void RegisterTune(pybind11::module_& m);      ///< tune
 void RegisterRobust(pybind11::module_& m);    ///< robust, Study
+void RegisterFalsify(pybind11::module_& m);   ///< falsify, Falsification
 
 }  // namespace tsm::python

@@ -15,4 +15,5 @@ PYBIND11_MODULE(tsm_tune, m) {
   tsm::python::RegisterSimulate(m);
   tsm::python::RegisterTune(m);
   tsm::python::RegisterRobust(m);
+  tsm::python::RegisterFalsify(m);
 }

@@ -12,6 +12,7 @@
 #include "tsm/common/error.h"
 #include "tsm/common/format.h"
 #include "tsm/control/law_registry.h"
+#include "tsm/io/scenario_json.h"
 #include "tsm/report/convergence_report.h"
 #include "tsm/report/simulation_report.h"
 #include "tsm/spec/engine_spec.h"
@@ -51,8 +52,16 @@ Result MakeResult(const ProblemSpec& spec, const SpecSimulation& sim, nlohmann::
 
 Result Simulate(const ProblemSpec& spec, const py::object& gains,
                 const std::optional<std::string>& law, const std::optional<std::string>& engine,
-                bool check_convergence) {
+                bool check_convergence, const py::object& scenario) {
   ProblemSpec s = WithGains(spec, gains);
+  std::optional<Realisation> under;
+  if (!scenario.is_none()) {
+    if (law || check_convergence)
+      throw InvalidArgument("scenario", "runs the spec's own law, without check_convergence");
+    under = py::isinstance<py::str>(scenario)
+                ? ReadScenarioFile(scenario.cast<std::string>(), s.dof)
+                : ScenarioFromJson(FromPython(scenario, "scenario"), "scenario", s.dof);
+  }
   if (law) {
     const std::vector<std::string> names = LawNames();
     if (std::find(names.begin(), names.end(), *law) == names.end())
@@ -62,7 +71,8 @@ Result Simulate(const ProblemSpec& spec, const py::object& gains,
   if (engine) SelectEngine(s, *engine);
   Interruptible call{py::none()};
   return call.Run([&] {
-    const SpecSimulation sim = SimulateSpec(s, law.value_or(""), /*record=*/true);
+    const SpecSimulation sim = under ? SimulateSample(s, ToSample(*under), /*record=*/true)
+                                     : SimulateSpec(s, law.value_or(""), /*record=*/true);
     nlohmann::json metrics = ToJson(s, sim);
     if (check_convergence) metrics["convergence"] = ToJson(CheckConvergence(s, sim));
     return MakeResult(s, sim, std::move(metrics));
@@ -98,9 +108,11 @@ void RegisterSimulate(py::module_& m) {
   }
   m.def("simulate", &Simulate, py::arg("spec"), py::arg("gains") = py::none(),
         py::arg("law") = py::none(), py::arg("engine") = py::none(),
-        py::arg("check_convergence") = false,
+        py::arg("check_convergence") = false, py::arg("scenario") = py::none(),
         "One closed-loop run of the spec's controller (or `gains`, or another `law`), recorded "
-        "every spec record_interval; `simulate --json` as result.metrics.");
+        "every spec record_interval; `simulate --json` as result.metrics. `scenario` (a "
+        "falsifier's worst.json, as a path or its dict) runs it under that case, as "
+        "`simulate --scenario`.");
 }
 
 }  // namespace tsm::python

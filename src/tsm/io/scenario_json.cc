@@ -77,8 +77,11 @@ nlohmann::json ToJson(const Realisation& s) {
 }
 
 Realisation ReadScenarioFile(const std::string& path, int dof) {
-  const nlohmann::json doc = ReadJsonFile(path);
-  const JsonNode root(doc, path);
+  return ScenarioFromJson(ReadJsonFile(path), path, dof);
+}
+
+Realisation ScenarioFromJson(const nlohmann::json& doc, const std::string& source, int dof) {
+  const JsonNode root(doc, source);
   if (!doc.is_object() || !doc.contains("scenario"))
     root.Expected("a scenario document (an object with a \"scenario\" key, as falsify writes)");
   return ReadScenario(root.At("scenario"), dof);

@@ -19,5 +19,7 @@ nlohmann::json ToJson(const Realisation& s);
 /// joints. Throws SpecError naming the file, the JSON path and what was
 /// expected.
 Realisation ReadScenarioFile(const std::string& path, int dof);
+/// The same for a parsed document; `source` names it in messages.
+Realisation ScenarioFromJson(const nlohmann::json& doc, const std::string& source, int dof);
 
 }  // namespace tsm

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "tsm/report/analysis.h"
 #include "tsm/io/scenario_json.h"
+#include "tsm/report/analysis.h"
 #include "tsm/report/certificate_report.h"
 #include "tsm/report/falsify_report.h"
 #include "tsm/report/text_table.h"
@@ -55,7 +55,6 @@ nlohmann::json FalsifyRoundsJson(const std::vector<FalsifyRound>& rounds) {
   }
   return out;
 }
-
 
 nlohmann::json RateJson(const std::optional<SampleRateAnswer>& a) {
   if (!a || !a->min_hz) return nullptr;

@@ -105,7 +105,7 @@ void FalsifySpace::DecodeDisturbance(const std::vector<double>& x, int k, Realis
       s.sine_amplitude(i) = fraction * bound_(i);
       s.sine_omega(i) =
           kFullTurn * (config_.frequency_min_hz +
-                    (config_.frequency_max_hz - config_.frequency_min_hz) * Clamp01(x[k++]));
+                       (config_.frequency_max_hz - config_.frequency_min_hz) * Clamp01(x[k++]));
       s.sine_phase(i) = kFullTurn * Clamp01(x[k++]);
     }
     return;

@@ -33,8 +33,8 @@ Scenario AsTuningScenario(const ProblemSpec& spec, const Realisation& r, const s
 }
 
 // Falsifies the answer of round `round`; false when interrupted.
-bool FalsifyAnswer(const ProblemSpec& spec, const TuningSetup& setup, const Gains& gains,
-                   int round, const SpecTuningOptions& options, FalsifyRound& out) {
+bool FalsifyAnswer(const ProblemSpec& spec, const TuningSetup& setup, const Gains& gains, int round,
+                   const SpecTuningOptions& options, FalsifyRound& out) {
   ProblemSpec tuned = WithGains(spec, gains);
   if (setup.deployment) tuned.simulation = *setup.deployment;
   FalsifyOptions o;
