@@ -93,6 +93,7 @@ add_library(tsm_robust
   tsm/robust/sample_run.cc
   tsm/robust/statistics.cc
   tsm/robust/realisation.cc
+  tsm/robust/falsify_space.cc
 )
 target_link_libraries(tsm_robust PUBLIC tsm::core Threads::Threads)
 add_library(tsm::robust ALIAS tsm_robust)
@@ -164,7 +165,6 @@ add_library(tsm_study
   tsm/study/identification_study.cc
   tsm/study/spec_certificate.cc
   tsm/study/spec_margin.cc
-  tsm/study/falsify_space.cc
   tsm/study/falsifier.cc
 )
 target_link_libraries(tsm_study PUBLIC tsm::spec tsm::io)
