@@ -160,6 +160,7 @@ def falsify(
     family: str = "piecewise_constant",
     segments: int = 8,
     compare_random: bool = True,
+    random_samples: int = 0,
     threads: Optional[int] = None,
     output: Optional[str] = None,
     progress: Optional[Progress] = None,

@@ -29,7 +29,7 @@ struct Falsification {
 
 Falsification FalsifyBinding(const ProblemSpec& spec, const py::object& gains, int budget,
                              std::uint64_t seed, const std::string& family, int segments,
-                             bool compare_random, std::optional<int> threads,
+                             bool compare_random, int random_samples, std::optional<int> threads,
                              const std::optional<std::string>& output, const py::object& progress) {
   const std::optional<FalsifyFamily> f = ParseFalsifyFamily(family);
   if (!f)
@@ -48,6 +48,7 @@ Falsification FalsifyBinding(const ProblemSpec& spec, const py::object& gains, i
   o.family = *f;
   o.segments = segments;
   o.compare_random = compare_random;
+  o.random_samples = random_samples;
   o.pool = &pool;
   Interruptible call(progress);
   o.stop = &call.stop();
@@ -80,8 +81,9 @@ void RegisterFalsify(py::module_& m) {
   m.def("falsify", &FalsifyBinding, py::arg("spec"), py::arg("gains") = py::none(),
         py::arg("budget") = 1000, py::arg("seed") = 1,
         py::arg("family") = std::string("piecewise_constant"), py::arg("segments") = 8,
-        py::arg("compare_random") = true, py::arg("threads") = py::none(),
-        py::arg("output") = py::none(), py::arg("progress") = py::none(),
+        py::arg("compare_random") = true, py::arg("random_samples") = 0,
+        py::arg("threads") = py::none(), py::arg("output") = py::none(),
+        py::arg("progress") = py::none(),
         "The search of `tsm-tune falsify` for the run that violates the specs most. With "
         "`output`, worst.json, falsify.json and report.html are written there. Ctrl-C stops it "
         "(KeyboardInterrupt).");

@@ -25,7 +25,8 @@ PyGains TuneBinding(const ProblemSpec& spec, std::optional<std::uint64_t> seed,
   Interruptible call(progress);
   const SpecTuning t = call.Run([&] {
     return TuneSpec(spec, setup,
-                    {&call.stop(), call.IntProgress("candidates"), call.IntProgress("rates")});
+                    {&call.stop(), call.IntProgress("candidates"), call.IntProgress("rates"),
+                     call.IntProgress("falsification runs")});
   });
   if (t.interrupted) RaiseInterrupted();
   const TuningResult& r = t.result;
@@ -35,7 +36,8 @@ PyGains TuneBinding(const ProblemSpec& spec, std::optional<std::uint64_t> seed,
     throw Infeasible(message);
   }
   if (r.status != TuningStatus::kOk) throw NotFound(r.message);
-  return PyGains{{GainsFileJson(spec, t.setup, r, t.baseline, t.rates, t.falsify_rounds), spec.name + ".gains.json"}};
+  return PyGains{{GainsFileJson(spec, t.setup, r, t.baseline, t.rates, t.falsify_rounds),
+                  spec.name + ".gains.json"}};
 }
 
 }  // namespace

@@ -23,3 +23,7 @@ target_include_directories(tsm_bench_identify PRIVATE ${PROJECT_SOURCE_DIR}/test
 add_executable(tsm_bench_certificate certificate_bench.cc)
 target_link_libraries(tsm_bench_certificate PRIVATE tsm::app benchmark::benchmark)
 target_compile_definitions(tsm_bench_certificate PRIVATE TSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The falsifier's search (study/falsifier.h) against random sampling.
+add_executable(tsm_bench_falsify falsify_bench.cc)
+target_link_libraries(tsm_bench_falsify PRIVATE tsm::app benchmark::benchmark)
+target_compile_definitions(tsm_bench_falsify PRIVATE TSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,5 @@
 // tsm-tune falsify SPEC.json [--gains G] [--budget N] [--seed S] [--threads T]
-//                  [--family F] [--segments K] [--no-random] [-o DIR]
+//                  [--family F] [--segments K] [--no-random] [--random-samples N] [-o DIR]
 #include <iostream>
 #include <memory>
 
@@ -17,7 +17,7 @@ namespace tsm::cli {
 Runner AddFalsifyCommand(CLI::App& app) {
   struct Options {
     std::string spec, gains, output, family = "piecewise_constant";
-    int budget = 1000, segments = 8, threads = 0;
+    int budget = 1000, segments = 8, threads = 0, random_samples = 0;
     std::uint64_t seed = 1;
     bool no_random = false;
   };
@@ -41,6 +41,9 @@ Runner AddFalsifyCommand(CLI::App& app) {
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--no-random", opt->no_random,
                 "Skip the random study of the same budget run beside the search");
+  cmd->add_option("--random-samples", opt->random_samples,
+                  "Samples of the random study beside the search (default: the budget)")
+      ->check(CLI::Range(1, 100000000));
   cmd->add_option("-o,--output", opt->output, "Output folder (default: ./NAME.falsify)");
   return [cmd, opt]() {
     if (!*cmd) return -1;
@@ -56,6 +59,7 @@ Runner AddFalsifyCommand(CLI::App& app) {
     o.family = *ParseFalsifyFamily(opt->family);
     o.segments = opt->segments;
     o.compare_random = !opt->no_random;
+    o.random_samples = opt->random_samples;
     ThreadPool pool(ThreadCount(opt->threads));
     o.pool = &pool;
     const InterruptGuard interrupt;

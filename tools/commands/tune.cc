@@ -129,9 +129,10 @@ Runner AddTuneCommand(CLI::App& app) {
     const std::string out = opt->output.empty() ? DefaultGainsPath(spec) : opt->output;
     CheckWritable(out);  // fail before the search, create nothing
     const InterruptGuard interrupt;
-    Progress progress("candidates"), rate_progress("rates");
-    const SpecTuning tuning =
-        TuneSpec(spec, setup, {&interrupt.flag(), progress.Callback(), rate_progress.Callback()});
+    Progress progress("candidates"), rate_progress("rates"), falsify_progress("falsification runs");
+    const SpecTuning tuning = TuneSpec(spec, setup,
+                                       {&interrupt.flag(), progress.Callback(),
+                                        rate_progress.Callback(), falsify_progress.Callback()});
     if (tuning.interrupted) {
       std::cerr << "tsm-tune: "
                 << (tuning.result.status == TuningStatus::kInterrupted
@@ -147,8 +148,10 @@ Runner AddTuneCommand(CLI::App& app) {
     std::cout << TuningSummary(spec, tuned, result, baseline, rates);
     if (result.status == TuningStatus::kAnalyticallyInfeasible) return kExitInfeasible;
     if (result.status != TuningStatus::kOk) return kExitNotFound;
-    WriteFileAtomically(out,
-                        JsonText(GainsFileJson(spec, tuned, result, baseline, rates, tuning.falsify_rounds), 2) + "\n");
+    WriteFileAtomically(
+        out,
+        JsonText(GainsFileJson(spec, tuned, result, baseline, rates, tuning.falsify_rounds), 2) +
+            "\n");
     std::cout << "gains written to " << out << "\n";
     return kExitOk;
   };

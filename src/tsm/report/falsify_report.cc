@@ -28,6 +28,11 @@ std::string Worst(const RunMargin& m) {
   return line;
 }
 
+int RandomViolations(const RandomComparison& c) {
+  return static_cast<int>(
+      std::count_if(c.margins.begin(), c.margins.end(), [](double m) { return m < 0.0; }));
+}
+
 // Rows: evaluation, best-so-far margin of the search, of the random study.
 DataTable HistoryTable(const FalsifyResult& r) {
   const std::vector<double> search = BestSoFar(r.margins);
@@ -47,7 +52,8 @@ Figure HistoryFigure(bool random) {
   f.width_px = 900;
   f.height_px = 420;
   PlotPanel p;
-  p.xlabel = "evaluations";
+  p.xlabel = "evaluations (log scale)";
+  p.log_x = true;
   p.ylabel = "margin";
   p.series = {{1, "search (CMA-ES)"}};
   if (random) p.series.push_back({2, "random sampling (the robustness section's)"});
@@ -113,15 +119,14 @@ std::string ComparisonTable(const FalsifyResult& r) {
   };
   row("search (CMA-ES, IPOP)", r.evaluations(), r.worst.margin, r.violations());
   if (r.random) {
-    const int v = static_cast<int>(std::count_if(r.random->margins.begin(), r.random->margins.end(),
-                                                 [](double m) { return m < 0.0; }));
-    row("random sampling", r.random->samples, r.random->worst_margin, v);
+    row("random sampling", r.random->samples, r.random->worst_margin, RandomViolations(*r.random));
   }
   return out + "</table>\n";
 }
 
 std::string FalsifyHtml(const ProblemSpec& spec, const FalsifyResult& r, const FalsifyOptions& o,
-                        const std::string& history_svg, const std::string& worst_svg) {
+                        const std::string& dir, const std::string& history_svg,
+                        const std::string& worst_svg) {
   std::string page = html::Head("Falsification of " + spec.name);
   page += "<h1>Falsification of " + html::Escape(spec.name) + "</h1>\n";
   page +=
@@ -131,7 +136,7 @@ std::string FalsifyHtml(const ProblemSpec& spec, const FalsifyResult& r, const F
       std::to_string(o.seed) +
       ". The margin is (spec &minus; achieved) / spec, the least over joints and specs: "
       "below 0 the spec is violated. Replay the worst case with <code>tsm-tune simulate " +
-      html::Escape(spec.file) + " --scenario worst.json</code>.</p>\n";
+      html::Escape(spec.file) + " --scenario " + html::Escape(dir) + "/worst.json</code>.</p>\n";
   page += "<h2>Search against random sampling</h2>\n" + ComparisonTable(r);
   if (!history_svg.empty()) page += html::InlineSvg(history_svg);
   page += "<h2>The worst case</h2>\n<p>Least margin " + html::Escape(Worst(r.worst.margin)) +
@@ -186,6 +191,7 @@ nlohmann::json FalsifyJson(const ProblemSpec& spec, const FalsifyResult& r,
                    {"margins", r.margins}};
   if (r.random) {
     j["random"] = {{"samples", r.random->samples},
+                   {"violations", RandomViolations(*r.random)},
                    {"worst_index", r.random->worst},
                    {"worst", ToJson(r.random->worst_margin)},
                    {"history", BestSoFar(r.random->margins)}};
@@ -221,7 +227,7 @@ void WriteFalsifyReport(const std::string& dir, const ProblemSpec& spec, const F
     worst_svg = dir + "/worst.svg";
     RenderSvg(WorstFigure(spec), WorstTable(r), worst_svg);
   }
-  WriteFileAtomically(dir + "/report.html", FalsifyHtml(spec, r, o, history_svg, worst_svg));
+  WriteFileAtomically(dir + "/report.html", FalsifyHtml(spec, r, o, dir, history_svg, worst_svg));
 }
 
 }  // namespace tsm

@@ -28,10 +28,11 @@ void RunAll(ThreadPool* pool, std::size_t count, const Job& job) {
 RandomComparison RandomStudy(const ProblemSpec& spec, const RobustnessSetup& setup,
                              const FalsifyOptions& o) {
   RandomComparison c;
-  std::vector<RunMargin> margins(static_cast<std::size_t>(o.budget));
+  const int samples = o.random_samples > 0 ? o.random_samples : o.budget;
+  std::vector<RunMargin> margins(static_cast<std::size_t>(samples));
   int done = 0;
-  while (done < o.budget && !(o.stop && o.stop->load())) {
-    const int count = std::min(kRandomChunk, o.budget - done);
+  while (done < samples && !(o.stop && o.stop->load())) {
+    const int count = std::min(kRandomChunk, samples - done);
     RunAll(o.pool, static_cast<std::size_t>(count), [&](std::size_t k) {
       const std::uint64_t index = static_cast<std::uint64_t>(done) + k;
       margins[index] = MarginUnder(spec,
@@ -40,7 +41,7 @@ RandomComparison RandomStudy(const ProblemSpec& spec, const RobustnessSetup& set
                                    false);
     });
     done += count;
-    if (o.progress) o.progress("random", done, o.budget);
+    if (o.progress) o.progress("random", done, samples);
   }
   c.samples = done;
   for (int i = 0; i < done; ++i) {

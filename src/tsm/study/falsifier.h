@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "tsm/common/thread_pool.h"
+#include "tsm/robust/falsify_space.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/robustness_spec.h"
-#include "tsm/robust/falsify_space.h"
 #include "tsm/study/spec_margin.h"
 #include "tsm/study/spec_simulation.h"
 
@@ -29,7 +29,8 @@ struct FalsifyOptions {
   FalsifyFamily family = FalsifyFamily::kPiecewiseConstant;
   int segments = 8;            ///< K of the staircase families
   double warm_fraction = 0.1;  ///< of the budget: the uniform sample the search starts from
-  bool compare_random = true;  ///< also run the study's own sampling, same budget and seed
+  bool compare_random = true;  ///< also run the study's own sampling on the same seed
+  int random_samples = 0;      ///< its size (0: the budget)
   ThreadPool* pool = nullptr;  ///< runs each batch (none: the caller alone)
   const std::atomic<bool>* stop = nullptr;
   /// After each batch: (what, done, total), what = "search" or "random".

@@ -45,6 +45,10 @@ bool FalsifyAnswer(const ProblemSpec& spec, const TuningSetup& setup, const Gain
   o.compare_random = false;
   o.pool = setup.problem.pool.get();
   o.stop = options.stop;
+  if (options.falsify_progress)
+    o.progress = [&](const std::string&, int done, int total) {
+      options.falsify_progress(done, total);
+    };
   const FalsifyResult f = Falsify(tuned, MakeRobustnessSetup(tuned), o);
   out = {f.evaluations(), f.worst.margin, f.worst.scenario, ""};
   return !f.interrupted;

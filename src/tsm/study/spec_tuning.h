@@ -19,6 +19,8 @@ struct SpecTuningOptions {
   const std::atomic<bool>* stop = nullptr;
   std::function<void(int, int)> progress;       ///< (candidates done, budget)
   std::function<void(int, int)> rate_progress;  ///< (rates done, to run)
+  /// tuning.falsify: (evaluations done, budget) of each round's falsification.
+  std::function<void(int, int)> falsify_progress;
 };
 
 struct SpecTuning {
