@@ -12,7 +12,7 @@ import shlex
 import subprocess
 import sys
 
-COMMANDS = {"analyze", "simulate", "robust", "merge", "rates", "pick", "export", "identify", "excite"}
+COMMANDS = {"analyze", "simulate", "robust", "merge", "rates", "pick", "export", "identify", "excite", "falsify"}
 # Placeholders of usage lines, not files.
 PLACEHOLDERS = re.compile(r"^(SPEC|GAINS|DIR|OUT|FILE|NAME|LAW|R1)|[A-Z]{3,}")
 
