@@ -179,31 +179,46 @@ TEST(FalsifierTest, FindsAWeaknessPlantedInACornerThatRandomSamplingMisses) {
   EXPECT_EQ(r.worst.margin.joint, worst_joint);
 }
 
-// The certified bound of the sampled law holds for every disturbance within
-// d̄: the worst case the search finds (the plant as the model, so that the
-// declared bound is the whole lumped disturbance) stays inside it once entered.
-TEST(FalsifierTest, TheWorstCaseFoundStaysInsideTheCertifiedBound) {
-  const ProblemSpec spec = Fig4({{"link_scale_percent", 0}});
+// The worst |q̃| / certified bound over the worst case each search family
+// finds on `spec`, from `from` on; every value must stay <= 1.
+double WorstOverCertified(const ProblemSpec& spec, double from, int budget) {
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
-  ASSERT_TRUE(c.certified()) << c.reason;
+  EXPECT_TRUE(c.certified()) << c.reason;
+  if (!c.certified()) return HUGE_VAL;
+  double worst = 0.0;
   for (FalsifyFamily family : {FalsifyFamily::kPiecewiseConstant, FalsifyFamily::kBangBang}) {
     FalsifyOptions o;
-    o.budget = 120;
+    o.budget = budget;
     o.family = family;
     o.segments = 24;
     o.compare_random = false;
     const FalsifyResult r = Falsify(spec, MakeRobustnessSetup(spec), o);
-    double worst = 0.0;
     for (const StepRecord& s : r.worst_run.trajectory) {
-      if (s.t < 3.0) continue;  // entered by 1.5 s in every run of the certificate's test
-      for (int j = 0; j < 2; ++j) {
+      if (s.t < from) continue;
+      for (int j = 0; j < spec.dof; ++j) {
         EXPECT_LE(std::abs(s.e(j)), c.joints[j].q_error) << ToString(family) << " t " << s.t;
         EXPECT_LE(std::abs(s.edot(j)), c.joints[j].qdot_error) << ToString(family) << " t " << s.t;
         worst = std::max(worst, std::abs(s.e(j)) / c.joints[j].q_error);
       }
     }
-    RecordProperty(ToString(family) + "_worst_over_certified", std::to_string(worst));
   }
+  return worst;
+}
+
+// The certified bound of the sampled law holds for every disturbance within
+// d̄: the worst cases the searches find (the plant as the model, or as the
+// spec's model error, so that d̄ covers the whole lumped disturbance) stay
+// inside it once entered.
+TEST(FalsifierTest, TheWorstCaseFoundStaysInsideTheCertifiedBound) {
+  // Entered by 1.5 s in every run of the certificate's own test.
+  const double fig4 = WorstOverCertified(Fig4({{"link_scale_percent", 0}}), 3.0, 120);
+  RecordProperty("fig4_worst_over_certified", std::to_string(fig4));
+  EXPECT_GT(fig4, 0.3);  // measured 0.63: the searches come close
+  ProblemSpec puma = LoadProblemSpec("problems/puma560_track.json");
+  puma.robustness = {{"link_scale_percent", 0}, {"initial_state", {{"q", 0.0}}}};
+  puma.simulation.horizon = 3.0;
+  const double arm = WorstOverCertified(puma, 1.0, 40);
+  RecordProperty("puma560_worst_over_certified", std::to_string(arm));
 }
 
 }  // namespace
