@@ -261,6 +261,23 @@ std::optional<ParetoTuningOptions> ParsePareto(const JsonNode& tuning, const Law
   return o;
 }
 
+std::optional<FalsifyRounds> ParseFalsifyRounds(const std::optional<JsonNode>& node,
+                                                nlohmann::json& echo) {
+  if (!node) return std::nullopt;
+  node->RequireKeys({"rounds", "budget", "family", "segments"});
+  FalsifyRounds f;
+  if (node->Has("rounds")) f.rounds = static_cast<int>(node->At("rounds").Integer(1, 50));
+  if (node->Has("budget")) f.budget = static_cast<int>(node->At("budget").Integer(10, 10000000));
+  if (node->Has("family"))
+    f.family = *ParseFalsifyFamily(node->At("family").Choice(FalsifyFamilyNames()));
+  if (node->Has("segments")) f.segments = static_cast<int>(node->At("segments").Integer(1, 64));
+  echo = {{"rounds", f.rounds},
+          {"budget", f.budget},
+          {"family", ToString(f.family)},
+          {"segments", f.segments}};
+  return f;
+}
+
 }  // namespace
 
 const std::vector<std::string>& TuningKeys() {
@@ -282,7 +299,8 @@ const std::vector<std::string>& TuningKeys() {
                                                  "search_dt",
                                                  "deployment",
                                                  "objectives",
-                                                 "pareto"};
+                                                 "pareto",
+                                                 "falsify"};
   return kKeys;
 }
 
@@ -363,6 +381,10 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
     echo["deployment"]["certified"] = p.require_certificate;
   }
   t.pareto = ParsePareto(node, *p.law, echo);
+  t.falsify = ParseFalsifyRounds(node.Find("falsify"), echo["falsify"]);
+  if (!t.falsify) echo.erase("falsify");
+  if (t.falsify && t.pareto)
+    node.At("falsify").Fail("falsification rounds are for the single-objective tuning");
   if (!t.deployment) echo.erase("deployment");
   const SimulationOptions& simulated = t.deployment ? *t.deployment : spec.simulation;
   const bool sampled = simulated.implementation == Implementation::kSampled;
