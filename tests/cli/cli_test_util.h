@@ -3,16 +3,19 @@
 // set by CMake) capturing stdout, stderr and the exit code; temporary
 // folders; temp specs from JSON. Tests run from the project root.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "support/temp_dir.h"
@@ -73,6 +76,39 @@ inline RunResult RunTsmTune(const std::vector<std::string>& args) {
   r.out = ReadFile(out);
   r.err = ReadFile(err);
   return r;
+}
+
+/// Runs tsm-tune with `args` in the background, waits until `started`
+/// exists (e.g. the output folder, made just before the work), then
+/// `delay`, sends SIGINT and returns the exit code; stderr goes to `err`.
+/// -1 (and a test failure) when it did not start or stop within a minute.
+inline int RunAndInterrupt(const TempDir& dir, const std::vector<std::string>& args,
+                           const fs::path& started, std::chrono::milliseconds delay,
+                           const std::string& err) {
+  const std::string rc = dir.File("rc"), pid = dir.File("pid");
+  std::string command = "( " + ShellQuote(TSM_TUNE_EXE);
+  for (const std::string& a : args) command += " " + ShellQuote(a);
+  command += " >/dev/null 2>" + ShellQuote(err) + " </dev/null & echo $! > " + ShellQuote(pid) +
+             "; wait $!; echo $? > " + ShellQuote(rc) + " ) >/dev/null 2>&1 &";
+  if (std::system(command.c_str()) != 0) return -1;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!fs::exists(started) || ReadFile(pid).empty()) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ADD_FAILURE() << "tsm-tune did not start";
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  std::this_thread::sleep_for(delay);
+  if (kill(std::atoi(ReadFile(pid).c_str()), SIGINT) != 0) return -1;
+  while (ReadFile(rc).empty() || ReadFile(rc).back() != '\n') {
+    if (std::chrono::steady_clock::now() > deadline) {
+      ADD_FAILURE() << "tsm-tune did not stop";
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return std::atoi(ReadFile(rc).c_str());
 }
 
 /// problems/yu2005_fig4.json, with the horizon shortened (0 keeps the spec's

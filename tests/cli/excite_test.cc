@@ -5,13 +5,11 @@
 // nothing written; bad specs end with exit 2, the JSON path in the message,
 // and no files.
 #include <gtest/gtest.h>
-#include <signal.h>
 
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <thread>
 
 #include "cli_test_util.h"
 
@@ -139,26 +137,12 @@ TEST(ExciteCommandTest, InterruptStopsCleanlyAndWritesNothing) {
   s["evaluations"] = 1000000;
   const std::string spec = WriteSpec(dir, s);
   const fs::path out = dir.path() / "out";
-  const std::string rc = dir.File("rc"), err = dir.File("stderr"), pid = dir.File("pid");
-  const std::string command = "( " + ShellQuote(TSM_TUNE_EXE) + " excite " + ShellQuote(spec) +
-                              " -o " + ShellQuote(out.string()) + " >/dev/null 2>" +
-                              ShellQuote(err) + " </dev/null & echo $! > " + ShellQuote(pid) +
-                              "; wait $!; echo $? > " + ShellQuote(rc) + " ) >/dev/null 2>&1 &";
-  ASSERT_EQ(std::system(command.c_str()), 0);
+  const std::string err = dir.File("stderr");
   // The output folder is made just before the search: once it exists, wait a
   // little for the interrupt handler, then interrupt.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-  while (!fs::exists(out) || ReadFile(pid).empty()) {
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "tsm-tune excite did not start";
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  ASSERT_EQ(kill(std::atoi(ReadFile(pid).c_str()), SIGINT), 0);
-  while (ReadFile(rc).empty() || ReadFile(rc).back() != '\n') {
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "tsm-tune excite did not stop";
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  EXPECT_EQ(std::atoi(ReadFile(rc).c_str()), 130);
+  EXPECT_EQ(RunAndInterrupt(dir, {"excite", spec, "-o", out.string()}, out,
+                            std::chrono::milliseconds(300), err),
+            130);
   EXPECT_TRUE(Contains(ReadFile(err), "interrupted; nothing written"));
   EXPECT_TRUE(fs::is_empty(out));
 }

@@ -4,10 +4,8 @@
 // the best case so far (exit 130); bad input ends with exit 2, the field
 // named, and nothing written.
 #include <gtest/gtest.h>
-#include <signal.h>
 
 #include <chrono>
-#include <thread>
 
 #include "cli_test_util.h"
 
@@ -66,25 +64,9 @@ TEST(FalsifyCommandTest, LooseSpecsGiveExitZeroWithTheMarginFound) {
 TEST(FalsifyCommandTest, InterruptWritesTheBestCaseSoFar) {
   const TempDir dir;
   const fs::path out = dir.path() / "out";
-  const std::string rc = dir.File("rc"), pid = dir.File("pid");
-  const std::string command = "( " + ShellQuote(TSM_TUNE_EXE) + " falsify " + ShellQuote(kFig4Khz) +
-                              " --budget 1000000 -o " + ShellQuote(out.string()) +
-                              " >/dev/null 2>/dev/null </dev/null & " + "echo $! > " +
-                              ShellQuote(pid) + "; wait $!; echo $? > " + ShellQuote(rc) +
-                              " ) >/dev/null 2>&1 &";
-  ASSERT_EQ(std::system(command.c_str()), 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!fs::exists(out) || ReadFile(pid).empty()) {
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "tsm-tune falsify did not start";
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  ASSERT_EQ(kill(std::atoi(ReadFile(pid).c_str()), SIGINT), 0);
-  while (ReadFile(rc).empty() || ReadFile(rc).back() != '\n') {
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "tsm-tune falsify did not stop";
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  EXPECT_EQ(std::atoi(ReadFile(rc).c_str()), 130);
+  EXPECT_EQ(RunAndInterrupt(dir, {"falsify", kFig4Khz, "--budget", "1000000", "-o", out.string()},
+                            out, std::chrono::milliseconds(500), dir.File("stderr")),
+            130);
   const nlohmann::json f = ReadJson(out / "falsify.json");
   EXPECT_TRUE(f["interrupted"].get<bool>());
   EXPECT_GT(f["evaluations"].get<int>(), 0);
