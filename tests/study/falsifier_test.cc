@@ -214,11 +214,18 @@ TEST(FalsifierTest, TheWorstCaseFoundStaysInsideTheCertifiedBound) {
   const double fig4 = WorstOverCertified(Fig4({{"link_scale_percent", 0}}), 3.0, 120);
   RecordProperty("fig4_worst_over_certified", std::to_string(fig4));
   EXPECT_GT(fig4, 0.3);  // measured 0.63: the searches come close
-  ProblemSpec puma = LoadProblemSpec("problems/puma560_track.json");
-  puma.robustness = {{"link_scale_percent", 0}, {"initial_state", {{"q", 0.0}}}};
-  puma.simulation.horizon = 3.0;
-  const double arm = WorstOverCertified(puma, 1.0, 40);
-  RecordProperty("puma560_worst_over_certified", std::to_string(arm));
+  // Every other committed problem with a certificate (the Panda's torque
+  // limits leave it none), on a shorter search.
+  for (const char* name :
+       {"puma560_track", "puma560_tune", "yu2005_fig4_pareto", "yu2005_fig4_tune_1khz"}) {
+    SCOPED_TRACE(name);
+    ProblemSpec spec = LoadProblemSpec(std::string("problems/") + name + ".json");
+    spec.robustness = {{"link_scale_percent", 0}, {"initial_state", {{"q", 0.0}}}};
+    const bool arm = spec.dof > 2;  // the PUMA's track settles by 1 s, the paper's task by 3 s
+    if (arm) spec.simulation.horizon = 3.0;
+    RecordProperty(std::string(name) + "_worst_over_certified",
+                   std::to_string(WorstOverCertified(spec, arm ? 1.0 : 3.0, arm ? 24 : 60)));
+  }
 }
 
 }  // namespace
