@@ -78,6 +78,15 @@ TEST(Pareto, WritesAVerifiedFrontThatPickFeedsIntoEveryCommand) {
     peak = std::max(peak, j["peak_torque"].get<double>());
   }
   EXPECT_LE(peak, g["objectives"]["peak_torque"].get<double>() * (1.0 + 1e-12));
+  // q_error_bound of the 1 kHz spec is the certified bound analyze prints, the worst joint.
+  EXPECT_TRUE(Contains(f["definitions"]["q_error_bound"].get<std::string>(), "certified"));
+  const RunResult an = RunTsmTune({"analyze", spec, "--gains", gains, "--json"});
+  ASSERT_EQ(an.exit_code, 0) << an;
+  const nlohmann::json certified = nlohmann::json::parse(an.out)["certified"];
+  ASSERT_TRUE(certified["certified"].get<bool>());
+  double q = 0.0;
+  for (const nlohmann::json& j : certified["joints"]) q = std::max(q, j["q_error"].get<double>());
+  EXPECT_EQ(q, g["objectives"]["q_error_bound"].get<double>());
 }
 
 // min_sample_rate is the answer of `rates` over 100 Hz and 10 kHz.

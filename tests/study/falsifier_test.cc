@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <vector>
 
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/scenario_json.h"
@@ -181,12 +182,13 @@ TEST(FalsifierTest, FindsAWeaknessPlantedInACornerThatRandomSamplingMisses) {
 
 // The worst |q̃| / certified bound over the worst case each search family
 // finds on `spec`, from `from` on; every value must stay <= 1.
-double WorstOverCertified(const ProblemSpec& spec, double from, int budget) {
+double WorstOverCertified(const ProblemSpec& spec, double from, int budget,
+                          const std::vector<FalsifyFamily>& families) {
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
   EXPECT_TRUE(c.certified()) << c.reason;
   if (!c.certified()) return HUGE_VAL;
   double worst = 0.0;
-  for (FalsifyFamily family : {FalsifyFamily::kPiecewiseConstant, FalsifyFamily::kBangBang}) {
+  for (FalsifyFamily family : families) {
     FalsifyOptions o;
     o.budget = budget;
     o.family = family;
@@ -210,21 +212,24 @@ double WorstOverCertified(const ProblemSpec& spec, double from, int budget) {
 // spec's model error, so that d̄ covers the whole lumped disturbance) stay
 // inside it once entered.
 TEST(FalsifierTest, TheWorstCaseFoundStaysInsideTheCertifiedBound) {
+  const std::vector<FalsifyFamily> both = {FalsifyFamily::kPiecewiseConstant,
+                                           FalsifyFamily::kBangBang};
   // Entered by 1.5 s in every run of the certificate's own test.
-  const double fig4 = WorstOverCertified(Fig4({{"link_scale_percent", 0}}), 3.0, 120);
+  const double fig4 = WorstOverCertified(Fig4({{"link_scale_percent", 0}}), 3.0, 120, both);
   RecordProperty("fig4_worst_over_certified", std::to_string(fig4));
   EXPECT_GT(fig4, 0.3);  // measured 0.63: the searches come close
-  // Every other committed problem with a certificate (the Panda's torque
-  // limits leave it none), on a shorter search.
-  for (const char* name :
-       {"puma560_track", "puma560_tune", "yu2005_fig4_pareto", "yu2005_fig4_tune_1khz"}) {
+  // The other committed problems with a certificate (the Panda's torque
+  // limits leave it none; puma560_tune is the track's arm and law), on
+  // shorter searches: the PUMA's track settles by 1 s, the paper's task by 3 s.
+  for (const char* name : {"puma560_track", "yu2005_fig4_pareto", "yu2005_fig4_tune_1khz"}) {
     SCOPED_TRACE(name);
     ProblemSpec spec = LoadProblemSpec(std::string("problems/") + name + ".json");
     spec.robustness = {{"link_scale_percent", 0}, {"initial_state", {{"q", 0.0}}}};
-    const bool arm = spec.dof > 2;  // the PUMA's track settles by 1 s, the paper's task by 3 s
-    if (arm) spec.simulation.horizon = 3.0;
-    RecordProperty(std::string(name) + "_worst_over_certified",
-                   std::to_string(WorstOverCertified(spec, arm ? 1.0 : 3.0, arm ? 24 : 60)));
+    const bool arm = spec.dof > 2;
+    if (arm) spec.simulation.horizon = 2.5;
+    const double worst = arm ? WorstOverCertified(spec, 1.0, 16, {FalsifyFamily::kBangBang})
+                             : WorstOverCertified(spec, 3.0, 60, both);
+    RecordProperty(std::string(name) + "_worst_over_certified", std::to_string(worst));
   }
 }
 

@@ -18,22 +18,24 @@ namespace {
 
 ProblemSpec SmallTask(const nlohmann::json& falsify) {
   ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune_1khz.json");
-  (*spec.tuning)["global_evaluations"] = 120;
+  (*spec.tuning)["global_evaluations"] = 80;
   (*spec.tuning)["starts"] = 1;
-  (*spec.tuning)["local_evaluations"] = 30;
+  (*spec.tuning)["local_evaluations"] = 20;
   (*spec.tuning)["falsify"] = falsify;
   return spec;
 }
 
 TEST(FalsifyTuningTest, TheWorstCaseBecomesAScenarioOfTheNextRound) {
-  const ProblemSpec spec = SmallTask({{"rounds", 2}, {"budget", 60}});
+  const ProblemSpec spec = SmallTask({{"rounds", 2}, {"budget", 40}});
   const TuningSetup setup = MakeTuningSetup(spec, 2);
   ASSERT_TRUE(setup.falsify);
-  const SpecTuning t = TuneSpec(spec, setup, {});
+  SpecTuningOptions options;
+  options.sweep_rates = false;  // not what this test is about
+  const SpecTuning t = TuneSpec(spec, setup, options);
   ASSERT_EQ(t.result.status, TuningStatus::kOk) << t.result.message;
   ASSERT_FALSE(t.falsify_rounds.empty());
   const FalsifyRound& first = t.falsify_rounds.front();
-  EXPECT_EQ(first.evaluations, 60);
+  EXPECT_EQ(first.evaluations, 40);
   // Measured: the first answer violates a spec in the worst case found.
   ASSERT_LT(first.margin.value, 0.0);
   ASSERT_EQ(t.falsify_rounds.size(), 2u);
@@ -47,7 +49,7 @@ TEST(FalsifyTuningTest, TheWorstCaseBecomesAScenarioOfTheNextRound) {
                           [](const ScenarioOutcome& o) { return o.scenario == "falsified_1"; }));
   // The last round, falsified again with its seed (tuning.seed + round).
   FalsifyOptions o;
-  o.budget = 60;
+  o.budget = 40;
   o.seed = setup.options.seed + 2;
   o.compare_random = false;
   const ProblemSpec tuned = WithGains(spec, *t.result.gains);

@@ -146,7 +146,7 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
       out.drift = extra.drift + (extra_used - needed);
       out.clipped = extra.clipped;
       valid = true;
-      if (settled) break;
+      if (settled || !options.refine_coupling) break;
       extra_used = needed;
     } else {
       extra_used = extra_used.cwiseMax(kGrowth * needed);

@@ -46,6 +46,10 @@ struct CertificateOptions {
   double improvement = 0.01;         ///< stop shrinking when the bound improves less
   /// Certifies an arm's joints in parallel (CertifyArm); null: one after another.
   ThreadPool* pool = nullptr;
+  /// CertifyArm: after the first round whose sets hold with the w̄ they
+  /// used, certify again with the w̄ they need (a little tighter); false:
+  /// keep that round (as sound, about half the cost).
+  bool refine_coupling = true;
 };
 
 struct JointCertificate {

@@ -49,6 +49,23 @@ nlohmann::json PointJson(const ParetoFile& f, size_t i) {
 
 std::string Label(ObjectiveMetric m) { return ToString(m) + " [" + Unit(m) + "]"; }
 
+// What each objective's value is: the certified bound or eq. (42) for q_error_bound.
+nlohmann::json Definitions(const ParetoFile& f) {
+  nlohmann::json out = nlohmann::json::object();
+  for (size_t i = 0; i < f.definitions.size(); ++i)
+    out[ToString(f.objectives[i])] = f.definitions[i];
+  return out;
+}
+
+std::string DefinitionList(const ParetoFile& f) {
+  std::string out = "<ul>\n";
+  for (size_t i = 0; i < f.definitions.size(); ++i) {
+    out += "<li><code>" + html::Escape(ToString(f.objectives[i])) +
+           "</code>: " + html::Escape(f.definitions[i]) + "</li>\n";
+  }
+  return out + "</ul>\n";
+}
+
 // Columns: the k objectives of the front's points, then of the knee alone,
 // then of the spec's own gains alone (a row of its own); NaN elsewhere.
 DataTable FigureData(const ParetoFile& f) {
@@ -158,7 +175,7 @@ std::string ParetoHtml(const ParetoFile& f, const std::string& svg) {
   page += "). The knee (point " + std::to_string(f.knee) +
           ") is the point farthest on the ideal side of the plane through the extremes, in "
           "objectives scaled to [0, 1]. " +
-          html::Escape(BaselineSentence(f)) + "</p>\n";
+          html::Escape(BaselineSentence(f)) + "</p>\n" + DefinitionList(f);
   if (!svg.empty()) page += html::InlineSvg(svg);
   page += "<h2>The front</h2>\n" + FrontTable(f);
   page +=
@@ -183,6 +200,7 @@ nlohmann::json ToJson(const ParetoFile& f) {
       {"law", f.law},
       {"objectives", names},
       {"units", units},
+      {"definitions", Definitions(f)},
       {"points", points},
       {"knee", f.knee},
       {"hypervolume", f.hypervolume},
@@ -211,7 +229,10 @@ std::string FormatParetoSummary(const ParetoFile& f) {
   std::string out = "Pareto front of " + f.spec + ": " + std::to_string(f.points.size()) +
                     " verified points (" + std::to_string(f.evaluations) +
                     " simulated candidates, " + std::to_string(f.failed_verification) +
-                    " failed the verification)\n   #";
+                    " failed the verification)\n";
+  for (size_t i = 0; i < f.definitions.size(); ++i)
+    out += "  " + ToString(f.objectives[i]) + ": " + f.definitions[i] + "\n";
+  out += "   #";
   for (ObjectiveMetric m : f.objectives) {
     char buf[64];
     std::snprintf(buf, sizeof buf, " %20s", Label(m).c_str());

@@ -221,8 +221,9 @@ std::optional<SimulationOptions> ParseDeployment(const std::optional<JsonNode>& 
 }
 
 // tuning.objectives (2 to 4 distinct metrics) and tuning.pareto {population,
-// generations}.
+// generations}; q_error_bound where `implementation` gives it a value.
 std::optional<ParetoTuningOptions> ParsePareto(const JsonNode& tuning, const LawDescriptor& law,
+                                               const SimulationOptions& implementation, int dof,
                                                nlohmann::json& echo) {
   const std::optional<JsonNode> list = tuning.Find("objectives");
   const std::optional<JsonNode> pareto = tuning.Find("pareto");
@@ -239,8 +240,9 @@ std::optional<ParetoTuningOptions> ParsePareto(const JsonNode& tuning, const Law
     if (std::find(o.objectives.begin(), o.objectives.end(), m) != o.objectives.end()) {
       item.Fail("\"" + ToString(m) + "\" is listed twice");
     }
-    if (m == ObjectiveMetric::kQErrorBound && !law.paper_bounds_apply) {
-      item.Fail("q_error_bound (eq. 42) needs a law the paper's bounds cover (continuous_tsm)");
+    if (m == ObjectiveMetric::kQErrorBound) {
+      const std::string why = QErrorBoundUnavailable(law, implementation, dof);
+      if (!why.empty()) item.Fail(why);
     }
     o.objectives.push_back(m);
   }
@@ -380,13 +382,13 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
     p.require_certificate = certified && certified->Bool();
     echo["deployment"]["certified"] = p.require_certificate;
   }
-  t.pareto = ParsePareto(node, *p.law, echo);
+  if (!t.deployment) echo.erase("deployment");
+  const SimulationOptions& simulated = t.deployment ? *t.deployment : spec.simulation;
+  t.pareto = ParsePareto(node, *p.law, simulated, spec.dof, echo);
   t.falsify = ParseFalsifyRounds(node.Find("falsify"), echo["falsify"]);
   if (!t.falsify) echo.erase("falsify");
   if (t.falsify && t.pareto)
     node.At("falsify").Fail("falsification rounds are for the single-objective tuning");
-  if (!t.deployment) echo.erase("deployment");
-  const SimulationOptions& simulated = t.deployment ? *t.deployment : spec.simulation;
   const bool sampled = simulated.implementation == Implementation::kSampled;
   p.simulation = simulated;
   const double search_dt =

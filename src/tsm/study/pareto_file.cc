@@ -11,6 +11,8 @@ ParetoFile MakeParetoFile(const ProblemSpec& spec, const TuningSetup& setup,
   f.spec = spec.name;
   f.law = spec.controller.law;
   f.objectives = setup.pareto->objectives;
+  for (ObjectiveMetric m : f.objectives)
+    f.definitions.push_back(Definition(m, setup.options.verify));
   f.points = r.front;
   std::vector<Objectives> values;
   for (const FrontPoint& p : r.front) {
@@ -22,8 +24,8 @@ ParetoFile MakeParetoFile(const ProblemSpec& spec, const TuningSetup& setup,
   f.knee = KneeIndex(values);
   std::vector<Objectives> extra;
   if (baseline) {
-    const Objectives b = ObjectiveValuesOf(setup.problem, baseline->gains, *baseline,
-                                           *setup.pareto, setup.options.verify.horizon);
+    const Objectives b = ObjectiveValuesOf(setup.problem, baseline->gains, *baseline, *setup.pareto,
+                                           setup.options.verify);
     f.baseline = ParetoBaseline{baseline->gains, b, baseline->feasible, Dominated(values, b)};
     extra.push_back(b);
   }

@@ -86,7 +86,7 @@ SpecTuning TuneSpec(const ProblemSpec& spec, TuningSetup setup, const SpecTuning
   if (start && out.result.status != TuningStatus::kAnalyticallyInfeasible) {
     out.baseline = out.setup.problem.Evaluate(*start, &out.setup.options.verify);
   }
-  if (out.result.status == TuningStatus::kOk) {
+  if (out.result.status == TuningStatus::kOk && options.sweep_rates) {
     out.rates =
         SweepGainsRates(spec, out.setup, *out.result.gains, options.stop, options.rate_progress);
     out.interrupted = options.stop && options.stop->load();

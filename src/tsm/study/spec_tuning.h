@@ -21,6 +21,9 @@ struct SpecTuningOptions {
   std::function<void(int, int)> rate_progress;  ///< (rates done, to run)
   /// tuning.falsify: (evaluations done, budget) of each round's falsification.
   std::function<void(int, int)> falsify_progress;
+  /// Sweep the sample rate of the answer and of the spec's own gains for the
+  /// gains file (false: `rates` stays empty).
+  bool sweep_rates = true;
 };
 
 struct SpecTuning {

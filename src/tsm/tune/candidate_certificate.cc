@@ -11,7 +11,8 @@
 namespace tsm {
 
 std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, const Gains& gains,
-                                               const SimulationOptions& implementation, int cells) {
+                                               const SimulationOptions& implementation, int cells,
+                                               bool refine_coupling) {
   if (implementation.implementation != Implementation::kSampled) return std::nullopt;
   const int n = problem.dof();
   const SampledErrorBounds errors = ErrorBoundsOf(implementation, n);
@@ -43,6 +44,7 @@ std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, con
   }
   CertificateOptions options;
   options.cells = cells;
+  options.refine_coupling = refine_coupling;
   options.pool = problem.pool.get();  // from inside one of its jobs this runs on the caller
   return CertifyArm(in, options);
 }

@@ -12,10 +12,12 @@ namespace tsm {
 
 /// None for a continuous implementation; else the certificate (its reason
 /// says why there is none, e.g. for a velocity estimate without a bound), on
-/// grids of `cells` per axis (0: CertificateOptions's default).
+/// grids of `cells` per axis (0: CertificateOptions's default); without
+/// `refine_coupling`, from the first round of the coupling that holds
+/// (CertificateOptions::refine_coupling).
 std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, const Gains& gains,
                                                const SimulationOptions& implementation,
-                                               int cells = 0);
+                                               int cells = 0, bool refine_coupling = true);
 
 /// Whether the certificate holds and its |q̃| and |q̃̇| bounds meet the specs.
 bool MeetsSpecs(const ArmCertificate& c, const AccuracySpecs& specs);

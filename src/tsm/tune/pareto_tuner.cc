@@ -5,7 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tsm/common/format.h"
 #include "tsm/design/robustness_bounds.h"
+#include "tsm/sim/measurement_bounds.h"
+#include "tsm/tune/candidate_certificate.h"
 #include "tsm/tune/search_problem.h"
 
 namespace tsm {
@@ -39,8 +42,8 @@ double Violation(const Evaluation& e) {
   return !e.feasible && v == 0.0 ? kFailedViolation : v;  // e.g. a non-finite objective
 }
 
-// max over joints of eq. (42) at the gains.
-double QErrorBound(const TuningProblem& p, const Gains& g) {
+// max over joints of eq. (42) at the gains: the continuous-time guarantee.
+double ContinuousQErrorBound(const TuningProblem& p, const Gains& g) {
   double worst = 0.0;
   for (int j = 0; j < p.dof(); ++j) {
     const JointDesign d{p.d_bar(j), g.Get("k1")(j), g.Get("k2")(j), g.Get("rho")(j), g.beta(j),
@@ -48,6 +51,20 @@ double QErrorBound(const TuningProblem& p, const Gains& g) {
     worst = std::max(worst, ComputeRobustnessBounds(d).q_error_bound);
   }
   return worst;
+}
+
+// max over joints of what the law guarantees at `implementation`: the
+// certified bound of the sampled law (docs/sampled_certificate.md), the
+// penalty without a certificate, eq. (42) for the continuous-time law.
+double QErrorBound(const TuningProblem& p, const Gains& g, const SimulationOptions& implementation,
+                   const QErrorCertificate& how) {
+  const std::optional<ArmCertificate> c =
+      CertifyCandidate(p, g, implementation, how.cells, how.refine_coupling);
+  if (!c) return ContinuousQErrorBound(p, g);
+  if (!c->certified()) return kUncertifiedQErrorBound;
+  double worst = 0.0;
+  for (const JointCertificate& j : c->joints) worst = std::max(worst, j.q_error);
+  return std::isfinite(worst) ? worst : kUncertifiedQErrorBound;
 }
 
 // The tuning problem seen by NSGA-II: x → gains → objectives, violation.
@@ -61,7 +78,13 @@ class TuningObjectives final : public MultiObjectiveProblem {
   ObjectiveValues Evaluate(const std::vector<double>& x) const override {
     const Gains g = param_.ToGains(x);
     const Evaluation e = problem_.Evaluate(g);
-    return {ObjectiveValuesOf(problem_, g, e, pareto_, problem_.simulation.horizon), Violation(e)};
+    const double violation = Violation(e);
+    // An infeasible candidate's objectives are the penalty (RunNsga2): not
+    // measured, which spares its certificate and rate search.
+    if (violation > 0.0) return {std::vector<double>(pareto_.objectives.size(), 0.0), violation};
+    return {
+        ObjectiveValuesOf(problem_, g, e, pareto_, problem_.simulation, pareto_.search_certificate),
+        violation};
   }
 
  private:
@@ -86,8 +109,8 @@ void VerifyFront(const TuningProblem& problem, const TuningOptions& o,
       ++r.failed_verification;
       continue;
     }
-    f.objectives = ObjectiveValuesOf(problem, f.gains, f.verification.front().evaluation, pareto,
-                                     o.verify.horizon);
+    f.objectives =
+        ObjectiveValuesOf(problem, f.gains, f.verification.front().evaluation, pareto, o.verify);
     passed.push_back(std::move(f));
   }
   std::vector<std::vector<double>> values;
@@ -111,6 +134,43 @@ std::optional<ObjectiveMetric> ParseObjectiveMetric(const std::string& name) {
   return std::nullopt;
 }
 
+std::string Definition(ObjectiveMetric m, const SimulationOptions& implementation) {
+  switch (m) {
+    case ObjectiveMetric::kPeakTorque:
+      return "max |tau|, the worst scenario and joint";
+    case ObjectiveMetric::kRmsTorque:
+      return "RMS tau, the worst scenario and joint";
+    case ObjectiveMetric::kSettleTime:
+      return "max(settle_q, settle_qdot), the worst scenario and joint (the horizon when unheld)";
+    case ObjectiveMetric::kChattering:
+      return "the chattering index, the worst scenario and joint";
+    case ObjectiveMetric::kQErrorBound:
+      if (implementation.implementation != Implementation::kSampled)
+        return "the guaranteed |q~| of eq. (42) (continuous-time law), the worst joint";
+      return "the certified |q~| bound of the sampled law at " +
+             FormatShort(implementation.sample_rate_hz) +
+             " Hz (docs/sampled_certificate.md), the worst joint; " +
+             FormatShort(kUncertifiedQErrorBound) + " without a certificate";
+    case ObjectiveMetric::kMinSampleRate:
+      return "the lowest sample rate meeting every spec (tsm-tune rates, 100 Hz to 10 kHz); " +
+             FormatShort(kNoSampleRateHz) + " when none does";
+  }
+  return "";
+}
+
+std::string QErrorBoundUnavailable(const LawDescriptor& law,
+                                   const SimulationOptions& implementation, int dof) {
+  if (implementation.implementation == Implementation::kSampled) {
+    const std::string why = ErrorBoundsOf(implementation, dof).reason;
+    if (why.empty()) return "";
+    return "q_error_bound (the certified bound of the sampled law) has no certificate here: " + why;
+  }
+  if (law.paper_bounds_apply) return "";
+  return "q_error_bound of a continuous implementation is eq. (42), which needs a law the "
+         "paper's bounds cover (continuous_tsm); a sampled implementation is certified for "
+         "any law (docs/sampled_certificate.md)";
+}
+
 std::vector<std::string> ObjectiveMetricNames() {
   std::vector<std::string> out;
   for (const MetricInfo& i : kMetrics) out.push_back(i.name);
@@ -119,14 +179,16 @@ std::vector<std::string> ObjectiveMetricNames() {
 
 std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains& gains,
                                       const Evaluation& e, const ParetoTuningOptions& pareto,
-                                      double horizon) {
+                                      const SimulationOptions& implementation,
+                                      const QErrorCertificate& certificate) {
+  const double horizon = implementation.horizon;
   std::vector<JointMetrics> all;
   for (const ScenarioOutcome& s : e.scenarios)
     all.insert(all.end(), s.joints.begin(), s.joints.end());
   std::vector<double> out;
   for (ObjectiveMetric m : pareto.objectives) {
     if (m == ObjectiveMetric::kQErrorBound) {
-      out.push_back(QErrorBound(problem, gains));
+      out.push_back(QErrorBound(problem, gains, implementation, certificate));
       continue;
     }
     if (m == ObjectiveMetric::kMinSampleRate) {

@@ -18,11 +18,15 @@
 namespace tsm {
 
 enum class ObjectiveMetric {
-  kPeakTorque,   ///< max |τ| [N·m]
-  kRmsTorque,    ///< RMS τ [N·m]
-  kSettleTime,   ///< max(settle_q, settle_qdot), the horizon when unheld [s]
-  kChattering,   ///< chattering index [N·m/s]
-  kQErrorBound,  ///< the guaranteed |q̃| of eq. (42) [rad] (laws the paper's bounds cover)
+  kPeakTorque,  ///< max |τ| [N·m]
+  kRmsTorque,   ///< RMS τ [N·m]
+  kSettleTime,  ///< max(settle_q, settle_qdot), the horizon when unheld [s]
+  kChattering,  ///< chattering index [N·m/s]
+  /// The guaranteed |q̃| [rad], the worst joint: for a sampled implementation
+  /// the certified bound of the sampled law there (tune/candidate_certificate.h),
+  /// kUncertifiedQErrorBound without one; for a continuous one eq. (42)
+  /// (laws the paper's bounds cover).
+  kQErrorBound,
   /// The lowest sample rate meeting every spec [Hz] (study/rate_sweep.h),
   /// kNoSampleRateHz when none up to 10 kHz does.
   kMinSampleRate,
@@ -31,17 +35,38 @@ enum class ObjectiveMetric {
 /// The min_sample_rate of a design that no rate meets the specs at [Hz].
 inline constexpr double kNoSampleRateHz = 1e7;
 
+/// The q_error_bound of a sampled design without a certificate [rad]: above
+/// any certified bound (the certificate's domain ends at |q̃| = 1000 rad),
+/// finite so that NSGA-II ranks such designs by their other objectives.
+inline constexpr double kUncertifiedQErrorBound = 1e6;
+
 /// Computes the min_sample_rate objective of `gains` on `problem` (whose
 /// scenarios it runs on the caller's thread); supplied by the caller, since
 /// the rate search is a study (study/rate_sweep.h).
 using RateObjective = std::function<double(const TuningProblem&, const Gains&)>;
 
-/// "peak_torque", "rms_torque", "settle_time", "chattering", "q_error_bound".
+/// "peak_torque", "rms_torque", "settle_time", "chattering", "q_error_bound",
+/// "min_sample_rate".
 std::string ToString(ObjectiveMetric m);
 std::optional<ObjectiveMetric> ParseObjectiveMetric(const std::string& name);
 std::vector<std::string> ObjectiveMetricNames();
 /// The unit of a metric's values ("N·m", "s", ...).
 std::string Unit(ObjectiveMetric m);
+/// What a metric's value is at `implementation`, for reports: "the certified
+/// |q~| bound of the sampled law at 1000 Hz ...".
+std::string Definition(ObjectiveMetric m, const SimulationOptions& implementation);
+/// Why q_error_bound has no value for any gains of `law` at `implementation`
+/// (a continuous law the paper's bounds do not cover; a sampled one whose
+/// measurement the certificate cannot bound); empty when it has.
+std::string QErrorBoundUnavailable(const LawDescriptor& law,
+                                   const SimulationOptions& implementation, int dof);
+
+/// How the certificate behind q_error_bound is computed
+/// (tune/candidate_certificate.h): the defaults are `analyze`'s.
+struct QErrorCertificate {
+  int cells = 0;                ///< per axis; 0: the certificate's default (256 at 1 kHz)
+  bool refine_coupling = true;  ///< CertificateOptions::refine_coupling
+};
 
 struct ParetoTuningOptions {
   std::vector<ObjectiveMetric> objectives;
@@ -49,13 +74,21 @@ struct ParetoTuningOptions {
   int generations = 50;
   /// Required when `objectives` holds kMinSampleRate.
   RateObjective min_sample_rate;
+  /// The certified q_error_bound during the search: a coarser grid and the
+  /// first round of the coupling that holds are as sound, 8.6x cheaper and
+  /// looser (1.9x on average over 60 random designs of the paper's task at
+  /// 1 kHz, up to 8.8x where the coarse grid needs 4-sample steps); the
+  /// verified front is measured with the defaults.
+  QErrorCertificate search_certificate{96, false};
 };
 
-/// The objectives of one evaluation `e` of `gains` on `problem`, each the
-/// worst over scenarios and joints.
+/// The objectives of one evaluation `e` of `gains` on `problem` at
+/// `implementation` (the options `e` simulated), each the worst over
+/// scenarios and joints; q_error_bound's certificate computed as `certificate` says.
 std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains& gains,
                                       const Evaluation& e, const ParetoTuningOptions& pareto,
-                                      double horizon);
+                                      const SimulationOptions& implementation,
+                                      const QErrorCertificate& certificate = {});
 
 /// A verified point of the front.
 struct FrontPoint {
