@@ -152,6 +152,15 @@ def robust(
     output: Optional[str] = None,
     progress: Optional[Progress] = None,
 ) -> Study: ...
+def rates(
+    spec: Spec,
+    gains: Optional[Gains] = None,
+    rates: Optional[Sequence[float]] = None,
+    certificate: bool = True,
+    threads: Optional[int] = None,
+    output: Optional[str] = None,
+    progress: Optional[Progress] = None,
+) -> Dict[str, Any]: ...
 def falsify(
     spec: Spec,
     gains: Optional[Gains] = None,

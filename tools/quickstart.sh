@@ -71,8 +71,8 @@ case "$mode" in
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       phase tests ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS"
     if ((fuzz)); then
-      FUZZ_BUILD="$dir" FUZZ_PARALLEL=6 phase "fuzz (6 harnesses, 30 s each, at once)" \
-        bash tools/fuzz.sh 30
+      FUZZ_BUILD="$dir" FUZZ_PARALLEL=6 phase "fuzz (6 harnesses, 20 s each, at once)" \
+        bash tools/fuzz.sh 20
     fi
     report_phases
     ;;

@@ -11,5 +11,6 @@ void RegisterSimulate(pybind11::module_& m);  ///< simulate, Result
 void RegisterTune(pybind11::module_& m);      ///< tune
 void RegisterRobust(pybind11::module_& m);    ///< robust, Study
 void RegisterFalsify(pybind11::module_& m);   ///< falsify, Falsification
+void RegisterRates(pybind11::module_& m);     ///< rates
 
 }  // namespace tsm::python

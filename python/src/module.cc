@@ -16,4 +16,5 @@ PYBIND11_MODULE(tsm_tune, m) {
   tsm::python::RegisterTune(m);
   tsm::python::RegisterRobust(m);
   tsm::python::RegisterFalsify(m);
+  tsm::python::RegisterRates(m);
 }

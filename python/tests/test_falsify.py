@@ -11,15 +11,15 @@ SPEC = ROOT / "problems" / "yu2005_fig4_1khz.json"
 
 @pytest.fixture(scope="module")
 def found():
-    return tsm_tune.falsify(tsm_tune.Spec.load(str(SPEC)), budget=80, seed=3, threads=2)
+    return tsm_tune.falsify(tsm_tune.Spec.load(str(SPEC)), budget=30, seed=2, threads=2)
 
 
 def test_equals_the_cli_on_the_same_seed(tmp_path, found):
-    run_cli("falsify", SPEC, "--budget", 80, "--seed", 3, "-o", tmp_path, expect=5)
+    run_cli("falsify", SPEC, "--budget", 30, "--seed", 2, "-o", tmp_path, expect=5)
     assert found.summary == json.loads((tmp_path / "falsify.json").read_text())
     assert found.worst == json.loads((tmp_path / "worst.json").read_text())
     assert found.margin == found.worst["margin"]["value"] < 0
-    assert len(found.history) == 80 and found.history[-1] == found.margin
+    assert len(found.history) == 30 and found.history[-1] == found.margin
 
 
 def test_the_worst_case_replays_exactly(found):

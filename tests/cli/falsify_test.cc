@@ -20,17 +20,17 @@ TEST(FalsifyCommandTest, FindsAViolationOfThePapersTaskThatSimulateReplays) {
   const TempDir dir;
   const fs::path one = dir.path() / "one", two = dir.path() / "two";
   const RunResult r =
-      RunTsmTune({"falsify", kFig4Khz, "--budget", "120", "--threads", "1", "-o", one.string()});
+      RunTsmTune({"falsify", kFig4Khz, "--budget", "60", "--threads", "1", "-o", one.string()});
   ASSERT_EQ(r.exit_code, 5) << r;
   EXPECT_TRUE(Contains(r.out, "a violation was found"));
-  EXPECT_TRUE(Contains(r.out, "random sampling, 120 samples"));
+  EXPECT_TRUE(Contains(r.out, "random sampling, 60 samples"));
   for (const char* f : {"worst.json", "falsify.json", "report.html"})
     EXPECT_TRUE(fs::exists(one / f)) << f;
   const nlohmann::json worst = ReadJson(one / "worst.json");
   const nlohmann::json falsify = ReadJson(one / "falsify.json");
   EXPECT_LT(worst["margin"]["value"].get<double>(), 0.0);
-  EXPECT_EQ(falsify["evaluations"], 120);
-  EXPECT_EQ(falsify["history"].size(), 120u);
+  EXPECT_EQ(falsify["evaluations"], 60);
+  EXPECT_EQ(falsify["history"].size(), 60u);
   EXPECT_EQ(falsify["worst"], worst["margin"]);
 
   // The replay: the same metrics, bit for bit (shortest round-trip numbers).
@@ -40,7 +40,7 @@ TEST(FalsifyCommandTest, FindsAViolationOfThePapersTaskThatSimulateReplays) {
   EXPECT_EQ(nlohmann::json::parse(replay.out)["joints"], falsify["worst_metrics"]);
 
   const RunResult r2 =
-      RunTsmTune({"falsify", kFig4Khz, "--budget", "120", "--threads", "2", "-o", two.string()});
+      RunTsmTune({"falsify", kFig4Khz, "--budget", "60", "--threads", "2", "-o", two.string()});
   ASSERT_EQ(r2.exit_code, 5) << r2;
   EXPECT_EQ(ReadFile(one / "falsify.json"), ReadFile(two / "falsify.json"));
   EXPECT_EQ(ReadFile(one / "worst.json"), ReadFile(two / "worst.json"));

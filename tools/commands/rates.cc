@@ -8,16 +8,11 @@
 #include "exit_codes.h"
 #include "load_spec.h"
 #include "progress.h"
-#include "tsm/control/law_registry.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/rate_report.h"
-#include "tsm/spec/design_spec.h"
 #include "tsm/spec/gains_spec.h"
 #include "tsm/spec/json_text.h"
-#include "tsm/spec/problem_spec.h"
-#include "tsm/spec/spec_error.h"
-#include "tsm/spec/tuning_spec.h"
-#include "tsm/study/rate_sweep.h"
+#include "tsm/study/spec_rates.h"
 
 namespace tsm::cli {
 namespace {
@@ -33,42 +28,26 @@ struct RatesOptions {
 int Run(const RatesOptions& o) {
   ProblemSpec spec = LoadSpec(o.spec);
   if (!o.gains.empty()) ApplyGainsFile(o.gains, spec);
-  const TuningSetup setup = MakeTuningSetup(spec, o.threads);
-  const std::optional<Gains> gains = SpecGains(spec);
-  if (!gains) {
-    throw SpecError(spec.file, "/controller",
-                    "the controller lacks a parameter of its law " + spec.controller.law +
-                        "; give them in the spec or with --gains");
-  }
-  RateReportContext context;
-  context.spec = spec.name;
-  context.gains = o.gains.empty() ? "spec" : o.gains;
-  context.gains_values = *gains;
-  context.q_error = spec.q_error;
-  context.qdot_error = spec.qdot_error;
-  if (FindLaw(gains->law)->paper_bounds_apply) context.bounds = Analyze(spec, *gains);
-  context.sampled = setup.deployment ? setup.resolved["deployment"] : spec.resolved["simulation"];
-  if (!o.output.empty()) MakeOutputFolder(o.output);  // fail before the sweep
-
-  RateSweepOptions options;
-  options.rates_hz = o.rates;
-  options.certify = !o.no_certificate;
-  context.tolerance = options.tolerance;
   const InterruptGuard interrupt;
   Progress progress("rates");
+  SpecRatesOptions options;
+  options.rates_hz = o.rates;
+  options.certify = !o.no_certificate;
+  options.threads = o.threads;
   options.stop = &interrupt.flag();
   options.progress = progress.Callback();
-  const RateSweep sweep =
-      SweepRates(setup.problem, *gains, MakeRateSweepBase(spec, setup.deployment), options);
+  const SpecRates rates(spec, o.gains.empty() ? "spec" : o.gains, options);
+  if (!o.output.empty()) MakeOutputFolder(o.output);  // fail before the sweep
+  const RateSweep sweep = rates.Run();
   if (sweep.interrupted) {
     std::cerr << "tsm-tune: interrupted; nothing written\n";
     return kExitInterrupted;
   }
-  if (!o.output.empty()) WriteRateReport(o.output, context, sweep);
+  if (!o.output.empty()) WriteRateReport(o.output, rates.context(), sweep);
   if (o.json) {
-    std::cout << JsonText(ToJson(context, sweep), 2) << "\n";
+    std::cout << JsonText(ToJson(rates.context(), sweep), 2) << "\n";
   } else {
-    std::cout << FormatRateTable(context, sweep);
+    std::cout << FormatRateTable(rates.context(), sweep);
     if (!o.output.empty()) std::cout << "report written to " << o.output << "/rates.html\n";
   }
   return kExitOk;

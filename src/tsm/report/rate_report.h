@@ -6,21 +6,10 @@
 #include <optional>
 #include <string>
 
-#include "tsm/design/analysis.h"
 #include "tsm/study/rate_sweep.h"
+#include "tsm/study/spec_rates.h"
 
 namespace tsm {
-
-/// What a sweep's report shows besides the sweep.
-struct RateReportContext {
-  std::string spec;   ///< the spec's name
-  std::string gains;  ///< where the gains came from ("spec" or a gains file)
-  Gains gains_values;
-  Vec q_error, qdot_error;         ///< the specs [rad], [rad/s]
-  std::optional<Analysis> bounds;  ///< eqs. (33), (41), (42), when they cover the law
-  nlohmann::json sampled;          ///< the sampled implementation swept (resolved)
-  double tolerance = 0.02;
-};
 
 /// The contract of README ("tsm-tune rates").
 nlohmann::json ToJson(const RateReportContext& context, const RateSweep& sweep);
