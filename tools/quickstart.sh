@@ -66,10 +66,12 @@ case "$mode" in
       fuzz=1
     fi
     mkdir -p "$dir"
-    # Explicit ON: the first command caches BUILD_TESTING=OFF in build/.
+    # Explicit ON: the first command caches BUILD_TESTING=OFF in build/. The
+    # tests run one more at a time than there are cores: several wait on
+    # processes (the Slurm daemons, interrupted runs), and their cores idle.
     phase build build "$dir" "${options[@]}" -DTSM_WERROR=ON -DBUILD_TESTING=ON -DTSM_BENCHMARKS=ON
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-      phase tests ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$JOBS"
+      phase tests ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$((JOBS + 1))"
     if ((fuzz)); then
       FUZZ_BUILD="$dir" FUZZ_PARALLEL=6 phase "fuzz (6 harnesses, 20 s each, at once)" \
         bash tools/fuzz.sh 20
