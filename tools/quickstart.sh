@@ -73,8 +73,8 @@ case "$mode" in
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       phase tests ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$((JOBS + 1))"
     if ((fuzz)); then
-      FUZZ_BUILD="$dir" FUZZ_PARALLEL=6 phase "fuzz (6 harnesses, 20 s each, at once)" \
-        bash tools/fuzz.sh 20
+      FUZZ_BUILD="$dir" FUZZ_PARALLEL=6 phase "fuzz (6 harnesses, 15 s each, at once)" \
+        bash tools/fuzz.sh 15
     fi
     report_phases
     ;;

@@ -218,19 +218,15 @@ TEST(FalsifierTest, TheWorstCaseFoundStaysInsideTheCertifiedBound) {
   const double fig4 = WorstOverCertified(Fig4({{"link_scale_percent", 0}}), 3.0, 80, both);
   RecordProperty("fig4_worst_over_certified", std::to_string(fig4));
   EXPECT_GT(fig4, 0.3);  // measured 0.63: the searches come close
-  // The other committed problems with a certificate (the Panda's torque
-  // limits leave it none; puma560_tune is the track's arm and law), on
-  // shorter searches: the PUMA's track settles by 1 s, the paper's task by 3 s.
-  for (const char* name : {"puma560_track", "yu2005_fig4_pareto", "yu2005_fig4_tune_1khz"}) {
-    SCOPED_TRACE(name);
-    ProblemSpec spec = LoadProblemSpec(std::string("problems/") + name + ".json");
-    spec.robustness = {{"link_scale_percent", 0}, {"initial_state", {{"q", 0.0}}}};
-    const bool arm = spec.dof > 2;
-    if (arm) spec.simulation.horizon = 2.5;
-    const double worst = arm ? WorstOverCertified(spec, 1.0, 16, {FalsifyFamily::kBangBang})
-                             : WorstOverCertified(spec, 3.0, 60, both);
-    RecordProperty(std::string(name) + "_worst_over_certified", std::to_string(worst));
-  }
+  // The other committed arm with a certificate (the Panda's torque limits
+  // leave it none; puma560_tune is the track's arm and law; the other 1 kHz
+  // specs of the paper's task are this one's plant, law and gains), on a
+  // shorter search: the PUMA's track settles by 1 s.
+  ProblemSpec puma = LoadProblemSpec("problems/puma560_track.json");
+  puma.robustness = {{"link_scale_percent", 0}, {"initial_state", {{"q", 0.0}}}};
+  puma.simulation.horizon = 2.5;
+  RecordProperty("puma560_track_worst_over_certified",
+                 std::to_string(WorstOverCertified(puma, 1.0, 16, {FalsifyFamily::kBangBang})));
 }
 
 }  // namespace
