@@ -45,6 +45,7 @@ add_library(tsm_core
   tsm/design/inverse_dynamics_drift.cc
   tsm/design/arm_certificate.cc
   tsm/sim/measurement_bounds.cc
+  tsm/sim/metric_table.cc
 )
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
@@ -83,6 +84,7 @@ add_library(tsm_tune
   tsm/tune/tuning_status.cc
   tsm/tune/candidate_certificate.cc
   tsm/tune/batch_cmaes.cc
+  tsm/tune/objective_weights.cc
 )
 target_link_libraries(tsm_tune PUBLIC tsm::core PRIVATE NLopt::nlopt Ceres::ceres Pagmo::pagmo Threads::Threads)
 add_library(tsm::tune ALIAS tsm_tune)

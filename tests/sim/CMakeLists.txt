@@ -1,4 +1,5 @@
 tsm_add_test(sim_metrics_test metrics_test.cc tsm::core)
+tsm_add_test(sim_metric_table_test metric_table_test.cc tsm::core)
 tsm_add_test(sim_disturbance_test disturbance_test.cc tsm::core)
 tsm_add_test(sim_controller_hardware_test controller_hardware_test.cc tsm::core)
 tsm_add_test(sim_simulator_test simulator_test.cc tsm::core Threads::Threads)

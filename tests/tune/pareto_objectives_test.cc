@@ -44,7 +44,7 @@ double WorstCertified(const ArmCertificate& c) {
 TEST(ParetoObjectivesTest, ASampledSpecsQErrorBoundIsTheCertifiedBound) {
   const ProblemSpec spec = LoadProblemSpec(kParetoSpec);
   const TuningSetup s = MakeTuningSetup(spec, 1);
-  ASSERT_EQ(ToString(s.pareto->objectives[kQ]), "q_error_bound");
+  ASSERT_EQ(ObjectiveName(s.pareto->objectives[kQ]), "q_error_bound");
   const Gains g = *SpecGains(spec);
   const SimulationOptions& verify = s.options.verify;
   ASSERT_EQ(verify.implementation, Implementation::kSampled);

@@ -121,9 +121,9 @@ Runner AddTuneCommand(CLI::App& app) {
     TuningSetup setup = MakeTuningSetup(spec, opt->threads);
     if (opt->seed) SetSeed(*opt->seed, setup);
     if (opt->pareto && !setup.pareto) {
-      throw SpecError(spec.file, "/tuning",
-                      "--pareto needs \"objectives\": a list of 2 to 4 of " +
-                          JoinNames(ObjectiveMetricNames()));
+      throw SpecError(
+          spec.file, "/tuning",
+          "--pareto needs \"objectives\": a list of 2 to 4 of " + JoinNames(ObjectiveNames(false)));
     }
     if (setup.pareto) return TuneParetoFront(spec, setup, opt->output);
     const std::string out = opt->output.empty() ? DefaultGainsPath(spec) : opt->output;

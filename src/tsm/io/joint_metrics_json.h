@@ -5,11 +5,15 @@
 // read back as +inf.
 #include <nlohmann/json.hpp>
 
+#include "tsm/sim/metric_table.h"
 #include "tsm/sim/metrics.h"
 
 namespace tsm {
 
 nlohmann::json ToJson(const JointMetrics& m);
+/// One stored or derived metric of `m`: a number, null for a time not held
+/// (and for a non-finite number).
+nlohmann::json MetricJson(Metric metric, const JointMetrics& m);
 /// Throws nlohmann::json::exception when a field is missing or mistyped.
 JointMetrics JointMetricsFromJson(const nlohmann::json& j);
 /// What JointMetricsFromJson(ToJson(m)) gives, without the JSON: non-finite

@@ -3,43 +3,30 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "tsm/io/joint_metrics_json.h"
 #include "tsm/io/scenario_json.h"
 #include "tsm/report/analysis.h"
 #include "tsm/report/certificate_report.h"
 #include "tsm/report/falsify_report.h"
 #include "tsm/report/text_table.h"
+#include "tsm/sim/metric_table.h"
 #include "tsm/spec/gains_spec.h"
 #include "tsm/spec/json_node.h"
 #include "tsm/spec/json_vec.h"
 
 namespace tsm {
-namespace {
-
-nlohmann::json PerJoint(const std::vector<JointMetrics>& joints,
-                        const std::function<nlohmann::json(const JointMetrics&)>& f) {
-  nlohmann::json out = nlohmann::json::array();
-  for (const JointMetrics& m : joints) out.push_back(f(m));
-  return out;
-}
-
-}  // namespace
 
 nlohmann::json ScenarioJson(const ScenarioOutcome& s, double step) {
-  return {
-      {"scenario", s.scenario},
-      {"step", step},
-      {"status", s.status},
-      {"settle_time_q", PerJoint(s.joints, [](auto& m) { return ToJson(m.settle_time_q); })},
-      {"settle_time_qdot", PerJoint(s.joints, [](auto& m) { return ToJson(m.settle_time_qdot); })},
-      {"final_abs_q_error",
-       PerJoint(s.joints, [](auto& m) { return nlohmann::json(m.final_abs_q_error); })},
-      {"final_abs_qdot_error",
-       PerJoint(s.joints, [](auto& m) { return nlohmann::json(m.final_abs_qdot_error); })},
-      {"peak_torque", PerJoint(s.joints, [](auto& m) { return nlohmann::json(m.peak_torque); })},
-      {"rms_torque", PerJoint(s.joints, [](auto& m) { return nlohmann::json(m.rms_torque); })},
-      {"chattering_index",
-       PerJoint(s.joints, [](auto& m) { return nlohmann::json(m.chattering_index); })},
-      {"meets_specs", s.meets_specs}};
+  nlohmann::json out = {{"scenario", s.scenario},
+                        {"step", step},
+                        {"status", s.status},
+                        {"meets_specs", s.meets_specs}};
+  for (Metric m : MetricsShown(kInTuningRecord)) {
+    nlohmann::json per_joint = nlohmann::json::array();
+    for (const JointMetrics& j : s.joints) per_joint.push_back(MetricJson(m, j));
+    out[std::string(Info(m).name)] = per_joint;
+  }
+  return out;
 }
 
 namespace {

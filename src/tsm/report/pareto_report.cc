@@ -26,7 +26,7 @@ constexpr double kLogAxisSpan = 100.0;
 
 nlohmann::json Named(const ParetoFile& f, const Objectives& values) {
   nlohmann::json out = nlohmann::json::object();
-  for (size_t i = 0; i < f.objectives.size(); ++i) out[ToString(f.objectives[i])] = values[i];
+  for (size_t i = 0; i < f.objectives.size(); ++i) out[ObjectiveName(f.objectives[i])] = values[i];
   return out;
 }
 
@@ -47,20 +47,20 @@ nlohmann::json PointJson(const ParetoFile& f, size_t i) {
   return out;
 }
 
-std::string Label(ObjectiveMetric m) { return ToString(m) + " [" + Unit(m) + "]"; }
+std::string Label(Metric m) { return ObjectiveName(m) + " [" + std::string(Info(m).unit) + "]"; }
 
 // What each objective's value is: the certified bound or eq. (42) for q_error_bound.
 nlohmann::json Definitions(const ParetoFile& f) {
   nlohmann::json out = nlohmann::json::object();
   for (size_t i = 0; i < f.definitions.size(); ++i)
-    out[ToString(f.objectives[i])] = f.definitions[i];
+    out[ObjectiveName(f.objectives[i])] = f.definitions[i];
   return out;
 }
 
 std::string DefinitionList(const ParetoFile& f) {
   std::string out = "<ul>\n";
   for (size_t i = 0; i < f.definitions.size(); ++i) {
-    out += "<li><code>" + html::Escape(ToString(f.objectives[i])) +
+    out += "<li><code>" + html::Escape(ObjectiveName(f.objectives[i])) +
            "</code>: " + html::Escape(f.definitions[i]) + "</li>\n";
   }
   return out + "</ul>\n";
@@ -105,7 +105,7 @@ Figure ProjectionFigure(const ParetoFile& f) {
   for (int a = 0; a < k; ++a) {
     for (int b = a + 1; b < k; ++b) {
       PlotPanel p;
-      p.title = ToString(f.objectives[b]) + " against " + ToString(f.objectives[a]);
+      p.title = ObjectiveName(f.objectives[b]) + " against " + ObjectiveName(f.objectives[a]);
       p.xlabel = Label(f.objectives[a]);
       p.ylabel = Label(f.objectives[b]);
       p.log_x = LogAxis(f, a);
@@ -132,7 +132,7 @@ std::string Joints(const Vec& v) {
 
 std::string FrontTable(const ParetoFile& f) {
   std::vector<std::string> head{"#"};
-  for (ObjectiveMetric m : f.objectives) head.push_back(html::Escape(Label(m)));
+  for (Metric m : f.objectives) head.push_back(html::Escape(Label(m)));
   const std::vector<std::string> names = GainNames(f.law);
   for (const std::string& n : names) head.push_back(html::Escape(n));
   std::string out = "<table>\n" + html::Row(head, "th");
@@ -191,9 +191,9 @@ nlohmann::json ToJson(const ParetoFile& f) {
   nlohmann::json points = nlohmann::json::array();
   for (size_t i = 0; i < f.points.size(); ++i) points.push_back(PointJson(f, i));
   nlohmann::json names = nlohmann::json::array(), units = nlohmann::json::array();
-  for (ObjectiveMetric m : f.objectives) {
-    names.push_back(ToString(m));
-    units.push_back(Unit(m));
+  for (Metric m : f.objectives) {
+    names.push_back(ObjectiveName(m));
+    units.push_back(Info(m).unit);
   }
   nlohmann::json out = {
       {"spec", f.spec},
@@ -231,9 +231,9 @@ std::string FormatParetoSummary(const ParetoFile& f) {
                     " simulated candidates, " + std::to_string(f.failed_verification) +
                     " failed the verification)\n";
   for (size_t i = 0; i < f.definitions.size(); ++i)
-    out += "  " + ToString(f.objectives[i]) + ": " + f.definitions[i] + "\n";
+    out += "  " + ObjectiveName(f.objectives[i]) + ": " + f.definitions[i] + "\n";
   out += "   #";
-  for (ObjectiveMetric m : f.objectives) {
+  for (Metric m : f.objectives) {
     char buf[64];
     std::snprintf(buf, sizeof buf, " %20s", Label(m).c_str());
     out += buf;

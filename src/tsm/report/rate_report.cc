@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <map>
 
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/joint_metrics_json.h"
@@ -13,6 +14,7 @@
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
 #include "tsm/report/text_table.h"
+#include "tsm/sim/metric_table.h"
 #include "tsm/spec/gains_spec.h"
 #include "tsm/spec/json_text.h"
 #include "tsm/spec/json_vec.h"
@@ -21,33 +23,34 @@ namespace tsm {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr Metric kQ = Metric::kFinalAbsQError, kQdot = Metric::kFinalAbsQdotError,
+                 kS = Metric::kFinalAbsS;
 
-// Per joint, the worst value over the scenarios of one rate.
-struct Worst {
-  std::vector<double> q, qdot, s, peak, chattering, settle;
-};
-
-Worst WorstOf(const RatePoint& p) {
-  const std::vector<ScenarioOutcome>& sc = p.evaluation.scenarios;
-  const size_t n = sc.empty() ? 0 : sc.front().joints.size();
-  Worst w{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0),
-          std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
-  for (const ScenarioOutcome& s : sc) {
-    for (size_t j = 0; j < n; ++j) {
-      const JointMetrics& m = s.joints[j];
-      const bool done = s.ok;
-      w.q[j] = std::max(w.q[j], done ? m.final_abs_q_error : kInf);
-      w.qdot[j] = std::max(w.qdot[j], done ? m.final_abs_qdot_error : kInf);
-      w.s[j] = std::max(w.s[j], done ? m.final_abs_s : kInf);
-      w.peak[j] = std::max(w.peak[j], m.peak_torque);
-      w.chattering[j] = std::max(w.chattering[j], done ? m.chattering_index : kInf);
-      w.settle[j] = std::max(w.settle[j], m.settle_time_q && m.settle_time_qdot
-                                              ? std::max(*m.settle_time_q, *m.settle_time_qdot)
-                                              : kInf);
+// Per joint, the worst value over the scenarios of one rate of each metric
+// the table shows here; a run that ended early counts +inf for a metric it
+// does not bound (sim/metric_table.h).
+class Worst {
+ public:
+  explicit Worst(const RatePoint& p) {
+    const std::vector<ScenarioOutcome>& sc = p.evaluation.scenarios;
+    const size_t n = sc.empty() ? 0 : sc.front().joints.size();
+    for (Metric m : MetricsShown(kInRateWorst)) {
+      std::vector<double>& w = values_[m];
+      w.assign(n, 0.0);
+      for (const ScenarioOutcome& s : sc) {
+        for (size_t j = 0; j < n; ++j) {
+          const bool valid = s.ok || Info(m).bounded_during_run;
+          w[j] = std::max(w[j], valid ? ValueOr(m, s.joints[j], kInf) : kInf);
+        }
+      }
     }
   }
-  return w;
-}
+  const std::vector<double>& operator[](Metric m) const { return values_.at(m); }
+  const std::map<Metric, std::vector<double>>& all() const { return values_; }
+
+ private:
+  std::map<Metric, std::vector<double>> values_;
+};
 
 // The continuous-time bounds per joint: Δ (33), the q̃̇ bound (41), the q̃ bound (42).
 struct Bounds {
@@ -88,17 +91,13 @@ nlohmann::json PointJson(const RatePoint& p, const std::optional<Bounds>& bounds
                          {"meets_specs", s.meets_specs},
                          {"joints", joints}});
   }
-  const Worst w = WorstOf(p);
-  nlohmann::json worst = {{"final_abs_q_error", Numbers(w.q)},
-                          {"final_abs_qdot_error", Numbers(w.qdot)},
-                          {"final_abs_s", Numbers(w.s)},
-                          {"peak_torque", Numbers(w.peak)},
-                          {"chattering_index", Numbers(w.chattering)},
-                          {"settle_time", Numbers(w.settle)}};
+  const Worst w(p);
+  nlohmann::json worst = nlohmann::json::object();
+  for (const auto& [m, v] : w.all()) worst[std::string(Info(m).name)] = Numbers(v);
   if (bounds) {
-    worst["final_abs_q_error_over_bound"] = Numbers(Ratio(w.q, bounds->q));
-    worst["final_abs_qdot_error_over_bound"] = Numbers(Ratio(w.qdot, bounds->qdot));
-    worst["final_abs_s_over_delta"] = Numbers(Ratio(w.s, bounds->delta));
+    worst["final_abs_q_error_over_bound"] = Numbers(Ratio(w[kQ], bounds->q));
+    worst["final_abs_qdot_error_over_bound"] = Numbers(Ratio(w[kQdot], bounds->qdot));
+    worst["final_abs_s_over_delta"] = Numbers(Ratio(w[kS], bounds->delta));
   }
   nlohmann::json out = {{"rate_hz", p.rate_hz ? nlohmann::json(*p.rate_hz) : nullptr},
                         {"meets_specs", p.meets_specs()},
@@ -135,14 +134,15 @@ std::string CertifiedCell(const RatePoint& p, const Vec& q_error,
 
 std::string TableLine(const std::string& label, const RatePoint& p, const std::optional<Bounds>& b,
                       const Vec& q_error) {
-  const Worst w = WorstOf(p);
+  const Worst w(p);
   char buf[256];
   std::snprintf(buf, sizeof buf, "%-12s %-5s %11s %11s %11s %11s %11s %11s %11s\n", label.c_str(),
-                p.meets_specs() ? "yes" : "no", FormatNumber(Max(w.settle)).c_str(),
-                FormatNumber(b ? Max(Ratio(w.q, b->q)) : Max(w.q)).c_str(),
-                FormatNumber(b ? Max(Ratio(w.qdot, b->qdot)) : Max(w.qdot)).c_str(),
-                FormatNumber(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)).c_str(),
-                FormatNumber(Max(w.peak)).c_str(), FormatNumber(Max(w.chattering)).c_str(),
+                p.meets_specs() ? "yes" : "no", FormatNumber(Max(w[Metric::kSettleTime])).c_str(),
+                FormatNumber(b ? Max(Ratio(w[kQ], b->q)) : Max(w[kQ])).c_str(),
+                FormatNumber(b ? Max(Ratio(w[kQdot], b->qdot)) : Max(w[kQdot])).c_str(),
+                FormatNumber(b ? Max(Ratio(w[kS], b->delta)) : Max(w[kS])).c_str(),
+                FormatNumber(Max(w[Metric::kPeakTorque])).c_str(),
+                FormatNumber(Max(w[Metric::kChatteringIndex])).c_str(),
                 CertifiedCell(p, q_error).c_str());
   return buf;
 }
@@ -173,9 +173,9 @@ std::string AnswerHtml(const RateSweep& s) {
 DataTable FigureData(const RateSweep& s, int n) {
   DataTable t;
   for (const auto& [p, from] : ByRate(s)) {
-    const Worst w = WorstOf(*p);
+    const Worst w(*p);
     std::vector<double> row{*p->rate_hz};
-    for (const std::vector<double>* v : {&w.chattering, &w.q, &w.qdot, &w.s}) {
+    for (const std::vector<double>* v : {&w[Metric::kChatteringIndex], &w[kQ], &w[kQdot], &w[kS]}) {
       for (int j = 0; j < n; ++j) row.push_back((*v)[j]);
     }
     t.push_back(row);
@@ -219,14 +219,15 @@ std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b, const 
            "certified |q̃| / spec", "peak |τ| [N·m]", "chattering [N·m/s]", "violated"},
           "th");
   auto line = [&](const RatePoint& p, const std::string& label) {
-    const Worst w = WorstOf(p);
+    const Worst w(p);
     std::string violated;
     for (const std::string& v : p.violated) violated += (violated.empty() ? "" : ", ") + v;
     out += Row({label, p.meets_specs() ? "yes" : "<span class=\"flag\">no</span>",
-                Num(Max(w.settle)), Num(b ? Max(Ratio(w.q, b->q)) : Max(w.q)),
-                Num(b ? Max(Ratio(w.qdot, b->qdot)) : Max(w.qdot)),
-                Num(b ? Max(Ratio(w.s, b->delta)) : Max(w.s)), CertifiedCell(p, q_error, Num),
-                Num(Max(w.peak)), Num(Max(w.chattering)), html::Escape(violated)});
+                Num(Max(w[Metric::kSettleTime])), Num(b ? Max(Ratio(w[kQ], b->q)) : Max(w[kQ])),
+                Num(b ? Max(Ratio(w[kQdot], b->qdot)) : Max(w[kQdot])),
+                Num(b ? Max(Ratio(w[kS], b->delta)) : Max(w[kS])), CertifiedCell(p, q_error, Num),
+                Num(Max(w[Metric::kPeakTorque])), Num(Max(w[Metric::kChatteringIndex])),
+                html::Escape(violated)});
   };
   line(s.continuous, "continuous");
   for (const auto& [p, from] : ByRate(s)) {

@@ -7,6 +7,7 @@
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/joint_panels.h"
 #include "tsm/robust/statistics.h"
+#include "tsm/sim/metric_table.h"
 
 namespace tsm {
 namespace {
@@ -73,32 +74,18 @@ Figure EnvelopeFigure(const StudyConfig& config, const VariantConfig& variant, s
   return f;
 }
 
-struct EcdfMetric {
-  const char* title;
-  const char* unit;
-  bool log_x;
-  double (*value)(const JointMetrics&);
-};
-
-const EcdfMetric kEcdfMetrics[] = {
-    {"settle time |q err|", "s", false,
-     [](const JointMetrics& m) { return m.settle_time_q.value_or(NAN); }},
-    {"peak |tau|", "N m", false, [](const JointMetrics& m) { return m.peak_torque; }},
-    {"chattering index", "N m/s", true, [](const JointMetrics& m) { return m.chattering_index; }},
-};
-
 /// x = every finite value of any variant (thinned to at most 400 points),
 /// then per variant the fraction of samples <= x (runs that did not
 /// complete or never settle never count).
 DataTable EcdfTable(const std::vector<SampleRecord>& records, size_t variants, int j,
-                    const EcdfMetric& metric) {
+                    Metric metric) {
   std::vector<std::vector<double>> sorted(variants);
   std::vector<double> grid;
   for (size_t v = 0; v < variants; ++v) {
     for (const SampleRecord& r : records) {
       const VariantRecord& vr = r.variants[v];
-      const double x = vr.status == "ok" ? metric.value(vr.joints[j]) : NAN;
-      if (std::isfinite(x) && (!metric.log_x || x > 0.0)) sorted[v].push_back(x);
+      const double x = vr.status == "ok" ? ValueOr(metric, vr.joints[j], NAN) : NAN;
+      if (std::isfinite(x) && (!Info(metric).log_scale || x > 0.0)) sorted[v].push_back(x);
     }
     std::sort(sorted[v].begin(), sorted[v].end());
     grid.insert(grid.end(), sorted[v].begin(), sorted[v].end());
@@ -140,14 +127,14 @@ std::vector<std::string> RenderRobustFigures(const std::string& dir, const Study
   Figure f;
   f.title = "empirical CDFs across samples (same samples for every variant)";
   std::vector<DataTable> tables;
-  const int metrics = static_cast<int>(std::size(kEcdfMetrics));
-  LayOutJointPanels(f, metrics, dof, 560, 900, [&](int k, int j) {
-    const EcdfMetric& m = kEcdfMetrics[k];
+  const std::vector<Metric> metrics = MetricsShown(kInEcdf);
+  LayOutJointPanels(f, static_cast<int>(metrics.size()), dof, 560, 900, [&](int k, int j) {
+    const MetricInfo& m = Info(metrics[k]);
     PlotPanel p;
-    p.title = "joint " + std::to_string(j + 1) + ": " + m.title;
-    p.xlabel = std::string(m.title) + " [" + m.unit + "]";
+    p.title = "joint " + std::to_string(j + 1) + ": " + std::string(m.label);
+    p.xlabel = std::string(m.label) + " [" + PlainUnit(m.unit) + "]";
     p.ylabel = "fraction of samples <= x";
-    p.log_x = m.log_x;
+    p.log_x = m.log_scale;
     p.steps = true;
     p.y_min = 0.0;
     p.y_max = 1.02;
@@ -155,7 +142,7 @@ std::vector<std::string> RenderRobustFigures(const std::string& dir, const Study
     for (size_t v = 0; v < variants.size(); ++v) {
       p.series.push_back({static_cast<int>(v) + 1, variants[v].label});
     }
-    tables.push_back(EcdfTable(records, variants.size(), j, m));
+    tables.push_back(EcdfTable(records, variants.size(), j, metrics[k]));
     return p;
   });
   RenderSvg(f, tables, (std::filesystem::path(dir) / "ecdf.svg").string());

@@ -87,32 +87,23 @@ SearchBox ParseBox(const std::optional<JsonNode>& node, const ProblemSpec& spec,
 }
 
 ObjectiveWeights ParseObjective(const std::optional<JsonNode>& node, nlohmann::json& echo) {
+  const std::vector<std::string> names = ObjectiveNames(true);
   ObjectiveWeights w;
   if (!node) {
-    w.peak_torque = 1.0;
+    w = ObjectiveWeights::Only(Metric::kPeakTorque);
   } else if (node->value().is_string()) {
-    const std::string name =
-        node->Choice({"peak_torque", "rms_torque", "settle_time", "chattering"});
-    (name == "peak_torque"   ? w.peak_torque
-     : name == "rms_torque"  ? w.rms_torque
-     : name == "settle_time" ? w.settle_time
-                             : w.chattering) = 1.0;
+    w = ObjectiveWeights::Only(*ObjectiveNamed(node->Choice(names)));
   } else {
-    node->RequireKeys({"peak_torque", "rms_torque", "settle_time", "chattering"});
-    w.peak_torque = node->NumberOr("peak_torque", 0.0);
-    w.rms_torque = node->NumberOr("rms_torque", 0.0);
-    w.settle_time = node->NumberOr("settle_time", 0.0);
-    w.chattering = node->NumberOr("chattering", 0.0);
-    const double sum = w.peak_torque + w.rms_torque + w.settle_time + w.chattering;
-    if (std::min({w.peak_torque, w.rms_torque, w.settle_time, w.chattering}) < 0.0 ||
-        !(sum > 0.0)) {
-      node->Expected("non-negative weights, at least one > 0");
+    node->RequireKeys(names);
+    for (const std::string& name : names) {
+      const double weight = node->NumberOr(name, 0.0);
+      if (weight < 0.0) node->At(name).Expected("a non-negative weight");
+      w.Set(*ObjectiveNamed(name), weight);
     }
+    if (w.terms().empty()) node->Expected("non-negative weights, at least one > 0");
   }
-  echo = {{"peak_torque", w.peak_torque},
-          {"rms_torque", w.rms_torque},
-          {"settle_time", w.settle_time},
-          {"chattering", w.chattering}};
+  echo = nlohmann::json::object();
+  for (const std::string& name : names) echo[name] = w.Of(*ObjectiveNamed(name));
   return w;
 }
 
@@ -236,11 +227,11 @@ std::optional<ParetoTuningOptions> ParsePareto(const JsonNode& tuning, const Law
   if (n < 2 || n > 4) list->Expected("a list of 2 to 4 metrics");
   for (size_t i = 0; i < n; ++i) {
     const JsonNode item = list->Element(i);
-    const ObjectiveMetric m = *ParseObjectiveMetric(item.Choice(ObjectiveMetricNames()));
+    const Metric m = *ObjectiveNamed(item.Choice(ObjectiveNames(false)));
     if (std::find(o.objectives.begin(), o.objectives.end(), m) != o.objectives.end()) {
-      item.Fail("\"" + ToString(m) + "\" is listed twice");
+      item.Fail("\"" + ObjectiveName(m) + "\" is listed twice");
     }
-    if (m == ObjectiveMetric::kQErrorBound) {
+    if (m == Metric::kQErrorBound) {
       const std::string why = QErrorBoundUnavailable(law, implementation, dof);
       if (!why.empty()) item.Fail(why);
     }
@@ -258,7 +249,7 @@ std::optional<ParetoTuningOptions> ParsePareto(const JsonNode& tuning, const Law
     }
   }
   echo["objectives"] = nlohmann::json::array();
-  for (ObjectiveMetric m : o.objectives) echo["objectives"].push_back(ToString(m));
+  for (Metric m : o.objectives) echo["objectives"].push_back(ObjectiveName(m));
   echo["pareto"] = {{"population", o.population}, {"generations", o.generations}};
   return o;
 }

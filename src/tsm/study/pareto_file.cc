@@ -11,8 +11,7 @@ ParetoFile MakeParetoFile(const ProblemSpec& spec, const TuningSetup& setup,
   f.spec = spec.name;
   f.law = spec.controller.law;
   f.objectives = setup.pareto->objectives;
-  for (ObjectiveMetric m : f.objectives)
-    f.definitions.push_back(Definition(m, setup.options.verify));
+  for (Metric m : f.objectives) f.definitions.push_back(Definition(m, setup.options.verify));
   f.points = r.front;
   std::vector<Objectives> values;
   for (const FrontPoint& p : r.front) {

@@ -25,7 +25,7 @@ struct ParetoBaseline {
 
 struct ParetoFile {
   std::string spec, law;
-  std::vector<ObjectiveMetric> objectives;
+  std::vector<Metric> objectives;
   std::vector<std::string> definitions;  ///< per objective, what its value is (Definition())
   std::vector<FrontPoint> points;
   std::vector<std::optional<Analysis>> bounds;  ///< per point, eqs. (33)–(42)

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "tsm/robust/statistics.h"
+#include "tsm/sim/metric_table.h"
 
 namespace tsm {
 namespace {
@@ -14,28 +15,27 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using JointValue = std::function<double(const VariantRecord&, int joint)>;
 
-double TimeOrInf(const std::optional<double>& t) { return t ? *t : kInf; }
-
 struct SummaryMetric {
-  const char* name;
-  const char* unit;
+  std::string name, unit;
   JointValue value;
 };
 
+// The metrics the table shows in robustness summaries (sim/metric_table.h).
 const std::vector<SummaryMetric>& SummaryMetrics() {
-  static const std::vector<SummaryMetric> metrics = {
-      {"settle_time_q", "s", [](auto& v, int j) { return TimeOrInf(v.joints[j].settle_time_q); }},
-      {"settle_time_qdot", "s",
-       [](auto& v, int j) { return TimeOrInf(v.joints[j].settle_time_qdot); }},
-      {"peak_torque", "N m", [](auto& v, int j) { return v.joints[j].peak_torque; }},
-      {"chattering_index", "N m/s", [](auto& v, int j) { return v.joints[j].chattering_index; }},
-      {"final_abs_q_error", "rad", [](auto& v, int j) { return v.joints[j].final_abs_q_error; }},
-      {"final_abs_qdot_error", "rad/s",
-       [](auto& v, int j) { return v.joints[j].final_abs_qdot_error; }},
-      {"final_abs_s", "rad", [](auto& v, int j) { return v.joints[j].final_abs_s; }},
-      {"max_lumped_disturbance", "rad/s^2",
-       [](auto& v, int j) { return v.max_lumped_disturbance(j); }},
-  };
+  static const std::vector<SummaryMetric> metrics = [] {
+    std::vector<SummaryMetric> out;
+    for (Metric m : MetricsShown(kInRobustSummary)) {
+      const MetricInfo& i = Info(m);
+      JointValue value = [m](const VariantRecord& v, int j) {
+        return ValueOr(m, v.joints[j], kInf);
+      };
+      if (i.source == MetricSource::kRobustRun) {
+        value = [](const VariantRecord& v, int j) { return v.max_lumped_disturbance(j); };
+      }
+      out.push_back({std::string(i.name), PlainUnit(i.unit), value});
+    }
+    return out;
+  }();
   return metrics;
 }
 

@@ -13,16 +13,17 @@ constexpr double kCheckInterval = 1e-3;
 
 CandidateCutoff::CandidateCutoff(const MetricsAccumulator& metrics, const TuningProblem& problem,
                                  double horizon, const Cutoff& cutoff)
-    : metrics_(metrics), problem_(problem), horizon_(horizon), cutoff_(cutoff) {}
+    : metrics_(metrics), problem_(problem), horizon_(horizon), cutoff_(cutoff) {
+  for (const auto& [metric, weight] : problem.weights.terms()) {
+    if (Info(metric).bounded_during_run) bounding_.Set(metric, weight);
+  }
+}
 
 void CandidateCutoff::Observe(const StepRecord& r) {
   if (done_ || r.t < next_check_) return;
   next_check_ = r.t + kCheckInterval;
   const std::vector<JointMetrics> m = metrics_.AtLeast();
-  // The chattering index is not monotone in time: it bounds nothing.
-  ObjectiveWeights w = problem_.weights;
-  w.chattering = 0.0;
-  if (WeightedObjective(w, m, horizon_) > cutoff_.objective) done_ = true;
+  if (WeightedObjective(bounding_, m, horizon_) > cutoff_.objective) done_ = true;
   if (!cutoff_.constraints) return;
   const TuningSpecs& specs = problem_.specs;
   for (int j = 0; j < static_cast<int>(m.size()); ++j) {

@@ -34,6 +34,9 @@ class CandidateCutoff final : public Observer {
   const TuningProblem& problem_;
   double horizon_;
   Cutoff cutoff_;
+  /// The objective's metrics that are monotone in time (not the chattering
+  /// index): their values so far bound the objective from below.
+  ObjectiveWeights bounding_;
   double next_check_ = 0.0;
   bool done_ = false;
 };

@@ -91,27 +91,14 @@ TuningEvaluator::TuningEvaluator(const TuningProblem& problem, const Parameteriz
 
 namespace {
 
-double Metric(const JointMetrics& m, int which, double horizon) {
-  switch (which) {
-    case 0:
-      return m.peak_torque;
-    case 1:
-      return m.rms_torque;
-    case 2:
-      return std::max(m.settle_time_q.value_or(horizon), m.settle_time_qdot.value_or(horizon));
-    default:
-      return m.chattering_index;
-  }
-}
-
 // A smooth stand-in for the max over scenarios and joints: the root mean
 // square, which keeps every scenario in the gradient.
-double RmsOver(const Evaluation& e, int which, double horizon) {
+double RmsOver(const Evaluation& e, Metric metric, double horizon) {
   double sum = 0.0;
   int count = 0;
   for (const ScenarioOutcome& s : e.scenarios) {
     for (const JointMetrics& m : s.joints) {
-      const double v = Metric(m, which, horizon);
+      const double v = ValueOr(metric, m, horizon);
       sum += v * v;
       ++count;
     }
@@ -141,12 +128,8 @@ Evaluation TuningEvaluator::Compute(const std::vector<double>& x, bool cheap_ok,
   }
   const Cutoff stop{cutoff() != CutoffMode::kNone, ObjectiveCutoff()};
   Evaluation e = problem_.Evaluate(gains, nullptr, cutoff() == CutoffMode::kNone ? nullptr : &stop);
-  const ObjectiveWeights& w = problem_.weights;
-  const double weights[] = {w.peak_torque, w.rms_torque, w.settle_time, w.chattering};
-  for (int k = 0; k < 4; ++k) {
-    if (weights[k] > 0.0)
-      e.terms.push_back(std::sqrt(weights[k]) * RmsOver(e, k, problem_.simulation.horizon));
-  }
+  for (const auto& [metric, weight] : problem_.weights.terms())
+    e.terms.push_back(std::sqrt(weight) * RmsOver(e, metric, problem_.simulation.horizon));
   return e;
 }
 

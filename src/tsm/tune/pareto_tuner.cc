@@ -1,7 +1,6 @@
 #include "tsm/tune/pareto_tuner.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,25 +12,6 @@
 
 namespace tsm {
 namespace {
-
-struct MetricInfo {
-  ObjectiveMetric metric;
-  const char* name;
-  const char* unit;
-};
-constexpr std::array<MetricInfo, 6> kMetrics{{
-    {ObjectiveMetric::kPeakTorque, "peak_torque", "N·m"},
-    {ObjectiveMetric::kRmsTorque, "rms_torque", "N·m"},
-    {ObjectiveMetric::kSettleTime, "settle_time", "s"},
-    {ObjectiveMetric::kChattering, "chattering", "N·m/s"},
-    {ObjectiveMetric::kQErrorBound, "q_error_bound", "rad"},
-    {ObjectiveMetric::kMinSampleRate, "min_sample_rate", "Hz"},
-}};
-
-const MetricInfo& Info(ObjectiveMetric m) {
-  return *std::find_if(kMetrics.begin(), kMetrics.end(),
-                       [m](const MetricInfo& i) { return i.metric == m; });
-}
 
 // A violation that is not finite (a failed run) counts this much.
 constexpr double kFailedViolation = 1e6;
@@ -124,38 +104,20 @@ void VerifyFront(const TuningProblem& problem, const TuningOptions& o,
 
 }  // namespace
 
-std::string ToString(ObjectiveMetric m) { return Info(m).name; }
-std::string Unit(ObjectiveMetric m) { return Info(m).unit; }
-
-std::optional<ObjectiveMetric> ParseObjectiveMetric(const std::string& name) {
-  for (const MetricInfo& i : kMetrics) {
-    if (name == i.name) return i.metric;
+std::string Definition(Metric m, const SimulationOptions& implementation) {
+  if (m == Metric::kQErrorBound) {
+    if (implementation.implementation != Implementation::kSampled)
+      return "the guaranteed |q~| of eq. (42) (continuous-time law), the worst joint";
+    return "the certified |q~| bound of the sampled law at " +
+           FormatShort(implementation.sample_rate_hz) +
+           " Hz (docs/sampled_certificate.md), the worst joint; " +
+           FormatShort(kUncertifiedQErrorBound) + " without a certificate";
   }
-  return std::nullopt;
-}
-
-std::string Definition(ObjectiveMetric m, const SimulationOptions& implementation) {
-  switch (m) {
-    case ObjectiveMetric::kPeakTorque:
-      return "max |tau|, the worst scenario and joint";
-    case ObjectiveMetric::kRmsTorque:
-      return "RMS tau, the worst scenario and joint";
-    case ObjectiveMetric::kSettleTime:
-      return "max(settle_q, settle_qdot), the worst scenario and joint (the horizon when unheld)";
-    case ObjectiveMetric::kChattering:
-      return "the chattering index, the worst scenario and joint";
-    case ObjectiveMetric::kQErrorBound:
-      if (implementation.implementation != Implementation::kSampled)
-        return "the guaranteed |q~| of eq. (42) (continuous-time law), the worst joint";
-      return "the certified |q~| bound of the sampled law at " +
-             FormatShort(implementation.sample_rate_hz) +
-             " Hz (docs/sampled_certificate.md), the worst joint; " +
-             FormatShort(kUncertifiedQErrorBound) + " without a certificate";
-    case ObjectiveMetric::kMinSampleRate:
-      return "the lowest sample rate meeting every spec (tsm-tune rates, 100 Hz to 10 kHz); " +
-             FormatShort(kNoSampleRateHz) + " when none does";
+  if (m == Metric::kMinSampleRate) {
+    return "the lowest sample rate meeting every spec (tsm-tune rates, 100 Hz to 10 kHz); " +
+           FormatShort(kNoSampleRateHz) + " when none does";
   }
-  return "";
+  return std::string(Info(m).definition);
 }
 
 std::string QErrorBoundUnavailable(const LawDescriptor& law,
@@ -171,12 +133,6 @@ std::string QErrorBoundUnavailable(const LawDescriptor& law,
          "any law (docs/sampled_certificate.md)";
 }
 
-std::vector<std::string> ObjectiveMetricNames() {
-  std::vector<std::string> out;
-  for (const MetricInfo& i : kMetrics) out.push_back(i.name);
-  return out;
-}
-
 std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains& gains,
                                       const Evaluation& e, const ParetoTuningOptions& pareto,
                                       const SimulationOptions& implementation,
@@ -186,23 +142,18 @@ std::vector<double> ObjectiveValuesOf(const TuningProblem& problem, const Gains&
   for (const ScenarioOutcome& s : e.scenarios)
     all.insert(all.end(), s.joints.begin(), s.joints.end());
   std::vector<double> out;
-  for (ObjectiveMetric m : pareto.objectives) {
-    if (m == ObjectiveMetric::kQErrorBound) {
+  for (Metric m : pareto.objectives) {
+    if (m == Metric::kQErrorBound) {
       out.push_back(QErrorBound(problem, gains, implementation, certificate));
       continue;
     }
-    if (m == ObjectiveMetric::kMinSampleRate) {
+    if (m == Metric::kMinSampleRate) {
       if (!pareto.min_sample_rate)
         throw std::logic_error("min_sample_rate needs its RateObjective");
       out.push_back(pareto.min_sample_rate(problem, gains));
       continue;
     }
-    ObjectiveWeights w;
-    (m == ObjectiveMetric::kPeakTorque   ? w.peak_torque
-     : m == ObjectiveMetric::kRmsTorque  ? w.rms_torque
-     : m == ObjectiveMetric::kSettleTime ? w.settle_time
-                                         : w.chattering) = 1.0;
-    out.push_back(WeightedObjective(w, all, horizon));
+    out.push_back(WorstOf(m, all, horizon));
   }
   return out;
 }

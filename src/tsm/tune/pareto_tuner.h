@@ -17,21 +17,6 @@
 
 namespace tsm {
 
-enum class ObjectiveMetric {
-  kPeakTorque,  ///< max |τ| [N·m]
-  kRmsTorque,   ///< RMS τ [N·m]
-  kSettleTime,  ///< max(settle_q, settle_qdot), the horizon when unheld [s]
-  kChattering,  ///< chattering index [N·m/s]
-  /// The guaranteed |q̃| [rad], the worst joint: for a sampled implementation
-  /// the certified bound of the sampled law there (tune/candidate_certificate.h),
-  /// kUncertifiedQErrorBound without one; for a continuous one eq. (42)
-  /// (laws the paper's bounds cover).
-  kQErrorBound,
-  /// The lowest sample rate meeting every spec [Hz] (study/rate_sweep.h),
-  /// kNoSampleRateHz when none up to 10 kHz does.
-  kMinSampleRate,
-};
-
 /// The min_sample_rate of a design that no rate meets the specs at [Hz].
 inline constexpr double kNoSampleRateHz = 1e7;
 
@@ -45,16 +30,9 @@ inline constexpr double kUncertifiedQErrorBound = 1e6;
 /// the rate search is a study (study/rate_sweep.h).
 using RateObjective = std::function<double(const TuningProblem&, const Gains&)>;
 
-/// "peak_torque", "rms_torque", "settle_time", "chattering", "q_error_bound",
-/// "min_sample_rate".
-std::string ToString(ObjectiveMetric m);
-std::optional<ObjectiveMetric> ParseObjectiveMetric(const std::string& name);
-std::vector<std::string> ObjectiveMetricNames();
-/// The unit of a metric's values ("N·m", "s", ...).
-std::string Unit(ObjectiveMetric m);
 /// What a metric's value is at `implementation`, for reports: "the certified
 /// |q~| bound of the sampled law at 1000 Hz ...".
-std::string Definition(ObjectiveMetric m, const SimulationOptions& implementation);
+std::string Definition(Metric m, const SimulationOptions& implementation);
 /// Why q_error_bound has no value for any gains of `law` at `implementation`
 /// (a continuous law the paper's bounds do not cover; a sampled one whose
 /// measurement the certificate cannot bound); empty when it has.
@@ -69,10 +47,11 @@ struct QErrorCertificate {
 };
 
 struct ParetoTuningOptions {
-  std::vector<ObjectiveMetric> objectives;
+  /// 2 to 4 metrics with an objective name (sim/metric_table.h)
+  std::vector<Metric> objectives;
   int population = 64;
   int generations = 50;
-  /// Required when `objectives` holds kMinSampleRate.
+  /// Required when `objectives` holds Metric::kMinSampleRate.
   RateObjective min_sample_rate;
   /// The certified q_error_bound during the search: a coarser grid and the
   /// first round of the coupling that holds are as sound, 8.6x cheaper and

@@ -1,9 +1,7 @@
 #include "tsm/tune/tuning_problem.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdio>
 
 #include "tsm/common/bit_equal.h"
 #include "tsm/control/tsm_controller.h"
@@ -37,57 +35,11 @@ std::vector<size_t> FirstSameRun(const std::vector<Scenario>& scenarios) {
   return first;
 }
 
-// Each weighted objective metric of one joint's run.
-std::array<double, 4> WeightedMetrics(const ObjectiveWeights& w, const JointMetrics& m,
-                                      double horizon) {
-  const double settle =
-      std::max(m.settle_time_q.value_or(horizon), m.settle_time_qdot.value_or(horizon));
-  return {w.peak_torque * m.peak_torque, w.rms_torque * m.rms_torque, w.settle_time * settle,
-          w.chattering * m.chattering_index};
-}
 }  // namespace
-
-double WeightedObjective(const ObjectiveWeights& w, const std::vector<JointMetrics>& joints,
-                         double horizon) {
-  std::array<double, 4> worst{};
-  for (const JointMetrics& m : joints) {
-    const std::array<double, 4> v = WeightedMetrics(w, m, horizon);
-    for (size_t k = 0; k < v.size(); ++k) worst[k] = std::max(worst[k], v[k]);
-  }
-  return worst[0] + worst[1] + worst[2] + worst[3];
-}
-
-std::vector<double> ObjectiveParts(const ObjectiveWeights& w,
-                                   const std::vector<JointMetrics>& joints, double horizon) {
-  const std::array<double, 4> weights{w.peak_torque, w.rms_torque, w.settle_time, w.chattering};
-  if (std::count(weights.begin(), weights.end(), 0.0) != 3) return {};
-  const size_t k = static_cast<size_t>(
-      std::find_if(weights.begin(), weights.end(), [](double v) { return v != 0.0; }) -
-      weights.begin());
-  std::vector<double> parts;
-  for (const JointMetrics& m : joints) parts.push_back(WeightedMetrics(w, m, horizon)[k]);
-  return parts;
-}
 
 bool Scenario::SameRunAs(const Scenario& other) const {
   return plant == other.plant && BitEqual(q0, other.q0) && BitEqual(qdot0, other.qdot0) &&
          disturbance.SameAs(other.disturbance);
-}
-
-std::string ObjectiveWeights::Name() const {
-  std::string name;
-  auto add = [&](double w, const char* what) {
-    if (w == 0.0) return;
-    if (!name.empty()) name += " + ";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g*", w);
-    name += (w == 1.0 ? std::string() : std::string(buf)) + what;
-  };
-  add(peak_torque, "peak_torque");
-  add(rms_torque, "rms_torque");
-  add(settle_time, "settle_time");
-  add(chattering, "chattering");
-  return name;
 }
 
 int TuningProblem::NumConstraints() const {

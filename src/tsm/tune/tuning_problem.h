@@ -19,27 +19,10 @@
 #include "tsm/sim/disturbance.h"
 #include "tsm/sim/metrics.h"
 #include "tsm/sim/simulation_options.h"
+#include "tsm/tune/objective_weights.h"
 #include "tsm/tune/parameterization.h"
 
 namespace tsm {
-
-/// Objective weights on raw metric values, maximised over scenarios and joints:
-/// peak |τ| [N·m], RMS τ [N·m], settle time max(settle_q, settle_qdot) [s],
-/// chattering index [N·m/s].
-struct ObjectiveWeights {
-  double peak_torque = 0.0, rms_torque = 0.0, settle_time = 0.0, chattering = 0.0;
-  std::string Name() const;
-};
-
-/// Σ w·(metric maximised over `joints`), the settle time of a joint being
-/// max(settle_q, settle_qdot) and `horizon` when unheld.
-double WeightedObjective(const ObjectiveWeights& w, const std::vector<JointMetrics>& joints,
-                         double horizon);
-
-/// The values whose maximum is WeightedObjective() when one weight is
-/// nonzero (that weight times each joint's metric); empty otherwise.
-std::vector<double> ObjectiveParts(const ObjectiveWeights& w,
-                                   const std::vector<JointMetrics>& joints, double horizon);
 
 /// When Evaluate() may stop a candidate's runs before the horizon
 /// (tune/candidate_cutoff.h).
