@@ -51,9 +51,17 @@ endforeach()
 # The include graph of src/tsm follows the layers (README.md, "Layout").
 tsm_add_test(layering_test layering_test.cc)
 
-# The manual's command lines name commands, options and files the tool has.
+# The manual's command lines name commands, options and files the tool has; the spec fields
+# it names (its spec-field tables and ```json blocks) are the ones the parser knows, both ways;
+# its relative links resolve.
 if(EXISTS /usr/bin/python3)
   add_test(NAME docs_commands_test
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_commands_test.py
                    $<TARGET_FILE:tsm-tune> ${PROJECT_SOURCE_DIR})
+  add_test(NAME docs_spec_fields_test
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_spec_fields_test.py
+                   $<TARGET_FILE:tsm-tune> ${PROJECT_SOURCE_DIR})
+  add_test(NAME docs_links_test
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_links_test.py
+                   ${PROJECT_SOURCE_DIR})
 endif()
