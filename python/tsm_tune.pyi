@@ -4,7 +4,7 @@ Installed next to the module, so that editors complete and type checkers check c
 python/tests/test_stubs.py checks that every public name of the module is here and every name
 here is the module's.
 """
-from typing import Any, Callable, Dict, List, Optional, Sequence, Union
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -161,6 +161,32 @@ def rates(
     output: Optional[str] = None,
     progress: Optional[Progress] = None,
 ) -> Dict[str, Any]: ...
+def merge(
+    dirs: Sequence[str],
+    output: str,
+    spec: Spec,
+    gains: Optional[Gains] = None,
+    samples: Optional[int] = None,
+    seed: Optional[int] = None,
+    compare: Sequence[Gains] = (),
+    engines: Sequence[str] = (),
+    verify: int = 8,
+    threads: Optional[int] = None,
+) -> Study: ...
+def pareto(
+    spec: Spec,
+    seed: Optional[int] = None,
+    threads: Optional[int] = None,
+    output: Optional[str] = None,
+    progress: Optional[Progress] = None,
+) -> Dict[str, Any]: ...
+def pick(
+    front: str,
+    knee: bool = False,
+    index: Optional[int] = None,
+    max: Mapping[str, float] = ...,
+    output: Optional[str] = None,
+) -> Gains: ...
 def falsify(
     spec: Spec,
     gains: Optional[Gains] = None,

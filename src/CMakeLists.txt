@@ -169,6 +169,8 @@ add_library(tsm_study
   tsm/study/spec_margin.cc
   tsm/study/falsifier.cc
   tsm/study/spec_rates.cc
+  tsm/study/spec_pareto.cc
+  tsm/study/pareto_pick.cc
 )
 target_link_libraries(tsm_study PUBLIC tsm::spec tsm::io)
 add_library(tsm::study ALIAS tsm_study)

@@ -12,5 +12,6 @@ void RegisterTune(pybind11::module_& m);      ///< tune
 void RegisterRobust(pybind11::module_& m);    ///< robust, Study
 void RegisterFalsify(pybind11::module_& m);   ///< falsify, Falsification
 void RegisterRates(pybind11::module_& m);     ///< rates
+void RegisterPareto(pybind11::module_& m);    ///< pareto, pick
 
 }  // namespace tsm::python

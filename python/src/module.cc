@@ -17,4 +17,5 @@ PYBIND11_MODULE(tsm_tune, m) {
   tsm::python::RegisterRobust(m);
   tsm::python::RegisterFalsify(m);
   tsm::python::RegisterRates(m);
+  tsm::python::RegisterPareto(m);
 }

@@ -3,6 +3,7 @@
 #include <pybind11/numpy.h>
 #include <stdlib.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "bindings.h"
@@ -12,9 +13,10 @@
 #include "tsm/common/error.h"
 #include "tsm/common/thread_pool.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/io/joint_metrics_json.h"
 #include "tsm/report/robust_report.h"
 #include "tsm/report/robust_summary.h"
+#include "tsm/sim/metric_table.h"
+#include "tsm/study/robust_merge.h"
 #include "tsm/study/robust_run.h"
 #include "tsm/study/robust_summary.h"
 
@@ -54,10 +56,14 @@ class TemporaryFolder {
 /// JointMetrics field and max_lumped_disturbance as (dof,) float64, with a
 /// time not held or a value JSON cannot hold as +inf.
 py::object RecordsArray(const std::vector<SampleRecord>& records, int dof) {
+  std::vector<Metric> stored;  // every JointMetrics field, in the metric table's order
   std::vector<std::string> metrics;
-  const nlohmann::json fields_of = ToJson(JointMetrics{});  // alive over the loop
-  for (const auto& item : fields_of.items()) metrics.push_back(item.key());
-  metrics.push_back("max_lumped_disturbance");
+  for (const MetricInfo& i : MetricTable()) {
+    if (!IsStored(i)) continue;
+    stored.push_back(i.id);
+    metrics.emplace_back(i.name);
+  }
+  metrics.push_back(std::string(Info(Metric::kMaxLumpedDisturbance).name));
   size_t rows = 0;
   for (const SampleRecord& r : records) rows += r.variants.size();
   std::vector<std::uint64_t> index;
@@ -71,10 +77,9 @@ py::object RecordsArray(const std::vector<SampleRecord>& records, int dof) {
       variant.push_back(static_cast<std::int32_t>(v));
       status.append(vr.status);
       for (int j = 0; j < dof; ++j) {
-        const nlohmann::json m = ToJson(vr.joints[j]);
-        for (size_t k = 0; k + 1 < metrics.size(); ++k) {
-          const nlohmann::json& x = m.at(metrics[k]);
-          values[k].push_back(x.is_null() ? INFINITY : x.get<double>());
+        for (size_t k = 0; k < stored.size(); ++k) {
+          const double x = ValueOr(stored[k], vr.joints[j], INFINITY);
+          values[k].push_back(std::isfinite(x) ? x : INFINITY);
         }
         values.back().push_back(vr.max_lumped_disturbance(j));
       }
@@ -98,10 +103,10 @@ py::object RecordsArray(const std::vector<SampleRecord>& records, int dof) {
   return out;
 }
 
-Study Robust(const ProblemSpec& spec, const py::object& gains, std::optional<std::uint64_t> samples,
-             std::optional<std::uint64_t> seed, std::optional<int> threads,
-             const std::vector<py::object>& compare, const std::vector<std::string>& engines,
-             const std::optional<std::string>& output, const py::object& progress) {
+RobustStudy StudyOf(const ProblemSpec& spec, const py::object& gains,
+                    std::optional<std::uint64_t> samples, std::optional<std::uint64_t> seed,
+                    const std::vector<py::object>& compare,
+                    const std::vector<std::string>& engines) {
   RobustnessSetup setup = MakeRobustnessSetup(spec);
   ApplyOverrides({samples, seed, engines}, setup);
   std::vector<GainsDocument> others;
@@ -109,7 +114,37 @@ Study Robust(const ProblemSpec& spec, const py::object& gains, std::optional<std
     if (g.is_none()) throw InvalidArgument("compare", "expected tsm_tune.Gains, found None");
     others.push_back(*GainsOf(g));
   }
-  const RobustStudy study = MakeRobustStudy(ControllerChoices(spec, GainsOf(gains), others), setup);
+  return MakeRobustStudy(ControllerChoices(spec, GainsOf(gains), others), setup);
+}
+
+Study StudyResult(const RobustStudy& study, const RobustSummary& summary,
+                  const CheckpointContent& content, int dof,
+                  const std::optional<std::string>& output,
+                  const std::vector<RejectedLine>& rejected) {
+  Study out{ToPython(ToJson(summary)),
+            RecordsArray(content.records, dof),
+            py::list(),
+            {},
+            output,
+            py::list()};
+  for (const Variant& v : study.variants) out.variants.push_back(v.label());
+  for (const RejectedLine& line : rejected) {
+    py::dict d;
+    d["message"] = line.message;
+    d["index"] = line.index ? py::object(py::int_(*line.index)) : py::object(py::none());
+    out.rejected.append(d);
+  }
+  py::list drawn;
+  for (const SampleRecord& r : content.records) drawn.append(ToPython(r.sample));
+  out.samples = drawn;
+  return out;
+}
+
+Study Robust(const ProblemSpec& spec, const py::object& gains, std::optional<std::uint64_t> samples,
+             std::optional<std::uint64_t> seed, std::optional<int> threads,
+             const std::vector<py::object>& compare, const std::vector<std::string>& engines,
+             const std::optional<std::string>& output, const py::object& progress) {
+  const RobustStudy study = StudyOf(spec, gains, samples, seed, compare, engines);
   const int thread_count = ThreadsArgument(threads);
   std::optional<TemporaryFolder> temporary;
   if (!output) temporary.emplace();
@@ -128,23 +163,24 @@ Study Robust(const ProblemSpec& spec, const py::object& gains, std::optional<std
     return std::make_pair(std::move(r), std::move(s));
   });
   if (!result.complete) RaiseInterrupted();
-  Study out{ToPython(ToJson(summary)),
-            RecordsArray(result.content.records, spec.dof),
-            py::list(),
-            {},
-            output,
-            py::list()};
-  for (const Variant& v : study.variants) out.variants.push_back(v.label());
-  for (const RejectedLine& line : result.rejected) {
-    py::dict d;
-    d["message"] = line.message;
-    d["index"] = line.index ? py::object(py::int_(*line.index)) : py::object(py::none());
-    out.rejected.append(d);
-  }
-  py::list drawn;
-  for (const SampleRecord& r : result.content.records) drawn.append(ToPython(r.sample));
-  out.samples = drawn;
-  return out;
+  return StudyResult(study, summary, result.content, spec.dof, output, result.rejected);
+}
+
+Study Merge(const std::vector<std::string>& dirs, const std::string& output,
+            const ProblemSpec& spec, const py::object& gains, std::optional<std::uint64_t> samples,
+            std::optional<std::uint64_t> seed, const std::vector<py::object>& compare,
+            const std::vector<std::string>& engines, std::uint64_t verify,
+            std::optional<int> threads) {
+  const RobustStudy study = StudyOf(spec, gains, samples, seed, compare, engines);
+  MergeOptions options;
+  options.verify = verify;
+  options.threads = ThreadCount(ThreadsArgument(threads));
+  const MergeResult merged = [&] {
+    py::gil_scoped_release release;
+    return MergeCheckpoints(study, dirs, options);
+  }();
+  const RobustSummary summary = WriteMergedStudy(output, merged);
+  return StudyResult(study, summary, merged.content, spec.dof, output, merged.rejected);
 }
 
 }  // namespace
@@ -170,6 +206,16 @@ void RegisterRobust(py::module_& m) {
         "The Monte-Carlo robustness study of `tsm-tune robust`. With `output`, the report folder "
         "is written there (and an interrupted run resumes from it); without, the study runs in a "
         "temporary folder that is removed. Ctrl-C stops it (KeyboardInterrupt).");
+  m.def("merge", &Merge, py::arg("dirs"), py::arg("output"), py::arg("spec"),
+        py::arg("gains") = py::none(), py::arg("samples") = py::none(),
+        py::arg("seed") = py::none(), py::arg("compare") = std::vector<py::object>{},
+        py::arg("engines") = std::vector<std::string>{},
+        py::arg("verify") = kDefaultVerifiedRecords, py::arg("threads") = py::none(),
+        "`tsm-tune merge`: the output folders of one study's shards (robust --shard K/N) "
+        "combined into the report folder `output` one run would have written; `spec`, `gains`, "
+        "`compare`, `samples`, `seed` and `engines` must be the shards' own. A line that is no "
+        "record is recomputed (Study.rejected) and `verify` records chosen at random are "
+        "recomputed and must be equal.");
 }
 
 }  // namespace tsm::python

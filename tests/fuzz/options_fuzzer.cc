@@ -16,6 +16,7 @@
 #include "tsm/io/robust_checkpoint.h"
 #include "tsm/spec/robustness_spec.h"
 #include "tsm/spec/tuning_spec.h"
+#include "tsm/study/pareto_pick.h"
 
 namespace {
 
@@ -42,9 +43,9 @@ void Tuning(const std::vector<std::string>& values) {
 }
 
 void Limits(const std::vector<std::string>& values) {
-  const nlohmann::json names = {"peak_torque", "rms_torque", "min_sample_rate"};
+  const std::vector<std::string> names = {"peak_torque", "rms_torque", "min_sample_rate"};
   fuzz::ReadOrReject([&] {
-    for (const auto& [name, value] : cli::ParseLimits(values, names)) {
+    for (const auto& [name, value] : ParseLimits(values, names)) {
       fuzz::Require(!std::isnan(value), "a NaN limit for " + name);
     }
   });

@@ -8,7 +8,6 @@
 #include "exit_codes.h"
 #include "study_options.h"
 #include "tsm/common/thread_pool.h"
-#include "tsm/io/atomic_file.h"
 #include "tsm/report/robust_report.h"
 #include "tsm/report/robust_summary.h"
 #include "tsm/study/robust_merge.h"
@@ -39,9 +38,7 @@ int Run(MergeCommandOptions o) {
   const MergeResult merged = MergeCheckpoints(study, o.dirs, o.merge);
   for (const RejectedLine& line : merged.rejected)
     std::cerr << "tsm-tune: warning: " << line.message << "; the sample was recomputed\n";
-  MakeOutputFolder(o.output);
-  WriteFileAtomically(CheckpointPath(o.output), CheckpointText(merged.content));
-  const RobustSummary summary = WriteRobustReport(o.output, merged.content, Shard{});
+  const RobustSummary summary = WriteMergedStudy(o.output, merged);
   std::cout << "merged " << merged.content.records.size() << " samples from " << o.dirs.size()
             << " folder(s)\n"
             << merged.verified.size() << " records chosen at random (seed " << merged.verify_seed

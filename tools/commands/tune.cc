@@ -20,6 +20,7 @@
 #include "tsm/spec/spec_error.h"
 #include "tsm/spec/tuning_spec.h"
 #include "tsm/study/pareto_file.h"
+#include "tsm/study/spec_pareto.h"
 #include "tsm/study/spec_tuning.h"
 
 namespace tsm::cli {
@@ -52,40 +53,26 @@ void OverrideTuning(ProblemSpec& spec, const std::string& assignment) {
 namespace {
 
 // The multi-objective task: the verified front into `dir` (README, "Trade-offs").
-int TuneParetoFront(const ProblemSpec& spec, TuningSetup& setup, const std::string& output) {
+int TuneParetoFront(const ProblemSpec& spec, const TuningSetup& setup, const std::string& output) {
   const std::string dir = output.empty() ? spec.name + ".pareto" : output;
   MakeOutputFolder(dir);  // fail before the search
   const InterruptGuard interrupt;
   Progress progress("candidates");
-  setup.options.stop = &interrupt.flag();
-  setup.options.progress = progress.Callback();
-  const RateSweepBase base = MakeRateSweepBase(spec, setup.deployment);
-  setup.pareto->min_sample_rate = [&base](const TuningProblem& p, const Gains& g) {
-    return LowestSampleRate(p, g, base);
-  };
-  const ParetoTuningResult r = TunePareto(setup.problem, setup.options, *setup.pareto);
+  const SpecPareto pareto = TuneSpecPareto(spec, setup, {&interrupt.flag(), progress.Callback()});
+  const ParetoTuningResult& r = pareto.result;
   if (r.status == TuningStatus::kInterrupted) {
     std::cerr << "tsm-tune: " << r.message << "; nothing written\n";
     return kExitInterrupted;
   }
-  if (r.status == TuningStatus::kAnalyticallyInfeasible) {
-    std::cout << "Pareto tuning of " << spec.name << ": " << ToString(r.status) << "\n  "
-              << r.message << "\n";
-    for (const std::string& f : r.feasibility.failures) std::cout << "  infeasible: " << f << "\n";
-    return kExitInfeasible;
-  }
   if (r.status != TuningStatus::kOk) {
     std::cout << "Pareto tuning of " << spec.name << ": " << ToString(r.status) << "\n  "
               << r.message << "\n";
-    return kExitNotFound;
+    for (const std::string& f : r.feasibility.failures) std::cout << "  infeasible: " << f << "\n";
+    return r.status == TuningStatus::kAnalyticallyInfeasible ? kExitInfeasible : kExitNotFound;
   }
-  std::optional<Evaluation> baseline;
-  if (setup.options.start)
-    baseline = setup.problem.Evaluate(*setup.options.start, &setup.options.verify);
-  const ParetoFile file = MakeParetoFile(spec, setup, r, baseline);
-  WriteParetoReport(dir, file);
-  std::cout << FormatParetoSummary(file) << "front written to " << dir << "/front.json, " << dir
-            << "/front.html\n";
+  WriteParetoReport(dir, *pareto.file);
+  std::cout << FormatParetoSummary(*pareto.file) << "front written to " << dir << "/front.json, "
+            << dir << "/front.html\n";
   return kExitOk;
 }
 

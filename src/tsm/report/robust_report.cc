@@ -13,6 +13,7 @@
 #include "tsm/report/robust_figures.h"
 #include "tsm/report/robust_summary.h"
 #include "tsm/spec/json_text.h"
+#include "tsm/study/robust_run.h"
 
 namespace tsm {
 namespace {
@@ -288,6 +289,12 @@ RobustSummary WriteRobustReport(const std::string& dir, const CheckpointContent&
   WriteFileAtomically((std::filesystem::path(dir) / "report.html").string(),
                       RobustReportHtml(summary, dir, figures));
   return summary;
+}
+
+RobustSummary WriteMergedStudy(const std::string& dir, const MergeResult& merged) {
+  MakeOutputFolder(dir);
+  WriteFileAtomically(CheckpointPath(dir), CheckpointText(merged.content));
+  return WriteRobustReport(dir, merged.content, Shard{});
 }
 
 }  // namespace tsm

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "tsm/io/robust_checkpoint.h"
+#include "tsm/study/robust_merge.h"
 #include "tsm/study/robust_summary.h"
 
 namespace tsm {
@@ -14,6 +15,11 @@ namespace tsm {
 /// into `dir`, each atomically; returns the summary.
 RobustSummary WriteRobustReport(const std::string& dir, const CheckpointContent& content,
                                 const Shard& shard);
+
+/// A merged study's folder (`tsm-tune merge`): creates `dir`, writes the
+/// checkpoint one run would have written, then the report; returns the
+/// summary.
+RobustSummary WriteMergedStudy(const std::string& dir, const MergeResult& merged);
 
 /// The HTML page of a study (figures inlined from `dir`). Numbers show 4
 /// significant digits; every column header names its unit.
