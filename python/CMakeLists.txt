@@ -14,6 +14,7 @@ pybind11_add_module(tsm_python MODULE NO_EXTRAS  # no LTO: it only slows the lin
   src/falsify_bindings.cc
   src/rates_bindings.cc
   src/pareto_bindings.cc
+  src/identify_bindings.cc
 )
 target_link_libraries(tsm_python PRIVATE tsm::app)
 set_target_properties(tsm_python PROPERTIES UNITY_BUILD ${TSM_UNITY_BUILD})

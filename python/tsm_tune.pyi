@@ -200,3 +200,17 @@ def falsify(
     output: Optional[str] = None,
     progress: Optional[Progress] = None,
 ) -> Falsification: ...
+def identify(spec: str, output: str) -> Dict[str, Any]: ...
+def excite(
+    spec: str,
+    output: str,
+    seed: Optional[int] = None,
+    progress: Optional[Progress] = None,
+) -> Dict[str, Any]: ...
+def export(
+    gains: Gains,
+    format: str,
+    spec: Optional[Spec] = None,
+    name: Optional[str] = None,
+    output: Optional[str] = None,
+) -> str: ...

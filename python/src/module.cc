@@ -18,4 +18,5 @@ PYBIND11_MODULE(tsm_tune, m) {
   tsm::python::RegisterFalsify(m);
   tsm::python::RegisterRates(m);
   tsm::python::RegisterPareto(m);
+  tsm::python::RegisterIdentify(m);
 }
