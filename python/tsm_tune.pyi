@@ -207,10 +207,3 @@ def excite(
     seed: Optional[int] = None,
     progress: Optional[Progress] = None,
 ) -> Dict[str, Any]: ...
-def export(
-    gains: Gains,
-    format: str,
-    spec: Optional[Spec] = None,
-    name: Optional[str] = None,
-    output: Optional[str] = None,
-) -> str: ...

@@ -13,6 +13,6 @@ void RegisterRobust(pybind11::module_& m);    ///< robust, Study
 void RegisterFalsify(pybind11::module_& m);   ///< falsify, Falsification
 void RegisterRates(pybind11::module_& m);     ///< rates
 void RegisterPareto(pybind11::module_& m);    ///< pareto, pick
-void RegisterIdentify(pybind11::module_& m);  ///< identify, excite, export
+void RegisterIdentify(pybind11::module_& m);  ///< identify, excite
 
 }  // namespace tsm::python

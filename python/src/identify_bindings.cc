@@ -1,5 +1,5 @@
-// tsm_tune.identify, excite and export: `tsm-tune identify`, `excite`
-// and `export`, with the JSON they write (or the exported text) returned.
+// tsm_tune.identify and excite: `tsm-tune identify` and `excite`, with the
+// JSON they write returned.
 #include <optional>
 #include <string>
 
@@ -10,7 +10,6 @@
 #include "tsm/identify/excitation.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/excitation_report.h"
-#include "tsm/report/gains_export.h"
 #include "tsm/report/identification_report.h"
 #include "tsm/spec/excitation_spec.h"
 #include "tsm/spec/identification_spec.h"
@@ -54,19 +53,6 @@ py::object ExciteBinding(const std::string& spec_path, const std::string& output
   return ToPython(ExcitationJson(spec, result));
 }
 
-std::string ExportBinding(const py::object& gains, const std::string& format,
-                          const std::optional<ProblemSpec>& spec,
-                          const std::optional<std::string>& name,
-                          const std::optional<std::string>& output) {
-  if (output) CheckWritable(*output);
-  const std::optional<GainsDocument> doc = GainsOf(gains);
-  if (!doc) throw InvalidArgument("gains", "expected tsm_tune.Gains, found None");
-  const std::string text =
-      ExportGains(*doc, format, spec ? &*spec : nullptr, name.value_or(""), "name");
-  if (output) WriteFileAtomically(*output, text);
-  return text;
-}
-
 }  // namespace
 
 void RegisterIdentify(py::module_& m) {
@@ -83,12 +69,6 @@ void RegisterIdentify(py::module_& m) {
         "excitation spec (a JSON file's path). Writes excitation.csv, excitation.json and "
         "reference.json into `output` and returns excitation.json as a dict. Ctrl-C stops the "
         "search (KeyboardInterrupt).");
-  m.def("export", &ExportBinding, py::arg("gains"), py::arg("format"), py::arg("spec") = py::none(),
-        py::arg("name") = py::none(), py::arg("output") = py::none(),
-        "`tsm-tune export`: a Gains as a ros2_control YAML (format 'yaml'), a flat JSON ('json') "
-        "or a C++ header ('cpp'), returned as text and, with `output`, written there. `spec` "
-        "gives the joint names of its URDF; `name` the controller name (yaml) or namespace "
-        "(cpp).");
 }
 
 }  // namespace tsm::python

@@ -19,8 +19,8 @@ PyGains TuneBinding(const ProblemSpec& spec, std::optional<std::uint64_t> seed,
   if (seed) SetSeed(*seed, setup);
   if (setup.pareto) {
     throw SpecError(spec.file, "/tuning/objectives",
-                    "tune() runs the single-objective task; for the Pareto front run "
-                    "`tsm-tune SPEC.json --pareto`");
+                    "tune() runs the single-objective task; for the Pareto front call "
+                    "pareto(spec)");
   }
   Interruptible call(progress);
   const SpecTuning t = call.Run([&] {

@@ -1,4 +1,4 @@
-"""identify(), excite() and export(): the CLI's JSON and text, and their bad input."""
+"""identify() and excite(): the CLI's JSON and files, and their bad input."""
 import json
 
 import pytest
@@ -59,23 +59,8 @@ def test_excite_equals_the_cli(tmp_path):
         (tmp_path / "cli" / "excitation.csv").read_text()
 
 
-def test_export_equals_the_cli(tmp_path, reports):
-    path = reports / "puma560" / "puma560_tune.gains.json"
-    gains = tsm_tune.Gains.load(str(path))
-    spec = tsm_tune.Spec.load(str(ROOT / "problems" / "puma560_tune.json"))
-    for fmt in ("yaml", "json", "cpp"):
-        text = tsm_tune.export(gains, fmt, spec=spec)
-        assert text == run_cli("export", path, "--format", fmt, "--spec",
-                               ROOT / "problems" / "puma560_tune.json").stdout
-    out = tmp_path / "g.yaml"
-    assert tsm_tune.export(gains, "yaml", name="arm", output=str(out)) == out.read_text()
-
-
-def test_bad_input_raises(tmp_path, reports):
+def test_bad_input_raises(tmp_path):
     with pytest.raises(tsm_tune.SpecError, match="missing.json"):
         tsm_tune.identify(str(tmp_path / "missing.json"), str(tmp_path / "out"))
     with pytest.raises(tsm_tune.SpecError, match="missing.json"):
         tsm_tune.excite(str(tmp_path / "missing.json"), str(tmp_path / "out"))
-    gains = tsm_tune.Gains.load(str(reports / "puma560" / "puma560_tune.gains.json"))
-    with pytest.raises(tsm_tune.InputError, match="format"):
-        tsm_tune.export(gains, "toml")
