@@ -114,10 +114,15 @@ add_library(tsm_identify
 target_link_libraries(tsm_identify PUBLIC tsm::core PRIVATE Liquid::Liquid Ceres::ceres NLopt::nlopt)
 add_library(tsm::identify ALIAS tsm_identify)
 
+# JSON read with messages that name the file and the JSON path: below every
+# layer that reads or writes JSON, so that none needs the spec layer for it.
+add_library(tsm_json tsm/json/json_node.cc tsm/json/json_file.cc)
+target_link_libraries(tsm_json PUBLIC tsm::core nlohmann_json::nlohmann_json)
+add_library(tsm::json ALIAS tsm_json)
+
 # Problem specs: JSON → library objects (the tuning and robustness sections
 # resolve into the tuner's and the study's inputs).
 add_library(tsm_spec
-  tsm/spec/json_node.cc
   tsm/spec/manipulator_spec.cc
   tsm/spec/reference_spec.cc
   tsm/spec/disturbance_spec.cc
@@ -132,7 +137,8 @@ add_library(tsm_spec
   tsm/spec/identification_spec.cc
   tsm/spec/excitation_spec.cc
 )
-target_link_libraries(tsm_spec PUBLIC tsm::core tsm::urdf tsm::mujoco tsm::tune tsm::robust tsm::identify nlohmann_json::nlohmann_json)
+target_link_libraries(tsm_spec PUBLIC tsm::json tsm::urdf tsm::tune tsm::robust tsm::identify
+  PRIVATE tsm::mujoco)
 add_library(tsm::spec ALIAS tsm_spec)
 
 # File formats: atomic writes, trajectory CSV, metrics JSON, the study checkpoint.
@@ -144,7 +150,7 @@ add_library(tsm_io
   tsm/io/log_csv.cc
   tsm/io/scenario_json.cc
 )
-target_link_libraries(tsm_io PUBLIC tsm::spec PRIVATE ZLIB::ZLIB Csv::Csv)
+target_link_libraries(tsm_io PUBLIC tsm::json tsm::robust tsm::identify PRIVATE ZLIB::ZLIB Csv::Csv)
 add_library(tsm::io ALIAS tsm_io)
 
 # Studies: simulate a spec, step-halving check, robustness studies (run,

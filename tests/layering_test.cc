@@ -1,6 +1,7 @@
-// The layers of src/tsm (README.md, "Layout") include only layers below
-// them: common → model → reference → control → design → sim → tune / robust
-// / identify → spec → io → study → report. The CMake libraries follow the
+// The layers of src/tsm (docs/development.md, "Layout") include only layers
+// below them: common → json / model / reference → control → design → sim →
+// tune / robust / identify → io → spec → study → report. JSON helpers sit low
+// so that file formats (io) do not need the spec layer. The CMake libraries follow the
 // same order; this test also catches header-only arrows back, which no
 // linker sees.
 #include <gtest/gtest.h>
@@ -23,13 +24,13 @@ std::string IncludedLayer(const std::string& line) {
   return end == std::string::npos ? "" : line.substr(prefix.size(), end - prefix.size());
 }
 
-// Rank of each layer. Layers that share a rank (model and reference; tune,
-// robust and identify) may not include each other.
+// Rank of each layer. Layers that share a rank (json, model and reference;
+// tune, robust and identify) may not include each other.
 const std::map<std::string, int>& Ranks() {
   static const std::map<std::string, int> ranks = {
-      {"common", 0}, {"model", 1}, {"reference", 1}, {"control", 2},  {"design", 3},
-      {"sim", 4},    {"tune", 5},  {"robust", 5},    {"identify", 5}, {"spec", 6},
-      {"io", 7},     {"study", 8}, {"report", 9}};
+      {"common", 0}, {"json", 1}, {"model", 1}, {"reference", 1}, {"control", 2},
+      {"design", 3}, {"sim", 4},  {"tune", 5},  {"robust", 5},    {"identify", 5},
+      {"io", 6},     {"spec", 7}, {"study", 8}, {"report", 9}};
   return ranks;
 }
 

@@ -6,7 +6,7 @@
 
 #include "commands/exit_codes.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Regenerates the reproduction report of Yu et al. (2005), Section 5"};

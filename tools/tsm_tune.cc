@@ -5,7 +5,7 @@
 #include "commands/exit_codes.h"
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 
 namespace {
 

@@ -4,7 +4,7 @@
 
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 
 namespace py = pybind11;
 

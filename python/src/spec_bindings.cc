@@ -10,8 +10,8 @@
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/gains_export.h"
-#include "tsm/spec/json_node.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_node.h"
+#include "tsm/json/json_text.h"
 
 namespace py = pybind11;
 

@@ -5,7 +5,7 @@
 #include "spec_bindings.h"
 #include "tsm/common/error.h"
 #include "tsm/report/gains_file.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/study/spec_tuning.h"
 
 namespace py = pybind11;

@@ -14,7 +14,7 @@
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/spec/problem_spec.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 
 namespace tsm::fuzz {
 

@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "tsm/common/error.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 
 namespace tsm {
 namespace {

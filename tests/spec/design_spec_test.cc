@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 
 namespace tsm {
 namespace {

@@ -1,6 +1,6 @@
-// Tests for JsonNode (tsm/spec/json_node.h): every accessor's complaint
+// Tests for JsonNode (tsm/json/json_node.h): every accessor's complaint
 // names the file and the JSON path, says what was expected and what was found.
-#include "tsm/spec/json_node.h"
+#include "tsm/json/json_node.h"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 
 #include "tsm/common/types.h"
 #include "tsm/spec/problem_spec.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 
 namespace tsm::spec_test {
 

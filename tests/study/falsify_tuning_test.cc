@@ -10,7 +10,7 @@
 
 #include "tsm/spec/design_spec.h"
 #include "tsm/spec/robustness_spec.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/study/spec_tuning.h"
 
 namespace tsm {

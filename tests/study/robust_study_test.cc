@@ -37,7 +37,7 @@
 #include "tsm/robust/statistics.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/robustness_spec.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/study/robust_merge.h"
 #include "tsm/study/robust_replay.h"
 #include "tsm/study/robust_run.h"

@@ -6,7 +6,7 @@
 
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/robustness_spec.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/study/robust_study.h"
 
 namespace tsm {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "tsm/design/robustness_bounds.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/spec/tuning_spec.h"
 #include "tsm/tune/candidate_certificate.h"
 #include "tsm/tune/pareto_tuner.h"

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <memory>
 
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/spec/tuning_spec.h"
 #include "tsm/tune/candidate_certificate.h"
 #include "tsm/tune/candidate_cutoff.h"

@@ -7,7 +7,7 @@
 #include "load_spec.h"
 #include "tsm/report/analysis.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_text.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm::cli {

@@ -11,7 +11,7 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/excitation_report.h"
 #include "tsm/spec/excitation_spec.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_text.h"
 
 namespace tsm::cli {
 namespace {

@@ -8,7 +8,7 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/identification_report.h"
 #include "tsm/spec/identification_spec.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_text.h"
 #include "tsm/study/identification_study.h"
 
 namespace tsm::cli {

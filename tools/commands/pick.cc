@@ -5,7 +5,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_text.h"
 #include "tsm/study/pareto_pick.h"
 
 namespace tsm::cli {

@@ -11,7 +11,7 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/rate_report.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_text.h"
 #include "tsm/study/spec_rates.h"
 
 namespace tsm::cli {

@@ -15,7 +15,7 @@
 #include "tsm/report/simulation_report.h"
 #include "tsm/spec/engine_spec.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_text.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm::cli {

@@ -4,7 +4,7 @@
 #include <limits>
 
 #include "tsm/sim/metric_table.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_vec.h"
 
 namespace tsm {
 namespace {

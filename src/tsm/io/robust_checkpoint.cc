@@ -19,11 +19,11 @@
 #include "tsm/common/thread_pool.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/joint_metrics_json.h"
-#include "tsm/spec/json_node.h"
-#include "tsm/spec/json_text.h"
-#include "tsm/spec/json_vec.h"
-#include "tsm/spec/robustness_spec.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/json_node.h"
+#include "tsm/json/json_text.h"
+#include "tsm/json/json_vec.h"
+#include "tsm/robust/sampling.h"
+#include "tsm/json/spec_error.h"
 
 namespace tsm {
 namespace {

@@ -9,7 +9,7 @@
 #include "tsm/report/model_report.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/design_spec.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_vec.h"
 
 namespace tsm {
 

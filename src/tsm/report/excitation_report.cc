@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "tsm/io/atomic_file.h"
-#include "tsm/spec/json_text.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_text.h"
+#include "tsm/json/json_vec.h"
 
 namespace tsm {
 namespace {

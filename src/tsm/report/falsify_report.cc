@@ -10,7 +10,7 @@
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
 #include "tsm/report/joint_panels.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_text.h"
 
 namespace tsm {
 namespace {

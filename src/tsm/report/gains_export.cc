@@ -11,7 +11,7 @@
 #include "tsm/common/error.h"
 #include "tsm/control/law_registry.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_text.h"
 
 namespace tsm {
 namespace {

@@ -10,8 +10,8 @@
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
 #include "tsm/report/identified_urdf.h"
-#include "tsm/spec/json_text.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_text.h"
+#include "tsm/json/json_vec.h"
 
 namespace tsm {
 namespace {

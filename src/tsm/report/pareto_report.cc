@@ -12,8 +12,8 @@
 #include "tsm/report/html.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/spec/json_text.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_text.h"
+#include "tsm/json/json_vec.h"
 
 namespace tsm {
 namespace {

@@ -12,7 +12,7 @@
 #include "tsm/report/html.h"
 #include "tsm/report/robust_figures.h"
 #include "tsm/report/robust_summary.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_text.h"
 #include "tsm/study/robust_run.h"
 
 namespace tsm {

@@ -6,7 +6,7 @@
 #include "tsm/io/joint_metrics_json.h"
 #include "tsm/report/model_report.h"
 #include "tsm/report/text_table.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_vec.h"
 
 namespace tsm {
 

@@ -16,6 +16,10 @@
 
 namespace tsm {
 
+/// Limits of a study's sample count and seed (a seed is exact as a JSON double).
+inline constexpr std::uint64_t kMaxSamples = 100000000;
+inline constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 53;
+
 /// Disturbance shapes a sample can draw, each within the declared bound.
 enum class DisturbanceFamily {
   kConstant,     ///< c with |c| = a·bound, random sign

@@ -1,7 +1,7 @@
 #include "tsm/spec/design_spec.h"
 
 #include "tsm/design/lumped_disturbance.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 
 namespace tsm {
 

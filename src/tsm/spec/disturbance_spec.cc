@@ -1,5 +1,5 @@
 #include "tsm/common/error.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/spec/sections.h"
 
 namespace tsm {

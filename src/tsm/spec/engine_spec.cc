@@ -4,8 +4,8 @@
 #include "tsm/model/frictional_manipulator.h"
 #include "tsm/model/urdf_manipulator.h"
 #include "tsm/sim/mujoco_engine.h"
-#include "tsm/spec/json_node.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/json_node.h"
+#include "tsm/json/spec_error.h"
 
 namespace tsm {
 namespace {

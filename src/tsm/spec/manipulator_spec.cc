@@ -7,7 +7,7 @@
 #include "tsm/model/hong2002_two_link.h"
 #include "tsm/model/planar_2r.h"
 #include "tsm/model/urdf_manipulator.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/spec/sections.h"
 
 namespace tsm {

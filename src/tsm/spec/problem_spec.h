@@ -8,6 +8,7 @@
 
 #include "tsm/control/law_descriptor.h"
 #include "tsm/control/reaching_law.h"
+#include "tsm/json/json_file.h"
 #include "tsm/model/manipulator.h"
 #include "tsm/model/torque_limit.h"
 #include "tsm/reference/reference.h"
@@ -81,10 +82,6 @@ struct ProblemSpec {
 ProblemSpec LoadProblemSpec(const std::string& path);
 /// Same, from parsed JSON; `file` is used in messages.
 ProblemSpec ParseProblemSpec(const nlohmann::json& json, const std::string& file);
-/// Reads a JSON file; throws SpecError for a missing, empty or malformed file.
-nlohmann::json ReadJsonFile(const std::string& path);
-/// The same for the file's content (`path` is used in messages).
-nlohmann::json ParseJsonText(const std::string& text, const std::string& path);
 
 /// The reaching law `law` built from the spec's gains; throws SpecError when
 /// the gains for that law are missing or invalid.

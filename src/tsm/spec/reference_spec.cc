@@ -2,7 +2,7 @@
 #include "tsm/reference/quintic_reference.h"
 #include "tsm/reference/setpoint_reference.h"
 #include "tsm/reference/sinusoid_reference.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/spec/sections.h"
 
 namespace tsm {

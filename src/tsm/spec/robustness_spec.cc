@@ -7,8 +7,8 @@
 #include "tsm/common/format.h"
 #include "tsm/control/law_registry.h"
 #include "tsm/spec/engine_spec.h"
-#include "tsm/spec/json_node.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_node.h"
+#include "tsm/json/json_vec.h"
 
 namespace tsm {
 namespace {

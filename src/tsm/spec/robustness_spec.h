@@ -39,10 +39,8 @@ struct RobustnessSetup {
 RobustnessSetup MakeRobustnessSetup(const ProblemSpec& spec);
 
 /// What a caller may override of the robustness section (`robust --samples
-/// --seed --engine`); empty fields keep the spec's.
-/// Limits of the sample count and the seed (a seed is exact as a JSON double).
-inline constexpr std::uint64_t kMaxSamples = 100000000;
-inline constexpr std::uint64_t kMaxSeed = std::uint64_t{1} << 53;
+/// --seed --engine`); empty fields keep the spec's (within kMaxSamples and
+/// kMaxSeed, robust/sampling.h).
 struct RobustnessOverrides {
   std::optional<std::uint64_t> samples, seed;
   std::vector<std::string> engines;

@@ -6,7 +6,7 @@
 
 #include "tsm/model/manipulator.h"
 #include "tsm/reference/reference.h"
-#include "tsm/spec/json_node.h"
+#include "tsm/json/json_node.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm {

@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "tsm/common/error.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/spec/sections.h"
 
 namespace tsm {

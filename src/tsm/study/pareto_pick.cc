@@ -6,9 +6,9 @@
 
 #include "tsm/common/error.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/spec/json_node.h"
+#include "tsm/json/json_node.h"
 #include "tsm/spec/problem_spec.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 
 namespace tsm {
 namespace {

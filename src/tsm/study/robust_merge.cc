@@ -7,8 +7,8 @@
 #include "tsm/common/error.h"
 #include "tsm/common/random.h"
 #include "tsm/common/thread_pool.h"
-#include "tsm/spec/json_text.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/json_text.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/study/robust_run.h"
 
 namespace tsm {

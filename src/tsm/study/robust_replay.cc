@@ -7,7 +7,7 @@
 #include "tsm/io/robust_checkpoint.h"
 #include "tsm/io/trajectory_csv.h"
 #include "tsm/sim/trajectory.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_text.h"
 
 namespace tsm {
 

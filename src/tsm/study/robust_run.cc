@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "tsm/common/thread_pool.h"
-#include "tsm/spec/json_text.h"
+#include "tsm/json/json_text.h"
 
 namespace tsm {
 

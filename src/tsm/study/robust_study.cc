@@ -7,7 +7,7 @@
 #include "tsm/sim/simulator.h"
 #include "tsm/spec/design_spec.h"
 #include "tsm/spec/engine_spec.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/study/spec_certificate.h"
 #include "tsm/study/spec_simulation.h"
 

@@ -2,7 +2,7 @@
 
 #include "tsm/control/law_registry.h"
 #include "tsm/spec/design_spec.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/spec/tuning_spec.h"
 
 namespace tsm {

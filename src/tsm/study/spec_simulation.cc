@@ -4,7 +4,7 @@
 #include "tsm/robust/sampling.h"
 #include "tsm/sim/trajectory.h"
 #include "tsm/spec/design_spec.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 
 namespace tsm {
 

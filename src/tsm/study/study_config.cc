@@ -1,7 +1,7 @@
 #include "tsm/study/study_config.h"
 
-#include "tsm/spec/json_node.h"
-#include "tsm/spec/json_vec.h"
+#include "tsm/json/json_node.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/spec/robustness_spec.h"
 
 namespace tsm {

@@ -1,4 +1,4 @@
-#include "tsm/spec/json_node.h"
+#include "tsm/json/json_node.h"
 
 #include <algorithm>
 #include <cmath>

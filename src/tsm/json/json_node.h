@@ -10,7 +10,7 @@
 
 #include "tsm/common/error.h"
 #include "tsm/common/types.h"
-#include "tsm/spec/spec_error.h"
+#include "tsm/json/spec_error.h"
 
 namespace tsm {
 
