@@ -57,3 +57,17 @@ if(EXISTS /usr/bin/python3)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_commands_test.py
                    $<TARGET_FILE:tsm-tune> ${PROJECT_SOURCE_DIR})
 endif()
+
+# The committed HTML reports in headless Chromium (tests/browser/, docs/browser_test.md):
+# console errors, figures that do not load, the main table against the JSON beside it;
+# the screenshots go to the test's folder. Skipped (77) only when chromium is missing.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME browser_reports
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_reports.py
+                   --repo ${PROJECT_SOURCE_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/browser_reports)
+  add_test(NAME browser_checker_selftest
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/selftest.py
+                   --repo ${PROJECT_SOURCE_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/browser_checker_selftest)
+  set_tests_properties(browser_reports browser_checker_selftest PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS browser COST 30)
+endif()
