@@ -40,6 +40,7 @@ class Browser:
         self._buffer = b""
         self._next_id = 0
         self._pending_events = []  # events read while waiting for a reply
+        self._closed = False
         self.width, self.height = width, height
         to_child_r, self._to_child = os.pipe()
         self._from_child, from_child_w = os.pipe()
@@ -122,6 +123,9 @@ class Browser:
 
     # --- lifetime --------------------------------------------------------
     def close(self):
+        if self._closed:
+            return
+        self._closed = True
         if self.process.poll() is None:
             try:
                 self._write({"id": 0, "method": "Browser.close", "params": {}})

@@ -144,6 +144,8 @@ def check_page(browser, session, page, png, timeout, max_height):
         method, params = event["method"], event.get("params", {})
         if method == "Page.loadEventFired":
             loaded = True
+        elif method == "Inspector.targetCrashed":
+            raise PageFailure("the page's renderer crashed")
         elif method == "Network.requestWillBeSent":
             requests[params["requestId"]] = params["request"]["url"]
         elif method == "Network.loadingFailed":
@@ -319,6 +321,10 @@ def main():
         results = run(pages, args.repo, args.out, args.timeout, args.max_height)
     except (cdp.CdpError, TimeoutError, OSError) as e:
         print("could not drive the browser: %s" % e)
+        log = os.path.join(args.out, "chromium.log")
+        if os.path.exists(log):
+            with open(log, errors="replace") as f:
+                print("chromium.log, last lines:\n" + "".join(f.readlines()[-20:]))
         return 2
     if results is None:
         print("SKIP: chromium is not installed (tools/install_deps.sh installs it)")

@@ -13,7 +13,8 @@ Kinds (the file beside the page tells which):
                                                 worst case's margins per joint and spec
   pareto          front.html + front.json       "The front", one row per point, then the spec's own
   rates           rates.html + rates.json       the sweep, continuous first, then by rate
-  identification  report.html + identification.json   "Parameters", one row per parameter
+  identification  report.html + identification.json   "Parameters", one row per parameter, and
+                                                the torque residual, per model and logs
 """
 
 import json
@@ -347,7 +348,16 @@ def identification(folder):
         "std. dev. (linear estimate)": Nums([p["std_dev"]]),
         "identifiable": Text("yes" if p["identifiable"] else "no"),
     } for p in r["parameters"]]
-    return [Expected("parameter table", lambda h: h[:1] == ["parameter"], rows)]
+    residuals = []
+    for m in r["residuals"]:
+        for statistic, key in (("RMS", "rms"), ("99th percentile", "p99"), ("max", "max")):
+            values = m["torque_residual"][key]
+            row = {"model": Text(m["model"]), "logs": Text(m["logs"]), "statistic": Text(statistic)}
+            row.update({"joint %d" % (j + 1): Nums([v]) for j, v in enumerate(values)})
+            residuals.append(row)
+    return [Expected("parameter table", lambda h: h[:1] == ["parameter"], rows),
+            Expected("torque residual table", lambda h: h[:3] == ["model", "logs", "statistic"],
+                     residuals)]
 
 
 # The JSON beside a page names its kind.
