@@ -27,9 +27,13 @@ set(TSM_PYTHON_INSTALL_DIR
     "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/dist-packages"
     CACHE STRING "Where cmake --install puts the module (relative to the prefix)")
 install(TARGETS tsm_python LIBRARY DESTINATION ${TSM_PYTHON_INSTALL_DIR})
-# The type stubs beside the module, in the build tree and where it installs.
+# The type stubs beside the module, in the build tree and where it installs; installed
+# also as a PEP 561 stub package with its py.typed marker (mypy reads a module's stubs
+# from there), as pip install . does (python/setup.py, docs/python_install.md).
 configure_file(tsm_tune.pyi ${CMAKE_BINARY_DIR}/python/tsm_tune.pyi COPYONLY)
 install(FILES tsm_tune.pyi DESTINATION ${TSM_PYTHON_INSTALL_DIR})
+install(FILES tsm_tune.pyi DESTINATION ${TSM_PYTHON_INSTALL_DIR}/tsm_tune-stubs RENAME __init__.pyi)
+install(FILES packaging/py.typed DESTINATION ${TSM_PYTHON_INSTALL_DIR}/tsm_tune-stubs)
 
 if(BUILD_TESTING)
   set(env "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "TSM_TUNE_CLI=$<TARGET_FILE:tsm-tune>"
@@ -56,4 +60,10 @@ if(BUILD_TESTING)
   set_tests_properties(python_api python_example_fig4 PROPERTIES
                        ENVIRONMENT "${env}" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_api PROPERTIES COST 28)  # seconds: started first (tests/CMakeLists.txt)
+  # pip install . (pyproject.toml) into a fresh venv, offline, reusing this tree's module.
+  add_test(NAME python_pip_install
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/pip_install_check.py
+                   --source ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR})
+  set_tests_properties(python_pip_install PROPERTIES ENVIRONMENT "${env}" LABELS "python;pip"
+                       TIMEOUT 300 COST 20)
 endif()

@@ -17,6 +17,9 @@ def test_the_installed_module_imports(tmp_path):
     modules = list(site.glob("tsm_tune*.so"))
     assert len(modules) == 1
     assert (site / "tsm_tune.pyi").exists()  # the type stubs beside it
+    # ... and as a PEP 561 stub package with its marker (docs/python_install.md)
+    assert (site / "tsm_tune-stubs" / "__init__.pyi").read_text() == (site / "tsm_tune.pyi").read_text()
+    assert (site / "tsm_tune-stubs" / "py.typed").exists()
     env = dict(os.environ, PYTHONPATH=str(site))
     assert (tmp_path / "bin" / "tsm-tune").exists()
     out = subprocess.run([sys.executable, "-c", "import tsm_tune; print(tsm_tune.__file__, "
