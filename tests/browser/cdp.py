@@ -5,6 +5,7 @@ events on fd 4, one JSON message each, terminated by a NUL byte. Standard
 library only: no websocket, no port, nothing listens on the network.
 """
 
+import ctypes
 import fcntl
 import json
 import os
@@ -46,6 +47,11 @@ class Browser:
         self._from_child, from_child_w = os.pipe()
 
         def child_fds():
+            # The browser dies with this process, even if it is killed (SIGKILL) before close().
+            try:
+                ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
+            except (OSError, AttributeError):
+                pass
             # Move both ends above the low numbers first: a pipe's own fd may be 3 or 4.
             a = fcntl.fcntl(to_child_r, fcntl.F_DUPFD, 10)
             b = fcntl.fcntl(from_child_w, fcntl.F_DUPFD, 10)

@@ -97,6 +97,10 @@ class PageFailure(Exception):
     pass
 
 
+class Stop(BaseException):
+    """The whole check's time is up, or a signal stopped it: no more pages."""
+
+
 def local_path(url):
     """The file a file:// URL names (None for other schemes)."""
     parsed = urllib.parse.urlparse(url)
@@ -269,7 +273,10 @@ def run(pages, repo, out, timeout=30.0, max_height=16000, quiet=False, screensho
     os.makedirs(out, exist_ok=True)
     results = {}
     with cdp.Browser(executable, log_path=os.path.join(out, "chromium.log")) as browser:
-        browser.send("Browser.getVersion", timeout=60)  # the browser is up
+        version = browser.send("Browser.getVersion", timeout=60)  # the browser is up
+        if not quiet:
+            print("%s (%s), headless, %d x %d px window" % (
+                version.get("product"), executable, browser.width, browser.height))
         tab = None
         for page in pages:
             start = time.monotonic()
@@ -308,9 +315,13 @@ def main():
     args = ap.parse_args()
 
     def expired(signum, frame):
-        raise TimeoutError("the whole check took more than %.0f s" % args.total_timeout)
+        raise Stop("the whole check took more than %.0f s" % args.total_timeout)
 
     signal.signal(signal.SIGALRM, expired)
+    def stopped(signum, frame):
+        raise Stop("stopped by signal %d" % signum)
+
+    signal.signal(signal.SIGTERM, stopped)  # a kill: close the browser first
     signal.alarm(int(args.total_timeout))
     pages = args.pages or committed_reports(args.repo)
     if not pages:
@@ -319,12 +330,13 @@ def main():
     start = time.monotonic()
     try:
         results = run(pages, args.repo, args.out, args.timeout, args.max_height)
-    except (cdp.CdpError, TimeoutError, OSError) as e:
+    except (Stop, cdp.CdpError, TimeoutError, OSError) as e:
         print("could not drive the browser: %s" % e)
         log = os.path.join(args.out, "chromium.log")
         if os.path.exists(log):
-            with open(log, errors="replace") as f:
-                print("chromium.log, last lines:\n" + "".join(f.readlines()[-20:]))
+            with open(log, errors="replace") as f:  # without the noise of a machine with no D-Bus
+                lines = [line for line in f if "dbus" not in line]
+            print("chromium.log, last lines:\n" + "".join(lines[-20:]))
         return 2
     if results is None:
         print("SKIP: chromium is not installed (tools/install_deps.sh installs it)")
