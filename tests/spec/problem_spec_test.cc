@@ -369,6 +369,19 @@ TEST(ProblemSpecErrors, UnknownKeysAreRejectedEverywhere) {
   EXPECT_TRUE(RejectsAt(j, "/controler", {"unknown key \"controler\"", "controller"}));
 }
 
+// plant.mujoco is checked when the engine is the default one too: a typo
+// there is found when the spec is read, not at the first MuJoCo run.
+TEST(ProblemSpecErrors, MujocoOptionsAreCheckedWhateverTheEngine) {
+  std::ifstream in("problems/puma560_track.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* section : {"plant", "nominal"}) j[section]["file"] = "robots/puma560.urdf";
+  j["plant"].erase("engine");
+  j["plant"]["mujoco"] = {{"typo_key", 1}};
+  EXPECT_TRUE(RejectsAt(j, "/plant/mujoco/typo_key", {"unknown key \"typo_key\""}));
+  j["plant"]["mujoco"] = {{"bound_mass", -1.0}};
+  EXPECT_TRUE(RejectsAt(j, "/plant/mujoco/bound_mass", {">= 0"}));
+}
+
 TEST(ProblemSpecErrors, WrongTypes) {
   nlohmann::json j = Fig4();
   j["controller"]["gamma"] = "1.48";

@@ -1,16 +1,16 @@
 #include "tsm/spec/engine_spec.h"
 
 #include "tsm/common/error.h"
+#include "tsm/json/json_node.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/model/frictional_manipulator.h"
 #include "tsm/model/urdf_manipulator.h"
 #include "tsm/sim/mujoco_engine.h"
-#include "tsm/json/json_node.h"
-#include "tsm/json/spec_error.h"
 
 namespace tsm {
 namespace {
 
-// plant.mujoco: the MuJoCo compile options (README "MuJoCo as the plant").
+// plant.mujoco: the MuJoCo compile options (docs/mujoco.md).
 MujocoOptions ParseMujocoOptions(const ProblemSpec& spec) {
   MujocoOptions o;
   o.timestep = spec.simulation.dt;  // the step runs take: no per-run copy of the model
@@ -43,6 +43,9 @@ void SelectEngine(ProblemSpec& spec, const std::string& name) {
   }
   spec.engine = name;
   spec.plant_engine = nullptr;
+  // plant.mujoco is checked whatever the engine: a typo there must not wait
+  // for the first run on MuJoCo to be found.
+  const MujocoOptions options = ParseMujocoOptions(spec);
   // Echoed only when not the default, so that the resolved spec (and the
   // identity of a robustness study) of every spec before engines is kept.
   if (name == "tsm") {
@@ -57,7 +60,6 @@ void SelectEngine(ProblemSpec& spec, const std::string& name) {
                     "the plant is \"" +
                         spec.plant->name() + "\"");
   }
-  const MujocoOptions options = ParseMujocoOptions(spec);
   try {
     spec.plant_engine = std::make_shared<const MujocoEngine>(*urdf, options);
   } catch (const InvalidArgument& e) {
