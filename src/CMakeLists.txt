@@ -136,6 +136,7 @@ add_library(tsm_spec
   tsm/spec/gains_spec.cc
   tsm/spec/identification_spec.cc
   tsm/spec/excitation_spec.cc
+  tsm/spec/model_registry.cc
 )
 target_link_libraries(tsm_spec PUBLIC tsm::json tsm::urdf tsm::tune tsm::robust tsm::identify
   PRIVATE tsm::mujoco)

@@ -1,5 +1,6 @@
 tsm_add_test(spec_json_node_test json_node_test.cc tsm::app)
 tsm_add_test(spec_problem_spec_test problem_spec_test.cc tsm::app)
+tsm_add_test(spec_model_registry_test model_registry_test.cc tsm::app)
 tsm_add_test(spec_reference_spec_test reference_spec_test.cc tsm::app)
 tsm_add_test(spec_disturbance_spec_test disturbance_spec_test.cc tsm::app)
 tsm_add_test(spec_simulation_spec_test simulation_spec_test.cc tsm::app)

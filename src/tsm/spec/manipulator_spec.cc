@@ -3,21 +3,14 @@
 #include <map>
 
 #include "tsm/common/error.h"
-#include "tsm/model/frictional_manipulator.h"
-#include "tsm/model/hong2002_two_link.h"
-#include "tsm/model/planar_2r.h"
-#include "tsm/model/urdf_manipulator.h"
 #include "tsm/json/json_vec.h"
+#include "tsm/model/frictional_manipulator.h"
+#include "tsm/model/urdf_manipulator.h"
+#include "tsm/spec/model_registry.h"
 #include "tsm/spec/sections.h"
 
 namespace tsm {
 namespace {
-
-// Reads `key` (default `fallback`) into `value` and echoes it.
-void Field(const JsonNode& node, const char* key, double& value, nlohmann::json& echo) {
-  value = node.NumberOr(key, value);
-  echo[key] = value;
-}
 
 // Every value > 0 (or >= 0 when `allow_zero`), one per joint.
 Vec Positive(const JsonNode& node, int n, bool allow_zero) {
@@ -53,9 +46,9 @@ std::map<std::string, double> LockedPositions(const JsonNode& node) {
   return positions;
 }
 
-// A serial chain from a URDF: base_link → tip_link, with optional per-joint
-// link scale factors and reflected actuator inertia (docs/robots.md).
-std::shared_ptr<const Manipulator> ParseUrdf(const JsonNode& node, nlohmann::json& echo) {
+}  // namespace
+
+std::shared_ptr<const Manipulator> ParseUrdfPlant(const JsonNode& node, nlohmann::json& echo) {
   UrdfOptions options;
   options.base_link = node.At("base_link").String();
   options.tip_link = node.At("tip_link").String();
@@ -110,8 +103,6 @@ std::shared_ptr<const Manipulator> ParseUrdf(const JsonNode& node, nlohmann::jso
                 [&] { return std::shared_ptr<const Manipulator>(model->WithScaledLinks(scale)); });
 }
 
-}  // namespace
-
 void AddModelWarnings(const Manipulator& model, std::vector<std::string>& warnings) {
   const auto* urdf = dynamic_cast<const UrdfManipulator*>(&RigidPart(model));
   if (!urdf) return;
@@ -156,41 +147,15 @@ std::shared_ptr<const Manipulator> WithFriction(const JsonNode& node,
 
 std::shared_ptr<const Manipulator> ParseRigid(const JsonNode& node, bool allow_torque_limit,
                                               nlohmann::json& echo) {
-  const std::string model = node.At("model").Choice({"hong2002_two_link", "planar_2r", "urdf"});
+  const ModelEntry& model = *FindModel(node.At("model").Choice(ModelNames()));
   echo = nlohmann::json::object();
-  echo["model"] = model;
+  echo["model"] = model.name;
   std::vector<std::string> keys = {"model", "friction"};
   if (allow_torque_limit) keys.insert(keys.end(), {"torque_limit", "engine"});
-  if (model == "urdf") {
-    if (allow_torque_limit) keys.push_back("mujoco");
-    for (const char* k : {"file", "base_link", "tip_link", "gravity", "link_scale", "joint_inertia",
-                          "locked_joints", "dynamics"})
-      keys.push_back(k);
-    node.RequireKeys(keys);
-    return ParseUrdf(node, echo);
-  }
-  if (model == "hong2002_two_link") {
-    for (const char* k : {"m1", "m2", "g"}) keys.push_back(k);
-    node.RequireKeys(keys);
-    Hong2002Parameters p;
-    Field(node, "m1", p.m1, echo);
-    Field(node, "m2", p.m2, echo);
-    Field(node, "g", p.g, echo);
-    return AtNode(node, [&] { return std::make_shared<const Hong2002TwoLink>(p); });
-  }
-  for (const char* k : {"l1", "l2", "m1", "m2", "lc1", "lc2", "I1", "I2", "g"}) keys.push_back(k);
+  if (allow_torque_limit && model.mujoco) keys.push_back("mujoco");
+  keys.insert(keys.end(), model.keys.begin(), model.keys.end());
   node.RequireKeys(keys);
-  Planar2RParameters p;
-  Field(node, "l1", p.l1, echo);
-  Field(node, "l2", p.l2, echo);
-  Field(node, "m1", p.m1, echo);
-  Field(node, "m2", p.m2, echo);
-  Field(node, "lc1", p.lc1, echo);
-  Field(node, "lc2", p.lc2, echo);
-  Field(node, "I1", p.I1, echo);
-  Field(node, "I2", p.I2, echo);
-  Field(node, "g", p.g, echo);
-  return AtNode(node, [&] { return std::make_shared<const Planar2R>(p); });
+  return model.parse(node, echo);
 }
 
 }  // namespace

@@ -4,9 +4,9 @@
 // filled in) to `echo`.
 #include <memory>
 
+#include "tsm/json/json_node.h"
 #include "tsm/model/manipulator.h"
 #include "tsm/reference/reference.h"
-#include "tsm/json/json_node.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm {
@@ -25,6 +25,10 @@ struct UrdfModelSection {
 };
 UrdfModelSection ParseUrdfModelSection(const JsonNode& node, const std::string& purpose,
                                        nlohmann::json& echo, std::vector<std::string>& warnings);
+/// A serial chain from a URDF: base_link → tip_link, with optional per-joint
+/// link scale factors and reflected actuator inertia (docs/urdf.md); the
+/// "urdf" row of the model registry (spec/model_registry.h).
+std::shared_ptr<const Manipulator> ParseUrdfPlant(const JsonNode& node, nlohmann::json& echo);
 /// Appends what the model accepted but warns of (a URDF model's joints
 /// without limits, links no rigid body has), unless already there.
 void AddModelWarnings(const Manipulator& model, std::vector<std::string>& warnings);
