@@ -85,7 +85,7 @@ def test_bad_arguments_raise_input_error(tmp_path):
     spec = tsm_tune.Spec.load(str(quick_spec(tmp_path)))
     with pytest.raises(tsm_tune.InputError, match="threads"):
         tsm_tune.tune(spec, threads=-1)
-    with pytest.raises(tsm_tune.SpecError, match="--pareto"):
+    with pytest.raises(tsm_tune.SpecError, match="pareto\\(spec\\)"):
         tsm_tune.tune(tsm_tune.Spec.load("problems/yu2005_fig4_pareto.json"))
 
 
