@@ -184,14 +184,14 @@ add_library(tsm::study ALIAS tsm_study)
 
 # Presentation: tables, JSON, SVG (gnuplot) and HTML, the paper report.
 add_library(tsm_report
-  tsm/report/analysis.cc
+  tsm/report/analysis_report.cc
   tsm/report/joint_panels.cc
   tsm/report/engine_comparison.cc
   tsm/report/simulation_report.cc
   tsm/report/convergence_report.cc
-  tsm/report/gains_file.cc
+  tsm/report/tuning_report.cc
   tsm/report/gains_export.cc
-  tsm/report/robust_summary.cc
+  tsm/report/robust_summary_report.cc
   tsm/report/robust_figures.cc
   tsm/report/robust_report.cc
   tsm/report/html.cc

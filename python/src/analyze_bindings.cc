@@ -2,7 +2,7 @@
 #include "bindings.h"
 #include "json_object.h"
 #include "spec_bindings.h"
-#include "tsm/report/analysis.h"
+#include "tsm/report/analysis_report.h"
 #include "tsm/study/spec_analysis.h"
 
 namespace py = pybind11;

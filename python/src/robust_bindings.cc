@@ -14,7 +14,7 @@
 #include "tsm/common/thread_pool.h"
 #include "tsm/io/atomic_file.h"
 #include "tsm/report/robust_report.h"
-#include "tsm/report/robust_summary.h"
+#include "tsm/report/robust_summary_report.h"
 #include "tsm/sim/metric_table.h"
 #include "tsm/study/robust_merge.h"
 #include "tsm/study/robust_run.h"

@@ -4,7 +4,7 @@
 #include "interruptible.h"
 #include "spec_bindings.h"
 #include "tsm/common/error.h"
-#include "tsm/report/gains_file.h"
+#include "tsm/report/tuning_report.h"
 #include "tsm/json/spec_error.h"
 #include "tsm/study/spec_tuning.h"
 

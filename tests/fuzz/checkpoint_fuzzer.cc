@@ -14,7 +14,7 @@
 #include "fuzz_support.h"
 #include "tsm/io/robust_checkpoint.h"
 #include "tsm/report/robust_report.h"
-#include "tsm/report/robust_summary.h"
+#include "tsm/report/robust_summary_report.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/robustness_spec.h"
 #include "tsm/study/robust_merge.h"

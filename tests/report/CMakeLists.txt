@@ -1,4 +1,4 @@
-tsm_add_test(report_analysis_test analysis_test.cc tsm::app)
+tsm_add_test(report_analysis_report_test analysis_report_test.cc tsm::app)
 tsm_add_test(report_gnuplot_test gnuplot_test.cc tsm::app)
 # The paper study's tests and the report's in one executable: one run of the study.
 tsm_add_test(report_paper_report_test paper_report_test.cc tsm::app)
@@ -6,7 +6,7 @@ target_sources(report_paper_report_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/stud
 tsm_add_test(report_committed_robust_report_test committed_robust_report_test.cc tsm::app)
 tsm_add_test(report_simulation_report_test simulation_report_test.cc tsm::app)
 tsm_add_test(report_convergence_report_test convergence_report_test.cc tsm::app)
-tsm_add_test(report_robust_summary_test robust_summary_test.cc tsm::report)
+tsm_add_test(report_robust_summary_report_test robust_summary_report_test.cc tsm::report)
 tsm_add_test(report_robust_report_test robust_report_test.cc tsm::report)
 tsm_add_test(report_gains_export_test gains_export_test.cc tsm::report)
 target_link_libraries(report_gains_export_test PRIVATE yaml-cpp)

@@ -33,7 +33,7 @@
 #include "tsm/report/replay_figures.h"
 #include "tsm/report/replay_summary.h"
 #include "tsm/report/robust_report.h"
-#include "tsm/report/robust_summary.h"
+#include "tsm/report/robust_summary_report.h"
 #include "tsm/robust/statistics.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/robustness_spec.h"

@@ -6,7 +6,7 @@
 #include <map>
 
 #include "support/temp_dir.h"
-#include "tsm/report/gains_file.h"
+#include "tsm/report/tuning_report.h"
 #include "tsm/spec/gains_spec.h"
 #include "tsm/spec/tuning_spec.h"
 

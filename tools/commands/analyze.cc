@@ -5,7 +5,7 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "load_spec.h"
-#include "tsm/report/analysis.h"
+#include "tsm/report/analysis_report.h"
 #include "tsm/spec/gains_spec.h"
 #include "tsm/json/json_text.h"
 #include "tsm/spec/problem_spec.h"

@@ -9,7 +9,7 @@
 #include "study_options.h"
 #include "tsm/common/thread_pool.h"
 #include "tsm/report/robust_report.h"
-#include "tsm/report/robust_summary.h"
+#include "tsm/report/robust_summary_report.h"
 #include "tsm/study/robust_merge.h"
 #include "tsm/study/robust_run.h"
 

@@ -16,7 +16,7 @@
 #include "tsm/report/replay_figures.h"
 #include "tsm/report/replay_summary.h"
 #include "tsm/report/robust_report.h"
-#include "tsm/report/robust_summary.h"
+#include "tsm/report/robust_summary_report.h"
 #include "tsm/json/spec_error.h"
 #include "tsm/study/robust_replay.h"
 #include "tsm/study/robust_run.h"

@@ -12,7 +12,7 @@
 #include "tsm/common/error.h"
 #include "tsm/common/format.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/report/gains_file.h"
+#include "tsm/report/tuning_report.h"
 #include "tsm/report/pareto_report.h"
 #include "tsm/json/json_text.h"
 #include "tsm/spec/problem_spec.h"

@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "tsm/io/atomic_file.h"
-#include "tsm/report/analysis.h"
-#include "tsm/report/gains_file.h"
+#include "tsm/report/analysis_report.h"
+#include "tsm/report/tuning_report.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
 #include "tsm/report/text_table.h"

@@ -9,7 +9,7 @@
 
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/joint_metrics_json.h"
-#include "tsm/report/analysis.h"
+#include "tsm/report/analysis_report.h"
 #include "tsm/report/certificate_report.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"

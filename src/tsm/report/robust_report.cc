@@ -11,7 +11,7 @@
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
 #include "tsm/report/robust_figures.h"
-#include "tsm/report/robust_summary.h"
+#include "tsm/report/robust_summary_report.h"
 #include "tsm/json/json_text.h"
 #include "tsm/study/robust_run.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // What the gains file of a successful tuning holds (`tsm-tune SPEC.json`),
-// as a struct; report/gains_file.h writes it as JSON. It holds no timings,
+// as a struct; report/tuning_report.h writes it as JSON. It holds no timings,
 // so the same inputs give the same file whatever the thread count.
 #include <cstdint>
 #include <nlohmann/json.hpp>

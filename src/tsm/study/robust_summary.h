@@ -1,7 +1,7 @@
 #pragma once
 // The summary of a robustness study, built from its configuration and its
 // records alone (so a resumed run, merged shards and one run agree).
-// report/robust_summary.h writes it as summary.json and as text.
+// report/robust_summary_report.h writes it as summary.json and as text.
 //
 // Per variant: success rate against the specs (AccuracySpecs::JointMeets on
 // a completed run) per joint and overall with a 95 % Wilson interval;

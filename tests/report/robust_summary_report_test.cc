@@ -1,6 +1,6 @@
 // summary.json and the printed summary of a robustness study
-// (report/robust_summary.h), from a summary struct built by hand.
-#include "tsm/report/robust_summary.h"
+// (report/robust_summary_report.h), from a summary struct built by hand.
+#include "tsm/report/robust_summary_report.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "tsm/report/analysis.h"
+#include "tsm/report/analysis_report.h"
 
 #include <functional>
 

@@ -1,4 +1,4 @@
-#include "tsm/report/robust_summary.h"
+#include "tsm/report/robust_summary_report.h"
 
 #include <algorithm>
 #include <cmath>

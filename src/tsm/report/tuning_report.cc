@@ -1,11 +1,11 @@
-#include "tsm/report/gains_file.h"
+#include "tsm/report/tuning_report.h"
 
 #include <algorithm>
 #include <cstdio>
 
 #include "tsm/io/joint_metrics_json.h"
 #include "tsm/io/scenario_json.h"
-#include "tsm/report/analysis.h"
+#include "tsm/report/analysis_report.h"
 #include "tsm/report/certificate_report.h"
 #include "tsm/report/falsify_report.h"
 #include "tsm/report/text_table.h"
