@@ -250,7 +250,7 @@ class ExcitationSearch {
   // local models fit a logarithm better than a ratio spanning decades). Keeps
   // the best point meeting every constraint.
   double Evaluate(const Eigen::VectorXd& u) {
-    if (options_.stop && options_.stop->load()) {
+    if (options_.Stopped()) {
       interrupted_ = true;
       throw nlopt::forced_stop();
     }

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "tsm/common/run_control.h"
 #include "tsm/common/types.h"
 #include "tsm/identify/regressor.h"
 #include "tsm/model/rigid_body_chain.h"
@@ -57,7 +58,8 @@ struct ExcitationLimits {
 };
 
 /// The series' shape, the regressor's columns and the search's budget.
-struct ExcitationOptions {
+struct ExcitationOptions
+    : RunControl {          ///< stop: at every evaluation; progress: (evaluations, budget)
   double period = 10.0;     ///< one period of the trajectory [s]
   int harmonics = 5;        ///< L
   int design_points = 100;  ///< sample instants per period of the objective and constraints
@@ -70,10 +72,6 @@ struct ExcitationOptions {
   double global_share = 0.3;     ///< share of the evaluations given to the global stage
   std::uint64_t seed = 1;        ///< the random start and ISRES
   double rank_tolerance = 1e-6;  ///< pivot ratio of the base-parameter QR (as Identify's)
-  /// Polled at every evaluation: true stops the search (the result is then `interrupted`).
-  const std::atomic<bool>* stop = nullptr;
-  /// Told (evaluations done, budget) after every evaluation.
-  std::function<void(int, int)> progress;
 };
 
 /// Extremes of a trajectory on a grid of instants.

@@ -62,7 +62,7 @@ class Bisection {
             RateSweep& out)
       : in_(in), base_(base), options_(options), out_(out) {}
 
-  bool Stopped() const { return options_.stop && options_.stop->load(); }
+  bool Stopped() const { return options_.Stopped(); }
 
   const RatePoint& Try(double rate) {
     out_.bisection.push_back(Run(in_, AtRate(base_.sampled, rate), rate));
@@ -162,7 +162,7 @@ void FindMinimumCertified(const SweepInputs& in, const RateSweepBase& base,
     return;
   }
   double fail = *std::prev(first)->rate_hz;
-  while (pass / fail - 1.0 > o.tolerance && !(o.stop && o.stop->load())) {
+  while (pass / fail - 1.0 > o.tolerance && !o.Stopped()) {
     const double mid = std::sqrt(fail * pass);
     const bool ok =
         Certified(in.problem, CertifyCandidate(in.problem, in.gains, AtRate(base.sampled, mid)));

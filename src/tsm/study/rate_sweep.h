@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "tsm/common/run_control.h"
 #include "tsm/design/analysis.h"
 #include "tsm/design/arm_certificate.h"
 #include "tsm/spec/problem_spec.h"
@@ -31,8 +32,8 @@ struct RatePoint {
   bool meets_specs() const { return evaluation.feasible; }
 };
 
-struct RateSweepOptions {
-  std::vector<double> rates_hz;  ///< empty: DefaultRates()
+struct RateSweepOptions : RunControl {  ///< stop: at the next rate; progress: (rates, planned)
+  std::vector<double> rates_hz;         ///< empty: DefaultRates()
   /// The bisection ends when the passing rate is within this fraction above
   /// the failing one.
   double tolerance = 0.02;
@@ -42,10 +43,6 @@ struct RateSweepOptions {
   /// Certify the sampled law at each rate (RatePoint::certificate) and find
   /// the lowest certified rate.
   bool certify = true;
-  /// When set, the sweep ends at the next rate (RateSweep::interrupted).
-  const std::atomic<bool>* stop = nullptr;
-  /// Called after each rate with (rates done, rates planned).
-  std::function<void(int, int)> progress;
 };
 
 /// An empirical fit, per joint, of how far the final |s| of the sampled law

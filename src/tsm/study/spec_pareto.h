@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 
+#include "tsm/common/run_control.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/tuning_spec.h"
 #include "tsm/study/pareto_file.h"
@@ -14,9 +15,7 @@
 
 namespace tsm {
 
-struct SpecParetoOptions {
-  const std::atomic<bool>* stop = nullptr;  ///< when it becomes true the search stops
-  std::function<void(int, int)> progress;   ///< (candidates done, budget)
+struct SpecParetoOptions : RunControl {  ///< progress: (candidates, budget)
 };
 
 struct SpecPareto {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tsm/common/run_control.h"
 #include "tsm/design/analysis.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/study/rate_sweep.h"
@@ -27,12 +28,10 @@ struct RateReportContext {
   double tolerance = 0.02;
 };
 
-struct SpecRatesOptions {
-  std::vector<double> rates_hz;  ///< empty: RateSweepOptions' default list
-  bool certify = true;           ///< the certified bound at each rate
-  int threads = 0;               ///< for the scenarios of a rate (0: all cores)
-  const std::atomic<bool>* stop = nullptr;
-  std::function<void(int, int)> progress;  ///< (rates done, to run)
+struct SpecRatesOptions : RunControl {  ///< progress: (rates done, to run)
+  std::vector<double> rates_hz;         ///< empty: RateSweepOptions' default list
+  bool certify = true;                  ///< the certified bound at each rate
+  int threads = 0;                      ///< for the scenarios of a rate (0: all cores)
 };
 
 /// The sweep of one spec, ready to run (the context is known before it runs,

@@ -89,7 +89,7 @@ SpecTuning TuneSpec(const ProblemSpec& spec, TuningSetup setup, const SpecTuning
   if (out.result.status == TuningStatus::kOk && options.sweep_rates) {
     out.rates =
         SweepGainsRates(spec, out.setup, *out.result.gains, options.stop, options.rate_progress);
-    out.interrupted = options.stop && options.stop->load();
+    out.interrupted = options.Stopped();
   }
   return out;
 }

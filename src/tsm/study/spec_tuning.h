@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 
+#include "tsm/common/run_control.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/tuning_spec.h"
 #include "tsm/study/falsifier.h"
@@ -13,11 +14,8 @@
 
 namespace tsm {
 
-struct SpecTuningOptions {
-  /// When it becomes true the search (or the rate sweep) stops; the result
-  /// is then interrupted.
-  const std::atomic<bool>* stop = nullptr;
-  std::function<void(int, int)> progress;       ///< (candidates done, budget)
+struct SpecTuningOptions
+    : RunControl {  ///< stop: the search or the rate sweep; progress: (candidates, budget)
   std::function<void(int, int)> rate_progress;  ///< (rates done, to run)
   /// tuning.falsify: (evaluations done, budget) of each round's falsification.
   std::function<void(int, int)> falsify_progress;

@@ -50,16 +50,14 @@ class Search {
  public:
   Search(int m, const BatchObjective& f, const BatchSearchOptions& o) : m_(m), f_(f), o_(o) {}
 
-  bool Spent() const {
-    return static_cast<int>(r_.values.size()) >= o_.budget || (o_.stop && o_.stop->load());
-  }
+  bool Spent() const { return static_cast<int>(r_.values.size()) >= o_.budget || o_.Stopped(); }
   int Left() const { return o_.budget - static_cast<int>(r_.values.size()); }
 
   // Evaluates up to Left() of `xs` in batches of at most kMaxBatch (the stop
   // is read between them); returns how many.
   std::size_t Evaluate(const std::vector<std::vector<double>>& xs) {
     std::size_t done = 0;
-    while (done < xs.size() && Left() > 0 && !(o_.stop && o_.stop->load())) {
+    while (done < xs.size() && Left() > 0 && !o_.Stopped()) {
       const std::size_t count =
           std::min({xs.size() - done, kMaxBatch, static_cast<std::size_t>(Left())});
       const std::vector<std::vector<double>> batch(xs.begin() + done, xs.begin() + done + count);
@@ -126,7 +124,7 @@ class Search {
       order.resize(r_.values.size() - first);
       std::iota(order.begin(), order.end(), first);
     }
-    r_.interrupted = o_.stop && o_.stop->load();
+    r_.interrupted = o_.Stopped();
     return std::move(r_);
   }
 

@@ -14,21 +14,20 @@
 #include <string>
 #include <vector>
 
+#include "tsm/common/run_control.h"
+
 namespace tsm {
 
 /// Values of `xs` to minimise, one per point, in order (finite; a failure
 /// is a large value, not NaN).
 using BatchObjective = std::function<std::vector<double>(const std::vector<std::vector<double>>&)>;
 
-struct BatchSearchOptions {
+struct BatchSearchOptions
+    : RunControl {     ///< stop: between batches; progress: (evaluations, budget)
   int budget = 1000;   ///< evaluations in all, the warm start included
   int warm_start = 0;  ///< uniform random points evaluated first (at least the population)
   std::uint64_t seed = 1;
   double sigma0 = 0.3;  ///< initial step, as a fraction of the unit box
-  /// Read between batches: the search stops with what it has.
-  const std::atomic<bool>* stop = nullptr;
-  /// After each batch: (evaluations done, budget).
-  std::function<void(int, int)> progress;
 };
 
 struct BatchSearchResult {

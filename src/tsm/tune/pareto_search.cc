@@ -89,7 +89,7 @@ ParetoResult RunNsga2(const MultiObjectiveProblem& problem, const ParetoOptions&
   ParetoResult r;
   const int planned = o.population * (o.generations + 1) + (o.start.empty() ? 0 : 1);
   for (; r.generations < o.generations; ++r.generations) {
-    if (o.stop && o.stop->load()) {
+    if (o.Stopped()) {
       r.interrupted = true;
       break;
     }

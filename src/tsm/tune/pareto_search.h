@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tsm/common/run_control.h"
 #include "tsm/common/thread_pool.h"
 
 namespace tsm {
@@ -33,16 +34,13 @@ class MultiObjectiveProblem {
   virtual ObjectiveValues Evaluate(const std::vector<double>& x) const = 0;
 };
 
-struct ParetoOptions {
+struct ParetoOptions
+    : RunControl {      ///< stop: after the generation; progress: (evaluations, planned)
   int population = 64;  ///< a multiple of 4, at least 8 (NSGA-II's tournament)
   int generations = 50;
   std::uint64_t seed = 0;
   /// Evaluates a generation's candidates in parallel; null: one by one.
   std::shared_ptr<ThreadPool> pool;
-  /// When set, the search ends after the current generation.
-  const std::atomic<bool>* stop = nullptr;
-  /// Called after each generation with (evaluations, planned evaluations).
-  std::function<void(int, int)> progress;
   /// A start point (e.g. the spec's own gains) put in the first population.
   std::vector<double> start;
 };

@@ -148,7 +148,7 @@ class Deadline {
   std::chrono::steady_clock::time_point t0_;
 };
 
-bool StopRequested(const TuningOptions& o) { return o.stop && o.stop->load(); }
+bool StopRequested(const TuningOptions& o) { return o.Stopped(); }
 
 void KeepClosest(TuningResult& r, const Evaluator& ev) {
   if (ev.closest() && (!r.closest || RankValue(*ev.closest()) < RankValue(*r.closest))) {

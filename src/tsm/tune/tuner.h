@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tsm/common/run_control.h"
 #include "tsm/tune/feasibility.h"
 #include "tsm/tune/parameterization.h"
 #include "tsm/tune/stage_report.h"
@@ -31,7 +32,7 @@ std::optional<GlobalMethod> ParseGlobalMethod(const std::string& name);
 /// Every method's ToString(), in declaration order.
 std::vector<std::string> GlobalMethodNames();
 
-struct TuningOptions {
+struct TuningOptions : RunControl {  ///< stop: at the next candidate; progress: (candidates, cap)
   SearchBox box;
   bool shared_gains = true;
   std::uint64_t seed = 0;
@@ -57,10 +58,6 @@ struct TuningOptions {
   std::optional<Gains> start;  ///< start point of the global search (default: box centre)
   /// Verification steps: the implementation's own step and a finer one.
   SimulationOptions verify, verify_fine;
-  /// When set, the search ends at the next candidate (status kInterrupted).
-  const std::atomic<bool>* stop = nullptr;
-  /// Called after each simulated candidate with (candidates, the evaluator's cap).
-  std::function<void(int, int)> progress;
 };
 
 struct Verification {
