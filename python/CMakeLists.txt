@@ -53,15 +53,25 @@ if(BUILD_TESTING)
                     OUTPUT_VARIABLE runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
     list(APPEND env "LD_PRELOAD=${runtime}" "ASAN_OPTIONS=detect_leaks=0")
   endif()
-  add_test(NAME python_api
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  # The pytest suite in three parts that CTest runs side by side (the
+  # studies and the searches are each most of its time).
+  set(py_tests ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set(py_studies ${py_tests}/test_robust.py)
+  set(py_searches ${py_tests}/test_tune.py ${py_tests}/test_falsify.py ${py_tests}/test_pareto.py)
+  file(GLOB py_rest ${py_tests}/test_*.py)
+  list(REMOVE_ITEM py_rest ${py_studies} ${py_searches})
+  add_test(NAME python_api COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${py_rest})
+  add_test(NAME python_api_studies
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${py_studies})
+  add_test(NAME python_api_searches
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${py_searches})
   add_test(NAME python_example_fig4
            COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/fig4.py
                    -o ${CMAKE_BINARY_DIR}/python/fig4.png)
-  set_tests_properties(python_api python_example_fig4 PROPERTIES
-                       ENVIRONMENT "${env}" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python_api PROPERTIES COST 28)  # seconds: started first (tests/CMakeLists.txt)
+  set_tests_properties(python_api python_api_studies python_api_searches python_example_fig4
+                       PROPERTIES ENVIRONMENT "${env}" WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # seconds: started first (tests/CMakeLists.txt)
+  set_tests_properties(python_api python_api_studies python_api_searches PROPERTIES COST 28)
   # pip install . (pyproject.toml) into a fresh venv, offline, reusing this tree's module.
   add_test(NAME python_pip_install
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/pip_install_check.py
