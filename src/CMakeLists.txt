@@ -46,6 +46,11 @@ add_library(tsm_core
   tsm/design/arm_certificate.cc
   tsm/sim/measurement_bounds.cc
   tsm/sim/metric_table.cc
+  tsm/sim/sample_schedule.cc
+  tsm/sim/simulation_run.cc
+  tsm/sim/fixed_step_driver.cc
+  tsm/sim/adaptive_driver.cc
+  tsm/sim/sampled_driver.cc
 )
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
