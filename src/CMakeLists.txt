@@ -154,6 +154,10 @@ add_library(tsm_io
   tsm/io/robust_checkpoint.cc
   tsm/io/log_csv.cc
   tsm/io/scenario_json.cc
+  tsm/io/checkpoint_record.cc
+  tsm/io/checksummed_lines.cc
+  tsm/io/json_diff.cc
+  tsm/io/shard.cc
 )
 target_link_libraries(tsm_io PUBLIC tsm::json tsm::robust tsm::identify PRIVATE ZLIB::ZLIB Csv::Csv)
 add_library(tsm::io ALIAS tsm_io)
