@@ -22,7 +22,7 @@ endif()
 # first, so that a fresh build, which has no timing history yet, does not end
 # waiting on one of them.
 set(tsm_test_costs tune_tuner_test=10 cli_tune_test=6 cli_urdf_spec_test=8 cli_pareto_test=7
-    report_paper_report_test=7 sim_simulator_test=5)
+    report_paper_report_test=7 sim_simulator_observed_acceleration_test=8)
 function(tsm_add_test name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
