@@ -12,10 +12,10 @@
 #include "spec_bindings.h"
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/report/pareto_report.h"
-#include "tsm/sim/metric_table.h"
 #include "tsm/json/json_text.h"
 #include "tsm/json/spec_error.h"
+#include "tsm/report/pareto_report.h"
+#include "tsm/sim/metric_table.h"
 #include "tsm/study/pareto_pick.h"
 #include "tsm/study/spec_pareto.h"
 #include "tsm/study/spec_tuning.h"
@@ -44,7 +44,7 @@ py::object ParetoBinding(const ProblemSpec& spec, std::optional<std::uint64_t> s
   if (output) MakeOutputFolder(*output);  // fail before the search
   Interruptible call(progress);
   const SpecPareto p = call.Run([&] {
-    return TuneSpecPareto(spec, setup, {&call.stop(), call.IntProgress("candidates")});
+    return TuneSpecPareto(spec, setup, {{&call.stop(), call.IntProgress("candidates")}});
   });
   const ParetoTuningResult& r = p.result;
   if (r.status == TuningStatus::kInterrupted) RaiseInterrupted();

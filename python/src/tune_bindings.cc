@@ -4,8 +4,8 @@
 #include "interruptible.h"
 #include "spec_bindings.h"
 #include "tsm/common/error.h"
-#include "tsm/report/tuning_report.h"
 #include "tsm/json/spec_error.h"
+#include "tsm/report/tuning_report.h"
 #include "tsm/study/spec_tuning.h"
 
 namespace py = pybind11;
@@ -25,7 +25,8 @@ PyGains TuneBinding(const ProblemSpec& spec, std::optional<std::uint64_t> seed,
   Interruptible call(progress);
   const SpecTuning t = call.Run([&] {
     return TuneSpec(spec, setup,
-                    {&call.stop(), call.IntProgress("candidates"), call.IntProgress("rates"),
+                    {{&call.stop(), call.IntProgress("candidates")},
+                     call.IntProgress("rates"),
                      call.IntProgress("falsification runs")});
   });
   if (t.interrupted) RaiseInterrupted();

@@ -12,12 +12,12 @@
 #include "tsm/common/error.h"
 #include "tsm/common/format.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/report/tuning_report.h"
-#include "tsm/report/pareto_report.h"
 #include "tsm/json/json_text.h"
+#include "tsm/json/spec_error.h"
+#include "tsm/report/pareto_report.h"
+#include "tsm/report/tuning_report.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/sections.h"
-#include "tsm/json/spec_error.h"
 #include "tsm/spec/tuning_spec.h"
 #include "tsm/study/pareto_file.h"
 #include "tsm/study/spec_pareto.h"
@@ -58,7 +58,7 @@ int TuneParetoFront(const ProblemSpec& spec, const TuningSetup& setup, const std
   MakeOutputFolder(dir);  // fail before the search
   const InterruptGuard interrupt;
   Progress progress("candidates");
-  const SpecPareto pareto = TuneSpecPareto(spec, setup, {&interrupt.flag(), progress.Callback()});
+  const SpecPareto pareto = TuneSpecPareto(spec, setup, {{&interrupt.flag(), progress.Callback()}});
   const ParetoTuningResult& r = pareto.result;
   if (r.status == TuningStatus::kInterrupted) {
     std::cerr << "tsm-tune: " << r.message << "; nothing written\n";
@@ -118,8 +118,9 @@ Runner AddTuneCommand(CLI::App& app) {
     const InterruptGuard interrupt;
     Progress progress("candidates"), rate_progress("rates"), falsify_progress("falsification runs");
     const SpecTuning tuning = TuneSpec(spec, setup,
-                                       {&interrupt.flag(), progress.Callback(),
-                                        rate_progress.Callback(), falsify_progress.Callback()});
+                                       {{&interrupt.flag(), progress.Callback()},
+                                        rate_progress.Callback(),
+                                        falsify_progress.Callback()});
     if (tuning.interrupted) {
       std::cerr << "tsm-tune: "
                 << (tuning.result.status == TuningStatus::kInterrupted
