@@ -9,9 +9,9 @@
 #include "json_object.h"
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/report/gains_export.h"
 #include "tsm/json/json_node.h"
 #include "tsm/json/json_text.h"
+#include "tsm/report/gains_export.h"
 
 namespace py = pybind11;
 

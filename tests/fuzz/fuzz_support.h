@@ -13,8 +13,8 @@
 
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
-#include "tsm/spec/problem_spec.h"
 #include "tsm/json/spec_error.h"
+#include "tsm/spec/problem_spec.h"
 
 namespace tsm::fuzz {
 

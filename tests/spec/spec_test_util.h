@@ -8,8 +8,8 @@
 #include <string>
 
 #include "tsm/common/types.h"
-#include "tsm/spec/problem_spec.h"
 #include "tsm/json/spec_error.h"
+#include "tsm/spec/problem_spec.h"
 
 namespace tsm::spec_test {
 

@@ -13,9 +13,9 @@
 
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/scenario_json.h"
-#include "tsm/spec/design_spec.h"
 #include "tsm/json/json_text.h"
 #include "tsm/json/spec_error.h"
+#include "tsm/spec/design_spec.h"
 #include "tsm/study/spec_certificate.h"
 
 namespace tsm {

@@ -8,9 +8,9 @@
 
 #include <algorithm>
 
+#include "tsm/json/spec_error.h"
 #include "tsm/spec/design_spec.h"
 #include "tsm/spec/robustness_spec.h"
-#include "tsm/json/spec_error.h"
 #include "tsm/study/spec_tuning.h"
 
 namespace tsm {

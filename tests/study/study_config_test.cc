@@ -4,9 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "tsm/json/spec_error.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/robustness_spec.h"
-#include "tsm/json/spec_error.h"
 #include "tsm/study/robust_study.h"
 
 namespace tsm {

@@ -5,9 +5,9 @@
 #include "commands.h"
 #include "exit_codes.h"
 #include "load_spec.h"
+#include "tsm/json/json_text.h"
 #include "tsm/report/analysis_report.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/json/json_text.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm::cli {

@@ -9,9 +9,9 @@
 #include "progress.h"
 #include "tsm/identify/excitation.h"
 #include "tsm/io/atomic_file.h"
+#include "tsm/json/json_text.h"
 #include "tsm/report/excitation_report.h"
 #include "tsm/spec/excitation_spec.h"
-#include "tsm/json/json_text.h"
 
 namespace tsm::cli {
 namespace {

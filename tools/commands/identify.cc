@@ -6,9 +6,9 @@
 #include "exit_codes.h"
 #include "progress.h"
 #include "tsm/io/atomic_file.h"
+#include "tsm/json/json_text.h"
 #include "tsm/report/identification_report.h"
 #include "tsm/spec/identification_spec.h"
-#include "tsm/json/json_text.h"
 #include "tsm/study/identification_study.h"
 
 namespace tsm::cli {

@@ -9,9 +9,9 @@
 #include "load_spec.h"
 #include "progress.h"
 #include "tsm/io/atomic_file.h"
+#include "tsm/json/json_text.h"
 #include "tsm/report/rate_report.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/json/json_text.h"
 #include "tsm/study/spec_rates.h"
 
 namespace tsm::cli {

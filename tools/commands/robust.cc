@@ -13,11 +13,11 @@
 #include "tsm/common/error.h"
 #include "tsm/common/thread_pool.h"
 #include "tsm/io/atomic_file.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/report/replay_figures.h"
 #include "tsm/report/replay_summary.h"
 #include "tsm/report/robust_report.h"
 #include "tsm/report/robust_summary_report.h"
-#include "tsm/json/spec_error.h"
 #include "tsm/study/robust_replay.h"
 #include "tsm/study/robust_run.h"
 

@@ -10,12 +10,12 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/scenario_json.h"
 #include "tsm/io/trajectory_csv.h"
+#include "tsm/json/json_text.h"
 #include "tsm/report/convergence_report.h"
 #include "tsm/report/engine_comparison.h"
 #include "tsm/report/simulation_report.h"
 #include "tsm/spec/engine_spec.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/json/json_text.h"
 #include "tsm/spec/problem_spec.h"
 
 namespace tsm::cli {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "tsm/sim/metric_table.h"
 #include "tsm/json/json_vec.h"
+#include "tsm/sim/metric_table.h"
 
 namespace tsm {
 namespace {

@@ -1,8 +1,8 @@
 #include "tsm/io/scenario_json.h"
 
+#include "tsm/json/json_file.h"
 #include "tsm/json/json_node.h"
 #include "tsm/json/json_vec.h"
-#include "tsm/json/json_file.h"
 
 namespace tsm {
 namespace {

@@ -5,11 +5,11 @@
 #include "tsm/common/format.h"
 #include "tsm/design/disturbance_bound.h"
 #include "tsm/design/lumped_disturbance.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/report/certificate_report.h"
 #include "tsm/report/model_report.h"
 #include "tsm/report/text_table.h"
 #include "tsm/spec/design_spec.h"
-#include "tsm/json/json_vec.h"
 
 namespace tsm {
 

@@ -7,10 +7,10 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/joint_metrics_json.h"
 #include "tsm/io/scenario_json.h"
+#include "tsm/json/json_text.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
 #include "tsm/report/joint_panels.h"
-#include "tsm/json/json_text.h"
 
 namespace tsm {
 namespace {

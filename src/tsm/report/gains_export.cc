@@ -10,8 +10,8 @@
 
 #include "tsm/common/error.h"
 #include "tsm/control/law_registry.h"
-#include "tsm/spec/gains_spec.h"
 #include "tsm/json/json_text.h"
+#include "tsm/spec/gains_spec.h"
 
 namespace tsm {
 namespace {

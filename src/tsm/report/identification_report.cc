@@ -7,11 +7,11 @@
 
 #include "tsm/common/error.h"
 #include "tsm/io/atomic_file.h"
+#include "tsm/json/json_text.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
 #include "tsm/report/identified_urdf.h"
-#include "tsm/json/json_text.h"
-#include "tsm/json/json_vec.h"
 
 namespace tsm {
 namespace {

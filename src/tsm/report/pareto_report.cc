@@ -6,14 +6,14 @@
 #include <limits>
 
 #include "tsm/io/atomic_file.h"
+#include "tsm/json/json_text.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/report/analysis_report.h"
-#include "tsm/report/tuning_report.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
 #include "tsm/report/text_table.h"
+#include "tsm/report/tuning_report.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/json/json_text.h"
-#include "tsm/json/json_vec.h"
 
 namespace tsm {
 namespace {

@@ -9,6 +9,8 @@
 
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/joint_metrics_json.h"
+#include "tsm/json/json_text.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/report/analysis_report.h"
 #include "tsm/report/certificate_report.h"
 #include "tsm/report/gnuplot.h"
@@ -16,8 +18,6 @@
 #include "tsm/report/text_table.h"
 #include "tsm/sim/metric_table.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/json/json_text.h"
-#include "tsm/json/json_vec.h"
 
 namespace tsm {
 namespace {

@@ -8,11 +8,11 @@
 
 #include "tsm/common/format.h"
 #include "tsm/io/atomic_file.h"
+#include "tsm/json/json_text.h"
 #include "tsm/report/gnuplot.h"
 #include "tsm/report/html.h"
 #include "tsm/report/robust_figures.h"
 #include "tsm/report/robust_summary_report.h"
-#include "tsm/json/json_text.h"
 #include "tsm/study/robust_run.h"
 
 namespace tsm {

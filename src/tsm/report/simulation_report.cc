@@ -4,9 +4,9 @@
 #include <functional>
 
 #include "tsm/io/joint_metrics_json.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/report/model_report.h"
 #include "tsm/report/text_table.h"
-#include "tsm/json/json_vec.h"
 
 namespace tsm {
 

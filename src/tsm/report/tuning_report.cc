@@ -5,14 +5,14 @@
 
 #include "tsm/io/joint_metrics_json.h"
 #include "tsm/io/scenario_json.h"
+#include "tsm/json/json_node.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/report/analysis_report.h"
 #include "tsm/report/certificate_report.h"
 #include "tsm/report/falsify_report.h"
 #include "tsm/report/text_table.h"
 #include "tsm/sim/metric_table.h"
 #include "tsm/spec/gains_spec.h"
-#include "tsm/json/json_node.h"
-#include "tsm/json/json_vec.h"
 
 namespace tsm {
 

@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "tsm/common/error.h"
-#include "tsm/model/frictional_manipulator.h"
 #include "tsm/json/json_node.h"
 #include "tsm/json/json_vec.h"
+#include "tsm/model/frictional_manipulator.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/sections.h"
 

@@ -2,9 +2,9 @@
 
 #include <filesystem>
 
-#include "tsm/model/frictional_manipulator.h"
 #include "tsm/json/json_node.h"
 #include "tsm/json/json_vec.h"
+#include "tsm/model/frictional_manipulator.h"
 #include "tsm/spec/problem_spec.h"
 #include "tsm/spec/sections.h"
 

@@ -1,8 +1,8 @@
 #include "tsm/common/error.h"
+#include "tsm/json/json_vec.h"
 #include "tsm/reference/quintic_reference.h"
 #include "tsm/reference/setpoint_reference.h"
 #include "tsm/reference/sinusoid_reference.h"
-#include "tsm/json/json_vec.h"
 #include "tsm/spec/sections.h"
 
 namespace tsm {

@@ -6,9 +6,9 @@
 #include "tsm/common/error.h"
 #include "tsm/common/format.h"
 #include "tsm/control/law_registry.h"
-#include "tsm/spec/engine_spec.h"
 #include "tsm/json/json_node.h"
 #include "tsm/json/json_vec.h"
+#include "tsm/spec/engine_spec.h"
 
 namespace tsm {
 namespace {

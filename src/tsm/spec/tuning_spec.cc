@@ -5,9 +5,9 @@
 
 #include "tsm/control/law_registry.h"
 #include "tsm/control/sliding_surface.h"
-#include "tsm/spec/design_spec.h"
 #include "tsm/json/json_node.h"
 #include "tsm/json/json_vec.h"
+#include "tsm/spec/design_spec.h"
 #include "tsm/spec/sections.h"
 
 namespace tsm {

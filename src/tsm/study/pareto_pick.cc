@@ -5,10 +5,10 @@
 #include <cstdlib>
 
 #include "tsm/common/error.h"
-#include "tsm/spec/gains_spec.h"
 #include "tsm/json/json_node.h"
-#include "tsm/spec/problem_spec.h"
 #include "tsm/json/spec_error.h"
+#include "tsm/spec/gains_spec.h"
+#include "tsm/spec/problem_spec.h"
 
 namespace tsm {
 namespace {

@@ -6,8 +6,8 @@
 #include "tsm/io/atomic_file.h"
 #include "tsm/io/robust_checkpoint.h"
 #include "tsm/io/trajectory_csv.h"
-#include "tsm/sim/trajectory.h"
 #include "tsm/json/json_text.h"
+#include "tsm/sim/trajectory.h"
 
 namespace tsm {
 

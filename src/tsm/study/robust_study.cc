@@ -3,11 +3,11 @@
 #include <filesystem>
 
 #include "tsm/control/law_registry.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/reference/tabulated_reference.h"
 #include "tsm/sim/simulator.h"
 #include "tsm/spec/design_spec.h"
 #include "tsm/spec/engine_spec.h"
-#include "tsm/json/spec_error.h"
 #include "tsm/study/spec_certificate.h"
 #include "tsm/study/spec_simulation.h"
 

@@ -1,8 +1,8 @@
 #include "tsm/study/spec_rates.h"
 
 #include "tsm/control/law_registry.h"
-#include "tsm/spec/design_spec.h"
 #include "tsm/json/spec_error.h"
+#include "tsm/spec/design_spec.h"
 #include "tsm/spec/tuning_spec.h"
 
 namespace tsm {

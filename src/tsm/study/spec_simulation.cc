@@ -1,10 +1,10 @@
 #include "tsm/study/spec_simulation.h"
 
 #include "tsm/control/law_registry.h"
+#include "tsm/json/spec_error.h"
 #include "tsm/robust/sampling.h"
 #include "tsm/sim/trajectory.h"
 #include "tsm/spec/design_spec.h"
-#include "tsm/json/spec_error.h"
 
 namespace tsm {
 
