@@ -110,7 +110,8 @@ TEST(Tune, BadTuningOverridesAreBadInput) {
                {"population=3", "/tuning/population"},
                {"starts=0", "/tuning/starts"},
                {"starts=13", "at most global_evaluations (12) starts"},
-               {"early_stop=yes", "/tuning/early_stop"}};
+               {"early_stop=yes", "/tuning/early_stop"},
+               {"spec_step_selection=1", "/tuning/spec_step_selection"}};
   for (const auto& c : cases) {
     const RunResult r = RunTsmTune({spec, "-o", gains, "--tuning", c.assignment});
     EXPECT_EQ(r.exit_code, 2) << c.assignment << r;

@@ -77,7 +77,8 @@ TEST(TunerTest, SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads) {
 
 // The new search options keep the thread-count independence: early stop
 // (each scenario's cut depends only on its own run and the best before the
-// candidate), CMA-ES, the bound coordinates and several starts.
+// candidate), CMA-ES, the bound coordinates, several starts and the
+// selection at the spec's step.
 TEST(TunerTest, EarlyStopCmaesAndBoundCoordinatesAreThreadCountIndependent) {
   const ProblemSpec spec = ShortTuneSpec();
   std::string files[2];
@@ -88,6 +89,7 @@ TEST(TunerTest, EarlyStopCmaesAndBoundCoordinatesAreThreadCountIndependent) {
     s.options.bound_coordinates = true;
     s.options.global_evaluations = 40;
     s.options.starts = 2;
+    s.options.spec_step_selection = true;
     const TuningResult r = Tune(s.problem, s.options);
     ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
     EXPECT_EQ(r.stages.front().algorithm, "CMA-ES");
@@ -100,6 +102,38 @@ TEST(TunerTest, EarlyStopCmaesAndBoundCoordinatesAreThreadCountIndependent) {
     files[threads - 1] = GainsFileJson(spec, s, r, std::nullopt).dump(2);
   }
   EXPECT_EQ(files[0], files[1]);
+}
+
+// tuning.spec_step_selection ranks the local search's end and the global
+// stage's best at the spec's step: the search is the same, so the answer is
+// never worse there than without it, and it is the best the selection saw.
+TEST(TunerTest, SelectionAtTheSpecStepNeverAnswersWorseThere) {
+  TuningSetup s = SmallSetup(2);
+  s.options.ceres_iterations = 0;
+  s.options.polish_evaluations = 0;  // its candidates would go first
+  const TuningResult plain = Tune(s.problem, s.options);
+  s.options.spec_step_selection = true;
+  const TuningResult selected = Tune(s.problem, s.options);
+  ASSERT_EQ(plain.status, TuningStatus::kOk) << plain.message;
+  ASSERT_EQ(selected.status, TuningStatus::kOk) << selected.message;
+  ASSERT_EQ(selected.stages.size(), plain.stages.size() + 1);
+  for (size_t i = 0; i < plain.stages.size(); ++i) {
+    EXPECT_EQ(selected.stages[i].name, plain.stages[i].name);
+    EXPECT_EQ(selected.stages[i].objective, plain.stages[i].objective);  // the same search
+  }
+  const StageReport& selection = selected.stages.back();
+  EXPECT_EQ(selection.name, "selection");
+  // The local search's end and the global stage's best (at most 5).
+  EXPECT_GE(selection.evaluations, 2);
+  EXPECT_LE(selection.evaluations, 6);
+  const double answer = selected.verification.front().evaluation.objective;
+  EXPECT_EQ(answer, selection.objective);
+  EXPECT_LE(answer, plain.verification.front().evaluation.objective);
+  // Its spec-step runs are counted with the search.s candidates.
+  int counted = 0;
+  for (const StageReport& st : selected.stages) counted += st.evaluations;
+  EXPECT_EQ(selected.evaluations, counted);
+  EXPECT_EQ(selected.evaluations, plain.evaluations + selection.evaluations);
 }
 
 TEST(TunerTest, AStopRequestEndsTheSearchAsInterrupted) {

@@ -296,6 +296,7 @@ const std::vector<std::string>& TuningKeys() {
                                                  "starts",
                                                  "local_evaluations",
                                                  "polish_evaluations",
+                                                 "spec_step_selection",
                                                  "ceres_iterations",
                                                  "time_budget_s",
                                                  "search_dt",
@@ -367,6 +368,8 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   o.polish_evaluations = static_cast<int>(node.Has("polish_evaluations")
                                               ? node.At("polish_evaluations").Integer(0, 1000000)
                                               : o.polish_evaluations);
+  o.spec_step_selection = node.Has("spec_step_selection") ? node.At("spec_step_selection").Bool()
+                                                          : o.spec_step_selection;
   o.ceres_iterations =
       static_cast<int>(node.Has("ceres_iterations") ? node.At("ceres_iterations").Integer(0, 1000)
                                                     : o.ceres_iterations);
@@ -411,6 +414,8 @@ TuningSetup MakeTuningSetup(const ProblemSpec& spec, int threads) {
   echo["starts"] = o.starts;
   echo["local_evaluations"] = o.local_evaluations;
   echo["polish_evaluations"] = o.polish_evaluations;
+  // Only when on: the gains files of specs without it read as before.
+  if (o.spec_step_selection) echo["spec_step_selection"] = true;
   echo["ceres_iterations"] = o.ceres_iterations;
   echo["time_budget_s"] = o.time_budget_s;
   echo["search_dt"] = search_dt;

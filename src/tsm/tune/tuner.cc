@@ -36,15 +36,25 @@ constexpr std::uint64_t kStartSeedStride = 7919;
 
 using Candidates = std::vector<std::pair<std::vector<double>, Evaluation>>;
 
+// The evaluation of point `x` in `at_spec`, if it has one.
+const Evaluation* Find(const Candidates& at_spec, const std::vector<double>& x) {
+  for (const auto& [cx, e] : at_spec) {
+    if (cx == x) return &e;
+  }
+  return nullptr;
+}
+
 // Verifies `candidates` in order; the first that meets every constraint at
-// both verification steps wins.
+// both verification steps wins. `at_spec` holds evaluations at the first
+// verification step already made (SelectAtSpecStep).
 bool Verify(const TuningProblem& problem, const TuningOptions& o, const Candidates& candidates,
-            TuningResult& r) {
+            const Candidates& at_spec, TuningResult& r) {
   for (const auto& [x, e] : candidates) {
     std::vector<Verification> v;
     bool ok = true;
     for (const SimulationOptions* opt : {&o.verify, &o.verify_fine}) {
-      v.push_back({*opt, problem.Evaluate(e.gains, opt)});
+      const Evaluation* known = opt == &o.verify ? Find(at_spec, x) : nullptr;
+      v.push_back({*opt, known ? *known : problem.Evaluate(e.gains, opt)});
       ok = ok && v.back().evaluation.feasible;
     }
     r.verification = v;
@@ -120,7 +130,8 @@ struct Budgets {
   int final_local;  ///< COBYLA from the best of all starts
   int final_cap;    ///< the final evaluator's cap (COBYLA, Ceres, slack)
   int polish_cap;
-  int total;  ///< what the progress bar counts to
+  int select_cap;  ///< candidates simulated at the spec's step (spec_step_selection)
+  int total;       ///< what the progress bar counts to
 };
 
 Budgets MakeBudgets(const TuningOptions& o, int m) {
@@ -129,7 +140,9 @@ Budgets MakeBudgets(const TuningOptions& o, int m) {
   b.final_local = o.local_evaluations - o.starts * b.start_local;
   b.final_cap = b.final_local + CeresStageBudget(o.ceres_iterations, m) + 10;
   b.polish_cap = o.polish_evaluations > 0 ? o.polish_evaluations + kPolishSlack : 0;
-  b.total = o.global_evaluations + o.starts * b.start_local + b.final_cap + b.polish_cap;
+  b.select_cap = o.spec_step_selection ? static_cast<int>(Evaluator::kKeep) + 1 : 0;
+  b.total =
+      o.global_evaluations + o.starts * b.start_local + b.final_cap + b.polish_cap + b.select_cap;
   return b;
 }
 
@@ -196,10 +209,11 @@ Candidates RunStarts(const TuningProblem& search, const Parameterization& param,
   return candidates;
 }
 
-// The rest of stage 3 and stage 4 from the best candidate so far.
-void ContinueBest(const TuningProblem& search, const Parameterization& param,
-                  const TuningOptions& o, const Budgets& b, const Deadline& deadline,
-                  TuningResult& r, Candidates& candidates) {
+// The rest of stage 3 and stage 4 from the first candidate; their best
+// candidates.
+Candidates ContinueBest(const TuningProblem& search, const Parameterization& param,
+                        const TuningOptions& o, const Budgets& b, const Deadline& deadline,
+                        TuningResult& r, const Candidates& candidates) {
   TuningEvaluator ev(search, param, b.final_cap, deadline.SecondsLeft());
   AttachControls(ev, o, r.evaluations, b.total);
   std::vector<double> x = candidates.front().first;
@@ -210,7 +224,71 @@ void ContinueBest(const TuningProblem& search, const Parameterization& param,
     if (r.stages.back().improved) r.ceres_changes = DescribeChanges(param, before, x);
   }
   r.evaluations += ev.evaluations();
-  MergeBest(candidates, ev.best());
+  return ev.best();
+}
+
+// tuning.spec_step_selection: the first `count` of `candidates` simulated at
+// the spec's own step (the first verification step, the spec's own limits)
+// and ordered by RankValue there (feasible by objective first); the rest
+// follow in their order. The evaluations go to `at_spec`. The search step
+// ranks gains only as far as it resolves their objective: on the planar task
+// a local search that gained 0.06 % at the search step lost 4 % at the spec's.
+StageReport SelectAtSpecStep(const TuningProblem& problem, const TuningOptions& o, size_t count,
+                             const Deadline& deadline, int progress_total, Candidates& candidates,
+                             Candidates& at_spec, TuningResult& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  StageReport s;
+  s.name = "selection";
+  s.algorithm = "spec step";
+  std::vector<std::pair<double, size_t>> order;  // (rank at the spec's step, index)
+  for (size_t i = 0; i < std::min(count, candidates.size()); ++i) {
+    const Evaluation* e = Find(at_spec, candidates[i].first);
+    if (!e) {
+      if (StopRequested(o) || !(deadline.SecondsLeft() > 0.0)) break;
+      at_spec.emplace_back(candidates[i].first,
+                           problem.Evaluate(candidates[i].second.gains, &o.verify));
+      e = &at_spec.back().second;
+      ++s.evaluations;
+      ++r.evaluations;
+      if (o.progress) o.progress(r.evaluations, progress_total);
+    }
+    order.emplace_back(RankValue(*e), i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  Candidates ranked;
+  for (const auto& [rank, i] : order) ranked.push_back(candidates[i]);
+  ranked.insert(ranked.end(), candidates.begin() + static_cast<std::ptrdiff_t>(order.size()),
+                candidates.end());
+  candidates = std::move(ranked);
+  const Evaluation* best = order.empty() ? nullptr : Find(at_spec, candidates.front().first);
+  s.found_feasible = best && best->feasible;
+  if (s.found_feasible) s.objective = best->objective;
+  s.improved = !order.empty() && order.front().second != 0;  // not the first candidate
+  s.termination = "ranked " + std::to_string(order.size()) + " candidates at step " +
+                  FormatShort(o.verify.dt) + " s";
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+// tuning.spec_step_selection: the local search's best (of `local`) against
+// the best `candidates` of the starts, ranked at the spec's step; the local
+// search's other candidates (near its best) follow, for the verification
+// only. The answer is then never worse at the spec's step than the local
+// search's end, which is what it was without the selection.
+StageReport SelectAnswer(const TuningProblem& problem, const TuningOptions& o,
+                         const Deadline& deadline, int progress_total, const Candidates& local,
+                         Candidates& candidates, Candidates& at_spec, TuningResult& r) {
+  Candidates merged{local.front()};
+  for (const auto& c : candidates) {
+    if (c.first != local.front().first) merged.push_back(c);
+  }
+  const size_t ranked = merged.size();
+  for (size_t i = 1; i < local.size(); ++i) {
+    if (!Find(merged, local[i].first)) merged.push_back(local[i]);
+  }
+  candidates = std::move(merged);
+  return SelectAtSpecStep(problem, o, ranked, deadline, progress_total, candidates, at_spec, r);
 }
 
 // COBYLA at the verification step from the search's best `x`, on full runs
@@ -275,8 +353,15 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
   const std::vector<double> x0 =
       o.start ? param.FromGains(*o.start) : std::vector<double>(param.size(), 0.5);
   Candidates candidates = RunStarts(search, param, o, b, x0, deadline, r);
+  Candidates at_spec;  // evaluations at the spec's step (spec_step_selection)
   if (!candidates.empty() && !StopRequested(o)) {
-    ContinueBest(search, param, o, b, deadline, r, candidates);
+    const Candidates local = ContinueBest(search, param, o, b, deadline, r, candidates);
+    if (!o.spec_step_selection) {
+      MergeBest(candidates, local);
+    } else if (!local.empty()) {
+      r.stages.push_back(
+          SelectAnswer(problem, o, deadline, b.total, local, candidates, at_spec, r));
+    }
   }
   if (o.polish_evaluations > 0 && !candidates.empty() && !StopRequested(o)) {
     std::vector<double> x = candidates.front().first;
@@ -300,7 +385,7 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
     }
     return r;
   }
-  if (!Verify(problem, o, candidates, r)) {
+  if (!Verify(problem, o, candidates, at_spec, r)) {
     r.status = TuningStatus::kVerificationFailed;
     r.message =
         "the best candidates meet the constraints at the search step but not at the "

@@ -52,6 +52,12 @@ struct TuningOptions {
   /// best: the search step's optimum is not quite the spec step's.
   int polish_evaluations = 0;
   int ceres_iterations = 2;
+  /// Choose the answer at the spec's own step (`verify`): the local
+  /// search's end and the best candidates of the global stage (at most
+  /// Evaluator::kKeep) are simulated there, and the best there goes first.
+  /// The search step ranks gains only as far as it resolves their objective,
+  /// and the local search may follow where it does not.
+  bool spec_step_selection = false;
   double time_budget_s =
       300.0;  ///< wall-clock cap for all stages (binding makes results timing-dependent)
   std::optional<Gains> start;  ///< start point of the global search (default: box centre)
