@@ -129,7 +129,7 @@ TEST(TunerTest, SelectionAtTheSpecStepNeverAnswersWorseThere) {
   const double answer = selected.verification.front().evaluation.objective;
   EXPECT_EQ(answer, selection.objective);
   EXPECT_LE(answer, plain.verification.front().evaluation.objective);
-  // Its spec-step runs are counted with the search.s candidates.
+  // Its spec-step runs are counted with the search's candidates.
   int counted = 0;
   for (const StageReport& st : selected.stages) counted += st.evaluations;
   EXPECT_EQ(selected.evaluations, counted);
