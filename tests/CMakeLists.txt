@@ -41,7 +41,7 @@ function(tsm_add_test name source)
 endfunction()
 
 set(tsm_test_modules common model reference control design sim tune robust identify spec io study report
-    cli fuzz scaleout slurm)
+    cli fuzz scaleout slurm repro)
 foreach(module IN LISTS tsm_test_modules)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})

@@ -13,7 +13,8 @@ namespace tsm {
 namespace {
 
 // Regenerates the paper report into a temporary folder (as README's command
-// does into reports/yu2005) and checks its headline rows and figures.
+// does into reports/yu2005), checks its headline rows and figures, and that
+// the committed report's text is the same.
 TEST(PaperReportTest, RegeneratesReportWithPaperNumbersAndFigures) {
   const test::TempDir temp;
   const std::string dir = temp.path().string();
@@ -33,6 +34,17 @@ TEST(PaperReportTest, RegeneratesReportWithPaperNumbersAndFigures) {
                           "| — | double_power_tsm | sampled 1 kHz | "}) {
     EXPECT_NE(text.find(row), std::string::npos) << row;
   }
+  // The committed report is this one, but for the folder it names
+  // (regenerate it with the command it quotes when this fails).
+  std::ifstream committed_in("reports/yu2005/README.md");
+  std::stringstream committed;
+  committed << committed_in.rdbuf();
+  std::string expected = committed.str();
+  const std::string folder = "-o reports/yu2005`";
+  const size_t at = expected.find(folder);
+  ASSERT_NE(at, std::string::npos);
+  expected.replace(at, folder.size(), "-o " + dir + "`");
+  EXPECT_EQ(text, expected) << "reports/yu2005/README.md no longer follows from the code";
   for (const char* svg :
        {"fig1.svg", "fig2.svg", "fig3.svg", "fig4.svg", "fig4_log.svg", "s_decay.svg",
         "fig1_1khz.svg", "fig3_1khz.svg", "double_power_tsm.svg", "double_power_tsm_1khz.svg"}) {
