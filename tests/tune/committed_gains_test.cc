@@ -35,7 +35,7 @@ void CheckCommitted(const char* spec_path, const char* gains_path, double max_ra
 }
 
 TEST(CommittedGainsTest, PaperTaskContinuous) {
-  // Peak torque 351.8 N·m against the paper's 1894 N·m (README, "Tuning").
+  // Peak torque 348.1 N·m against the paper's 1893 N·m (yu2005_fig4_tune.summary.txt).
   CheckCommitted("problems/yu2005_fig4_tune.json",
                  "reports/yu2005_tune/yu2005_fig4_tune.gains.json", 0.3);
 }
@@ -46,8 +46,8 @@ TEST(CommittedGainsTest, PaperTaskSampledAt1kHz) {
 }
 
 TEST(CommittedGainsTest, PaperTaskForThe1kHzDeployment) {
-  // 436.9 N·m against the paper gains' 1895 N·m in the same deployment (README,
-  // "Sample rates and the real controller").
+  // 453.3 N·m against the paper gains' 1895 N·m in the same deployment
+  // (yu2005_fig4_tune_deploy.summary.txt).
   CheckCommitted("problems/yu2005_fig4_tune_deploy.json",
                  "reports/yu2005_tune/yu2005_fig4_tune_deploy.gains.json", 0.3);
 }
