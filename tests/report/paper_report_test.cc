@@ -44,7 +44,14 @@ TEST(PaperReportTest, RegeneratesReportWithPaperNumbersAndFigures) {
   const size_t at = expected.find(folder);
   ASSERT_NE(at, std::string::npos);
   expected.replace(at, folder.size(), "-o " + dir + "`");
-  EXPECT_EQ(text, expected) << "reports/yu2005/README.md no longer follows from the code";
+  std::istringstream now_lines(text), committed_lines(expected);
+  std::string now_line, committed_line;
+  for (int line = 1; std::getline(committed_lines, committed_line); ++line) {
+    std::getline(now_lines, now_line);
+    EXPECT_EQ(now_line, committed_line)
+        << "reports/yu2005/README.md line " << line << " no longer follows from the code";
+  }
+  EXPECT_FALSE(std::getline(now_lines, now_line)) << "lines beyond the committed report";
   for (const char* svg :
        {"fig1.svg", "fig2.svg", "fig3.svg", "fig4.svg", "fig4_log.svg", "s_decay.svg",
         "fig1_1khz.svg", "fig3_1khz.svg", "double_power_tsm.svg", "double_power_tsm_1khz.svg"}) {

@@ -1,25 +1,27 @@
 // The committed results follow from the code: each is derived again, as
 // cheaply as the property checked allows, from the inputs and the command
-// its folder's README gives.
+// its folder's README gives. CommittedResultsTest runs in every build;
+// CommittedResultsReleaseTest, which tunes and searches again, in Release
+// builds only (tests/repro/CMakeLists.txt).
 // - Seed sweeps (reports/tuner/sweeps/*.tsv): one row of each tuned again,
 //   its objective equal at the 6 digits the file holds, the whole answer
 //   equal to every committed gains file of the same command (the paper
-//   task's seed 1 is reports/yu2005_tune/yu2005_fig4_tune.gains.json). The
-//   planar row runs as its own CTest entry, in Release builds only.
+//   task's seed 1 is reports/yu2005_tune/yu2005_fig4_tune.gains.json).
 // - Gains files (every *.gains.json under reports/ and problems/, each
 //   listed with its command): the tuning section they record is the spec's
 //   with the command's overrides, and their gains simulated again on every
-//   scenario at both verification steps give the recorded verification and
-//   objective. A best known value is a record of a search: its objective and
-//   that it meets every spec must hold, not the search that found it.
-// - Reports: the paper task's falsification searched again in full (1,000
-//   runs, 2 s) with the first 100 of its random samples, the PUMA 560's
-//   worst cases replayed; the Panda's and the PUMA 560's robustness studies
-//   configured as their summaries record, each variant's worst sample
-//   replayed; the knee of the paper's Pareto front and the two rates each
-//   rate sweep of reports/yu2005_tune ends between simulated again.
-//   reports/yu2005 and reports/yu2005_robust have their own tests
-//   (report_paper_report_test, report_committed_robust_report_test).
+//   scenario give the recorded objective and verification, at the spec's
+//   step (at half of it too in Release builds). A best known value is a
+//   record of a search: its objective and that it meets every spec must
+//   hold, not the search that found it.
+// - Reports: the falsifiers' worst cases replayed, and the paper task's
+//   search run again in full (1,000 runs) with the first 100 of its random
+//   samples; the knee of the paper's Pareto front and the two rates each
+//   rate sweep of reports/yu2005_tune ends between simulated again; the
+//   Panda's and the PUMA 560's robustness studies configured as their
+//   summaries record, each variant's worst sample replayed. reports/yu2005
+//   and reports/yu2005_robust have their own tests (report_paper_report_test,
+//   report_committed_robust_report_test).
 // Numbers are compared to 1e-9 relative: the runs are deterministic whatever
 // the thread count, so only a change of the code moves them. A failure names
 // the file and the field: regenerate the file with its README's command.
@@ -27,7 +29,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -195,16 +196,45 @@ Scenario FalsifiedScenario(const ProblemSpec& spec, const json& round, const std
           spec.qdot0 + r.qdot0_offset};
 }
 
-// The verification entries of `gains` on `setup`'s scenarios at both
-// verification steps, as the gains file writes them.
-json Verification(const TuningSetup& setup, const Gains& gains, double* objective = nullptr) {
+// The verification entries of `gains` on `setup`'s scenarios at `opt`, as
+// the gains file writes them; `objective` gets the objective there.
+json Verification(const TuningSetup& setup, const Gains& gains, const SimulationOptions& opt,
+                  double* objective = nullptr) {
+  const Evaluation e = setup.problem.Evaluate(gains, &opt);
+  if (objective) *objective = e.objective;
   json out = json::array();
-  for (const SimulationOptions* opt : {&setup.options.verify, &setup.options.verify_fine}) {
-    const Evaluation e = setup.problem.Evaluate(gains, opt);
-    if (objective && opt == &setup.options.verify) *objective = e.objective;
-    for (const ScenarioOutcome& s : e.scenarios) out.push_back(ScenarioJson(s, opt->dt));
+  for (const ScenarioOutcome& s : e.scenarios) out.push_back(ScenarioJson(s, opt.dt));
+  return out;
+}
+
+// The entries of `verification` at `step`.
+json AtStep(const json& verification, double step) {
+  json out = json::array();
+  for (const json& v : verification) {
+    if (v.at("step").get<double>() == step) out.push_back(v);
   }
   return out;
+}
+
+// A committed gains file's gains, and its command's setup with the
+// scenarios falsification added to it.
+struct CommittedSetup {
+  json committed;
+  ProblemSpec spec;  ///< with the file's gains
+  TuningSetup setup;
+};
+
+CommittedSetup SetupOf(const CommittedGains& f) {
+  CommittedSetup c{ReadJson(f.path), CommandSpec(f), {}};
+  c.setup = MakeTuningSetup(c.spec, kThreads);
+  if (c.committed.contains("falsify")) {
+    for (const json& round : c.committed.at("falsify")) {
+      if (!round.at("scenario_added").is_null())
+        c.setup.problem.scenarios.push_back(FalsifiedScenario(c.spec, round, f.path));
+    }
+  }
+  ApplyGainsFile(f.path, c.spec);
+  return c;
 }
 
 TEST(CommittedResultsTest, EveryCommittedGainsFileIsChecked) {
@@ -220,40 +250,44 @@ TEST(CommittedResultsTest, EveryCommittedGainsFileIsChecked) {
                               "it in CommittedGainsFiles() with its command";
 }
 
+// The tuning section, and the objective and verification at the spec's step
+// (the answer's; half of it in Release builds: GainsFilesAtHalfTheStep).
 TEST(CommittedResultsTest, GainsFilesFollowFromTheirSpecAndCommand) {
   for (const CommittedGains& f : CommittedGainsFiles()) {
     SCOPED_TRACE(f.path);
-    const json committed = ReadJson(f.path);
-    ProblemSpec spec = CommandSpec(f);
-    const TuningSetup command = MakeTuningSetup(spec, kThreads);
+    const CommittedSetup c = SetupOf(f);
+    const json& tuning = c.committed.at("tuning");
     if (!f.record_only) {
-      EXPECT_JSON_NEAR(command.resolved, committed.at("tuning"), "/tuning");
-      EXPECT_EQ(committed.at("spec"), spec.name);
+      EXPECT_JSON_NEAR(c.setup.resolved, tuning, "/tuning");
+      EXPECT_EQ(c.committed.at("spec"), c.spec.name);
     }
-    // Re-simulated on the problem of its command (scenarios, specs, objective).
-    TuningSetup setup = command;
-    for (const char* key : {"scenarios", "objective", "search_dt"}) {
-      EXPECT_JSON_NEAR(command.resolved.at(key), committed.at("tuning").at(key),
-                       std::string("/tuning/") + key);
-    }
-    if (committed.contains("falsify")) {
-      for (const json& round : committed.at("falsify")) {
-        if (!round.at("scenario_added").is_null())
-          setup.problem.scenarios.push_back(FalsifiedScenario(spec, round, f.path));
-      }
-    }
-    ApplyGainsFile(f.path, spec);
+    for (const char* key : {"scenarios", "objective", "search_dt"})  // the problem it was on
+      EXPECT_JSON_NEAR(c.setup.resolved.at(key), tuning.at(key), std::string("/tuning/") + key);
+    const SimulationOptions& at = c.setup.options.verify;
     double objective = 0.0;
-    const json verification = Verification(setup, *SpecGains(spec), &objective);
-    EXPECT_NEAR(objective, committed.at("objective").at("value").get<double>(),
+    const json verification = Verification(c.setup, *SpecGains(c.spec), at, &objective);
+    EXPECT_NEAR(objective, c.committed.at("objective").at("value").get<double>(),
                 kRelTol * objective);
     if (f.record_only) {
       // A best known value: it and its feasibility must hold; the search
       // that found it need not be the current code's.
       for (const json& v : verification) EXPECT_TRUE(v.at("meets_specs").get<bool>()) << v.dump();
     } else {
-      EXPECT_JSON_NEAR(verification, committed.at("verification"), "/verification");
+      EXPECT_JSON_NEAR(verification, AtStep(c.committed.at("verification"), at.dt),
+                       "/verification (step " + FormatShort(at.dt) + " s)");
     }
+  }
+}
+
+TEST(CommittedResultsReleaseTest, GainsFilesAtHalfTheStep) {
+  for (const CommittedGains& f : CommittedGainsFiles()) {
+    if (f.record_only) continue;
+    SCOPED_TRACE(f.path);
+    const CommittedSetup c = SetupOf(f);
+    const SimulationOptions& at = c.setup.options.verify_fine;
+    EXPECT_JSON_NEAR(Verification(c.setup, *SpecGains(c.spec), at),
+                     AtStep(c.committed.at("verification"), at.dt),
+                     "/verification (step " + FormatShort(at.dt) + " s)");
   }
 }
 
@@ -311,19 +345,15 @@ void ExpectSweepRowRetunes(const std::string& sweep, const std::string& spec_pat
 
 // Paper task, seed 1: the spec's own seed, so also the answer in
 // reports/yu2005_tune/.
-TEST(CommittedResultsTest, PaperSweepRowRetunes) {
+TEST(CommittedResultsReleaseTest, PaperSweepRowRetunes) {
   ExpectSweepRowRetunes("reports/tuner/sweeps/paper.default.tsv", "problems/yu2005_fig4_tune.json",
                         1);
 }
 
 // Planar task, seed 3: the seed whose answer the search step misjudged by 4 %
 // before the selection at the spec's step (tuning.spec_step_selection).
-// About 23 s in Release and several times that under the sanitizers: CTest
-// runs it as repro_committed_planar_sweep_row, in Release builds only
-// (tests/repro/CMakeLists.txt).
-TEST(CommittedResultsTest, PlanarSweepRowRetunes) {
-  if (!std::getenv("TSM_PLANAR_SWEEP_ROW"))
-    GTEST_SKIP() << "set TSM_PLANAR_SWEEP_ROW=1 (CTest: repro_committed_planar_sweep_row)";
+// About 23 s: CTest runs it on its own (tests/repro/CMakeLists.txt).
+TEST(CommittedResultsReleaseTest, PlanarSweepRowRetunes) {
   ExpectSweepRowRetunes("reports/tuner/sweeps/planar.default.tsv", "problems/planar_2r_tune.json",
                         3);
 }
@@ -363,7 +393,7 @@ TEST(CommittedResultsTest, FalsifiedWorstCasesReplay) {
 // (its path depends on its budget; 1,000 runs of the 2-joint arm), and the
 // random study's first 100 samples (each a function of the seed and its
 // index alone).
-TEST(CommittedResultsTest, PaperFalsificationReruns) {
+TEST(CommittedResultsReleaseTest, PaperFalsificationReruns) {
   const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
   const json committed = ReadJson("reports/yu2005_falsify/falsify.json");
   FalsifyOptions o;
@@ -398,34 +428,40 @@ double SpecRatio(const json& variant, const json& specs) {
   return worst;
 }
 
-// `tsm-tune robust problems/ARM_track.json --compare GAINS -o reports/ARM/robust`:
-// the study built now is the one the summary records, and each variant's
-// worst sample replays.
-void ExpectRobustStudyReplays(const std::string& arm) {
+// `tsm-tune robust problems/ARM_track.json --compare GAINS -o reports/ARM/robust`
+// builds the study its summary records.
+RobustStudy ArmStudy(const std::string& arm, const json& summary) {
   const std::string dir = "reports/" + arm;
   const ProblemSpec spec = LoadProblemSpec("problems/" + arm + "_track.json");
-  const RobustStudy study =
+  RobustStudy study =
       MakeRobustStudy(ControllerChoices(spec, std::nullopt,
                                         {LoadGainsDocument(dir + "/" + arm + "_tune.gains.json")}),
                       MakeRobustnessSetup(spec));
-  const json summary = ReadJson(dir + "/robust/summary.json");
   EXPECT_EQ(summary.at("config"), ToJson(study.config));
-  const test::TempDir tmp;
-  const json& specs = summary["config"]["specs"];
-  for (size_t v = 0; v < summary.at("variants").size(); ++v) {
-    const json& worst = summary["variants"][v]["worst"][0];
-    const ReplayOutput replay =
-        ReplaySample(study, worst.at("index").get<std::uint64_t>(), tmp.path().string(), 0.01);
-    const json record = json::parse(replay.record);
-    EXPECT_EQ(record["variants"][v]["status"], worst["status"]);
-    EXPECT_NEAR(SpecRatio(record["variants"][v], specs), worst["spec_ratio"].get<double>(),
-                kRelTol * worst["spec_ratio"].get<double>());
-  }
+  return study;
 }
 
-TEST(CommittedResultsTest, PandaRobustnessStudyReplays) { ExpectRobustStudyReplays("panda"); }
-
-TEST(CommittedResultsTest, Puma560RobustnessStudyReplays) { ExpectRobustStudyReplays("puma560"); }
+// The study is the one the summary records, and each variant's worst sample
+// replays (building the two studies certifies their sampled laws: 16 s under
+// the sanitizers, hence Release builds only).
+TEST(CommittedResultsReleaseTest, ArmRobustnessStudiesReplayTheirWorstSamples) {
+  for (const char* arm : {"panda", "puma560"}) {
+    SCOPED_TRACE(arm);
+    const json summary = ReadJson(std::string("reports/") + arm + "/robust/summary.json");
+    const RobustStudy study = ArmStudy(arm, summary);
+    const test::TempDir tmp;
+    const json& specs = summary["config"]["specs"];
+    for (size_t v = 0; v < summary.at("variants").size(); ++v) {
+      const json& worst = summary["variants"][v]["worst"][0];
+      const ReplayOutput replay =
+          ReplaySample(study, worst.at("index").get<std::uint64_t>(), tmp.path().string(), 0.01);
+      const json record = json::parse(replay.record);
+      EXPECT_EQ(record["variants"][v]["status"], worst["status"]);
+      EXPECT_NEAR(SpecRatio(record["variants"][v], specs), worst["spec_ratio"].get<double>(),
+                  kRelTol * worst["spec_ratio"].get<double>());
+    }
+  }
+}
 
 // `tsm-tune problems/yu2005_fig4_pareto.json -o reports/yu2005_pareto`: the
 // knee's verification re-simulates, and its peak torque and chattering
@@ -439,8 +475,10 @@ TEST(CommittedResultsTest, ParetoKneeReevaluates) {
   EXPECT_TRUE(knee.at("knee").get<bool>());
   GainsDocument doc{{{"law", front.at("law")}, {"gains", knee.at("gains")}}, "front.json knee"};
   ApplyGains(doc, spec);
-  EXPECT_JSON_NEAR(Verification(setup, *SpecGains(spec)), knee.at("verification"),
-                   "/points/knee/verification");
+  json verification = Verification(setup, *SpecGains(spec), setup.options.verify);
+  for (const json& v : Verification(setup, *SpecGains(spec), setup.options.verify_fine))
+    verification.push_back(v);
+  EXPECT_JSON_NEAR(verification, knee.at("verification"), "/points/knee/verification");
   double peak = 0.0, chattering = 0.0;
   for (const json& v : knee.at("verification")) {
     if (v.at("step") != setup.options.verify.dt) continue;
