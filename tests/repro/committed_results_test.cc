@@ -44,7 +44,7 @@
 #include "tsm/io/joint_metrics_json.h"
 #include "tsm/io/scenario_json.h"
 #include "tsm/report/falsify_report.h"
-#include "tsm/report/gains_file.h"
+#include "tsm/report/tuning_report.h"
 #include "tsm/report/simulation_report.h"
 #include "tsm/spec/gains_spec.h"
 #include "tsm/spec/robustness_spec.h"

@@ -142,8 +142,9 @@ std::string FalsifyHtml(const ProblemSpec& spec, const FalsifyResult& r, const F
   page += "<h2>The worst case</h2>\n<p>Least margin " + html::Escape(Worst(r.worst.margin)) +
           ". Margins per joint and spec:</p>\n" + MarginTable(r);
   if (!worst_svg.empty()) page += html::InlineSvg(worst_svg);
-  page += "<h2>Its scenario</h2>\n<pre>" + html::Escape(JsonText(ToJson(r.worst.scenario), 2)) +
-          "</pre>\n</body></html>\n";
+  page += "<h2>Its scenario</h2>\n" +
+          html::JsonBlock("The scenario file (<code>worst.json</code>)", ToJson(r.worst.scenario)) +
+          "</body></html>\n";
   return page;
 }
 

@@ -88,7 +88,7 @@ void RenderSvg(const Figure& figure, const std::vector<DataTable>& tables,
   std::string script = "set terminal svg size " + std::to_string(figure.width_px) + "," +
                        std::to_string(figure.height_px) +
                        " dynamic noenhanced font 'Helvetica,11' background rgb 'white'\n";
-  script += "set output " + Quote(out_path) + "\nset grid\nset key top right\n";
+  script += "set output " + Quote(out_path) + "\nset grid\nset key below horizontal\n";
   script += "set multiplot layout " + std::to_string(figure.rows) + "," +
             std::to_string(figure.cols) + " title " + Quote(figure.title) + "\n";
   for (const PlotPanel& p : figure.panels) {

@@ -2,6 +2,7 @@
 // The pieces of the self-contained HTML reports (inline SVG and CSS, open
 // offline): escaping, numbers at a fixed number of digits, table rows,
 // inlined figures and the shared style sheet.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,14 @@ constexpr int kDigits = 4;
 std::string Escape(const std::string& s);
 /// A number at kDigits; +∞ as &infin; (a time not held, a run that did not complete).
 std::string Num(double v);
+/// `cells` (already HTML) joined by " / ", each kept on one line: a table
+/// cell of per-joint values wraps between values, never inside "1.2e-05".
+std::string Joined(const std::vector<std::string>& cells);
+/// A block of JSON, collapsed under `summary` (already HTML): objects one key
+/// per line, arrays of numbers or strings on one line.
+std::string JsonBlock(const std::string& summary, const nlohmann::json& j);
+/// `html` left-aligned in its (right-aligned) table cell: a column of words.
+std::string Text(const std::string& html);
 /// One table row of `cells` (already HTML) in `tag` cells.
 std::string Row(const std::vector<std::string>& cells, const char* tag = "td");
 /// The <svg> element of the file at `path` in a figure div; empty when it has none.

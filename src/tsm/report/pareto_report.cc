@@ -125,9 +125,9 @@ Figure ProjectionFigure(const ParetoFile& f) {
 }
 
 std::string Joints(const Vec& v) {
-  std::string out;
-  for (int j = 0; j < v.size(); ++j) out += (j ? " / " : "") + html::Num(v(j));
-  return out;
+  std::vector<std::string> cells;
+  for (int j = 0; j < v.size(); ++j) cells.push_back(html::Num(v(j)));
+  return html::Joined(cells);
 }
 
 std::string FrontTable(const ParetoFile& f) {
@@ -180,8 +180,8 @@ std::string ParetoHtml(const ParetoFile& f, const std::string& svg) {
   page += "<h2>The front</h2>\n" + FrontTable(f);
   page +=
       "<p>Pick a point as a gains file with <code>tsm-tune pick DIR --knee | --index I | "
-      "--max NAME=VALUE -o GAINS.json</code>.</p>\n<h2>Tuning section</h2>\n<pre>" +
-      html::Escape(JsonText(f.tuning, 2)) + "</pre>\n</body></html>\n";
+      "--max NAME=VALUE -o GAINS.json</code>.</p>\n<h2>Tuning section</h2>\n" +
+      html::JsonBlock("The resolved <code>tuning</code> section", f.tuning) + "</body></html>\n";
   return page;
 }
 

@@ -216,7 +216,7 @@ std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b, const 
       Row({"sample rate [Hz]", "specs met", "settle time [s]",
            b ? "final |q̃| / eq. (42)" : "final |q̃| [rad]",
            b ? "final |q̃̇| / eq. (41)" : "final |q̃̇| [rad/s]", b ? "final |s| / Δ (33)" : "final |s|",
-           "certified |q̃| / spec", "peak |τ| [N·m]", "chattering [N·m/s]", "violated"},
+           "certified |q̃| / spec", "peak |τ| [N·m]", "chattering [N·m/s]", html::Text("violated")},
           "th");
   auto line = [&](const RatePoint& p, const std::string& label) {
     const Worst w(p);
@@ -227,12 +227,12 @@ std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b, const 
                 Num(b ? Max(Ratio(w[kQdot], b->qdot)) : Max(w[kQdot])),
                 Num(b ? Max(Ratio(w[kS], b->delta)) : Max(w[kS])), CertifiedCell(p, q_error, Num),
                 Num(Max(w[Metric::kPeakTorque])), Num(Max(w[Metric::kChatteringIndex])),
-                html::Escape(violated)});
+                html::Text(html::Escape(violated))});
   };
   line(s.continuous, "continuous");
   for (const auto& [p, from] : ByRate(s)) {
-    line(*p, html::Num(*p->rate_hz) +
-                 (std::string(from) == "bisection" ? " <small>(bisection)</small>" : ""));
+    line(*p, "<span class=\"n\">" + html::Num(*p->rate_hz) +
+                 (std::string(from) == "bisection" ? " <small>(bisection)</small>" : "") + "</span>");
   }
   return out + "</table>\n";
 }
@@ -264,8 +264,9 @@ std::string RateHtml(const RateReportContext& c, const RateSweep& s, const std::
             " rates: an empirical fit of these runs, not a bound.</p>\n";
   }
   if (!svg.empty()) page += html::InlineSvg(svg);
-  page += "<h2>Sampled implementation</h2>\n<pre>" + html::Escape(JsonText(c.sampled, 2)) +
-          "</pre>\n</body></html>\n";
+  page += "<h2>Sampled implementation</h2>\n" +
+          html::JsonBlock("The <code>simulation</code> section each rate runs", c.sampled) +
+          "</body></html>\n";
   return page;
 }
 

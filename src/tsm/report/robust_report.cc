@@ -36,9 +36,9 @@ std::string RateWithInterval(const SuccessRate& s) {
 /// "a / b" over the joints.
 template <typename T, typename F>
 std::string PerJoint(const std::vector<T>& joints, F&& show) {
-  std::string out;
-  for (size_t j = 0; j < joints.size(); ++j) out += (j ? " / " : "") + show(joints[j]);
-  return out;
+  std::vector<std::string> cells;
+  for (const T& x : joints) cells.push_back(show(x));
+  return html::Joined(cells);
 }
 
 std::string Values(const std::vector<double>& v) {
@@ -273,8 +273,9 @@ std::string RobustReportHtml(const RobustSummary& summary, const std::string& di
   } else {
     html += "<p>Figures were not drawn (gnuplot not found or no samples).</p>\n";
   }
-  html += "<h2>Configuration</h2>\n<p>The study as its checkpoint header records it.</p>\n<pre>" +
-          Escape(JsonText(ToJson(config), 2)) + "</pre>\n</body></html>\n";
+  html += "<h2>Configuration</h2>\n" +
+          html::JsonBlock("The study as its checkpoint header records it", ToJson(config)) +
+          "</body></html>\n";
   return html;
 }
 
