@@ -11,8 +11,21 @@ namespace tsm {
 namespace {
 
 /// The page up to its configuration appendix (which echoes the JSON on purpose).
-std::string Prose(const std::string& html) {
+std::string BeforeConfiguration(const std::string& html) {
   return html.substr(0, html.find("<h2>Configuration"));
+}
+
+/// Its text, without tags (a number may sit in a <span> that keeps it on one
+/// line). Not std::regex, in which GCC 12 warns under the sanitizers.
+std::string Prose(const std::string& html) {
+  std::string text;
+  bool in_tag = false;
+  for (char c : BeforeConfiguration(html)) {
+    if (c == '<') in_tag = true;
+    if (!in_tag) text += c;
+    if (c == '>') in_tag = false;
+  }
+  return text;
 }
 
 TEST(RobustReportTest, ProseHasNoRawJson) {
@@ -44,7 +57,7 @@ TEST(RobustReportTest, EveryColumnHeaderHasAUnit) {
   EXPECT_NE(html.find("certified bound (sampled law at 1000 Hz): 1 of 2 samples within d_bar "
                       "violate it"),
             std::string::npos);
-  const std::string prose = Prose(html);
+  const std::string prose = BeforeConfiguration(html);
   // Identifiers (variant, metric name, joint, sample, status, disturbance) need none.
   // (Searched without std::regex, in which GCC 12 warns under the sanitizers.)
   int headers = 0;

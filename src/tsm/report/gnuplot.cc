@@ -38,6 +38,8 @@ void WriteData(const DataTable& data, const std::string& path) {
 std::string PanelScript(const PlotPanel& p, const std::string& data_path) {
   std::string s = "set title " + Quote(p.title) + "\nset xlabel " + Quote(p.xlabel) +
                   "\nset ylabel " + Quote(p.ylabel) + "\n";
+  // Below the plot, off the curves; one series is named by the axis label.
+  s += p.series.size() > 1 ? "set key below horizontal\n" : "unset key\n";
   s += p.log_y ? "set logscale y\nset format y '1e%L'\n" : "unset logscale y\nset format y '% g'\n";
   s += p.log_x ? "set logscale x\nset format x '1e%L'\n" : "unset logscale x\nset format x '% g'\n";
   s += p.y_min < p.y_max ? "set yrange [" + G(p.y_min) + ":" + G(p.y_max) + "]\n"
@@ -88,7 +90,7 @@ void RenderSvg(const Figure& figure, const std::vector<DataTable>& tables,
   std::string script = "set terminal svg size " + std::to_string(figure.width_px) + "," +
                        std::to_string(figure.height_px) +
                        " dynamic noenhanced font 'Helvetica,11' background rgb 'white'\n";
-  script += "set output " + Quote(out_path) + "\nset grid\nset key below horizontal\n";
+  script += "set output " + Quote(out_path) + "\nset grid\n";
   script += "set multiplot layout " + std::to_string(figure.rows) + "," +
             std::to_string(figure.cols) + " title " + Quote(figure.title) + "\n";
   for (const PlotPanel& p : figure.panels) {

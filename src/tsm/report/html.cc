@@ -91,8 +91,7 @@ void Pretty(const nlohmann::json& j, int depth, std::string& out) {
 std::string JsonBlock(const std::string& summary, const nlohmann::json& j) {
   std::string text;
   Pretty(j, 0, text);
-  return "<details><summary>" + summary + "</summary>\n<pre>" + Escape(text) +
-         "</pre></details>\n";
+  return "<details><summary>" + summary + "</summary>\n<pre>" + Escape(text) + "</pre></details>\n";
 }
 
 std::string Row(const std::vector<std::string>& cells, const char* tag) {
@@ -114,7 +113,8 @@ const char* Style() {
   return "body{font-family:Helvetica,Arial,sans-serif;max-width:1200px;margin:2em auto;color:#222}"
          "table{border-collapse:collapse;margin:0.5em 0 1.5em}td,th{border:1px solid #ccc;padding:"
          "3px 8px;text-align:right}th{background:#f0f0f0}td:first-child,th:first-child{"
-         "text-align:left}.t{display:block;text-align:left}.n{white-space:nowrap}summary{cursor:pointer;margin:0.5em 0}"
+         "text-align:left}.t{display:block;text-align:left}.n{white-space:nowrap}summary{cursor:"
+         "pointer;margin:0.5em 0}"
          ".flag{color:#b00;font-weight:bold}"
          ".fig svg{max-width:100%;height:auto}pre{background:#f7f7f7;padding:1em;overflow-x:auto}";
 }

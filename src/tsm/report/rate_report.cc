@@ -232,7 +232,8 @@ std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b, const 
   line(s.continuous, "continuous");
   for (const auto& [p, from] : ByRate(s)) {
     line(*p, "<span class=\"n\">" + html::Num(*p->rate_hz) +
-                 (std::string(from) == "bisection" ? " <small>(bisection)</small>" : "") + "</span>");
+                 (std::string(from) == "bisection" ? " <small>(bisection)</small>" : "") +
+                 "</span>");
   }
   return out + "</table>\n";
 }
