@@ -40,6 +40,17 @@ if(TSM_PYTHON)
 endif()
 
 add_compile_options(-Wall -Wextra)
+# With clang, link with lld where it is installed: the test build links about
+# 150 executables against the static libraries, each in a third of GNU ld's
+# time (0.47 s against 1.7 s for a sanitized test).
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  get_filename_component(tsm_clang_dir ${CMAKE_CXX_COMPILER} REALPATH)
+  get_filename_component(tsm_clang_dir ${tsm_clang_dir} DIRECTORY)
+  find_program(TSM_LLD NAMES ld.lld HINTS ${tsm_clang_dir} NO_CACHE)
+  if(TSM_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
 if(TSM_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -27,17 +27,26 @@ def quick_spec(tmp_path, **specs):
     return write_spec(tmp_path, d, "quick_tune")
 
 
-def test_tune_equals_the_cli_gains_file(tmp_path):
-    path = quick_spec(tmp_path)
+@pytest.fixture(scope="module")
+def tuned(tmp_path_factory):
+    """The quick task tuned once for this module (seed 2, one thread), with the progress
+    callback's calls: (spec path, gains, calls, folder)."""
+    folder = tmp_path_factory.mktemp("tuned")
+    path = quick_spec(folder)
     calls = []
     gains = tsm_tune.tune(tsm_tune.Spec.load(str(path)), seed=2, threads=1,
                           progress=lambda done, total, unit: calls.append(
                               (done, total, unit, threading.get_ident())))
-    out = tmp_path / "cli.gains.json"
+    return path, gains, calls, folder
+
+
+def test_tune_equals_the_cli_gains_file(tuned):
+    path, gains, calls, folder = tuned
+    out = folder / "cli.gains.json"
     run_cli(path, "--seed", 2, "-o", out)  # all cores: the file does not depend on threads
     assert gains.to_dict() == json.loads(out.read_text())
     assert gains.to_dict()["seed"] == 2
-    saved = tmp_path / "py.gains.json"
+    saved = folder / "py.gains.json"
     gains.save(str(saved))
     assert saved.read_bytes() == out.read_bytes()
     # The callback ran on this thread only, for both phases, within its totals.
@@ -46,10 +55,9 @@ def test_tune_equals_the_cli_gains_file(tmp_path):
     assert all(0 <= c[0] <= c[1] for c in calls)
 
 
-def test_tuned_gains_feed_simulate_and_analyze(tmp_path):
-    path = quick_spec(tmp_path)
+def test_tuned_gains_feed_simulate_and_analyze(tuned):
+    path, gains, _, _ = tuned
     spec = tsm_tune.Spec.load(str(path))
-    gains = tsm_tune.tune(spec)
     assert gains.source == "quick_tune.gains.json"
     metrics = tsm_tune.simulate(spec, gains=gains).metrics
     assert metrics["status"] == "ok"

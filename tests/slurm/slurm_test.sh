@@ -4,7 +4,7 @@
 # every file in a temporary folder, stopped again whatever the outcome.
 #  1. The array runs 4 shards of parallel_test.sh's 400-sample study; merged, summary.json equals
 #     one uninterrupted run's byte for byte and samples.jsonl holds the same records.
-#  2. In a 2-shard array of a 2000-sample study, shard 1 is cancelled by scancel mid-run (SIGTERM:
+#  2. In a 2-shard array of a 1000-sample study, shard 1 is cancelled by scancel mid-run (SIGTERM:
 #     tsm-tune stops after the samples in flight, exit 130), then resubmitted: it resumes from
 #     its checkpoint and the merge equals one uninterrupted run again.
 # README must show the job script as it is in the repository.
@@ -248,10 +248,11 @@ tsm-tune robust spec.json --threads 2 -o whole > /dev/null || fail "the uninterr
 same_as_one_run study whole 400
 echo "4 shards as a Slurm job array, merged: summary.json and samples.jsonl equal one run's"
 
-# --- 2. A shard cancelled mid-run by scancel and resubmitted. Shard 1 of a 2000-sample study
-# (1000 samples on one thread, about 3 s) is cancelled once it has written 20 records.
+# --- 2. A shard cancelled mid-run by scancel and resubmitted. Shard 1 of a 1000-sample study
+# (500 samples on one thread, about 1.5 s; several times that sanitized) is cancelled once it
+# has written 20 records.
 rm -f slurm-*.out
-cut_env=ALL,TSM_SPEC=spec.json,TSM_SAMPLES=2000,TSM_SHARDS=2,TSM_OUT=cut
+cut_env=ALL,TSM_SPEC=spec.json,TSM_SAMPLES=1000,TSM_SHARDS=2,TSM_OUT=cut
 job=$(sbatch --parsable --array=1-2 --cpus-per-task=1 --export="$cut_env" "$job_script")
 job="${job%%;*}"
 job_field() { # job_field TASK FIELD: FIELD of array task TASK of $job as slurmctld reports it
@@ -270,9 +271,9 @@ state="$(job_field 1 JobState)"
 [[ "$(job_field 1 ExitCode)" == 130:0 ]] ||
   fail "shard 1 ended with ExitCode=$(job_field 1 ExitCode), not 130:0 (tsm-tune's on SIGTERM)"
 done_at_cancel=$(records cut.shard1)
-((done_at_cancel > 0 && done_at_cancel < 1000)) ||
-  fail "shard 1 cancelled with $done_at_cancel of 1000 records (expected some, not all)"
-echo "shard 1 cancelled by scancel: CANCELLED, exit 130, $done_at_cancel of 1000 samples done"
+((done_at_cancel > 0 && done_at_cancel < 500)) ||
+  fail "shard 1 cancelled with $done_at_cancel of 500 records (expected some, not all)"
+echo "shard 1 cancelled by scancel: CANCELLED, exit 130, $done_at_cancel of 500 samples done"
 array_done() { [[ -z "$(squeue -h -j "$job" -o %i 2> /dev/null)" ]]; }
 up_within 60 array_done || fail "shard 2 did not finish within 60 s"
 [[ "$(job_field 2 JobState)" == COMPLETED ]] || fail "shard 2 ended $(job_field 2 JobState)"
@@ -282,9 +283,9 @@ sbatch_wait --parsable --array=1 --cpus-per-task=1 --export="$cut_env" "$job_scr
 again="$(cut -d';' -f1 again)"
 grep -q "resumed after $done_at_cancel\b" "slurm-${again}_1.out" ||
   fail "the resubmitted shard 1 did not resume after its $done_at_cancel samples"
-merge_shards spec.json 2000 cut cut.shard1 cut.shard2 ||
+merge_shards spec.json 1000 cut cut.shard1 cut.shard2 ||
   fail "tsm-tune merge of the 2 shards failed"
-tsm-tune robust spec.json --samples 2000 --threads 2 -o cut.whole > /dev/null ||
+tsm-tune robust spec.json --samples 1000 --threads 2 -o cut.whole > /dev/null ||
   fail "the uninterrupted run failed"
-same_as_one_run cut cut.whole 2000
+same_as_one_run cut cut.whole 1000
 echo "shard 1 resubmitted: resumed; merged, summary.json and samples.jsonl equal one run's"

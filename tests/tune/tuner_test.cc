@@ -77,8 +77,10 @@ TEST(TunerTest, SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads) {
 
 // The new search options keep the thread-count independence: early stop
 // (each scenario's cut depends only on its own run and the best before the
-// candidate), CMA-ES, the bound coordinates, several starts and the
-// selection at the spec's step.
+// candidate), CMA-ES, the bound coordinates and several starts. (The
+// selection at the spec's step adds evaluations at the verification step,
+// whose independence SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads
+// checks; here it would cost more than the search.)
 TEST(TunerTest, EarlyStopCmaesAndBoundCoordinatesAreThreadCountIndependent) {
   const ProblemSpec spec = ShortTuneSpec();
   std::string files[2];
@@ -89,7 +91,6 @@ TEST(TunerTest, EarlyStopCmaesAndBoundCoordinatesAreThreadCountIndependent) {
     s.options.bound_coordinates = true;
     s.options.global_evaluations = 40;
     s.options.starts = 2;
-    s.options.spec_step_selection = true;
     const TuningResult r = Tune(s.problem, s.options);
     ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
     EXPECT_EQ(r.stages.front().algorithm, "CMA-ES");
