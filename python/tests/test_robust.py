@@ -11,6 +11,11 @@ import tsm_tune
 from conftest import ROOT, run_cli, write_spec
 
 
+# Samples of the studies compared here: enough that every variant's percentiles
+# and a Ctrl-C mid-run are exercised, few enough for the sanitized build.
+N = 400
+
+
 @pytest.fixture(scope="module")
 def spec_path(tmp_path_factory):
     # The robustness study of the paper's task on its 1 kHz variant over 4 s
@@ -24,23 +29,23 @@ def spec_path(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def study(spec_path):
-    return tsm_tune.robust(tsm_tune.Spec.load(str(spec_path)), samples=1000, threads=2)
+    return tsm_tune.robust(tsm_tune.Spec.load(str(spec_path)), samples=N, threads=2)
 
 
-def test_a_1000_sample_study_equals_the_cli_summary(tmp_path, spec_path, study):
-    run_cli("robust", spec_path, "--samples", 1000, "-o", tmp_path / "cli")
+def test_a_study_equals_the_cli_summary(tmp_path, spec_path, study):
+    run_cli("robust", spec_path, "--samples", N, "-o", tmp_path / "cli")
     assert study.summary == json.loads((tmp_path / "cli" / "summary.json").read_text())
-    assert study.summary["samples"] == 1000 and study.output is None
+    assert study.summary["samples"] == N and study.output is None
 
 
 def test_records_are_a_structured_array(study):
     r = study.records
-    assert r.shape == (1000 * len(study.variants),)
+    assert r.shape == (N * len(study.variants),)
     assert r.dtype["index"] == np.uint64 and r.dtype["status"].kind == "U"
     assert r.dtype["final_abs_q_error"].shape == (2,)
     assert r.dtype["final_abs_q_error"].base == np.float64
-    np.testing.assert_array_equal(np.unique(r["index"]), np.arange(1000))
-    assert len(study.samples) == 1000 and "link_factors" in study.samples[0]
+    np.testing.assert_array_equal(np.unique(r["index"]), np.arange(N))
+    assert len(study.samples) == N and "link_factors" in study.samples[0]
 
 
 def test_records_give_the_summary_percentiles(study):
@@ -56,7 +61,7 @@ def test_records_give_the_summary_percentiles(study):
 
 def test_an_output_folder_holds_the_cli_report(tmp_path, spec_path, study):
     out = tmp_path / "py"
-    ours = tsm_tune.robust(tsm_tune.Spec.load(str(spec_path)), samples=1000, output=str(out))
+    ours = tsm_tune.robust(tsm_tune.Spec.load(str(spec_path)), samples=N, output=str(out))
     assert ours.output == str(out)
     assert json.loads((out / "summary.json").read_text()) == study.summary
     assert (out / "report.html").exists() and (out / "samples.jsonl").exists()
@@ -73,11 +78,11 @@ def test_ctrl_c_stops_and_a_rerun_resumes_to_the_same_summary(tmp_path, spec_pat
             os.kill(os.getpid(), signal.SIGINT)
 
     with pytest.raises(KeyboardInterrupt):
-        tsm_tune.robust(spec, samples=1000, output=str(out), progress=interrupt_once)
+        tsm_tune.robust(spec, samples=N, output=str(out), progress=interrupt_once)
     lines = (out / "samples.jsonl").read_text().splitlines()
-    assert 1 < len(lines) < 1001  # the header and some, not all, samples
+    assert 1 < len(lines) < N + 1  # the header and some, not all, samples
     assert not (out / "summary.json").exists()
-    resumed = tsm_tune.robust(spec, samples=1000, output=str(out))
+    resumed = tsm_tune.robust(spec, samples=N, output=str(out))
     assert resumed.summary == study.summary
 
 
