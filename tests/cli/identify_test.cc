@@ -11,6 +11,8 @@
 
 #include "cli_test_util.h"
 #include "tsm/common/random.h"
+#include "tsm/identify/inertial_parameters.h"
+#include "tsm/identify/parameter_map.h"
 #include "tsm/model/friction.h"
 #include "tsm/model/rigid_body_dynamics.h"
 #include "tsm/model/urdf_manipulator.h"
@@ -175,6 +177,105 @@ TEST(IdentifyCommandTest, RecoversThePerturbedPumaAndWritesItsFiles) {
   const std::string report = ReadFile(dir / "report.html");
   EXPECT_TRUE(Contains(report, "Torque residual")) << "report.html missing or empty";
   EXPECT_TRUE(LacksTemporaryFiles(out));
+}
+
+// Identifies the spec `estimate` from a 30 s identification log and a 15 s
+// validation log of `truth` (no friction); returns identification.json and
+// the chain of identified.urdf reloaded.
+std::pair<nlohmann::json, RigidBodyChain> IdentifyFrom(const RigidBodyChain& truth,
+                                                       const nlohmann::json& estimate) {
+  TempDir dir;
+  Rng rng(33);
+  const Friction none = Friction::None(truth.n);
+  const fs::path identify = dir.path() / "identify.csv", validate = dir.path() / "validate.csv";
+  WriteLog(identify, truth, none, 30.0, rng);
+  WriteLog(validate, truth, none, 15.0, rng);
+  nlohmann::json spec = IdSpec(identify, validate);
+  spec["estimate"] = estimate;
+  const fs::path out = dir.path() / "result";
+  const RunResult r = RunTsmTune({"identify", WriteSpec(dir, spec), "-o", out.string()});
+  EXPECT_EQ(r.exit_code, 0) << r;
+  UrdfOptions o;
+  o.base_link = "base_link";
+  o.tip_link = "tool";
+  const auto reloaded = UrdfManipulator::FromFile((out / "identified.urdf").string(), o);
+  return {nlohmann::json::parse(ReadFile(out / "identification.json")),
+          reloaded->rigid_body_chain()};
+}
+
+double Estimate(const nlohmann::json& id, const std::string& name) {
+  for (const auto& p : id.at("parameters")) {
+    if (p.at("name") == name) return p.at("estimate").get<double>();
+  }
+  ADD_FAILURE() << "identification.json has no parameter \"" << name << "\"";
+  return 0.0;
+}
+
+// "parameters": "link_scale": one factor per body from a PUMA whose links are
+// scaled (mass and inertia about the centre of mass, as a problem spec's
+// link_scale), written into identified.urdf as those scaled links. These slow
+// motions (0.1 Hz harmonics) excite mostly gravity, so only the heavy bodies 2
+// and 3 (their m·c) are recovered closely; the validation residual is at the
+// noise level with every body.
+TEST(IdentifyCommandTest, LinkScalesAreRecoveredAndWrittenAsScaledLinks) {
+  const RigidBodyChain prior = Puma()->rigid_body_chain();
+  RigidBodyChain truth = prior;
+  const double scales[] = {1.0, 0.85, 1.1, 0.9, 1.15, 0.8};
+  for (int i = 0; i < truth.n; ++i) {
+    truth.mass[i] *= scales[i];
+    truth.inertia_com[i] *= scales[i];
+  }
+  const auto [id, identified] =
+      IdentifyFrom(truth, {{"parameters", "link_scale"}, {"friction", "none"}});
+  for (int i = 0; i < truth.n; ++i) {
+    const std::string name = "body " + std::to_string(i + 1) + " scale";
+    const double k = Estimate(id, name);
+    if (i == 1 || i == 2) {
+      EXPECT_NEAR(k, scales[i], 0.05) << name;
+    }
+    // identified.urdf: the URDF's link scaled by the estimate, its centre of mass
+    // kept (body 1 is a rotational inertia without mass: scaled too).
+    EXPECT_NEAR(identified.mass[i], k * prior.mass[i], 1e-9 * (1.0 + prior.mass[i])) << name;
+    EXPECT_NEAR((identified.com[i] - prior.com[i]).norm(), 0.0, 1e-9) << name;
+    EXPECT_NEAR((identified.inertia_com[i] - k * prior.inertia_com[i]).norm(), 0.0,
+                1e-9 * (1.0 + prior.inertia_com[i].norm()))
+        << name;
+  }
+  for (const auto& m : id.at("residuals")) {
+    if (m.at("logs") != "validate" || m.at("model") != "identified") continue;
+    for (int j = 0; j < truth.n; ++j) {
+      EXPECT_LT(m.at("torque_residual").at("rms").at(j).get<double>(), 0.5 * kNoise)
+          << "joint " << j + 1;  // the filter takes most of the noise out of τ
+    }
+  }
+}
+
+// "parameters": "payload": a 2 kg body fixed to the tip link, in the tip link's
+// frame (the URDF's tool frame, folded into the last body), recovered and
+// written into the last body of identified.urdf.
+TEST(IdentifyCommandTest, APayloadIsRecoveredAndWrittenIntoTheLastBody) {
+  const auto puma = Puma();
+  const RigidBodyChain prior = puma->rigid_body_chain();
+  RigidBodyChain payload_body = prior;
+  payload_body.mass[0] = 2.0;
+  payload_body.com[0] = Eigen::Vector3d(0.03, -0.02, 0.06);
+  payload_body.inertia_com[0] = Eigen::Vector3d(0.004, 0.005, 0.003).asDiagonal();
+  const BodyParameters payload = BodyParametersOf(payload_body, 0);
+  RigidBodyChain truth = prior;
+  const int last = prior.n - 1;
+  const auto& tip = puma->urdf_chain();
+  SetBodyParameters(truth, last,
+                    BodyParametersOf(prior, last) +
+                        TransformBodyParameters(payload, tip.tip_rotation, tip.tip_translation));
+  const auto [id, identified] =
+      IdentifyFrom(truth, {{"parameters", "payload"}, {"friction", "none"}});
+  EXPECT_NEAR(Estimate(id, "payload m"), 2.0, 0.05);
+  EXPECT_NEAR(Estimate(id, "payload mcx"), payload(1), 0.01);
+  EXPECT_NEAR(Estimate(id, "payload mcy"), payload(2), 0.01);
+  EXPECT_NEAR(Estimate(id, "payload mcz"), payload(3), 0.01);
+  // The last body of identified.urdf carries the arm's link and the payload.
+  EXPECT_NEAR(identified.mass[last], prior.mass[last] + Estimate(id, "payload m"), 1e-8);
+  for (int i = 0; i < last; ++i) EXPECT_NEAR(identified.mass[i], prior.mass[i], 1e-12);
 }
 
 // Runs identify on a spec whose first identification log is `csv`; expects

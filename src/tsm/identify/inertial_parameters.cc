@@ -56,6 +56,13 @@ BodyParameters BodyParametersOf(const RigidBodyChain& chain, int i) {
 
 void SetBodyParameters(RigidBodyChain& chain, int i, const BodyParameters& pi) {
   const double m = pi(0);
+  if (m == 0.0 && pi.segment<3>(1).isZero()) {
+    // A rotational inertia without mass (URDFs hold such links, e.g. a motor's
+    // rotor as link1 of the PUMA 560): the same about every point; c is kept.
+    chain.mass[i] = 0.0;
+    chain.inertia_com[i] = InertiaAboutOrigin(pi);
+    return;
+  }
   if (!(m > 0.0)) {
     throw InvalidArgument("mass", "body " + std::to_string(i + 1) + " has mass " + FormatValue(m) +
                                       "; a rigid body's is > 0");
