@@ -357,11 +357,7 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   out.chain = prior;
   for (int i = 0; i < n; ++i) {
     const BodyParameters pi = phi.segment<kBodyParameters>(i * kBodyParameters);
-    // A body the estimate leaves without mass keeps the prior's, unless it is a
-    // massless inertia (a scaled massless link).
-    if (pi(0) > 0.0 || (pi(0) == 0.0 && pi.segment<3>(1).isZero())) {
-      SetBodyParameters(out.chain, i, pi);
-    }
+    if (SettableBodyParameters(pi)) SetBodyParameters(out.chain, i, pi);  // else the prior's
     if (options.rotor_inertia) out.chain.rotor_inertia[i] = phi(layout.RotorColumn(i));
   }
   out.friction = Friction::None(n);

@@ -54,11 +54,13 @@ BodyParameters BodyParametersOf(const RigidBodyChain& chain, int i) {
   return pi;
 }
 
+bool SettableBodyParameters(const BodyParameters& pi) {
+  return pi(0) > 0.0 || (pi(0) == 0.0 && pi.segment<3>(1).isZero());
+}
+
 void SetBodyParameters(RigidBodyChain& chain, int i, const BodyParameters& pi) {
   const double m = pi(0);
-  if (m == 0.0 && pi.segment<3>(1).isZero()) {
-    // A rotational inertia without mass (URDFs hold such links, e.g. a motor's
-    // rotor as link1 of the PUMA 560): the same about every point; c is kept.
+  if (m == 0.0 && SettableBodyParameters(pi)) {  // no mass: the same inertia about every point
     chain.mass[i] = 0.0;
     chain.inertia_com[i] = InertiaAboutOrigin(pi);
     return;

@@ -34,7 +34,11 @@ const std::string& BodyParameterUnit(int k);
 
 /// π of body i of the chain.
 BodyParameters BodyParametersOf(const RigidBodyChain& chain, int i);
-/// Sets body i from π: m, c = h / m, I_c = Ī − m (cᵀc 1 − c cᵀ). Requires m > 0.
+/// Whether SetBodyParameters takes π: m > 0, or m = 0 with h = 0 (a rotational
+/// inertia without mass, as URDFs hold, e.g. the PUMA 560's link1).
+bool SettableBodyParameters(const BodyParameters& pi);
+/// Sets body i from π: m, c = h / m, I_c = Ī − m (cᵀc 1 − c cᵀ); a massless
+/// inertia keeps c and takes I_c = Ī. Requires SettableBodyParameters(π).
 void SetBodyParameters(RigidBodyChain& chain, int i, const BodyParameters& pi);
 
 /// The smallest eigenvalue of the pseudo-inertia J(π) [kg·m²]: > 0 iff π is a rigid body's.

@@ -37,11 +37,11 @@ std::string Num(double v) {
   return Escape(FormatDigits(v, kDigits));
 }
 
+std::string NoWrap(const std::string& html) { return "<span class=\"n\">" + html + "</span>"; }
+
 std::string Joined(const std::vector<std::string>& cells) {
   std::string out;
-  for (size_t i = 0; i < cells.size(); ++i) {
-    out += (i ? " / " : "") + std::string("<span class=\"n\">") + cells[i] + "</span>";
-  }
+  for (size_t i = 0; i < cells.size(); ++i) out += (i ? " / " : "") + NoWrap(cells[i]);
   return out;
 }
 

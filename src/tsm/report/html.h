@@ -15,6 +15,8 @@ constexpr int kDigits = 4;
 std::string Escape(const std::string& s);
 /// A number at kDigits; +∞ as &infin; (a time not held, a run that did not complete).
 std::string Num(double v);
+/// `html` kept on one line (a table cell wraps around it, not inside it).
+std::string NoWrap(const std::string& html);
 /// `cells` (already HTML) joined by " / ", each kept on one line: a table
 /// cell of per-joint values wraps between values, never inside "1.2e-05".
 std::string Joined(const std::vector<std::string>& cells);

@@ -231,9 +231,8 @@ std::string HtmlTable(const RateSweep& s, const std::optional<Bounds>& b, const 
   };
   line(s.continuous, "continuous");
   for (const auto& [p, from] : ByRate(s)) {
-    line(*p, "<span class=\"n\">" + html::Num(*p->rate_hz) +
-                 (std::string(from) == "bisection" ? " <small>(bisection)</small>" : "") +
-                 "</span>");
+    line(*p, html::NoWrap(html::Num(*p->rate_hz) +
+                          (std::string(from) == "bisection" ? " <small>(bisection)</small>" : "")));
   }
   return out + "</table>\n";
 }
