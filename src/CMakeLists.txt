@@ -51,6 +51,8 @@ add_library(tsm_core
   tsm/sim/fixed_step_driver.cc
   tsm/sim/adaptive_driver.cc
   tsm/sim/sampled_driver.cc
+  tsm/design/coupling_extra.cc
+  tsm/design/arm_entry.cc
 )
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)

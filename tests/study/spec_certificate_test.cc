@@ -44,7 +44,30 @@ struct Ratio {
   double q = 0.0, qdot = 0.0;
 };
 
-Ratio WorstOverRuns(const ProblemSpec& base, const SpecCertificate& c, double from) {
+// Per joint bounds on |q̃| and |q̃̇|: of the invariant set S, or of the set E entered.
+struct Bounds {
+  Vec q, qdot;
+};
+
+Bounds Of(const SpecCertificate& c) {
+  Bounds b{Vec(c.joints.size()), Vec(c.joints.size())};
+  for (size_t i = 0; i < c.joints.size(); ++i) {
+    b.q(i) = c.joints[i].q_error;
+    b.qdot(i) = c.joints[i].qdot_error;
+  }
+  return b;
+}
+
+Bounds EnteredOf(const ArmEntry& e) {
+  Bounds b{Vec(e.joints.size()), Vec(e.joints.size())};
+  for (size_t i = 0; i < e.joints.size(); ++i) {
+    b.q(i) = e.joints[i].q_error;
+    b.qdot(i) = e.joints[i].qdot_error;
+  }
+  return b;
+}
+
+Ratio WorstOverRuns(const ProblemSpec& base, const Bounds& bound, double from) {
   const double t = 1.0 / base.simulation.sample_rate_hz;
   Ratio worst;
   for (double sign : {1.0, -1.0}) {
@@ -59,8 +82,8 @@ Ratio WorstOverRuns(const ProblemSpec& base, const SpecCertificate& c, double fr
       for (const StepRecord& r : run.trajectory) {
         if (r.t < from) continue;
         for (int i = 0; i < spec.dof; ++i) {
-          worst.q = std::max(worst.q, std::fabs(r.e(i)) / c.joints[i].q_error);
-          worst.qdot = std::max(worst.qdot, std::fabs(r.edot(i)) / c.joints[i].qdot_error);
+          worst.q = std::max(worst.q, std::fabs(r.e(i)) / bound.q(i));
+          worst.qdot = std::max(worst.qdot, std::fabs(r.edot(i)) / bound.qdot(i));
         }
       }
     }
@@ -72,7 +95,7 @@ TEST(SpecCertificateTest, NoRunOfThePapersTaskAt1kHzLeavesTheCertifiedBounds) {
   const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
   ASSERT_TRUE(c.certified()) << c.reason;
-  const Ratio worst = WorstOverRuns(spec, c, 3.0);  // entered by 1.5 s in every run
+  const Ratio worst = WorstOverRuns(spec, Of(c), 3.0);  // entered by 1.5 s in every run
   RecordProperty("worst_q_over_bound", std::to_string(worst.q));
   EXPECT_LE(worst.q, 1.0);
   EXPECT_LE(worst.qdot, 1.0);
@@ -85,13 +108,44 @@ TEST(SpecCertificateTest, NoRunOfThePuma560TrackLeavesTheCertifiedBounds) {
   const ProblemSpec spec = LoadProblemSpec("problems/puma560_track.json");
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
   ASSERT_TRUE(c.certified()) << c.reason;
-  const Ratio worst = WorstOverRuns(spec, c, 1.0);
+  const Ratio worst = WorstOverRuns(spec, Of(c), 1.0);
   RecordProperty("worst_q_over_bound", std::to_string(worst.q));
   EXPECT_LE(worst.q, 1.0);
   EXPECT_LE(worst.qdot, 1.0);
   // d̄ of eq. (28) covers the declared model error, which these runs use
   // only in part: within 10× is the goal.
   EXPECT_GT(worst.q, 0.1);
+}
+
+// The entry time (design/arm_entry.h): from it on, every run from the spec's
+// initial state (the runs above) is inside the bounds of the set E entered.
+// Measured: entry at 3.17 s; E's |q̃| bound 1.28x and 1.29x S's.
+TEST(SpecCertificateTest, EveryRunOfThePapersTaskIsInTheEnteredSetFromTheEntryTimeOn) {
+  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
+  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation, {}, true);
+  ASSERT_TRUE(c.certified()) << c.reason;
+  ASSERT_TRUE(c.entry && c.entry->entered()) << (c.entry ? c.entry->reason : "no entry");
+  EXPECT_LT(c.entry->time, spec.simulation.horizon);
+  RecordProperty("entry_time", std::to_string(c.entry->time));
+  const Ratio worst = WorstOverRuns(spec, EnteredOf(*c.entry), c.entry->time);
+  EXPECT_LE(worst.q, 1.0);
+  EXPECT_LE(worst.qdot, 1.0);
+  for (int i = 0; i < spec.dof; ++i) {
+    EXPECT_LE(c.entry->joints[i].q_error, 2.0 * c.joints[i].q_error) << "joint " << i + 1;
+    EXPECT_GE(c.entry->joints[i].w_bar, c.d_bar(i)) << "joint " << i + 1;
+  }
+}
+
+// A delayed command applies no torque in its first samples, which the map
+// does not cover: no entry time, and the reason says so.
+TEST(SpecCertificateTest, ADelayedCommandHasNoEntryTimeAndSaysWhy) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
+  spec.simulation.hardware.delay_samples = 1.0;
+  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation, {}, true);
+  ASSERT_TRUE(c.certified()) << c.reason;
+  ASSERT_TRUE(c.entry.has_value());
+  EXPECT_FALSE(c.entry->entered());
+  EXPECT_NE(c.entry->reason.find("delayed"), std::string::npos) << c.entry->reason;
 }
 
 // A constant lumped disturbance d̄ is admissible and holds the error at the

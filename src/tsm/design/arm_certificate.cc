@@ -4,7 +4,7 @@
 #include <string>
 
 #include "tsm/common/error.h"
-#include "tsm/design/inverse_dynamics_drift.h"
+#include "tsm/design/coupling_extra.h"
 
 namespace tsm {
 namespace {
@@ -23,36 +23,10 @@ constexpr const char* kClippedReason =
     "as a disturbance, grows the sets without bound (the bound on the command aligns every "
     "joint's worst case)";
 
-// What the joints' sets add to d̄: the drift of the held torque (q and q̇
-// move away from the law's input, an input `age` old acting until the end of
-// the sample) and the acceleration of the torque the actuator clips.
-struct Extra {
-  Vec drift, clipped;
-  Vec Total() const { return drift + clipped; }
-};
-
-Extra ExtraOf(const ArmCertificateInput& in, const InverseDynamicsDrift& drift,
-              const std::vector<JointCertificate>& joints) {
-  const int n = static_cast<int>(joints.size());
-  Vec dq(n), dqdot(n), command(n), reach_q(n), reach_qdot(n);
-  for (int i = 0; i < n; ++i) {
-    const JointCertificate& c = joints[i];
-    const SampledMeasurement& m = in.measurement[i];
-    const double span = m.age + in.period;
-    // once in S: |q̃̇| <= its bound (plus a sample's change), |ë| <= sup|u| on S + w̄
-    const double accel = c.command_on_set + c.accel - c.command;
-    const double edot = c.qdot_error + in.period * accel;
-    dq(i) = m.e_error + span * (drift.reference_velocity()(i) + edot);
-    dqdot(i) = m.edot_error + m.velocity_lag * (accel + m.qddot_ref) +
-               span * (drift.reference_acceleration()(i) + accel);
-    command(i) = c.command_on_set;
-    reach_q(i) = c.q_error + dq(i);
-    reach_qdot(i) = c.qdot_error + dqdot(i);
-  }
-  Extra out{drift.Bound(dq, dqdot, command), Vec::Zero(n)};
-  if (in.torque_limit.size()) {
-    out.clipped = drift.ClippedBound(reach_q, reach_qdot, command, in.torque_limit);
-  }
+std::vector<JointReach> ReachOf(const std::vector<JointCertificate>& joints) {
+  std::vector<JointReach> out;
+  for (const JointCertificate& c : joints)
+    out.push_back({c.q_error, c.qdot_error, c.command_on_set, c.accel - c.command});
   return out;
 }
 
@@ -135,7 +109,8 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
       in.e_half(i) = upper(joints[i].domain.e);
       in.edot_half(i) = upper(joints[i].domain.edot);
     }
-    const Extra extra = ExtraOf(in, drift, joints);
+    const CouplingExtra extra =
+        ExtraOf(drift, in.period, in.measurement, ReachOf(joints), in.torque_limit);
     clipped = extra.clipped;
     const Vec needed = extra.Total();
     if ((needed.array() <= extra_used.array()).all()) {  // the sets hold with what they used

@@ -56,30 +56,39 @@ bool Paving::Contains(double e, double edot) const {
   return false;
 }
 
+bool Paving::MarkBox(const Box2& b, std::vector<std::pair<int, int>>* todo) {
+  int i0, i1, j0, j1;
+  if (!Range(0, b.e.lower(), b.e.upper(), i0, i1) ||
+      !Range(1, b.edot.lower(), b.edot.upper(), j0, j1))
+    return false;
+  for (int i = i0; i <= i1; ++i) {
+    for (int j = j0; j <= j1; ++j) {
+      std::uint8_t& m = marked_[Index(i, j)];
+      if (m) continue;
+      m = 1;
+      ++count_;
+      if (todo) todo->emplace_back(i, j);
+    }
+  }
+  return true;
+}
+
+bool Paving::Mark(const Box2& b) { return MarkBox(b, nullptr); }
+
+bool Paving::Within(const Paving& other) const {
+  for (std::size_t k = 0; k < marked_.size(); ++k) {
+    if (marked_[k] && !other.marked_[k]) return false;
+  }
+  return true;
+}
+
 void Paving::Close(double seed_e, double seed_edot, const std::function<Box2(const Box2&)>& image) {
   std::vector<std::pair<int, int>> todo;
-  auto mark_box = [&](const Box2& b) {
-    int i0, i1, j0, j1;
-    if (!Range(0, b.e.lower(), b.e.upper(), i0, i1) ||
-        !Range(1, b.edot.lower(), b.edot.upper(), j0, j1)) {
-      escaped_ = true;
-      return;
-    }
-    for (int i = i0; i <= i1; ++i) {
-      for (int j = j0; j <= j1; ++j) {
-        std::uint8_t& m = marked_[Index(i, j)];
-        if (m) continue;
-        m = 1;
-        ++count_;
-        todo.emplace_back(i, j);
-      }
-    }
-  };
-  mark_box({Enclosure(seed_e), Enclosure(seed_edot)});
+  escaped_ = !MarkBox({Enclosure(seed_e), Enclosure(seed_edot)}, &todo);
   while (!todo.empty() && !escaped_) {
     const auto [i, j] = todo.back();
     todo.pop_back();
-    mark_box(image(Cell(i, j)));
+    escaped_ = !MarkBox(image(Cell(i, j)), &todo);
   }
 }
 

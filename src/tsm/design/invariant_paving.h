@@ -7,6 +7,7 @@
 // marked cells); it is the least such union of cells that holds the seed.
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "tsm/design/interval.h"
@@ -34,12 +35,20 @@ class Paving {
   /// Calls f(cell) for every marked cell.
   void ForEachMarked(const std::function<void(const Box2&)>& f) const;
 
+  /// Marks every cell `b` touches; false (nothing marked) when `b` is not
+  /// inside the domain.
+  bool Mark(const Box2& b);
+  /// Whether every marked cell is marked in `other`, a paving of the same grid.
+  bool Within(const Paving& other) const;
+
   /// Marks the cells at `seed`, then closes the set under `image`; stops as
   /// soon as an image leaves the domain (escaped()).
   void Close(double seed_e, double seed_edot, const std::function<Box2(const Box2&)>& image);
 
  private:
   int Index(int i, int j) const { return i * n_v_ + j; }
+  // Mark(b), with the newly marked cells appended to `todo` when given.
+  bool MarkBox(const Box2& b, std::vector<std::pair<int, int>>* todo);
   // The cell range [first, last] of grid axis `axis` (0: q̃) that covers
   // [lo, hi]; false when [lo, hi] is not inside the domain.
   bool Range(int axis, double lo, double hi, int& first, int& last) const;

@@ -55,8 +55,12 @@ Enclosure SampledErrorMap::Command(const Box2& measured) const {
 }
 
 Box2 SampledErrorMap::Image(const Box2& x, const MeasurementError& m) const {
+  return Advance(x, Command(Measured(x, m)));
+}
+
+Box2 SampledErrorMap::Advance(const Box2& x, const Enclosure& command) const {
   const double t = period_;
-  const Enclosure accel = Command(Measured(x, m)) + Symmetric(w_bar_);
+  const Enclosure accel = command + Symmetric(w_bar_);
   return {Rounded(x.e + t * x.edot + (0.5 * t * t) * accel,
                   std::max({norm(x.e), t * norm(x.edot), t * t * norm(accel)})),
           Rounded(x.edot + t * accel, std::max(norm(x.edot), t * norm(accel)))};

@@ -34,6 +34,9 @@ class SampledErrorMap {
   /// Every state one sample after a state in `x`, for every input within
   /// `m` of it and every |w| <= w̄.
   Box2 Image(const Box2& x, const MeasurementError& m) const;
+  /// Every state one sample after a state in `x` with the law's output in
+  /// `command` (Command of its inputs) and every |w| <= w̄.
+  Box2 Advance(const Box2& x, const Enclosure& command) const;
   /// Every state within the sample that starts in `x` (at any instant of
   /// [t_k, t_k + T]), for the same inputs.
   Box2 Between(const Box2& x, const MeasurementError& m) const;

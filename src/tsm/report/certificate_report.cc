@@ -27,6 +27,21 @@ std::vector<Column> Columns(const ArmCertificate& c, const Vec& q_error, const V
 
 std::string YesNo(bool b) { return b ? "yes" : "NO"; }
 
+// When the runs from the spec's initial state are in an invariant set, and its bounds.
+std::string FormatEntry(const SpecCertificate& c) {
+  if (!c.entry) return "";
+  const ArmEntry& e = *c.entry;
+  if (!e.entered()) return "  entry from the initial state: no bound, " + e.reason + "\n";
+  std::string out = "  every run from the initial state is, from t = " + FormatShort(e.time) +
+                    " s on, in an invariant set E with:\n";
+  const std::vector<TableRow<JointEntry>> rows = {
+      {"|q err| on E [rad]", [](auto& j) { return FormatNumber(j.q_error); }},
+      {"|qdot err| on E [rad/s]", [](auto& j) { return FormatNumber(j.qdot_error); }},
+      {"|s| on E [rad]", [](auto& j) { return FormatNumber(j.s); }},
+  };
+  return out + FormatJointTable(rows, e.joints, 46);
+}
+
 }  // namespace
 
 std::string FormatCertificate(const ProblemSpec& spec, const SpecCertificate& c) {
@@ -47,6 +62,7 @@ std::string FormatCertificate(const ProblemSpec& spec, const SpecCertificate& c)
       {"qdot spec met (certified)", [](auto& j) { return YesNo(j.c.qdot_error <= j.qdot_spec); }},
   };
   out += FormatJointTable(rows, Columns(c, spec.q_error, spec.qdot_error), 46);
+  out += FormatEntry(c);
   out += "  it rests on:\n";
   for (const std::string& a : c.assumptions) out += "  - " + a + "\n";
   return out;
@@ -70,10 +86,33 @@ nlohmann::json ToJson(const ArmCertificate& c, const Vec& q_error, const Vec& qd
   return {{"certified", c.certified()}, {"reason", c.reason}, {"joints", joints}};
 }
 
+namespace {
+
+// entry_time and the set entered, per joint, and the entry's reason.
+void AddEntry(const SpecCertificate& c, nlohmann::json& out) {
+  if (!c.entry) return;
+  const ArmEntry& e = *c.entry;
+  out["entry"] = {{"entered", e.entered()}, {"reason", e.reason}};
+  if (!e.entered()) {
+    for (auto& j : out["joints"]) j["entry_time"] = nullptr;
+    return;
+  }
+  out["entry"]["time"] = e.time;
+  for (size_t i = 0; i < e.joints.size() && i < out["joints"].size(); ++i) {
+    const JointEntry& j = e.joints[i];
+    out["joints"][i]["entry_time"] = e.time;
+    out["joints"][i]["entered"] = {
+        {"q_error", j.q_error}, {"qdot_error", j.qdot_error}, {"s", j.s}, {"w_bar", j.w_bar}};
+  }
+}
+
+}  // namespace
+
 nlohmann::json ToJson(const ProblemSpec& spec, const SpecCertificate& c) {
   nlohmann::json out = ToJson(static_cast<const ArmCertificate&>(c), spec.q_error, spec.qdot_error);
   out["sample_rate_hz"] = c.sample_rate_hz;
   out["assumptions"] = c.assumptions;
+  AddEntry(c, out);
   return out;
 }
 

@@ -59,7 +59,7 @@ SpecAnalysis AnalyzeSpec(const ProblemSpec& spec) {
   }
   out.unverifiable = UnverifiableBounds(analysis, out.resolution);
   if (spec.simulation.implementation == Implementation::kSampled) {
-    out.certificate = CertifySampled(spec, analysis, spec.simulation);
+    out.certificate = CertifySampled(spec, analysis, spec.simulation, {}, true);
   }
   return out;
 }

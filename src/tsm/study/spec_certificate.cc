@@ -22,8 +22,8 @@ std::vector<std::string> Assumptions(const ProblemSpec& spec) {
 }  // namespace
 
 SpecCertificate CertifySampled(const ProblemSpec& spec, const Analysis& analysis,
-                               const SimulationOptions& sampled,
-                               const CertificateOptions& options) {
+                               const SimulationOptions& sampled, const CertificateOptions& options,
+                               bool entry) {
   SpecCertificate out;
   out.sample_rate_hz = sampled.sample_rate_hz;
   out.assumptions = Assumptions(spec);
@@ -54,6 +54,13 @@ SpecCertificate CertifySampled(const ProblemSpec& spec, const Analysis& analysis
   CertificateOptions parallel = options;
   if (!parallel.pool) parallel.pool = &pool;
   static_cast<ArmCertificate&>(out) = CertifyArm(in, parallel);
+  if (entry && out.certified()) {
+    const ReferenceSample start = spec.reference->Evaluate(0.0);
+    EntryOptions within;
+    within.max_time = sampled.horizon;
+    within.pool = parallel.pool;
+    out.entry = CertifyEntry(in, out, spec.q0 - start.q, spec.qdot0 - start.qdot, within);
+  }
   return out;
 }
 

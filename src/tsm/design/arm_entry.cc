@@ -1,0 +1,249 @@
+#include "tsm/design/arm_entry.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tsm/common/format.h"
+#include "tsm/design/coupling_extra.h"
+
+namespace tsm {
+namespace {
+
+// A tube whose hull has not shrunk by kStallShrink in kStallSamples has
+// reached what its grid can show: coarse cells give way to fine ones, fine
+// ones to the fixed grid. Far from the set a coarse grid is enough (and
+// cheap); near it, its rounding outgrows what the law contracts in a sample.
+constexpr int kStallSamples = 100;
+constexpr double kStallShrink = 0.01;
+// The fixed grid: S's cells on S's domain times a power of 2, at most this.
+constexpr double kMaxGridScale = 64.0;
+// Rounds of w̄ = d̄ + drift(w̄) + clipped(w̄) + reference term at one sample.
+constexpr int kWBarRounds = 20;
+constexpr double kWBarGrowth = 1.01;
+
+Box2 Join(const Box2& a, const Box2& b) { return {hull(a.e, b.e), hull(a.edot, b.edot)}; }
+
+Box2 HullOf(const std::vector<Box2>& boxes) {
+  Box2 h = boxes.front();
+  for (const Box2& b : boxes) h = Join(h, b);
+  return h;
+}
+
+bool Inside(const Box2& x, const Box2& d) {
+  return d.e.lower() < x.e.lower() && x.e.upper() < d.e.upper() &&
+         d.edot.lower() < x.edot.lower() && x.edot.upper() < d.edot.upper();
+}
+
+Box2 Scaled(const Box2& d, double f) { return {f * d.e, f * d.edot}; }
+
+std::vector<Box2> CellsOf(const Paving& p) {
+  std::vector<Box2> out;
+  out.reserve(p.count());
+  p.ForEachMarked([&](const Box2& c) { out.push_back(c); });
+  return out;
+}
+
+// The cells of a cells × cells grid on the boxes' hull that they touch.
+std::vector<Box2> Regrid(const std::vector<Box2>& boxes, int cells) {
+  Box2 h = HullOf(boxes);
+  h = {Widen(h.e, Slack(norm(h.e), 4)), Widen(h.edot, Slack(norm(h.edot), 4))};
+  Paving grid(h, cells, cells);
+  for (const Box2& b : boxes) grid.Mark(b);
+  return CellsOf(grid);
+}
+
+// One joint's reachable states at the current sample.
+struct Tube {
+  std::vector<Box2> boxes;          // the states (the fixed grid's cells in stage 2)
+  std::vector<Enclosure> commands;  // the law's output on each box
+  double command = 0.0;             // sup |u| over the boxes
+  std::shared_ptr<Paving> grid;     // stage 2: the states on a fixed grid; null before
+  double scale = 0.0;               // stage 2: the grid's domain over S's
+  bool fine = false;                // stage 1: fine cells
+  // stage 1: the closest the tube came to the origin per axis, and the samples since
+  double closest_e = HUGE_VAL, closest_edot = HUGE_VAL;
+  int since_best = 0;
+  double held_with = -1.0;  // stage 2: the grid's next set lay inside it under this w̄
+  std::string failure;
+
+  void SetBoxes(std::vector<Box2> b) {
+    boxes = std::move(b);
+    commands.clear();
+  }
+};
+
+std::string Unsupported(const ArmCertificateInput& in) {
+  for (const SampledMeasurement& m : in.measurement) {
+    if (m.age > 0.0)
+      return "the command is delayed, and the delay's first samples apply no torque, which the "
+             "one-sample map does not cover";
+    if (m.velocity_lag > 0.0)
+      return "q-dot is estimated, and the estimate's memory of the transient is not bounded";
+  }
+  return "";
+}
+
+void UpdateCommands(Tube& tube, const SampledErrorMap& map, const MeasurementError& m) {
+  if (!tube.commands.empty()) return;
+  tube.command = 0.0;
+  for (const Box2& b : tube.boxes) {
+    tube.commands.push_back(map.Command(SampledErrorMap::Measured(b, m)));
+    tube.command = std::max(tube.command, norm(tube.commands.back()));
+  }
+}
+
+// Stage 1: whether the tube stays a tube (else it moves onto the fixed grid).
+bool StepTube(Tube& tube, const std::vector<Box2>& images, const Box2& domain,
+              const EntryOptions& options) {
+  const Box2 h = HullOf(images);
+  // progress: the tube comes closer to the origin in q~ or in q~dot
+  const bool closer_e = norm(h.e) < (1.0 - kStallShrink) * tube.closest_e;
+  const bool closer_edot = norm(h.edot) < (1.0 - kStallShrink) * tube.closest_edot;
+  if (closer_e) tube.closest_e = norm(h.e);
+  if (closer_edot) tube.closest_edot = norm(h.edot);
+  tube.since_best = closer_e || closer_edot ? 0 : tube.since_best + 1;
+  if (tube.since_best >= kStallSamples && !tube.fine) {
+    tube.fine = true;
+    tube.since_best = 0;
+  }
+  if (Inside(h, domain) || tube.since_best >= kStallSamples) return false;
+  tube.SetBoxes(Regrid(images, tube.fine ? options.fine_cells : options.coarse_cells));
+  return true;
+}
+
+// Stage 2: the states on the fixed grid; true when the next set lies inside
+// the current one (which is then kept).
+bool StepGrid(Tube& tube, const std::vector<Box2>& images, const Paving& set, double w_bar) {
+  auto grid_at = [&](double scale) {
+    return std::make_shared<Paving>(Scaled(set.domain(), scale), set.cells_e(), set.cells_edot());
+  };
+  std::shared_ptr<Paving> next = tube.grid ? grid_at(tube.scale) : nullptr;
+  bool fits = next != nullptr;
+  for (const Box2& b : images) fits = fits && next->Mark(b);
+  if (fits && next->Within(*tube.grid)) {
+    tube.held_with = w_bar;
+    return true;
+  }
+  if (!fits) {  // a larger grid: the states are no longer compared with the last grid's
+    const Box2 h = HullOf(images);
+    tube.scale = std::max(tube.scale, 0.5);
+    do {
+      tube.scale *= 2.0;
+    } while (tube.scale <= kMaxGridScale && !Inside(h, Scaled(set.domain(), tube.scale)));
+    if (tube.scale > kMaxGridScale) {
+      tube.failure = "the transient does not come within " + FormatValue(kMaxGridScale) +
+                     " times the certified set's domain";
+      return false;
+    }
+    next = grid_at(tube.scale);
+    for (const Box2& b : images) next->Mark(b);
+  }
+  tube.grid = next;
+  tube.held_with = -1.0;
+  tube.SetBoxes(CellsOf(*next));
+  return false;
+}
+
+// One sample of one joint's tube under `map`; true when its set holds.
+bool Step(Tube& tube, const SampledErrorMap& map, const Paving& set, const EntryOptions& options) {
+  if (tube.grid && tube.held_with >= map.w_bar()) return true;  // images shrink with w̄
+  std::vector<Box2> images;
+  images.reserve(tube.boxes.size());
+  for (size_t b = 0; b < tube.boxes.size(); ++b)
+    images.push_back(map.Advance(tube.boxes[b], tube.commands[b]));
+  if (!tube.grid && StepTube(tube, images, set.domain(), options)) return false;
+  return StepGrid(tube, images, set, map.w_bar());
+}
+
+JointEntry EntryOf(const Tube& tube, const SampledErrorMap& map, const MeasurementError& m) {
+  JointEntry e;
+  e.w_bar = map.w_bar();
+  e.cells = tube.grid->count();
+  for (const Box2& cell : tube.boxes) {
+    const Box2 between = map.Between(cell, m);
+    e.q_error = std::max(e.q_error, norm(between.e));
+    e.qdot_error = std::max(e.qdot_error, norm(between.edot));
+    e.s = std::max(e.s, norm(SlidingVariable(between, map.beta(), map.gamma())));
+  }
+  return e;
+}
+
+}  // namespace
+
+ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certificate,
+                      const Vec& e0, const Vec& edot0, const EntryOptions& options) {
+  ArmEntry out;
+  out.reason = certificate.certified() ? Unsupported(in) : "no certified set to enter";
+  if (!out.reason.empty()) return out;
+  const int n = in.nominal->dof();
+  const InverseDynamicsDrift drift(*in.nominal, *in.reference, in.horizon);
+  const double t = in.period;
+  const double max_time = options.max_time > 0.0 ? options.max_time : 10.0;
+  const Vec base = certificate.d_bar + certificate.reference_term;
+  std::vector<Tube> tubes(n);
+  std::vector<SampledErrorMap> maps;
+  std::vector<MeasurementError> errors;
+  for (int i = 0; i < n; ++i) {
+    tubes[i].SetBoxes({{Enclosure(e0(i)), Enclosure(edot0(i))}});
+    maps.emplace_back(t, in.beta(i), in.gamma(i), in.law, i, certificate.w_bar(i));
+    errors.push_back({in.measurement[i].e_error, in.measurement[i].edot_error});
+  }
+  auto each_joint = [&](const std::function<void(std::size_t)>& f) {
+    if (options.pool) {
+      options.pool->ForEach(n, f);
+    } else {
+      for (int i = 0; i < n; ++i) f(i);
+    }
+  };
+  Vec w = base;
+  std::vector<char> held(n);
+  for (int k = 0; k * t <= max_time; ++k) {
+    each_joint([&](std::size_t i) { UpdateCommands(tubes[i], maps[i], errors[i]); });
+    // w̄ at this sample: what the tubes' reach needs, found by iteration
+    std::vector<JointReach> reach(n);
+    for (int i = 0; i < n; ++i) {
+      const Box2 h = HullOf(tubes[i].boxes);
+      reach[i] = {norm(h.e), norm(h.edot), tubes[i].command, 0.0};
+      if (i < in.region_radius.size() && !(reach[i].q_error <= in.region_radius(i))) {
+        out.reason = "joint " + std::to_string(i + 1) +
+                     ": the transient reaches |q~| = " + FormatValue(reach[i].q_error) +
+                     " rad, beyond region_radius";
+        return out;
+      }
+    }
+    // needed(w̄) grows with w̄: a w̄ that covers its need may be lowered to
+    // that need, which then covers its own (so w̄ follows the tubes down)
+    bool settled = false;
+    for (int round = 0; round < kWBarRounds && !settled; ++round) {
+      for (int i = 0; i < n; ++i) reach[i].w_bar = w(i);
+      const Vec needed = base + ExtraOf(drift, t, in.measurement, reach, in.torque_limit).Total();
+      settled = (needed.array() <= w.array()).all();
+      w = settled ? needed : w.cwiseMax(kWBarGrowth * needed);
+    }
+    if (!settled) {
+      out.reason = "the drift of the held torque along the transient did not settle";
+      return out;
+    }
+    each_joint([&](std::size_t i) {
+      maps[i] = SampledErrorMap(t, in.beta(i), in.gamma(i), in.law, static_cast<int>(i), w(i));
+      held[i] = Step(tubes[i], maps[i], *certificate.joints[i].set, options);
+    });
+    for (int i = 0; i < n; ++i) {
+      if (tubes[i].failure.empty()) continue;
+      out.reason = "joint " + std::to_string(i + 1) + ": " + tubes[i].failure;
+      return out;
+    }
+    if (std::all_of(held.begin(), held.end(), [](char h) { return h != 0; })) {
+      // Every joint's next set lies in its current one under the w̄ the
+      // current sets need: they are invariant, and the run is in them at sample k.
+      out.time = k * t;
+      out.samples = k;
+      for (int i = 0; i < n; ++i) out.joints.push_back(EntryOf(tubes[i], maps[i], errors[i]));
+      return out;
+    }
+  }
+  out.reason = "the runs are not in an invariant set within " + FormatValue(max_time) + " s";
+  return out;
+}
+
+}  // namespace tsm
