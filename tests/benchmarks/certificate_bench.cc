@@ -1,7 +1,8 @@
 // The certified bound of the sampled law (study/spec_certificate.h) of the
 // paper's 2-joint task, the 7-joint Panda track and the 6-joint PUMA 560
 // track at 1 kHz, against
-// one 6 s simulation of the same spec in the same run. The Panda's torque
+// one 6 s simulation of the same spec in the same run; and with the entry
+// time of the runs from each spec's initial state. The Panda's torque
 // limits are lifted: with them its certificate does not exist (README,
 // "The certified bound"), and the benchmark measures the computation that
 // succeeds. Run:
@@ -24,12 +25,14 @@ tsm::ProblemSpec Load(const char* name, bool lift_limits) {
   return spec;
 }
 
-void Certify(benchmark::State& state, const char* name, bool lift_limits) {
+// With `entry`, also the entry time of the runs from the spec's initial state.
+void Certify(benchmark::State& state, const char* name, bool lift_limits, bool entry = false) {
   const tsm::ProblemSpec spec = Load(name, lift_limits);
   const tsm::Analysis analysis = tsm::Analyze(spec);
   for (auto _ : state) {
-    const tsm::SpecCertificate c = tsm::CertifySampled(spec, analysis, spec.simulation);
+    const tsm::SpecCertificate c = tsm::CertifySampled(spec, analysis, spec.simulation, {}, entry);
     if (!c.certified()) state.SkipWithError(c.reason.c_str());
+    if (c.entry && !c.entry->entered()) state.SkipWithError(c.entry->reason.c_str());
     benchmark::DoNotOptimize(c.joints.data());
   }
 }
@@ -45,6 +48,12 @@ BENCHMARK_CAPTURE(Certify, Panda7, "panda_track.json", true)->Unit(benchmark::kM
 BENCHMARK_CAPTURE(Simulate, Panda7, "panda_track.json", true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Certify, Puma560, "puma560_track.json", false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(Simulate, Puma560, "puma560_track.json", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Certify, Fig4Entry, "yu2005_fig4_1khz.json", false, true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Certify, Puma560Entry, "puma560_track.json", false, true)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(Certify, Panda7Entry, "panda_track.json", true, true)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

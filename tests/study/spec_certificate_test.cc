@@ -42,6 +42,7 @@ class SquareWave final : public DisturbanceSignal {
 // every run.
 struct Ratio {
   double q = 0.0, qdot = 0.0;
+  double last_outside = 0.0;  ///< the last recorded instant with a ratio above 1 [s]
 };
 
 // Per joint bounds on |q̃| and |q̃̇|: of the invariant set S, or of the set E entered.
@@ -82,6 +83,8 @@ Ratio WorstOverRuns(const ProblemSpec& base, const Bounds& bound, double from) {
       for (const StepRecord& r : run.trajectory) {
         if (r.t < from) continue;
         for (int i = 0; i < spec.dof; ++i) {
+          if (std::fabs(r.e(i)) > bound.q(i) || std::fabs(r.edot(i)) > bound.qdot(i))
+            worst.last_outside = std::max(worst.last_outside, r.t);
           worst.q = std::max(worst.q, std::fabs(r.e(i)) / bound.q(i));
           worst.qdot = std::max(worst.qdot, std::fabs(r.edot(i)) / bound.qdot(i));
         }
@@ -119,7 +122,8 @@ TEST(SpecCertificateTest, NoRunOfThePuma560TrackLeavesTheCertifiedBounds) {
 
 // The entry time (design/arm_entry.h): from it on, every run from the spec's
 // initial state (the runs above) is inside the bounds of the set E entered.
-// Measured: entry at 3.17 s; E's |q̃| bound 1.28x and 1.29x S's.
+// Measured: entry at 3.17 s, the runs last outside E's bounds at 1.5 s; E's
+// |q̃| bound 1.28x and 1.29x S's.
 TEST(SpecCertificateTest, EveryRunOfThePapersTaskIsInTheEnteredSetFromTheEntryTimeOn) {
   const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation, {}, true);
@@ -127,9 +131,10 @@ TEST(SpecCertificateTest, EveryRunOfThePapersTaskIsInTheEnteredSetFromTheEntryTi
   ASSERT_TRUE(c.entry && c.entry->entered()) << (c.entry ? c.entry->reason : "no entry");
   EXPECT_LT(c.entry->time, spec.simulation.horizon);
   RecordProperty("entry_time", std::to_string(c.entry->time));
-  const Ratio worst = WorstOverRuns(spec, EnteredOf(*c.entry), c.entry->time);
-  EXPECT_LE(worst.q, 1.0);
-  EXPECT_LE(worst.qdot, 1.0);
+  // no run is outside E's bounds after the entry time (at or between samples)
+  const Ratio runs = WorstOverRuns(spec, EnteredOf(*c.entry), 0.0);
+  EXPECT_LE(runs.last_outside, c.entry->time);
+  RecordProperty("simulated_entry", std::to_string(runs.last_outside));
   for (int i = 0; i < spec.dof; ++i) {
     EXPECT_LE(c.entry->joints[i].q_error, 2.0 * c.joints[i].q_error) << "joint " << i + 1;
     EXPECT_GE(c.entry->joints[i].w_bar, c.d_bar(i)) << "joint " << i + 1;

@@ -60,6 +60,9 @@ SpecCertificate CertifySampled(const ProblemSpec& spec, const Analysis& analysis
     within.max_time = sampled.horizon;
     within.pool = parallel.pool;
     out.entry = CertifyEntry(in, out, spec.q0 - start.q, spec.qdot0 - start.qdot, within);
+    out.assumptions.push_back(
+        "the entry time bounds the drift of the held torque along the transient to first order "
+        "along q_d(t), as inside the set, where the errors are larger");
   }
   return out;
 }
