@@ -12,11 +12,11 @@ namespace tsm::python {
 void RegisterAnalyze(py::module_& m) {
   m.def(
       "analyze",
-      [](const ProblemSpec& spec, const py::object& gains) {
+      [](const ProblemSpec& spec, const py::object& gains, bool entry) {
         const ProblemSpec s = WithGains(spec, gains);
-        return ToPython(ToJson(s, AnalyzeSpec(s)));
+        return ToPython(ToJson(s, AnalyzeSpec(s, entry)));
       },
-      py::arg("spec"), py::arg("gains") = py::none(),
+      py::arg("spec"), py::arg("gains") = py::none(), py::arg("entry") = true,
       "The analytic bounds per joint (eqs. 29-42): the dict `tsm-tune analyze --json` prints.");
 }
 

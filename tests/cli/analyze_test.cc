@@ -75,6 +75,34 @@ TEST(Analyze, TableShowsThePaperValues) {
   EXPECT_FALSE(Contains(r.out, "nan"));
 }
 
+// A sampled spec: the certified bound, and when the spec's own run is in an
+// invariant set (docs/output.md, "certified"); --no-entry leaves the entry out.
+TEST(Analyze, ASampledSpecHasTheCertifiedBoundAndTheEntryTime) {
+  const nlohmann::json c = AnalyzeJson("problems/yu2005_fig4_1khz.json")["certified"];
+  ASSERT_TRUE(c["certified"].get<bool>()) << c.dump();
+  ASSERT_TRUE(c["entry"]["entered"].get<bool>()) << c["entry"].dump();
+  const double t = c["entry"]["time"].get<double>();
+  EXPECT_GT(t, 0.0);
+  EXPECT_LT(t, 6.0);  // within the horizon
+  for (const nlohmann::json& j : c["joints"]) {
+    EXPECT_EQ(j["entry_time"].get<double>(), t);
+    EXPECT_GE(j["entered"]["q_error"].get<double>(), 0.0);
+    EXPECT_GE(j["entered"]["w_bar"].get<double>(), j["d_bar"].get<double>());
+  }
+  const RunResult text = RunTsmTune({"analyze", "problems/yu2005_fig4_1khz.json"});
+  EXPECT_TRUE(Contains(text.out, "every run from the initial state is, from t = ")) << text.out;
+  const RunResult without =
+      RunTsmTune({"analyze", "problems/yu2005_fig4_1khz.json", "--no-entry", "--json"});
+  ASSERT_EQ(without.exit_code, 0) << without;
+  const nlohmann::json w = nlohmann::json::parse(without.out)["certified"];
+  EXPECT_FALSE(w.contains("entry"));
+  ASSERT_EQ(w["joints"].size(), c["joints"].size());
+  for (size_t i = 0; i < w["joints"].size(); ++i) {
+    EXPECT_EQ(w["joints"][i]["q_error"], c["joints"][i]["q_error"]);  // S is the same
+    EXPECT_FALSE(w["joints"][i].contains("entry_time"));
+  }
+}
+
 TEST(Analyze, ScalarIsAcceptedForEveryPerJointValue) {
   TempDir dir;
   nlohmann::json spec = Fig4Spec(0.0);

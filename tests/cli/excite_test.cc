@@ -112,7 +112,7 @@ TEST(ExciteCommandTest, WritesTheTrajectoryAndAReferenceAProblemSpecAccepts) {
   problem["initial_state"]["q"] = e.at("initial_state").at("q");
   problem["initial_state"]["qdot"] = e.at("initial_state").at("qdot");
   const RunResult analyze =
-      RunTsmTune({"analyze", WriteSpec(dir, problem, "problem.json"), "--json"});
+      RunTsmTune({"analyze", WriteSpec(dir, problem, "problem.json"), "--no-entry", "--json"});
   EXPECT_EQ(analyze.exit_code, 0) << analyze;
   EXPECT_TRUE(LacksTemporaryFiles(dir));
 }

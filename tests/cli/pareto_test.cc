@@ -63,7 +63,7 @@ TEST(Pareto, WritesAVerifiedFrontThatPickFeedsIntoEveryCommand) {
   EXPECT_EQ(g["gains"], f["points"][f["knee"].get<size_t>()]["gains"]);
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"simulate", spec, "--gains", gains},
-        std::vector<std::string>{"analyze", spec, "--gains", gains},
+        std::vector<std::string>{"analyze", spec, "--gains", gains, "--no-entry"},
         std::vector<std::string>{"rates", spec, "--gains", gains, "--rates", "1000"},
         std::vector<std::string>{"robust", spec, "--gains", gains, "--samples", "4", "-o",
                                  dir.File("robust")}}) {
@@ -80,7 +80,7 @@ TEST(Pareto, WritesAVerifiedFrontThatPickFeedsIntoEveryCommand) {
   EXPECT_LE(peak, g["objectives"]["peak_torque"].get<double>() * (1.0 + 1e-12));
   // q_error_bound of the 1 kHz spec is the certified bound analyze prints, the worst joint.
   EXPECT_TRUE(Contains(f["definitions"]["q_error_bound"].get<std::string>(), "certified"));
-  const RunResult an = RunTsmTune({"analyze", spec, "--gains", gains, "--json"});
+  const RunResult an = RunTsmTune({"analyze", spec, "--gains", gains, "--no-entry", "--json"});
   ASSERT_EQ(an.exit_code, 0) << an;
   const nlohmann::json certified = nlohmann::json::parse(an.out)["certified"];
   ASSERT_TRUE(certified["certified"].get<bool>());

@@ -35,7 +35,7 @@ std::vector<std::string> UnverifiableBounds(const Analysis& a, const SimulationR
 
 }  // namespace
 
-SpecAnalysis AnalyzeSpec(const ProblemSpec& spec) {
+SpecAnalysis AnalyzeSpec(const ProblemSpec& spec, bool entry) {
   SpecAnalysis out{Analyze(spec),
                    ModelErrorOnReference(spec),
                    {},
@@ -59,7 +59,7 @@ SpecAnalysis AnalyzeSpec(const ProblemSpec& spec) {
   }
   out.unverifiable = UnverifiableBounds(analysis, out.resolution);
   if (spec.simulation.implementation == Implementation::kSampled) {
-    out.certificate = CertifySampled(spec, analysis, spec.simulation, {}, true);
+    out.certificate = CertifySampled(spec, analysis, spec.simulation, {}, entry);
   }
   return out;
 }
