@@ -112,6 +112,7 @@ add_library(tsm_identify
   tsm/identify/inertial_parameters.cc
   tsm/identify/regressor.cc
   tsm/identify/compressed_least_squares.cc
+  tsm/identify/newey_west.cc
   tsm/identify/identification.cc
   tsm/identify/excitation.cc
   tsm/identify/parameter_map.cc

@@ -345,7 +345,9 @@ def identification(folder):
         "unit": Text(p["unit"]),
         "URDF": Nums([p["urdf"]]),
         "identified": Nums([p["estimate"]]),
-        "std. dev. (linear estimate)": Nums([p["std_dev"]]),
+        # null: an unidentifiable parameter, which the data do not bound (a dash)
+        "std. dev. (data alone)": Text("—") if p["std_dev"] is None else Nums([p["std_dev"]]),
+        "prior share": Nums([p["prior_share"]]),
         "identifiable": Text("yes" if p["identifiable"] else "no"),
     } for p in r["parameters"]]
     residuals = []

@@ -10,11 +10,14 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 #include <memory>
 
 #include "tsm/common/error.h"
 #include "tsm/identify/compressed_least_squares.h"
 #include "tsm/identify/inertial_parameters.h"
+#include "tsm/identify/newey_west.h"
 #include "tsm/identify/parameter_map.h"
 #include "tsm/model/rigid_body_dynamics.h"
 
@@ -23,6 +26,13 @@ namespace {
 
 // Relative norm below which a regressor column counts as zero.
 constexpr double kZeroColumn = 1e-9;
+
+// Y of sample k (joints × columns) into `y`.
+void SampleRegressor(const RigidBodyChain& chain, const RegressorLayout& layout,
+                     const MotionSamples& s, long k, Eigen::MatrixXd& y) {
+  InverseDynamicsRegressor(chain, layout, s.q.row(k).transpose(), s.qdot.row(k).transpose(),
+                           s.qddot.row(k).transpose(), y);
+}
 
 // The per-joint factors of the column-scaled regressor in the estimated
 // parameters ψ (φ = B ψ + c): A_j = R_j B S⁻¹, z_j − R_j c.
@@ -42,8 +52,7 @@ ScaledSystem Compress(const RigidBodyChain& chain, const RegressorLayout& layout
   std::vector<CompressedLeastSquares> joints(n, CompressedLeastSquares(p));
   Eigen::MatrixXd y(n, p);
   for (long k = 0; k < s.size(); ++k) {
-    InverseDynamicsRegressor(chain, layout, s.q.row(k).transpose(), s.qdot.row(k).transpose(),
-                             s.qddot.row(k).transpose(), y);
+    SampleRegressor(chain, layout, s, k, y);
     for (int j = 0; j < n; ++j) {
       const double root = sample_weights ? std::sqrt((*sample_weights)(k, j)) : 1.0;
       joints[j].AddRow(root * y.row(j), root * s.tau(k, j));
@@ -78,17 +87,27 @@ struct LinearSolution {
   Eigen::VectorXd x;
   Eigen::MatrixXd normal_inverse;  ///< (Σ w² AᵀA + λ)⁻¹
 };
+// What the weighted data alone say of x: H x = g, H = Σ_j w_j² A_jᵀ A_j, g = Σ_j w_j² A_jᵀ z_j.
+struct NormalEquations {
+  Eigen::MatrixXd h;
+  Eigen::VectorXd g;
+};
+NormalEquations WeightedNormal(const ScaledSystem& s, const Eigen::VectorXd& w) {
+  const long p = s.a.front().cols();
+  NormalEquations out{Eigen::MatrixXd::Zero(p, p), Eigen::VectorXd::Zero(p)};
+  for (size_t j = 0; j < s.a.size(); ++j) {
+    out.h += w(j) * w(j) * s.a[j].transpose() * s.a[j];
+    out.g += w(j) * w(j) * s.a[j].transpose() * s.z[j];
+  }
+  return out;
+}
+
 LinearSolution SolveRegularised(const ScaledSystem& s, const Eigen::VectorXd& w, double lambda,
                                 const Eigen::VectorXd& x0) {
   const int p = static_cast<int>(x0.size());
-  Eigen::MatrixXd normal = lambda * Eigen::MatrixXd::Identity(p, p);
-  Eigen::VectorXd rhs = lambda * x0;
-  for (size_t j = 0; j < s.a.size(); ++j) {
-    normal += w(j) * w(j) * s.a[j].transpose() * s.a[j];
-    rhs += w(j) * w(j) * s.a[j].transpose() * s.z[j];
-  }
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal);
-  return {ldlt.solve(rhs), ldlt.solve(Eigen::MatrixXd::Identity(p, p))};
+  const NormalEquations data = WeightedNormal(s, w);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(data.h + lambda * Eigen::MatrixXd::Identity(p, p));
+  return {ldlt.solve(data.g + lambda * x0), ldlt.solve(Eigen::MatrixXd::Identity(p, p))};
 }
 
 double JointSquaredResidual(const ScaledSystem& s, int j, const Eigen::VectorXd& x) {
@@ -241,11 +260,62 @@ Eigen::MatrixXd SampleResiduals(const RigidBodyChain& chain, const RegressorLayo
   const int n = chain.n;
   Eigen::MatrixXd residual(samples.size(), n), y(n, layout.Columns());
   for (long k = 0; k < samples.size(); ++k) {
-    InverseDynamicsRegressor(chain, layout, samples.q.row(k).transpose(),
-                             samples.qdot.row(k).transpose(), samples.qddot.row(k).transpose(), y);
+    SampleRegressor(chain, layout, samples, k, y);
     residual.row(k) = samples.tau.row(k) - (y * phi).transpose();
   }
   return residual;
+}
+
+// Ω, the Newey–West covariance of the scores of the weighted cost at φ (a second
+// pass over the samples): u_k = Σ_j w_j² ω_kj a_kjᵀ r_kj, a_kj = Y_kj B S⁻¹ the
+// scaled row, r_kj its residual, ω the Huber weights (held fixed; empty: 1).
+Eigen::MatrixXd ScoreCovariance(const RigidBodyChain& chain, const RegressorLayout& layout,
+                                const ParameterMap& map, const ScaledSystem& s,
+                                const Eigen::VectorXd& w, const Eigen::MatrixXd& omega,
+                                const Eigen::VectorXd& phi, const MotionSamples& samples,
+                                const IdentificationOptions& options) {
+  const int n = chain.n;
+  const Eigen::MatrixXd to_x = s.scale.cwiseInverse().asDiagonal() * map.b.transpose();
+  NeweyWestCovariance scores(map.size(), options.correlation_lag);
+  Eigen::MatrixXd y(n, layout.Columns());
+  size_t next_log = 0;
+  for (long k = 0; k < samples.size(); ++k) {
+    if (next_log < options.log_starts.size() && options.log_starts[next_log] == k) {
+      scores.Restart();
+      ++next_log;
+    }
+    SampleRegressor(chain, layout, samples, k, y);
+    Eigen::VectorXd r = samples.tau.row(k).transpose() - y * phi;
+    for (int j = 0; j < n; ++j) r(j) *= w(j) * w(j) * (omega.size() ? omega(k, j) : 1.0);
+    scores.Add(to_x * (y.transpose() * r));
+  }
+  return scores.Covariance();
+}
+
+// H⁺ on its `rank` largest eigenvalues: the inverse on the subspace the data identify.
+Eigen::MatrixXd PseudoInverse(const Eigen::MatrixXd& h, int rank) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(h);
+  const Eigen::MatrixXd v = eigen.eigenvectors().rightCols(rank);
+  return v * eigen.eigenvalues().tail(rank).cwiseInverse().asDiagonal() * v.transpose();
+}
+
+// The estimate from the data alone, x0 + H⁺ (g − H x0): the regularised estimate's
+// limit λ → 0 on the identifiable subspace, the prior's value on the rest; and the
+// diagonal of its sandwich covariance H⁺ Ω H⁺ × rows / (rows − rank), Ω from
+// `score_covariance` at that estimate.
+struct DataOnlyEstimate {
+  Eigen::VectorXd x, variance;
+};
+DataOnlyEstimate EstimateFromDataAlone(
+    const ScaledSystem& s, const Eigen::VectorXd& w, const Eigen::VectorXd& x0, int rank,
+    double rows, const std::function<Eigen::MatrixXd(const Eigen::VectorXd&)>& score_covariance) {
+  const NormalEquations data = WeightedNormal(s, w);
+  const Eigen::MatrixXd h_plus = PseudoInverse(data.h, rank);
+  DataOnlyEstimate out;
+  out.x = x0 + h_plus * (data.g - data.h * x0);
+  out.variance =
+      (h_plus * score_covariance(out.x) * h_plus).diagonal() * (rows / std::max(1.0, rows - rank));
+  return out;
 }
 
 // Huber's weights min(1, c σ̂_j / |r|) per sample and joint, σ̂_j = 1.4826 × the
@@ -322,24 +392,30 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   for (int j = 0; j < n; ++j) weighted_energy += w(j) * w(j) * s.a[j].squaredNorm();
   const double lambda = options.prior_weight * weighted_energy / q;
   LinearSolution wls = SolveRegularised(s, w, lambda, x0);
+  Eigen::MatrixXd omega;  // Huber's last sample weights; empty: plain least squares
   if (options.huber_threshold > 0.0) {
     // Iteratively reweighted least squares (Huber 1981): each sample weighted by
     // min(1, c σ̂_j / |r|), σ̂_j the residual's median absolute deviation × 1.4826.
     for (int it = 0; it < kHuberIterations; ++it) {
       const Eigen::MatrixXd r =
           SampleResiduals(prior, layout, map.Phi(wls.x.cwiseQuotient(s.scale)), samples);
-      const Eigen::MatrixXd omega = HuberWeights(r, options.huber_threshold);
+      omega = HuberWeights(r, options.huber_threshold);
       s = Compress(prior, layout, map, samples, &omega, &s.scale);
       wls = SolveRegularised(s, w, lambda, x0);
     }
   }
   double weighted_ssr = 0.0;
   for (int j = 0; j < n; ++j) weighted_ssr += w(j) * w(j) * JointSquaredResidual(s, j, wls.x);
-  const double variance = weighted_ssr / std::max(1.0, double(samples.size()) * n - out.rank);
-  out.sigma_linear = std::sqrt(weighted_ssr / (double(samples.size()) * n)) / w.mean();
+  const double rows = double(samples.size()) * n;
+  out.sigma_linear = std::sqrt(weighted_ssr / rows) / w.mean();
 
   Eigen::VectorXd psi = wls.x.cwiseQuotient(s.scale);
   out.linear_estimate = map.Phi(psi);
+  const DataOnlyEstimate data =
+      EstimateFromDataAlone(s, w, x0, out.rank, rows, [&](const Eigen::VectorXd& x) {
+        return ScoreCovariance(prior, layout, map, s, w, omega, map.Phi(x.cwiseQuotient(s.scale)),
+                               samples, options);
+      });
   if (options.refine) {
     const Refined refined = Refine(s, map, w, lambda, x0, psi, options.refine_iterations);
     psi = refined.psi;
@@ -370,9 +446,15 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
     }
   }
   for (int c = 0; c < q; ++c) {
-    out.parameters.push_back({map.names[c], map.units[c], map.psi0(c), psi(c),
-                              std::sqrt(variance * wls.normal_inverse(c, c)) / s.scale(c),
-                              base[c]});
+    // The data-only estimate's σ and the distance to it, which the prior and the
+    // refinement moved the estimate: |estimate − truth| ≤ their sum.
+    const double moved = s.scale(c) * psi(c) - data.x(c);
+    const double std_dev = base[c] ? std::sqrt(data.variance(c) + moved * moved) / s.scale(c)
+                                   : std::numeric_limits<double>::quiet_NaN();
+    // ∂x̂/∂x0 = λ (H + λ)⁻¹, whose diagonal lies in [0, 1].
+    const double prior_share = std::clamp(lambda * wls.normal_inverse(c, c), 0.0, 1.0);
+    out.parameters.push_back(
+        {map.names[c], map.units[c], map.psi0(c), psi(c), std_dev, prior_share, base[c]});
   }
   return out;
 }

@@ -12,7 +12,10 @@
 //  4. a Ceres refinement of the same cost over the log-Cholesky parameters
 //     of every body (physically consistent by construction, Rucker & Wensing
 //     2022), rotor inertias and friction coefficients bounded below by 0;
-//  5. standard deviations from the covariance σ² (Wᵀ W + λ)⁻¹;
+//  5. standard deviations from the data alone: the sandwich H⁺ Ω H⁺ on the
+//     identifiable subspace, Ω the Newey–West covariance of the scores
+//     (correlated neighbours of filtered samples counted); and each estimate's
+//     share of the prior, ∂estimate/∂prior;
 //  optionally, between 3 and 4, Huber's robust loss by iteratively reweighted
 //  least squares, against outlier samples.
 #include <Eigen/Core>
@@ -50,6 +53,12 @@ struct IdentificationOptions {
   int refine_iterations = 200;
   /// A column whose pivot is below this fraction of the largest is not identifiable.
   double rank_tolerance = 1e-6;
+  /// Lag L of the Newey–West covariance [samples]: residuals up to L samples apart
+  /// count as correlated (a low-pass filter's doing); 0: independent samples.
+  int correlation_lag = 0;
+  /// The samples are logs end to end: the first sample of each log after the first.
+  /// Residuals of different logs are independent.
+  std::vector<long> log_starts;
 };
 
 /// One estimated parameter.
@@ -57,7 +66,12 @@ struct ParameterEstimate {
   std::string name, unit;
   double prior = 0.0;  ///< the URDF's value (0 for friction)
   double estimate = 0.0;
-  double std_dev = 0.0;      ///< from the linear estimate's covariance
+  /// Of the linear estimate, from the data alone (the prior not counted), correlated
+  /// samples included; NaN when not identifiable: the data do not bound it.
+  double std_dev = 0.0;
+  /// How much of the estimate is the prior's, ∂estimate/∂prior, in [0, 1]: 0 all
+  /// the data's, 1 the URDF's value.
+  double prior_share = 0.0;
   bool identifiable = true;  ///< among the base parameters' pivots
 };
 

@@ -152,6 +152,10 @@ Eigen::VectorXd ZeroPhaseLowPass(const Eigen::VectorXd& x, double fs, double cut
   return out;
 }
 
+int CorrelationLag(double fs, double cutoff_hz) {
+  return static_cast<int>(std::ceil(2.0 * fs / cutoff_hz));
+}
+
 Eigen::VectorXd CentralDifference(const Eigen::VectorXd& t, const Eigen::VectorXd& x) {
   if (t.size() != x.size()) {
     throw InvalidArgument("x", "expected as many samples as t (" + std::to_string(t.size()) +

@@ -23,6 +23,12 @@ inline constexpr double kMinCutoffRatio = 1e-3;
 /// fewer than 2 samples or a non-finite sample.
 Eigen::VectorXd ZeroPhaseLowPass(const Eigen::VectorXd& x, double fs, double cutoff_hz, int order);
 
+/// The lag [samples] over which ZeroPhaseLowPass leaves white noise correlated,
+/// for a Newey–West covariance of filtered residuals: 2 f_s / f_c, two periods of
+/// the cutoff. With Bartlett's weights at this lag the estimate counts 93–95 % of
+/// the filtered noise's long-run variance for orders 2 to 8 (docs/identification.md).
+int CorrelationLag(double fs, double cutoff_hz);
+
 /// dx/dt at strictly increasing, not necessarily uniform, times `t` [s]: the
 /// three-point formula for unequal spacing inside (second order, exact on
 /// quadratics), one-sided differences at the two ends (first order). Throws

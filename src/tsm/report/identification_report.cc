@@ -23,6 +23,11 @@ nlohmann::json StatsJson(const ResidualStatistics& s) {
           {"max", ToJson(s.max)}};
 }
 
+// The data bound no standard deviation of an unidentifiable parameter: null.
+nlohmann::json StdDevJson(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
 nlohmann::json FrictionJson(const Friction& f) {
   nlohmann::json j = {
       {"viscous", ToJson(f.viscous)}, {"coulomb", ToJson(f.coulomb)}, {"offset", ToJson(f.offset)}};
@@ -142,12 +147,15 @@ std::string ResidualTable(const IdentificationStudy& s) {
 }
 
 std::string ParameterTable(const IdentificationResult& r) {
-  std::string out = "<table>\n" + html::Row({"parameter", "unit", "URDF", "identified",
-                                             "std. dev. (linear estimate)", "identifiable"},
-                                            "th");
+  std::string out =
+      "<table>\n" + html::Row({"parameter", "unit", "URDF", "identified", "std. dev. (data alone)",
+                               "prior share", "identifiable"},
+                              "th");
   for (const ParameterEstimate& p : r.parameters) {
+    const std::string std_dev = std::isfinite(p.std_dev) ? html::Num(p.std_dev) : "—";
     out += html::Row({html::Escape(p.name), html::Escape(p.unit), html::Num(p.prior),
-                      html::Num(p.estimate), html::Num(p.std_dev), p.identifiable ? "yes" : "no"});
+                      html::Num(p.estimate), std_dev, html::Num(p.prior_share),
+                      p.identifiable ? "yes" : "no"});
   }
   return out + "</table>\n";
 }
@@ -197,7 +205,8 @@ nlohmann::json IdentificationJson(const IdentificationSpec& spec,
                           {"unit", p.unit},
                           {"urdf", p.prior},
                           {"estimate", p.estimate},
-                          {"std_dev", p.std_dev},
+                          {"std_dev", StdDevJson(p.std_dev)},
+                          {"prior_share", p.prior_share},
                           {"identifiable", p.identifiable}});
   }
   nlohmann::json residuals = nlohmann::json::array();

@@ -37,6 +37,26 @@ Eigen::MatrixXd Differentiate(const Eigen::VectorXd& t, const Eigen::MatrixXd& x
   return out;
 }
 
+// The first sample of each log after the first, in the concatenation.
+std::vector<long> LogStarts(const std::vector<PreparedLog>& logs) {
+  std::vector<long> out;
+  long row = 0;
+  for (size_t i = 0; i + 1 < logs.size(); ++i) out.push_back(row += logs[i].samples.size());
+  return out;
+}
+
+// The options with the residuals' correlation from the filter: the longest lag of the logs.
+IdentificationOptions WithFilterCorrelation(IdentificationOptions o,
+                                            const std::vector<PreparedLog>& logs,
+                                            const FilterSpec& filter) {
+  for (const PreparedLog& l : logs) {
+    o.correlation_lag =
+        std::max(o.correlation_lag, CorrelationLag(l.sample_rate_hz, filter.cutoff_hz));
+  }
+  o.log_starts = LogStarts(logs);
+  return o;
+}
+
 MotionSamples Concatenate(const std::vector<PreparedLog>& logs, int n) {
   long m = 0;
   for (const PreparedLog& l : logs) m += l.samples.size();
@@ -138,7 +158,8 @@ IdentificationStudy RunIdentification(const IdentificationSpec& spec,
   }
   const MotionSamples identify = Concatenate(out.identify, n);
   if (!step("identifying from " + std::to_string(identify.size()) + " samples")) return out;
-  out.result = Identify(spec.urdf->rigid_body_chain(), spec.friction, identify, spec.options);
+  out.result = Identify(spec.urdf->rigid_body_chain(), spec.friction, identify,
+                        WithFilterCorrelation(spec.options, out.identify, spec.filter));
   if (!step("measuring the residuals")) return out;
   const auto add = [&](const std::string& logs, const MotionSamples& s) {
     out.residuals.push_back(
