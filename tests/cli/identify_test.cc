@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "cli_test_util.h"
@@ -203,12 +204,17 @@ std::pair<nlohmann::json, RigidBodyChain> IdentifyFrom(const RigidBodyChain& tru
           reloaded->rigid_body_chain()};
 }
 
-double Estimate(const nlohmann::json& id, const std::string& name) {
+// `key` of the parameter `name` in identification.json.
+double ParameterField(const nlohmann::json& id, const std::string& name, const std::string& key) {
   for (const auto& p : id.at("parameters")) {
-    if (p.at("name") == name) return p.at("estimate").get<double>();
+    if (p.at("name") == name) return p.at(key).get<double>();
   }
   ADD_FAILURE() << "identification.json has no parameter \"" << name << "\"";
   return 0.0;
+}
+
+double Estimate(const nlohmann::json& id, const std::string& name) {
+  return ParameterField(id, name, "estimate");
 }
 
 // "parameters": "link_scale": one factor per body from a PUMA whose links are
@@ -216,7 +222,9 @@ double Estimate(const nlohmann::json& id, const std::string& name) {
 // link_scale), written into identified.urdf as those scaled links. These slow
 // motions (0.1 Hz harmonics) excite mostly gravity, so only the heavy bodies 2
 // and 3 (their m·c) are recovered closely; the validation residual is at the
-// noise level with every body.
+// noise level with every body. The true scales lie within a few std_dev of the
+// estimates: std_dev counts the filter's correlated samples and what the prior
+// (scales 1) moved the estimates, which it does to body 2 through the wrist.
 TEST(IdentifyCommandTest, LinkScalesAreRecoveredAndWrittenAsScaledLinks) {
   const RigidBodyChain prior = Puma()->rigid_body_chain();
   RigidBodyChain truth = prior;
@@ -233,6 +241,11 @@ TEST(IdentifyCommandTest, LinkScalesAreRecoveredAndWrittenAsScaledLinks) {
     if (i == 1 || i == 2) {
       EXPECT_NEAR(k, scales[i], 0.05) << name;
     }
+    const double sigma = ParameterField(id, name, "std_dev");
+    std::fprintf(stderr, "%s: true %.4f, estimate %.4f ± %.4f (z %.2f), prior share %.3f\n",
+                 name.c_str(), scales[i], k, sigma, std::fabs(k - scales[i]) / sigma,
+                 ParameterField(id, name, "prior_share"));
+    EXPECT_LT(std::fabs(k - scales[i]), 4.0 * sigma) << name;
     // identified.urdf: the URDF's link scaled by the estimate, its centre of mass
     // kept (body 1 is a rotational inertia without mass: scaled too).
     EXPECT_NEAR(identified.mass[i], k * prior.mass[i], 1e-9 * (1.0 + prior.mass[i])) << name;
@@ -273,6 +286,13 @@ TEST(IdentifyCommandTest, APayloadIsRecoveredAndWrittenIntoTheLastBody) {
   EXPECT_NEAR(Estimate(id, "payload mcx"), payload(1), 0.01);
   EXPECT_NEAR(Estimate(id, "payload mcy"), payload(2), 0.01);
   EXPECT_NEAR(Estimate(id, "payload mcz"), payload(3), 0.01);
+  // Every parameter of the payload within a few std_dev of the truth.
+  const char* names[] = {"m", "mcx", "mcy", "mcz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
+  for (int k = 0; k < kBodyParameters; ++k) {
+    const std::string name = std::string("payload ") + names[k];
+    EXPECT_LT(std::fabs(Estimate(id, name) - payload(k)), 4.0 * ParameterField(id, name, "std_dev"))
+        << name;
+  }
   // The last body of identified.urdf carries the arm's link and the payload.
   EXPECT_NEAR(identified.mass[last], prior.mass[last] + Estimate(id, "payload m"), 1e-8);
   for (int i = 0; i < last; ++i) EXPECT_NEAR(identified.mass[i], prior.mass[i], 1e-12);

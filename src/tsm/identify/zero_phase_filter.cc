@@ -153,7 +153,7 @@ Eigen::VectorXd ZeroPhaseLowPass(const Eigen::VectorXd& x, double fs, double cut
 }
 
 int CorrelationLag(double fs, double cutoff_hz) {
-  return static_cast<int>(std::ceil(2.0 * fs / cutoff_hz));
+  return static_cast<int>(std::lround(2.0 * fs / cutoff_hz));
 }
 
 Eigen::VectorXd CentralDifference(const Eigen::VectorXd& t, const Eigen::VectorXd& x) {
