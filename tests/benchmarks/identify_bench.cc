@@ -2,8 +2,9 @@
 // (tests/support/random_chain.h) with rotor inertia, viscous and Coulomb
 // friction, torques from the recursive Newton–Euler algorithm plus noise along
 // a Fourier-series motion; the whole estimate (regressor, compression, base
-// parameters, weighted least squares, Ceres refinement) against the same
-// without the refinement, in the same run. Run:
+// parameters, weighted least squares, Ceres refinement, the standard
+// deviations with the Newey–West lag `identify` takes at 1 kHz and the default
+// 20 Hz filter) against the same without the refinement, in the same run. Run:
 // build/tests/benchmarks/tsm_bench_identify --benchmark_repetitions=3
 //   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -14,6 +15,7 @@
 #include "support/random_chain.h"
 #include "tsm/common/random.h"
 #include "tsm/identify/identification.h"
+#include "tsm/identify/zero_phase_filter.h"
 #include "tsm/model/rigid_body_dynamics.h"
 
 namespace {
@@ -44,6 +46,7 @@ void RunIdentify(benchmark::State& state, bool refine) {
   options.rotor_inertia = true;
   options.friction = tsm::FrictionColumns::kViscousCoulomb;
   options.refine = refine;
+  options.correlation_lag = tsm::CorrelationLag(1000.0, 20.0);
   for (auto _ : state) {
     benchmark::DoNotOptimize(tsm::Identify(prior, tsm::Friction::None(prior.n), samples, options));
   }

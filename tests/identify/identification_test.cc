@@ -74,24 +74,18 @@ void CheckRecovers(const RigidBodyChain& prior, std::uint64_t seed) {
   EXPECT_GT(r.condition_number, 1.0);
   EXPECT_FALSE(r.unidentifiable.empty());  // e.g. body 1's mass: no joint before it
 
-  // Each direction the data cannot see is the prior's, shared among the parameters
-  // along it: the prior shares sum to at least the parameters less the rank. Body
-  // 1's mass is one such direction alone, and friction the logs excite is the data's.
-  double prior_shares = 0.0;
+  // What the data cannot see is the prior's: an unidentifiable parameter's
+  // uncertainty is the prior's, no σ; friction the logs excite is the data's.
   for (const ParameterEstimate& p : r.parameters) {
     EXPECT_GE(p.prior_share, 0.0) << p.name;
     EXPECT_LE(p.prior_share, 1.0) << p.name;
     EXPECT_EQ(std::isnan(p.std_dev), !p.identifiable) << p.name;
-    if (p.name == "body 1 m") {
-      EXPECT_GT(p.prior_share, 0.99);
+    if (!p.identifiable) {
+      EXPECT_GT(p.prior_share, 0.9) << p.name;
     } else if (p.name.find("viscous") != std::string::npos) {
       EXPECT_LT(p.prior_share, 0.01) << p.name;
     }
-    prior_shares += p.prior_share;
   }
-  const double unseen = static_cast<double>(r.parameters.size()) - r.rank;
-  EXPECT_GE(prior_shares, unseen - 1e-6);
-  EXPECT_LT(prior_shares, unseen + 0.1 * r.rank);
   const ResidualStatistics before = TorqueResidual(prior, Friction::None(n), validate);
   const ResidualStatistics after = TorqueResidual(r.chain, r.friction, validate);
   std::printf("rank %d of %zu, condition %.1f, refinement: %s\n", r.rank, r.parameters.size(),

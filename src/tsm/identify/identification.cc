@@ -87,16 +87,18 @@ struct LinearSolution {
   Eigen::VectorXd x;
   Eigen::MatrixXd normal_inverse;  ///< (Σ w² AᵀA + λ)⁻¹
 };
-// What the weighted data alone say of x: H x = g, H = Σ_j w_j² A_jᵀ A_j, g = Σ_j w_j² A_jᵀ z_j.
+// The normal equations N x = g of min Σ_j w_j² ‖A_j x − z_j‖² + λ ‖x − x0‖²:
+// N = Σ_j w_j² A_jᵀ A_j + λ 1, g = Σ_j w_j² A_jᵀ z_j + λ x0 (λ = 0: the data's alone).
 struct NormalEquations {
-  Eigen::MatrixXd h;
+  Eigen::MatrixXd n;
   Eigen::VectorXd g;
 };
-NormalEquations WeightedNormal(const ScaledSystem& s, const Eigen::VectorXd& w) {
-  const long p = s.a.front().cols();
-  NormalEquations out{Eigen::MatrixXd::Zero(p, p), Eigen::VectorXd::Zero(p)};
+NormalEquations Normal(const ScaledSystem& s, const Eigen::VectorXd& w, double lambda,
+                       const Eigen::VectorXd& x0) {
+  const long p = x0.size();
+  NormalEquations out{lambda * Eigen::MatrixXd::Identity(p, p), lambda * x0};
   for (size_t j = 0; j < s.a.size(); ++j) {
-    out.h += w(j) * w(j) * s.a[j].transpose() * s.a[j];
+    out.n += w(j) * w(j) * s.a[j].transpose() * s.a[j];
     out.g += w(j) * w(j) * s.a[j].transpose() * s.z[j];
   }
   return out;
@@ -104,10 +106,10 @@ NormalEquations WeightedNormal(const ScaledSystem& s, const Eigen::VectorXd& w) 
 
 LinearSolution SolveRegularised(const ScaledSystem& s, const Eigen::VectorXd& w, double lambda,
                                 const Eigen::VectorXd& x0) {
-  const int p = static_cast<int>(x0.size());
-  const NormalEquations data = WeightedNormal(s, w);
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(data.h + lambda * Eigen::MatrixXd::Identity(p, p));
-  return {ldlt.solve(data.g + lambda * x0), ldlt.solve(Eigen::MatrixXd::Identity(p, p))};
+  const long p = x0.size();
+  const NormalEquations normal = Normal(s, w, lambda, x0);
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(normal.n);
+  return {ldlt.solve(normal.g), ldlt.solve(Eigen::MatrixXd::Identity(p, p))};
 }
 
 double JointSquaredResidual(const ScaledSystem& s, int j, const Eigen::VectorXd& x) {
@@ -309,10 +311,10 @@ struct DataOnlyEstimate {
 DataOnlyEstimate EstimateFromDataAlone(
     const ScaledSystem& s, const Eigen::VectorXd& w, const Eigen::VectorXd& x0, int rank,
     double rows, const std::function<Eigen::MatrixXd(const Eigen::VectorXd&)>& score_covariance) {
-  const NormalEquations data = WeightedNormal(s, w);
-  const Eigen::MatrixXd h_plus = PseudoInverse(data.h, rank);
+  const NormalEquations data = Normal(s, w, 0.0, x0);
+  const Eigen::MatrixXd h_plus = PseudoInverse(data.n, rank);
   DataOnlyEstimate out;
-  out.x = x0 + h_plus * (data.g - data.h * x0);
+  out.x = x0 + h_plus * (data.g - data.n * x0);
   out.variance =
       (h_plus * score_covariance(out.x) * h_plus).diagonal() * (rows / std::max(1.0, rows - rank));
   return out;
@@ -451,8 +453,10 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
     const double moved = s.scale(c) * psi(c) - data.x(c);
     const double std_dev = base[c] ? std::sqrt(data.variance(c) + moved * moved) / s.scale(c)
                                    : std::numeric_limits<double>::quiet_NaN();
-    // ∂x̂/∂x0 = λ (H + λ)⁻¹, whose diagonal lies in [0, 1].
-    const double prior_share = std::clamp(lambda * wls.normal_inverse(c, c), 0.0, 1.0);
+    // x̂ − x = (H + λ)⁻¹ Σ u + λ (H + λ)⁻¹ (x0 − x): of the variance σ² (H + λ)⁻¹,
+    // a prior of covariance σ²/λ contributes σ² λ (H + λ)⁻², at most all of it.
+    const auto& m = wls.normal_inverse;
+    const double prior_share = std::clamp(lambda * m.col(c).squaredNorm() / m(c, c), 0.0, 1.0);
     out.parameters.push_back(
         {map.names[c], map.units[c], map.psi0(c), psi(c), std_dev, prior_share, base[c]});
   }

@@ -14,8 +14,9 @@
 //     2022), rotor inertias and friction coefficients bounded below by 0;
 //  5. standard deviations from the data alone: the sandwich H⁺ Ω H⁺ on the
 //     identifiable subspace, Ω the Newey–West covariance of the scores
-//     (correlated neighbours of filtered samples counted); and each estimate's
-//     share of the prior, ∂estimate/∂prior;
+//     (correlated neighbours of filtered samples counted), widened by how far
+//     the prior and the refinement moved the estimate from the data's; and
+//     the prior's share of each estimate's variance;
 //  optionally, between 3 and 4, Huber's robust loss by iteratively reweighted
 //  least squares, against outlier samples.
 #include <Eigen/Core>
@@ -66,11 +67,11 @@ struct ParameterEstimate {
   std::string name, unit;
   double prior = 0.0;  ///< the URDF's value (0 for friction)
   double estimate = 0.0;
-  /// Of the linear estimate, from the data alone (the prior not counted), correlated
-  /// samples included; NaN when not identifiable: the data do not bound it.
+  /// Of `estimate`, from the data alone (the prior taken as no information),
+  /// correlated samples included; NaN when not identifiable: the data do not bound it.
   double std_dev = 0.0;
-  /// How much of the estimate is the prior's, ∂estimate/∂prior, in [0, 1]: 0 all
-  /// the data's, 1 the URDF's value.
+  /// The prior's share of the linear estimate's variance, in [0, 1]: 0 the data's
+  /// estimate, 1 the URDF's value (its error, which std_dev does not hold, the URDF's).
   double prior_share = 0.0;
   bool identifiable = true;  ///< among the base parameters' pivots
 };

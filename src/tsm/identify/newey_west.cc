@@ -19,14 +19,15 @@ NeweyWestCovariance::NeweyWestCovariance(int size, int lag)
 
 void NeweyWestCovariance::Add(const Eigen::Ref<const Eigen::VectorXd>& u) {
   if (pending_ == kBlock) Flush();
-  Eigen::VectorXd weighted_past = Eigen::VectorXd::Zero(u.size());
+  // paired = u_t + 2 m_t, m_t = Σ_l k_l u_{t−l} over the scores since the last Restart.
+  auto paired = paired_.col(pending_);
+  paired = u;
   const long reach = std::min<long>(lag_, history_);
   for (long l = 1; l <= reach; ++l) {
     const double k = 1.0 - static_cast<double>(l) / (lag_ + 1);
-    weighted_past += k * past_.col((count_ - l) % lag_);
+    paired += 2.0 * k * past_.col((count_ - l) % lag_);
   }
   scores_.col(pending_) = u;
-  paired_.col(pending_) = u + 2.0 * weighted_past;
   ++pending_;
   if (lag_ > 0) {
     past_.col(count_ % lag_) = u;
