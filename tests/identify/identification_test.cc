@@ -74,6 +74,18 @@ void CheckRecovers(const RigidBodyChain& prior, std::uint64_t seed) {
   EXPECT_GT(r.condition_number, 1.0);
   EXPECT_FALSE(r.unidentifiable.empty());  // e.g. body 1's mass: no joint before it
 
+  // What the data cannot see is the prior's: an unidentifiable parameter's
+  // uncertainty is the prior's, no σ; friction the logs excite is the data's.
+  for (const ParameterEstimate& p : r.parameters) {
+    EXPECT_GE(p.prior_share, 0.0) << p.name;
+    EXPECT_LE(p.prior_share, 1.0) << p.name;
+    EXPECT_EQ(std::isnan(p.std_dev), !p.identifiable) << p.name;
+    if (!p.identifiable) {
+      EXPECT_GT(p.prior_share, 0.9) << p.name;
+    } else if (p.name.find("viscous") != std::string::npos) {
+      EXPECT_LT(p.prior_share, 0.01) << p.name;
+    }
+  }
   const ResidualStatistics before = TorqueResidual(prior, Friction::None(n), validate);
   const ResidualStatistics after = TorqueResidual(r.chain, r.friction, validate);
   std::printf("rank %d of %zu, condition %.1f, refinement: %s\n", r.rank, r.parameters.size(),
