@@ -17,4 +17,11 @@ using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
 /// Joint-space matrix (n x n).
 using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxDof, kMaxDof>;
 
+/// n joint values stored elsewhere, read or written in place: the
+/// simulator's state [q; q̇] and its derivative, without a copy into a Vec.
+using VecMap = Eigen::Map<Vec>;
+using ConstVecMap = Eigen::Map<const Vec>;
+inline VecMap MapOf(Vec& v) { return {v.data(), v.size()}; }
+inline ConstVecMap MapOf(const Vec& v) { return {v.data(), v.size()}; }
+
 }  // namespace tsm

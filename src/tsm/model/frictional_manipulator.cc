@@ -15,9 +15,11 @@ std::unique_ptr<Manipulator> FrictionalManipulator::WithScaledLinks(const Vec& f
       std::shared_ptr<const Manipulator>(rigid_->WithScaledLinks(factors)), friction_);
 }
 
-Vec FrictionalManipulator::DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                                             ManipulatorData& data) const {
-  return rigid_->ForwardDynamics(q, qdot, tau - friction_.Torque(qdot), data);
+void FrictionalManipulator::DoForwardDynamics(const double* q, const double* qdot, const Vec& tau,
+                                              ManipulatorData& data, double* qddot) const {
+  const int n = static_cast<int>(tau.size());
+  rigid_->ForwardDynamicsInto(ConstVecMap(q, n), ConstVecMap(qdot, n),
+                              tau - friction_.Torque(ConstVecMap(qdot, n)), data, VecMap(qddot, n));
 }
 
 Vec FrictionalManipulator::DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,

@@ -45,8 +45,8 @@ class FrictionalManipulator final : public Manipulator {
     return rigid_->CoriolisTorque(q, qdot, data);
   }
   /// The rigid model's forward dynamics under τ − τ_f(q̇).
-  Vec DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                        ManipulatorData& data) const override;
+  void DoForwardDynamics(const double* q, const double* qdot, const Vec& tau, ManipulatorData& data,
+                         double* qddot) const override;
   /// The rigid model's τ + τ_f(q̇).
   Vec DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,
                         ManipulatorData& data) const override;

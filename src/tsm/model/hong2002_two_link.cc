@@ -27,13 +27,11 @@ Vec Hong2002TwoLink::DoG(const Vec& q, ManipulatorData& /*data*/) const {
   return g;
 }
 
-Vec Hong2002TwoLink::DoForwardDynamics(const Vec& q, const Vec& /*qdot*/, const Vec& tau,
-                                       ManipulatorData& /*data*/) const {
+void Hong2002TwoLink::DoForwardDynamics(const double* q, const double* /*qdot*/, const Vec& tau,
+                                        ManipulatorData& /*data*/, double* qddot) const {
   // M is diagonal and constant (eq. 10): q̈ = (τ − G) / diag(M), C = 0.
-  Vec x(2);
-  x(0) = tau(0) / m_(0, 0);
-  x(1) = (tau(1) - p_.g * p_.m2 * q(1)) / m_(1, 1);
-  return x;
+  qddot[0] = tau(0) / m_(0, 0);
+  qddot[1] = (tau(1) - p_.g * p_.m2 * q[1]) / m_(1, 1);
 }
 
 Vec Hong2002TwoLink::DoInverseDynamics(const Vec& q, const Vec& /*qdot*/, const Vec& qddot,

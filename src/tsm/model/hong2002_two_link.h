@@ -30,8 +30,8 @@ class Hong2002TwoLink final : public Manipulator {
   Vec DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const override;
   /// (τ − G) / diag(M): the generic M⁻¹(τ − C q̇ − G) up to rounding, with
   /// neither a factorisation of the diagonal M nor C q̇ (zero).
-  Vec DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                        ManipulatorData& data) const override;
+  void DoForwardDynamics(const double* q, const double* qdot, const Vec& tau, ManipulatorData& data,
+                         double* qddot) const override;
   /// M q̈ + G without forming M and C q̇ (equal to the generic formula up to
   /// the sign of a zero).
   Vec DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,

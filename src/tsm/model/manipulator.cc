@@ -18,11 +18,13 @@ std::optional<Mat> Manipulator::CoriolisMatrix(const Vec& /*q*/, const Vec& /*qd
 
 std::optional<double> Manipulator::PotentialEnergy(const Vec& /*q*/) const { return std::nullopt; }
 
-Vec Manipulator::DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                                   ManipulatorData& data) const {
+void Manipulator::DoForwardDynamics(const double* q_in, const double* qdot_in, const Vec& tau,
+                                    ManipulatorData& data, double* qddot) const {
+  const int n = static_cast<int>(tau.size());
+  const Vec q = ConstVecMap(q_in, n), qdot = ConstVecMap(qdot_in, n);  // as the other hooks take
   data.m = DoM(q, data);
   data.llt.compute(data.m);
-  return data.llt.solve(tau - DoCoriolisTorque(q, qdot, data) - DoG(q, data));
+  VecMap(qddot, n) = data.llt.solve(tau - DoCoriolisTorque(q, qdot, data) - DoG(q, data));
 }
 
 Vec Manipulator::DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,

@@ -55,7 +55,16 @@ class Manipulator {
   }
   /// Forward dynamics q̈ = M⁻¹ (τ − C q̇ − G) [rad/s²].
   Vec ForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau, ManipulatorData& data) const {
-    return DoForwardDynamics(q, qdot, tau, data);
+    Vec qddot(q.size());
+    DoForwardDynamics(q.data(), qdot.data(), tau, data, qddot.data());
+    return qddot;
+  }
+  /// The same on joint values stored elsewhere, q̈ written in place (none of
+  /// the inputs): the simulator's per-stage form, which reads its state and
+  /// writes its derivative without a copy or a returned vector.
+  void ForwardDynamicsInto(ConstVecMap q, ConstVecMap qdot, const Vec& tau, ManipulatorData& data,
+                           VecMap qddot) const {
+    DoForwardDynamics(q.data(), qdot.data(), tau, data, qddot.data());
   }
   /// Inverse dynamics τ = M q̈ + C q̇ + G [N·m]: the controller's eq. (24)
   /// term M0 v + C0 q̇ + G0 in one call (one recursion for a recursive model).
@@ -87,9 +96,11 @@ class Manipulator {
   virtual Mat DoM(const Vec& q, ManipulatorData& data) const = 0;
   virtual Vec DoG(const Vec& q, ManipulatorData& data) const = 0;
   virtual Vec DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const = 0;
-  /// Generic: M⁻¹ (τ − C q̇ − G) by Eigen's Cholesky in data.
-  virtual Vec DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                                ManipulatorData& data) const;
+  /// Generic: M⁻¹ (τ − C q̇ − G) by Eigen's Cholesky in data. q, q̇ and q̈
+  /// point to n = τ.size() values each, q̈ to none of the inputs: plain
+  /// pointers pass in registers, where an Eigen::Map goes through memory.
+  virtual void DoForwardDynamics(const double* q, const double* qdot, const Vec& tau,
+                                 ManipulatorData& data, double* qddot) const;
   /// Generic: M q̈ + C q̇ + G.
   virtual Vec DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,
                                 ManipulatorData& data) const;

@@ -47,9 +47,11 @@ Vec Planar2R::DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& /
   return *CoriolisMatrix(q, qdot) * qdot;
 }
 
-Vec Planar2R::DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                                ManipulatorData& data) const {
-  return SolveSmallSpd(DoM(q, data), tau - DoCoriolisTorque(q, qdot, data) - DoG(q, data));
+void Planar2R::DoForwardDynamics(const double* q_in, const double* qdot_in, const Vec& tau,
+                                 ManipulatorData& data, double* qddot) const {
+  const Vec q = ConstVecMap(q_in, 2), qdot = ConstVecMap(qdot_in, 2);  // as the other hooks take
+  VecMap(qddot, 2) =
+      SolveSmallSpd(DoM(q, data), tau - DoCoriolisTorque(q, qdot, data) - DoG(q, data));
 }
 
 Vec Planar2R::DoG(const Vec& q, ManipulatorData& /*data*/) const {

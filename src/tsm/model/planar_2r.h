@@ -38,8 +38,8 @@ class Planar2R final : public Manipulator {
   Vec DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const override;
   /// M⁻¹(τ − C q̇ − G) with the closed-form 2 x 2 Cholesky solve (bit for
   /// bit Eigen's LLT, at a fraction of its cost).
-  Vec DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                        ManipulatorData& data) const override;
+  void DoForwardDynamics(const double* q, const double* qdot, const Vec& tau, ManipulatorData& data,
+                         double* qddot) const override;
 
  private:
   Planar2RParameters p_;

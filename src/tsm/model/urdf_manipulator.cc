@@ -242,19 +242,23 @@ Vec UrdfManipulator::DoCoriolisTorque(const Vec& q, const Vec& qdot, Manipulator
   return FromJnt(k.out);
 }
 
-Vec UrdfManipulator::DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                                       ManipulatorData& data) const {
+void UrdfManipulator::DoForwardDynamics(const double* q_in, const double* qdot_in, const Vec& tau,
+                                        ManipulatorData& data, double* qddot_out) const {
+  const int n = static_cast<int>(tau.size());
+  const Vec q = ConstVecMap(q_in, n), qdot = ConstVecMap(qdot_in, n);  // as ABA and KDL take
+  VecMap qddot(qddot_out, n);
   UrdfData& d = Data(data);
   if (!kdl()) {
     Aba(rbc_, q, qdot, tau, d.ws, d.result);
-    return d.result;
+    qddot = d.result;
+    return;
   }
   MassIntoData(q, data);  // also fills the KDL input q
   KdlSolvers& k = *d.kdl;
   data.llt.compute(data.m);
   k.qddot.data.setZero();
   Check(k.rne.CartToJnt(k.q, Fill(k.qdot, qdot), k.qddot, k.wrenches, k.out), "CartToJnt");
-  return data.llt.solve(tau - k.out.data);
+  qddot = data.llt.solve(tau - k.out.data);
 }
 
 Vec UrdfManipulator::DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,

@@ -97,8 +97,8 @@ class UrdfManipulator final : public Manipulator {
   Vec DoCoriolisTorque(const Vec& q, const Vec& qdot, ManipulatorData& data) const override;
   /// M(q) by JntToMass and C q̇ + G by one Newton–Euler pass at q̈ = 0: two
   /// recursions instead of three (JntToCoriolis and JntToGravity).
-  Vec DoForwardDynamics(const Vec& q, const Vec& qdot, const Vec& tau,
-                        ManipulatorData& data) const override;
+  void DoForwardDynamics(const double* q, const double* qdot, const Vec& tau, ManipulatorData& data,
+                         double* qddot) const override;
   /// One Newton–Euler recursion.
   Vec DoInverseDynamics(const Vec& q, const Vec& qdot, const Vec& qddot,
                         ManipulatorData& data) const override;
