@@ -52,6 +52,13 @@ add_library(tsm_core
   tsm/sim/adaptive_driver.cc
   tsm/sim/sampled_driver.cc
 )
+# A simulation run's per-stage loops (the RK4 combinations, the copies into
+# and out of the state) stay scalar: a vector load of entries just stored one
+# by one (q̈ by the plant) is not forwarded from the store buffer and stalls
+# every stage, which costs more than the vector arithmetic saves. (Files with
+# options of their own are compiled outside the unity batches.)
+set_source_files_properties(tsm/sim/simulation_run.cc tsm/sim/fixed_step_driver.cc
+  tsm/sim/adaptive_driver.cc tsm/sim/sampled_driver.cc PROPERTIES COMPILE_OPTIONS -fno-tree-vectorize)
 target_include_directories(tsm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tsm_core PUBLIC Eigen3::Eigen Boost::headers Threads::Threads)
 add_library(tsm::core ALIAS tsm_core)

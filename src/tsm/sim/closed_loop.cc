@@ -36,10 +36,10 @@ void ClosedLoop::Validate() const {
 }
 
 Vec ClosedLoop::PlantAcceleration(double t, const Vec& q, const Vec& qdot, const Vec& tau) const {
-  const Vec d = disturbance.Evaluate(t, dof());
-  if (disturbance.level == DisturbanceLevel::kTorque)
-    return plant->ForwardDynamics(q, qdot, tau + d);
-  return plant->ForwardDynamics(q, qdot, tau) + d;
+  Vec qddot(dof());
+  PlantAccelerationInto(MapOf(q), MapOf(qdot), tau, disturbance.Evaluate(t, dof()),
+                        *plant->CreateData(), MapOf(qddot));
+  return qddot;
 }
 
 }  // namespace tsm

@@ -33,15 +33,18 @@ struct ClosedLoop {
   /// Plant acceleration q̈ [rad/s²] at time t under the applied torque τ
   /// (after saturation), including the disturbance at its level.
   Vec PlantAcceleration(double t, const Vec& q, const Vec& qdot, const Vec& tau) const;
-  /// The same with the disturbance value d = disturbance.Evaluate(t, dof())
-  /// supplied by the caller (a simulation evaluates it once per instant) and
-  /// the run's own workspace of the plant (plant->CreateData()).
-  Vec PlantAcceleration(const Vec& q, const Vec& qdot, const Vec& tau, const Vec& d,
-                        ManipulatorData& plant_data) const {
+  /// The same written in place (Manipulator::ForwardDynamicsInto), with the
+  /// disturbance value d = disturbance.Evaluate(t, dof()) supplied by the
+  /// caller (a simulation evaluates it once per instant) and the run's own
+  /// workspace of the plant (plant->CreateData()): a simulation's stage.
+  void PlantAccelerationInto(ConstVecMap q, ConstVecMap qdot, const Vec& tau, const Vec& d,
+                             ManipulatorData& plant_data, VecMap qddot) const {
     if (disturbance.level == DisturbanceLevel::kTorque) {
-      return plant->ForwardDynamics(q, qdot, tau + d, plant_data);  // M q̈ + C q̇ + G = τ + τ_d
+      plant->ForwardDynamicsInto(q, qdot, tau + d, plant_data, qddot);  // M q̈ + C q̇ + G = τ + τ_d
+      return;
     }
-    return plant->ForwardDynamics(q, qdot, tau, plant_data) + d;  // q̈ = M⁻¹(τ − C q̇ − G) + d
+    plant->ForwardDynamicsInto(q, qdot, tau, plant_data, qddot);  // q̈ = M⁻¹(τ − C q̇ − G) + d
+    for (int i = 0; i < d.size(); ++i) qddot(i) += d(i);
   }
 };
 

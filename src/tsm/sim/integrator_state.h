@@ -25,6 +25,7 @@ class State {
   explicit State(int n) : size_(2 * n) { v_.fill(0.0); }
   double& operator[](int i) { return v_[i]; }
   double operator[](int i) const { return v_[i]; }
+  double* data() { return v_.data(); }
   const double* data() const { return v_.data(); }
   iterator begin() { return v_.data(); }
   iterator end() { return v_.data() + size_; }
@@ -60,18 +61,30 @@ struct resize_impl<tsm::sim_internal::State, tsm::sim_internal::State> {
 
 namespace tsm::sim_internal {
 
-// The n entries of a state from `offset`: q (offset 0) or q̇ (offset n).
-// Copies the whole capacity (kMaxDof entries, all initialised): a copy of
-// fixed length is a few vector moves, where one of runtime length becomes a
-// call to memcpy that costs more than copying a few joints.
+// The n entries of a state from `offset`, q (offset 0) or q̇ (offset n), in
+// place: what the plant reads (q, q̇) and writes (q̈ into dx/dt).
+inline ConstVecMap JointsAt(const State& x, int offset, int n) { return {x.data() + offset, n}; }
+inline VecMap JointsAt(State& x, int offset, int n) { return {x.data() + offset, n}; }
+
+// The same entries copied into v (of size n), or into a new vector, entry by
+// entry: the integrator has just stored them one by one, and a vector load
+// of them would wait for the stores to reach the cache (they are not
+// forwarded). The bound is fixed (entries past n are skipped): a copy of
+// runtime length becomes a call to memcpy, which costs more than the copy.
+inline void LoadJoints(const State& x, int offset, Vec& v) {
+  const int n = static_cast<int>(v.size());
+  for (int i = 0; i < kMaxDof; ++i) {
+    if (i < n) v(i) = x[offset + i];
+  }
+}
 inline Vec Joints(const State& x, int offset, int n) {
   Vec v(n);
-  std::copy_n(x.data() + offset, kMaxDof, v.data());
+  LoadJoints(x, offset, v);
   return v;
 }
 
-// to = from for n-joint vectors, entry by entry, for the same reason (the
-// bound is fixed; entries past n are skipped, not read).
+// to = from for n-joint vectors, entry by entry over the fixed bound, for
+// the same reasons (entries past n are skipped, not read).
 inline void Assign(Vec& to, const Vec& from) {
   const int n = static_cast<int>(from.size());
   to.resize(n);

@@ -18,7 +18,7 @@ void Run::HeldDerivative(double t, const State& x, State& dxdt) {
   if (engine_) {
     LoadEngine(t, x, held_tau_, dxdt);
   } else {
-    Rhs(x, dxdt, t);
+    Derivative(t, x, held_tau_, dxdt);
   }
 }
 
@@ -45,8 +45,7 @@ bool Run::SampleAndObserve(double t, const State& x, State& dxdt) {
   switch_pending_ = true;
   if (hardware_->SwitchOffset() == 0.0) Switch();
   HeldDerivative(t, x, dxdt);
-  const bool exact = noiseless_ && opt_.hardware.Ideal();  // the law saw the true state
-  return Observe(t, x, dxdt, held_cmd_, held_tau_, exact ? &u.s : nullptr);
+  return Observe(t, x, dxdt, held_cmd_, held_tau_, exact_ ? &u.s : nullptr);
 }
 
 void Run::Switch() {

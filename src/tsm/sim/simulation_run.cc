@@ -11,14 +11,15 @@ Run::Run(const ClosedLoop& loop, const SimulationOptions& options,
       opt_(options),
       observers_(observers),
       n_(loop.dof()),
-      noiseless_(options.noise_sigma_q.size() == 0 && options.noise_sigma_qdot.size() == 0),
+      exact_(options.noise_sigma_q.size() == 0 && options.noise_sigma_qdot.size() == 0 &&
+             options.hardware.Ideal()),
       rng_(options.noise_seed, /*stream=*/0x6d656173ULL),
       plant_data_(loop.plant->CreateData()),
       controller_data_(loop.controller->CreateData()),
       engine_(loop.engine ? loop.engine->CreateStepper(UsualStep(options)) : nullptr) {
   for (Vec* v : {&record_.q, &record_.qdot, &record_.ref.q, &record_.ref.qdot, &record_.ref.qddot,
                  &record_.e, &record_.edot, &record_.s, &record_.tau_cmd, &record_.tau,
-                 &record_.disturbance, &record_.qddot}) {
+                 &record_.disturbance, &record_.qddot, &stage_q_, &stage_qdot_}) {
     v->resize(n_);
   }
 }

@@ -61,30 +61,31 @@ class Run {
     return loop_.controller->Compute(q, qdot, ReferenceAt(t), *controller_data_);
   }
 
-  // dx/dt = [q̇; q̈] under the applied torque τ.
-  void Derivative(double t, const Vec& q, const Vec& qdot, const Vec& tau, State& dxdt) {
-    const Vec qddot = loop_.PlantAcceleration(q, qdot, tau, DisturbanceAt(t), *plant_data_);
-    for (int i = 0; i < n_; ++i) {
-      dxdt[i] = qdot(i);
-      dxdt[n_ + i] = qddot(i);
-    }
+  // dx/dt = [q̇; q̈] at (t, x) under the applied torque τ: the plant reads q
+  // and q̇ in x and writes q̈ into dx/dt, so a stage copies no joint vector.
+  void Derivative(double t, const State& x, const Vec& tau, State& dxdt) {
+    loop_.PlantAccelerationInto(JointsAt(x, 0, n_), JointsAt(x, n_, n_), tau, DisturbanceAt(t),
+                                *plant_data_, JointsAt(dxdt, n_, n_));
+    for (int i = 0; i < n_; ++i) dxdt[i] = x[n_ + i];
   }
 
-  // The plant right-hand side with τ either evaluated (continuous) or held.
+  // The continuous right-hand side: the law at each stage.
   void Rhs(const State& x, State& dxdt, double t) {
-    const Vec q = Joints(x, 0, n_), qdot = Joints(x, n_, n_);
-    if (held_) {
-      Derivative(t, q, qdot, held_tau_, dxdt);
-      return;
-    }
-    const ControlOutput u = Control(t, q, qdot);
+    LoadJoints(x, 0, stage_q_);
+    LoadJoints(x, n_, stage_qdot_);
+    const ControlOutput u = Control(t, stage_q_, stage_qdot_);
     const Vec tau = loop_.torque_limit.Apply(u.tau);
     step_mean_.Add(u.tau, tau);
-    Derivative(t, q, qdot, tau, dxdt);
+    Derivative(t, x, tau, dxdt);
   }
 
   auto System() {
     return [this](const State& x, State& dxdt, double t) { Rhs(x, dxdt, t); };
+  }
+  // A sampled run's right-hand side, under the held torque: a system of its
+  // own, so that its stages hold nothing of the law's.
+  auto HeldSystem() {
+    return [this](const State& x, State& dxdt, double t) { Derivative(t, x, held_tau_, dxdt); };
   }
 
   // Loads the plant engine, for its next step, with τ and the disturbance at
@@ -97,16 +98,19 @@ class Run {
     }
   }
 
-  // One step of h from t: the engine's under its load, or RK4 from dx/dt at t.
+  // One step of h from t: the engine's under its load, or RK4 from dx/dt at
+  // t, under the held torque (sampled) or the law at each stage.
   void Advance(odeint::runge_kutta4<State>& rk4, State& x, const State& dxdt, double t, double h) {
-    if (!engine_) {
+    if (engine_) {
+      engine_->Step(h);
+      for (int i = 0; i < n_; ++i) {
+        x[i] = engine_->q()(i);
+        x[n_ + i] = engine_->qdot()(i);
+      }
+    } else if (held_) {
+      rk4.do_step(HeldSystem(), x, dxdt, t, h);
+    } else {
       rk4.do_step(System(), x, dxdt, t, h);
-      return;
-    }
-    engine_->Step(h);
-    for (int i = 0; i < n_; ++i) {
-      x[i] = engine_->q()(i);
-      x[n_ + i] = engine_->qdot()(i);
     }
   }
 
@@ -192,7 +196,7 @@ class Run {
     if (engine_) {
       LoadEngine(t, x, p.tau, dxdt);
     } else {
-      Derivative(t, q, qdot, p.tau, dxdt);
+      Derivative(t, x, p.tau, dxdt);
     }
     return p;
   }
@@ -224,12 +228,13 @@ class Run {
   const ClosedLoop& loop_;
   const SimulationOptions& opt_;
   const std::vector<Observer*>& observers_;
-  const int n_;           ///< joints
-  const bool noiseless_;  ///< the measurement is the true state
+  const int n_;       ///< joints
+  const bool exact_;  ///< sampled: the law sees the true state (no noise, ideal hardware)
   Rng rng_;
   bool held_ = false;
-  Vec held_cmd_, held_tau_;  ///< commanded and applied τ of the current sample
-  Vec next_tau_;             ///< the τ applied from the switch on
+  Vec held_cmd_, held_tau_;   ///< commanded and applied τ of the current sample
+  Vec next_tau_;              ///< the τ applied from the switch on
+  Vec stage_q_, stage_qdot_;  ///< the law's input at a continuous stage, sized n once
   bool switch_pending_ = false;
   std::optional<ControllerHardware> hardware_;        ///< sampled runs
   std::unique_ptr<ManipulatorData> plant_data_;       ///< the plant's workspace
