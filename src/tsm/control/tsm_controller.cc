@@ -32,7 +32,14 @@ ControlOutput TsmController::Compute(const Vec& q, const Vec& qdot, const Refere
     v(i) = surface_.EquivalentTerm(i, edot);
   }
   for (int i = 0; i < n; ++i) v(i) = ref.qddot(i) - law_->r(i, out.s(i)) - v(i);
-  out.tau = nominal_->InverseDynamics(q, qdot, v, data);  // M0 v + C0 q̇ + G0, eq. (24)
+  const Vec tau = nominal_->InverseDynamics(q, qdot, v, data);  // M0 v + C0 q̇ + G0, eq. (24)
+  // Entry by entry, over the fixed bound: the model has just stored them one
+  // by one, and a vector copy (a memcpy call for a runtime length) would wait
+  // for those stores to reach the cache.
+  out.tau.resize(n);
+  for (int i = 0; i < kMaxDof; ++i) {
+    if (i < n) out.tau(i) = tau(i);
+  }
   return out;
 }
 
