@@ -66,16 +66,44 @@ namespace tsm::sim_internal {
 inline ConstVecMap JointsAt(const State& x, int offset, int n) { return {x.data() + offset, n}; }
 inline VecMap JointsAt(State& x, int offset, int n) { return {x.data() + offset, n}; }
 
-// The same entries copied into v (of size n), or into a new vector, entry by
-// entry: the integrator has just stored them one by one, and a vector load
-// of them would wait for the stores to reach the cache (they are not
-// forwarded). The bound is fixed (entries past n are skipped): a copy of
-// runtime length becomes a call to memcpy, which costs more than the copy.
-inline void LoadJoints(const State& x, int offset, Vec& v) {
-  const int n = static_cast<int>(v.size());
-  for (int i = 0; i < kMaxDof; ++i) {
-    if (i < n) v(i) = x[offset + i];
+// n <= kMaxDof entries copied one by one, as a jump into a run of scalar
+// copies: a vector load of entries just stored one by one (by the
+// integrator, the plant or the law) waits for the stores to reach the cache
+// (they are not forwarded), a copy of runtime length becomes a call to
+// memcpy, and a loop over the fixed bound tests every entry.
+inline void CopyEntries(const double* from, int n, double* to) {
+  static_assert(kMaxDof == 7);
+  switch (n) {
+    case 7:
+      to[6] = from[6];
+      [[fallthrough]];
+    case 6:
+      to[5] = from[5];
+      [[fallthrough]];
+    case 5:
+      to[4] = from[4];
+      [[fallthrough]];
+    case 4:
+      to[3] = from[3];
+      [[fallthrough]];
+    case 3:
+      to[2] = from[2];
+      [[fallthrough]];
+    case 2:
+      to[1] = from[1];
+      [[fallthrough]];
+    case 1:
+      to[0] = from[0];
+      [[fallthrough]];
+    default:
+      break;
   }
+}
+
+// The n entries of a state from `offset` copied into v (of size n), or into
+// a new vector.
+inline void LoadJoints(const State& x, int offset, Vec& v) {
+  CopyEntries(x.data() + offset, static_cast<int>(v.size()), v.data());
 }
 inline Vec Joints(const State& x, int offset, int n) {
   Vec v(n);
@@ -83,14 +111,10 @@ inline Vec Joints(const State& x, int offset, int n) {
   return v;
 }
 
-// to = from for n-joint vectors, entry by entry over the fixed bound, for
-// the same reasons (entries past n are skipped, not read).
+// to = from for n-joint vectors.
 inline void Assign(Vec& to, const Vec& from) {
-  const int n = static_cast<int>(from.size());
-  to.resize(n);
-  for (int i = 0; i < kMaxDof; ++i) {
-    if (i < n) to(i) = from(i);
-  }
+  to.resize(from.size());
+  CopyEntries(from.data(), static_cast<int>(from.size()), to.data());
 }
 inline void Assign(ReferenceSample& to, const ReferenceSample& from) {
   Assign(to.q, from.q);
