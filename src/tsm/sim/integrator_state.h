@@ -25,6 +25,7 @@ class State {
   explicit State(int n) : size_(2 * n) { v_.fill(0.0); }
   double& operator[](int i) { return v_[i]; }
   double operator[](int i) const { return v_[i]; }
+  double* data() { return v_.data(); }
   const double* data() const { return v_.data(); }
   iterator begin() { return v_.data(); }
   iterator end() { return v_.data() + size_; }
@@ -60,24 +61,60 @@ struct resize_impl<tsm::sim_internal::State, tsm::sim_internal::State> {
 
 namespace tsm::sim_internal {
 
-// The n entries of a state from `offset`: q (offset 0) or q̇ (offset n).
-// Copies the whole capacity (kMaxDof entries, all initialised): a copy of
-// fixed length is a few vector moves, where one of runtime length becomes a
-// call to memcpy that costs more than copying a few joints.
+// The n entries of a state from `offset`, q (offset 0) or q̇ (offset n), in
+// place: what the plant reads (q, q̇) and writes (q̈ into dx/dt).
+inline ConstVecMap JointsAt(const State& x, int offset, int n) { return {x.data() + offset, n}; }
+inline VecMap JointsAt(State& x, int offset, int n) { return {x.data() + offset, n}; }
+
+// n <= kMaxDof entries copied one by one, as a jump into a run of scalar
+// copies: a vector load of entries just stored one by one (by the
+// integrator, the plant or the law) waits for the stores to reach the cache
+// (they are not forwarded), a copy of runtime length becomes a call to
+// memcpy, and a loop over the fixed bound tests every entry.
+inline void CopyEntries(const double* from, int n, double* to) {
+  static_assert(kMaxDof == 7);
+  switch (n) {
+    case 7:
+      to[6] = from[6];
+      [[fallthrough]];
+    case 6:
+      to[5] = from[5];
+      [[fallthrough]];
+    case 5:
+      to[4] = from[4];
+      [[fallthrough]];
+    case 4:
+      to[3] = from[3];
+      [[fallthrough]];
+    case 3:
+      to[2] = from[2];
+      [[fallthrough]];
+    case 2:
+      to[1] = from[1];
+      [[fallthrough]];
+    case 1:
+      to[0] = from[0];
+      [[fallthrough]];
+    default:
+      break;
+  }
+}
+
+// The n entries of a state from `offset` copied into v (of size n), or into
+// a new vector.
+inline void LoadJoints(const State& x, int offset, Vec& v) {
+  CopyEntries(x.data() + offset, static_cast<int>(v.size()), v.data());
+}
 inline Vec Joints(const State& x, int offset, int n) {
   Vec v(n);
-  std::copy_n(x.data() + offset, kMaxDof, v.data());
+  LoadJoints(x, offset, v);
   return v;
 }
 
-// to = from for n-joint vectors, entry by entry, for the same reason (the
-// bound is fixed; entries past n are skipped, not read).
+// to = from for n-joint vectors.
 inline void Assign(Vec& to, const Vec& from) {
-  const int n = static_cast<int>(from.size());
-  to.resize(n);
-  for (int i = 0; i < kMaxDof; ++i) {
-    if (i < n) to(i) = from(i);
-  }
+  to.resize(from.size());
+  CopyEntries(from.data(), static_cast<int>(from.size()), to.data());
 }
 inline void Assign(ReferenceSample& to, const ReferenceSample& from) {
   Assign(to.q, from.q);
