@@ -50,20 +50,13 @@ struct Bounds {
   Vec q, qdot;
 };
 
-Bounds Of(const SpecCertificate& c) {
-  Bounds b{Vec(c.joints.size()), Vec(c.joints.size())};
-  for (size_t i = 0; i < c.joints.size(); ++i) {
-    b.q(i) = c.joints[i].q_error;
-    b.qdot(i) = c.joints[i].qdot_error;
-  }
-  return b;
-}
-
-Bounds EnteredOf(const ArmEntry& e) {
-  Bounds b{Vec(e.joints.size()), Vec(e.joints.size())};
-  for (size_t i = 0; i < e.joints.size(); ++i) {
-    b.q(i) = e.joints[i].q_error;
-    b.qdot(i) = e.joints[i].qdot_error;
+// Of c.joints (S) or of entry.joints (E): each has q_error and qdot_error.
+template <class Joint>
+Bounds BoundsOf(const std::vector<Joint>& joints) {
+  Bounds b{Vec(joints.size()), Vec(joints.size())};
+  for (size_t i = 0; i < joints.size(); ++i) {
+    b.q(i) = joints[i].q_error;
+    b.qdot(i) = joints[i].qdot_error;
   }
   return b;
 }
@@ -98,7 +91,8 @@ TEST(SpecCertificateTest, NoRunOfThePapersTaskAt1kHzLeavesTheCertifiedBounds) {
   const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
   ASSERT_TRUE(c.certified()) << c.reason;
-  const Ratio worst = WorstOverRuns(spec, Of(c), 3.0);  // entered by 1.5 s in every run
+  const Ratio worst =
+      WorstOverRuns(spec, BoundsOf(c.joints), 3.0);  // entered by 1.5 s in every run
   RecordProperty("worst_q_over_bound", std::to_string(worst.q));
   EXPECT_LE(worst.q, 1.0);
   EXPECT_LE(worst.qdot, 1.0);
@@ -111,7 +105,7 @@ TEST(SpecCertificateTest, NoRunOfThePuma560TrackLeavesTheCertifiedBounds) {
   const ProblemSpec spec = LoadProblemSpec("problems/puma560_track.json");
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
   ASSERT_TRUE(c.certified()) << c.reason;
-  const Ratio worst = WorstOverRuns(spec, Of(c), 1.0);
+  const Ratio worst = WorstOverRuns(spec, BoundsOf(c.joints), 1.0);
   RecordProperty("worst_q_over_bound", std::to_string(worst.q));
   EXPECT_LE(worst.q, 1.0);
   EXPECT_LE(worst.qdot, 1.0);
@@ -132,7 +126,7 @@ TEST(SpecCertificateTest, EveryRunOfThePapersTaskIsInTheEnteredSetFromTheEntryTi
   EXPECT_LT(c.entry->time, spec.simulation.horizon);
   RecordProperty("entry_time", std::to_string(c.entry->time));
   // no run is outside E's bounds after the entry time (at or between samples)
-  const Ratio runs = WorstOverRuns(spec, EnteredOf(*c.entry), 0.0);
+  const Ratio runs = WorstOverRuns(spec, BoundsOf(c.entry->joints), 0.0);
   EXPECT_LE(runs.last_outside, c.entry->time);
   RecordProperty("simulated_entry", std::to_string(runs.last_outside));
   for (int i = 0; i < spec.dof; ++i) {
