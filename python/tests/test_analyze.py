@@ -5,17 +5,20 @@ import tsm_tune
 from conftest import cli_json
 
 
-@pytest.mark.parametrize("name", ["yu2005_fig4", "yu2005_fig4_1khz"])
-def test_analyze_equals_the_cli(problems, name):
+def test_analyze_equals_the_cli(problems):
+    spec = tsm_tune.Spec.load("problems/yu2005_fig4.json")
+    assert tsm_tune.analyze(spec) == cli_json("analyze", "problems/yu2005_fig4.json", "--json")
+
+
+# The entry time costs seconds: compared once, on the paper's task at 1 kHz;
+# the arm without it.
+@pytest.mark.parametrize("name,entry", [("yu2005_fig4_1khz", True), ("puma560_track", False)])
+def test_a_sampled_spec_equals_the_cli(problems, name, entry):
     spec = tsm_tune.Spec.load(f"problems/{name}.json")
-    assert tsm_tune.analyze(spec) == cli_json("analyze", f"problems/{name}.json", "--json")
-
-
-def test_analyze_without_the_entry_equals_the_cli_on_an_arm(problems):
-    spec = tsm_tune.Spec.load("problems/puma560_track.json")
-    ours = tsm_tune.analyze(spec, entry=False)
-    assert ours == cli_json("analyze", "problems/puma560_track.json", "--no-entry", "--json")
-    assert "entry" not in ours["certified"] and ours["certified"]["certified"]
+    ours = tsm_tune.analyze(spec, entry=entry)
+    flags = [] if entry else ["--no-entry"]
+    assert ours == cli_json("analyze", f"problems/{name}.json", *flags, "--json")
+    assert ("entry" in ours["certified"]) == entry and ours["certified"]["certified"]
 
 
 def test_analyze_with_gains_equals_the_cli():

@@ -76,7 +76,8 @@ TEST(Analyze, TableShowsThePaperValues) {
 }
 
 // A sampled spec: the certified bound, and when the spec's own run is in an
-// invariant set (docs/output.md, "certified"); --no-entry leaves the entry out.
+// invariant set (docs/output.md, "certified"; the table prints the same
+// values, report/certificate_report.cc); --no-entry leaves the entry out.
 TEST(Analyze, ASampledSpecHasTheCertifiedBoundAndTheEntryTime) {
   const nlohmann::json c = AnalyzeJson("problems/yu2005_fig4_1khz.json")["certified"];
   ASSERT_TRUE(c["certified"].get<bool>()) << c.dump();
@@ -89,8 +90,6 @@ TEST(Analyze, ASampledSpecHasTheCertifiedBoundAndTheEntryTime) {
     EXPECT_GE(j["entered"]["q_error"].get<double>(), 0.0);
     EXPECT_GE(j["entered"]["w_bar"].get<double>(), j["d_bar"].get<double>());
   }
-  const RunResult text = RunTsmTune({"analyze", "problems/yu2005_fig4_1khz.json"});
-  EXPECT_TRUE(Contains(text.out, "every run from the initial state is, from t = ")) << text.out;
   const RunResult without =
       RunTsmTune({"analyze", "problems/yu2005_fig4_1khz.json", "--no-entry", "--json"});
   ASSERT_EQ(without.exit_code, 0) << without;

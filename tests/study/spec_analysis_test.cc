@@ -31,6 +31,7 @@ TEST(SpecAnalysisTest, ASampledSpecGetsTheCertifiedBound) {
   ASSERT_TRUE(a.certificate.has_value());
   ASSERT_TRUE(a.certificate->certified()) << a.certificate->reason;
   EXPECT_EQ(a.certificate->joints.size(), 2u);
+  EXPECT_FALSE(a.certificate->entry.has_value());  // asked for only (analyze's default)
 }
 
 }  // namespace

@@ -26,9 +26,10 @@ struct SpecAnalysis {
   std::vector<std::string> unverifiable;
 };
 
-/// Throws SpecError (bad input) as Analyze does. With `entry`, a sampled
-/// spec's certificate also follows the runs from its initial state into an
-/// invariant set (design/arm_entry.h; most of the time it takes).
-SpecAnalysis AnalyzeSpec(const ProblemSpec& spec, bool entry = true);
+/// Throws SpecError (bad input) as Analyze does. With `entry` (as `analyze`
+/// has it unless --no-entry), a sampled spec's certificate also follows the
+/// runs from its initial state into an invariant set (design/arm_entry.h;
+/// most of the time it takes).
+SpecAnalysis AnalyzeSpec(const ProblemSpec& spec, bool entry = false);
 
 }  // namespace tsm
