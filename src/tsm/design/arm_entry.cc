@@ -62,7 +62,7 @@ struct Tube {
   bool fine = false;                // stage 1: fine cells
   // stage 1: the closest the tube came to the origin per axis, and the samples since
   double closest_e = HUGE_VAL, closest_edot = HUGE_VAL;
-  int since_best = 0;
+  int since_closer = 0;
   double held_with = -1.0;  // stage 2: the grid's next set lay inside it under this w̄
   std::string failure;
 
@@ -101,12 +101,12 @@ bool StepTube(Tube& tube, const std::vector<Box2>& images, const Box2& domain,
   const bool closer_edot = norm(h.edot) < (1.0 - kStallShrink) * tube.closest_edot;
   if (closer_e) tube.closest_e = norm(h.e);
   if (closer_edot) tube.closest_edot = norm(h.edot);
-  tube.since_best = closer_e || closer_edot ? 0 : tube.since_best + 1;
-  if (tube.since_best >= kStallSamples && !tube.fine) {
+  tube.since_closer = closer_e || closer_edot ? 0 : tube.since_closer + 1;
+  if (tube.since_closer >= kStallSamples && !tube.fine) {
     tube.fine = true;
-    tube.since_best = 0;
+    tube.since_closer = 0;
   }
-  if (Inside(h, domain) || tube.since_best >= kStallSamples) return false;
+  if (Inside(h, domain) || tube.since_closer >= kStallSamples) return false;
   tube.SetBoxes(Regrid(images, tube.fine ? options.fine_cells : options.coarse_cells));
   return true;
 }
