@@ -19,7 +19,7 @@ def test_warnings_are_the_clis(problems):
     # robots/puma560.urdf: link 1 (mass 0, an inertia) and link 3 (principal
     # inertias failing A + B >= C) as the toolbox publishes them.
     spec = tsm_tune.Spec.load(str(problems / "puma560_track.json"))
-    printed = run_cli("analyze", problems / "puma560_track.json").stderr
+    printed = run_cli("analyze", problems / "puma560_track.json", "--no-entry").stderr
     assert len(spec.warnings) == 2
     assert printed == "".join("tsm-tune: warning: " + w + "\n" for w in spec.warnings)
     assert tsm_tune.Spec.load(str(problems / "yu2005_fig4.json")).warnings == []

@@ -316,9 +316,10 @@ TEST(UrdfSpecTest, WhatWasLumpedLockedAndReadIsReported) {
   }
 }
 
-// docs/urdf.md's worked example: Drake's Panda with its hand, as published.
+// docs/urdf.md's worked example: Drake's Panda with its hand, as published
+// (its model lines; the entry time, most of the run, is tested elsewhere).
 TEST(UrdfSpecTest, TheVendorExampleOfTheManualRuns) {
-  const RunResult r = RunTsmTune({"analyze", "examples/vendor_panda.json"});
+  const RunResult r = RunTsmTune({"analyze", "examples/vendor_panda.json", "--no-entry"});
   ASSERT_EQ(r.exit_code, 0) << r;
   EXPECT_EQ(r.err, "");
   for (const char* line :

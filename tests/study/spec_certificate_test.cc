@@ -135,6 +135,33 @@ TEST(SpecCertificateTest, EveryRunOfThePapersTaskIsInTheEnteredSetFromTheEntryTi
   }
 }
 
+// With q̇ estimated by a first-order filter of the encoder's differences
+// (20-bit encoder, f_c = 200 Hz, no other noise), the estimate's lag error
+// is followed along the transient, here from 0.01 rad off q_d(0) on each
+// joint. (From the spec's own 3 rad the lag error, taken over the whole
+// tube, widens it beyond 64 times S's domain: no entry time, and the reason
+// says so.) Measured: entry at 0.336 s, the runs last outside E's bounds at
+// 0.03 s; E's |q̃| bound 5.0x and 4.7x S's.
+TEST(SpecCertificateTest, WithAnEstimatedVelocityEveryRunIsInTheEnteredSetFromTheEntryTimeOn) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
+  spec.simulation.hardware.velocity_estimate = VelocityEstimate::kFirstOrder;
+  spec.simulation.hardware.cutoff_hz = 200.0;
+  spec.simulation.hardware.quantization = Vec::Constant(spec.dof, 2.0 * M_PI / (1 << 20));
+  spec.simulation.noise_sigma_q.resize(0);
+  spec.simulation.noise_sigma_qdot.resize(0);
+  const ReferenceSample start = spec.reference->Evaluate(0.0);
+  spec.q0 = start.q + Vec::Constant(spec.dof, 0.01);
+  spec.qdot0 = start.qdot;
+  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation, {}, true);
+  ASSERT_TRUE(c.certified()) << c.reason;
+  ASSERT_TRUE(c.entry && c.entry->entered()) << (c.entry ? c.entry->reason : "no entry");
+  EXPECT_LT(c.entry->time, spec.simulation.horizon);
+  RecordProperty("entry_time", std::to_string(c.entry->time));
+  const Ratio runs = WorstOverRuns(spec, BoundsOf(c.entry->joints), 0.0);
+  EXPECT_LE(runs.last_outside, c.entry->time);
+  RecordProperty("simulated_entry", std::to_string(runs.last_outside));
+}
+
 // A delayed command applies no torque in its first samples, which the map
 // does not cover: no entry time, and the reason says so.
 TEST(SpecCertificateTest, ADelayedCommandHasNoEntryTimeAndSaysWhy) {

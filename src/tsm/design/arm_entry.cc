@@ -20,6 +20,8 @@ constexpr double kMaxGridScale = 64.0;
 // Rounds of w̄ = d̄ + drift(w̄) + clipped(w̄) + reference term at one sample.
 constexpr int kWBarRounds = 20;
 constexpr double kWBarGrowth = 1.01;
+// An estimate's lag error is raised to this over its fixed point once a set holds.
+constexpr double kLagCover = 1.01;
 
 Box2 Join(const Box2& a, const Box2& b) { return {hull(a.e, b.e), hull(a.edot, b.edot)}; }
 
@@ -64,6 +66,8 @@ struct Tube {
   double closest_e = HUGE_VAL, closest_edot = HUGE_VAL;
   int since_closer = 0;
   double held_with = -1.0;  // stage 2: the grid's next set lay inside it under this w̄
+  double held_edot = -1.0;  // ... and this bound on the law's q̇ input error
+  MeasurementError commands_for{-1.0, -1.0};  // the input errors `commands` were taken with
   std::string failure;
 
   void SetBoxes(std::vector<Box2> b) {
@@ -77,14 +81,37 @@ std::string Unsupported(const ArmCertificateInput& in) {
     if (m.age > 0.0)
       return "the command is delayed, and the delay's first samples apply no torque, which the "
              "one-sample map does not cover";
-    if (m.velocity_lag > 0.0)
-      return "q-dot is estimated, and the estimate's memory of the transient is not bounded";
   }
   return "";
 }
 
+// The lag part of a q̇ estimate's error along the transient: the estimate
+// keeps ρ of its error a sample and adds (1 − ρ) lag · sup|q̈| of the sample
+// (docs/sampled_certificate.md, "The entry time"); it starts from the
+// measured q̇, so at 0. Its fixed point lag · sup|q̈| is the term S uses.
+struct LagError {
+  double lag = 0.0, memory = 0.0;
+  double value = 0.0;  // [rad/s] at the current sample
+
+  // Whether the error cannot grow while sup|q̈| stays at most `accel`.
+  bool Settled(double accel) const { return value >= lag * accel; }
+  // To the next sample; `cover`: at least lag · accel (a larger bound is as
+  // sound), so that a set that holds is not kept waiting for an error that
+  // approaches its fixed point from below.
+  void Advance(double accel, bool cover) {
+    value = memory * value + (1.0 - memory) * lag * accel;
+    if (cover) value = std::max(value, kLagCover * lag * accel);
+  }
+};
+
+bool operator!=(const MeasurementError& a, const MeasurementError& b) {
+  return a.e != b.e || a.edot != b.edot;
+}
+
 void UpdateCommands(Tube& tube, const SampledErrorMap& map, const MeasurementError& m) {
-  if (!tube.commands.empty()) return;
+  if (!tube.commands.empty() && !(tube.commands_for != m)) return;
+  tube.commands.clear();
+  tube.commands_for = m;
   tube.command = 0.0;
   for (const Box2& b : tube.boxes) {
     tube.commands.push_back(map.Command(SampledErrorMap::Measured(b, m)));
@@ -113,7 +140,8 @@ bool StepTube(Tube& tube, const std::vector<Box2>& images, const Box2& domain,
 
 // Stage 2: the states on the fixed grid; true when the next set lies inside
 // the current one (which is then kept).
-bool StepGrid(Tube& tube, const std::vector<Box2>& images, const Paving& set, double w_bar) {
+bool StepGrid(Tube& tube, const std::vector<Box2>& images, const Paving& set, double w_bar,
+              double edot_error) {
   auto grid_at = [&](double scale) {
     return std::make_shared<Paving>(Scaled(set.domain(), scale), set.cells_e(), set.cells_edot());
   };
@@ -122,6 +150,7 @@ bool StepGrid(Tube& tube, const std::vector<Box2>& images, const Paving& set, do
   for (const Box2& b : images) fits = fits && next->Mark(b);
   if (fits && next->Within(*tube.grid)) {
     tube.held_with = w_bar;
+    tube.held_edot = edot_error;
     return true;
   }
   if (!fits) {  // a larger grid: the states are no longer compared with the last grid's
@@ -140,19 +169,23 @@ bool StepGrid(Tube& tube, const std::vector<Box2>& images, const Paving& set, do
   }
   tube.grid = next;
   tube.held_with = -1.0;
+  tube.held_edot = -1.0;
   tube.SetBoxes(CellsOf(*next));
   return false;
 }
 
-// One sample of one joint's tube under `map`; true when its set holds.
-bool Step(Tube& tube, const SampledErrorMap& map, const Paving& set, const EntryOptions& options) {
-  if (tube.grid && tube.held_with >= map.w_bar()) return true;  // images shrink with w̄
+// One sample of one joint's tube under `map`, the law's inputs within `m`;
+// true when its set holds.
+bool Step(Tube& tube, const SampledErrorMap& map, const MeasurementError& m, const Paving& set,
+          const EntryOptions& options) {
+  // the images shrink with w̄ and with the input error
+  if (tube.grid && tube.held_with >= map.w_bar() && tube.held_edot >= m.edot) return true;
   std::vector<Box2> images;
   images.reserve(tube.boxes.size());
   for (size_t b = 0; b < tube.boxes.size(); ++b)
     images.push_back(map.Advance(tube.boxes[b], tube.commands[b]));
   if (!tube.grid && StepTube(tube, images, set.domain(), options)) return false;
-  return StepGrid(tube, images, set, map.w_bar());
+  return StepGrid(tube, images, set, map.w_bar(), m.edot);
 }
 
 JointEntry EntryOf(const Tube& tube, const SampledErrorMap& map, const MeasurementError& m) {
@@ -182,11 +215,16 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
   const Vec base = certificate.d_bar + certificate.reference_term;
   std::vector<Tube> tubes(n);
   std::vector<SampledErrorMap> maps;
-  std::vector<MeasurementError> errors;
+  std::vector<LagError> lag(n);
+  // The law's input errors at the current sample: the estimate's lag error
+  // is carried (as an input error, no longer as a lag) into the drift.
+  std::vector<SampledMeasurement> now = in.measurement;
+  std::vector<MeasurementError> errors(n);
   for (int i = 0; i < n; ++i) {
     tubes[i].SetBoxes({{Enclosure(e0(i)), Enclosure(edot0(i))}});
     maps.emplace_back(t, in.beta(i), in.gamma(i), in.law, i, certificate.w_bar(i));
-    errors.push_back({in.measurement[i].e_error, in.measurement[i].edot_error});
+    lag[i] = {in.measurement[i].velocity_lag, in.measurement[i].velocity_memory};
+    now[i].velocity_lag = 0.0;
   }
   auto each_joint = [&](const std::function<void(std::size_t)>& f) {
     if (options.pool) {
@@ -198,6 +236,10 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
   Vec w = base;
   std::vector<char> held(n);
   for (int k = 0; k * t <= max_time; ++k) {
+    for (int i = 0; i < n; ++i) {
+      now[i].edot_error = in.measurement[i].edot_error + lag[i].value;
+      errors[i] = {now[i].e_error, now[i].edot_error};
+    }
     each_joint([&](std::size_t i) { UpdateCommands(tubes[i], maps[i], errors[i]); });
     // w̄ at this sample: what the tubes' reach needs, found by iteration
     std::vector<JointReach> reach(n);
@@ -216,7 +258,7 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
     bool settled = false;
     for (int round = 0; round < kWBarRounds && !settled; ++round) {
       for (int i = 0; i < n; ++i) reach[i].w_bar = w(i);
-      const Vec needed = base + ExtraOf(drift, t, in.measurement, reach, in.torque_limit).Total();
+      const Vec needed = base + ExtraOf(drift, t, now, reach, in.torque_limit).Total();
       settled = (needed.array() <= w.array()).all();
       w = settled ? needed : w.cwiseMax(kWBarGrowth * needed);
     }
@@ -224,23 +266,30 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
       out.reason = "the drift of the held torque along the transient did not settle";
       return out;
     }
+    Vec accel(n);  // sup |q̈| over this sample
+    for (int i = 0; i < n; ++i)
+      accel(i) = drift.reference_acceleration()(i) + tubes[i].command + w(i);
     each_joint([&](std::size_t i) {
       maps[i] = SampledErrorMap(t, in.beta(i), in.gamma(i), in.law, static_cast<int>(i), w(i));
-      held[i] = Step(tubes[i], maps[i], *certificate.joints[i].set, options);
+      held[i] = Step(tubes[i], maps[i], errors[i], *certificate.joints[i].set, options);
     });
     for (int i = 0; i < n; ++i) {
       if (tubes[i].failure.empty()) continue;
       out.reason = "joint " + std::to_string(i + 1) + ": " + tubes[i].failure;
       return out;
     }
-    if (std::all_of(held.begin(), held.end(), [](char h) { return h != 0; })) {
-      // Every joint's next set lies in its current one under the w̄ the
-      // current sets need: they are invariant, and the run is in them at sample k.
+    bool settled_lag = true;
+    for (int i = 0; i < n; ++i) settled_lag = settled_lag && lag[i].Settled(accel(i));
+    if (settled_lag && std::all_of(held.begin(), held.end(), [](char h) { return h != 0; })) {
+      // Every joint's next set lies in its current one under the w̄ and the
+      // input errors the current sets need, and no estimate's error can grow
+      // there: the sets are invariant, and the run is in them at sample k.
       out.time = k * t;
       out.samples = k;
       for (int i = 0; i < n; ++i) out.joints.push_back(EntryOf(tubes[i], maps[i], errors[i]));
       return out;
     }
+    for (int i = 0; i < n; ++i) lag[i].Advance(accel(i), held[i] != 0);
   }
   out.reason = "the runs are not in an invariant set within " + FormatValue(max_time) + " s";
   return out;

@@ -28,6 +28,10 @@ struct SampledMeasurement {
   /// The q̇ estimate's lag [s]: its error is at most lag · sup|q̈| (plus
   /// edot_error); 0 for a measured q̇.
   double velocity_lag = 0.0;
+  /// The part of the estimate's error it keeps from one sample to the next
+  /// (1 − α of a first-order filter, 0 for a backward difference): the
+  /// transient's lag error follows L' = ρ L + (1 − ρ) lag · sup|q̈|.
+  double velocity_memory = 0.0;
   double qddot_ref = 0.0;  ///< sup |q̈_d| [rad/s²], for the lag term
 };
 

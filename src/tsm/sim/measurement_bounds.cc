@@ -1,11 +1,16 @@
 #include "tsm/sim/measurement_bounds.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tsm {
 namespace {
 
 double At(const Vec& v, int i) { return v.size() ? v(i) : 0.0; }
+
+double QdotNoise(const SimulationOptions& o, int i) {
+  return kNoiseSigmas * At(o.noise_sigma_qdot, i);
+}
 
 }  // namespace
 
@@ -33,16 +38,19 @@ SampledErrorBounds ErrorBoundsOf(const SimulationOptions& sampled, int n) {
     m.age = age;
     switch (hw.velocity_estimate) {
       case VelocityEstimate::kMeasured:
-        m.edot_error = kNoiseSigmas * At(sampled.noise_sigma_qdot, i);
+        m.edot_error = QdotNoise(sampled, i);
         break;
+      // Both start from the measured q̇ (its noise) and then difference the
+      // measured q (each difference within 2 e_error / T of the true one).
       case VelocityEstimate::kBackwardDifference:  // (q_k − q_(k−1))/T lags q̇_k by ≤ T/2 · sup|q̈|
-        m.edot_error = 2.0 * m.e_error / t;
+        m.edot_error = std::max(2.0 * m.e_error / t, QdotNoise(sampled, i));
         m.velocity_lag = 0.5 * t;
         break;
       case VelocityEstimate::kFirstOrder: {  // weights α(1−α)^j on differences j samples old
         const double alpha = 1.0 - std::exp(-2.0 * M_PI * hw.cutoff_hz * t);
-        m.edot_error = 2.0 * m.e_error / t;
+        m.edot_error = std::max(2.0 * m.e_error / t, QdotNoise(sampled, i));
         m.velocity_lag = t * ((1.0 - alpha) / alpha + 0.5);
+        m.velocity_memory = 1.0 - alpha;
         break;
       }
       case VelocityEstimate::kLevant:
