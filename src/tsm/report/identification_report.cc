@@ -148,12 +148,16 @@ std::string ResidualTable(const IdentificationStudy& s) {
 
 std::string ParameterTable(const IdentificationResult& r) {
   std::string out =
-      "<table>\n" + html::Row({"parameter", "unit", "URDF", "identified", "std. dev. (data alone)",
-                               "prior share", "identifiable"},
-                              "th");
+      "<p>std. dev. (data alone): what the logs say of the estimate (— where they bound "
+      "nothing). Prior share: the URDF's part of the estimate's variance, from 0 (the logs "
+      "set the value) to 1 (the value is the URDF's, whose error no std. dev. holds, even for "
+      "a parameter identifiable as part of a combination).</p>\n<table>\n" +
+      html::Row({"parameter", html::Text("unit"), "URDF", "identified", "std. dev. (data alone)",
+                 "prior share", "identifiable"},
+                "th");
   for (const ParameterEstimate& p : r.parameters) {
     const std::string std_dev = std::isfinite(p.std_dev) ? html::Num(p.std_dev) : "—";
-    out += html::Row({html::Escape(p.name), html::Escape(p.unit), html::Num(p.prior),
+    out += html::Row({html::Escape(p.name), html::Text(html::Escape(p.unit)), html::Num(p.prior),
                       html::Num(p.estimate), std_dev, html::Num(p.prior_share),
                       p.identifiable ? "yes" : "no"});
   }
