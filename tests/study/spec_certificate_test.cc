@@ -118,17 +118,28 @@ TEST(SpecCertificateTest, NoRunOfThePuma560TrackLeavesTheCertifiedBounds) {
 // initial state (the runs above) is inside the bounds of the set E entered.
 // Measured: entry at 3.17 s, the runs last outside E's bounds at 1.5 s; E's
 // |q̃| bound 1.28x and 1.29x S's.
-TEST(SpecCertificateTest, EveryRunOfThePapersTaskIsInTheEnteredSetFromTheEntryTimeOn) {
-  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
+// The spec's certificate with its entry time, which every run from the
+// spec's initial state respects: none is outside E's bounds after it (at or
+// between samples).
+SpecCertificate ExpectEveryRunInTheEnteredSet(const ProblemSpec& spec) {
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation, {}, true);
-  ASSERT_TRUE(c.certified()) << c.reason;
-  ASSERT_TRUE(c.entry && c.entry->entered()) << (c.entry ? c.entry->reason : "no entry");
+  EXPECT_TRUE(c.certified()) << c.reason;
+  if (!c.entry || !c.entry->entered()) {
+    ADD_FAILURE() << (c.entry ? c.entry->reason : "no entry");
+    return c;
+  }
   EXPECT_LT(c.entry->time, spec.simulation.horizon);
-  RecordProperty("entry_time", std::to_string(c.entry->time));
-  // no run is outside E's bounds after the entry time (at or between samples)
+  ::testing::Test::RecordProperty("entry_time", std::to_string(c.entry->time));
   const Ratio runs = WorstOverRuns(spec, BoundsOf(c.entry->joints), 0.0);
   EXPECT_LE(runs.last_outside, c.entry->time);
-  RecordProperty("simulated_entry", std::to_string(runs.last_outside));
+  ::testing::Test::RecordProperty("simulated_entry", std::to_string(runs.last_outside));
+  return c;
+}
+
+TEST(SpecCertificateTest, EveryRunOfThePapersTaskIsInTheEnteredSetFromTheEntryTimeOn) {
+  const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
+  const SpecCertificate c = ExpectEveryRunInTheEnteredSet(spec);
+  ASSERT_TRUE(c.entry && c.entry->entered());
   for (int i = 0; i < spec.dof; ++i) {
     EXPECT_LE(c.entry->joints[i].q_error, 2.0 * c.joints[i].q_error) << "joint " << i + 1;
     EXPECT_GE(c.entry->joints[i].w_bar, c.d_bar(i)) << "joint " << i + 1;
@@ -152,14 +163,7 @@ TEST(SpecCertificateTest, WithAnEstimatedVelocityEveryRunIsInTheEnteredSetFromTh
   const ReferenceSample start = spec.reference->Evaluate(0.0);
   spec.q0 = start.q + Vec::Constant(spec.dof, 0.01);
   spec.qdot0 = start.qdot;
-  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation, {}, true);
-  ASSERT_TRUE(c.certified()) << c.reason;
-  ASSERT_TRUE(c.entry && c.entry->entered()) << (c.entry ? c.entry->reason : "no entry");
-  EXPECT_LT(c.entry->time, spec.simulation.horizon);
-  RecordProperty("entry_time", std::to_string(c.entry->time));
-  const Ratio runs = WorstOverRuns(spec, BoundsOf(c.entry->joints), 0.0);
-  EXPECT_LE(runs.last_outside, c.entry->time);
-  RecordProperty("simulated_entry", std::to_string(runs.last_outside));
+  ExpectEveryRunInTheEnteredSet(spec);
 }
 
 // A delayed command applies no torque in its first samples, which the map
