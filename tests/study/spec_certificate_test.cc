@@ -133,6 +133,11 @@ SpecCertificate ExpectEveryRunInTheEnteredSet(const ProblemSpec& spec) {
   const Ratio runs = WorstOverRuns(spec, BoundsOf(c.entry->joints), 0.0);
   EXPECT_LE(runs.last_outside, c.entry->time);
   ::testing::Test::RecordProperty("simulated_entry", std::to_string(runs.last_outside));
+  for (int i = 0; i < spec.dof; ++i) {  // E's |q̃| bound over S's
+    ::testing::Test::RecordProperty(
+        "entered_over_certified_" + std::to_string(i + 1),
+        std::to_string(c.entry->joints[i].q_error / c.joints[i].q_error));
+  }
   return c;
 }
 
@@ -151,8 +156,9 @@ TEST(SpecCertificateTest, EveryRunOfThePapersTaskIsInTheEnteredSetFromTheEntryTi
 // is followed along the transient, here from 0.01 rad off q_d(0) on each
 // joint. (From the spec's own 3 rad the lag error, taken over the whole
 // tube, widens it beyond 64 times S's domain: no entry time, and the reason
-// says so.) Measured: entry at 0.336 s, the runs last outside E's bounds at
-// 0.03 s; E's |q̃| bound 5.0x and 4.7x S's.
+// says so.) Measured: entry at 0.418 s, the runs last outside E's bounds at
+// 0.03 s; E's |q̃| bound 3.7x S's on both joints (E is entered on a grid 4
+// times S's, and then followed onto finer ones).
 TEST(SpecCertificateTest, WithAnEstimatedVelocityEveryRunIsInTheEnteredSetFromTheEntryTimeOn) {
   ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
   spec.simulation.hardware.velocity_estimate = VelocityEstimate::kFirstOrder;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "tsm/common/format.h"
 #include "tsm/design/coupling_extra.h"
@@ -17,6 +18,9 @@ constexpr int kStallSamples = 100;
 constexpr double kStallShrink = 0.01;
 // The fixed grid: S's cells on S's domain times a power of 2, at most this.
 constexpr double kMaxGridScale = 64.0;
+// Once entered, a set on a coarse grid moves onto finer ones: at most this
+// many times S's cells per axis (and never cells finer than S's).
+constexpr int kMaxFineness = 4;
 // Rounds of w̄ = d̄ + drift(w̄) + clipped(w̄) + reference term at one sample.
 constexpr int kWBarRounds = 20;
 constexpr double kWBarGrowth = 1.01;
@@ -61,6 +65,8 @@ struct Tube {
   double command = 0.0;             // sup |u| over the boxes
   std::shared_ptr<Paving> grid;     // stage 2: the states on a fixed grid; null before
   double scale = 0.0;               // stage 2: the grid's domain over S's
+  int fineness = 1;                 // stage 2: the grid's cells per axis over S's (<= scale)
+  bool shrunk = false;              // once entered: the set maps onto itself, or is on S's grid
   bool fine = false;                // stage 1: fine cells
   // stage 1: the closest the tube came to the origin per axis, and the samples since
   double closest_e = HUGE_VAL, closest_edot = HUGE_VAL;
@@ -139,11 +145,14 @@ bool StepTube(Tube& tube, const std::vector<Box2>& images, const Box2& domain,
 }
 
 // Stage 2: the states on the fixed grid; true when the next set lies inside
-// the current one (which is then kept).
+// the current one. That one is kept, or, once entered (`shrink`), replaced
+// by the next (itself invariant, F(next) ⊆ F(current) ⊆ next), which moves
+// onto the grid of half the scale when it fits there.
 bool StepGrid(Tube& tube, const std::vector<Box2>& images, const Paving& set, double w_bar,
-              double edot_error) {
+              double edot_error, bool shrink) {
   auto grid_at = [&](double scale) {
-    return std::make_shared<Paving>(Scaled(set.domain(), scale), set.cells_e(), set.cells_edot());
+    return std::make_shared<Paving>(Scaled(set.domain(), scale), tube.fineness * set.cells_e(),
+                                    tube.fineness * set.cells_edot());
   };
   std::shared_ptr<Paving> next = tube.grid ? grid_at(tube.scale) : nullptr;
   bool fits = next != nullptr;
@@ -151,11 +160,34 @@ bool StepGrid(Tube& tube, const std::vector<Box2>& images, const Paving& set, do
   if (fits && next->Within(*tube.grid)) {
     tube.held_with = w_bar;
     tube.held_edot = edot_error;
-    return true;
+    if (!shrink) return true;
+    // finer cells, down to S's: a smaller domain, or more cells on this one
+    const bool smaller =
+        tube.scale > 1.0 && Inside(HullOf(images), Scaled(set.domain(), 0.5 * tube.scale));
+    const bool finer = tube.fineness < std::min(static_cast<int>(tube.scale), kMaxFineness);
+    if (!smaller && !finer && next->count() == tube.grid->count()) {
+      tube.shrunk = true;  // F(E) = E on the finest grid it may take: it shrinks no more
+      return true;
+    }
+    if (smaller || finer) {
+      if (smaller) {
+        tube.scale *= 0.5;
+        tube.fineness = std::min(tube.fineness, static_cast<int>(tube.scale));
+      } else {
+        tube.fineness *= 2;
+      }
+      next = grid_at(tube.scale);
+      for (const Box2& b : images) next->Mark(b);
+      tube.held_with = tube.held_edot = -1.0;  // held again on the finer grid first
+    }
+    tube.grid = next;
+    tube.SetBoxes(CellsOf(*next));
+    return tube.held_with >= 0.0;
   }
   if (!fits) {  // a larger grid: the states are no longer compared with the last grid's
     const Box2 h = HullOf(images);
     tube.scale = std::max(tube.scale, 0.5);
+    tube.fineness = 1;
     do {
       tube.scale *= 2.0;
     } while (tube.scale <= kMaxGridScale && !Inside(h, Scaled(set.domain(), tube.scale)));
@@ -177,15 +209,25 @@ bool StepGrid(Tube& tube, const std::vector<Box2>& images, const Paving& set, do
 // One sample of one joint's tube under `map`, the law's inputs within `m`;
 // true when its set holds.
 bool Step(Tube& tube, const SampledErrorMap& map, const MeasurementError& m, const Paving& set,
-          const EntryOptions& options) {
+          const EntryOptions& options, bool shrink) {
   // the images shrink with w̄ and with the input error
-  if (tube.grid && tube.held_with >= map.w_bar() && tube.held_edot >= m.edot) return true;
+  // (and once entered, only a set on a coarser grid than S's moves on)
+  if ((!shrink || tube.shrunk || tube.scale <= 1.0) && tube.grid && tube.held_with >= map.w_bar() &&
+      tube.held_edot >= m.edot)
+    return true;
   std::vector<Box2> images;
   images.reserve(tube.boxes.size());
   for (size_t b = 0; b < tube.boxes.size(); ++b)
     images.push_back(map.Advance(tube.boxes[b], tube.commands[b]));
   if (!tube.grid && StepTube(tube, images, set.domain(), options)) return false;
-  return StepGrid(tube, images, set, map.w_bar(), m.edot);
+  return StepGrid(tube, images, set, map.w_bar(), m.edot, shrink);
+}
+
+// Whether some joint's |q̃| bound in `a` is below 1 − kStallShrink of its bound in `b`.
+bool Tighter(const ArmEntry& a, const ArmEntry& b) {
+  for (size_t i = 0; i < a.joints.size(); ++i)
+    if (a.joints[i].q_error < (1.0 - kStallShrink) * b.joints[i].q_error) return true;
+  return false;
 }
 
 JointEntry EntryOf(const Tube& tube, const SampledErrorMap& map, const MeasurementError& m) {
@@ -235,6 +277,14 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
   };
   Vec w = base;
   std::vector<char> held(n);
+  std::optional<ArmEntry> best;  // the tightest sets entered so far
+  int since_tighter = 0;
+  // Ends with the tightest sets entered, if any, else with why none.
+  auto stop = [&](std::string reason) {
+    if (best) return *best;
+    out.reason = std::move(reason);
+    return out;
+  };
   for (int k = 0; k * t <= max_time; ++k) {
     for (int i = 0; i < n; ++i) {
       now[i].edot_error = in.measurement[i].edot_error + lag[i].value;
@@ -247,10 +297,8 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
       const Box2 h = HullOf(tubes[i].boxes);
       reach[i] = {norm(h.e), norm(h.edot), tubes[i].command, 0.0};
       if (i < in.region_radius.size() && !(reach[i].q_error <= in.region_radius(i))) {
-        out.reason = "joint " + std::to_string(i + 1) +
-                     ": the transient reaches |q~| = " + FormatValue(reach[i].q_error) +
-                     " rad, beyond region_radius";
-        return out;
+        return stop("joint " + std::to_string(i + 1) + ": the transient reaches |q~| = " +
+                    FormatValue(reach[i].q_error) + " rad, beyond region_radius");
       }
     }
     // needed(w̄) grows with w̄: a w̄ that covers its need may be lowered to
@@ -262,37 +310,45 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
       settled = (needed.array() <= w.array()).all();
       w = settled ? needed : w.cwiseMax(kWBarGrowth * needed);
     }
-    if (!settled) {
-      out.reason = "the drift of the held torque along the transient did not settle";
-      return out;
-    }
+    if (!settled) return stop("the drift of the held torque along the transient did not settle");
     Vec accel(n);  // sup |q̈| over this sample
     for (int i = 0; i < n; ++i)
       accel(i) = drift.reference_acceleration()(i) + tubes[i].command + w(i);
     each_joint([&](std::size_t i) {
       maps[i] = SampledErrorMap(t, in.beta(i), in.gamma(i), in.law, static_cast<int>(i), w(i));
-      held[i] = Step(tubes[i], maps[i], errors[i], *certificate.joints[i].set, options);
+      held[i] =
+          Step(tubes[i], maps[i], errors[i], *certificate.joints[i].set, options, best.has_value());
     });
     for (int i = 0; i < n; ++i) {
-      if (tubes[i].failure.empty()) continue;
-      out.reason = "joint " + std::to_string(i + 1) + ": " + tubes[i].failure;
-      return out;
+      if (!tubes[i].failure.empty())
+        return stop("joint " + std::to_string(i + 1) + ": " + tubes[i].failure);
     }
     bool settled_lag = true;
     for (int i = 0; i < n; ++i) settled_lag = settled_lag && lag[i].Settled(accel(i));
     if (settled_lag && std::all_of(held.begin(), held.end(), [](char h) { return h != 0; })) {
       // Every joint's next set lies in its current one under the w̄ and the
       // input errors the current sets need, and no estimate's error can grow
-      // there: the sets are invariant, and the run is in them at sample k.
-      out.time = k * t;
-      out.samples = k;
-      for (int i = 0; i < n; ++i) out.joints.push_back(EntryOf(tubes[i], maps[i], errors[i]));
-      return out;
+      // there: the sets are invariant, and the run is in them at sample k
+      // (once entered, the tubes hold the next sets, at sample k + 1). Sets
+      // on a coarser grid than S's are then followed on while they shrink.
+      ArmEntry now_in = out;
+      now_in.samples = best ? k + 1 : k;
+      now_in.time = now_in.samples * t;
+      for (int i = 0; i < n; ++i) now_in.joints.push_back(EntryOf(tubes[i], maps[i], errors[i]));
+      if (!best || Tighter(now_in, *best)) {
+        best = std::move(now_in);
+        since_tighter = 0;
+      }
+      // on S's grid already (what following on would gain is not worth its
+      // cost), or no longer shrinking
+      if (std::all_of(tubes.begin(), tubes.end(),
+                      [](const Tube& u) { return u.shrunk || u.scale <= 1.0; }))
+        return *best;
     }
+    if (best && ++since_tighter > kStallSamples) return *best;
     for (int i = 0; i < n; ++i) lag[i].Advance(accel(i), held[i] != 0);
   }
-  out.reason = "the runs are not in an invariant set within " + FormatValue(max_time) + " s";
-  return out;
+  return stop("the runs are not in an invariant set within " + FormatValue(max_time) + " s");
 }
 
 }  // namespace tsm

@@ -7,7 +7,9 @@
 // joints' tubes are at that sample. Near the ultimate set the tube moves onto
 // a fixed grid; when every joint's next set lies inside its current one
 // under the w̄ that set itself needs, that set E is invariant and the run is
-// in it from then on: E and the sample it is reached at are the result.
+// in it from then on: E and the sample it is reached at are the result. A set
+// entered on a coarser grid than S's is followed onto finer grids while it
+// shrinks (each such set is invariant too), and the tightest is kept.
 #include <memory>
 #include <string>
 #include <vector>
