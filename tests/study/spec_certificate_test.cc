@@ -151,16 +151,17 @@ TEST(SpecCertificateTest, EveryRunOfThePapersTaskIsInTheEnteredSetFromTheEntryTi
   }
 }
 
-// With q̇ estimated by a first-order filter of the encoder's differences
-// (20-bit encoder, f_c = 200 Hz, no other noise), the estimate's lag error
-// is followed along the transient, here from 0.01 rad off q_d(0) on each
-// joint. (From the spec's own 3 rad the lag error, taken over the whole
-// tube, widens it beyond 64 times S's domain: no entry time, and the reason
-// says so.) Measured: entry at 0.418 s, the runs last outside E's bounds at
-// 0.03 s; E's |q̃| bound 3.7x S's on both joints (E is entered on a grid 4
-// times S's, and then followed onto finer ones).
-TEST(SpecCertificateTest, WithAnEstimatedVelocityEveryRunIsInTheEnteredSetFromTheEntryTimeOn) {
+// With the command one sample late (no torque in the first sample) and q̇
+// estimated by a first-order filter of the encoder's differences (20-bit
+// encoder, f_c = 200 Hz, no other noise), from 0.01 rad off q_d(0) on each
+// joint: the input's age and the estimate's lag error are followed along the
+// transient. (From the spec's own 3 rad they widen the tube beyond 64 times
+// S's domain: no entry time, and the reason says so.) Measured: entry at
+// 0.31 s, no run outside E's bounds; E's |q̃| bound 3.7x and 3.2x S's (E is
+// entered on a grid 4 times S's, and then followed onto finer ones).
+TEST(SpecCertificateTest, WithADelayAndAnEstimatedVelocityEveryRunIsInTheEnteredSetFromTheEntryOn) {
   ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
+  spec.simulation.hardware.delay_samples = 1.0;
   spec.simulation.hardware.velocity_estimate = VelocityEstimate::kFirstOrder;
   spec.simulation.hardware.cutoff_hz = 200.0;
   spec.simulation.hardware.quantization = Vec::Constant(spec.dof, 2.0 * M_PI / (1 << 20));
@@ -170,18 +171,6 @@ TEST(SpecCertificateTest, WithAnEstimatedVelocityEveryRunIsInTheEnteredSetFromTh
   spec.q0 = start.q + Vec::Constant(spec.dof, 0.01);
   spec.qdot0 = start.qdot;
   ExpectEveryRunInTheEnteredSet(spec);
-}
-
-// A delayed command applies no torque in its first samples, which the map
-// does not cover: no entry time, and the reason says so.
-TEST(SpecCertificateTest, ADelayedCommandHasNoEntryTimeAndSaysWhy) {
-  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
-  spec.simulation.hardware.delay_samples = 1.0;
-  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation, {}, true);
-  ASSERT_TRUE(c.certified()) << c.reason;
-  ASSERT_TRUE(c.entry.has_value());
-  EXPECT_FALSE(c.entry->entered());
-  EXPECT_NE(c.entry->reason.find("delayed"), std::string::npos) << c.entry->reason;
 }
 
 // A constant lumped disturbance d̄ is admissible and holds the error at the

@@ -20,12 +20,14 @@ constexpr double kStallShrink = 0.01;
 constexpr double kMaxGridScale = 64.0;
 // Once entered, a set on a coarse grid moves onto finer ones: at most this
 // many times S's cells per axis (and never cells finer than S's).
-constexpr int kMaxFineness = 4;
+constexpr int kMaxFineness = 2;
 // Rounds of w̄ = d̄ + drift(w̄) + clipped(w̄) + reference term at one sample.
 constexpr int kWBarRounds = 20;
 constexpr double kWBarGrowth = 1.01;
 // An estimate's lag error is raised to this over its fixed point once a set holds.
 constexpr double kLagCover = 1.01;
+// A delayed input's moves are taken at least this times d times the latest sample's.
+constexpr double kAgeCover = 1.01;
 
 Box2 Join(const Box2& a, const Box2& b) { return {hull(a.e, b.e), hull(a.edot, b.edot)}; }
 
@@ -82,13 +84,78 @@ struct Tube {
   }
 };
 
-std::string Unsupported(const ArmCertificateInput& in) {
-  for (const SampledMeasurement& m : in.measurement) {
-    if (m.age > 0.0)
-      return "the command is delayed, and the delay's first samples apply no torque, which the "
-             "one-sample map does not cover";
+// A delayed command: the law's input at sample k is the measurement of
+// sample k − d, which differs from the state at k by what the tube moved in
+// between (docs/sampled_certificate.md, "The entry time"), and the first d
+// samples apply no torque.
+class InputAge {
+ public:
+  InputAge(int delay, double period) : delay_(delay), period_(period) {}
+  int delay() const { return delay_; }
+  /// The input errors on top of `m` at the current sample, per joint: the
+  /// moves of the last d samples, and at least d times the latest (so that
+  /// a set that holds also holds with the moves it allows itself).
+  MeasurementError Of(int i, const MeasurementError& m) const {
+    double de = 0.0, dedot = 0.0;
+    for (const Move& mv : moves_) {
+      de += mv.e(i);
+      dedot += mv.edot(i);
+    }
+    if (!moves_.empty()) {
+      de = std::max(de, kAgeCover * delay_ * moves_.back().e(i));
+      dedot = std::max(dedot, kAgeCover * delay_ * moves_.back().edot(i));
+    }
+    return {m.e + de, m.edot + dedot};
   }
-  return "";
+  /// One sample with sup|q̃̇| and sup|ë| per joint over it.
+  void Push(const Vec& qdot_sup, const Vec& accel) {
+    if (delay_ == 0) return;
+    moves_.push_back({period_ * (qdot_sup + period_ * accel), period_ * accel});
+    if (static_cast<int>(moves_.size()) > delay_) moves_.erase(moves_.begin());
+  }
+  /// Whether the errors `used` cover d times the moves of a sample at
+  /// sup|q̃̇| `qdot_sup` and sup|ë| `accel` (those of a set that holds).
+  bool Covers(const MeasurementError& used, const MeasurementError& m, double qdot_sup,
+              double accel) const {
+    return used.e - m.e >= delay_ * period_ * (qdot_sup + period_ * accel) &&
+           used.edot - m.edot >= delay_ * period_ * accel;
+  }
+
+ private:
+  struct Move {
+    Vec e, edot;
+  };
+  int delay_;
+  double period_;
+  std::vector<Move> moves_;
+};
+
+// ë per joint while the actuator applies no torque (the delay's first
+// samples), over t in [t0, t1] and the tubes' hulls: the nominal model's
+// unactuated acceleration less q̈_d, taken at the hulls' corners (as the
+// clipped torque, through M0).
+std::vector<Enclosure> Unactuated(const Manipulator& nominal, const Reference& reference,
+                                  const std::vector<Box2>& hulls, double t0, double t1) {
+  const int n = static_cast<int>(hulls.size());
+  std::vector<Enclosure> out;
+  const std::unique_ptr<ManipulatorData> data = nominal.CreateData();
+  const Vec zero = Vec::Zero(n);
+  for (double t : {t0, t1}) {
+    const ReferenceSample r = reference.Evaluate(t);
+    for (long corner = 0; corner < (1L << (2 * n)); ++corner) {
+      Vec q = r.q, qdot = r.qdot;
+      for (int i = 0; i < n; ++i) {
+        q(i) += (corner >> (2 * i)) & 1 ? hulls[i].e.upper() : hulls[i].e.lower();
+        qdot(i) += (corner >> (2 * i + 1)) & 1 ? hulls[i].edot.upper() : hulls[i].edot.lower();
+      }
+      const Vec a = nominal.ForwardDynamics(q, qdot, zero, *data) - r.qddot;
+      for (int i = 0; i < n; ++i) {
+        if (static_cast<int>(out.size()) <= i) out.emplace_back(a(i));
+        out[i] = hull(out[i], Enclosure(a(i)));
+      }
+    }
+  }
+  return out;
 }
 
 // The lag part of a q̇ estimate's error along the transient: the estimate
@@ -97,14 +164,27 @@ std::string Unsupported(const ArmCertificateInput& in) {
 // measured q̇, so at 0. Its fixed point lag · sup|q̈| is the term S uses.
 struct LagError {
   double lag = 0.0, memory = 0.0;
-  double value = 0.0;  // [rad/s] at the current sample
+  double value = 0.0;        // [rad/s] at the current sample
+  std::vector<double> past;  // at the samples a delayed input may come from
+  int keep = 0;              // how many of those (the delay)
 
+  // The bound for an input up to `keep` samples old.
+  double Used() const {
+    double u = value;
+    for (double p : past) u = std::max(u, p);
+    return u;
+  }
   // Whether the error cannot grow while sup|q̈| stays at most `accel`.
+  // (Used() then cannot grow either: later values replace the past ones.)
   bool Settled(double accel) const { return value >= lag * accel; }
   // To the next sample; `cover`: at least lag · accel (a larger bound is as
   // sound), so that a set that holds is not kept waiting for an error that
   // approaches its fixed point from below.
   void Advance(double accel, bool cover) {
+    if (keep > 0) {
+      past.push_back(value);
+      if (static_cast<int>(past.size()) > keep) past.erase(past.begin());
+    }
     value = memory * value + (1.0 - memory) * lag * accel;
     if (cover) value = std::max(value, kLagCover * lag * accel);
   }
@@ -114,13 +194,17 @@ bool operator!=(const MeasurementError& a, const MeasurementError& b) {
   return a.e != b.e || a.edot != b.edot;
 }
 
-void UpdateCommands(Tube& tube, const SampledErrorMap& map, const MeasurementError& m) {
-  if (!tube.commands.empty() && !(tube.commands_for != m)) return;
+// The law's output on each box for inputs within `m`; or, when `unactuated`
+// is given (the delay's first samples), either that or no torque's ë.
+void UpdateCommands(Tube& tube, const SampledErrorMap& map, const MeasurementError& m,
+                    const Enclosure* unactuated) {
+  if (!unactuated && !tube.commands.empty() && !(tube.commands_for != m)) return;
   tube.commands.clear();
   tube.commands_for = m;
   tube.command = 0.0;
   for (const Box2& b : tube.boxes) {
-    tube.commands.push_back(map.Command(SampledErrorMap::Measured(b, m)));
+    const Enclosure u = map.Command(SampledErrorMap::Measured(b, m));
+    tube.commands.push_back(unactuated ? hull(u, *unactuated) : u);
     tube.command = std::max(tube.command, norm(tube.commands.back()));
   }
 }
@@ -248,8 +332,10 @@ JointEntry EntryOf(const Tube& tube, const SampledErrorMap& map, const Measureme
 ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certificate,
                       const Vec& e0, const Vec& edot0, const EntryOptions& options) {
   ArmEntry out;
-  out.reason = certificate.certified() ? Unsupported(in) : "no certified set to enter";
-  if (!out.reason.empty()) return out;
+  if (!certificate.certified()) {
+    out.reason = "no certified set to enter";
+    return out;
+  }
   const int n = in.nominal->dof();
   const InverseDynamicsDrift drift(*in.nominal, *in.reference, in.horizon);
   const double t = in.period;
@@ -262,10 +348,13 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
   // is carried (as an input error, no longer as a lag) into the drift.
   std::vector<SampledMeasurement> now = in.measurement;
   std::vector<MeasurementError> errors(n);
+  InputAge age(static_cast<int>(std::lround(in.measurement.at(0).age / t)), t);
   for (int i = 0; i < n; ++i) {
     tubes[i].SetBoxes({{Enclosure(e0(i)), Enclosure(edot0(i))}});
     maps.emplace_back(t, in.beta(i), in.gamma(i), in.law, i, certificate.w_bar(i));
-    lag[i] = {in.measurement[i].velocity_lag, in.measurement[i].velocity_memory};
+    lag[i].lag = in.measurement[i].velocity_lag;
+    lag[i].memory = in.measurement[i].velocity_memory;
+    lag[i].keep = age.delay();
     now[i].velocity_lag = 0.0;
   }
   auto each_joint = [&](const std::function<void(std::size_t)>& f) {
@@ -286,11 +375,22 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
     return out;
   };
   for (int k = 0; k * t <= max_time; ++k) {
+    std::vector<MeasurementError> measured(n);  // the input errors but for its age
     for (int i = 0; i < n; ++i) {
-      now[i].edot_error = in.measurement[i].edot_error + lag[i].value;
-      errors[i] = {now[i].e_error, now[i].edot_error};
+      measured[i] = {in.measurement[i].e_error, in.measurement[i].edot_error + lag[i].Used()};
+      errors[i] = age.Of(i, measured[i]);
+      now[i].e_error = errors[i].e;
+      now[i].edot_error = errors[i].edot;
     }
-    each_joint([&](std::size_t i) { UpdateCommands(tubes[i], maps[i], errors[i]); });
+    std::vector<Enclosure> unactuated;
+    if (k < age.delay()) {
+      std::vector<Box2> hulls;
+      for (const Tube& u : tubes) hulls.push_back(HullOf(u.boxes));
+      unactuated = Unactuated(*in.nominal, *in.reference, hulls, k * t, (k + 1) * t);
+    }
+    each_joint([&](std::size_t i) {
+      UpdateCommands(tubes[i], maps[i], errors[i], unactuated.empty() ? nullptr : &unactuated[i]);
+    });
     // w̄ at this sample: what the tubes' reach needs, found by iteration
     std::vector<JointReach> reach(n);
     for (int i = 0; i < n; ++i) {
@@ -323,9 +423,12 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
       if (!tubes[i].failure.empty())
         return stop("joint " + std::to_string(i + 1) + ": " + tubes[i].failure);
     }
-    bool settled_lag = true;
-    for (int i = 0; i < n; ++i) settled_lag = settled_lag && lag[i].Settled(accel(i));
-    if (settled_lag && std::all_of(held.begin(), held.end(), [](char h) { return h != 0; })) {
+    bool steady = k >= age.delay();  // no unactuated sample to come, no error to grow
+    for (int i = 0; i < n; ++i) {
+      steady = steady && lag[i].Settled(accel(i)) &&
+               age.Covers(errors[i], measured[i], reach[i].qdot_error, accel(i));
+    }
+    if (steady && std::all_of(held.begin(), held.end(), [](char h) { return h != 0; })) {
       // Every joint's next set lies in its current one under the w̄ and the
       // input errors the current sets need, and no estimate's error can grow
       // there: the sets are invariant, and the run is in them at sample k
@@ -347,6 +450,9 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
     }
     if (best && ++since_tighter > kStallSamples) return *best;
     for (int i = 0; i < n; ++i) lag[i].Advance(accel(i), held[i] != 0);
+    Vec qdot_sup(n);
+    for (int i = 0; i < n; ++i) qdot_sup(i) = reach[i].qdot_error;
+    age.Push(qdot_sup, accel);
   }
   return stop("the runs are not in an invariant set within " + FormatValue(max_time) + " s");
 }

@@ -45,9 +45,9 @@ struct EntryOptions {
 
 /// The entry of the runs from the initial error (e0, ė0) per joint into an
 /// invariant set of `certificate` (the certificate of `in`, certified). An
-/// estimated q̇'s error is followed along the transient (it starts from the
-/// measured q̇). No entry time when the implementation delays the command
-/// (its first samples apply no torque).
+/// estimated q̇'s error and a delayed input's age are followed along the
+/// transient (the estimate starts from the measured q̇; the delay's first
+/// samples apply no torque).
 ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certificate,
                       const Vec& e0, const Vec& edot0, const EntryOptions& options = {});
 

@@ -63,6 +63,11 @@ SpecCertificate CertifySampled(const ProblemSpec& spec, const Analysis& analysis
     out.assumptions.push_back(
         "the entry time bounds the drift of the held torque along the transient to first order "
         "along q_d(t), as inside the set, where the errors are larger");
+    if (sampled.hardware.DelayIn(errors.period) > 0.0)
+      out.assumptions.push_back(
+          "the delay's first samples, which apply no torque, move the error as the nominal "
+          "model's unactuated acceleration at the corners of the transient's reach (plus the "
+          "disturbance bound)");
   }
   return out;
 }
