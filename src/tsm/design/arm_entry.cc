@@ -327,6 +327,23 @@ JointEntry EntryOf(const Tube& tube, const SampledErrorMap& map, const Measureme
   return e;
 }
 
+// w̄ = base + drift(w̄) + clipped(w̄) for the tubes' `reach`, from `w`: the
+// need grows with w̄, so a w̄ that covers its need may be lowered to that
+// need, which then covers its own (so w̄ follows the tubes down). False when
+// it does not settle.
+bool SettleWBar(const InverseDynamicsDrift& drift, double period,
+                const std::vector<SampledMeasurement>& measurement, const Vec& torque_limit,
+                const Vec& base, std::vector<JointReach>& reach, Vec& w) {
+  for (int round = 0; round < kWBarRounds; ++round) {
+    for (size_t i = 0; i < reach.size(); ++i) reach[i].w_bar = w(i);
+    const Vec needed = base + ExtraOf(drift, period, measurement, reach, torque_limit).Total();
+    const bool settled = (needed.array() <= w.array()).all();
+    w = settled ? needed : w.cwiseMax(kWBarGrowth * needed);
+    if (settled) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certificate,
@@ -401,16 +418,8 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
                     FormatValue(reach[i].q_error) + " rad, beyond region_radius");
       }
     }
-    // needed(w̄) grows with w̄: a w̄ that covers its need may be lowered to
-    // that need, which then covers its own (so w̄ follows the tubes down)
-    bool settled = false;
-    for (int round = 0; round < kWBarRounds && !settled; ++round) {
-      for (int i = 0; i < n; ++i) reach[i].w_bar = w(i);
-      const Vec needed = base + ExtraOf(drift, t, now, reach, in.torque_limit).Total();
-      settled = (needed.array() <= w.array()).all();
-      w = settled ? needed : w.cwiseMax(kWBarGrowth * needed);
-    }
-    if (!settled) return stop("the drift of the held torque along the transient did not settle");
+    if (!SettleWBar(drift, t, now, in.torque_limit, base, reach, w))
+      return stop("the drift of the held torque along the transient did not settle");
     Vec accel(n);  // sup |q̈| over this sample
     for (int i = 0; i < n; ++i)
       accel(i) = drift.reference_acceleration()(i) + tubes[i].command + w(i);
