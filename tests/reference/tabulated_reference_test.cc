@@ -33,11 +33,13 @@ class Counting final : public Reference {
  public:
   explicit Counting(std::shared_ptr<const Reference> inner) : inner_(std::move(inner)) {}
   int dof() const override { return inner_->dof(); }
-  ReferenceSample Evaluate(double t) const override {
-    ++calls;
-    return inner_->Evaluate(t);
-  }
   mutable int calls = 0;
+
+ protected:
+  void DoEvaluate(double t, ReferenceSample& out) const override {
+    ++calls;
+    inner_->EvaluateInto(t, out);
+  }
 
  private:
   std::shared_ptr<const Reference> inner_;

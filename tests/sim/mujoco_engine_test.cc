@@ -437,10 +437,12 @@ class PoisonSignal final : public DisturbanceSignal {
  public:
   explicit PoisonSignal(double t_bad) : t_bad_(t_bad) {}
   int dof() const override { return 2; }
-  Vec Evaluate(double t) const override {
-    return Vec::Constant(2, t >= t_bad_ ? std::numeric_limits<double>::quiet_NaN() : 0.0);
-  }
   Vec Bound() const override { return Vec::Constant(2, std::numeric_limits<double>::infinity()); }
+
+ protected:
+  void DoEvaluate(double t, double* out) const override {
+    out[0] = out[1] = t >= t_bad_ ? std::numeric_limits<double>::quiet_NaN() : 0.0;
+  }
 
  private:
   double t_bad_;

@@ -41,8 +41,12 @@ class PoisonSignal final : public DisturbanceSignal {
  public:
   PoisonSignal(double t_bad, double poison) : t_bad_(t_bad), poison_(poison) {}
   int dof() const override { return 2; }
-  Vec Evaluate(double t) const override { return Vec::Constant(2, t >= t_bad_ ? poison_ : 0.0); }
   Vec Bound() const override { return Vec::Constant(2, std::numeric_limits<double>::infinity()); }
+
+ protected:
+  void DoEvaluate(double t, double* out) const override {
+    out[0] = out[1] = t >= t_bad_ ? poison_ : 0.0;
+  }
 
  private:
   double t_bad_, poison_;
@@ -53,8 +57,12 @@ class ExponentialSignal final : public DisturbanceSignal {
  public:
   ExponentialSignal(double a, double lambda) : a_(a), lambda_(lambda) {}
   int dof() const override { return 2; }
-  Vec Evaluate(double t) const override { return Vec::Constant(2, a_ * std::exp(lambda_ * t)); }
   Vec Bound() const override { return Vec::Constant(2, std::numeric_limits<double>::infinity()); }
+
+ protected:
+  void DoEvaluate(double t, double* out) const override {
+    out[0] = out[1] = a_ * std::exp(lambda_ * t);
+  }
 
  private:
   double a_, lambda_;

@@ -22,11 +22,13 @@ class RecordingReference final : public Reference {
  public:
   explicit RecordingReference(std::shared_ptr<const Reference> inner) : inner_(std::move(inner)) {}
   int dof() const override { return inner_->dof(); }
-  ReferenceSample Evaluate(double t) const override {
-    instants.push_back(t);
-    return inner_->Evaluate(t);
-  }
   mutable std::vector<double> instants;
+
+ protected:
+  void DoEvaluate(double t, ReferenceSample& out) const override {
+    instants.push_back(t);
+    inner_->EvaluateInto(t, out);
+  }
 
  private:
   std::shared_ptr<const Reference> inner_;

@@ -27,11 +27,15 @@ class SquareWave final : public DisturbanceSignal {
   SquareWave(Vec amplitude, double half_period)
       : amplitude_(std::move(amplitude)), half_period_(half_period) {}
   int dof() const override { return static_cast<int>(amplitude_.size()); }
-  Vec Evaluate(double t) const override {
-    if (half_period_ == 0.0) return amplitude_;
-    return (static_cast<long>(std::floor(t / half_period_)) % 2 ? -1.0 : 1.0) * amplitude_;
-  }
   Vec Bound() const override { return amplitude_.cwiseAbs(); }
+
+ protected:
+  void DoEvaluate(double t, double* out) const override {
+    const double sign =
+        half_period_ == 0.0 || static_cast<long>(std::floor(t / half_period_)) % 2 == 0 ? 1.0
+                                                                                        : -1.0;
+    for (int i = 0; i < dof(); ++i) out[i] = sign * amplitude_(i);
+  }
 
  private:
   Vec amplitude_;

@@ -22,8 +22,10 @@ class Opaque final : public DisturbanceSignal {
  public:
   explicit Opaque(std::shared_ptr<const DisturbanceSignal> inner) : inner_(std::move(inner)) {}
   int dof() const override { return inner_->dof(); }
-  Vec Evaluate(double t) const override { return inner_->Evaluate(t); }
   Vec Bound() const override { return inner_->Bound(); }
+
+ protected:
+  void DoEvaluate(double t, double* out) const override { inner_->EvaluateInto(t, out); }
 
  private:
   std::shared_ptr<const DisturbanceSignal> inner_;

@@ -19,7 +19,7 @@ QuinticReference::QuinticReference(Vec q_start, Vec q_end, double t_start, doubl
   RequireAtLeast("reference.t_start", t_start, 0.0);
 }
 
-ReferenceSample QuinticReference::Evaluate(double t) const {
+void QuinticReference::DoEvaluate(double t, ReferenceSample& out) const {
   const double u = std::clamp((t - t_start_) / duration_, 0.0, 1.0);
   const bool moving = u > 0.0 && u < 1.0;
   const double u2 = u * u, u3 = u2 * u;
@@ -27,8 +27,12 @@ ReferenceSample QuinticReference::Evaluate(double t) const {
   const double dp = moving ? 30.0 * u2 * (1.0 - u) * (1.0 - u) / duration_ : 0.0;
   const double ddp =
       moving ? 60.0 * u * (1.0 - u) * (1.0 - 2.0 * u) / (duration_ * duration_) : 0.0;
-  const Vec delta = q_end_ - q_start_;
-  return {q_start_ + p * delta, dp * delta, ddp * delta};
+  for (int i = 0; i < dof(); ++i) {
+    const double delta = q_end_(i) - q_start_(i);
+    out.q(i) = q_start_(i) + p * delta;
+    out.qdot(i) = dp * delta;
+    out.qddot(i) = ddp * delta;
+  }
 }
 
 }  // namespace tsm

@@ -12,7 +12,9 @@ class QuinticReference final : public Reference {
   /// Throws InvalidArgument if sizes differ or duration <= 0.
   QuinticReference(Vec q_start, Vec q_end, double t_start, double duration);
   int dof() const override { return static_cast<int>(q_start_.size()); }
-  ReferenceSample Evaluate(double t) const override;
+
+ protected:
+  void DoEvaluate(double t, ReferenceSample& out) const override;
 
  private:
   Vec q_start_, q_end_;

@@ -8,8 +8,12 @@ class SetpointReference final : public Reference {
  public:
   explicit SetpointReference(Vec q) : q_(std::move(q)) {}
   int dof() const override { return static_cast<int>(q_.size()); }
-  ReferenceSample Evaluate(double /*t*/) const override {
-    return {q_, Vec::Zero(q_.size()), Vec::Zero(q_.size())};
+
+ protected:
+  void DoEvaluate(double /*t*/, ReferenceSample& out) const override {
+    out.q = q_;
+    out.qdot.setZero();
+    out.qddot.setZero();
   }
 
  private:

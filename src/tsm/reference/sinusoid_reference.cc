@@ -22,10 +22,13 @@ SinusoidReference::SinusoidReference(Vec offset, std::vector<SinusoidTerm> terms
   }
 }
 
-ReferenceSample SinusoidReference::Evaluate(double t) const {
+void SinusoidReference::DoEvaluate(double t, ReferenceSample& r) const {
   const int n = dof();
-  ReferenceSample r{Vec(n), Vec::Zero(n), Vec::Zero(n)};
-  for (int i = 0; i < n; ++i) r.q(i) = offset_(i);  // not a copy of runtime length (a memcpy call)
+  for (int i = 0; i < n; ++i) {  // not a copy of runtime length (a memcpy call)
+    r.q(i) = offset_(i);
+    r.qdot(i) = 0.0;
+    r.qddot(i) = 0.0;
+  }
   for (const SinusoidTerm& term : terms_) {
     for (int i = 0; i < n; ++i) {
       const double a = term.amplitude(i), w = term.omega(i);
@@ -36,7 +39,6 @@ ReferenceSample SinusoidReference::Evaluate(double t) const {
       r.qddot(i) -= a * w * w * sn;
     }
   }
-  return r;
 }
 
 }  // namespace tsm

@@ -18,7 +18,9 @@ class SinusoidReference final : public Reference {
   /// Throws InvalidArgument if the sizes disagree or ω < 0.
   SinusoidReference(Vec offset, std::vector<SinusoidTerm> terms);
   int dof() const override { return static_cast<int>(offset_.size()); }
-  ReferenceSample Evaluate(double t) const override;
+
+ protected:
+  void DoEvaluate(double t, ReferenceSample& out) const override;
 
  private:
   Vec offset_;

@@ -55,17 +55,18 @@ long TabulatedReference::Find(double t) const {
   return -1;
 }
 
-ReferenceSample TabulatedReference::Evaluate(double t) const {
+void TabulatedReference::DoEvaluate(double t, ReferenceSample& out) const {
   const long e = Find(t);
-  if (e < 0) return inner_->Evaluate(t);
-  const double* v = &values_[e * 3 * n_];
-  ReferenceSample r{Vec(n_), Vec(n_), Vec(n_)};
-  for (int i = 0; i < n_; ++i) {
-    r.q(i) = v[i];
-    r.qdot(i) = v[n_ + i];
-    r.qddot(i) = v[2 * n_ + i];
+  if (e < 0) {
+    inner_->EvaluateInto(t, out);
+    return;
   }
-  return r;
+  const double* v = &values_[e * 3 * n_];
+  for (int i = 0; i < n_; ++i) {
+    out.q(i) = v[i];
+    out.qdot(i) = v[n_ + i];
+    out.qddot(i) = v[2 * n_ + i];
+  }
 }
 
 }  // namespace tsm

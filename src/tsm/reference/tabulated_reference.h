@@ -21,7 +21,9 @@ class TabulatedReference final : public Reference {
                      double spacing);
 
   int dof() const override { return n_; }
-  ReferenceSample Evaluate(double t) const override;
+
+ protected:
+  void DoEvaluate(double t, ReferenceSample& out) const override;
 
  private:
   static constexpr int kPerSlot = 2;  ///< instants stored per grid point

@@ -14,8 +14,7 @@ namespace tsm {
 SinusoidDisturbance::SinusoidDisturbance(Vec amplitude, Vec omega, Vec phase)
     : amplitude_(std::move(amplitude)), omega_(std::move(omega)), phase_(std::move(phase)) {}
 
-Vec SinusoidDisturbance::Evaluate(double t) const {
-  Vec out(dof());
+void SinusoidDisturbance::DoEvaluate(double t, double* out) const {
   double arg = 0.0, sn = 0.0;
   for (int i = 0; i < dof(); ++i) {
     const double arg_i = omega_(i) * t + phase_(i);
@@ -23,15 +22,18 @@ Vec SinusoidDisturbance::Evaluate(double t) const {
       arg = arg_i;
       sn = std::sin(arg);
     }
-    out(i) = amplitude_(i) * sn;
+    out[i] = amplitude_(i) * sn;
   }
-  return out;
 }
 
 bool SinusoidDisturbance::SameAs(const DisturbanceSignal& other) const {
   const auto* o = dynamic_cast<const SinusoidDisturbance*>(&other);
   return o && BitEqual(amplitude_, o->amplitude_) && BitEqual(omega_, o->omega_) &&
          BitEqual(phase_, o->phase_);
+}
+
+void ConstantDisturbance::DoEvaluate(double /*t*/, double* out) const {
+  for (int i = 0; i < dof(); ++i) out[i] = value_(i);
 }
 
 bool ConstantDisturbance::SameAs(const DisturbanceSignal& other) const {
@@ -43,8 +45,8 @@ StepDisturbance::StepDisturbance(Vec value, double time) : value_(std::move(valu
   RequireAtLeast("time", time, 0.0);
 }
 
-Vec StepDisturbance::Evaluate(double t) const {
-  return t >= time_ ? value_ : Vec(Vec::Zero(dof()));
+void StepDisturbance::DoEvaluate(double t, double* out) const {
+  for (int i = 0; i < dof(); ++i) out[i] = t >= time_ ? value_(i) : 0.0;
 }
 
 bool StepDisturbance::SameAs(const DisturbanceSignal& other) const {
@@ -66,17 +68,15 @@ BandLimitedNoise::BandLimitedNoise(Vec amplitude, double f_low_hz, double f_high
   }
 }
 
-Vec BandLimitedNoise::Evaluate(double t) const {
-  Vec out = Vec::Zero(dof());
+void BandLimitedNoise::DoEvaluate(double t, double* out) const {
   for (int i = 0; i < dof(); ++i) {
     double sum = 0.0;
     for (int k = 0; k < components_; ++k) {
       const int idx = i * components_ + k;
       sum += FastSin(omega_[idx] * t + phase_[idx]);
     }
-    out(i) = amplitude_(i) * sum / components_;
+    out[i] = amplitude_(i) * sum / components_;
   }
-  return out;
 }
 
 PiecewiseConstantDisturbance::PiecewiseConstantDisturbance(std::vector<std::vector<double>> times,
@@ -92,13 +92,11 @@ PiecewiseConstantDisturbance::PiecewiseConstantDisturbance(std::vector<std::vect
   }
 }
 
-Vec PiecewiseConstantDisturbance::Evaluate(double t) const {
-  Vec v(dof());
-  for (int i = 0; i < v.size(); ++i) {
+void PiecewiseConstantDisturbance::DoEvaluate(double t, double* out) const {
+  for (int i = 0; i < dof(); ++i) {
     const std::vector<double>& ti = times_[i];
-    v(i) = values_[i][std::upper_bound(ti.begin(), ti.end(), t) - ti.begin()];
+    out[i] = values_[i][std::upper_bound(ti.begin(), ti.end(), t) - ti.begin()];
   }
-  return v;
 }
 
 Vec PiecewiseConstantDisturbance::Bound() const {
@@ -125,11 +123,13 @@ bool PiecewiseConstantDisturbance::SameAs(const DisturbanceSignal& other) const 
   return o && same(times_, o->times_) && same(values_, o->values_);
 }
 
-Vec Disturbance::Evaluate(double t, int n) const {
-  if (signals.size() == 1) return signals.front()->Evaluate(t);  // the usual case, without a sum
-  Vec out = Vec::Zero(n);
-  for (const auto& signal : signals) out += signal->Evaluate(t);
-  return out;
+void Disturbance::SumInto(double t, Vec& out) const {
+  out.setZero();
+  Vec term(out.size());
+  for (const auto& signal : signals) {
+    signal->EvaluateInto(t, term.data());
+    out += term;
+  }
 }
 
 Vec Disturbance::SignalBound(int n) const {

@@ -24,13 +24,24 @@ class DisturbanceSignal {
   virtual ~DisturbanceSignal() = default;
   virtual int dof() const = 0;
   /// Value at time t [N·m or rad/s², by level].
-  virtual Vec Evaluate(double t) const = 0;
+  Vec Evaluate(double t) const {
+    Vec out(dof());
+    DoEvaluate(t, out.data());
+    return out;
+  }
+  /// The same written into out[0 .. dof()): the simulator's per-stage form,
+  /// which fills its cache entry without a returned vector and a copy.
+  void EvaluateInto(double t, double* out) const { DoEvaluate(t, out); }
   /// sup_t |value|, per joint.
   virtual Vec Bound() const = 0;
   /// True when `other` is known to give bit for bit the same values at every
   /// t (then a simulation against it need not be repeated). By default only
   /// the same object is.
   virtual bool SameAs(const DisturbanceSignal& other) const { return this == &other; }
+
+ protected:
+  /// Writes the value at t into out[0 .. dof()).
+  virtual void DoEvaluate(double t, double* out) const = 0;
 };
 
 /// a sin(ω t + φ) per joint.
@@ -38,9 +49,11 @@ class SinusoidDisturbance final : public DisturbanceSignal {
  public:
   SinusoidDisturbance(Vec amplitude, Vec omega, Vec phase);
   int dof() const override { return static_cast<int>(amplitude_.size()); }
-  Vec Evaluate(double t) const override;
   Vec Bound() const override { return amplitude_.cwiseAbs(); }
   bool SameAs(const DisturbanceSignal& other) const override;
+
+ protected:
+  void DoEvaluate(double t, double* out) const override;
 
  private:
   Vec amplitude_, omega_, phase_;
@@ -51,9 +64,11 @@ class ConstantDisturbance final : public DisturbanceSignal {
  public:
   explicit ConstantDisturbance(Vec value) : value_(std::move(value)) {}
   int dof() const override { return static_cast<int>(value_.size()); }
-  Vec Evaluate(double /*t*/) const override { return value_; }
   Vec Bound() const override { return value_.cwiseAbs(); }
   bool SameAs(const DisturbanceSignal& other) const override;
+
+ protected:
+  void DoEvaluate(double t, double* out) const override;
 
  private:
   Vec value_;
@@ -64,9 +79,11 @@ class StepDisturbance final : public DisturbanceSignal {
  public:
   StepDisturbance(Vec value, double time);
   int dof() const override { return static_cast<int>(value_.size()); }
-  Vec Evaluate(double t) const override;
   Vec Bound() const override { return value_.cwiseAbs(); }
   bool SameAs(const DisturbanceSignal& other) const override;
+
+ protected:
+  void DoEvaluate(double t, double* out) const override;
 
  private:
   Vec value_;
@@ -82,11 +99,13 @@ class PiecewiseConstantDisturbance final : public DisturbanceSignal {
   PiecewiseConstantDisturbance(std::vector<std::vector<double>> times,
                                std::vector<std::vector<double>> values);
   int dof() const override { return static_cast<int>(values_.size()); }
-  Vec Evaluate(double t) const override;
   Vec Bound() const override;
   bool SameAs(const DisturbanceSignal& other) const override;
   const std::vector<std::vector<double>>& times() const { return times_; }
   const std::vector<std::vector<double>>& values() const { return values_; }
+
+ protected:
+  void DoEvaluate(double t, double* out) const override;
 
  private:
   std::vector<std::vector<double>> times_, values_;
@@ -103,8 +122,10 @@ class BandLimitedNoise final : public DisturbanceSignal {
   BandLimitedNoise(Vec amplitude, double f_low_hz, double f_high_hz, int components,
                    std::uint64_t seed);
   int dof() const override { return static_cast<int>(amplitude_.size()); }
-  Vec Evaluate(double t) const override;
   Vec Bound() const override { return amplitude_.cwiseAbs(); }
+
+ protected:
+  void DoEvaluate(double t, double* out) const override;
 
  private:
   Vec amplitude_;
@@ -118,11 +139,29 @@ struct Disturbance {
   std::vector<std::shared_ptr<const DisturbanceSignal>> signals;
 
   /// Σ signals(t); zero vector of size n when there are none.
-  Vec Evaluate(double t, int n) const;
+  Vec Evaluate(double t, int n) const {
+    Vec out;
+    EvaluateInto(t, n, out);
+    return out;
+  }
+  /// The same written into out (resized to n; each signal has n joints, as
+  /// ClosedLoop::Validate requires). One signal, the usual case, writes
+  /// straight into out: inline, without a sum.
+  void EvaluateInto(double t, int n, Vec& out) const {
+    out.resize(n);
+    if (signals.size() == 1) {
+      signals.front()->EvaluateInto(t, out.data());
+    } else {
+      SumInto(t, out);
+    }
+  }
   /// Σ of the signals' declared bounds.
   Vec SignalBound(int n) const;
   /// Same level and, in the same order, signals that are SameAs each other.
   bool SameAs(const Disturbance& other) const;
+  /// Σ signals(t) into out (of size n), zero when there are none: the sum
+  /// that EvaluateInto leaves out of line.
+  void SumInto(double t, Vec& out) const;
 };
 
 std::string ToString(DisturbanceLevel level);

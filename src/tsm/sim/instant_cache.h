@@ -4,27 +4,26 @@
 #include <array>
 #include <limits>
 
-#include "tsm/sim/integrator_state.h"
-
 namespace tsm::sim_internal {
 
 // The values of a pure function of time at the last three distinct instants
 // asked for. One RK4 step evaluates the right-hand side at t, twice at
 // t + h/2 and at t + h, which is usually the next step's t; the continuous
 // path observes t after the step, a sampled run at the sample instants. Per
-// run, so never shared.
+// run, so never shared. A miss has fill(t, entry) write the value into the
+// oldest entry in place, with no value returned and copied.
 template <typename T>
 class InstantCache {
  public:
-  template <typename Evaluate>
-  const T& At(double t, Evaluate&& evaluate) {
+  template <typename Fill>
+  const T& At(double t, Fill&& fill) {
     for (const Entry& e : entries_) {
       if (e.t == t) return e.value;
     }
     Entry& e = entries_[next_];
     next_ = (next_ + 1) % kEntries;
     e.t = t;
-    Assign(e.value, evaluate(t));
+    fill(t, e.value);
     return e.value;
   }
 

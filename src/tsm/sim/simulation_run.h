@@ -49,11 +49,13 @@ class Run {
 
  private:
   const ReferenceSample& ReferenceAt(double t) {
-    return reference_.At(t, [this](double s) { return loop_.reference->Evaluate(s); });
+    return reference_.At(
+        t, [this](double s, ReferenceSample& r) { loop_.reference->EvaluateInto(s, r); });
   }
 
   const Vec& DisturbanceAt(double t) {
-    return disturbance_.At(t, [this](double s) { return loop_.disturbance.Evaluate(s, n_); });
+    return disturbance_.At(t,
+                           [this](double s, Vec& d) { loop_.disturbance.EvaluateInto(s, n_, d); });
   }
 
   // The law at (t, q, q̇): the commanded τ and s of eq. (24), (13).
