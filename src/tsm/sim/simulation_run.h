@@ -68,7 +68,9 @@ class Run {
   void Derivative(double t, const State& x, const Vec& tau, State& dxdt) {
     loop_.PlantAccelerationInto(JointsAt(x, 0, n_), JointsAt(x, n_, n_), tau, DisturbanceAt(t),
                                 *plant_data_, JointsAt(dxdt, n_, n_));
-    for (int i = 0; i < n_; ++i) dxdt[i] = x[n_ + i];
+    // q̇ by a jump into scalar copies: a loop over the n_ entries here makes a
+    // sampled run 3 % slower (the PaperPlant benchmark).
+    CopyEntries(x.data() + n_, n_, dxdt.data());
   }
 
   // The continuous right-hand side: the law at each stage.
