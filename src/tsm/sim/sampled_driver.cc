@@ -37,8 +37,10 @@ void Run::AddNoise(Vec& q, Vec& qdot) {
 bool Run::SampleAndObserve(double t, const State& x, State& dxdt) {
   if (switch_pending_) Switch();  // the last interval ended before its switch
   Vec qm = Joints(x, 0, n_), qdotm = Joints(x, n_, n_);
-  AddNoise(qm, qdotm);
-  hardware_->Measure(qm, qdotm);
+  if (!exact_) {  // else both pass the measurement unchanged
+    AddNoise(qm, qdotm);
+    hardware_->Measure(qm, qdotm);
+  }
   const ControlOutput u = Control(t, qm, qdotm);
   Assign(held_cmd_, u.tau);
   Assign(next_tau_, hardware_->Actuate(u.tau, loop_.torque_limit));
