@@ -21,7 +21,7 @@ class InstantCache {
       if (e.t == t) return e.value;
     }
     Entry& e = entries_[next_];
-    next_ = (next_ + 1) % kEntries;
+    if (++next_ == kEntries) next_ = 0;
     e.t = t;
     fill(t, e.value);
     return e.value;
