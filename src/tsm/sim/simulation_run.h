@@ -49,11 +49,13 @@ class Run {
 
  private:
   const ReferenceSample& ReferenceAt(double t) {
-    return reference_.At(t, [this](double s) { return loop_.reference->Evaluate(s); });
+    return reference_.At(
+        t, [this](double s, ReferenceSample& r) { loop_.reference->EvaluateInto(s, r); });
   }
 
   const Vec& DisturbanceAt(double t) {
-    return disturbance_.At(t, [this](double s) { return loop_.disturbance.Evaluate(s, n_); });
+    return disturbance_.At(t,
+                           [this](double s, Vec& d) { loop_.disturbance.EvaluateInto(s, n_, d); });
   }
 
   // The law at (t, q, q̇): the commanded τ and s of eq. (24), (13).
@@ -66,7 +68,9 @@ class Run {
   void Derivative(double t, const State& x, const Vec& tau, State& dxdt) {
     loop_.PlantAccelerationInto(JointsAt(x, 0, n_), JointsAt(x, n_, n_), tau, DisturbanceAt(t),
                                 *plant_data_, JointsAt(dxdt, n_, n_));
-    for (int i = 0; i < n_; ++i) dxdt[i] = x[n_ + i];
+    // q̇ by a jump into scalar copies: a loop over the n_ entries here makes a
+    // sampled run 3 % slower (the PaperPlant benchmark).
+    CopyEntries(x.data() + n_, n_, dxdt.data());
   }
 
   // The continuous right-hand side: the law at each stage.
