@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "tsm/common/copy_entries.h"
 #include "tsm/common/error.h"
 
 namespace tsm {
@@ -33,13 +34,9 @@ ControlOutput TsmController::Compute(const Vec& q, const Vec& qdot, const Refere
   }
   for (int i = 0; i < n; ++i) v(i) = ref.qddot(i) - law_->r(i, out.s(i)) - v(i);
   const Vec tau = nominal_->InverseDynamics(q, qdot, v, data);  // M0 v + C0 q̇ + G0, eq. (24)
-  // Entry by entry, over the fixed bound: the model has just stored them one
-  // by one, and a vector copy (a memcpy call for a runtime length) would wait
-  // for those stores to reach the cache.
+  // entry by entry: the model has just stored them one by one
   out.tau.resize(n);
-  for (int i = 0; i < kMaxDof; ++i) {
-    if (i < n) out.tau(i) = tau(i);
-  }
+  CopyEntries(tau.data(), n, out.tau.data());
   return out;
 }
 

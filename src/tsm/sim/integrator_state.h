@@ -6,6 +6,7 @@
 #include <array>
 #include <boost/numeric/odeint.hpp>
 
+#include "tsm/common/copy_entries.h"
 #include "tsm/common/types.h"
 #include "tsm/reference/reference.h"
 
@@ -65,40 +66,6 @@ namespace tsm::sim_internal {
 // place: what the plant reads (q, q̇) and writes (q̈ into dx/dt).
 inline ConstVecMap JointsAt(const State& x, int offset, int n) { return {x.data() + offset, n}; }
 inline VecMap JointsAt(State& x, int offset, int n) { return {x.data() + offset, n}; }
-
-// n <= kMaxDof entries copied one by one, as a jump into a run of scalar
-// copies: a vector load of entries just stored one by one (by the
-// integrator, the plant or the law) waits for the stores to reach the cache
-// (they are not forwarded), a copy of runtime length becomes a call to
-// memcpy, and a loop over the fixed bound tests every entry.
-inline void CopyEntries(const double* from, int n, double* to) {
-  static_assert(kMaxDof == 7);
-  switch (n) {
-    case 7:
-      to[6] = from[6];
-      [[fallthrough]];
-    case 6:
-      to[5] = from[5];
-      [[fallthrough]];
-    case 5:
-      to[4] = from[4];
-      [[fallthrough]];
-    case 4:
-      to[3] = from[3];
-      [[fallthrough]];
-    case 3:
-      to[2] = from[2];
-      [[fallthrough]];
-    case 2:
-      to[1] = from[1];
-      [[fallthrough]];
-    case 1:
-      to[0] = from[0];
-      [[fallthrough]];
-    default:
-      break;
-  }
-}
 
 // The n entries of a state from `offset` copied into v (of size n), or into
 // a new vector.
