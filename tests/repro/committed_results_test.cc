@@ -138,6 +138,7 @@ struct CommittedGains {
 
 const std::vector<CommittedGains>& CommittedGainsFiles() {
   static const std::vector<CommittedGains> kFiles = {
+      {"reports/panda/panda_deploy.gains.json", "problems/panda_deploy.json", {}, {}},
       {"reports/panda/panda_tune.gains.json", "problems/panda_tune.json", {}, {}},
       {"reports/puma560/puma560_tune.gains.json", "problems/puma560_tune.json", {}, {}},
       {"reports/puma560/puma560_tune_falsified.gains.json",

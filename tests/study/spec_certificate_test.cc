@@ -1,7 +1,8 @@
 // The certified bound of a spec's sampled law (src/tsm/study/spec_certificate.h)
 // against simulations of the spec itself: the paper's Fig. 4 task at 1 kHz
-// (acceleration-level disturbance, measurement noise) and the PUMA 560 track
-// (torque-level disturbance, a nominal model 10 % light), each driven by
+// (acceleration-level disturbance, measurement noise), the PUMA 560 track
+// (torque-level disturbance, a nominal model 10 % light) and the Panda track
+// with the gains tuned for its certified deployment, each driven by
 // disturbances at the declared bound that a random study rarely draws:
 // constants of either sign and square waves switching every 1 to 250
 // samples. After the run has entered the set, no recorded state (at and
@@ -16,6 +17,7 @@
 
 #include "tsm/control/law_registry.h"
 #include "tsm/spec/design_spec.h"
+#include "tsm/spec/gains_spec.h"
 #include "tsm/study/spec_simulation.h"
 
 namespace tsm {
@@ -118,6 +120,46 @@ TEST(SpecCertificateTest, NoRunOfThePuma560TrackLeavesTheCertifiedBounds) {
   EXPECT_GT(worst.q, 0.1);
 }
 
+// The Panda track with the gains tuned for a certified deployment
+// (problems/panda_deploy.json; at the track's own k2 the command may clip at
+// the 12 N·m of joints 5-7 and there is no certificate), its torque limits
+// on, over 3 s (q_d stops at 2 s).
+ProblemSpec PandaWithCertifiedGains() {
+  ProblemSpec spec = WithGains(LoadProblemSpec("problems/panda_track.json"),
+                               ReadGainsFile("reports/panda/panda_deploy.gains.json", 7).gains);
+  spec.simulation.horizon = 3.0;
+  return spec;
+}
+
+// The spec's runs with the lumped disturbance itself at its bound d̄: the
+// plant is the nominal model, and the signals act on the acceleration. The
+// declared torque-level disturbance alone uses little of d̄, most of which
+// covers the declared model error.
+ProblemSpec AtTheLumpedBound(ProblemSpec spec, const Vec& d_bar) {
+  spec.plant = spec.nominal;
+  spec.disturbance.disturbance.level = DisturbanceLevel::kAcceleration;
+  spec.disturbance.bound = d_bar;
+  return spec;
+}
+
+// Measured: the worst run reaches 0.036 of the |q~| bound with the declared
+// torque disturbance, and 0.68 at d̄.
+TEST(SpecCertificateTest, NoRunOfThePandaTrackWithItsCertifiedGainsLeavesTheCertifiedBounds) {
+  const ProblemSpec spec = PandaWithCertifiedGains();
+  ASSERT_TRUE(spec.torque_limit.active());
+  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
+  ASSERT_TRUE(c.certified()) << c.reason;
+  const Ratio declared = WorstOverRuns(spec, BoundsOf(c.joints), 1.0);
+  const Ratio lumped = WorstOverRuns(AtTheLumpedBound(spec, c.d_bar), BoundsOf(c.joints), 1.0);
+  RecordProperty("worst_q_over_bound_declared", std::to_string(declared.q));
+  RecordProperty("worst_q_over_bound_lumped", std::to_string(lumped.q));
+  for (const Ratio& worst : {declared, lumped}) {
+    EXPECT_LE(worst.q, 1.0);
+    EXPECT_LE(worst.qdot, 1.0);
+  }
+  EXPECT_GT(lumped.q, 0.1);  // within 10x
+}
+
 // The entry time (design/arm_entry.h): from it on, every run from the spec's
 // initial state (the runs above) is inside the bounds of the set E entered.
 // Measured: entry at 3.17 s, the runs last outside E's bounds at 1.5 s; E's
@@ -190,23 +232,25 @@ void ExpectTightAgainstTheRestingError(const ProblemSpec& spec, double most) {
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
   ASSERT_TRUE(c.certified()) << c.reason;
   const auto law = FindLaw(spec.controller.law)->factory(spec.controller.gains);
+  double lo = INFINITY, hi = 0.0;
   for (int i = 0; i < spec.dof; ++i) {
     const double rest = RestingError(*law, i, c.d_bar(i));
     EXPECT_GE(c.joints[i].q_error, rest) << "joint " << i + 1;
     EXPECT_LE(c.joints[i].q_error, most * rest) << "joint " << i + 1;
+    lo = std::min(lo, c.joints[i].q_error / rest);
+    hi = std::max(hi, c.joints[i].q_error / rest);
   }
+  ::testing::Test::RecordProperty(spec.name + "_over_resting",
+                                  std::to_string(lo) + "-" + std::to_string(hi));
 }
 
 // Measured: 1.60-1.65x (Fig. 4 at 1 kHz), 1.3-5.4x (PUMA 560: the small d̄
-// of joints 4-6 leaves the band of the sampling itself), 1.8-9.8x (Panda,
-// whose k2 up to 260 chatters at 1 kHz; its torque limits lifted, with which
-// it has no certificate).
+// of joints 4-6 leaves the band of the sampling itself), 1.5-2.0x (Panda,
+// with its certified gains and torque limits).
 TEST(SpecCertificateTest, TheBoundIsWithinAFewTimesTheWorstRestingError) {
   ExpectTightAgainstTheRestingError(LoadProblemSpec("problems/yu2005_fig4_1khz.json"), 2.0);
   ExpectTightAgainstTheRestingError(LoadProblemSpec("problems/puma560_track.json"), 6.0);
-  ProblemSpec panda = LoadProblemSpec("problems/panda_track.json");
-  panda.torque_limit = TorqueLimit::None(panda.dof);
-  ExpectTightAgainstTheRestingError(panda, 12.0);
+  ExpectTightAgainstTheRestingError(PandaWithCertifiedGains(), 3.0);
 }
 
 TEST(SpecCertificateTest, ALevantEstimateHasNoCertificateAndSaysWhy) {

@@ -80,8 +80,9 @@ TEST(TuningProblemTest, ADeploymentIsWhatTheSearchAndTheVerificationSimulate) {
 
 // tuning.deployment.certified: two constraints per joint, the certified
 // bound at the deployment over its spec (tune/candidate_certificate.h), at
-// the end of each joint's block. The paper's gains in this 1 kHz deployment
-// (one sample of delay, a 17-bit encoder) do not meet the |q~dot| spec.
+// the end of each joint's block, in place of the continuous law's eqs. (41)
+// and (42). The paper's gains in this 1 kHz deployment (one sample of delay,
+// a 17-bit encoder) do not meet the |q~dot| spec.
 TEST(TuningProblemTest, ACertifiedDeploymentAddsTheCertifiedBoundsAsConstraints) {
   ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune_deploy.json");
   (*spec.tuning)["deployment"]["certified"] = true;
@@ -91,6 +92,9 @@ TEST(TuningProblemTest, ACertifiedDeploymentAddsTheCertifiedBoundsAsConstraints)
   const Gains gains = *SpecGains(spec);
   const Evaluation e = s.problem.Evaluate(gains);
   ASSERT_EQ(static_cast<int>(e.constraints.size()), s.problem.NumConstraints());
+  EXPECT_TRUE(s.problem.AnalyticConstraints(gains).empty());
+  for (const std::string& name : e.constraint_names)
+    EXPECT_EQ(name.find("error_bound"), std::string::npos) << name;
   const auto c = CertifyCandidate(s.problem, gains, s.problem.simulation, 128);
   ASSERT_TRUE(c);
   const std::vector<double> expected = CertifiedConstraints(*c, s.problem.specs, 2);

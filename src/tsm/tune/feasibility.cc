@@ -114,7 +114,7 @@ FeasibilityReport FeasibleBox(const TuningProblem& problem, const SearchBox& box
     r.reason = "the accuracy specs are tighter than the simulation can resolve";
     return r;
   }
-  if (problem.HasAnalyticBounds()) {
+  if (problem.UsesContinuousBounds()) {
     r = CheckAnalyticFeasibility(problem, box);
     if (!r.feasible)
       r.reason = "no point of the search box can meet the accuracy specs analytically";

@@ -1,6 +1,5 @@
 #include "tsm/tune/nlopt_stages.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <nlopt.hpp>
@@ -30,15 +29,20 @@ double Objective(const std::vector<double>& x, std::vector<double>& /*grad*/, vo
   return c.evaluator->Evaluate(x).objective;
 }
 
-void Constraints(unsigned m, double* result, unsigned n, const double* x, double* /*grad*/,
+// Relative violation that stands in for a non-finite value (a failed run, a
+// candidate without a certificate): COBYLA refuses infinite constraints.
+constexpr double kFailedPart = 1e6;
+
+void CopyFinite(const std::vector<double>& from, double* to) {
+  for (double v : from) *to++ = std::isfinite(v) ? v : kFailedPart;
+}
+
+void Constraints(unsigned /*m*/, double* result, unsigned n, const double* x, double* /*grad*/,
                  void* data) {
   auto& c = *static_cast<Context*>(data);
   const Evaluation& e = c.evaluator->Evaluate(std::vector<double>(x, x + n));
-  for (unsigned i = 0; i < m; ++i) result[i] = e.constraints[i];
+  CopyFinite(e.constraints, result);  // m of them
 }
-
-// Relative violation that stands in for a non-finite part (a failed run).
-constexpr double kFailedPart = 1e6;
 
 double EpigraphObjective(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
   CheckBudget(*static_cast<Context*>(data));
@@ -50,7 +54,7 @@ void EpigraphConstraints(unsigned m, double* result, unsigned n, const double* x
   auto& c = *static_cast<Context*>(data);
   const Evaluation& e = c.evaluator->Evaluate(std::vector<double>(x, x + n - 1));
   const size_t nc = e.constraints.size();
-  std::copy(e.constraints.begin(), e.constraints.end(), result);
+  CopyFinite(e.constraints, result);
   const double t = 2.0 * c.scale * x[n - 1];
   for (size_t i = 0; i < c.parts && nc + i < m; ++i) {
     const double v = i < e.objective_parts.size() ? e.objective_parts[i] : e.objective;

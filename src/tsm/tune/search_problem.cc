@@ -29,7 +29,7 @@ TuningProblem SearchProblem(const TuningProblem& problem) {
 
 Parameterization MakeParameterization(const TuningProblem& problem, const TuningOptions& o,
                                       const SearchBox& box) {
-  if (!o.bound_coordinates || !problem.HasAnalyticBounds()) {
+  if (!o.bound_coordinates || !problem.UsesContinuousBounds()) {
     return Parameterization(*problem.law, box, problem.dof(), o.shared_gains);
   }
   std::vector<JointBoundData> bounds;

@@ -43,7 +43,7 @@ bool Scenario::SameRunAs(const Scenario& other) const {
 }
 
 int TuningProblem::NumConstraints() const {
-  int per_joint = HasAnalyticBounds() ? 4 : 2;  // eq. (42), eq. (41), settle q, settle qdot
+  int per_joint = UsesContinuousBounds() ? 4 : 2;  // eq. (42), eq. (41), settle q, settle qdot
   if (specs.peak_torque_limit) ++per_joint;
   if (specs.chattering_budget) ++per_joint;
   if (require_certificate) per_joint += 2;  // the certified |q~| and |q~dot| bounds
@@ -52,7 +52,7 @@ int TuningProblem::NumConstraints() const {
 
 std::vector<double> TuningProblem::AnalyticConstraints(const Gains& g) const {
   std::vector<double> c;
-  if (!HasAnalyticBounds()) return c;
+  if (!UsesContinuousBounds()) return c;
   const Vec &k1 = g.Get("k1"), &k2 = g.Get("k2"), &rho = g.Get("rho");
   for (int j = 0; j < dof(); ++j) {
     const JointDesign d{d_bar(j),   k1(j),   k2(j),   rho(j), g.beta(j),
@@ -142,7 +142,7 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
       }
     }
     const std::string idx = "[" + std::to_string(j) + "]";
-    if (HasAnalyticBounds()) {
+    if (UsesContinuousBounds()) {
       e.constraints.push_back(analytic[2 * j]);
       e.constraint_names.push_back("q_error_bound" + idx);
       e.constraints.push_back(analytic[2 * j + 1]);

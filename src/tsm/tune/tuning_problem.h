@@ -111,10 +111,14 @@ struct TuningProblem {
   /// lose (Evaluation::cut_off).
   Evaluation Evaluate(const Gains& gains, const SimulationOptions* options = nullptr,
                       const Cutoff* cutoff = nullptr) const;
-  /// Whether the analytic bounds (eqs. 33–42) constrain the law.
+  /// Whether the paper's bounds (eqs. 33–42) hold for the law.
   bool HasAnalyticBounds() const { return law->paper_bounds_apply; }
+  /// Whether they constrain the search: not for a certified deployment,
+  /// whose sampled law the certified bound covers and eqs. (41)–(42),
+  /// which are of the continuous law, do not.
+  bool UsesContinuousBounds() const { return HasAnalyticBounds() && !require_certificate; }
   /// Analytic part only (eqs. 33–42): constraint values per joint for the
-  /// q̃ and q̃̇ bounds; empty when the law has no analytic bounds.
+  /// q̃ and q̃̇ bounds; empty when they do not constrain the search.
   std::vector<double> AnalyticConstraints(const Gains& gains) const;
 };
 
