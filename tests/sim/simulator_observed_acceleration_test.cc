@@ -206,7 +206,7 @@ TEST(SimulatorObservedAccelerationTest, ContinuousRk4WithSwitchingLawRecordsStep
 
 TEST(SimulatorObservedAccelerationTest, Adaptive) {
   SimulationOptions o = test::ContinuousOptions(1e-3, IntegratorMethod::kDopri5);
-  o.horizon = 0.2;
+  o.horizon = 0.086;  // 1.7e5 steps: from about 0.08 s on the law is stiff and the steps collapse
   ExpectObservedAccelerationIsThePlants(o);
 }
 

@@ -480,4 +480,17 @@ void Aba(const RigidBodyChain& model, const VecS<S>& q, const VecS<S>& qd, const
   }
 }
 
+// The double instantiations are compiled once, in rigid_body_dynamics.cc: a caller's own copies
+// would be the ones linked, at the caller's optimisation level (a test's -O0).
+extern template void Rnea<double>(const RigidBodyChain&, const VecS<double>&, const VecS<double>&,
+                                  const VecS<double>&, RigidBodyWorkspace<double>&, VecS<double>&);
+extern template void Crba<double>(const RigidBodyChain&, const VecS<double>&,
+                                  RigidBodyWorkspace<double>&, MatS<double>&);
+extern template void Aba<double>(const RigidBodyChain&, const VecS<double>&, const VecS<double>&,
+                                 const VecS<double>&, RigidBodyWorkspace<double>&, VecS<double>&);
+namespace rbd {
+extern template void ForceToParent<double>(const Mat3<double>&, const Vec3<double>&, Vec3<double>&,
+                                           Vec3<double>&);
+}  // namespace rbd
+
 }  // namespace tsm
