@@ -33,7 +33,8 @@ build() {  # build DIR [cmake options...]
   [[ ! -f "$dir/CMakeCache.txt" ]] && command -v ninja > /dev/null && generator=(-G Ninja)
   cmake -S . -B "$dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release "$@" > "$dir.configure.log" 2>&1 ||
     { cat "$dir.configure.log"; exit 1; }
-  cmake --build "$dir" -j "$JOBS"
+  # One job more than cores: a link or a header-bound compile leaves a core idle otherwise.
+  cmake --build "$dir" -j "$((JOBS + 1))"
 }
 
 case "$mode" in

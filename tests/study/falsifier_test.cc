@@ -16,6 +16,7 @@
 #include "tsm/json/json_text.h"
 #include "tsm/json/spec_error.h"
 #include "tsm/spec/design_spec.h"
+#include "tsm/spec/gains_spec.h"
 #include "tsm/study/spec_certificate.h"
 
 namespace tsm {
@@ -218,15 +219,22 @@ TEST(FalsifierTest, TheWorstCaseFoundStaysInsideTheCertifiedBound) {
   const double fig4 = WorstOverCertified(Fig4({{"link_scale_percent", 0}}), 3.0, 80, both);
   RecordProperty("fig4_worst_over_certified", std::to_string(fig4));
   EXPECT_GT(fig4, 0.3);  // measured 0.63: the searches come close
-  // The other committed arm with a certificate (the Panda's torque limits
-  // leave it none; puma560_tune is the track's arm and law; the other 1 kHz
-  // specs of the paper's task are this one's plant, law and gains), on a
-  // shorter search: the PUMA's track settles by 1 s.
+  // The committed arms with a certificate (puma560_tune is the track's arm
+  // and law; the other 1 kHz specs of the paper's task are this one's plant,
+  // law and gains; the Panda track with the gains of its certified
+  // deployment, at the track's own gains it has none), on a shorter search:
+  // both tracks settle by 1 s.
   ProblemSpec puma = LoadProblemSpec("problems/puma560_track.json");
   puma.robustness = {{"link_scale_percent", 0}, {"initial_state", {{"q", 0.0}}}};
   puma.simulation.horizon = 2.5;
   RecordProperty("puma560_track_worst_over_certified",
                  std::to_string(WorstOverCertified(puma, 1.0, 16, {FalsifyFamily::kBangBang})));
+  ProblemSpec panda = WithGains(LoadProblemSpec("problems/panda_track.json"),
+                                ReadGainsFile("reports/panda/panda_deploy.gains.json", 7).gains);
+  panda.robustness = puma.robustness;
+  panda.simulation.horizon = 2.5;
+  RecordProperty("panda_track_worst_over_certified",
+                 std::to_string(WorstOverCertified(panda, 1.0, 16, {FalsifyFamily::kBangBang})));
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 
 #include "tsm/control/law_registry.h"
 #include "tsm/spec/design_spec.h"
@@ -123,11 +124,11 @@ TEST(SpecCertificateTest, NoRunOfThePuma560TrackLeavesTheCertifiedBounds) {
 // The Panda track with the gains tuned for a certified deployment
 // (problems/panda_deploy.json; at the track's own k2 the command may clip at
 // the 12 N·m of joints 5-7 and there is no certificate), its torque limits
-// on, over 3 s (q_d stops at 2 s).
+// on, over 2 s (the runs settle by 0.3 s).
 ProblemSpec PandaWithCertifiedGains() {
   ProblemSpec spec = WithGains(LoadProblemSpec("problems/panda_track.json"),
                                ReadGainsFile("reports/panda/panda_deploy.gains.json", 7).gains);
-  spec.simulation.horizon = 3.0;
+  spec.simulation.horizon = 2.0;
   return spec;
 }
 
@@ -142,22 +143,64 @@ ProblemSpec AtTheLumpedBound(ProblemSpec spec, const Vec& d_bar) {
   return spec;
 }
 
-// Measured: the worst run reaches 0.036 of the |q~| bound with the declared
-// torque disturbance, and 0.68 at d̄.
+// Measured: the worst run reaches 0.68 of the |q~| bound (with the declared
+// torque disturbance instead, 0.036: docs/sampled_certificate.md).
 TEST(SpecCertificateTest, NoRunOfThePandaTrackWithItsCertifiedGainsLeavesTheCertifiedBounds) {
   const ProblemSpec spec = PandaWithCertifiedGains();
   ASSERT_TRUE(spec.torque_limit.active());
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
   ASSERT_TRUE(c.certified()) << c.reason;
-  const Ratio declared = WorstOverRuns(spec, BoundsOf(c.joints), 1.0);
-  const Ratio lumped = WorstOverRuns(AtTheLumpedBound(spec, c.d_bar), BoundsOf(c.joints), 1.0);
-  RecordProperty("worst_q_over_bound_declared", std::to_string(declared.q));
-  RecordProperty("worst_q_over_bound_lumped", std::to_string(lumped.q));
-  for (const Ratio& worst : {declared, lumped}) {
+  const Ratio worst = WorstOverRuns(AtTheLumpedBound(spec, c.d_bar), BoundsOf(c.joints), 1.0);
+  RecordProperty("worst_q_over_bound", std::to_string(worst.q));
+  EXPECT_LE(worst.q, 1.0);
+  EXPECT_LE(worst.qdot, 1.0);
+  EXPECT_GT(worst.q, 0.1);  // within 10x
+}
+
+// Randomised variants of the paper's task (seeded): gains, sample rate, an
+// encoder or none, and the disturbance bound drawn at random, the runs
+// started on q_d, in the invariant set: no recorded state of any run exceeds
+// the certified bounds, at any time.
+TEST(SpecCertificateTest, NoRunOfRandomisedSpecsLeavesTheCertifiedBounds) {
+  const std::uint64_t seed = 20261225;
+  RecordProperty("seed", std::to_string(seed));
+  std::mt19937_64 rng(seed);
+  auto in = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  const ProblemSpec base = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
+  int certified = 0;
+  double closest = 0.0;  // the largest |q~| over its bound of any run
+  for (int trial = 0; trial < 5; ++trial) {
+    ProblemSpec spec = base;
+    spec.controller.gains["k1"] = Vec::Constant(2, in(5, 40));
+    spec.controller.gains["k2"] = Vec::Constant(2, in(8, 40));
+    spec.controller.gains["rho"] = Vec::Constant(2, in(0.1, 0.6));
+    spec.controller.beta = Vec::Constant(2, in(0.3, 1.0));
+    spec.controller.gamma = Vec::Constant(2, in(1.2, 1.8));
+    spec.simulation.sample_rate_hz = in(500, 2000);
+    spec.simulation.horizon = 2.0;
+    spec.simulation.noise_sigma_q.resize(0);  // the certificate assumes 5 σ, a run may exceed it
+    spec.simulation.noise_sigma_qdot.resize(0);
+    if (in(0, 1) < 0.5)
+      spec.simulation.hardware.quantization =
+          Vec::Constant(2, 2.0 * M_PI / std::ldexp(1.0, static_cast<int>(in(14, 21))));
+    spec.disturbance.bound *= in(0.3, 1.5);
+    const ReferenceSample start = spec.reference->Evaluate(0.0);
+    spec.q0 = start.q;
+    spec.qdot0 = start.qdot;
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", trial " + std::to_string(trial));
+    const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
+    if (!c.certified()) continue;  // a law too slow for its rate has no set to test
+    ++certified;
+    const Ratio worst = WorstOverRuns(spec, BoundsOf(c.joints), 0.0);
     EXPECT_LE(worst.q, 1.0);
     EXPECT_LE(worst.qdot, 1.0);
+    closest = std::max(closest, worst.q);
   }
-  EXPECT_GT(lumped.q, 0.1);  // within 10x
+  RecordProperty("certified", std::to_string(certified));
+  RecordProperty("worst_q_over_bound", std::to_string(closest));
+  EXPECT_GE(certified, 3);
 }
 
 // The entry time (design/arm_entry.h): from it on, every run from the spec's

@@ -16,16 +16,17 @@ namespace {
 // The paper's design task over 3.5 s instead of 6 s: the spec asks both bands
 // held from 3 s on, which a shorter horizon still checks (over its last
 // 0.5 s), and no property of the search below depends on the horizon.
-ProblemSpec ShortTuneSpec() {
-  nlohmann::json j = ReadJsonFile("problems/yu2005_fig4_tune.json");
+// The paper's design task over 3.5 s (continuous law), or its 1 kHz variant
+// (the sampled law: a run costs a tenth as much).
+ProblemSpec ShortTuneSpec(const char* file = "yu2005_fig4_tune.json") {
+  nlohmann::json j = ReadJsonFile(std::string("problems/") + file);
   j["simulation"]["horizon"] = 3.5;
-  return ParseProblemSpec(j, "yu2005_fig4_tune.json");
+  return ParseProblemSpec(j, file);
 }
 
 // A small budget keeps this fast (and affordable under the sanitizers); the
 // three-stage ISRES, COBYLA, Ceres pipeline (the spec itself uses CMA-ES).
-TuningSetup SmallSetup(int threads) {
-  const ProblemSpec spec = ShortTuneSpec();
+TuningSetup SmallSetup(int threads, const ProblemSpec& spec = ShortTuneSpec()) {
   TuningSetup s = MakeTuningSetup(spec, threads);
   s.options.global_method = GlobalMethod::kIsres;
   s.options.early_stop = false;
@@ -82,10 +83,10 @@ TEST(TunerTest, SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads) {
 // whose independence SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads
 // checks; here it would cost more than the search.)
 TEST(TunerTest, EarlyStopCmaesAndBoundCoordinatesAreThreadCountIndependent) {
-  const ProblemSpec spec = ShortTuneSpec();
+  const ProblemSpec spec = ShortTuneSpec("yu2005_fig4_tune_1khz.json");
   std::string files[2];
   for (int threads : {1, 2}) {
-    TuningSetup s = SmallSetup(threads);
+    TuningSetup s = SmallSetup(threads, spec);
     s.options.global_method = GlobalMethod::kCmaes;
     s.options.early_stop = true;
     s.options.bound_coordinates = true;

@@ -108,6 +108,19 @@ TEST(TuningProblemTest, ACertifiedDeploymentAddsTheCertifiedBoundsAsConstraints)
   }
   EXPECT_FALSE(e.feasible);
   EXPECT_GT(expected[1], 0.0);
+  EXPECT_EQ(e.certificate_reason, "");
+}
+
+// A candidate without a certificate says why (the tuner's answer when none
+// is feasible quotes it): a Levant estimate has none.
+TEST(TuningProblemTest, ACandidateWithoutACertificateSaysWhy) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune_deploy.json");
+  (*spec.tuning)["deployment"]["certified"] = true;
+  (*spec.tuning)["deployment"]["velocity_estimate"] = {{"filter", "levant"}, {"lipschitz", 50.0}};
+  const TuningSetup s = MakeTuningSetup(spec, 1);
+  const Evaluation e = s.problem.Evaluate(*SpecGains(spec));
+  EXPECT_NE(e.certificate_reason.find("levant"), std::string::npos) << e.certificate_reason;
+  EXPECT_FALSE(e.feasible);
 }
 
 TEST(TuningProblemTest, BadDeploymentsAreNamedAtTheirJsonPath) {

@@ -382,6 +382,8 @@ TuningResult Tune(const TuningProblem& problem, const TuningOptions& o) {
     if (r.closest) {
       r.message += ". The closest candidate violates " + Violations(*r.closest) +
                    (r.closest->cut_off ? " (at least: its runs were stopped early)" : "");
+      if (!r.closest->certificate_reason.empty())
+        r.message += "; it has no certificate: " + r.closest->certificate_reason;
     }
     return r;
   }

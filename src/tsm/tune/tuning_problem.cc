@@ -118,8 +118,10 @@ Evaluation TuningProblem::Evaluate(const Gains& gains, const SimulationOptions* 
   std::vector<double> certified(2 * n, -1.0);
   if (require_certificate && !std::any_of(e.scenarios.begin(), e.scenarios.end(),
                                           [](const ScenarioOutcome& s) { return s.stopped; })) {
-    if (const auto c = CertifyCandidate(*this, gains, opt, certificate_cells))
+    if (const auto c = CertifyCandidate(*this, gains, opt, certificate_cells)) {
       certified = CertifiedConstraints(*c, specs, n);
+      e.certificate_reason = c->reason;
+    }
   }
   const double deadline = specs.settle_deadline.value_or(0.0);
   for (int j = 0; j < n; ++j) {

@@ -73,6 +73,8 @@ struct Evaluation {
   std::vector<double> constraints;
   std::vector<std::string> constraint_names;
   std::vector<ScenarioOutcome> scenarios;
+  /// tuning.deployment.certified: why the candidate has no certificate ("" when it has one).
+  std::string certificate_reason;
   /// Least-squares terms for the Ceres stage (their squares sum to a smooth
   /// stand-in for the objective).
   std::vector<double> terms;
