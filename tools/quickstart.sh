@@ -33,8 +33,7 @@ build() {  # build DIR [cmake options...]
   [[ ! -f "$dir/CMakeCache.txt" ]] && command -v ninja > /dev/null && generator=(-G Ninja)
   cmake -S . -B "$dir" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release "$@" > "$dir.configure.log" 2>&1 ||
     { cat "$dir.configure.log"; exit 1; }
-  # One job more than cores: a link or a header-bound compile leaves a core idle otherwise.
-  cmake --build "$dir" -j "$((JOBS + 1))"
+  cmake --build "$dir" -j "$JOBS"
 }
 
 case "$mode" in
@@ -55,12 +54,13 @@ case "$mode" in
     # suite sanitized, with ASan + UBSan. With clang the same build also holds
     # the fuzz harnesses (TSM_FUZZ), run for 60 s each after the suite;
     # without it, gcc and no fuzzing.
+    # The benchmarks measure the Release build (docs/development.md): not built sanitized.
     dir=build-test
-    options=(-DTSM_SANITIZERS=ON)
+    options=(-DTSM_SANITIZERS=ON -DTSM_BENCHMARKS=OFF)
     fuzz=0
     if [[ "${TSM_SKIP_SANITIZERS:-0}" == 1 ]]; then
       dir=build
-      options=()
+      options=(-DTSM_BENCHMARKS=ON)
     elif command -v clang++-14 > /dev/null; then
       export CC=clang-14 CXX=clang++-14
       options+=(-DTSM_FUZZ=ON)
@@ -70,7 +70,7 @@ case "$mode" in
     # Explicit ON: the first command caches BUILD_TESTING=OFF in build/. The
     # tests run one more at a time than there are cores: several wait on
     # processes (the Slurm daemons, interrupted runs), and their cores idle.
-    phase build build "$dir" "${options[@]}" -DTSM_WERROR=ON -DBUILD_TESTING=ON -DTSM_BENCHMARKS=ON
+    phase build build "$dir" "${options[@]}" -DTSM_WERROR=ON -DBUILD_TESTING=ON
     ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       phase tests ctest --test-dir "$dir" --output-on-failure --no-tests=error -j "$((JOBS + 1))"
     if ((fuzz)); then

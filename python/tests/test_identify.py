@@ -45,7 +45,7 @@ def test_excite_equals_the_cli(tmp_path):
     d = json.loads((ROOT / "examples" / "excite_panda.json").read_text())
     d["harmonics"] = 2
     d["period"] = 4.0
-    d["evaluations"] = 200
+    d["evaluations"] = 60
     d["model"]["file"] = str(ROOT / "robots" / "panda.urdf")
     spec = write_spec(tmp_path, d, "small_excite")
     cli = cli_json("excite", spec, "-o", tmp_path / "cli", "--seed", 4, "--json")

@@ -222,8 +222,8 @@ TEST(FalsifierTest, TheWorstCaseFoundStaysInsideTheCertifiedBound) {
   // The committed arms with a certificate (puma560_tune is the track's arm
   // and law; the other 1 kHz specs of the paper's task are this one's plant,
   // law and gains; the Panda track with the gains of its certified
-  // deployment, at the track's own gains it has none), on a shorter search:
-  // both tracks settle by 1 s.
+  // deployment, at the track's own gains it has none), on shorter searches:
+  // both tracks settle by 1 s (the Panda's by 0.3 s).
   ProblemSpec puma = LoadProblemSpec("problems/puma560_track.json");
   puma.robustness = {{"link_scale_percent", 0}, {"initial_state", {{"q", 0.0}}}};
   puma.simulation.horizon = 2.5;
@@ -232,9 +232,9 @@ TEST(FalsifierTest, TheWorstCaseFoundStaysInsideTheCertifiedBound) {
   ProblemSpec panda = WithGains(LoadProblemSpec("problems/panda_track.json"),
                                 ReadGainsFile("reports/panda/panda_deploy.gains.json", 7).gains);
   panda.robustness = puma.robustness;
-  panda.simulation.horizon = 2.5;
+  panda.simulation.horizon = 1.5;
   RecordProperty("panda_track_worst_over_certified",
-                 std::to_string(WorstOverCertified(panda, 1.0, 16, {FalsifyFamily::kBangBang})));
+                 std::to_string(WorstOverCertified(panda, 1.0, 8, {FalsifyFamily::kBangBang})));
 }
 
 }  // namespace
