@@ -18,8 +18,8 @@ QUICK = {"global_evaluations": 40, "starts": 1, "local_evaluations": 10}
 HORIZON = 3.5
 
 
-def quick_spec(tmp_path, **specs):
-    d = json.loads((ROOT / "problems" / "yu2005_fig4_tune.json").read_text())
+def quick_spec(tmp_path, base="yu2005_fig4_tune.json", **specs):
+    d = json.loads((ROOT / "problems" / base).read_text())
     d["tuning"].update(QUICK)
     d["simulation"]["horizon"] = HORIZON
     d["specs"].update(specs)
@@ -30,9 +30,10 @@ def quick_spec(tmp_path, **specs):
 @pytest.fixture(scope="module")
 def tuned(tmp_path_factory):
     """The quick task tuned once for this module (seed 2, one thread), with the progress
-    callback's calls: (spec path, gains, calls, folder)."""
+    callback's calls: (spec path, gains, calls, folder). Its 1 kHz variant: a sampled run
+    costs a fifth of a continuous one, and the tuner's path is the same."""
     folder = tmp_path_factory.mktemp("tuned")
-    path = quick_spec(folder)
+    path = quick_spec(folder, "yu2005_fig4_tune_1khz.json")
     calls = []
     gains = tsm_tune.tune(tsm_tune.Spec.load(str(path)), seed=2, threads=1,
                           progress=lambda done, total, unit: calls.append(
@@ -61,7 +62,7 @@ def test_tuned_gains_feed_simulate_and_analyze(tuned):
     assert gains.source == "quick_tune.gains.json"
     metrics = tsm_tune.simulate(spec, gains=gains).metrics
     assert metrics["status"] == "ok"
-    analysis = tsm_tune.analyze(spec, gains=gains)
+    analysis = tsm_tune.analyze(spec, gains=gains, entry=False)
     assert analysis["resolved_spec"]["controller"]["k1"] == list(gains.values["k1"])
 
 

@@ -123,6 +123,30 @@ TEST(TuningProblemTest, ACandidateWithoutACertificateSaysWhy) {
   EXPECT_FALSE(e.feasible);
 }
 
+// A command that may clip at the torque limit (150 N·m: the paper's gains
+// ask more inside their set) is violated by 1 + the clipped acceleration
+// over d̄, more for a larger k2: a search sees which way the gains with a
+// certificate lie.
+TEST(TuningProblemTest, ACommandThatMayClipIsViolatedTheMoreTheMoreItAsks) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune_deploy.json");
+  spec.torque_limit = TorqueLimit(Vec::Constant(2, 150.0));
+  (*spec.tuning)["deployment"]["certified"] = true;
+  const TuningSetup s = MakeTuningSetup(spec, 1);
+  Gains gains = *SpecGains(spec);
+  double last = 1.0;
+  for (double scale : {1.0, 1.5}) {
+    gains.Set("k2", scale * SpecGains(spec)->Get("k2"));
+    const auto c = CertifyCandidate(s.problem, gains, s.problem.simulation, 128);
+    ASSERT_TRUE(c);
+    ASSERT_FALSE(c->certified());
+    EXPECT_NE(c->reason.find("clip"), std::string::npos) << c->reason;
+    const std::vector<double> v = CertifiedConstraints(*c, s.problem.specs, 2);
+    EXPECT_TRUE(std::isfinite(v[0])) << "k2 x " << scale;
+    EXPECT_GT(v[0], last) << "k2 x " << scale;
+    last = v[0];
+  }
+}
+
 TEST(TuningProblemTest, BadDeploymentsAreNamedAtTheirJsonPath) {
   const ProblemSpec base = LoadProblemSpec("problems/yu2005_fig4_tune_deploy.json");
   struct Case {

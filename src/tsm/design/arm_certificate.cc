@@ -77,6 +77,7 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
     out.reference_term(i) = (in.measurement[i].age + in.period) * drift.reference_jerk()(i);
   }
   Vec extra_used = kFirstExtra * in.d_bar, clipped = Vec::Zero(n);
+  Vec first_clipped;  // at the first sets: how far the command asks beyond the limits
   if (!in.e_half.size()) in.e_half = Vec::Constant(n, kFirstHalfWidthE);
   if (!in.edot_half.size()) in.edot_half = Vec::Constant(n, kFirstHalfWidthEdot);
   bool valid = false;
@@ -112,6 +113,7 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
     const CouplingExtra extra =
         ExtraOf(drift, in.period, in.measurement, ReachOf(joints), in.torque_limit);
     clipped = extra.clipped;
+    if (!first_clipped.size()) first_clipped = clipped;
     const Vec needed = extra.Total();
     if ((needed.array() <= extra_used.array()).all()) {  // the sets hold with what they used
       const bool settled = valid && (extra_used - needed).maxCoeff() <=
@@ -128,8 +130,12 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
     }
   }
   if (!valid) {
-    if (out.reason.empty())
+    if (clipped.maxCoeff() > 0.0) {
+      out.reason = kClippedReason;
+      out.clipped = first_clipped;
+    } else if (out.reason.empty()) {
       out.reason = "the drift of the held torque inside a sample did not settle";
+    }
     return out;
   }
   out.reason.clear();

@@ -40,9 +40,12 @@ struct ArmCertificate {
   /// Empty when every joint is certified; else why not.
   std::string reason;
   std::vector<JointCertificate> joints;
-  Vec d_bar;           ///< eq. (28) [rad/s²]
-  Vec drift;           ///< δ̄ of the held torque [rad/s²]
-  Vec clipped;         ///< what the torque limit clips off, as acceleration [rad/s²]
+  Vec d_bar;  ///< eq. (28) [rad/s²]
+  Vec drift;  ///< δ̄ of the held torque [rad/s²]
+  /// What the torque limit clips off, as acceleration [rad/s²]. Without a
+  /// certificate because of it: what it clips off the first sets (how far the
+  /// command asks beyond the limits).
+  Vec clipped;
   Vec reference_term;  ///< (age + T) sup|d q̈_d/dt| [rad/s²]
   Vec w_bar;           ///< d̄ + drift + clipped + reference term [rad/s²]
 

@@ -54,7 +54,12 @@ std::vector<double> CertifiedConstraints(const ArmCertificate& c, const Accuracy
   std::vector<double> out;
   for (int j = 0; j < dof; ++j) {
     if (!c.certified()) {
-      out.insert(out.end(), 2, std::numeric_limits<double>::infinity());
+      // A command that may clip: violated by more the more it asks beyond the limits,
+      // so that a search sees which way gains with a certificate lie; else without limit.
+      const double v = c.clipped.size() && c.clipped.maxCoeff() > 0.0
+                           ? 1.0 + (c.clipped.array() / c.d_bar.array()).maxCoeff()
+                           : std::numeric_limits<double>::infinity();
+      out.insert(out.end(), 2, v);
       continue;
     }
     out.push_back(c.joints[j].q_error / specs.q_error(j) - 1.0);

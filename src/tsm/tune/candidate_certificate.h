@@ -26,7 +26,8 @@ bool MeetsSpecs(const ArmCertificate& c, const AccuracySpecs& specs);
 std::string Shortfall(const ArmCertificate& c, const AccuracySpecs& specs);
 
 /// max_i of the certified |q̃_i| over its spec − 1 and the same for |q̃̇_i|:
-/// <= 0 when met; +inf without a certificate. Per joint, q first.
+/// <= 0 when met. Without a certificate: 1 + max_i clipped_i / d̄_i when the
+/// command may clip (ArmCertificate::clipped), else +inf. Per joint, q first.
 std::vector<double> CertifiedConstraints(const ArmCertificate& c, const AccuracySpecs& specs,
                                          int dof);
 
