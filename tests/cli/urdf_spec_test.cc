@@ -411,7 +411,7 @@ TEST(UrdfSpecTest, MujocoEngineFromTheCommandLine) {
   // 0.52 ms; the sampled runs of the real arms agree to two intervals,
   // tests/study/engine_cross_check_test.cc).
   nlohmann::json j = PlanarUrdfSpec(fs::absolute(kPlanarUrdf).string());
-  j["simulation"]["horizon"] = 3.0;  // the move ends at 2 s: both joints settle
+  j["simulation"]["horizon"] = 2.2;  // past the move's end at 2 s; both joints settle by 0.65 s
   const RunResult both =
       RunTsmTune({"simulate", "--compare-engines", "--json", WriteSpec(dir, j, "settle.json")});
   ASSERT_EQ(both.exit_code, 0) << both;

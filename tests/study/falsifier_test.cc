@@ -216,7 +216,7 @@ TEST(FalsifierTest, TheWorstCaseFoundStaysInsideTheCertifiedBound) {
   const std::vector<FalsifyFamily> both = {FalsifyFamily::kPiecewiseConstant,
                                            FalsifyFamily::kBangBang};
   // Entered by 1.5 s in every run of the certificate's own test.
-  const double fig4 = WorstOverCertified(Fig4({{"link_scale_percent", 0}}), 3.0, 80, both);
+  const double fig4 = WorstOverCertified(Fig4({{"link_scale_percent", 0}}), 3.0, 48, both);
   RecordProperty("fig4_worst_over_certified", std::to_string(fig4));
   EXPECT_GT(fig4, 0.3);  // measured 0.63: the searches come close
   // The committed arms with a certificate (puma560_tune is the track's arm

@@ -109,7 +109,8 @@ TEST(SpecCertificateTest, NoRunOfThePapersTaskAt1kHzLeavesTheCertifiedBounds) {
 }
 
 TEST(SpecCertificateTest, NoRunOfThePuma560TrackLeavesTheCertifiedBounds) {
-  const ProblemSpec spec = LoadProblemSpec("problems/puma560_track.json");
+  ProblemSpec spec = LoadProblemSpec("problems/puma560_track.json");
+  spec.simulation.horizon = 3.0;  // settled by 1 s; q_d stops at 2 s
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
   ASSERT_TRUE(c.certified()) << c.reason;
   const Ratio worst = WorstOverRuns(spec, BoundsOf(c.joints), 1.0);

@@ -39,13 +39,18 @@ TuningSetup SmallSetup(int threads, const ProblemSpec& spec = ShortTuneSpec()) {
   return s;
 }
 
-// SmallSetup(threads) tuned, once per thread count for the whole suite (a
-// search is deterministic: SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads).
+// SmallSetup(threads) of the 1 kHz task tuned, once per thread count for the
+// whole suite (a search is deterministic:
+// SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads).
+const ProblemSpec& SampledSpec() {
+  static const ProblemSpec spec = ShortTuneSpec("yu2005_fig4_tune_1khz.json");
+  return spec;
+}
 const TuningResult& SmallTuning(int threads) {
   static std::map<int, TuningResult> results;
   auto found = results.find(threads);
   if (found == results.end()) {
-    const TuningSetup s = SmallSetup(threads);
+    const TuningSetup s = SmallSetup(threads, SampledSpec());
     found = results.emplace(threads, Tune(s.problem, s.options)).first;
   }
   return found->second;
@@ -65,10 +70,10 @@ TEST(TunerTest, PaperGainsEvaluateAsThePaperReports) {
 }
 
 TEST(TunerTest, SameSeedGivesByteIdenticalGainsFileWithOneOrTwoThreads) {
-  const ProblemSpec spec = ShortTuneSpec();
+  const ProblemSpec& spec = SampledSpec();
   std::string files[2];
   for (int threads : {1, 2}) {
-    const TuningSetup s = SmallSetup(threads);
+    const TuningSetup s = SmallSetup(threads, spec);
     const TuningResult& r = SmallTuning(threads);
     ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
     files[threads - 1] = GainsFileJson(spec, s, r, std::nullopt).dump(2);
@@ -158,7 +163,7 @@ TEST(TunerTest, AStopRequestEndsTheSearchAsInterrupted) {
 }
 
 TEST(TunerTest, TunedGainsMeetEverySpecAtAFinerStep) {
-  const TuningSetup s = SmallSetup(2);
+  const TuningSetup s = SmallSetup(2, SampledSpec());
   const TuningResult& r = SmallTuning(2);
   ASSERT_EQ(r.status, TuningStatus::kOk) << r.message;
   SimulationOptions finer = s.options.verify;
