@@ -11,7 +11,8 @@ namespace {
 
 // The paper's tuning task with a small budget (the result only has to be valid).
 nlohmann::json SmallTuneSpec() {
-  std::ifstream in("problems/yu2005_fig4_tune.json");
+  // The 1 kHz variant of the paper's design task: a sampled run costs a fifth of a continuous one.
+  std::ifstream in("problems/yu2005_fig4_tune_1khz.json");
   nlohmann::json j = nlohmann::json::parse(in);
   j["tuning"]["global_evaluations"] = 12;
   j["tuning"]["starts"] = 1;
@@ -88,14 +89,14 @@ TEST(Tune, TuningOverridesReplaceSpecFields) {
   const TempDir dir;
   const std::string gains = dir.File("g.json");
   const RunResult r = RunTsmTune({WriteSpec(dir, SmallTuneSpec()), "-o", gains, "--tuning",
-                                  "global_method=isres", "--tuning", "early_stop=false"});
+                                  "global_method=cmaes", "--tuning", "early_stop=true"});
   ASSERT_EQ(r.exit_code, 0) << r;
-  EXPECT_TRUE(Contains(r.out, "GN_ISRES"));
+  EXPECT_TRUE(Contains(r.out, "CMA-ES"));
   std::ifstream in(gains);
   const nlohmann::json g = nlohmann::json::parse(in);
-  EXPECT_EQ(g["tuning"]["global_method"], "isres");
-  EXPECT_EQ(g["tuning"]["early_stop"], false);
-  EXPECT_EQ(g["tuning"]["bound_coordinates"], true);  // from the spec
+  EXPECT_EQ(g["tuning"]["global_method"], "cmaes");
+  EXPECT_EQ(g["tuning"]["early_stop"], true);
+  EXPECT_EQ(g["tuning"]["starts"], 1);  // from the spec
 }
 
 TEST(Tune, BadTuningOverridesAreBadInput) {
