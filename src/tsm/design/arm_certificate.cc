@@ -98,11 +98,8 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
                                      [](const JointCertificate& c) { return !c.certified; });
     if (failed != joints.end()) {  // keep the last valid round, if any
       if (!valid) {
-        out.joints = joints;
-        out.reason =
-            clipped.maxCoeff() > 0.0
-                ? kClippedReason
-                : "joint " + std::to_string(failed - joints.begin() + 1) + ": " + failed->reason;
+        out.joints = joints;  // the reason when nothing is clipped (else kClippedReason below)
+        out.reason = "joint " + std::to_string(failed - joints.begin() + 1) + ": " + failed->reason;
       }
       break;
     }

@@ -51,17 +51,16 @@ std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, con
 
 std::vector<double> CertifiedConstraints(const ArmCertificate& c, const AccuracySpecs& specs,
                                          int dof) {
+  if (!c.certified()) {
+    // A command that may clip: violated by more the more it asks beyond the limits,
+    // so that a search sees which way gains with a certificate lie; else without limit.
+    const double v = c.clipped.size() && c.clipped.maxCoeff() > 0.0
+                         ? 1.0 + (c.clipped.array() / c.d_bar.array()).maxCoeff()
+                         : std::numeric_limits<double>::infinity();
+    return std::vector<double>(2 * dof, v);
+  }
   std::vector<double> out;
   for (int j = 0; j < dof; ++j) {
-    if (!c.certified()) {
-      // A command that may clip: violated by more the more it asks beyond the limits,
-      // so that a search sees which way gains with a certificate lie; else without limit.
-      const double v = c.clipped.size() && c.clipped.maxCoeff() > 0.0
-                           ? 1.0 + (c.clipped.array() / c.d_bar.array()).maxCoeff()
-                           : std::numeric_limits<double>::infinity();
-      out.insert(out.end(), 2, v);
-      continue;
-    }
     out.push_back(c.joints[j].q_error / specs.q_error(j) - 1.0);
     out.push_back(c.joints[j].qdot_error / specs.qdot_error(j) - 1.0);
   }
