@@ -224,7 +224,9 @@ double Estimate(const nlohmann::json& id, const std::string& name) {
 // and 3 (their m·c) are recovered closely; the validation residual is at the
 // noise level with every body. The true scales lie within a few std_dev of the
 // estimates: std_dev counts the filter's correlated samples and what the prior
-// (scales 1) moved the estimates, which it does to body 2 through the wrist.
+// (scales 1) moved the estimates. The default prior moves none of them: the
+// data see every scale (a prior scaled with the data's energy pulled body 2
+// to 0.882, 29 of its data's σ).
 TEST(IdentifyCommandTest, LinkScalesAreRecoveredAndWrittenAsScaledLinks) {
   const RigidBodyChain prior = Puma()->rigid_body_chain();
   RigidBodyChain truth = prior;
@@ -239,8 +241,9 @@ TEST(IdentifyCommandTest, LinkScalesAreRecoveredAndWrittenAsScaledLinks) {
     const std::string name = "body " + std::to_string(i + 1) + " scale";
     const double k = Estimate(id, name);
     if (i == 1 || i == 2) {
-      EXPECT_NEAR(k, scales[i], 0.05) << name;
+      EXPECT_NEAR(k, scales[i], 0.005) << name;
     }
+    EXPECT_LT(ParameterField(id, name, "prior_share"), 0.01) << name;
     const double sigma = ParameterField(id, name, "std_dev");
     std::fprintf(stderr, "%s: true %.4f, estimate %.4f ± %.4f (z %.2f), prior share %.3f\n",
                  name.c_str(), scales[i], k, sigma, std::fabs(k - scales[i]) / sigma,

@@ -134,12 +134,14 @@ const MotionSamples& ScaledPandaLog() {
 }
 
 IdentificationResult IdentifyScales(const RigidBodyChain& prior, const Friction& prior_friction,
-                                    int lag, bool refine = true) {
+                                    int lag, bool refine = true, double prior_torque = 1.0,
+                                    const MotionSamples& log = ScaledPandaLog()) {
   IdentificationOptions options;
   options.parameters = EstimatedParameters::kLinkScale;
   options.correlation_lag = lag;
   options.refine = refine;
-  return Identify(prior, prior_friction, ScaledPandaLog(), options);
+  options.prior_torque = prior_torque;
+  return Identify(prior, prior_friction, log, options);
 }
 
 // |estimate − truth| / σ per parameter, printed.
@@ -187,17 +189,41 @@ TEST(IdentificationCovarianceTest, FilteredNoiseGrowsSigmaAsTheFilterPredicts) {
   EXPECT_LT(Max(z_correlated), 4.0);
 }
 
-// The prior is the URDF without friction: bodies 5–7, light and weakly
-// excited, are pulled toward its scales 1 by several times their noise's σ (the
-// σ with the truth as the prior), and the σ of the estimate covers that too.
-TEST(IdentificationCovarianceTest, SigmaCoversWhatThePriorMovesTheEstimate) {
+// With the default prior the URDF (scales 1, no friction), wrong by 5–20 %,
+// moves no estimate: the data see every scale and friction coefficient, so
+// each estimate is the one with the truth as the prior, within a fraction of
+// its σ, and within a few σ of the truth.
+TEST(IdentificationCovarianceTest, TheDefaultPriorLeavesWhatTheDataSeeToTheData) {
+  const Scaled arm = ScaledPanda();
+  const int lag = CorrelationLag(kRate, kCutoff);
+  std::printf("prior the truth:\n");
+  const IdentificationResult truth = IdentifyScales(arm.truth, arm.friction, lag);
+  std::printf("prior the URDF:\n");
+  const IdentificationResult urdf = IdentifyScales(arm.prior, Friction::None(arm.prior.n), lag);
+  const std::vector<double> z = Z(urdf, arm.psi);
+  for (size_t c = 0; c < urdf.parameters.size(); ++c) {
+    const ParameterEstimate& p = urdf.parameters[c];
+    const double on_urdf =
+        c < static_cast<size_t>(arm.prior.n) ? arm.psi(static_cast<long>(c)) : 1.0;
+    EXPECT_NEAR(p.estimate, truth.parameters[c].estimate * on_urdf, 0.1 * p.std_dev) << p.name;
+    EXPECT_LT(p.prior_share, 0.01) << p.name;
+  }
+  EXPECT_LT(Max(z), 4.0);
+}
+
+// A strong prior (prior_torque 4 mN·m) pulls the light wrist's scales
+// (bodies 5–7) toward the URDF's 1 by several times their noise's σ (the σ
+// with the truth as the prior), and the σ of the estimate covers that too.
+TEST(IdentificationCovarianceTest, SigmaCoversWhatAStrongPriorMovesTheEstimate) {
+  constexpr double kStrong = 0.004;  // [N·m]
   const Scaled arm = ScaledPanda();
   const int lag = CorrelationLag(kRate, kCutoff);
   std::printf("prior the truth (the noise alone):\n");
-  const IdentificationResult noise = IdentifyScales(arm.truth, arm.friction, lag);
+  const IdentificationResult noise = IdentifyScales(arm.truth, arm.friction, lag, true, kStrong);
   Z(noise, arm.PsiOnTruth());
   std::printf("prior the URDF:\n");
-  const IdentificationResult urdf = IdentifyScales(arm.prior, Friction::None(arm.prior.n), lag);
+  const IdentificationResult urdf =
+      IdentifyScales(arm.prior, Friction::None(arm.prior.n), lag, true, kStrong);
   const std::vector<double> z = Z(urdf, arm.psi);
   int beyond_noise = 0;
   for (size_t c = 0; c < urdf.parameters.size(); ++c) {
@@ -210,6 +236,46 @@ TEST(IdentificationCovarianceTest, SigmaCoversWhatThePriorMovesTheEstimate) {
   }
   EXPECT_GE(beyond_noise, 3);  // a σ of the noise alone would not cover them
   EXPECT_LT(Max(z), 4.0);
+}
+
+// The prior's precision does not grow with the log. The log twice over
+// doubles H (the data's precision), which halves the prior's share exactly as
+// a prior half as precise, prior_torque × √2, on the log once does:
+// λ [(2H + λ)⁻²]_cc / [(2H + λ)⁻¹]_cc = (λ/2) [(H + λ/2)⁻²]_cc / [(H + λ/2)⁻¹]_cc.
+// A prior scaled with the data's energy (λ ∝ N) would keep the share instead.
+TEST(IdentificationCovarianceTest, TwiceTheLogIsAPriorHalfAsPrecise) {
+  constexpr double kStrong = 0.004;  // [N·m]: shares up to 8 %
+  const Scaled arm = ScaledPanda();
+  const Friction none = Friction::None(arm.prior.n);
+  const MotionSamples& once = ScaledPandaLog();
+  const auto twice = [](const Eigen::MatrixXd& m) {
+    Eigen::MatrixXd out(2 * m.rows(), m.cols());
+    out << m, m;
+    return out;
+  };
+  const MotionSamples doubled{twice(once.q), twice(once.qdot), twice(once.qddot), twice(once.tau)};
+  const IdentificationResult weaker =
+      IdentifyScales(arm.prior, none, 0, false, kStrong * std::sqrt(2.0), once);
+  const IdentificationResult longer = IdentifyScales(arm.prior, none, 0, false, kStrong, doubled);
+  const IdentificationResult shorter = IdentifyScales(arm.prior, none, 0, false, kStrong, once);
+  int moved = 0;
+  for (size_t c = 0; c < longer.parameters.size(); ++c) {
+    const double share = longer.parameters[c].prior_share;
+    std::printf("  %-16s prior share %.4f on the log, %.4f on it twice over\n",
+                longer.parameters[c].name.c_str(), shorter.parameters[c].prior_share, share);
+    EXPECT_NEAR(share, weaker.parameters[c].prior_share, 1e-3 * share + 1e-9)
+        << longer.parameters[c].name;
+    // (σ_j's degrees of freedom, N − q/n, differ by 10⁻⁴.)
+    EXPECT_NEAR(longer.parameters[c].estimate, weaker.parameters[c].estimate, 2e-5)
+        << longer.parameters[c].name;
+    // A small share is ≈ λ [H⁻²]_cc / [H⁻¹]_cc, which halves with H doubled;
+    // λ ∝ N would give the same share on the log twice over.
+    const double once_share = shorter.parameters[c].prior_share;
+    if (once_share < 1e-4 || once_share > 0.2) continue;
+    ++moved;
+    EXPECT_NEAR(share / once_share, 0.5, 0.05) << longer.parameters[c].name;
+  }
+  EXPECT_GE(moved, 10);
 }
 
 }  // namespace

@@ -36,58 +36,58 @@
   <link name="panda_link1">
     <!-- c1z = 0: not identifiable (see the header). -->
     <inertial>
-      <origin xyz="-0.005021058665 0.005924988568 -1.985218641e-05" rpy="0 0 0"/>
-      <mass value="4.616750565"/>
-      <inertia ixx="0.700147903" ixy="0.0002277198469" ixz="-0.01063536064" iyy="0.7037385744" iyz="-0.006766716552" izz="0.006811387092"/>
+      <origin xyz="0.0009553570775 0.0005313841825 1.454435144e-06" rpy="0 0 0"/>
+      <mass value="4.688842298"/>
+      <inertia ixx="0.6996265108" ixy="0.0002558115089" ixz="0.000858740293" iyy="0.7030778497" iyz="0.007045953187" izz="0.007028960175"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link2">
     <inertial>
-      <origin xyz="-0.00341427713 -0.02881484845 0.04931147941" rpy="0 0 0"/>
-      <mass value="0.6491017736"/>
-      <inertia ixx="0.01054063617" ixy="-0.003245428484" ixz="0.01101760801" iyy="0.02632812753" iyz="0.002856671486" izz="0.01747175917"/>
+      <origin xyz="-0.003412430979 -0.02885178494 0.0498184227" rpy="0 0 0"/>
+      <mass value="0.6495666065"/>
+      <inertia ixx="0.01055267815" ixy="-0.003256896673" ixz="0.010995202" iyy="0.02632750461" iyz="0.002873322983" izz="0.01747834864"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link3">
     <inertial>
-      <origin xyz="0.02418501861 0.04271045233 -0.06660742945" rpy="0 0 0"/>
-      <mass value="3.228034688"/>
-      <inertia ixx="0.03644583351" ixy="-0.005950544972" ixz="-0.01099707613" iyy="0.03248360813" iyz="-0.01525178113" izz="0.01254983229"/>
+      <origin xyz="0.02418068064 0.04271690426 -0.06661150262" rpy="0 0 0"/>
+      <mass value="3.228050758"/>
+      <inertia ixx="0.03639819314" ixy="-0.005948877801" ixz="-0.0110188645" iyy="0.03249378535" iyz="-0.01521299808" izz="0.01252852071"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link4">
     <inertial>
-      <origin xyz="-0.05032381917 0.1032803705 0.02431710691" rpy="0 0 0"/>
-      <mass value="3.577488826"/>
-      <inertia ixx="0.03187512074" ixy="0.008957762219" ixz="-0.001128786982" iyy="0.01645386479" iyz="0.007383250504" izz="0.03622303023"/>
+      <origin xyz="-0.05031389288 0.1032810021 0.02432450475" rpy="0 0 0"/>
+      <mass value="3.577487725"/>
+      <inertia ixx="0.03190488666" ixy="0.008967131052" ixz="-0.001138385159" iyy="0.01654990674" iyz="0.007387466744" izz="0.03621777041"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link5">
     <inertial>
-      <origin xyz="-0.01390164379 0.04401038708 -0.04146474425" rpy="0 0 0"/>
-      <mass value="1.212363069"/>
-      <inertia ixx="0.03851758741" ixy="-0.001324536772" ixz="-0.005048276541" iyy="0.03252951329" iyz="5.843636738e-05" izz="0.009878200298"/>
+      <origin xyz="-0.01390146812 0.04401209422 -0.04145564666" rpy="0 0 0"/>
+      <mass value="1.212357028"/>
+      <inertia ixx="0.0385676493" ixy="-0.001326041135" ixz="-0.005038133236" iyy="0.0325895" iyz="5.674327525e-05" izz="0.009865587805"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link6">
     <!-- c6z as tabulated; docs/robots.md notes a doubt about it. -->
     <inertial>
-      <origin xyz="0.05704603961 -0.01716795097 -0.01242639414" rpy="0 0 0"/>
-      <mass value="1.652980718"/>
-      <inertia ixx="0.004194633436" ixy="0.0002521893385" ixz="-0.001112386777" iyy="0.005440984353" iyz="0.0005010972292" izz="0.006546307389"/>
+      <origin xyz="0.05704584827 -0.01716851151 -0.01242732685" rpy="0 0 0"/>
+      <mass value="1.652977237"/>
+      <inertia ixx="0.004199762125" ixy="0.0002512383225" ixz="-0.001119966985" iyy="0.005449032189" iyz="0.0005013411608" izz="0.00654994925"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link7">
     <inertial>
-      <origin xyz="0.0003045405084 -0.002356788832 0.1033539039" rpy="0 0 0"/>
-      <mass value="1.451488552"/>
-      <inertia ixx="0.01549621904" ixy="-0.0004315599407" ixz="-0.0006886727391" iyy="0.01457606551" iyz="-0.0009485217968" izz="0.007357397505"/>
+      <origin xyz="0.000304244025 -0.002356559064 0.1033546582" rpy="0 0 0"/>
+      <mass value="1.451482742"/>
+      <inertia ixx="0.01549589314" ixy="-0.0004320696947" ixz="-0.0006875540061" iyy="0.01457693793" iyz="-0.0009484084503" izz="0.007357193347"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>

@@ -336,6 +336,16 @@ Eigen::MatrixXd HuberWeights(const Eigen::MatrixXd& r, double c) {
   return omega;
 }
 
+// λ of the cost Σ_j w_j² ‖A_j x − z_j‖² + λ ‖x − x₀‖², whose rows have unit noise:
+// the prior takes each parameter's torque, RMS over the rows, as the URDF's to
+// within τ = prior_torque, whatever the number of rows (docs/identification.md).
+// Floored at kRidge of the mean column energy, so that the normal equations
+// stay solvable in double when the data are nearly noise-free.
+constexpr double kRidge = 1e-10;
+double PriorPrecision(double prior_torque, double rows, double mean_column_energy) {
+  return std::max(1.0 / (rows * prior_torque * prior_torque), kRidge * mean_column_energy);
+}
+
 void Require(bool ok, const std::string& what) {
   if (!ok) throw InvalidArgument("samples", what);
 }
@@ -381,9 +391,11 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
 
   // Ordinary, then joint-weighted least squares, regularised toward the prior.
   const double dof = std::max<double>(1.0, static_cast<double>(samples.size()) - double(q) / n);
+  const double rows = double(samples.size()) * n;
   const double mean_energy = stacked.squaredNorm() / q;  // 1 per column, by the scaling
   const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
-  const LinearSolution ols = SolveRegularised(s, ones, options.prior_weight * mean_energy, x0);
+  // The residual's σ_j are the data's: the prior only keeps the solve regular.
+  const LinearSolution ols = SolveRegularised(s, ones, kRidge * mean_energy, x0);
   // Joint weights 1/σ_j; σ_j floored at 10⁻⁶ of the largest, so that a joint the
   // model fits exactly (noise-free data) does not take all the weight.
   Eigen::VectorXd sigma(n), w(n);
@@ -392,7 +404,7 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   for (int j = 0; j < n; ++j) w(j) = 1.0 / std::max(sigma(j), sigma_floor);
   double weighted_energy = 0.0;
   for (int j = 0; j < n; ++j) weighted_energy += w(j) * w(j) * s.a[j].squaredNorm();
-  const double lambda = options.prior_weight * weighted_energy / q;
+  const double lambda = PriorPrecision(options.prior_torque, rows, weighted_energy / q);
   LinearSolution wls = SolveRegularised(s, w, lambda, x0);
   Eigen::MatrixXd omega;  // Huber's last sample weights; empty: plain least squares
   if (options.huber_threshold > 0.0) {
@@ -408,7 +420,6 @@ IdentificationResult Identify(const RigidBodyChain& prior, const Friction& prior
   }
   double weighted_ssr = 0.0;
   for (int j = 0; j < n; ++j) weighted_ssr += w(j) * w(j) * JointSquaredResidual(s, j, wls.x);
-  const double rows = double(samples.size()) * n;
   out.sigma_linear = std::sqrt(weighted_ssr / rows) / w.mean();
 
   Eigen::VectorXd psi = wls.x.cwiseQuotient(s.scale);

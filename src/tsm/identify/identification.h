@@ -8,7 +8,8 @@
 //     condition number of the base regressor (the excitation's quality);
 //  3. a weighted linear estimate (each joint weighted by the inverse of its
 //     ordinary-least-squares residual, Gautier & Poignet 2001), regularised
-//     toward the prior (the URDF's values) by prior_weight;
+//     toward the prior (the URDF's values), each parameter's torque taken as
+//     the URDF's to within prior_torque, however long the logs;
 //  4. a Ceres refinement of the same cost over the log-Cholesky parameters
 //     of every body (physically consistent by construction, Rucker & Wensing
 //     2022), rotor inertias and friction coefficients bounded below by 0;
@@ -45,8 +46,10 @@ struct IdentificationOptions {
   Eigen::Vector3d tip_translation = Eigen::Vector3d::Zero();
   bool rotor_inertia = false;
   FrictionColumns friction = FrictionColumns::kViscousCoulomb;
-  Vec coulomb_velocity;        ///< sign smoothing per joint [rad/s]; empty = exact sign
-  double prior_weight = 1e-4;  ///< pull toward the prior, relative to unit-norm columns
+  Vec coulomb_velocity;  ///< sign smoothing per joint [rad/s]; empty = exact sign
+  /// The prior: each parameter's torque (RMS over the samples) is the URDF's to
+  /// within this [N·m], independent of the number of samples.
+  double prior_torque = 1.0;
   /// Huber's threshold c in robust standard deviations (1.345: 95 % efficiency on
   /// Gaussian noise); 0 = plain least squares.
   double huber_threshold = 0.0;

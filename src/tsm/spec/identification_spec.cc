@@ -137,7 +137,7 @@ IdentificationSpec LoadIdentificationSpec(const std::string& path) {
 
 IdentificationSpec ParseIdentificationSpec(const nlohmann::json& json, const std::string& file) {
   const JsonNode root(json, file);
-  root.RequireKeys({"name", "description", "model", "logs", "estimate", "filter", "prior_weight",
+  root.RequireKeys({"name", "description", "model", "logs", "estimate", "filter", "prior_torque",
                     "disturbance_bound"});
   IdentificationSpec spec;
   spec.file = file;
@@ -170,11 +170,11 @@ IdentificationSpec ParseIdentificationSpec(const nlohmann::json& json, const std
     if (const auto o = f->Find("order")) spec.filter.order = static_cast<int>(o->Integer(1, 8));
   }
   echo["filter"] = {{"cutoff_hz", spec.filter.cutoff_hz}, {"order", spec.filter.order}};
-  if (const auto w = root.Find("prior_weight")) {
-    spec.options.prior_weight = w->Number();
-    if (!(spec.options.prior_weight > 0.0)) w->Fail("expected a weight > 0");
+  if (const auto w = root.Find("prior_torque")) {
+    spec.options.prior_torque = w->Number();
+    if (!(spec.options.prior_torque > 0.0)) w->Fail("expected a torque > 0 N·m");
   }
-  echo["prior_weight"] = spec.options.prior_weight;
+  echo["prior_torque"] = spec.options.prior_torque;
   if (const auto b = root.Find("disturbance_bound")) {
     b->RequireKeys({"statistic", "margin"});
     if (const auto st = b->Find("statistic"))
