@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 
 #include "cli_test_util.h"
@@ -78,8 +79,15 @@ TEST(Analyze, TableShowsThePaperValues) {
 // A sampled spec: the certified bound, and when the spec's own run is in an
 // invariant set (docs/output.md, "certified"; the table prints the same
 // values, report/certificate_report.cc); --no-entry leaves the entry out.
+// From 10 mrad off the reference (the paper's 3 rad takes 3.2 s of tube to
+// enter, which tests/study/spec_certificate_test.cc follows).
 TEST(Analyze, ASampledSpecHasTheCertifiedBoundAndTheEntryTime) {
-  const nlohmann::json c = AnalyzeJson("problems/yu2005_fig4_1khz.json")["certified"];
+  TempDir dir;
+  std::ifstream in("problems/yu2005_fig4_1khz.json");
+  nlohmann::json spec = nlohmann::json::parse(in);
+  spec["initial_state"] = {{"q", {0.01, 0.01}}, {"qdot", {0.9, 2.0}}};  // q̇_d(0) = A ω
+  const std::string path = WriteSpec(dir, spec);
+  const nlohmann::json c = AnalyzeJson(path)["certified"];
   ASSERT_TRUE(c["certified"].get<bool>()) << c.dump();
   ASSERT_TRUE(c["entry"]["entered"].get<bool>()) << c["entry"].dump();
   const double t = c["entry"]["time"].get<double>();
@@ -90,8 +98,7 @@ TEST(Analyze, ASampledSpecHasTheCertifiedBoundAndTheEntryTime) {
     EXPECT_GE(j["entered"]["q_error"].get<double>(), 0.0);
     EXPECT_GE(j["entered"]["w_bar"].get<double>(), j["d_bar"].get<double>());
   }
-  const RunResult without =
-      RunTsmTune({"analyze", "problems/yu2005_fig4_1khz.json", "--no-entry", "--json"});
+  const RunResult without = RunTsmTune({"analyze", path, "--no-entry", "--json"});
   ASSERT_EQ(without.exit_code, 0) << without;
   const nlohmann::json w = nlohmann::json::parse(without.out)["certified"];
   EXPECT_FALSE(w.contains("entry"));

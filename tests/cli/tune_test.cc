@@ -50,7 +50,7 @@ TEST(Tune, WritesGainsFileThatFeedsBackIntoSimulateAndAnalyze) {
   ASSERT_EQ(sim.exit_code, 0) << sim;
   const nlohmann::json s = nlohmann::json::parse(sim.out);
   EXPECT_EQ(s["resolved_spec"]["controller"]["k1"], g["gains"]["k1"]);
-  const RunResult an = RunTsmTune({"analyze", spec, "--gains", gains, "--json"});
+  const RunResult an = RunTsmTune({"analyze", spec, "--gains", gains, "--no-entry", "--json"});
   ASSERT_EQ(an.exit_code, 0) << an;
   EXPECT_EQ(nlohmann::json::parse(an.out)["joints"][0]["delta"], g["bounds"]["joints"][0]["delta"]);
 }

@@ -8,7 +8,9 @@
 // validated on a second run along a multi-sine.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <iomanip>
 
 #include "support/temp_dir.h"
 #include "tsm/common/random.h"
@@ -132,7 +134,10 @@ nlohmann::json LogEntry(const fs::path& csv, size_t n) {
     q.push_back("q_" + std::to_string(j));
     tau.push_back("tau_" + std::to_string(j));
   }
-  return {{"file", csv.string()}, {"columns", {{"t", "t"}, {"q", q}, {"tau", tau}}}};
+  // The simulator logs the sampled law's command, held until the next sample.
+  return {{"file", csv.string()},
+          {"columns", {{"t", "t"}, {"q", q}, {"tau", tau}}},
+          {"tau_held", true}};
 }
 
 void CheckRecovers(const Arm& arm) {
@@ -171,6 +176,41 @@ void CheckRecovers(const Arm& arm) {
     EXPECT_NEAR(study.result.friction.viscous(j), arm.viscous[j], 0.15 * arm.viscous[j] + 0.05);
     EXPECT_NEAR(study.result.friction.coulomb(j), arm.coulomb[j], 0.15 * arm.coulomb[j] + 0.05);
   }
+}
+
+// A unit inertia driven by a command held over each sample, as a digital
+// controller holds it: τ_k = (q̇(t_(k+1)) − q̇(t_k)) / T, the mean q̈ over the
+// sample, for q = sin(ω t) at 1 kHz. Read as held, the prepared τ is q̈ at the
+// samples to the differences' O(T²); read as instantaneous it is q̈ half a
+// sample late, off by about (T/2) |d³q/dt³| = 0.5e-3 ω³.
+TEST(IdentificationFromSimulation, AHeldTorqueIsTakenOverTheSamplesItActsBetween) {
+  constexpr double kT = 1e-3, kOmega = 2.0 * M_PI;  // [s], [rad/s]
+  test::TempDir dir;
+  const fs::path csv = dir.path() / "held.csv";
+  {
+    std::ofstream out(csv);
+    out << std::setprecision(17) << "t,q_1,tau_1\n";
+    for (int k = 0; k <= 3000; ++k) {
+      const double t = k * kT;
+      const double mean_qddot = kOmega * (std::cos(kOmega * (t + kT)) - std::cos(kOmega * t)) / kT;
+      out << t << ',' << std::sin(kOmega * t) << ',' << mean_qddot << '\n';
+    }
+  }
+  const auto worst = [&](bool held) {
+    LogSpec log;
+    log.file = csv.string();
+    log.format.columns.t.name = "t";
+    log.format.columns.q = {LogColumn{"q_1"}};
+    log.format.columns.tau = {LogColumn{"tau_1"}};
+    log.format.tau_held = held;
+    const PreparedLog p = PrepareLog(log, 1, FilterSpec{});
+    // Away from the ends, where the filter's edge transients differ for q and τ.
+    const long m = p.samples.size();
+    return (p.samples.tau - p.samples.qddot).middleRows(200, m - 400).cwiseAbs().maxCoeff();
+  };
+  const double shift = 0.5 * kT * std::pow(kOmega, 3);
+  EXPECT_NEAR(worst(false), shift, 0.05 * shift);
+  EXPECT_LT(worst(true), 0.02 * shift);
 }
 
 TEST(IdentificationFromSimulation, RecoversTheScaledPandaAndItsFriction) { CheckRecovers(Panda()); }

@@ -36,58 +36,58 @@
   <link name="panda_link1">
     <!-- c1z = 0: not identifiable (see the header). -->
     <inertial>
-      <origin xyz="0.0009553570775 0.0005313841825 1.454435144e-06" rpy="0 0 0"/>
-      <mass value="4.688842298"/>
-      <inertia ixx="0.6996265108" ixy="0.0002558115089" ixz="0.000858740293" iyy="0.7030778497" iyz="0.007045953187" izz="0.007028960175"/>
+      <origin xyz="0.003465795943 0.001464587846 -6.630201905e-07" rpy="0 0 0"/>
+      <mass value="4.96148702"/>
+      <inertia ixx="0.7033385597" ixy="0.0002978134005" ixz="0.005953313965" iyy="0.7066749989" iyz="0.01886014885" izz="0.008446707566"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link2">
     <inertial>
-      <origin xyz="-0.003412430979 -0.02885178494 0.0498184227" rpy="0 0 0"/>
-      <mass value="0.6495666065"/>
-      <inertia ixx="0.01055267815" ixy="-0.003256896673" ixz="0.010995202" iyy="0.02632750461" iyz="0.002873322983" izz="0.01747834864"/>
+      <origin xyz="-0.002685170385 -0.02845396923 0.003425236696" rpy="0 0 0"/>
+      <mass value="0.6460408592"/>
+      <inertia ixx="0.008879865142" ixy="-0.003175639132" ixz="0.008757621092" iyy="0.02607622903" iyz="0.0005234102604" izz="0.02227002721"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link3">
     <inertial>
-      <origin xyz="0.02418068064 0.04271690426 -0.06661150262" rpy="0 0 0"/>
-      <mass value="3.228050758"/>
-      <inertia ixx="0.03639819314" ixy="-0.005948877801" ixz="-0.0110188645" iyy="0.03249378535" iyz="-0.01521299808" izz="0.01252852071"/>
+      <origin xyz="0.02393904223 0.04269015356 -0.06657771769" rpy="0 0 0"/>
+      <mass value="3.227874601"/>
+      <inertia ixx="0.03687526523" ixy="-0.005672860975" ixz="-0.01116647949" iyy="0.03422606911" iyz="-0.0141257724" izz="0.01165849536"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link4">
     <inertial>
-      <origin xyz="-0.05031389288 0.1032810021 0.02432450475" rpy="0 0 0"/>
-      <mass value="3.577487725"/>
-      <inertia ixx="0.03190488666" ixy="0.008967131052" ixz="-0.001138385159" iyy="0.01654990674" iyz="0.007387466744" izz="0.03621777041"/>
+      <origin xyz="-0.05030618663 0.1033540866 0.02433985351" rpy="0 0 0"/>
+      <mass value="3.576873217"/>
+      <inertia ixx="0.03027009904" ixy="0.008978218206" ixz="-0.0008543409052" iyy="0.01767626152" iyz="0.007473338808" izz="0.03388342026"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link5">
     <inertial>
-      <origin xyz="-0.01390146812 0.04401209422 -0.04145564666" rpy="0 0 0"/>
-      <mass value="1.212357028"/>
-      <inertia ixx="0.0385676493" ixy="-0.001326041135" ixz="-0.005038133236" iyy="0.0325895" iyz="5.674327525e-05" izz="0.009865587805"/>
+      <origin xyz="-0.01451371188 0.04420228489 -0.04184195558" rpy="0 0 0"/>
+      <mass value="1.212429487"/>
+      <inertia ixx="0.04187119571" ixy="-0.002593963191" ixz="-0.004728339495" iyy="0.03494887237" iyz="0.0003477674888" izz="0.009921568318"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link6">
     <!-- c6z as tabulated; docs/robots.md notes a doubt about it. -->
     <inertial>
-      <origin xyz="0.05704584827 -0.01716851151 -0.01242732685" rpy="0 0 0"/>
-      <mass value="1.652977237"/>
-      <inertia ixx="0.004199762125" ixy="0.0002512383225" ixz="-0.001119966985" iyy="0.005449032189" iyz="0.0005013411608" izz="0.00654994925"/>
+      <origin xyz="0.05705871751 -0.01724678712 -0.01261107696" rpy="0 0 0"/>
+      <mass value="1.652877183"/>
+      <inertia ixx="0.003726506371" ixy="0.0004497742695" ixz="-0.001259929726" iyy="0.004559031058" iyz="0.0004480340078" izz="0.006801536951"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>
   <link name="panda_link7">
     <inertial>
-      <origin xyz="0.000304244025 -0.002356559064 0.1033546582" rpy="0 0 0"/>
-      <mass value="1.451482742"/>
-      <inertia ixx="0.01549589314" ixy="-0.0004320696947" ixz="-0.0006875540061" iyy="0.01457693793" iyz="-0.0009484084503" izz="0.007357193347"/>
+      <origin xyz="0.0003325339394 -0.00236847999 0.1034543987" rpy="0 0 0"/>
+      <mass value="1.451412523"/>
+      <inertia ixx="0.01550108913" ixy="-0.0004330669319" ixz="-0.000685559241" iyy="0.01459184927" iyz="-0.0009556224858" izz="0.007348908105"/>
       <!-- identified by tsm-tune identify -->
     </inertial>
   </link>

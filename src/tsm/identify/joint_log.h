@@ -37,6 +37,9 @@ struct LogFormat {
   /// header; rows outside are skipped unchecked (e.g. a line cut off when
   /// the logger stopped). Unset: every row.
   std::optional<std::pair<long, long>> rows;
+  /// Each row's tau is a command held until the next row (a digital
+  /// controller's zero-order hold) rather than the torque at that instant.
+  bool tau_held = false;
 };
 
 /// A robot log: rows are samples, columns joints.

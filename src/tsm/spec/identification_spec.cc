@@ -45,7 +45,7 @@ std::vector<LogColumn> ParseColumns(const JsonNode& node, int n) {
 }
 
 LogSpec ParseLog(const JsonNode& node, int n) {
-  node.RequireKeys({"file", "columns", "scale", "rows", "header"});
+  node.RequireKeys({"file", "columns", "scale", "rows", "header", "tau_held"});
   LogSpec log;
   log.file = RelativeToSpec(node.At("file"));
   const JsonNode cols = node.At("columns");
@@ -74,6 +74,7 @@ LogSpec ParseLog(const JsonNode& node, int n) {
     log.format.rows = std::make_pair(first, last);
   }
   if (const auto h = node.Find("header")) log.format.header = h->Bool();
+  if (const auto h = node.Find("tau_held")) log.format.tau_held = h->Bool();
   return log;
 }
 

@@ -37,6 +37,20 @@ Eigen::MatrixXd Differentiate(const Eigen::VectorXd& t, const Eigen::MatrixXd& x
   return out;
 }
 
+// The torque that q̈ at t_k, a central difference over [t_(k−1), t_(k+1)],
+// sees when each row's τ is held until the next row: the rows before and at
+// t_k, weighted by the intervals they act over (docs/identify.md).
+Eigen::MatrixXd HeldTorqueAtSamples(const Eigen::VectorXd& t, const Eigen::MatrixXd& tau) {
+  Eigen::MatrixXd out = tau;
+  const long m = t.size();
+  for (long k = 1; k + 1 < m; ++k) {
+    const double before = t(k) - t(k - 1), after = t(k + 1) - t(k);
+    out.row(k) = (before * tau.row(k - 1) + after * tau.row(k)) / (before + after);
+  }
+  if (m > 1) out.row(m - 1) = 0.5 * (tau.row(m - 2) + tau.row(m - 1));
+  return out;
+}
+
 // The first sample of each log after the first, in the concatenation.
 std::vector<long> LogStarts(const std::vector<PreparedLog>& logs) {
   std::vector<long> out;
@@ -121,7 +135,9 @@ PreparedLog PrepareLog(const LogSpec& log, int joints, const FilterSpec& filter)
                       std::to_string(2 * end + 3));
   }
   const Eigen::MatrixXd q = FilterColumns(raw.q, out.sample_rate_hz, filter);
-  const Eigen::MatrixXd tau = FilterColumns(raw.tau, out.sample_rate_hz, filter);
+  const Eigen::MatrixXd tau =
+      FilterColumns(log.format.tau_held ? HeldTorqueAtSamples(raw.t, raw.tau) : raw.tau,
+                    out.sample_rate_hz, filter);
   const Eigen::MatrixXd qdot = raw.qdot.size() ? FilterColumns(raw.qdot, out.sample_rate_hz, filter)
                                                : Differentiate(raw.t, q);
   const Eigen::MatrixXd qddot = raw.qddot.size()
