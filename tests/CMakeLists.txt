@@ -40,6 +40,17 @@ function(tsm_add_test name source)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
+# tsm_test_optimised(TARGET...): tests whose own code does the numerics (a
+# reference integrator, generated logs, random systems) compile at -O2, without
+# the shared precompiled header (built at the tests' level): sanitized at -O0
+# they run ten to a hundred times slower than in Release.
+function(tsm_test_optimised)
+  foreach(target IN LISTS ARGN)
+    set_target_properties(${target} PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
+    target_compile_options(${target} PRIVATE -O2)
+  endforeach()
+endfunction()
+
 set(tsm_test_modules common model reference control design sim tune robust identify spec io study report
     cli fuzz scaleout slurm repro)
 foreach(module IN LISTS tsm_test_modules)

@@ -11,3 +11,4 @@ tsm_add_test(study_identification_from_simulation_test identification_from_simul
 tsm_add_test(study_spec_certificate_test spec_certificate_test.cc tsm::study)
 tsm_add_test(study_falsifier_test falsifier_test.cc tsm::study)
 tsm_add_test(study_falsify_tuning_test falsify_tuning_test.cc tsm::study)
+tsm_test_optimised(study_stiff_law_convergence_test)

@@ -114,7 +114,7 @@ void WriteLog(const Arm& arm, const std::pair<nlohmann::json, nlohmann::json>& m
   run["controller"]["rho"] = 0.6;  // ρ = 0.3 chatters at 1 kHz, which no identification fits
   run["reference"] = motion.first;
   run["initial_state"] = motion.second;
-  run["simulation"]["horizon"] = 15.0;
+  run["simulation"]["horizon"] = 10.0;  // one period of the excitation (0.1 Hz)
   const ProblemSpec spec = ParseProblemSpec(run, arm.problem);
   SpecSimulation sim = SimulateSpec(spec, "", /*record=*/true);
   ASSERT_TRUE(sim.result.ok()) << sim.result.message;
