@@ -244,10 +244,14 @@ TEST(IdentificationCovarianceTest, SigmaCoversWhatAStrongPriorMovesTheEstimate) 
 // λ [(2H + λ)⁻²]_cc / [(2H + λ)⁻¹]_cc = (λ/2) [(H + λ/2)⁻²]_cc / [(H + λ/2)⁻¹]_cc.
 // A prior scaled with the data's energy (λ ∝ N) would keep the share instead.
 TEST(IdentificationCovarianceTest, TwiceTheLogIsAPriorHalfAsPrecise) {
-  constexpr double kStrong = 0.004;  // [N·m]: shares up to 8 %
+  constexpr double kStrong = 0.007;  // [N·m]: shares up to 8 % on 10 s
   const Scaled arm = ScaledPanda();
   const Friction none = Friction::None(arm.prior.n);
-  const MotionSamples& once = ScaledPandaLog();
+  // The log's first 10 s (the equivalence holds for any log).
+  const MotionSamples& whole = ScaledPandaLog();
+  const long rows = static_cast<long>(10.0 * kRate);
+  const MotionSamples once{whole.q.topRows(rows), whole.qdot.topRows(rows),
+                           whole.qddot.topRows(rows), whole.tau.topRows(rows)};
   const auto twice = [](const Eigen::MatrixXd& m) {
     Eigen::MatrixXd out(2 * m.rows(), m.cols());
     out << m, m;

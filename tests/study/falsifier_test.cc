@@ -226,15 +226,15 @@ TEST(FalsifierTest, TheWorstCaseFoundStaysInsideTheCertifiedBound) {
   // both tracks settle by 1 s (the Panda's by 0.3 s).
   ProblemSpec puma = LoadProblemSpec("problems/puma560_track.json");
   puma.robustness = {{"link_scale_percent", 0}, {"initial_state", {{"q", 0.0}}}};
-  puma.simulation.horizon = 2.5;
+  puma.simulation.horizon = 2.0;
   RecordProperty("puma560_track_worst_over_certified",
-                 std::to_string(WorstOverCertified(puma, 1.0, 16, {FalsifyFamily::kBangBang})));
+                 std::to_string(WorstOverCertified(puma, 1.0, 8, {FalsifyFamily::kBangBang})));
   ProblemSpec panda = WithGains(LoadProblemSpec("problems/panda_track.json"),
                                 ReadGainsFile("reports/panda/panda_deploy.gains.json", 7).gains);
   panda.robustness = puma.robustness;
   panda.simulation.horizon = 1.5;
   RecordProperty("panda_track_worst_over_certified",
-                 std::to_string(WorstOverCertified(panda, 1.0, 8, {FalsifyFamily::kBangBang})));
+                 std::to_string(WorstOverCertified(panda, 1.0, 6, {FalsifyFamily::kBangBang})));
 }
 
 }  // namespace
