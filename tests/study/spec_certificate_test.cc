@@ -15,6 +15,8 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "tsm/control/law_registry.h"
 #include "tsm/spec/design_spec.h"
@@ -68,9 +70,12 @@ Bounds BoundsOf(const std::vector<Joint>& joints) {
   return b;
 }
 
-Ratio WorstOverRuns(const ProblemSpec& base, const Bounds& bound, double from) {
+// The worst of the runs (constants and square waves at the disturbance
+// bound, recorded at and between samples) over each bound, from its time on.
+std::vector<Ratio> WorstOverRuns(const ProblemSpec& base,
+                                 const std::vector<std::pair<Bounds, double>>& bounds) {
   const double t = 1.0 / base.simulation.sample_rate_hz;
-  Ratio worst;
+  std::vector<Ratio> worst(bounds.size());
   for (double sign : {1.0, -1.0}) {
     for (double half_period : {0.0, t, 3 * t, 10 * t, 37 * t, 250 * t}) {
       if (sign < 0 && half_period > 0) continue;  // a square wave has both signs
@@ -80,18 +85,25 @@ Ratio WorstOverRuns(const ProblemSpec& base, const Bounds& bound, double from) {
           std::make_shared<SquareWave>(sign * spec.disturbance.bound, half_period)};
       const SpecSimulation run = SimulateSpec(spec, "", true);
       EXPECT_TRUE(run.result.ok()) << run.result.message;
-      for (const StepRecord& r : run.trajectory) {
-        if (r.t < from) continue;
-        for (int i = 0; i < spec.dof; ++i) {
-          if (std::fabs(r.e(i)) > bound.q(i) || std::fabs(r.edot(i)) > bound.qdot(i))
-            worst.last_outside = std::max(worst.last_outside, r.t);
-          worst.q = std::max(worst.q, std::fabs(r.e(i)) / bound.q(i));
-          worst.qdot = std::max(worst.qdot, std::fabs(r.edot(i)) / bound.qdot(i));
+      for (size_t b = 0; b < bounds.size(); ++b) {
+        const auto& [bound, from] = bounds[b];
+        for (const StepRecord& r : run.trajectory) {
+          if (r.t < from) continue;
+          for (int i = 0; i < spec.dof; ++i) {
+            if (std::fabs(r.e(i)) > bound.q(i) || std::fabs(r.edot(i)) > bound.qdot(i))
+              worst[b].last_outside = std::max(worst[b].last_outside, r.t);
+            worst[b].q = std::max(worst[b].q, std::fabs(r.e(i)) / bound.q(i));
+            worst[b].qdot = std::max(worst[b].qdot, std::fabs(r.edot(i)) / bound.qdot(i));
+          }
         }
       }
     }
   }
   return worst;
+}
+
+Ratio WorstOverRuns(const ProblemSpec& base, const Bounds& bound, double from) {
+  return WorstOverRuns(base, {{bound, from}}).front();
 }
 
 TEST(SpecCertificateTest, NoRunOfThePapersTaskAt1kHzLeavesTheCertifiedBounds) {
@@ -144,18 +156,29 @@ ProblemSpec AtTheLumpedBound(ProblemSpec spec, const Vec& d_bar) {
   return spec;
 }
 
-// Measured: the worst run reaches 0.68 of the |q~| bound (with the declared
-// torque disturbance instead, 0.036: docs/sampled_certificate.md).
+// The runs from the spec's initial state (0.03 rad off q_d on every joint),
+// torque limits on, with the lumped disturbance at d̄: none is outside E's
+// bounds after the entry time, nor outside S's after 1 s. Measured: entry at
+// 0.963 s (the clipped torque and the drift taken sample by sample along the
+// transient; over the whole horizon they widened the tube beyond
+// region_radius); the worst run reaches 0.68 of S's |q~| bound (with the
+// declared torque disturbance instead, 0.036: docs/sampled_certificate.md).
 TEST(SpecCertificateTest, NoRunOfThePandaTrackWithItsCertifiedGainsLeavesTheCertifiedBounds) {
   const ProblemSpec spec = PandaWithCertifiedGains();
   ASSERT_TRUE(spec.torque_limit.active());
-  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
+  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation, {}, true);
   ASSERT_TRUE(c.certified()) << c.reason;
-  const Ratio worst = WorstOverRuns(AtTheLumpedBound(spec, c.d_bar), BoundsOf(c.joints), 1.0);
-  RecordProperty("worst_q_over_bound", std::to_string(worst.q));
-  EXPECT_LE(worst.q, 1.0);
-  EXPECT_LE(worst.qdot, 1.0);
-  EXPECT_GT(worst.q, 0.1);  // within 10x
+  ASSERT_TRUE(c.entry && c.entry->entered()) << (c.entry ? c.entry->reason : "no entry");
+  RecordProperty("entry_time", std::to_string(c.entry->time));
+  const std::vector<Ratio> worst =
+      WorstOverRuns(AtTheLumpedBound(spec, c.d_bar),
+                    {{BoundsOf(c.joints), 1.0}, {BoundsOf(c.entry->joints), 0.0}});
+  RecordProperty("worst_q_over_bound", std::to_string(worst[0].q));
+  EXPECT_LE(worst[0].q, 1.0);
+  EXPECT_LE(worst[0].qdot, 1.0);
+  EXPECT_GT(worst[0].q, 0.1);  // within 10x
+  RecordProperty("simulated_entry", std::to_string(worst[1].last_outside));
+  EXPECT_LE(worst[1].last_outside, c.entry->time);
 }
 
 // Randomised variants of the paper's task (seeded): gains, sample rate, an

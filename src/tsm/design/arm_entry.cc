@@ -333,10 +333,11 @@ JointEntry EntryOf(const Tube& tube, const SampledErrorMap& map, const Measureme
 // it does not settle.
 bool SettleWBar(const InverseDynamicsDrift& drift, double period,
                 const std::vector<SampledMeasurement>& measurement, const Vec& torque_limit,
-                const Vec& base, std::vector<JointReach>& reach, Vec& w) {
+                const Vec& base, const TimeWindow& window, std::vector<JointReach>& reach, Vec& w) {
   for (int round = 0; round < kWBarRounds; ++round) {
     for (size_t i = 0; i < reach.size(); ++i) reach[i].w_bar = w(i);
-    const Vec needed = base + ExtraOf(drift, period, measurement, reach, torque_limit).Total();
+    const Vec needed =
+        base + ExtraOf(drift, period, measurement, reach, torque_limit, window).Total();
     const bool settled = (needed.array() <= w.array()).all();
     w = settled ? needed : w.cwiseMax(kWBarGrowth * needed);
     if (settled) return true;
@@ -381,7 +382,9 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
       for (int i = 0; i < n; ++i) f(i);
     }
   };
-  Vec w = base;
+  // w̄ over this sample (a tube that follows the transient), and over the
+  // rest of the horizon (a set on the fixed grid, which must hold from now on).
+  Vec w_now = base, w_rest = base, w = base;
   std::vector<char> held(n);
   std::optional<ArmEntry> best;  // the tightest sets entered so far
   int since_tighter = 0;
@@ -418,8 +421,18 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
                     FormatValue(reach[i].q_error) + " rad, beyond region_radius");
       }
     }
-    if (!SettleWBar(drift, t, now, in.torque_limit, base, reach, w))
+    const double from = std::max(0.0, k * t - in.measurement.at(0).age);
+    std::vector<JointReach> reach_rest = reach;
+    if (!SettleWBar(drift, t, now, in.torque_limit, base, {from, (k + 1) * t}, reach, w_now))
       return stop("the drift of the held torque along the transient did not settle");
+    const bool on_grid =
+        std::any_of(tubes.begin(), tubes.end(), [](const Tube& u) { return u.grid != nullptr; });
+    if (on_grid) {
+      if (!SettleWBar(drift, t, now, in.torque_limit, base, {from, in.horizon}, reach_rest, w_rest))
+        return stop("the drift of the held torque along the transient did not settle");
+      w_rest = w_rest.cwiseMax(w_now);
+    }
+    for (int i = 0; i < n; ++i) w(i) = tubes[i].grid ? w_rest(i) : w_now(i);
     Vec accel(n);  // sup |q̈| over this sample
     for (int i = 0; i < n; ++i)
       accel(i) = drift.reference_acceleration()(i) + tubes[i].command + w(i);

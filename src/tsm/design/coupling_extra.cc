@@ -4,7 +4,8 @@ namespace tsm {
 
 CouplingExtra ExtraOf(const InverseDynamicsDrift& drift, double period,
                       const std::vector<SampledMeasurement>& measurement,
-                      const std::vector<JointReach>& reach, const Vec& torque_limit) {
+                      const std::vector<JointReach>& reach, const Vec& torque_limit,
+                      const std::optional<TimeWindow>& window) {
   const int n = static_cast<int>(reach.size());
   Vec dq(n), dqdot(n), command(n), reach_q(n), reach_qdot(n);
   for (int i = 0; i < n; ++i) {
@@ -21,9 +22,9 @@ CouplingExtra ExtraOf(const InverseDynamicsDrift& drift, double period,
     reach_q(i) = c.q_error + dq(i);
     reach_qdot(i) = c.qdot_error + dqdot(i);
   }
-  CouplingExtra out{drift.Bound(dq, dqdot, command), Vec::Zero(n)};
+  CouplingExtra out{drift.Bound(dq, dqdot, command, window), Vec::Zero(n)};
   if (torque_limit.size())
-    out.clipped = drift.ClippedBound(reach_q, reach_qdot, command, torque_limit);
+    out.clipped = drift.ClippedBound(reach_q, reach_qdot, command, torque_limit, window);
   return out;
 }
 

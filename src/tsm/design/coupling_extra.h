@@ -26,9 +26,11 @@ struct CouplingExtra {
 
 /// The drift and clipped torque while every joint j stays within reach[j],
 /// its law's input within measurement[j] (an input `age` old acting until
-/// the end of the sample); no clipping when `torque_limit` is empty.
+/// the end of the sample); no clipping when `torque_limit` is empty. Over
+/// the whole horizon, or over `window` only.
 CouplingExtra ExtraOf(const InverseDynamicsDrift& drift, double period,
                       const std::vector<SampledMeasurement>& measurement,
-                      const std::vector<JointReach>& reach, const Vec& torque_limit);
+                      const std::vector<JointReach>& reach, const Vec& torque_limit,
+                      const std::optional<TimeWindow>& window = std::nullopt);
 
 }  // namespace tsm

@@ -14,7 +14,7 @@ constexpr double kJerkGrid = 1e-3;  // [s]
 
 InverseDynamicsDrift::InverseDynamicsDrift(const Manipulator& nominal, const Reference& reference,
                                            double horizon, int instants)
-    : n_(nominal.dof()) {
+    : n_(nominal.dof()), spacing_(horizon / instants) {
   const auto data = nominal.CreateData();
   const int n = n_;
   for (int k = 0; k <= instants; ++k) {
@@ -67,18 +67,33 @@ Vec InverseDynamicsDrift::TorqueChange(const Instant& in, const Vec& dq, const V
   return torque;
 }
 
-Vec InverseDynamicsDrift::Bound(const Vec& dq, const Vec& dqdot, const Vec& command) const {
+std::pair<size_t, size_t> InverseDynamicsDrift::Span(
+    const std::optional<TimeWindow>& window) const {
+  if (!window || !(spacing_ > 0.0)) return {0, instants_.size()};
+  const double last = static_cast<double>(instants_.size() - 1);
+  const double first = std::clamp(std::floor(window->t0 / spacing_), 0.0, last);
+  const double end = std::clamp(std::ceil(window->t1 / spacing_), first, last);
+  return {static_cast<size_t>(first), static_cast<size_t>(end) + 1};
+}
+
+Vec InverseDynamicsDrift::Bound(const Vec& dq, const Vec& dqdot, const Vec& command,
+                                const std::optional<TimeWindow>& window) const {
   Vec out = Vec::Zero(n_);
-  for (const Instant& in : instants_) {
+  const auto [first, end] = Span(window);
+  for (size_t k = first; k < end; ++k) {
+    const Instant& in = instants_[k];
     out = out.cwiseMax(in.minv * TorqueChange(in, dq, dqdot, command));
   }
   return out;
 }
 
 Vec InverseDynamicsDrift::ClippedBound(const Vec& reach_q, const Vec& reach_qdot,
-                                       const Vec& command, const Vec& limit) const {
+                                       const Vec& command, const Vec& limit,
+                                       const std::optional<TimeWindow>& window) const {
   Vec out = Vec::Zero(n_);
-  for (const Instant& in : instants_) {
+  const auto [first, end] = Span(window);
+  for (size_t k = first; k < end; ++k) {
+    const Instant& in = instants_[k];
     const Vec most = in.tau + in.m * command + TorqueChange(in, reach_q, reach_qdot, command);
     out = out.cwiseMax(in.minv * (most - limit).cwiseMax(0.0));
   }

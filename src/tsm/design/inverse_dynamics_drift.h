@@ -10,6 +10,8 @@
 // more disturbance. All are bounded here from τ, M0 and their first
 // derivatives along q_d(t), sampled on a grid of the horizon as d̄ is
 // (design/lumped_disturbance.h).
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "tsm/common/types.h"
@@ -17,6 +19,12 @@
 #include "tsm/reference/reference.h"
 
 namespace tsm {
+
+/// A span of time [t0, t1] [s]: the bounds below are then taken over the
+/// grid's instants in it and its two neighbours, instead of the whole horizon.
+struct TimeWindow {
+  double t0 = 0.0, t1 = 0.0;
+};
 
 class InverseDynamicsDrift {
  public:
@@ -28,7 +36,8 @@ class InverseDynamicsDrift {
   /// law's command departs from q̈_d by at most `command` (per joint):
   ///   max_t Σ_j |M0⁻¹|_ij (Σ_l (|∂τ_j/∂q_l| + Σ_m |∂M0_jm/∂q_l| command_m) dq_l
   ///                        + Σ_l |∂τ_j/∂q̇_l| dqdot_l).
-  Vec Bound(const Vec& dq, const Vec& dqdot, const Vec& command) const;
+  Vec Bound(const Vec& dq, const Vec& dqdot, const Vec& command,
+            const std::optional<TimeWindow>& window = std::nullopt) const;
 
   /// The acceleration [rad/s²] per joint of the torque the actuator clips
   /// off a command beyond `limit` [N·m], when the law's input lies within
@@ -36,8 +45,8 @@ class InverseDynamicsDrift {
   /// at most `command`: max_t Σ_j |M0⁻¹|_ij max(0, τ̄_j − limit_j) with
   ///   τ̄ = |τ(q_d, q̇_d, q̈_d)| + |M0| command + (|∂τ/∂q| + |∂M0/∂q| command) reach_q
   ///       + |∂τ/∂q̇| reach_qdot.
-  Vec ClippedBound(const Vec& reach_q, const Vec& reach_qdot, const Vec& command,
-                   const Vec& limit) const;
+  Vec ClippedBound(const Vec& reach_q, const Vec& reach_qdot, const Vec& command, const Vec& limit,
+                   const std::optional<TimeWindow>& window = std::nullopt) const;
 
   /// sup |q̈_d(t') − q̈_d(t)| / |t' − t| on a 1 ms grid [rad/s³].
   const Vec& reference_jerk() const { return jerk_; }
@@ -58,7 +67,11 @@ class InverseDynamicsDrift {
   // |∂τ/∂q| dq + Σ_l |∂M0/∂q_l| command dq_l + |∂τ/∂q̇| dqdot at one instant [N·m].
   Vec TorqueChange(const Instant& in, const Vec& dq, const Vec& dqdot, const Vec& command) const;
 
+  // The instants [first, last) that `window` covers (all without one).
+  std::pair<size_t, size_t> Span(const std::optional<TimeWindow>& window) const;
+
   int n_;
+  double spacing_;  ///< between instants [s]
   std::vector<Instant> instants_;
   Vec jerk_, qdot_max_, qddot_max_;
 };
