@@ -16,6 +16,8 @@
 #include "tsm/common/random.h"
 #include "tsm/identify/excitation.h"
 #include "tsm/io/trajectory_csv.h"
+#include "tsm/model/frictional_manipulator.h"
+#include "tsm/model/urdf_manipulator.h"
 #include "tsm/report/excitation_report.h"
 #include "tsm/spec/excitation_spec.h"
 #include "tsm/spec/identification_spec.h"
@@ -102,9 +104,16 @@ std::pair<nlohmann::json, nlohmann::json> MultiSine(const Arm& arm) {
           {{"q", arm.offset}, {"qdot", qdot0}}};
 }
 
-// Simulates the perturbed arm along `motion` and writes its noisy log.
+// The perturbed arm as a plant (its links scaled, with friction).
+struct Truth {
+  RigidBodyChain chain;
+  Friction friction;
+};
+
+// Simulates the perturbed arm along `motion` and writes its noisy log; the
+// plant's dynamics to `truth` when given.
 void WriteLog(const Arm& arm, const std::pair<nlohmann::json, nlohmann::json>& motion,
-              const fs::path& csv, std::uint64_t seed) {
+              const fs::path& csv, std::uint64_t seed, Truth* truth = nullptr) {
   nlohmann::json run = ReadJsonFile(arm.problem);
   run["plant"]["link_scale"] = arm.link_scale;
   run["plant"]["friction"] = {
@@ -116,6 +125,11 @@ void WriteLog(const Arm& arm, const std::pair<nlohmann::json, nlohmann::json>& m
   run["initial_state"] = motion.second;
   run["simulation"]["horizon"] = 10.0;  // one period of the excitation (0.1 Hz)
   const ProblemSpec spec = ParseProblemSpec(run, arm.problem);
+  if (truth) {
+    const auto& plant = dynamic_cast<const FrictionalManipulator&>(*spec.plant);
+    truth->chain = dynamic_cast<const UrdfManipulator&>(plant.rigid()).rigid_body_chain();
+    truth->friction = plant.friction();
+  }
   SpecSimulation sim = SimulateSpec(spec, "", /*record=*/true);
   ASSERT_TRUE(sim.result.ok()) << sim.result.message;
   Rng rng(seed);
@@ -143,8 +157,9 @@ nlohmann::json LogEntry(const fs::path& csv, size_t n) {
 void CheckRecovers(const Arm& arm) {
   test::TempDir dir;
   const fs::path identify = dir.path() / "identify.csv", validate = dir.path() / "validate.csv";
+  Truth truth;
   WriteLog(arm, Excitation(arm), identify, 1);
-  WriteLog(arm, MultiSine(arm), validate, 2);
+  WriteLog(arm, MultiSine(arm), validate, 2, &truth);
   const size_t n = arm.offset.size();
   const nlohmann::json id = {
       {"name", "from_simulation"},
@@ -162,16 +177,19 @@ void CheckRecovers(const Arm& arm) {
     if (r.model == "identified") identified = &r.stats;
   }
   ASSERT_TRUE(urdf && identified);
+  // The noise level: the residual of the true plant on the same validation log,
+  // whose filtered q and τ carry the measurement noise (q's, differentiated
+  // twice, through the PUMA's large inertia of joints 1 and 2: 0.10 and 0.13 N·m).
+  const ResidualStatistics floor =
+      TorqueResidual(truth.chain, truth.friction, study.validate.front().samples);
   std::printf("%s: condition number %.1f\n", arm.urdf.c_str(), study.result.condition_number);
   for (size_t j = 0; j < n; ++j) {
     SCOPED_TRACE("joint " + std::to_string(j + 1));
-    std::printf("joint %zu: validation RMS residual %.4f N·m (URDF as given %.4f)\n", j + 1,
-                identified->rms(j), urdf->rms(j));
-    // Near the noise level and far below the URDF's. The Panda's joints and the PUMA's
-    // joints 3-6 come out under σ_τ (the filter takes most of the noise out of τ); the
-    // PUMA's heavy joints 1 and 2 keep 2-3 σ_τ (0.10, 0.14 N·m against 2.0, 3.1 for the
-    // URDF), a part of the simulated log the model does not explain yet.
-    EXPECT_LT(identified->rms(j), 3.0 * kNoiseTau);
+    std::printf(
+        "joint %zu: validation RMS residual %.4f N·m (the true plant %.4f, URDF as given %.4f)\n",
+        j + 1, identified->rms(j), floor.rms(j), urdf->rms(j));
+    // At the noise level and far below the URDF's.
+    EXPECT_LT(identified->rms(j), 1.1 * floor.rms(j) + 0.2 * kNoiseTau);
     EXPECT_LT(identified->rms(j), 0.1 * urdf->rms(j));
     EXPECT_NEAR(study.result.friction.viscous(j), arm.viscous[j], 0.15 * arm.viscous[j] + 0.05);
     EXPECT_NEAR(study.result.friction.coulomb(j), arm.coulomb[j], 0.15 * arm.coulomb[j] + 0.05);
