@@ -76,28 +76,28 @@ std::pair<size_t, size_t> InverseDynamicsDrift::Span(
   return {static_cast<size_t>(first), static_cast<size_t>(end) + 1};
 }
 
-Vec InverseDynamicsDrift::Bound(const Vec& dq, const Vec& dqdot, const Vec& command,
-                                const std::optional<TimeWindow>& window) const {
+template <class F>
+Vec InverseDynamicsDrift::MaxOver(const std::optional<TimeWindow>& window, F at) const {
   Vec out = Vec::Zero(n_);
   const auto [first, end] = Span(window);
-  for (size_t k = first; k < end; ++k) {
-    const Instant& in = instants_[k];
-    out = out.cwiseMax(in.minv * TorqueChange(in, dq, dqdot, command));
-  }
+  for (size_t k = first; k < end; ++k) out = out.cwiseMax(at(instants_[k]));
   return out;
+}
+
+Vec InverseDynamicsDrift::Bound(const Vec& dq, const Vec& dqdot, const Vec& command,
+                                const std::optional<TimeWindow>& window) const {
+  return MaxOver(window, [&](const Instant& in) -> Vec {
+    return in.minv * TorqueChange(in, dq, dqdot, command);
+  });
 }
 
 Vec InverseDynamicsDrift::ClippedBound(const Vec& reach_q, const Vec& reach_qdot,
                                        const Vec& command, const Vec& limit,
                                        const std::optional<TimeWindow>& window) const {
-  Vec out = Vec::Zero(n_);
-  const auto [first, end] = Span(window);
-  for (size_t k = first; k < end; ++k) {
-    const Instant& in = instants_[k];
+  return MaxOver(window, [&](const Instant& in) -> Vec {
     const Vec most = in.tau + in.m * command + TorqueChange(in, reach_q, reach_qdot, command);
-    out = out.cwiseMax(in.minv * (most - limit).cwiseMax(0.0));
-  }
-  return out;
+    return in.minv * (most - limit).cwiseMax(0.0);
+  });
 }
 
 }  // namespace tsm

@@ -69,6 +69,9 @@ class InverseDynamicsDrift {
 
   // The instants [first, last) that `window` covers (all without one).
   std::pair<size_t, size_t> Span(const std::optional<TimeWindow>& window) const;
+  // max over those instants of at(instant), per joint.
+  template <class F>
+  Vec MaxOver(const std::optional<TimeWindow>& window, F at) const;
 
   int n_;
   double spacing_;  ///< between instants [s]
