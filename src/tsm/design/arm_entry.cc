@@ -422,10 +422,10 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
       }
     }
     const double from = std::max(0.0, k * t - in.measurement.at(0).age);
-    std::vector<JointReach> reach_rest = reach;  // before SettleWBar sets w_now's w̄ in reach
     if (!SettleWBar(drift, t, now, in.torque_limit, base, {from, (k + 1) * t}, reach, w_now))
       return stop("the drift of the held torque along the transient did not settle");
     if (std::any_of(tubes.begin(), tubes.end(), [](const Tube& u) { return u.grid != nullptr; })) {
+      std::vector<JointReach> reach_rest = reach;  // SettleWBar sets each w̄ in it
       if (!SettleWBar(drift, t, now, in.torque_limit, base, {from, in.horizon}, reach_rest, w_rest))
         return stop("the drift of the held torque along the transient did not settle");
       w_rest = w_rest.cwiseMax(w_now);
