@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "cli_test_util.h"
 
@@ -97,6 +98,7 @@ TEST(Analyze, ASampledSpecHasTheCertifiedBoundAndTheEntryTime) {
     EXPECT_EQ(j["entry_time"].get<double>(), t);
     EXPECT_GE(j["entered"]["q_error"].get<double>(), 0.0);
     EXPECT_GE(j["entered"]["w_bar"].get<double>(), j["d_bar"].get<double>());
+    EXPECT_GT(j["command_rate"].get<double>(), 0.0);
   }
   const RunResult without = RunTsmTune({"analyze", path, "--no-entry", "--json"});
   ASSERT_EQ(without.exit_code, 0) << without;
@@ -107,6 +109,38 @@ TEST(Analyze, ASampledSpecHasTheCertifiedBoundAndTheEntryTime) {
     EXPECT_EQ(w["joints"][i]["q_error"], c["joints"][i]["q_error"]);  // S is the same
     EXPECT_FALSE(w["joints"][i].contains("entry_time"));
   }
+}
+
+// A torque-rate limit (docs/sampled_certificate.md, "A torque-rate limit"):
+// certified where the command's rate on the set is within it, with the same
+// set; below it no certificate, and the reason names the joint and the limit.
+TEST(Analyze, ATorqueRateLimitIsCertifiedWhereTheCommandMovesWithinIt) {
+  TempDir dir;
+  std::ifstream in("problems/yu2005_fig4_1khz.json");
+  nlohmann::json spec = nlohmann::json::parse(in);
+  auto certified = [&](const std::string& name) {
+    const RunResult r = RunTsmTune({"analyze", WriteSpec(dir, spec, name), "--no-entry", "--json"});
+    EXPECT_EQ(r.exit_code, 0) << r;
+    return nlohmann::json::parse(r.out)["certified"];
+  };
+  const nlohmann::json free = certified("free.json");
+  ASSERT_TRUE(free["certified"].get<bool>()) << free.dump();
+  std::vector<double> rate;
+  for (const nlohmann::json& j : free["joints"]) rate.push_back(j["command_rate"].get<double>());
+
+  spec["simulation"]["torque_rate_limit"] = {2.0 * rate[0], 2.0 * rate[1]};
+  const nlohmann::json fast = certified("fast.json");
+  ASSERT_TRUE(fast["certified"].get<bool>()) << fast.dump();
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(fast["joints"][i]["q_error"], free["joints"][i]["q_error"]);
+  const RunResult table = RunTsmTune({"analyze", WriteSpec(dir, spec, "fast.json"), "--no-entry"});
+  EXPECT_TRUE(Contains(table.out, "command's rate on the set [N.m/s]")) << table;
+
+  spec["simulation"]["torque_rate_limit"] = {0.5 * rate[0], 2.0 * rate[1]};
+  const nlohmann::json slow = certified("slow.json");
+  EXPECT_FALSE(slow["certified"].get<bool>());
+  EXPECT_TRUE(Contains(slow["reason"].get<std::string>(), "joint 1: the command may move at"))
+      << slow.dump();
+  EXPECT_TRUE(Contains(slow["reason"].get<std::string>(), "beyond the torque-rate limit"));
 }
 
 TEST(Analyze, ScalarIsAcceptedForEveryPerJointValue) {

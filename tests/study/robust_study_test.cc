@@ -846,11 +846,12 @@ TEST(RobustStudyCertifiedTest, AContinuousVariantHasNoCertifiedCheck) {
 }
 
 TEST(RobustStudyCertifiedTest, AnImplementationWithoutACertificateSaysWhy) {
-  // A torque-rate limit is outside the certificate: the check says so and counts nothing.
+  // A torque-rate limit below what the law's command asks of it in a sample
+  // (about 2e5 N·m/s): the check says so and counts nothing.
   nlohmann::json j = Fig4(0.2, SmallRobustness(2));
   j["robustness"].erase("implementations");  // the spec's own
   j["simulation"].update(
-      {{"implementation", "sampled"}, {"sample_rate_hz", 1000}, {"torque_rate_limit", {1e6, 1e6}}});
+      {{"implementation", "sampled"}, {"sample_rate_hz", 1000}, {"torque_rate_limit", {1e3, 1e3}}});
   const TempDir tmp;
   const std::string dir = tmp.Sub("uncertified");
   const RunOutcome r = RunStudy(MakeStudy(j), dir, 1);
@@ -860,8 +861,8 @@ TEST(RobustStudyCertifiedTest, AnImplementationWithoutACertificateSaysWhy) {
   EXPECT_FALSE(check["certified"].get<bool>());
   EXPECT_NE(check["reason"].get<std::string>().find("torque-rate limit"), std::string::npos);
   EXPECT_EQ(check["within_bound"], 0);
-  EXPECT_NE(PrintedSummary(dir).find("certified bound (sampled law at 1000 Hz): none: a "
-                                     "torque-rate limit"),
+  EXPECT_NE(PrintedSummary(dir).find("certified bound (sampled law at 1000 Hz): none: joint 1: "
+                                     "the command may move at"),
             std::string::npos)
       << PrintedSummary(dir);
 }

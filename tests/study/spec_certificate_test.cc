@@ -51,18 +51,23 @@ class SquareWave final : public DisturbanceSignal {
 // every run.
 struct Ratio {
   double q = 0.0, qdot = 0.0;
+  double rate = 0.0;  ///< the largest |τ_k − τ_(k−1)| / T of the command over its bound
   double last_outside = 0.0;  ///< the last recorded instant with a ratio above 1 [s]
+  /// The last recorded instant at which the applied torque was not the
+  /// command (a torque limit or torque-rate limit acting) [s].
+  double last_held = 0.0;
 };
 
 // Per joint bounds on |q̃| and |q̃̇|: of the invariant set S, or of the set E entered.
 struct Bounds {
   Vec q, qdot;
+  Vec rate;  ///< of the command [N·m/s]; empty: not checked
 };
 
 // Of c.joints (S) or of entry.joints (E): each has q_error and qdot_error.
 template <class Joint>
 Bounds BoundsOf(const std::vector<Joint>& joints) {
-  Bounds b{Vec(joints.size()), Vec(joints.size())};
+  Bounds b{Vec(joints.size()), Vec(joints.size()), Vec()};
   for (size_t i = 0; i < joints.size(); ++i) {
     b.q(i) = joints[i].q_error;
     b.qdot(i) = joints[i].qdot_error;
@@ -87,8 +92,15 @@ std::vector<Ratio> WorstOverRuns(const ProblemSpec& base,
       EXPECT_TRUE(run.result.ok()) << run.result.message;
       for (size_t b = 0; b < bounds.size(); ++b) {
         const auto& [bound, from] = bounds[b];
+        const StepRecord* last = nullptr;  // the record before (the command changes at samples)
         for (const StepRecord& r : run.trajectory) {
+          const StepRecord* before = std::exchange(last, &r);
+          if ((r.tau - r.tau_cmd).cwiseAbs().maxCoeff() > 1e-9 * (1.0 + r.tau_cmd.norm()))
+            worst[b].last_held = std::max(worst[b].last_held, r.t);
           if (r.t < from) continue;
+          for (int i = 0; i < bound.rate.size() && before; ++i)
+            worst[b].rate = std::max(
+                worst[b].rate, std::fabs(r.tau_cmd(i) - before->tau_cmd(i)) / t / bound.rate(i));
           for (int i = 0; i < spec.dof; ++i) {
             if (std::fabs(r.e(i)) > bound.q(i) || std::fabs(r.edot(i)) > bound.qdot(i))
               worst[b].last_outside = std::max(worst[b].last_outside, r.t);
@@ -110,11 +122,14 @@ TEST(SpecCertificateTest, NoRunOfThePapersTaskAt1kHzLeavesTheCertifiedBounds) {
   const ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
   ASSERT_TRUE(c.certified()) << c.reason;
-  const Ratio worst =
-      WorstOverRuns(spec, BoundsOf(c.joints), 3.0);  // entered by 1.5 s in every run
+  Bounds bounds = BoundsOf(c.joints);
+  bounds.rate = c.command_rate;
+  const Ratio worst = WorstOverRuns(spec, bounds, 3.0);  // entered by 1.5 s in every run
   RecordProperty("worst_q_over_bound", std::to_string(worst.q));
+  RecordProperty("worst_command_rate_over_bound", std::to_string(worst.rate));
   EXPECT_LE(worst.q, 1.0);
   EXPECT_LE(worst.qdot, 1.0);
+  EXPECT_LE(worst.rate, 1.0);
   // Measured: a constant +d̄ holds q̃ at r⁻¹(d̄) = 2.3e-4 rad against 3.7e-4.
   EXPECT_GT(worst.q, 0.5);
   EXPECT_GT(worst.qdot, 0.5);
@@ -125,10 +140,14 @@ TEST(SpecCertificateTest, NoRunOfThePuma560TrackLeavesTheCertifiedBounds) {
   spec.simulation.horizon = 3.0;  // settled by 1 s; q_d stops at 2 s
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
   ASSERT_TRUE(c.certified()) << c.reason;
-  const Ratio worst = WorstOverRuns(spec, BoundsOf(c.joints), 1.0);
+  Bounds bounds = BoundsOf(c.joints);
+  bounds.rate = c.command_rate;
+  const Ratio worst = WorstOverRuns(spec, bounds, 1.0);
   RecordProperty("worst_q_over_bound", std::to_string(worst.q));
+  RecordProperty("worst_command_rate_over_bound", std::to_string(worst.rate));
   EXPECT_LE(worst.q, 1.0);
   EXPECT_LE(worst.qdot, 1.0);
+  EXPECT_LE(worst.rate, 1.0);
   // d̄ of eq. (28) covers the declared model error, which these runs use
   // only in part: within 10× is the goal.
   EXPECT_GT(worst.q, 0.1);
@@ -170,12 +189,15 @@ TEST(SpecCertificateTest, NoRunOfThePandaTrackWithItsCertifiedGainsLeavesTheCert
   ASSERT_TRUE(c.certified()) << c.reason;
   ASSERT_TRUE(c.entry && c.entry->entered()) << (c.entry ? c.entry->reason : "no entry");
   RecordProperty("entry_time", std::to_string(c.entry->time));
-  const std::vector<Ratio> worst =
-      WorstOverRuns(AtTheLumpedBound(spec, c.d_bar),
-                    {{BoundsOf(c.joints), 1.0}, {BoundsOf(c.entry->joints), 0.0}});
+  Bounds on_s = BoundsOf(c.joints);
+  on_s.rate = c.command_rate;
+  const std::vector<Ratio> worst = WorstOverRuns(AtTheLumpedBound(spec, c.d_bar),
+                                                 {{on_s, 1.0}, {BoundsOf(c.entry->joints), 0.0}});
   RecordProperty("worst_q_over_bound", std::to_string(worst[0].q));
+  RecordProperty("worst_command_rate_over_bound", std::to_string(worst[0].rate));
   EXPECT_LE(worst[0].q, 1.0);
   EXPECT_LE(worst[0].qdot, 1.0);
+  EXPECT_LE(worst[0].rate, 1.0);
   EXPECT_GT(worst[0].q, 0.1);  // within 10x
   RecordProperty("simulated_entry", std::to_string(worst[1].last_outside));
   EXPECT_LE(worst[1].last_outside, c.entry->time);
@@ -229,7 +251,7 @@ TEST(SpecCertificateTest, NoRunOfRandomisedSpecsLeavesTheCertifiedBounds) {
 
 // The entry time (design/arm_entry.h): from it on, every run from the spec's
 // initial state (the runs above) is inside the bounds of the set E entered.
-// Measured: entry at 3.17 s, the runs last outside E's bounds at 1.5 s; E's
+// Measured: entry at 3.15 s, the runs last outside E's bounds at 2.65 s; E's
 // |q̃| bound 1.28x and 1.29x S's.
 // The spec's certificate with its entry time, which every run from the
 // spec's initial state respects: none is outside E's bounds after it (at or
@@ -245,6 +267,10 @@ SpecCertificate ExpectEveryRunInTheEnteredSet(const ProblemSpec& spec) {
   ::testing::Test::RecordProperty("entry_time", std::to_string(c.entry->time));
   const Ratio runs = WorstOverRuns(spec, BoundsOf(c.entry->joints), 0.0);
   EXPECT_LE(runs.last_outside, c.entry->time);
+  if (spec.simulation.hardware.torque_rate_limit.size()) {  // the limiter idle from then on
+    EXPECT_LE(runs.last_held, c.entry->time);
+    ::testing::Test::RecordProperty("last_held", std::to_string(runs.last_held));
+  }
   ::testing::Test::RecordProperty("simulated_entry", std::to_string(runs.last_outside));
   for (int i = 0; i < spec.dof; ++i) {  // E's |q̃| bound over S's
     ::testing::Test::RecordProperty(
@@ -266,12 +292,11 @@ TEST(SpecCertificateTest, EveryRunOfThePapersTaskIsInTheEnteredSetFromTheEntryTi
 
 // With the command one sample late (no torque in the first sample) and q̇
 // estimated by a first-order filter of the encoder's differences (20-bit
-// encoder, f_c = 200 Hz, no other noise), from 0.01 rad off q_d(0) on each
-// joint: the input's age and the estimate's lag error are followed along the
-// transient. (From the spec's own 3 rad they widen the tube beyond 64 times
-// S's domain: no entry time, and the reason says so.) Measured: entry at
-// 0.31 s, no run outside E's bounds; E's |q̃| bound 3.7x and 3.2x S's (E is
-// entered on a grid 4 times S's, and then followed onto finer ones).
+// encoder, f_c = 200 Hz, no other noise), from 0.1 rad off q_d(0) on each
+// joint: each box of the transient's tube carries its queued command and its
+// estimate's error (design/tube_memory.h). Measured: entry at 1.13 s, no run
+// outside E's bounds after it (the 1.5 s horizon bounds the search; from
+// 0.3 rad, 1.85 s).
 TEST(SpecCertificateTest, WithADelayAndAnEstimatedVelocityEveryRunIsInTheEnteredSetFromTheEntryOn) {
   ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
   spec.simulation.hardware.delay_samples = 1.0;
@@ -280,10 +305,40 @@ TEST(SpecCertificateTest, WithADelayAndAnEstimatedVelocityEveryRunIsInTheEntered
   spec.simulation.hardware.quantization = Vec::Constant(spec.dof, 2.0 * M_PI / (1 << 20));
   spec.simulation.noise_sigma_q.resize(0);
   spec.simulation.noise_sigma_qdot.resize(0);
+  spec.simulation.horizon = 1.5;
+  const ReferenceSample start = spec.reference->Evaluate(0.0);
+  spec.q0 = start.q + Vec::Constant(spec.dof, 0.1);
+  spec.qdot0 = start.qdot;
+  ExpectEveryRunInTheEnteredSet(spec);
+}
+
+// With a torque-rate limit twice the rate the command moves at on S, from
+// 0.01 rad off q_d(0) on each joint (the actuator starts at no torque): S is
+// the certificate without the limit, the limiter's lag is followed along the
+// transient, and from the entry time on no run leaves E's bounds and the
+// applied torque is the command. Below that rate there is no certificate.
+// Measured: command rates 2.2e5 and 9.3e4 N·m/s (the runs' own reach 1.4e5
+// and 5.9e4 once settled); entry at 0.751 s; the limiter acts in the first
+// samples only.
+TEST(SpecCertificateTest, WithATorqueRateLimitTheLimiterIsIdleFromTheEntryOn) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
   const ReferenceSample start = spec.reference->Evaluate(0.0);
   spec.q0 = start.q + Vec::Constant(spec.dof, 0.01);
   spec.qdot0 = start.qdot;
-  ExpectEveryRunInTheEnteredSet(spec);
+  spec.simulation.horizon = 2.0;
+  const SpecCertificate free = CertifySampled(spec, Analyze(spec), spec.simulation);
+  ASSERT_TRUE(free.certified()) << free.reason;
+  ASSERT_EQ(free.command_rate.size(), spec.dof);
+  spec.simulation.hardware.torque_rate_limit = 2.0 * free.command_rate;
+  const SpecCertificate c = ExpectEveryRunInTheEnteredSet(spec);
+  for (int i = 0; i < spec.dof; ++i) EXPECT_EQ(c.joints[i].q_error, free.joints[i].q_error);
+  EXPECT_NEAR(c.rate_over_limit, 0.5, 1e-12);
+
+  spec.simulation.hardware.torque_rate_limit = 0.9 * free.command_rate;
+  const SpecCertificate slow = CertifySampled(spec, Analyze(spec), spec.simulation);
+  EXPECT_FALSE(slow.certified());
+  EXPECT_NE(slow.reason.find("beyond the torque-rate limit"), std::string::npos) << slow.reason;
+  EXPECT_NEAR(slow.rate_over_limit, 1.0 / 0.9, 1e-12);
 }
 
 // A constant lumped disturbance d̄ is admissible and holds the error at the

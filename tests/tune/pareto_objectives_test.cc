@@ -109,7 +109,7 @@ TEST(ParetoObjectivesTest, NoCertificateIsAFinitePenalty) {
 }
 
 // What a spec may ask: any law sampled with a measurement the certificate
-// bounds; only the laws of eq. (42) in continuous time.
+// bounds (a torque-rate limit too); only the laws of eq. (42) in continuous time.
 TEST(ParetoObjectivesTest, QErrorBoundIsRefusedWhereNoCandidateHasOne) {
   const ProblemSpec base = LoadProblemSpec(kParetoSpec);
   auto refusal = [](const ProblemSpec& spec) -> std::string {
@@ -134,9 +134,10 @@ TEST(ParetoObjectivesTest, QErrorBoundIsRefusedWhereNoCandidateHasOne) {
   levant.simulation.hardware.velocity_estimate = VelocityEstimate::kLevant;
   levant.simulation.hardware.lipschitz = 100.0;
   EXPECT_TRUE(Contains(refusal(levant), "levant"));
+  // A torque-rate limit is certified where the command moves within it.
   ProblemSpec rate_limited = base;
   rate_limited.simulation.hardware.torque_rate_limit = Vec::Constant(2, 1e6);
-  EXPECT_TRUE(Contains(refusal(rate_limited), "torque-rate limit"));
+  EXPECT_EQ(refusal(rate_limited), "");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "tsm/design/arm_certificate.h"
 
 #include <algorithm>
+#include <functional>
 #include <string>
 
 #include "tsm/common/error.h"
@@ -23,10 +24,19 @@ constexpr const char* kClippedReason =
     "as a disturbance, grows the sets without bound (the bound on the command aligns every "
     "joint's worst case)";
 
+// f(i) for every joint, on `pool` when given.
+void ForEachJoint(ThreadPool* pool, int n, const std::function<void(std::size_t)>& f) {
+  if (pool) {
+    pool->ForEach(n, f);
+  } else {
+    for (int i = 0; i < n; ++i) f(i);
+  }
+}
+
 std::vector<JointReach> ReachOf(const std::vector<JointCertificate>& joints) {
   std::vector<JointReach> out;
   for (const JointCertificate& c : joints)
-    out.push_back({c.q_error, c.qdot_error, c.command_on_set, c.accel - c.command});
+    out.push_back({c.q_error, c.qdot_error, c.command_on_set, c.accel - c.command, c.command_step});
   return out;
 }
 
@@ -46,11 +56,23 @@ void Validate(const ArmCertificateInput& in) {
   size("measurement", static_cast<long>(in.measurement.size()), false);
   size("torque_limit", in.torque_limit.size(), true);
   size("region_radius", in.region_radius.size(), true);
+  size("torque_rate_limit", in.torque_rate_limit.size(), true);
   size("e_half", in.e_half.size(), true);
   size("edot_half", in.edot_half.size(), true);
 }
 
 }  // namespace
+
+std::string RateLimitReason(const Vec& command_rate, const Vec& rate_limit, const char* where) {
+  for (int i = 0; i < rate_limit.size(); ++i) {
+    if (command_rate(i) <= rate_limit(i)) continue;
+    return "joint " + std::to_string(i + 1) + ": the command may move at " +
+           FormatValue(command_rate(i)) + " N.m/s on the " + where +
+           ", beyond the torque-rate limit of " + FormatValue(rate_limit(i)) +
+           " N.m/s, which would then hold it back";
+  }
+  return "";
+}
 
 void StartFromContinuousBounds(const std::vector<RobustnessBounds>& bounds,
                                ArmCertificateInput& in) {
@@ -89,11 +111,7 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
                                 in.d_bar(i) + extra_used(i) + out.reference_term(i));
       joints[k] = CertifyJoint(map, in.measurement[i], in.e_half(i), in.edot_half(i), options);
     };
-    if (options.pool) {
-      options.pool->ForEach(n, certify);
-    } else {
-      for (int i = 0; i < n; ++i) certify(i);
-    }
+    ForEachJoint(options.pool, n, certify);
     const auto failed = std::find_if(joints.begin(), joints.end(),
                                      [](const JointCertificate& c) { return !c.certified; });
     if (failed != joints.end()) {  // keep the last valid round, if any
@@ -137,6 +155,19 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
   }
   out.reason.clear();
   out.w_bar = out.d_bar + out.drift + out.clipped + out.reference_term;
+  auto command_step = [&](std::size_t k) {
+    const int i = static_cast<int>(k);
+    JointCertificate& c = out.joints[k];
+    c.command_step = CommandStepOnSet(
+        SampledErrorMap(in.period, in.beta(i), in.gamma(i), in.law, i, c.accel - c.command), c);
+  };
+  ForEachJoint(options.pool, n, command_step);
+  out.command_rate =
+      CommandStepOf(drift, in.period, in.measurement, ReachOf(out.joints)) / in.period;
+  if (in.torque_rate_limit.size())
+    out.rate_over_limit = (out.command_rate.array() / in.torque_rate_limit.array()).maxCoeff();
+  out.reason = RateLimitReason(out.command_rate, in.torque_rate_limit, "set");
+  if (!out.reason.empty()) return out;
   for (int i = 0; i < in.region_radius.size(); ++i) {
     if (out.joints[i].q_error <= in.region_radius(i)) continue;
     out.reason = "joint " + std::to_string(i + 1) +

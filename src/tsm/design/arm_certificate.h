@@ -24,9 +24,12 @@ struct ArmCertificateInput {
   std::shared_ptr<const Reference> reference;
   double horizon = 0.0;  ///< [s] over which q_d and the dynamics are sampled
   std::shared_ptr<const ReachingLaw> law;
-  Vec beta, gamma;      ///< sliding surface, eq. (13)
-  Vec d_bar;            ///< eq. (28) per joint [rad/s²]
-  Vec torque_limit;     ///< per joint [N·m]; empty: none
+  Vec beta, gamma;   ///< sliding surface, eq. (13)
+  Vec d_bar;         ///< eq. (28) per joint [rad/s²]
+  Vec torque_limit;  ///< per joint [N·m]; empty: none
+  /// Per joint [N·m/s]; empty: none. The certificate holds where the command
+  /// never moves faster, so that the limiter stays idle.
+  Vec torque_rate_limit;
   Vec region_radius;    ///< |q − q_d| <= r where d̄ holds [rad]; empty: everywhere
   double period = 0.0;  ///< T [s]
   /// Per joint: the law's input errors (qddot_ref is filled in here).
@@ -48,6 +51,12 @@ struct ArmCertificate {
   Vec clipped;
   Vec reference_term;  ///< (age + T) sup|d q̈_d/dt| [rad/s²]
   Vec w_bar;           ///< d̄ + drift + clipped + reference term [rad/s²]
+  /// sup |τ_(k+1) − τ_k| / T of the command on the sets [N·m/s]: the slowest
+  /// torque-rate limit that applies every command unchanged.
+  Vec command_rate;
+  /// The largest command_rate over the torque-rate limit (0 without one);
+  /// above 1 there is no certificate.
+  double rate_over_limit = 0.0;
 
   bool certified() const { return reason.empty(); }
 };
@@ -57,6 +66,10 @@ struct ArmCertificate {
 /// the measurement errors, where a sampled set usually lies.
 void StartFromContinuousBounds(const std::vector<RobustnessBounds>& bounds,
                                ArmCertificateInput& in);
+
+/// Why a torque-rate limit may act: the first joint whose command rate
+/// [N·m/s] on `where` (a set, the transient) exceeds it; empty when none does.
+std::string RateLimitReason(const Vec& command_rate, const Vec& rate_limit, const char* where);
 
 /// Throws InvalidArgument when the sizes differ or T <= 0.
 ArmCertificate CertifyArm(const ArmCertificateInput& in, const CertificateOptions& options = {});

@@ -13,10 +13,11 @@ namespace tsm {
 
 /// How far one joint's error goes on a set: from a sample in it on.
 struct JointReach {
-  double q_error = 0.0;     ///< sup |q̃| [rad]
-  double qdot_error = 0.0;  ///< sup |q̃̇| [rad/s]
-  double command = 0.0;     ///< sup |u| of the law [rad/s²]
-  double w_bar = 0.0;       ///< the w̄ the set was computed with [rad/s²]
+  double q_error = 0.0;       ///< sup |q̃| [rad]
+  double qdot_error = 0.0;    ///< sup |q̃̇| [rad/s]
+  double command = 0.0;       ///< sup |u| of the law [rad/s²]
+  double w_bar = 0.0;         ///< the w̄ the set was computed with [rad/s²]
+  double command_step = 0.0;  ///< sup |u_(k+1) − u_k| [rad/s²]
 };
 
 struct CouplingExtra {
@@ -32,5 +33,13 @@ CouplingExtra ExtraOf(const InverseDynamicsDrift& drift, double period,
                       const std::vector<SampledMeasurement>& measurement,
                       const std::vector<JointReach>& reach, const Vec& torque_limit,
                       const std::optional<TimeWindow>& window = std::nullopt);
+
+/// How far each joint's command τ(q^m, q̇^m, q̈_d + u) [N·m] moves from one
+/// sample to the next while every joint j stays within reach[j] (what a
+/// torque-rate limit must allow for the actuator to apply every command).
+Vec CommandStepOf(const InverseDynamicsDrift& drift, double period,
+                  const std::vector<SampledMeasurement>& measurement,
+                  const std::vector<JointReach>& reach,
+                  const std::optional<TimeWindow>& window = std::nullopt);
 
 }  // namespace tsm

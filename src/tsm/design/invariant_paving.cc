@@ -58,9 +58,7 @@ bool Paving::Contains(double e, double edot) const {
 
 bool Paving::MarkBox(const Box2& b, std::vector<std::pair<int, int>>* todo) {
   int i0, i1, j0, j1;
-  if (!Range(0, b.e.lower(), b.e.upper(), i0, i1) ||
-      !Range(1, b.edot.lower(), b.edot.upper(), j0, j1))
-    return false;
+  if (!Touched(b, i0, i1, j0, j1)) return false;
   for (int i = i0; i <= i1; ++i) {
     for (int j = j0; j <= j1; ++j) {
       std::uint8_t& m = marked_[Index(i, j)];
@@ -74,6 +72,14 @@ bool Paving::MarkBox(const Box2& b, std::vector<std::pair<int, int>>* todo) {
 }
 
 bool Paving::Mark(const Box2& b) { return MarkBox(b, nullptr); }
+
+void Paving::Add(const Paving& other) {
+  for (std::size_t k = 0; k < marked_.size(); ++k) {
+    if (!other.marked_[k] || marked_[k]) continue;
+    marked_[k] = 1;
+    ++count_;
+  }
+}
 
 bool Paving::Within(const Paving& other) const {
   for (std::size_t k = 0; k < marked_.size(); ++k) {

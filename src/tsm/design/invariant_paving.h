@@ -35,9 +35,17 @@ class Paving {
   /// Calls f(cell) for every marked cell.
   void ForEachMarked(const std::function<void(const Box2&)>& f) const;
 
+  /// The cells [e_first, e_last] × [edot_first, edot_last] that `b` touches
+  /// (those Mark(b) marks); false when `b` is not inside the domain.
+  bool Touched(const Box2& b, int& e_first, int& e_last, int& edot_first, int& edot_last) const {
+    return Range(0, b.e.lower(), b.e.upper(), e_first, e_last) &&
+           Range(1, b.edot.lower(), b.edot.upper(), edot_first, edot_last);
+  }
   /// Marks every cell `b` touches; false (nothing marked) when `b` is not
   /// inside the domain.
   bool Mark(const Box2& b);
+  /// Marks every cell marked in `other`, a paving of the same grid.
+  void Add(const Paving& other);
   /// Whether every marked cell is marked in `other`, a paving of the same grid.
   bool Within(const Paving& other) const;
 

@@ -62,8 +62,12 @@ InverseDynamicsDrift::InverseDynamicsDrift(const Manipulator& nominal, const Ref
 
 Vec InverseDynamicsDrift::TorqueChange(const Instant& in, const Vec& dq, const Vec& dqdot,
                                        const Vec& command) const {
-  Vec torque = in.dtau_dq * dq + in.dtau_dv * dqdot;
-  for (int l = 0; l < n_; ++l) torque += (in.dm_dq.middleCols(l * n_, n_) * command * dq(l)).eval();
+  return in.dtau_dq * dq + in.dtau_dv * dqdot + MassChange(in, command, dq);
+}
+
+Vec InverseDynamicsDrift::MassChange(const Instant& in, const Vec& v, const Vec& dq) const {
+  Vec torque = Vec::Zero(n_);
+  for (int l = 0; l < n_; ++l) torque += (in.dm_dq.middleCols(l * n_, n_) * v * dq(l)).eval();
   return torque;
 }
 
@@ -91,13 +95,39 @@ Vec InverseDynamicsDrift::Bound(const Vec& dq, const Vec& dqdot, const Vec& comm
   });
 }
 
+Vec InverseDynamicsDrift::MostAt(const Instant& in, const Vec& reach_q, const Vec& reach_qdot,
+                                 const Vec& command) const {
+  return in.tau + in.m * command + TorqueChange(in, reach_q, reach_qdot, command);
+}
+
 Vec InverseDynamicsDrift::ClippedBound(const Vec& reach_q, const Vec& reach_qdot,
                                        const Vec& command, const Vec& limit,
                                        const std::optional<TimeWindow>& window) const {
   return MaxOver(window, [&](const Instant& in) -> Vec {
-    const Vec most = in.tau + in.m * command + TorqueChange(in, reach_q, reach_qdot, command);
-    return in.minv * (most - limit).cwiseMax(0.0);
+    return in.minv * (MostAt(in, reach_q, reach_qdot, command) - limit).cwiseMax(0.0);
   });
+}
+
+Vec InverseDynamicsDrift::LargestCommand(const Vec& reach_q, const Vec& reach_qdot,
+                                         const Vec& command,
+                                         const std::optional<TimeWindow>& window) const {
+  return MaxOver(
+      window, [&](const Instant& in) -> Vec { return MostAt(in, reach_q, reach_qdot, command); });
+}
+
+Vec InverseDynamicsDrift::CommandStep(const Vec& reach_q, const Vec& dq, const Vec& dqdot,
+                                      const Vec& command, const Vec& command_step, double period,
+                                      const std::optional<TimeWindow>& window) const {
+  const Vec v_step = command_step + period * jerk_;
+  return MaxOver(window, [&](const Instant& in) -> Vec {
+    // |M0(q^m)| to first order along q_d, times the move of v = q̈_d + u
+    return in.m * v_step + MassChange(in, v_step, reach_q) + TorqueChange(in, dq, dqdot, command);
+  });
+}
+
+Vec InverseDynamicsDrift::Acceleration(const Vec& torque,
+                                       const std::optional<TimeWindow>& window) const {
+  return MaxOver(window, [&](const Instant& in) -> Vec { return in.minv * torque; });
 }
 
 }  // namespace tsm

@@ -48,6 +48,25 @@ class InverseDynamicsDrift {
   Vec ClippedBound(const Vec& reach_q, const Vec& reach_qdot, const Vec& command, const Vec& limit,
                    const std::optional<TimeWindow>& window = std::nullopt) const;
 
+  /// The largest command [N·m] per joint when the law's input lies within
+  /// `reach_q`, `reach_qdot` of q_d, q̇_d and its command departs from q̈_d by
+  /// at most `command`: max_t τ̄ with τ̄ as for ClippedBound.
+  Vec LargestCommand(const Vec& reach_q, const Vec& reach_qdot, const Vec& command,
+                     const std::optional<TimeWindow>& window = std::nullopt) const;
+
+  /// How far the command τ(q^m, q̇^m, q̈_d + u) [N·m] per joint moves from one
+  /// sample to the next, when the law's input lies within `reach_q` of q_d
+  /// and moves by at most `dq`, `dqdot` between the samples, |u| <= `command`
+  /// and u moves by at most `command_step` (q̈_d by `period` times its jerk):
+  ///   max_t (|M0| + Σ_l |∂M0/∂q_l| reach_q_l)(command_step + T sup|q⃛_d|)
+  ///         + |∂τ/∂q| dq + Σ_l |∂M0/∂q_l| command dq_l + |∂τ/∂q̇| dqdot.
+  Vec CommandStep(const Vec& reach_q, const Vec& dq, const Vec& dqdot, const Vec& command,
+                  const Vec& command_step, double period,
+                  const std::optional<TimeWindow>& window = std::nullopt) const;
+
+  /// max_t |M0⁻¹| torque [rad/s²]: the acceleration of a torque error.
+  Vec Acceleration(const Vec& torque, const std::optional<TimeWindow>& window = std::nullopt) const;
+
   /// sup |q̈_d(t') − q̈_d(t)| / |t' − t| on a 1 ms grid [rad/s³].
   const Vec& reference_jerk() const { return jerk_; }
   /// sup |q̇_d| [rad/s] and sup |q̈_d| [rad/s²] on the same grid.
@@ -66,6 +85,11 @@ class InverseDynamicsDrift {
   };
   // |∂τ/∂q| dq + Σ_l |∂M0/∂q_l| command dq_l + |∂τ/∂q̇| dqdot at one instant [N·m].
   Vec TorqueChange(const Instant& in, const Vec& dq, const Vec& dqdot, const Vec& command) const;
+  // Σ_l |∂M0/∂q_l| v dq_l at one instant [N·m].
+  Vec MassChange(const Instant& in, const Vec& v, const Vec& dq) const;
+  // τ̄ of ClippedBound at one instant [N·m].
+  Vec MostAt(const Instant& in, const Vec& reach_q, const Vec& reach_qdot,
+             const Vec& command) const;
 
   // The instants [first, last) that `window` covers (all without one).
   std::pair<size_t, size_t> Span(const std::optional<TimeWindow>& window) const;

@@ -30,16 +30,23 @@ int CellsFor(double period) {
 }
 
 // F^steps(x), and in `reach` the hull of every state on the way (between
-// samples too).
+// samples too), in `command_step` the most the law's output moves from one
+// of those samples to the next.
 Box2 Steps(const SampledErrorMap& map, const Box2& x, const MeasurementError& m, int steps,
-           Box2* reach) {
+           Box2* reach, double* command_step = nullptr) {
   Box2 b = x;
   for (int k = 0; k < steps; ++k) {
     if (reach) {
       const Box2 between = map.Between(b, m);
       *reach = k == 0 ? between : Box2{hull(reach->e, between.e), hull(reach->edot, between.edot)};
     }
-    b = map.Image(b, m);
+    const Box2 next = map.Image(b, m);
+    if (command_step) {
+      const Box2 both{hull(b.e, next.e), hull(b.edot, next.edot)};
+      *command_step =
+          std::max(*command_step, width(map.Command(SampledErrorMap::Measured(both, m))));
+    }
+    b = next;
   }
   return b;
 }
@@ -127,6 +134,14 @@ JointCertificate CertifyWithSteps(const SampledErrorMap& map, const SampledMeasu
 }
 
 }  // namespace
+
+double CommandStepOnSet(const SampledErrorMap& map, const JointCertificate& c) {
+  double out = 0.0;
+  if (c.set)
+    c.set->ForEachMarked(
+        [&](const Box2& cell) { Steps(map, cell, c.measurement, c.steps, nullptr, &out); });
+  return out;
+}
 
 JointCertificate CertifyJoint(const SampledErrorMap& map, const SampledMeasurement& meas,
                               double e_half, double edot_half, const CertificateOptions& options) {

@@ -33,6 +33,9 @@ struct SampledMeasurement {
   /// transient's lag error follows L' = ρ L + (1 − ρ) lag · sup|q̈|.
   double velocity_memory = 0.0;
   double qddot_ref = 0.0;  ///< sup |q̈_d| [rad/s²], for the lag term
+  /// A fractional delay: inside a sample the command applied switches from
+  /// the one before to the one `age` old.
+  bool command_switches = false;
 };
 
 struct CertificateOptions {
@@ -60,12 +63,14 @@ struct JointCertificate {
   bool certified = false;
   std::string reason;  ///< why not, when not certified
   /// sup |q̃|, |q̃̇| and |s| from a sample in S on, between samples too
-  double q_error = 0.0;          ///< [rad]
-  double qdot_error = 0.0;       ///< [rad/s]
-  double s = 0.0;                ///< [rad]
-  double command = 0.0;          ///< sup |u| of the law over the domain [rad/s²]
-  double accel = 0.0;            ///< sup |ë| = command + w̄ over the domain [rad/s²]
-  double command_on_set = 0.0;   ///< sup |u| over S (what the state uses once in S)
+  double q_error = 0.0;         ///< [rad]
+  double qdot_error = 0.0;      ///< [rad/s]
+  double s = 0.0;               ///< [rad]
+  double command = 0.0;         ///< sup |u| of the law over the domain [rad/s²]
+  double accel = 0.0;           ///< sup |ë| = command + w̄ over the domain [rad/s²]
+  double command_on_set = 0.0;  ///< sup |u| over S (what the state uses once in S)
+  /// sup |u_(k+1) − u_k| over S [rad/s²]; 0 until CommandStepOnSet fills it in
+  double command_step = 0.0;
   MeasurementError measurement;  ///< the input errors used (domain included)
   Box2 domain{Enclosure(0.0), Enclosure(0.0)};
   int rounds = 0;                     ///< pavings computed
@@ -80,6 +85,10 @@ struct JointCertificate {
 /// does not settle (the errors grow with the command without bound).
 bool DomainBounds(const SampledErrorMap& map, const SampledMeasurement& meas, double e_half,
                   double edot_half, MeasurementError& error, double& command);
+
+/// sup |u_(k+1) − u_k| of the law from a sample in c's set to the next (its
+/// `map`): over each cell, the range of u on the hull of the cell and its image.
+double CommandStepOnSet(const SampledErrorMap& map, const JointCertificate& c);
 
 /// The certificate of one joint, starting from the domain ±(e_half, edot_half).
 JointCertificate CertifyJoint(const SampledErrorMap& map, const SampledMeasurement& meas,

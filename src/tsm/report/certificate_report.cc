@@ -11,7 +11,7 @@ namespace {
 // One joint's column of the table.
 struct Column {
   const JointCertificate& c;
-  double w_bar, d_bar, drift, clipped, reference_term, q_spec, qdot_spec;
+  double w_bar, d_bar, drift, clipped, reference_term, command_rate, q_spec, qdot_spec;
 };
 
 std::vector<Column> Columns(const ArmCertificate& c, const Vec& q_error, const Vec& qdot_error) {
@@ -20,7 +20,7 @@ std::vector<Column> Columns(const ArmCertificate& c, const Vec& q_error, const V
   for (size_t i = 0; i < c.joints.size(); ++i) {
     const int j = static_cast<int>(i);
     out.push_back({c.joints[i], c.w_bar(j), c.d_bar(j), c.drift(j), c.clipped(j),
-                   c.reference_term(j), q_error(j), qdot_error(j)});
+                   c.reference_term(j), c.command_rate(j), q_error(j), qdot_error(j)});
   }
   return out;
 }
@@ -58,6 +58,7 @@ std::string FormatCertificate(const ProblemSpec& spec, const SpecCertificate& c)
       {"  torque clipped at the limit [rad/s^2]", [](auto& j) { return FormatNumber(j.clipped); }},
       {"  change of q_d'' in a sample [rad/s^2]",
        [](auto& j) { return FormatNumber(j.reference_term); }},
+      {"command's rate on the set [N.m/s]", [](auto& j) { return FormatNumber(j.command_rate); }},
       {"q spec met (certified)", [](auto& j) { return YesNo(j.c.q_error <= j.q_spec); }},
       {"qdot spec met (certified)", [](auto& j) { return YesNo(j.c.qdot_error <= j.qdot_spec); }},
   };
@@ -80,6 +81,7 @@ nlohmann::json ToJson(const ArmCertificate& c, const Vec& q_error, const Vec& qd
                       {"clipped", j.clipped},
                       {"reference_term", j.reference_term},
                       {"command", j.c.command_on_set},
+                      {"command_rate", j.command_rate},
                       {"meets_q_error", j.c.q_error <= j.q_spec},
                       {"meets_qdot_error", j.c.qdot_error <= j.qdot_spec}});
   }

@@ -23,19 +23,16 @@ SampledErrorBounds ErrorBoundsOf(const SimulationOptions& sampled, int n) {
     out.reason = "the levant velocity estimate has no error bound the certificate can use";
     return out;
   }
-  if (hw.torque_rate_limit.size() != 0) {
-    out.reason =
-        "a torque-rate limit is not covered: the certificate takes every command as "
-        "applied";
-    return out;
-  }
   // A fractional delay applies the previous command first: the input is up
   // to the whole samples, rounded up, old.
-  const double age = std::ceil(hw.DelayIn(t) - 1e-9) * t;
+  const double delay = hw.DelayIn(t);
+  const double age = std::ceil(delay - 1e-9) * t;
+  const double fraction = delay - std::floor(delay);
   for (int i = 0; i < n; ++i) {
     SampledMeasurement m;
     m.e_error = 0.5 * At(hw.quantization, i) + kNoiseSigmas * At(sampled.noise_sigma_q, i);
     m.age = age;
+    m.command_switches = fraction > 1e-9 && fraction < 1.0 - 1e-9;
     switch (hw.velocity_estimate) {
       case VelocityEstimate::kMeasured:
         m.edot_error = QdotNoise(sampled, i);

@@ -41,6 +41,7 @@ SpecCertificate CertifySampled(const ProblemSpec& spec, const Analysis& analysis
   in.gamma = spec.controller.gamma;
   in.period = errors.period;
   in.measurement = errors.measurement;
+  in.torque_rate_limit = sampled.hardware.torque_rate_limit;
   in.region_radius = spec.disturbance.region_radius;
   if (spec.torque_limit.active()) in.torque_limit = spec.torque_limit.limit();
   in.d_bar.resize(spec.dof);

@@ -33,6 +33,7 @@ std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, con
   if (problem.torque_limit.active()) in.torque_limit = problem.torque_limit.limit();
   in.period = errors.period;
   in.measurement = errors.measurement;
+  in.torque_rate_limit = implementation.hardware.torque_rate_limit;
   if (problem.HasAnalyticBounds()) {
     std::vector<RobustnessBounds> bounds;
     for (int j = 0; j < n; ++j) {
@@ -52,11 +53,14 @@ std::optional<ArmCertificate> CertifyCandidate(const TuningProblem& problem, con
 std::vector<double> CertifiedConstraints(const ArmCertificate& c, const AccuracySpecs& specs,
                                          int dof) {
   if (!c.certified()) {
-    // A command that may clip: violated by more the more it asks beyond the limits,
-    // so that a search sees which way gains with a certificate lie; else without limit.
-    const double v = c.clipped.size() && c.clipped.maxCoeff() > 0.0
-                         ? 1.0 + (c.clipped.array() / c.d_bar.array()).maxCoeff()
-                         : std::numeric_limits<double>::infinity();
+    // A command that may clip, or move faster than the torque-rate limit:
+    // violated by more the more it asks beyond the limits, so that a search
+    // sees which way gains with a certificate lie; else without limit.
+    double v = std::numeric_limits<double>::infinity();
+    if (c.rate_over_limit > 1.0)  // the sets hold; the limiter may act on them
+      v = c.rate_over_limit;
+    else if (c.clipped.size() && c.clipped.maxCoeff() > 0.0)
+      v = 1.0 + (c.clipped.array() / c.d_bar.array()).maxCoeff();
     return std::vector<double>(2 * dof, v);
   }
   std::vector<double> out;
