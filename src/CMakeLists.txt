@@ -54,6 +54,7 @@ add_library(tsm_core
   tsm/design/coupling_extra.cc
   tsm/design/arm_entry.cc
   tsm/design/tube_memory.cc
+  tsm/design/levant_error_set.cc
   tsm/model/rigid_body_dynamics.cc
 )
 # A simulation run's per-stage loops (the RK4 combinations, the copies into

@@ -375,12 +375,20 @@ TEST(SpecCertificateTest, TheBoundIsWithinAFewTimesTheWorstRestingError) {
   ExpectTightAgainstTheRestingError(PandaWithCertifiedGains(), 3.0);
 }
 
-TEST(SpecCertificateTest, ALevantEstimateHasNoCertificateAndSaysWhy) {
+// Levant's differentiator is bounded (design/levant_error_set.h), but at
+// 1 kHz its error (about 7 L T at the bound L on |q̈|, measured 0.36 rad/s
+// for L = 50) is far above what the law tolerates in its q̃̇ input (the term
+// sig(q̃̇)^(2−γ) of eq. 24): no certificate, and the reason says how far off
+// the estimate may be. With an L below the motion's |q̈| the set's check says so.
+TEST(SpecCertificateTest, ALevantEstimateIsBoundedAndTheReasonSaysHowFarOff) {
   ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
   spec.simulation.hardware.velocity_estimate = VelocityEstimate::kLevant;
+  spec.simulation.hardware.lipschitz = 50.0;
   const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation);
   EXPECT_FALSE(c.certified());
-  EXPECT_NE(c.reason.find("levant"), std::string::npos) << c.reason;
+  EXPECT_NE(c.reason.find("levant differentiator's estimate of qdot may be off by up to"),
+            std::string::npos)
+      << c.reason;
 }
 
 }  // namespace

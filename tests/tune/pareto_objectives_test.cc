@@ -91,8 +91,9 @@ TEST(ParetoObjectivesTest, AContinuousSpecsQErrorBoundIsEq42) {
   EXPECT_EQ(ObjectivesAt(s, g, s.options.verify)[kQ], eq42);
 }
 
-// A velocity estimate the certificate cannot bound: the documented penalty,
-// finite, so that NSGA-II still ranks such a design by the other objectives.
+// A design without a certificate (a Levant estimate, whose error the law does
+// not tolerate at 1 kHz): the documented penalty, finite, so that NSGA-II
+// still ranks such a design by the other objectives.
 TEST(ParetoObjectivesTest, NoCertificateIsAFinitePenalty) {
   const ProblemSpec spec = LoadProblemSpec(kParetoSpec);
   const TuningSetup s = MakeTuningSetup(spec, 1);
@@ -130,9 +131,15 @@ TEST(ParetoObjectivesTest, QErrorBoundIsRefusedWhereNoCandidateHasOne) {
   continuous.simulation.noise_sigma_q.resize(0);
   continuous.simulation.noise_sigma_qdot.resize(0);
   EXPECT_TRUE(Contains(refusal(continuous), "eq. (42)"));
+  // Levant's differentiator has an error bound (whether the law tolerates it
+  // is each candidate's certificate); an encoder too coarse for its error
+  // set to close has none.
   ProblemSpec levant = base;
   levant.simulation.hardware.velocity_estimate = VelocityEstimate::kLevant;
   levant.simulation.hardware.lipschitz = 100.0;
+  EXPECT_EQ(refusal(levant), "");
+  levant.simulation.hardware.lipschitz = 50.0;
+  levant.simulation.hardware.quantization = Vec::Constant(2, 2.0 * 6.4e-3);
   EXPECT_TRUE(Contains(refusal(levant), "levant"));
   // A torque-rate limit is certified where the command moves within it.
   ProblemSpec rate_limited = base;

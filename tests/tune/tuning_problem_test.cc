@@ -112,7 +112,8 @@ TEST(TuningProblemTest, ACertifiedDeploymentAddsTheCertifiedBoundsAsConstraints)
 }
 
 // A candidate without a certificate says why (the tuner's answer when none
-// is feasible quotes it): a Levant estimate has none.
+// is feasible quotes it): a Levant estimate, whose error at 1 kHz the law
+// does not tolerate.
 TEST(TuningProblemTest, ACandidateWithoutACertificateSaysWhy) {
   ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_tune_deploy.json");
   (*spec.tuning)["deployment"]["certified"] = true;

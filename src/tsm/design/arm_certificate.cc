@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tsm/common/error.h"
+#include "tsm/common/format.h"
 #include "tsm/design/coupling_extra.h"
 
 namespace tsm {
@@ -74,6 +75,18 @@ std::string RateLimitReason(const Vec& command_rate, const Vec& rate_limit, cons
   return "";
 }
 
+std::string LevantLimitReason(const std::vector<SampledMeasurement>& measurement, const Vec& qddot,
+                              const char* where) {
+  for (int i = 0; i < qddot.size(); ++i) {
+    const auto& d = measurement[i].levant;
+    if (!d || qddot(i) <= d->lipschitz) continue;
+    return "joint " + std::to_string(i + 1) + ": |qddot| may reach " + FormatShort(qddot(i)) +
+           " rad/s^2 on the " + where + ", beyond the levant differentiator's lipschitz " +
+           FormatShort(d->lipschitz) + ", the bound its error set assumes";
+  }
+  return "";
+}
+
 void StartFromContinuousBounds(const std::vector<RobustnessBounds>& bounds,
                                ArmCertificateInput& in) {
   const int n = static_cast<int>(bounds.size());
@@ -117,7 +130,11 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
     if (failed != joints.end()) {  // keep the last valid round, if any
       if (!valid) {
         out.joints = joints;  // the reason when nothing is clipped (else kClippedReason below)
+        const SampledMeasurement& m = in.measurement[failed - joints.begin()];
         out.reason = "joint " + std::to_string(failed - joints.begin() + 1) + ": " + failed->reason;
+        if (m.levant)  // what the law's input errors start from
+          out.reason += " (the levant differentiator's estimate of qdot may be off by up to " +
+                        FormatShort(m.edot_error) + " rad/s at the samples)";
       }
       break;
     }
@@ -167,6 +184,13 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
   if (in.torque_rate_limit.size())
     out.rate_over_limit = (out.command_rate.array() / in.torque_rate_limit.array()).maxCoeff();
   out.reason = RateLimitReason(out.command_rate, in.torque_rate_limit, "set");
+  if (!out.reason.empty()) return out;
+  Vec qddot(n);  // sup |q̈| on the set: |q̈_d| + |u| + w̄
+  for (int i = 0; i < n; ++i) {
+    const JointCertificate& c = out.joints[i];
+    qddot(i) = in.measurement[i].qddot_ref + c.command_on_set + (c.accel - c.command);
+  }
+  out.reason = LevantLimitReason(in.measurement, qddot, "set");
   if (!out.reason.empty()) return out;
   for (int i = 0; i < in.region_radius.size(); ++i) {
     if (out.joints[i].q_error <= in.region_radius(i)) continue;

@@ -71,6 +71,11 @@ void StartFromContinuousBounds(const std::vector<RobustnessBounds>& bounds,
 /// [N·m/s] on `where` (a set, the transient) exceeds it; empty when none does.
 std::string RateLimitReason(const Vec& command_rate, const Vec& rate_limit, const char* where);
 
+/// Why Levant's differentiator may leave its error set: the first joint
+/// whose sup|q̈| `qddot` [rad/s²] on `where` exceeds its L; empty when none does.
+std::string LevantLimitReason(const std::vector<SampledMeasurement>& measurement, const Vec& qddot,
+                              const char* where);
+
 /// Throws InvalidArgument when the sizes differ or T <= 0.
 ArmCertificate CertifyArm(const ArmCertificateInput& in, const CertificateOptions& options = {});
 

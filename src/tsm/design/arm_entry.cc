@@ -6,6 +6,7 @@
 
 #include "tsm/common/format.h"
 #include "tsm/design/coupling_extra.h"
+#include "tsm/design/levant_error_set.h"
 #include "tsm/design/tube_memory.h"
 
 namespace tsm {
@@ -587,7 +588,16 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
   std::vector<MeasurementError> errors(n);
   InputAge age(static_cast<int>(std::lround(in.measurement.at(0).age / t)), t);
   std::vector<TubeMemoryRule> rules;
+  std::vector<LevantErrorSet> levant(n);  // Levant's error from the run's start on
+  const Vec qdot_start = edot0 + in.reference->Evaluate(0.0).qdot;
   for (int i = 0; i < n; ++i) {
+    if (const auto& d = in.measurement[i].levant) {
+      levant[i] = LevantErrorFrom(*d, qdot_start(i));
+      if (!levant[i].ok) {
+        out.reason = "joint " + std::to_string(i + 1) + ": " + levant[i].reason;
+        return out;
+      }
+    }
     tubes[i].SetBoxes({{Enclosure(e0(i)), Enclosure(edot0(i))}});
     rules.push_back(TubeMemoryRule::Of(in.measurement[i], t));
     if (rules[i].needed()) tubes[i].memory = {BoxMemory::Start(rules[i])};
@@ -632,6 +642,7 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
     std::vector<MeasurementError> measured(n);  // the input errors but for its age
     for (int i = 0; i < n; ++i) {
       measured[i] = {in.measurement[i].e_error, in.measurement[i].edot_error + lag[i].Used()};
+      if (levant[i].ok) measured[i].edot = levant[i].estimate_error;
       errors[i] = age.Of(i, measured[i]);
       if (tubes[i].grid)
         errors[i] = {(1.0 + kHeldCover) * errors[i].e, (1.0 + kHeldCover) * errors[i].edot};
@@ -690,6 +701,8 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
     Vec accel(n);  // sup |q̈| over this sample
     for (int i = 0; i < n; ++i)
       accel(i) = drift.reference_acceleration()(i) + tubes[i].command + w(i);
+    if (const std::string r = LevantLimitReason(in.measurement, accel, "transient"); !r.empty())
+      return stop(r);
     const Vec qddot_ref = in.reference->Evaluate(k * t).qddot;
     each_joint([&](std::size_t i) {
       maps[i] = SampledErrorMap(t, in.beta(i), in.gamma(i), in.law, static_cast<int>(i), w(i));

@@ -88,13 +88,26 @@ bool Paving::Within(const Paving& other) const {
   return true;
 }
 
-void Paving::Close(double seed_e, double seed_edot, const std::function<Box2(const Box2&)>& image) {
+void Paving::Close(const Box2& seed, const std::function<Box2(const Box2&)>& image) {
   std::vector<std::pair<int, int>> todo;
-  escaped_ = !MarkBox({Enclosure(seed_e), Enclosure(seed_edot)}, &todo);
+  escaped_ = !MarkBox(seed, &todo);
   while (!todo.empty() && !escaped_) {
     const auto [i, j] = todo.back();
     todo.pop_back();
     escaped_ = !MarkBox(image(Cell(i, j)), &todo);
+  }
+}
+
+void Paving::CloseUnion(const Box2& seed, const Images& images) {
+  std::vector<std::pair<int, int>> todo;
+  std::vector<Box2> out;
+  escaped_ = !MarkBox(seed, &todo);
+  while (!todo.empty() && !escaped_) {
+    const auto [i, j] = todo.back();
+    todo.pop_back();
+    out.clear();
+    images(Cell(i, j), out);
+    for (const Box2& b : out) escaped_ = escaped_ || !MarkBox(b, &todo);
   }
 }
 

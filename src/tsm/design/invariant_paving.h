@@ -51,7 +51,15 @@ class Paving {
 
   /// Marks the cells at `seed`, then closes the set under `image`; stops as
   /// soon as an image leaves the domain (escaped()).
-  void Close(double seed_e, double seed_edot, const std::function<Box2(const Box2&)>& image);
+  void Close(double seed_e, double seed_edot, const std::function<Box2(const Box2&)>& image) {
+    Close({Enclosure(seed_e), Enclosure(seed_edot)}, image);
+  }
+  /// Marks the cells `seed` touches, then closes the set under `image`.
+  void Close(const Box2& seed, const std::function<Box2(const Box2&)>& image);
+  /// The same for a map whose image of a cell is a union of boxes (a map
+  /// that jumps, taken on each side of the jump): `images` appends them.
+  using Images = std::function<void(const Box2&, std::vector<Box2>&)>;
+  void CloseUnion(const Box2& seed, const Images& images);
 
  private:
   int Index(int i, int j) const { return i * n_v_ + j; }

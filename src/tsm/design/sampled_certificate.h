@@ -10,10 +10,12 @@
 // closure escapes it, then shrinking the domain around the set found (finer
 // cells, smaller error bounds) while the result improves.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "tsm/common/thread_pool.h"
 #include "tsm/design/invariant_paving.h"
+#include "tsm/design/levant_error_set.h"
 #include "tsm/design/sampled_error_map.h"
 
 namespace tsm {
@@ -36,6 +38,9 @@ struct SampledMeasurement {
   /// A fractional delay: inside a sample the command applied switches from
   /// the one before to the one `age` old.
   bool command_switches = false;
+  /// q̇ from Levant's differentiator: edot_error is its steady error, which
+  /// holds while |q̈| <= its L (checked on the set and along the transient).
+  std::optional<LevantDifferentiator> levant;
 };
 
 struct CertificateOptions {

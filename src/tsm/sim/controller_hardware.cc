@@ -4,13 +4,10 @@
 #include <cmath>
 
 #include "tsm/common/error.h"
+#include "tsm/design/levant_error_set.h"  // λ0, λ1 (Levant 2003, first order)
 
 namespace tsm {
 namespace {
-
-// Levant (2003), first order: λ1 = 1.5, λ0 = 1.1 with L the bound on |f̈|.
-constexpr double kLevantLambda1 = 1.5;
-constexpr double kLevantLambda0 = 1.1;
 
 // The longest delays accepted (a million samples, or an hour).
 constexpr double kMaxDelaySamples = 1e6;

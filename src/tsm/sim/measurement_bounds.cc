@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace tsm {
 namespace {
@@ -19,10 +20,6 @@ SampledErrorBounds ErrorBoundsOf(const SimulationOptions& sampled, int n) {
   SampledErrorBounds out;
   const double t = 1.0 / sampled.sample_rate_hz;
   out.period = t;
-  if (hw.velocity_estimate == VelocityEstimate::kLevant) {
-    out.reason = "the levant velocity estimate has no error bound the certificate can use";
-    return out;
-  }
   // A fractional delay applies the previous command first: the input is up
   // to the whole samples, rounded up, old.
   const double delay = hw.DelayIn(t);
@@ -50,8 +47,17 @@ SampledErrorBounds ErrorBoundsOf(const SimulationOptions& sampled, int n) {
         m.velocity_memory = 1.0 - alpha;
         break;
       }
-      case VelocityEstimate::kLevant:
+      case VelocityEstimate::kLevant: {
+        const LevantDifferentiator d{t, hw.lipschitz, m.e_error, QdotNoise(sampled, i)};
+        const LevantErrorSet set = SteadyLevantError(d);
+        if (!set.ok) {
+          out.reason = "joint " + std::to_string(i + 1) + ": " + set.reason;
+          return out;
+        }
+        m.edot_error = std::max(set.estimate_error, d.qdot_error);
+        m.levant = d;
         break;
+      }
     }
     out.measurement.push_back(m);
   }
