@@ -111,6 +111,13 @@ void Check(const std::string& text, int threads) {
 
 }  // namespace
 
+// The study is built once before the inputs run: its certificate takes
+// longer under the sanitizers than libFuzzer's per-input timeout allows.
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  MergeStudy();
+  return 0;
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text = fuzz::Text(data, size);
   Check(text, 1);

@@ -375,6 +375,43 @@ TEST(SpecCertificateTest, TheBoundIsWithinAFewTimesTheWorstRestingError) {
   ExpectTightAgainstTheRestingError(PandaWithCertifiedGains(), 3.0);
 }
 
+// A softer law the Levant estimate's error does not break (k2 = 4, ρ = 1/2,
+// γ = 1.2, β = 0.2, L = 30 rad/s², a 20-bit encoder, no other noise): S is
+// certified, |q̈| on it (19.4 rad/s²) within L, and no run started on q_d
+// leaves S's bounds once settled. The entry's tube, whose estimate error is
+// the one from the run's start, grows past |q̈| = L before it is in a set:
+// no entry time, and the reason says so. Measured: |q̃| <= 0.40 rad, the
+// estimate's error bound 0.22 rad/s; the runs reach 0.27 and 0.17 of S's
+// |q̃| and |q̃̇| bounds.
+TEST(SpecCertificateTest, WithALevantEstimateNoSettledRunLeavesTheCertifiedBounds) {
+  ProblemSpec spec = LoadProblemSpec("problems/yu2005_fig4_1khz.json");
+  spec.simulation.hardware.velocity_estimate = VelocityEstimate::kLevant;
+  spec.simulation.hardware.lipschitz = 30.0;
+  spec.simulation.hardware.quantization = Vec::Constant(spec.dof, 2.0 * M_PI / (1 << 20));
+  spec.simulation.noise_sigma_q.resize(0);
+  spec.simulation.noise_sigma_qdot.resize(0);
+  spec.controller.gains["k2"] = Vec::Constant(spec.dof, 4.0);
+  spec.controller.gains["rho"] = Vec::Constant(spec.dof, 0.5);
+  spec.controller.gamma = Vec::Constant(spec.dof, 1.2);
+  spec.controller.beta = Vec::Constant(spec.dof, 0.2);
+  spec.simulation.horizon = 3.0;
+  const ReferenceSample start = spec.reference->Evaluate(0.0);
+  spec.q0 = start.q;
+  spec.qdot0 = start.qdot;
+  const SpecCertificate c = CertifySampled(spec, Analyze(spec), spec.simulation, {}, true);
+  ASSERT_TRUE(c.certified()) << c.reason;
+  const Ratio settled = WorstOverRuns(spec, BoundsOf(c.joints), 1.0);
+  RecordProperty("worst_q_over_bound", std::to_string(settled.q));
+  RecordProperty("worst_qdot_over_bound", std::to_string(settled.qdot));
+  EXPECT_LE(settled.q, 1.0);
+  EXPECT_LE(settled.qdot, 1.0);
+  EXPECT_GT(settled.q, 0.1);  // the runs use the set: the bound is not vacuous
+  ASSERT_TRUE(c.entry);
+  EXPECT_FALSE(c.entry->entered());
+  EXPECT_NE(c.entry->reason.find("beyond the levant differentiator's lipschitz"), std::string::npos)
+      << c.entry->reason;
+}
+
 // Levant's differentiator is bounded (design/levant_error_set.h), but at
 // 1 kHz its error (about 7 L T at the bound L on |q̈|, measured 0.36 rad/s
 // for L = 50) is far above what the law tolerates in its q̃̇ input (the term

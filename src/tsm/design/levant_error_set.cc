@@ -129,10 +129,13 @@ Enclosure LevantDifferentiator::EstimateError(const Box2& x) const {
   return Rounded(x.edot - jump, std::max(norm(x.edot), norm(jump)));
 }
 
-LevantErrorSet SteadyLevantError(const LevantDifferentiator& d) {
+namespace {
+
+// The set closed from `seed`, its domain found from `first` (CloseFrom),
+// then shrunk around the set (never below the seed) while the bound improves.
+LevantErrorSet Refined(const LevantDifferentiator& d, const Box2& seed, const Box2& first) {
   LevantErrorSet best;
-  const Box2 origin{Enclosure(0.0), Enclosure(0.0)};
-  std::unique_ptr<Paving> p = CloseFrom(d, origin, FirstDomain(d));
+  std::unique_ptr<Paving> p = CloseFrom(d, seed, first);
   for (int round = 0; p && round < kMaxRounds; ++round) {
     const double bound = SupEstimateError(d, *p);
     const bool improved = !best.ok || bound < (1.0 - kImprovement) * best.estimate_error;
@@ -144,16 +147,23 @@ LevantErrorSet SteadyLevantError(const LevantDifferentiator& d) {
     }
     if (!improved) break;
     const Box2 h = p->Hull();
-    const Box2 domain =
-        Centred(kShrinkMargin * norm(h.e) + 2.0 * width(p->domain().e) / kCells,
-                kShrinkMargin * norm(h.edot) + 2.0 * width(p->domain().edot) / kCells);
+    const Box2 domain = Centred(
+        std::max(kShrinkMargin * norm(h.e) + 2.0 * width(p->domain().e) / kCells, norm(seed.e)),
+        std::max(kShrinkMargin * norm(h.edot) + 2.0 * width(p->domain().edot) / kCells,
+                 norm(seed.edot)));
     auto next = std::make_unique<Paving>(domain, kCells, kCells);
-    next->CloseUnion(origin, [&](const Box2& x, std::vector<Box2>& out) { d.Images(x, out); });
+    next->CloseUnion(seed, [&](const Box2& x, std::vector<Box2>& out) { d.Images(x, out); });
     if (next->escaped()) break;  // shrunk too far: keep the last set that held
     p = std::move(next);
   }
   if (!best.ok) best.reason = NoSetReason(d);
   return best;
+}
+
+}  // namespace
+
+LevantErrorSet SteadyLevantError(const LevantDifferentiator& d) {
+  return Refined(d, {Enclosure(0.0), Enclosure(0.0)}, FirstDomain(d));
 }
 
 LevantErrorSet LevantErrorFrom(const LevantDifferentiator& d, double qdot0) {
@@ -162,19 +172,14 @@ LevantErrorSet LevantErrorFrom(const LevantDifferentiator& d, double qdot0) {
   const Box2 start{Widen(Enclosure(-t * qdot0), d.q_error + 0.5 * l * t * t),
                    Symmetric(d.qdot_error + l * t)};
   const Box2 first = FirstDomain(d);
-  const Box2 domain = Centred(std::max(norm(first.e), 1.5 * norm(start.e)),
-                              std::max(norm(first.edot), 1.5 * norm(start.edot)));
-  LevantErrorSet out;
-  const std::unique_ptr<Paving> p =
-      CloseFrom(d, {hull(start.e, Enclosure(0.0)), start.edot}, domain);
-  if (!p) {
-    out.reason = NoSetReason(d) + " from the run's first samples";
+  LevantErrorSet out = Refined(d, start,
+                               Centred(std::max(norm(first.e), 1.5 * norm(start.e)),
+                                       std::max(norm(first.edot), 1.5 * norm(start.edot))));
+  if (!out.ok) {
+    out.reason += " from the run's first samples";
     return out;
   }
-  out.ok = true;
-  out.estimate_error = std::max(SupEstimateError(d, *p), d.qdot_error);
-  out.hull = p->Hull();
-  out.cells = p->count();
+  out.estimate_error = std::max(out.estimate_error, d.qdot_error);  // the first sample's
   return out;
 }
 

@@ -14,6 +14,10 @@ std::vector<std::string> Assumptions(const ProblemSpec& spec) {
       "d_bar is",
       "measurement noise stays within " + FormatValue(kNoiseSigmas) + " standard deviations",
       "the actuator applies the command, clipped at the plant's torque limit"};
+  if (spec.simulation.hardware.velocity_estimate == VelocityEstimate::kLevant)
+    out.push_back(
+        "the levant differentiator's error set holds while |qddot| <= its lipschitz: checked on "
+        "the set and along the entry's transient");
   if (spec.disturbance.region_radius.size())
     out.push_back("d_bar holds on |q - q_d| <= region_radius: the set is checked to lie inside");
   return out;
