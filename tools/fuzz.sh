@@ -42,6 +42,7 @@ for h in "${harnesses[@]}"; do targets+=(--target "fuzz_$h"); done
 cmake --build "$build" -j "$jobs" "${targets[@]}"
 
 work="$build/fuzz"
+input_timeout=5  # [s] per input
 rm -rf "$work/seeds" "$work/artifacts"
 mkdir -p "$work/logs"
 for h in "${harnesses[@]}"; do mkdir -p "$work/seeds/$h" "$work/corpus/$h" "$work/artifacts/$h"; done
@@ -75,8 +76,10 @@ run_one() {
   local corpora=("$work/corpus/$h" "$work/seeds/$h")
   [[ -d "$regressions" ]] && corpora+=("$regressions")
   # The harness runs from the project root (relative URDF paths of the spec seeds);
-  # timeout(1) bounds a run libFuzzer itself cannot stop.
-  timeout --kill-after=30 $((2 * seconds + 120)) "$exe" -max_total_time="$seconds" -timeout=1 \
+  # timeout(1) bounds a run libFuzzer itself cannot stop. An input is a hang
+  # after $input_timeout s: a 7-joint seed's disturbance bound takes about 1 s
+  # under the sanitizers with six harnesses sharing two cores.
+  timeout --kill-after=30 $((2 * seconds + 120)) "$exe" -max_total_time="$seconds" -timeout="$input_timeout" \
     -rss_limit_mb=2048 -max_len="$(max_len_of "$h")" -dict="$(dict_of "$h")" \
     -print_final_stats=1 -artifact_prefix="$work/artifacts/$h/" "${corpora[@]}" \
     > "$work/logs/$h.log" 2>&1 || true
@@ -111,7 +114,7 @@ for h in "${harnesses[@]}"; do
       dest="tests/fuzz/regressions/$h/${a##*/}"
       # A crash input is minimized for at most 30 s; a hang or leak is kept as found.
       if [[ "${a##*/}" == crash-* ]] && timeout 60 "$build/tests/fuzz/fuzz_$h" -minimize_crash=1 \
-          -max_total_time=30 -timeout=1 -exact_artifact_path="$dest" "$a" \
+          -max_total_time=30 -timeout="$input_timeout" -exact_artifact_path="$dest" "$a" \
           >> "$work/logs/$h.minimize.log" 2>&1 && [[ -s "$dest" ]]; then
         continue
       fi

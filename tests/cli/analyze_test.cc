@@ -99,6 +99,9 @@ TEST(Analyze, ASampledSpecHasTheCertifiedBoundAndTheEntryTime) {
     EXPECT_GE(j["entered"]["q_error"].get<double>(), 0.0);
     EXPECT_GE(j["entered"]["w_bar"].get<double>(), j["d_bar"].get<double>());
     EXPECT_GT(j["command_rate"].get<double>(), 0.0);
+    // The spec's q noise (σ = 1e-5 rad, taken at 5σ) and q̇ noise (1e-4 rad/s).
+    EXPECT_GE(j["input_error_q"].get<double>(), 5e-5);
+    EXPECT_GE(j["input_error_qdot"].get<double>(), 5e-4);
   }
   const RunResult without = RunTsmTune({"analyze", path, "--no-entry", "--json"});
   ASSERT_EQ(without.exit_code, 0) << without;

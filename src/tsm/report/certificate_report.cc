@@ -59,6 +59,10 @@ std::string FormatCertificate(const ProblemSpec& spec, const SpecCertificate& c)
       {"  change of q_d'' in a sample [rad/s^2]",
        [](auto& j) { return FormatNumber(j.reference_term); }},
       {"command's rate on the set [N.m/s]", [](auto& j) { return FormatNumber(j.command_rate); }},
+      {"the law's input off q by at most [rad]",
+       [](auto& j) { return FormatNumber(j.c.measurement.e); }},
+      {"the law's input off qdot by at most [rad/s]",
+       [](auto& j) { return FormatNumber(j.c.measurement.edot); }},
       {"q spec met (certified)", [](auto& j) { return YesNo(j.c.q_error <= j.q_spec); }},
       {"qdot spec met (certified)", [](auto& j) { return YesNo(j.c.qdot_error <= j.qdot_spec); }},
   };
@@ -82,6 +86,8 @@ nlohmann::json ToJson(const ArmCertificate& c, const Vec& q_error, const Vec& qd
                       {"reference_term", j.reference_term},
                       {"command", j.c.command_on_set},
                       {"command_rate", j.command_rate},
+                      {"input_error_q", j.c.measurement.e},
+                      {"input_error_qdot", j.c.measurement.edot},
                       {"meets_q_error", j.c.q_error <= j.q_spec},
                       {"meets_qdot_error", j.c.qdot_error <= j.qdot_spec}});
   }
