@@ -60,6 +60,17 @@ class ThreadPool {
   bool quit_ = false;
 };
 
+/// job(k) for every k in [0, count): on `pool` when given, else in order on
+/// the calling thread.
+inline void ForEachOn(ThreadPool* pool, std::size_t count,
+                      const std::function<void(std::size_t)>& job) {
+  if (pool) {
+    pool->ForEach(count, job);
+  } else {
+    for (std::size_t k = 0; k < count; ++k) job(k);
+  }
+}
+
 /// Calls sink(index, work(index)) for every index: `work` on the pool's
 /// threads, `sink` one call at a time in completion order (whatever it
 /// builds must not depend on that order). Stops early like ForEach; the

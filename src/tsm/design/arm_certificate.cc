@@ -1,7 +1,6 @@
 #include "tsm/design/arm_certificate.h"
 
 #include <algorithm>
-#include <functional>
 #include <string>
 
 #include "tsm/common/error.h"
@@ -24,15 +23,6 @@ constexpr const char* kClippedReason =
     "the torque limit may clip the law's command inside the set, and the clipped torque, taken "
     "as a disturbance, grows the sets without bound (the bound on the command aligns every "
     "joint's worst case)";
-
-// f(i) for every joint, on `pool` when given.
-void ForEachJoint(ThreadPool* pool, int n, const std::function<void(std::size_t)>& f) {
-  if (pool) {
-    pool->ForEach(n, f);
-  } else {
-    for (int i = 0; i < n; ++i) f(i);
-  }
-}
 
 std::vector<JointReach> ReachOf(const std::vector<JointCertificate>& joints) {
   std::vector<JointReach> out;
@@ -124,7 +114,7 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
                                 in.d_bar(i) + extra_used(i) + out.reference_term(i));
       joints[k] = CertifyJoint(map, in.measurement[i], in.e_half(i), in.edot_half(i), options);
     };
-    ForEachJoint(options.pool, n, certify);
+    ForEachOn(options.pool, n, certify);
     const auto failed = std::find_if(joints.begin(), joints.end(),
                                      [](const JointCertificate& c) { return !c.certified; });
     if (failed != joints.end()) {  // keep the last valid round, if any
@@ -178,7 +168,7 @@ ArmCertificate CertifyArm(const ArmCertificateInput& given, const CertificateOpt
     c.command_step = CommandStepOnSet(
         SampledErrorMap(in.period, in.beta(i), in.gamma(i), in.law, i, c.accel - c.command), c);
   };
-  ForEachJoint(options.pool, n, command_step);
+  ForEachOn(options.pool, n, command_step);
   out.command_rate =
       CommandStepOf(drift, in.period, in.measurement, ReachOf(out.joints)) / in.period;
   if (in.torque_rate_limit.size())

@@ -607,13 +607,6 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
     lag[i].keep = age.delay();
     now[i].velocity_lag = 0.0;
   }
-  auto each_joint = [&](const std::function<void(std::size_t)>& f) {
-    if (options.pool) {
-      options.pool->ForEach(n, f);
-    } else {
-      for (int i = 0; i < n; ++i) f(i);
-    }
-  };
   // w̄ over this sample (a tube that follows the transient), and over the
   // rest of the horizon (a set on the fixed grid, which must hold from now on).
   Vec w_now = base, w_rest = base, w = base;
@@ -655,7 +648,7 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
       for (const Tube& u : tubes) hulls.push_back(HullOf(u.boxes));
       unactuated = Unactuated(*in.nominal, *in.reference, hulls, k * t, (k + 1) * t);
     }
-    each_joint([&](std::size_t i) {
+    ForEachOn(options.pool, n, [&](std::size_t i) {
       if (!tubes[i].memory.empty()) {
         RememberedCommands(tubes[i], maps[i], rules[i],
                            unactuated.empty() ? Enclosure(0.0) : unactuated[i], k);
@@ -704,7 +697,7 @@ ArmEntry CertifyEntry(const ArmCertificateInput& in, const ArmCertificate& certi
     if (const std::string r = LevantLimitReason(in.measurement, accel, "transient"); !r.empty())
       return stop(r);
     const Vec qddot_ref = in.reference->Evaluate(k * t).qddot;
-    each_joint([&](std::size_t i) {
+    ForEachOn(options.pool, n, [&](std::size_t i) {
       maps[i] = SampledErrorMap(t, in.beta(i), in.gamma(i), in.law, static_cast<int>(i), w(i));
       // q̈_d over the sample: within T sup|q⃛_d| of its value at the sample
       const Remembering remember{rules[i],

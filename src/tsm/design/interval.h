@@ -27,6 +27,13 @@ inline Enclosure Widen(const Enclosure& x, double slack) {
   return Enclosure(x.lower() - slack, x.upper() + slack);
 }
 
+/// x widened by `ulps` units in the last place of its largest term: room
+/// for the rounding of a sum of round-to-nearest terms. The default covers
+/// a sum of at most four terms, each from at most four operations on
+/// enclosures (the one-sample maps of sampled_error_map.h, levant_error_set.h).
+inline Enclosure Rounded(const Enclosure& x, double largest_term, int ulps = 32) {
+  return Widen(x, Slack(largest_term, ulps));
+}
 /// x moved outward by Slack(x, ulps): room for a libm result's error.
 double WidenDown(double x, int ulps);
 double WidenUp(double x, int ulps);

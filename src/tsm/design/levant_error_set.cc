@@ -10,9 +10,6 @@
 namespace tsm {
 namespace {
 
-// Each coordinate is a sum of at most four terms of a few round-to-nearest
-// operations on enclosures (as in sampled_error_map.cc).
-constexpr int kRoundingUlps = 32;
 constexpr int kCells = 384;
 constexpr int kMaxDoublings = 80;
 constexpr int kMaxRounds = 12;
@@ -21,8 +18,9 @@ constexpr double kShrinkMargin = 1.25;  // the domain around a set found: its hu
 constexpr double kMaxHalfWidth = 1e6;   // [rad] and [rad/s]: beyond it there is no set
 constexpr double kTwistSamples = 6.0;   // the sets' e0 over T e1 (measured: 5.5 at 1 kHz)
 
-Enclosure Rounded(const Enclosure& x, double largest_term) {
-  return Widen(x, Slack(largest_term, kRoundingUlps));
+// σ = e0 − n over the states in `e0`, |n| <= n_bar.
+Enclosure SigmaOf(const Enclosure& e0, double n_bar) {
+  return Rounded(e0 + Symmetric(n_bar), std::max(norm(e0), n_bar));
 }
 
 Enclosure SignOf(const Enclosure& x) {
@@ -55,7 +53,7 @@ Enclosure RootStepRange(const Enclosure& e0, double n_bar, double c) {
   const double lo = RootStepMin(e0.lower() + n_bar, e0.upper() + n_bar, c) - n_bar;
   const double hi = RootStepMax(e0.lower() - n_bar, e0.upper() - n_bar, c) + n_bar;
   const double largest = norm(e0) + n_bar + c * std::sqrt(norm(e0) + n_bar);
-  return Widen(Enclosure(lo, hi), Slack(largest, kRoundingUlps));
+  return Rounded(Enclosure(lo, hi), largest);
 }
 
 double SupEstimateError(const LevantDifferentiator& d, const Paving& p) {
@@ -109,7 +107,7 @@ void LevantDifferentiator::Images(const Box2& x, std::vector<Box2>& out) const {
   const double t = period, l = lipschitz;
   const double c = t * kLevantLambda1 * std::sqrt(l), jump = t * kLevantLambda0 * l;
   const double r0 = 0.5 * l * t * t, r1 = l * t;  // q's and q̇'s change beyond T q̇ over the sample
-  const Enclosure sigma = Rounded(x.e + Symmetric(q_error), std::max(norm(x.e), q_error));
+  const Enclosure sigma = SigmaOf(x.e, q_error);
   // e0's part is the same on each side of σ's sign (a range over the whole
   // cell); e1 jumps by the sign.
   const Enclosure e0 = Rounded(RootStepRange(x.e, q_error, c) + t * x.edot + Symmetric(r0),
@@ -124,7 +122,7 @@ void LevantDifferentiator::Images(const Box2& x, std::vector<Box2>& out) const {
 }
 
 Enclosure LevantDifferentiator::EstimateError(const Box2& x) const {
-  const Enclosure sigma = Rounded(x.e + Symmetric(q_error), std::max(norm(x.e), q_error));
+  const Enclosure sigma = SigmaOf(x.e, q_error);
   const Enclosure jump = (period * kLevantLambda0 * lipschitz) * SignOf(sigma);
   return Rounded(x.edot - jump, std::max(norm(x.edot), norm(jump)));
 }

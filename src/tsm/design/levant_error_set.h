@@ -47,7 +47,7 @@ struct LevantErrorSet {
 /// estimate_error. Refined around the set while that bound improves.
 LevantErrorSet SteadyLevantError(const LevantDifferentiator& d);
 
-/// The invariant set closed from a run's start (and the origin), for a run
+/// The invariant set closed from a run's start, for a run
 /// whose q̇(0) is `qdot0`: the differentiator starts at (q^m, q̇^m), gives q̇^m
 /// at the first sample and is first updated at the second, where
 /// e0 = q^m(0) − q(T) lags by T q̇(0). Its estimate_error holds from the

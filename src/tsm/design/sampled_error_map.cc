@@ -6,18 +6,6 @@
 #include "tsm/common/error.h"
 
 namespace tsm {
-namespace {
-
-// Each coordinate of the map is a sum of at most three terms, each from at
-// most four round-to-nearest operations on enclosures: 32 ulp of the largest
-// term bounds the rounding error of the sum.
-constexpr int kRoundingUlps = 32;
-
-Enclosure Rounded(const Enclosure& x, double largest_term) {
-  return Widen(x, Slack(largest_term, kRoundingUlps));
-}
-
-}  // namespace
 
 SampledErrorMap::SampledErrorMap(double period, double beta, double gamma,
                                  std::shared_ptr<const ReachingLaw> law, int joint, double w_bar)

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <utility>
 
 namespace tsm {
 namespace {
@@ -25,6 +27,7 @@ SampledErrorBounds ErrorBoundsOf(const SimulationOptions& sampled, int n) {
   const double delay = hw.DelayIn(t);
   const double age = std::ceil(delay - 1e-9) * t;
   const double fraction = delay - std::floor(delay);
+  std::optional<std::pair<LevantDifferentiator, LevantErrorSet>> levant;  // the last joint's
   for (int i = 0; i < n; ++i) {
     SampledMeasurement m;
     m.e_error = 0.5 * At(hw.quantization, i) + kNoiseSigmas * At(sampled.noise_sigma_q, i);
@@ -49,7 +52,11 @@ SampledErrorBounds ErrorBoundsOf(const SimulationOptions& sampled, int n) {
       }
       case VelocityEstimate::kLevant: {
         const LevantDifferentiator d{t, hw.lipschitz, m.e_error, QdotNoise(sampled, i)};
-        const LevantErrorSet set = SteadyLevantError(d);
+        // joints with the same encoder and noise share one set
+        if (!levant || levant->first.q_error != d.q_error ||
+            levant->first.qdot_error != d.qdot_error)
+          levant.emplace(d, SteadyLevantError(d));
+        const LevantErrorSet& set = levant->second;
         if (!set.ok) {
           out.reason = "joint " + std::to_string(i + 1) + ": " + set.reason;
           return out;

@@ -40,11 +40,7 @@ struct Udp {
       const pagmo::vector_double f = fitness(x);
       std::copy(f.begin(), f.end(), out.begin() + i * k);
     };
-    if (pool) {
-      pool->ForEach(n, one);
-    } else {
-      for (size_t i = 0; i < n; ++i) one(i);
-    }
+    ForEachOn(pool, n, one);
     return out;
   }
   pagmo::vector_double::size_type get_nobj() const {
